@@ -1,0 +1,3 @@
+find_package(benchmark REQUIRED)
+add_executable(forage_bench_genome genome_bench.cpp)
+target_link_libraries(forage_bench_genome PRIVATE forage_engine benchmark::benchmark)

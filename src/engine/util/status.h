@@ -1,0 +1,68 @@
+// Status and Result: how every fallible engine call reports failure. Nothing in the engine
+// throws for bad input; a failed call returns a message that names the file, the place and
+// what was expected, and the caller decides how to show it.
+#pragma once
+
+#include <cassert>
+#include <optional>
+#include <string>
+#include <utility>
+
+namespace forage {
+
+class Status {
+ public:
+  enum class Code { kOk = 0, kInvalidInput, kNotFound, kLimitExceeded, kIoError, kInternal };
+
+  Status() = default;
+  static Status Ok() { return Status(); }
+  static Status InvalidInput(std::string message) {
+    return Status(Code::kInvalidInput, std::move(message));
+  }
+  static Status NotFound(std::string message) {
+    return Status(Code::kNotFound, std::move(message));
+  }
+  static Status LimitExceeded(std::string message) {
+    return Status(Code::kLimitExceeded, std::move(message));
+  }
+  static Status IoError(std::string message) { return Status(Code::kIoError, std::move(message)); }
+  static Status Internal(std::string message) {
+    return Status(Code::kInternal, std::move(message));
+  }
+
+  bool ok() const { return code_ == Code::kOk; }
+  Code code() const { return code_; }
+  const std::string& message() const { return message_; }
+
+  // Prefixes the message with where it happened, e.g. the file name.
+  Status WithContext(const std::string& context) const;
+
+ private:
+  Status(Code code, std::string message) : code_(code), message_(std::move(message)) {}
+  Code code_ = Code::kOk;
+  std::string message_;
+};
+
+// A value or the Status that explains why there is none.
+template <typename T>
+class Result {
+ public:
+  Result(T value) : value_(std::move(value)) {}  // NOLINT: implicit by design
+  Result(Status status) : status_(std::move(status)) { assert(!status_.ok()); }  // NOLINT
+
+  bool ok() const { return value_.has_value(); }
+  const Status& status() const { return status_; }
+  const T& value() const& { return *value_; }
+  T& value() & { return *value_; }
+  T&& value() && { return std::move(*value_); }
+  const T& operator*() const& { return *value_; }
+  T& operator*() & { return *value_; }
+  const T* operator->() const { return &*value_; }
+  T* operator->() { return &*value_; }
+
+ private:
+  std::optional<T> value_;
+  Status status_;
+};
+
+}  // namespace forage

@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(forage_tests
+  engine/rng/philox_stream_test.cpp
+  engine/rng/distributions_test.cpp
+  engine/math/det_math_test.cpp
+  engine/genome/description_test.cpp
+  engine/genome/description_errors_test.cpp
+  engine/genome/genome_codec_test.cpp
+  engine/genome/genome_decode_errors_test.cpp
+  engine/genome/variation_test.cpp
+  engine/genome/growth_test.cpp
+  engine/genome/test_genomes.cpp)
+target_include_directories(forage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(forage_tests PRIVATE forage_engine GTest::gtest GTest::gtest_main)
+target_compile_definitions(forage_tests PRIVATE
+  FORAGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FORAGE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(forage_tests DISCOVERY_TIMEOUT 60)
+
+# The command line, end to end: run the built binary on good and bad inputs.
+add_test(NAME cli_genome COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/genome_cli_test.sh
+         $<TARGET_FILE:forage> ${CMAKE_CURRENT_SOURCE_DIR}/data)

@@ -1,0 +1,20 @@
+// Genomes written by hand for tests: small enough to compute their growth on paper.
+#pragma once
+
+#include <string>
+
+#include "engine/genome/genome.h"
+
+namespace forage::test {
+
+// A root box 2 x 1 x 0.5 m with one neuron, and one child node (1 x 0.5 x 0.5 m, hinge)
+// attached at the centre of the root's +x face.
+Genome TwoBlocks();
+
+// TwoBlocks written in the text form, with comments and without a hash line.
+std::string TwoBlocksText();
+
+// A connection from `from` to `to` at the centre of `face`, unscaled, unreflected.
+Connection Attach(uint32_t to, Face face);
+
+}  // namespace forage::test
