@@ -14,10 +14,9 @@ add_executable(forage_tests
   engine/genome/test_genomes.cpp)
 target_include_directories(forage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(forage_tests PRIVATE forage_engine GTest::gtest GTest::gtest_main)
-target_compile_definitions(forage_tests PRIVATE
-  FORAGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FORAGE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(forage_tests PRIVATE FORAGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(forage_tests DISCOVERY_TIMEOUT 60)
 
 # The command line, end to end: run the built binary on good and bad inputs.
 add_test(NAME cli_genome COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/genome_cli_test.sh
-         $<TARGET_FILE:forage> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+         $<TARGET_FILE:forage>)

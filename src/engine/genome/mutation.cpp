@@ -37,7 +37,8 @@ class Mutator {
   }
 
   // ---- per-site pass ----
-  void Real(double& value, const PartSpec& part, const FieldSpec& spec, const std::string& path) {
+  void Real(double& value, const PartSpec& part, const FieldSpec& spec, const std::string& prefix,
+            std::string_view leaf) {
     if (!Hit(d_.SiteRate(part, spec))) return;
     const double old = value;
     EventKind kind = EventKind::kResample;
@@ -52,11 +53,12 @@ class Mutator {
         value = DrawValue(stream_, spec);
         break;
     }
-    if (value != old) Record(path, kind, FormatDouble(old), FormatDouble(value));
+    if (value != old)
+      Record(prefix + std::string(leaf), kind, FormatDouble(old), FormatDouble(value));
   }
 
   void Integer(uint32_t& value, const PartSpec& part, const FieldSpec& spec,
-               const std::string& path) {
+               const std::string& prefix, std::string_view leaf) {
     if (!Hit(d_.SiteRate(part, spec))) return;
     const uint32_t old = value;
     EventKind kind = EventKind::kResample;
@@ -76,22 +78,25 @@ class Mutator {
         break;
     }
     value = static_cast<uint32_t>(std::clamp(next, spec.lo, spec.hi));
-    if (value != old) Record(path, kind, std::to_string(old), std::to_string(value));
+    if (value != old)
+      Record(prefix + std::string(leaf), kind, std::to_string(old), std::to_string(value));
   }
 
-  // A choice stored as an enum or a bool; `index` is its option number.
+  // A choice stored as an enum or a bool whose value is its option number.
   template <typename T>
-  void Choice(T& value, const PartSpec& part, const FieldSpec& spec, const std::string& path) {
+  void Choice(T& value, const PartSpec& part, const FieldSpec& spec, const std::string& prefix,
+              std::string_view leaf) {
     if (!Hit(d_.SiteRate(part, spec))) return;
     if (spec.mutate == MutateKind::kFixed) return;
     const auto old = static_cast<size_t>(value);
     const size_t next = DrawOption(stream_, spec, old);
     if (next == old) return;
     value = static_cast<T>(next);
-    Record(path, EventKind::kResample, spec.options[old], spec.options[next]);
+    Record(prefix + std::string(leaf), EventKind::kResample, spec.options[old], spec.options[next]);
   }
 
-  void Target(uint32_t& to, const PartSpec& part, const std::string& path) {
+  void Target(uint32_t& to, const PartSpec& part, const std::string& prefix,
+              std::string_view leaf) {
     if (!Hit(d_.PartRate(part))) return;
     const auto count = static_cast<int64_t>(g_.nodes.size());
     if (count < 2) return;
@@ -99,7 +104,8 @@ class Mutator {
     auto next = static_cast<uint32_t>(UniformInt(stream_, 0, count - 2));
     if (next >= old) ++next;  // any node but the current one
     to = next;
-    Record(path, EventKind::kResample, std::to_string(old), std::to_string(next));
+    Record(prefix + std::string(leaf), EventKind::kResample, std::to_string(old),
+           std::to_string(next));
   }
 
   void Reference(Input& in, const PartSpec& part, const ReferenceContext& context,
@@ -118,7 +124,7 @@ class Mutator {
   void InputSites(Input& in, const PartSpec& part, const ReferenceContext& context,
                   const std::string& path) {
     Reference(in, part, context, path);
-    Real(in.weight, part, part.field("weight"), path + ".weight");
+    Real(in.weight, part, part.field("weight"), path, ".weight");
   }
 
   void NeuronSites(Neuron& n, const PartSpec& part, const ReferenceContext& context,
@@ -136,7 +142,7 @@ class Mutator {
     }
     if (const NeuronTypeSpec* spec = d_.TypeSpec(n.type)) {
       for (size_t p = 0; p < n.params.size(); ++p) {
-        Real(n.params[p], part, spec->params[p], path + "." + spec->params[p].name);
+        Real(n.params[p], part, spec->params[p], path + ".", spec->params[p].name);
       }
     }
     for (size_t i = 0; i < n.inputs.size(); ++i) {
@@ -150,26 +156,26 @@ class Mutator {
     for (size_t n = 0; n < g_.nodes.size(); ++n) {
       BlockNode& node = g_.nodes[n];
       const std::string path = "node[" + std::to_string(n) + "]";
-      Real(node.size[0], np, np.field("size_x"), path + ".size_x");
-      Real(node.size[1], np, np.field("size_y"), path + ".size_y");
-      Real(node.size[2], np, np.field("size_z"), path + ".size_z");
-      Choice(node.joint, np, np.field("joint"), path + ".joint");
-      Real(node.dof_min[0], np, np.field("dof0_min"), path + ".dof0_min");
-      Real(node.dof_max[0], np, np.field("dof0_max"), path + ".dof0_max");
-      Real(node.dof_min[1], np, np.field("dof1_min"), path + ".dof1_min");
-      Real(node.dof_max[1], np, np.field("dof1_max"), path + ".dof1_max");
-      Integer(node.recursion_limit, np, np.field("recursion"), path + ".recursion");
+      Real(node.size[0], np, np.field("size_x"), path, ".size_x");
+      Real(node.size[1], np, np.field("size_y"), path, ".size_y");
+      Real(node.size[2], np, np.field("size_z"), path, ".size_z");
+      Choice(node.joint, np, np.field("joint"), path, ".joint");
+      Real(node.dof_min[0], np, np.field("dof0_min"), path, ".dof0_min");
+      Real(node.dof_max[0], np, np.field("dof0_max"), path, ".dof0_max");
+      Real(node.dof_min[1], np, np.field("dof1_min"), path, ".dof1_min");
+      Real(node.dof_max[1], np, np.field("dof1_max"), path, ".dof1_max");
+      Integer(node.recursion_limit, np, np.field("recursion"), path, ".recursion");
       for (size_t c = 0; c < node.connections.size(); ++c) {
         Connection& conn = node.connections[c];
         const std::string cpath = path + ".connection[" + std::to_string(c) + "]";
-        Target(conn.to, cp, cpath + ".to");
-        Choice(conn.face, cp, cp.field("face"), cpath + ".face");
-        Real(conn.u, cp, cp.field("u"), cpath + ".u");
-        Real(conn.v, cp, cp.field("v"), cpath + ".v");
-        Real(conn.orientation, cp, cp.field("orientation"), cpath + ".orientation");
-        Real(conn.scale, cp, cp.field("scale"), cpath + ".scale");
-        Choice(conn.reflect, cp, cp.field("reflect"), cpath + ".reflect");
-        Choice(conn.terminal_only, cp, cp.field("terminal"), cpath + ".terminal");
+        Target(conn.to, cp, cpath, ".to");
+        Choice(conn.face, cp, cp.field("face"), cpath, ".face");
+        Real(conn.u, cp, cp.field("u"), cpath, ".u");
+        Real(conn.v, cp, cp.field("v"), cpath, ".v");
+        Real(conn.orientation, cp, cp.field("orientation"), cpath, ".orientation");
+        Real(conn.scale, cp, cp.field("scale"), cpath, ".scale");
+        Choice(conn.reflect, cp, cp.field("reflect"), cpath, ".reflect");
+        Choice(conn.terminal_only, cp, cp.field("terminal"), cpath, ".terminal");
       }
       const ReferenceContext context{&node, g_.global_neurons.size()};
       for (size_t k = 0; k < node.neurons.size(); ++k) {
