@@ -24,6 +24,10 @@ option(FORAGE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+# ODE must be the shared library: forage's dRandInt overrides libode's only through dynamic
+# symbol binding (ODE-NOTES.md); a start-up self-check refuses to simulate otherwise.
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+find_package(Threads REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
@@ -63,9 +67,17 @@ add_library(forage_engine STATIC
   src/engine/genome/recombination.cpp
   src/engine/genome/growth.cpp
   src/engine/genome/genome_summary.cpp
+  src/engine/brain/neuron_eval.cpp
+  src/engine/brain/brain.cpp
+  src/engine/fitness/fitness.cpp
+  src/engine/sim/evaluation_spec.cpp
+  src/engine/sim/ode_runtime.cpp
+  src/engine/sim/creature.cpp
+  src/engine/sim/evaluation.cpp
+  src/engine/sim/worker_pool.cpp
   ${EMBEDDED_CPP})
 target_include_directories(forage_engine PUBLIC ${CMAKE_SOURCE_DIR}/src ${RANDOM123_INCLUDE_DIR})
-target_link_libraries(forage_engine PUBLIC PkgConfig::XXHASH Eigen3::Eigen)
+target_link_libraries(forage_engine PUBLIC PkgConfig::XXHASH PkgConfig::ODE Eigen3::Eigen Threads::Threads)
 
 # The store layer arrives with the lineage store issue; the target exists so that the
 # layering (cli -> store -> engine) is fixed from the start.
@@ -75,6 +87,7 @@ target_link_libraries(forage_store INTERFACE forage_engine)
 add_executable(forage
   src/cli/main.cpp
   src/cli/genome_commands.cpp
+  src/cli/eval_command.cpp
   src/cli/file_input.cpp)
 target_link_libraries(forage PRIVATE forage_store forage_engine CLI11::CLI11)
 

@@ -1,6 +1,7 @@
 // forage: a deterministic, event-sourced evolution database for Sims-style foragers.
 #include <CLI/CLI.hpp>
 
+#include "cli/eval_command.h"
 #include "cli/genome_commands.h"
 
 int main(int argc, char** argv) {
@@ -9,6 +10,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = 0;
   forage::cli::AddGenomeCommands(app, &exit_code);
+  forage::cli::AddEvalCommand(app, &exit_code);
   CLI11_PARSE(app, argc, argv);
   return exit_code;
 }

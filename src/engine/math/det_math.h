@@ -16,4 +16,14 @@ double Log(double x);
 double Sin(double x);
 double Cos(double x);
 
+// e^x: overflows to +inf above about 709.78, underflows to 0 below about -745.
+double Exp(double x);
+// log(1 + x), accurate for small x. Log1p(-1) = -inf; below -1, NaN.
+double Log1p(double x);
+// Arctangent in [-pi/2, pi/2].
+double Atan(double x);
+// The angle of (x, y) in [-pi, pi], following the C library's conventions for signs and
+// zeros of finite arguments. Atan2(0, 0) = 0.
+double Atan2(double y, double x);
+
 }  // namespace forage::det

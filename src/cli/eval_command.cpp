@@ -1,0 +1,240 @@
+#include "cli/eval_command.h"
+
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+#include "cli/file_input.h"
+#include "engine/genome/description.h"
+#include "engine/genome/genome_codec.h"
+#include "engine/genome/limits.h"
+#include "engine/sim/evaluation.h"
+#include "engine/util/number_format.h"
+
+namespace forage::cli {
+namespace {
+
+struct EvalOptions {
+  std::string genome_file;
+  std::string seed = "0";
+  std::string directions = "4";
+  std::string foods = "3";
+  std::string noise;
+  bool random_placement = false;
+  std::string food_distance = "10";
+  std::string timer = "10";
+  std::string fitness = "a";
+  std::string description_file;
+  bool json = false;
+  std::string trace_file;
+};
+
+int Fail(const Status& status) {
+  std::fprintf(stderr, "forage: error: %s\n", status.message().c_str());
+  return 1;
+}
+
+Result<double> Real(const std::string& flag, const std::string& text) {
+  std::optional<double> v = ParseFiniteDouble(text);
+  if (!v) return Status::InvalidInput(flag + ": '" + text + "' is not a finite number");
+  return *v;
+}
+
+Result<uint64_t> Unsigned(const std::string& flag, const std::string& text, uint64_t max) {
+  std::optional<uint64_t> v = ParseUint64(text);
+  if (!v || *v > max) {
+    return Status::InvalidInput(flag + ": '" + text + "' is not an integer in [0, " +
+                                std::to_string(max) + "]");
+  }
+  return *v;
+}
+
+Result<EvaluationSpec> BuildSpec(const EvalOptions& o) {
+  EvaluationSpec spec;
+  Result<uint64_t> seed = Unsigned("--seed", o.seed, UINT64_MAX);
+  if (!seed.ok()) return seed.status();
+  spec.food_seed = *seed;
+  Result<uint64_t> k = Unsigned("--directions", o.directions, 64);
+  if (!k.ok()) return k.status();
+  spec.directions = static_cast<uint32_t>(*k);
+  Result<uint64_t> foods = Unsigned("--foods", o.foods, 100);
+  if (!foods.ok()) return foods.status();
+  spec.foods_per_simulation = static_cast<uint32_t>(*foods);
+  if (o.random_placement && !o.noise.empty()) {
+    return Status::InvalidInput("--noise and --random-placement exclude each other");
+  }
+  if (o.random_placement) spec.placement = Placement::kRandom;
+  if (!o.noise.empty()) {
+    Result<double> noise = Real("--noise", o.noise);
+    if (!noise.ok()) return noise.status();
+    if (*noise < 0)
+      return Status::InvalidInput("--noise: " + o.noise +
+                                  " is negative (expected a fraction >= 0, e.g. 0.05 for 5 %)");
+    spec.noise = *noise;
+  }
+  Result<double> distance = Real("--food-distance", o.food_distance);
+  if (!distance.ok()) return distance.status();
+  spec.food_distance = *distance;
+  Result<double> timer = Real("--timer", o.timer);
+  if (!timer.ok()) return timer.status();
+  if (!(*timer > 0)) return Status::InvalidInput("--timer: " + o.timer + " must be > 0 seconds");
+  spec.timer = *timer;
+  if (o.fitness == "a") {
+    spec.fitness = FitnessKind::kA;
+  } else if (o.fitness == "b") {
+    spec.fitness = FitnessKind::kB;
+  } else if (o.fitness == "c") {
+    spec.fitness = FitnessKind::kC;
+  } else {
+    return Status::InvalidInput("--fitness: unknown fitness '" + o.fitness +
+                                "' (expected a, b or c)");
+  }
+  if (Status s = Validate(spec); !s.ok()) return s;
+  return spec;
+}
+
+std::string Hex(uint64_t v) {
+  char buffer[17];
+  std::snprintf(buffer, sizeof buffer, "%016" PRIx64, v);
+  return buffer;
+}
+
+std::string Json(double v) {
+  return std::isfinite(v) ? FormatDouble(v) : "null";
+}
+
+void PrintJson(const EvaluationResult& r, const std::string& hash) {
+  std::printf(
+      "{\"genome\": \"%s\", \"valid\": %s, \"invalid_reason\": %s, \"fitness\": %s, "
+      "\"trajectory_hash\": \"%s\", \"engine_version\": %d, \"simulations\": [",
+      hash.c_str(), r.valid ? "true" : "false",
+      r.valid ? "null" : ("\"" + r.invalid_reason + "\"").c_str(), Json(r.fitness).c_str(),
+      Hex(r.trajectory_hash).c_str(), r.engine_version);
+  for (size_t i = 0; i < r.simulations.size(); ++i) {
+    const SimulationResult& s = r.simulations[i];
+    std::printf("%s{\"index\": %u, \"direction\": %s, \"foods\": [", i ? ", " : "", s.index,
+                Json(s.direction).c_str());
+    for (size_t f = 0; f < s.foods.size(); ++f) {
+      std::printf("%s[%s, %s]", f ? ", " : "", Json(s.foods[f][0]).c_str(),
+                  Json(s.foods[f][1]).c_str());
+    }
+    std::printf("], \"foods_absorbed\": %u, \"steps\": %u, \"W_l\": %s, \"W_s\": [",
+                s.foods_absorbed, s.steps, Json(s.score.w_l).c_str());
+    for (size_t f = 0; f < s.score.w_s.size(); ++f)
+      std::printf("%s%s", f ? ", " : "", Json(s.score.w_s[f]).c_str());
+    std::printf("], \"W_r\": %s, \"W\": %s, \"outcome\": \"%s\", \"trajectory_hash\": \"%s\"}",
+                Json(s.score.w_r).c_str(), Json(s.score.w).c_str(),
+                std::string(Name(s.outcome)).c_str(), Hex(s.trajectory_hash).c_str());
+  }
+  std::printf("]}\n");
+}
+
+void PrintSummary(const EvaluationResult& r, const std::string& hash, const EvaluationSpec& spec) {
+  std::printf("genome          %s\n", hash.c_str());
+  if (!r.valid) {
+    std::printf("valid           no: %s (fitness 0, not simulated)\n", r.invalid_reason.c_str());
+    return;
+  }
+  std::printf("fitness (%s)     %s\n", std::string(Name(spec.fitness)).c_str(),
+              FormatDouble(r.fitness).c_str());
+  std::printf("trajectory      %s (engine version %d)\n", Hex(r.trajectory_hash).c_str(),
+              r.engine_version);
+  std::printf("sim  direction  absorbed  steps        W_l          W_r            W  outcome\n");
+  for (const SimulationResult& s : r.simulations) {
+    const double degrees = s.direction * 180.0 / 3.14159265358979323846;
+    std::printf("%3u  %9s  %4u/%-3zu  %5u  %9.4g  %11.4g  %11.4g  %s\n", s.index,
+                std::isfinite(degrees) ? (FormatDouble(std::round(degrees * 10) / 10) + "°").c_str()
+                                       : "random",
+                s.foods_absorbed, s.foods.size(), s.steps, s.score.w_l, s.score.w_r, s.score.w,
+                std::string(Name(s.outcome)).c_str());
+  }
+}
+
+int Run(const EvalOptions& o) {
+  Result<EvaluationSpec> spec = BuildSpec(o);
+  if (!spec.ok()) return Fail(spec.status());
+  Result<std::string> bytes = ReadInputFile(o.genome_file, limits::kMaxGenomeFileBytes);
+  if (!bytes.ok()) return Fail(bytes.status());
+  Result<Genome> genome = DecodeAny(*bytes, o.genome_file);
+  if (!genome.ok()) return Fail(genome.status());
+  Description description = DefaultDescription();
+  if (!o.description_file.empty()) {
+    Result<std::string> text = ReadInputFile(o.description_file, limits::kMaxDescriptionBytes);
+    if (!text.ok()) return Fail(text.status());
+    Result<Description> parsed = ParseDescription(*text, o.description_file);
+    if (!parsed.ok()) return Fail(parsed.status());
+    description = *parsed;
+  }
+  std::unique_ptr<std::ofstream> trace_out;
+  TraceSink sink;
+  const TraceSink* trace = nullptr;
+  const std::string temporary = o.trace_file + ".tmp-forage";
+  if (!o.trace_file.empty()) {
+    trace_out = std::make_unique<std::ofstream>(temporary, std::ios::trunc);
+    if (!*trace_out) return Fail(Status::IoError(o.trace_file + ": cannot write"));
+    *trace_out << "sim,step,t,phase,root_x,root_y,root_z,food_index,food_x,food_y,distance,"
+                  "absorbed,foods_absorbed\n";
+    sink = [&](const TraceRow& row) {
+      *trace_out << row.sim << ',' << row.step << ',' << FormatDouble(row.t) << ','
+                 << (row.active ? "active" : "settle") << ',' << FormatDouble(row.root_x) << ','
+                 << FormatDouble(row.root_y) << ',' << FormatDouble(row.root_z) << ','
+                 << row.food_index << ',' << FormatDouble(row.food_x) << ','
+                 << FormatDouble(row.food_y) << ',' << FormatDouble(row.distance) << ','
+                 << (row.absorbed ? 1 : 0) << ',' << row.foods_absorbed << '\n';
+    };
+    trace = &sink;
+  }
+  const PhysicsConfig physics;
+  Result<EvaluationResult> result =
+      Evaluate(*genome, *spec, physics, GrowthOptions::FromDescription(description), trace);
+  if (trace_out) {
+    trace_out->close();
+    if (!result.ok() || std::rename(temporary.c_str(), o.trace_file.c_str()) != 0) {
+      std::remove(temporary.c_str());
+      if (result.ok()) return Fail(Status::IoError(o.trace_file + ": cannot write"));
+    }
+  }
+  if (!result.ok()) return Fail(result.status());
+  const std::string hash = ContentHash(*genome);
+  if (o.json) {
+    PrintJson(*result, hash);
+  } else {
+    PrintSummary(*result, hash, *spec);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void AddEvalCommand(CLI::App& app, int* exit_code) {
+  auto o = std::make_shared<EvalOptions>();
+  CLI::App* eval = app.add_subcommand("eval", "Evaluate one genome in ODE physics");
+  eval->add_option("GENOME_FILE", o->genome_file, "Genome (text or binary; - for stdin)")
+      ->required();
+  eval->add_option("--seed", o->seed, "Evaluation seed: food noise and placement, solver shuffle")
+      ->capture_default_str();
+  eval->add_option("--directions", o->directions,
+                   "K primary directions (1, 2, 4, 8); simulations under random placement")
+      ->capture_default_str();
+  eval->add_option("--foods", o->foods, "Food sources in sequence per simulation")
+      ->capture_default_str();
+  eval->add_option("--noise", o->noise,
+                   "Placement noise as a fraction of the food distance (default 0.001)");
+  eval->add_flag("--random-placement", o->random_placement,
+                 "Foods uniformly in a 20 x 20 m square, none within 4 m");
+  eval->add_option("--food-distance", o->food_distance,
+                   "Metres from the organism to each food source")
+      ->capture_default_str();
+  eval->add_option("--timer", o->timer, "Seconds to reach each food source")->capture_default_str();
+  eval->add_option("--fitness", o->fitness, "Fitness function a, b or c (SPEC.md section 5)")
+      ->capture_default_str();
+  eval->add_option("--description", o->description_file,
+                   "Genome description (block cap, size bounds)");
+  eval->add_flag("--json", o->json, "Print the result as one JSON object");
+  eval->add_option("--trace", o->trace_file, "Write one CSV row per simulated step to this file");
+  eval->callback([o, exit_code] { *exit_code = Run(*o); });
+}
+
+}  // namespace forage::cli

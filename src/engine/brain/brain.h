@@ -1,0 +1,68 @@
+// A grown organism's neural network: every neuron instance (local neurons replicated per
+// block, then the global group), every input resolved to a sensor slot, a neuron instance,
+// the constant 1 or nothing, and one effector per joint degree of freedom.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/brain/neuron_eval.h"
+#include "engine/genome/genome.h"
+#include "engine/genome/growth.h"
+
+namespace forage {
+
+struct ResolvedInput {
+  enum class Kind : uint8_t { kNothing, kConstant, kSensor, kNeuron };
+  Kind kind = Kind::kNothing;
+  uint32_t slot = 0;  // sensor slot or neuron instance
+  double weight = 0.0;
+};
+
+struct NeuronInstance {
+  NeuronType type = NeuronType::kSum;
+  std::vector<double> params;
+  std::vector<ResolvedInput> inputs;
+};
+
+class Brain {
+ public:
+  // Sensor slots: per block (contact, angle of DOF 0, angle of DOF 1), then the organism's
+  // (signed angle to the food, distance to it).
+  static uint32_t ContactSlot(uint32_t block) { return 3 * block; }
+  static uint32_t AngleSlot(uint32_t block, uint32_t dof) { return 3 * block + 1 + dof; }
+  uint32_t FoodAngleSlot() const { return 3 * block_count_; }
+  uint32_t FoodDistanceSlot() const { return 3 * block_count_ + 1; }
+  uint32_t sensor_count() const { return 3 * block_count_ + 2; }
+
+  static Brain Build(const Genome& genome, const Phenotype& phenotype);
+
+  // One synchronous update: every neuron reads the outputs of the previous update.
+  void Update(const std::vector<double>& sensors, const BrainClock& clock);
+
+  // Effector e (in joint order: block 1's DOFs, block 2's, ...) from the current outputs.
+  double Effector(size_t e, const std::vector<double>& sensors) const;
+  size_t effector_count() const { return effectors_.size(); }
+  // The block and DOF effector e drives.
+  uint32_t EffectorBlock(size_t e) const { return effector_block_[e]; }
+  uint32_t EffectorDof(size_t e) const { return effector_dof_[e]; }
+
+  // SPEC.md section 2: some effector is reached from some sensor through the network.
+  bool HasSensorToEffectorPath() const;
+
+  size_t neuron_count() const { return neurons_.size(); }
+  const std::vector<double>& outputs() const { return outputs_; }
+
+ private:
+  double Read(const ResolvedInput& in, const std::vector<double>& sensors) const;
+
+  uint32_t block_count_ = 0;
+  std::vector<NeuronInstance> neurons_;
+  std::vector<NeuronState> states_;
+  std::vector<double> outputs_, next_;
+  std::vector<double> scratch_;
+  std::vector<ResolvedInput> effectors_;
+  std::vector<uint32_t> effector_block_, effector_dof_;
+};
+
+}  // namespace forage

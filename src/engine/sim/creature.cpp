@@ -1,0 +1,198 @@
+#include "engine/sim/creature.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "engine/util/number_format.h"
+
+namespace forage {
+namespace {
+
+void SetRotation(dBodyID body, const Eigen::Matrix3d& r) {
+  dMatrix3 m;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m[i * 4 + j] = r(i, j);
+    m[i * 4 + 3] = 0;
+  }
+  dBodySetRotation(body, m);
+}
+
+bool Parallel(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+  return u.cross(v).norm() < 1e-6 * u.norm() * v.norm();
+}
+
+Eigen::Vector3d Axis(dJointID j, void (*get)(dJointID, dVector3)) {
+  dVector3 v;
+  get(j, v);
+  return {v[0], v[1], v[2]};
+}
+
+// ODE recomputes a universal joint's reference frame whenever one axis is set, and complains
+// (leaving that frame stale) if the new axis is parallel to the other one's current value.
+// Setting the axes in an order that never makes them parallel avoids that; the last call
+// fixes the frame from the final, perpendicular axes.
+void SetUniversalAxes(dJointID j, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  auto set1 = [&](const Eigen::Vector3d& v) { dJointSetUniversalAxis1(j, v.x(), v.y(), v.z()); };
+  auto set2 = [&](const Eigen::Vector3d& v) { dJointSetUniversalAxis2(j, v.x(), v.y(), v.z()); };
+  if (!Parallel(a, Axis(j, dJointGetUniversalAxis2))) {
+    set1(a);
+    set2(b);
+  } else if (!Parallel(b, Axis(j, dJointGetUniversalAxis1))) {
+    set2(b);
+    set1(a);
+  } else {
+    set2((a + b).normalized());
+    set1(a);
+    set2(b);
+  }
+}
+
+}  // namespace
+
+Creature::Creature(OdeWorld& world, const Phenotype& phenotype, const PhysicsConfig& physics) {
+  // Lowest corner of any box, so that the creature can be lifted to `spawn_gap` above ground.
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const GrownBlock& b : phenotype.blocks) {
+    for (int corner = 0; corner < 8; ++corner) {
+      const Eigen::Vector3d local((corner & 1 ? 0.5 : -0.5) * b.size.x(),
+                                  (corner & 2 ? 0.5 : -0.5) * b.size.y(),
+                                  (corner & 4 ? 0.5 : -0.5) * b.size.z());
+      lowest = std::min(lowest, (b.position + b.rotation * local).z());
+    }
+  }
+  const Eigen::Vector3d lift(0, 0, physics.spawn_gap - lowest);
+
+  for (size_t i = 0; i < phenotype.blocks.size(); ++i) {
+    const GrownBlock& b = phenotype.blocks[i];
+    dBodyID body = dBodyCreate(world.world());
+    dMass mass;
+    dMassSetBox(&mass, physics.density, b.size.x(), b.size.y(), b.size.z());
+    dBodySetMass(body, &mass);
+    const Eigen::Vector3d p = b.position + lift;
+    dBodySetPosition(body, p.x(), p.y(), p.z());
+    SetRotation(body, b.rotation);
+    dGeomID geom = dCreateBox(world.space(), b.size.x(), b.size.y(), b.size.z());
+    dGeomSetBody(geom, body);
+    dGeomSetData(geom, reinterpret_cast<void*>(static_cast<intptr_t>(i)));
+    bodies_.push_back(body);
+    geoms_.push_back(geom);
+    parents_.push_back(b.parent);
+    joint_types_.push_back(b.joint);
+  }
+  joints_.assign(phenotype.blocks.size(), nullptr);
+  for (size_t i = 1; i < phenotype.blocks.size(); ++i) {
+    const GrownBlock& b = phenotype.blocks[i];
+    const Eigen::Vector3d anchor = b.anchor + lift;
+    // Motor strength scales with the cross-section of the child's attached face.
+    const double fmax = physics.motor_strength * b.size.y() * b.size.z();
+    dJointID j = nullptr;
+    if (b.joint == JointType::kHinge) {
+      j = dJointCreateHinge(world.world(), nullptr);
+      dJointAttach(j, bodies_[b.parent], bodies_[i]);
+      dJointSetHingeAnchor(j, anchor.x(), anchor.y(), anchor.z());
+      dJointSetHingeAxis(j, b.axes[0].x(), b.axes[0].y(), b.axes[0].z());
+      dJointSetHingeParam(j, dParamLoStop, b.dof_min[0]);
+      dJointSetHingeParam(j, dParamHiStop, b.dof_max[0]);
+      dJointSetHingeParam(j, dParamFMax, fmax);
+      dJointSetHingeParam(j, dParamVel, 0);
+    } else {
+      j = dJointCreateUniversal(world.world(), nullptr);
+      dJointAttach(j, bodies_[b.parent], bodies_[i]);
+      dJointSetUniversalAnchor(j, anchor.x(), anchor.y(), anchor.z());
+      SetUniversalAxes(j, b.axes[0], b.axes[1]);
+      dJointSetUniversalParam(j, dParamLoStop, b.dof_min[0]);
+      dJointSetUniversalParam(j, dParamHiStop, b.dof_max[0]);
+      dJointSetUniversalParam(j, dParamLoStop2, b.dof_min[1]);
+      dJointSetUniversalParam(j, dParamHiStop2, b.dof_max[1]);
+      dJointSetUniversalParam(j, dParamFMax, fmax);
+      dJointSetUniversalParam(j, dParamFMax2, fmax);
+      dJointSetUniversalParam(j, dParamVel, 0);
+      dJointSetUniversalParam(j, dParamVel2, 0);
+    }
+    joints_[i] = j;
+  }
+}
+
+Creature::~Creature() {
+  for (dJointID j : joints_) {
+    if (j != nullptr) dJointDestroy(j);
+  }
+  for (dGeomID g : geoms_) dGeomDestroy(g);
+  for (dBodyID b : bodies_) dBodyDestroy(b);
+}
+
+std::optional<std::string> Creature::FindInterpenetration(double tolerance) const {
+  dContactGeom contacts[8];
+  for (size_t i = 0; i < geoms_.size(); ++i) {
+    for (size_t k = i + 1; k < geoms_.size(); ++k) {
+      if (dAreConnectedExcluding(bodies_[i], bodies_[k], dJointTypeContact)) continue;
+      const int n = dCollide(geoms_[i], geoms_[k], 8, contacts, sizeof(dContactGeom));
+      for (int c = 0; c < n; ++c) {
+        if (contacts[c].depth > tolerance) {
+          return "blocks " + std::to_string(i) + " and " + std::to_string(k) +
+                 " interpenetrate at birth (depth " + FormatDouble(contacts[c].depth) + " m)";
+        }
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+double Creature::JointAngle(size_t block, uint32_t dof) const {
+  dJointID j = joints_[block];
+  if (j == nullptr) return 0.0;
+  if (joint_types_[block] == JointType::kHinge) return dof == 0 ? dJointGetHingeAngle(j) : 0.0;
+  return dof == 0 ? dJointGetUniversalAngle1(j) : dJointGetUniversalAngle2(j);
+}
+
+void Creature::SetMotor(size_t block, uint32_t dof, double velocity) {
+  dJointID j = joints_[block];
+  if (j == nullptr) return;
+  if (joint_types_[block] == JointType::kHinge) {
+    dJointSetHingeParam(j, dParamVel, velocity);
+  } else {
+    dJointSetUniversalParam(j, dof == 0 ? dParamVel : dParamVel2, velocity);
+  }
+}
+
+Vec2 Creature::RootGroundPosition() const {
+  const dReal* p = dBodyGetPosition(bodies_[0]);
+  return {p[0], p[1]};
+}
+
+double Creature::RootHeight() const {
+  return dBodyGetPosition(bodies_[0])[2];
+}
+
+Vec2 Creature::RootForward() const {
+  const dReal* r = dBodyGetRotation(bodies_[0]);  // row-major 3x4: column 0 is the local x axis
+  return {r[0], r[4]};
+}
+
+bool Creature::StateIsFinite() const {
+  constexpr double kFar = 1e6;
+  for (dBodyID b : bodies_) {
+    for (const dReal* v : {dBodyGetPosition(b), dBodyGetLinearVel(b), dBodyGetAngularVel(b)}) {
+      for (int i = 0; i < 3; ++i) {
+        if (!std::isfinite(v[i]) || std::fabs(v[i]) > kFar) return false;
+      }
+    }
+  }
+  return true;
+}
+
+void Creature::AppendState(std::vector<double>& out) const {
+  for (dBodyID b : bodies_) {
+    const dReal* p = dBodyGetPosition(b);
+    const dReal* q = dBodyGetQuaternion(b);
+    const dReal* v = dBodyGetLinearVel(b);
+    const dReal* w = dBodyGetAngularVel(b);
+    out.insert(out.end(),
+               {p[0], p[1], p[2], q[0], q[1], q[2], q[3], v[0], v[1], v[2], w[0], w[1], w[2]});
+  }
+}
+
+}  // namespace forage

@@ -1,0 +1,55 @@
+// A phenotype made physical: one ODE box per block, one hinge or universal joint per
+// non-root block with its limits and motors, placed facing +x with its lowest point a small
+// gap above the ground. Several creatures may share a world.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/genome/growth.h"
+#include "engine/sim/evaluation_spec.h"
+#include "engine/sim/ode_runtime.h"
+#include "engine/sim/physics_config.h"
+
+namespace forage {
+
+class Creature {
+ public:
+  Creature(OdeWorld& world, const Phenotype& phenotype, const PhysicsConfig& physics);
+  Creature(const Creature&) = delete;
+  Creature& operator=(const Creature&) = delete;
+
+  // A description of the first pair of blocks (not joined to each other) that overlap by
+  // more than the tolerance, or nullopt.
+  std::optional<std::string> FindInterpenetration(double tolerance) const;
+
+  // Joint angle of block b's joint to its parent, DOF d (0 for the root and absent DOFs).
+  double JointAngle(size_t block, uint32_t dof) const;
+  // Sets the motor target velocity of block b's DOF d (rad/s); FMax is fixed at build.
+  void SetMotor(size_t block, uint32_t dof, double velocity);
+
+  Vec2 RootGroundPosition() const;
+  double RootHeight() const;
+  // The root's forward (+x) vector projected on the ground plane (not normalised).
+  Vec2 RootForward() const;
+
+  bool StateIsFinite() const;
+  // Appends every body's position, quaternion, linear and angular velocity.
+  void AppendState(std::vector<double>& out) const;
+
+  size_t block_count() const { return bodies_.size(); }
+  dGeomID geom(size_t block) const { return geoms_[block]; }
+  dBodyID body(size_t block) const { return bodies_[block]; }
+
+  ~Creature();
+
+ private:
+  std::vector<dBodyID> bodies_;
+  std::vector<dGeomID> geoms_;
+  std::vector<dJointID> joints_;  // joints_[b] joins block b to its parent; null for the root
+  std::vector<JointType> joint_types_;
+  std::vector<int32_t> parents_;
+};
+
+}  // namespace forage

@@ -1,0 +1,306 @@
+#include "engine/sim/evaluation.h"
+
+#define XXH_INLINE_ALL
+#include <xxhash.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "engine/brain/brain.h"
+#include "engine/math/det_math.h"
+#include "engine/rng/philox_stream.h"
+#include "engine/sim/creature.h"
+#include "engine/sim/ode_runtime.h"
+
+namespace forage {
+
+std::string_view Name(Outcome outcome) {
+  return outcome == Outcome::kCompleted ? "completed" : "diverged";
+}
+
+namespace {
+
+struct CollisionContext {
+  dWorldID world;
+  dJointGroupID contacts;
+  const PhysicsConfig* physics;
+  std::vector<double>* sensors;  // contact slots are set here
+};
+
+void MarkContact(dGeomID g, CollisionContext* ctx) {
+  const auto block = reinterpret_cast<intptr_t>(dGeomGetData(g));
+  if (block >= 0) (*ctx->sensors)[Brain::ContactSlot(static_cast<uint32_t>(block))] = 1.0;
+}
+
+void NearCallback(void* data, dGeomID a, dGeomID b) {
+  auto* ctx = static_cast<CollisionContext*>(data);
+  dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
+  if (ba != nullptr && bb != nullptr && dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
+  dContact contact[16];
+  const int max = static_cast<int>(std::min<uint32_t>(ctx->physics->max_contacts, 16));
+  const int n = dCollide(a, b, max, &contact[0].geom, sizeof(dContact));
+  for (int i = 0; i < n; ++i) {
+    contact[i].surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+    contact[i].surface.mu = ctx->physics->friction;
+    contact[i].surface.soft_erp = ctx->physics->contact_erp;
+    contact[i].surface.soft_cfm = ctx->physics->contact_cfm;
+    dJointID j = dJointCreateContact(ctx->world, ctx->contacts, &contact[i]);
+    dJointAttach(j, ba, bb);
+  }
+  if (n > 0) {
+    MarkContact(a, ctx);
+    MarkContact(b, ctx);
+  }
+}
+
+double Distance(const Vec2& a, const Vec2& b) {
+  const double dx = b[0] - a[0], dy = b[1] - a[1];
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+uint32_t ShuffleSeed(const EvaluationSpec& spec, uint32_t sim) {
+  RandomStream stream(spec.food_seed, Purpose::kEvaluation, sim);
+  return static_cast<uint32_t>(stream.NextU64() >> 32);
+}
+
+class Simulation {
+ public:
+  Simulation(const Phenotype& phenotype, const Brain& brain, const EvaluationSpec& spec,
+             const PhysicsConfig& physics, uint32_t index, const TraceSink* trace)
+      : phenotype_(phenotype),
+        brain_(brain),
+        spec_(spec),
+        physics_(physics),
+        index_(index),
+        trace_(trace),
+        world_(ShuffleSeed(spec, index)) {
+    dWorldSetGravity(world_.world(), 0, 0, physics.gravity);
+    dWorldSetERP(world_.world(), physics.erp);
+    dWorldSetCFM(world_.world(), physics.cfm);
+    dWorldSetQuickStepNumIterations(world_.world(), static_cast<int>(physics.solver_iterations));
+    ground_ = dCreatePlane(world_.space(), 0, 0, 1, 0);
+    dGeomSetData(ground_, reinterpret_cast<void*>(intptr_t{-1}));
+    creature_ = std::make_unique<Creature>(world_, phenotype, physics);
+    sensors_.assign(brain_.sensor_count(), 0.0);
+    hash_ = XXH3_createState();
+    XXH3_64bits_reset(hash_);
+  }
+  ~Simulation() {
+    XXH3_freeState(hash_);
+    creature_.reset();
+    dGeomDestroy(ground_);
+  }
+
+  const Creature& creature() const { return *creature_; }
+
+  SimulationResult Run() {
+    SimulationResult r;
+    r.index = index_;
+    r.direction = spec_.placement == Placement::kRandom ? std::numeric_limits<double>::quiet_NaN()
+                                                        : PrimaryDirection(spec_, index_);
+    Vec2 food = PlaceFood(spec_, index_, 0, creature_->RootGroundPosition());
+    r.foods.push_back(food);
+
+    const auto settle_steps = static_cast<uint32_t>(std::lround(spec_.settle_time / physics_.dt));
+    const auto timer_steps =
+        static_cast<uint32_t>(std::max(1L, std::lround(spec_.timer / physics_.dt)));
+    uint32_t step = 0;
+    for (uint32_t k = 0; k < settle_steps; ++k) {
+      Collide();
+      if (!Advance(++step, r)) return Finish(r);
+      Trace(step, false, 0, food, false, 0);
+    }
+
+    SimulationRecord record;
+    r.first_position = creature_->RootGroundPosition();
+    ApproachReward reward(1, Distance(r.first_position, food));
+    bool all_absorbed = false;
+    uint32_t timer_left = timer_steps;
+    const uint32_t updates = std::max<uint32_t>(1, physics_.brain_updates_per_step);
+    BrainClock clock;
+    clock.dt = physics_.dt / updates;
+    for (uint32_t active = 0;; ++active) {
+      Collide();
+      Sense(food);
+      for (uint32_t u = 0; u < updates; ++u) {
+        clock.time = static_cast<double>(active * updates + u) * clock.dt;
+        brain_.Update(sensors_, clock);
+      }
+      for (size_t e = 0; e < brain_.effector_count(); ++e) {
+        const double out = std::clamp(brain_.Effector(e, sensors_), -1.0, 1.0);
+        creature_->SetMotor(brain_.EffectorBlock(e), brain_.EffectorDof(e),
+                            out * physics_.max_joint_speed);
+      }
+      if (!Advance(++step, r)) {
+        record.diverged = true;
+        break;
+      }
+      ++r.steps;
+      const Vec2 position = creature_->RootGroundPosition();
+      const double d = Distance(position, food);
+      bool absorbed_now = false;
+      if (!all_absorbed) {
+        reward.Step(d);
+        if (d <= spec_.absorption_radius) {
+          absorbed_now = true;
+          ++r.foods_absorbed;
+          record.log_w_s.push_back(reward.log_reward());
+          timer_left = timer_steps;
+          if (r.foods.size() < spec_.foods_per_simulation) {
+            food = PlaceFood(spec_, index_, static_cast<uint32_t>(r.foods.size()), position);
+            r.foods.push_back(food);
+            reward =
+                ApproachReward(static_cast<uint32_t>(r.foods.size()), Distance(position, food));
+          } else {
+            all_absorbed = true;  // the last food stays in place until the timer expires
+          }
+        }
+      }
+      Trace(step, true, static_cast<uint32_t>(r.foods.size() - 1), food, absorbed_now,
+            r.foods_absorbed);
+      if (!absorbed_now && --timer_left == 0) break;
+    }
+    if (!all_absorbed && record.log_w_s.size() < r.foods.size())
+      record.log_w_s.push_back(reward.log_reward());
+    r.last_position = creature_->RootGroundPosition();
+    record.absorbed = r.foods_absorbed;
+    record.active_steps = r.steps;
+    record.first_position = r.first_position;
+    record.last_position = r.last_position;
+    r.log_w_s = record.log_w_s;
+    r.score = ScoreSimulation(record, spec_.fitness);
+    return Finish(r);
+  }
+
+ private:
+  void Collide() {
+    for (uint32_t b = 0; b < phenotype_.blocks.size(); ++b) sensors_[Brain::ContactSlot(b)] = 0.0;
+    CollisionContext ctx{world_.world(), world_.contacts(), &physics_, &sensors_};
+    dSpaceCollide(world_.space(), &ctx, &NearCallback);
+  }
+
+  void Sense(const Vec2& food) {
+    for (uint32_t b = 1; b < phenotype_.blocks.size(); ++b) {
+      sensors_[Brain::AngleSlot(b, 0)] = creature_->JointAngle(b, 0);
+      sensors_[Brain::AngleSlot(b, 1)] = creature_->JointAngle(b, 1);
+    }
+    const Vec2 root = creature_->RootGroundPosition();
+    const Vec2 forward = creature_->RootForward();
+    const double tx = food[0] - root[0], ty = food[1] - root[1];
+    // Signed angle from forward to the food, counter-clockwise positive (food on the left).
+    sensors_[brain_.FoodAngleSlot()] =
+        det::Atan2(forward[0] * ty - forward[1] * tx, forward[0] * tx + forward[1] * ty);
+    sensors_[brain_.FoodDistanceSlot()] = std::sqrt(tx * tx + ty * ty);
+  }
+
+  // Steps the world, hashes the state; false when the simulation diverged.
+  bool Advance(uint32_t step, SimulationResult& r) {
+    const bool stepped = world_.Step(physics_.dt);
+    dJointGroupEmpty(world_.contacts());
+    if (!stepped || !creature_->StateIsFinite()) {
+      r.outcome = Outcome::kDiverged;
+      r.diverged_at_step = step;
+      return false;
+    }
+    state_.clear();
+    creature_->AppendState(state_);
+    XXH3_64bits_update(hash_, state_.data(), state_.size() * sizeof(double));
+    return true;
+  }
+
+  SimulationResult& Finish(SimulationResult& r) {
+    r.trajectory_hash = XXH3_64bits_digest(hash_);
+    if (r.outcome == Outcome::kDiverged) {
+      SimulationRecord record;
+      record.diverged = true;
+      r.score = ScoreSimulation(record, spec_.fitness);
+      r.last_position = r.first_position;
+    }
+    return r;
+  }
+
+  void Trace(uint32_t step, bool active, uint32_t food_index, const Vec2& food, bool absorbed,
+             uint32_t foods_absorbed) {
+    if (trace_ == nullptr) return;
+    TraceRow row;
+    row.sim = index_;
+    row.step = step;
+    row.t = static_cast<double>(step) * physics_.dt;
+    row.active = active;
+    const dReal* p = dBodyGetPosition(creature_->body(0));
+    row.root_x = p[0];
+    row.root_y = p[1];
+    row.root_z = p[2];
+    row.food_index = food_index;
+    row.food_x = food[0];
+    row.food_y = food[1];
+    row.distance = Distance({p[0], p[1]}, food);
+    row.absorbed = absorbed;
+    row.foods_absorbed = foods_absorbed;
+    (*trace_)(row);
+  }
+
+  const Phenotype& phenotype_;
+  Brain brain_;  // a fresh copy per simulation: no state carries over between simulations
+  const EvaluationSpec& spec_;
+  const PhysicsConfig& physics_;
+  uint32_t index_;
+  const TraceSink* trace_;
+  OdeWorld world_;
+  dGeomID ground_ = nullptr;
+  std::unique_ptr<Creature> creature_;
+  std::vector<double> sensors_;
+  std::vector<double> state_;
+  XXH3_state_t* hash_ = nullptr;
+};
+
+}  // namespace
+
+Result<EvaluationResult> Evaluate(const Genome& genome, const EvaluationSpec& spec,
+                                  const PhysicsConfig& physics, const GrowthOptions& growth,
+                                  const TraceSink* trace) {
+  if (Status s = Validate(spec); !s.ok()) return s;
+  if (const Status& s = OdeSelfCheck(); !s.ok()) return s;
+  OdeThread thread_data;  // idempotent per thread
+  EvaluationResult result;
+  const Phenotype phenotype = Grow(genome, growth);
+  if (phenotype.blocks.size() < 2) {
+    result.invalid_reason = "one block: nothing can move";
+    return result;
+  }
+  const Brain brain = Brain::Build(genome, phenotype);
+  if (!brain.HasSensorToEffectorPath()) {
+    result.invalid_reason = "no path in the network connects a sensor to an effector";
+    return result;
+  }
+  XXH3_state_t* hash = XXH3_createState();
+  XXH3_64bits_reset(hash);
+  std::vector<SimulationRecord> records;
+  for (uint32_t i = 0; i < spec.simulations(); ++i) {
+    Simulation sim(phenotype, brain, spec, physics, i, trace);
+    if (i == 0) {
+      if (auto overlap = sim.creature().FindInterpenetration(physics.penetration_tolerance)) {
+        XXH3_freeState(hash);
+        result.invalid_reason = *overlap;
+        return result;
+      }
+    }
+    SimulationResult r = sim.Run();
+    XXH3_64bits_update(hash, &r.trajectory_hash, sizeof r.trajectory_hash);
+    SimulationRecord record;
+    record.absorbed = r.foods_absorbed;
+    record.diverged = r.outcome == Outcome::kDiverged;
+    records.push_back(record);
+    result.simulations.push_back(std::move(r));
+  }
+  result.trajectory_hash = XXH3_64bits_digest(hash);
+  XXH3_freeState(hash);
+  std::vector<SimulationScore> scores;
+  for (const SimulationResult& r : result.simulations) scores.push_back(r.score);
+  result.valid = true;
+  result.fitness = CombineScores(scores, records, spec.fitness);
+  return result;
+}
+
+}  // namespace forage

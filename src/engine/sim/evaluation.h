@@ -1,0 +1,68 @@
+// One evaluation (SPEC.md sections 2-5): the validity test, then one simulation per primary
+// direction (or per random trial), then fitness. A pure function of (genome, spec, physics,
+// growth options): the same inputs give the same bits on any thread, in any order.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "engine/fitness/fitness.h"
+#include "engine/genome/genome.h"
+#include "engine/genome/growth.h"
+#include "engine/sim/evaluation_spec.h"
+#include "engine/sim/physics_config.h"
+#include "engine/util/status.h"
+
+namespace forage {
+
+enum class Outcome : uint8_t { kCompleted = 0, kDiverged };
+std::string_view Name(Outcome outcome);
+
+struct SimulationResult {
+  uint32_t index = 0;
+  double direction = 0;         // radians; NaN under random placement
+  std::vector<Vec2> foods;      // every food source that appeared, in order
+  uint32_t foods_absorbed = 0;  // S
+  uint32_t steps = 0;           // T: steps after the activation sequence
+  Vec2 first_position{0, 0};    // p_0
+  Vec2 last_position{0, 0};     // p_f
+  SimulationScore score;        // W_l, W_s, W_r, W
+  std::vector<double> log_w_s;
+  Outcome outcome = Outcome::kCompleted;
+  uint32_t diverged_at_step = 0;  // with Outcome::kDiverged: the settle + active step
+  uint64_t trajectory_hash = 0;   // XXH3-64 of every body state at every step
+};
+
+struct EvaluationResult {
+  bool valid = false;
+  std::string invalid_reason;  // empty when valid
+  double fitness = 0;
+  uint64_t trajectory_hash = 0;  // XXH3-64 over the simulations' hashes
+  int engine_version = kEngineVersion;
+  std::vector<SimulationResult> simulations;
+};
+
+// One row per simulated step, for --trace.
+struct TraceRow {
+  uint32_t sim = 0;
+  uint32_t step = 0;  // counts settle and active steps from 1
+  double t = 0;       // step * dt
+  bool active = false;
+  double root_x = 0, root_y = 0, root_z = 0;
+  uint32_t food_index = 0;
+  double food_x = 0, food_y = 0;
+  double distance = 0;
+  bool absorbed = false;  // the current food was absorbed at this step
+  uint32_t foods_absorbed = 0;
+};
+using TraceSink = std::function<void(const TraceRow&)>;
+
+// Evaluates `genome`. Fails (without a result) only if ODE's shuffle override is not active,
+// since the result would then not be reproducible.
+Result<EvaluationResult> Evaluate(const Genome& genome, const EvaluationSpec& spec,
+                                  const PhysicsConfig& physics, const GrowthOptions& growth,
+                                  const TraceSink* trace = nullptr);
+
+}  // namespace forage

@@ -1,0 +1,85 @@
+#include "engine/sim/evaluation_spec.h"
+
+#include <cmath>
+
+#include "engine/math/det_math.h"
+#include "engine/rng/distributions.h"
+#include "engine/util/number_format.h"
+
+namespace forage {
+
+std::string_view Name(FitnessKind kind) {
+  switch (kind) {
+    case FitnessKind::kA:
+      return "a";
+    case FitnessKind::kB:
+      return "b";
+    case FitnessKind::kC:
+      return "c";
+  }
+  return "?";
+}
+
+Status Validate(const EvaluationSpec& s) {
+  auto bad = [](const std::string& what) { return Status::InvalidInput(what); };
+  if (s.placement == Placement::kDirectional && s.directions != 1 && s.directions != 2 &&
+      s.directions != 4 && s.directions != 8) {
+    return bad("directions " + std::to_string(s.directions) + " is not one of 1, 2, 4, 8");
+  }
+  if (s.directions < 1 || s.directions > 64) {
+    return bad("simulations " + std::to_string(s.directions) + " is outside [1, 64]");
+  }
+  if (s.foods_per_simulation < 1 || s.foods_per_simulation > 100) {
+    return bad("foods " + std::to_string(s.foods_per_simulation) + " is outside [1, 100]");
+  }
+  auto finite_in = [&](double v, double lo, double hi, const char* name) -> Status {
+    if (!std::isfinite(v) || v < lo || v > hi) {
+      return bad(std::string(name) + " " + FormatDouble(v) + " is outside [" + FormatDouble(lo) +
+                 ", " + FormatDouble(hi) + "]");
+    }
+    return Status::Ok();
+  };
+  if (Status st = finite_in(s.noise, 0, 10, "noise"); !st.ok()) return st;
+  if (Status st = finite_in(s.food_distance, 1e-3, 1e4, "food distance"); !st.ok()) return st;
+  if (Status st = finite_in(s.absorption_radius, 1e-3, 1e4, "absorption radius"); !st.ok())
+    return st;
+  if (!(s.timer > 0) || !std::isfinite(s.timer) || s.timer > 3600) {
+    return bad("timer " + FormatDouble(s.timer) + " must be > 0 and at most 3600 s");
+  }
+  if (Status st = finite_in(s.settle_time, 0, 600, "settle time"); !st.ok()) return st;
+  if (Status st = finite_in(s.random_half_width, 1e-3, 1e4, "random half width"); !st.ok())
+    return st;
+  if (!(s.random_min_distance >= 0) || s.random_min_distance >= s.random_half_width) {
+    return bad("random minimum distance " + FormatDouble(s.random_min_distance) +
+               " must be >= 0 and below the half width " + FormatDouble(s.random_half_width));
+  }
+  return Status::Ok();
+}
+
+double PrimaryDirection(const EvaluationSpec& spec, uint32_t sim) {
+  constexpr double kTwoPi = 6.28318530717958647692;
+  return kTwoPi * static_cast<double>(sim) / static_cast<double>(spec.directions);
+}
+
+Vec2 PlaceFood(const EvaluationSpec& spec, uint32_t sim, uint32_t food, const Vec2& organism) {
+  // The same draws for every organism of a generation: they depend on the food seed and the
+  // food's place in the protocol only.
+  RandomStream stream(spec.food_seed, Purpose::kFoodPlacement, sim, food);
+  if (spec.placement == Placement::kRandom) {
+    const double h = spec.random_half_width;
+    const double min2 = spec.random_min_distance * spec.random_min_distance;
+    for (;;) {
+      const double x = UniformReal(stream, -h, h);
+      const double y = UniformReal(stream, -h, h);
+      if (x * x + y * y >= min2) return {organism[0] + x, organism[1] + y};
+    }
+  }
+  const double angle = PrimaryDirection(spec, sim);
+  const double spread = spec.noise * spec.food_distance;
+  const double dx = UniformReal(stream, -spread, spread);
+  const double dy = UniformReal(stream, -spread, spread);
+  return {organism[0] + spec.food_distance * det::Cos(angle) + dx,
+          organism[1] + spec.food_distance * det::Sin(angle) + dy};
+}
+
+}  // namespace forage

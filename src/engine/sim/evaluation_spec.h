@@ -1,0 +1,54 @@
+// What one evaluation of an organism consists of (SPEC.md sections 3-5): the food protocol,
+// the timers and the fitness function. Together with the genome bytes, the physics config
+// and the seed it determines the result bit for bit.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "engine/util/status.h"
+
+namespace forage {
+
+// Bumped whenever a change alters any simulated trajectory or fitness bit; stored with every
+// result so that replays can tell a changed engine from a changed store.
+inline constexpr int kEngineVersion = 1;
+
+enum class FitnessKind : uint8_t { kA = 0, kB, kC };
+enum class Placement : uint8_t { kDirectional = 0, kRandom };
+
+std::string_view Name(FitnessKind kind);
+
+struct EvaluationSpec {
+  FitnessKind fitness = FitnessKind::kA;
+  // K: directional placement runs one simulation per primary direction 2*pi*i/K; random
+  // placement runs K simulations.
+  uint32_t directions = 4;
+  uint32_t foods_per_simulation = 3;
+  Placement placement = Placement::kDirectional;
+  double noise = 0.001;              // fraction of food_distance, per axis
+  double food_distance = 10.0;       // m
+  double absorption_radius = 2.0;    // m, in the ground plane
+  double timer = 10.0;               // s to reach each food source
+  double settle_time = 2.0;          // s of the activation sequence (brain off, motors holding)
+  double random_half_width = 10.0;   // random placement: half the side of the square
+  double random_min_distance = 4.0;  // random placement: no food closer than this
+  uint64_t food_seed = 0;            // the generation's food draw (noise and random placement)
+
+  uint32_t simulations() const { return directions; }
+};
+
+// Ok, or a message naming the first offending value and what was expected.
+Status Validate(const EvaluationSpec& spec);
+
+using Vec2 = std::array<double, 2>;
+
+// The position of food `food` (0-based) of simulation `sim`, placed relative to `organism`
+// (the root's ground-plane position when the food appears). A pure function of the spec.
+Vec2 PlaceFood(const EvaluationSpec& spec, uint32_t sim, uint32_t food, const Vec2& organism);
+
+// The primary direction of simulation `sim` under directional placement, radians.
+double PrimaryDirection(const EvaluationSpec& spec, uint32_t sim);
+
+}  // namespace forage

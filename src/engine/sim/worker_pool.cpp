@@ -1,0 +1,44 @@
+#include "engine/sim/worker_pool.h"
+
+#include <atomic>
+#include <thread>
+
+#include "engine/sim/ode_runtime.h"
+
+namespace forage {
+
+Result<std::vector<EvaluationResult>> EvaluateAll(const std::vector<EvaluationJob>& jobs,
+                                                  const PhysicsConfig& physics,
+                                                  const GrowthOptions& growth, unsigned threads) {
+  if (const Status& s = OdeSelfCheck(); !s.ok()) return s;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    if (Status s = Validate(jobs[i].spec); !s.ok())
+      return s.WithContext("job " + std::to_string(i));
+  }
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  threads = static_cast<unsigned>(std::min<size_t>(threads, std::max<size_t>(1, jobs.size())));
+
+  std::vector<EvaluationResult> results(jobs.size());
+  std::vector<Status> failures(jobs.size());
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i = next.fetch_add(1); i < jobs.size(); i = next.fetch_add(1)) {
+      Result<EvaluationResult> r = Evaluate(*jobs[i].genome, jobs[i].spec, physics, growth);
+      if (r.ok()) {
+        results[i] = std::move(r).value();
+      } else {
+        failures[i] = r.status();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    if (!failures[i].ok()) return failures[i].WithContext("job " + std::to_string(i));
+  }
+  return results;
+}
+
+}  // namespace forage
