@@ -11,7 +11,12 @@ add_executable(forage_tests
   engine/genome/genome_decode_errors_test.cpp
   engine/genome/variation_test.cpp
   engine/genome/growth_test.cpp
-  engine/genome/test_genomes.cpp)
+  engine/genome/test_genomes.cpp
+  engine/brain/neuron_eval_test.cpp
+  engine/brain/brain_test.cpp
+  engine/fitness/fitness_test.cpp
+  engine/sim/evaluation_spec_test.cpp
+  engine/sim/evaluation_test.cpp)
 target_include_directories(forage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(forage_tests PRIVATE forage_engine GTest::gtest GTest::gtest_main)
 target_compile_definitions(forage_tests PRIVATE FORAGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -20,3 +25,5 @@ gtest_discover_tests(forage_tests DISCOVERY_TIMEOUT 60)
 # The command line, end to end: run the built binary on good and bad inputs.
 add_test(NAME cli_genome COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/genome_cli_test.sh
          $<TARGET_FILE:forage>)
+add_test(NAME cli_eval COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_cli_test.sh
+         $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})

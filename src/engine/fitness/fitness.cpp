@@ -21,29 +21,47 @@ void ApproachReward::Step(double distance) {
   ++steps_;
 }
 
+namespace {
+
+constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
+
+// log(e^a + e^b) without overflow.
+double LogAddExp(double a, double b) {
+  if (a == kMinusInfinity) return b;
+  if (b == kMinusInfinity) return a;
+  const double high = std::max(a, b), low = std::min(a, b);
+  return high + det::Log1p(det::Exp(low - high));
+}
+
+}  // namespace
+
 SimulationScore ScoreSimulation(const SimulationRecord& r, FitnessKind kind) {
   SimulationScore s;
   for (double log_w : r.log_w_s) s.w_s.push_back(det::Exp(log_w));
-  if (r.diverged) {
-    s.log_w = -std::numeric_limits<double>::infinity();
-    return s;
-  }
+  s.log_w = kMinusInfinity;
+  if (r.diverged) return s;
   const double dx = r.last_position[0] - r.first_position[0];
   const double dy = r.last_position[1] - r.first_position[1];
   s.w_l = kLocomotionScale * std::min(std::sqrt(dx * dx + dy * dy), 1.0);
+  double log_w_r = kMinusInfinity;
   if (r.absorbed > 0 && r.active_steps > 0) {
     const double S = r.absorbed, T = r.active_steps;
-    s.w_r = S * det::Exp(T * det::Log1p(10.0 * S / T));
+    log_w_r = det::Log(S) + T * det::Log1p(10.0 * S / T);
+    s.w_r = det::Exp(log_w_r);
   }
   if (kind == FitnessKind::kC) {
     s.w = r.absorbed;
-  } else {
-    double log_product = 0;
-    for (size_t i = kind == FitnessKind::kB ? 1 : 0; i < r.log_w_s.size(); ++i)
-      log_product += r.log_w_s[i];
-    s.w = s.w_l * det::Exp(log_product) + s.w_r;
+    s.log_w = r.absorbed > 0 ? det::Log(s.w) : kMinusInfinity;
+    return s;
   }
-  s.log_w = s.w > 0 ? det::Log(s.w) : -std::numeric_limits<double>::infinity();
+  // W = W_l * prod W_s + W_r, formed in log space: the product can exceed any double.
+  double log_approach = s.w_l > 0 ? det::Log(s.w_l) : kMinusInfinity;
+  for (size_t i = kind == FitnessKind::kB ? 1 : 0; i < r.log_w_s.size(); ++i) {
+    log_approach += r.log_w_s[i];
+  }
+  if (std::isnan(log_approach)) log_approach = kMinusInfinity;  // 0 * inf: a W_s of 0
+  s.log_w = LogAddExp(log_approach, log_w_r);
+  s.w = det::Exp(s.log_w);
   return s;
 }
 
@@ -51,14 +69,13 @@ double CombineScores(const std::vector<SimulationScore>& scores,
                      const std::vector<SimulationRecord>& records, FitnessKind kind) {
   if (kind == FitnessKind::kC) {
     double total = 0;
-    for (size_t i = 0; i < records.size(); ++i)
-      total += records[i].diverged ? 0 : records[i].absorbed;
+    for (const SimulationRecord& r : records) total += r.diverged ? 0 : r.absorbed;
     return total;
   }
   if (scores.empty()) return 0;
   double sum = 0;
   for (const SimulationScore& s : scores) {
-    if (!(s.w > 0)) return 0;
+    if (s.log_w == kMinusInfinity) return 0;
     sum += s.log_w;
   }
   return det::Exp(sum / static_cast<double>(scores.size()));
