@@ -1,3 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(forage_bench_genome genome_bench.cpp)
 target_link_libraries(forage_bench_genome PRIVATE forage_engine benchmark::benchmark)
+add_executable(forage_bench_sim sim_bench.cpp)
+target_link_libraries(forage_bench_sim PRIVATE forage_engine benchmark::benchmark)

@@ -16,4 +16,8 @@ echo "== forage genome mutate parent.genome --seed 2  (mutation events)"
 build/forage genome mutate "$out/parent.genome" --seed 2 | tee "$out/child.genome" | grep '^# '
 echo "== forage genome cross parent.genome child.genome --seed 3 --graft  (fix-ups)"
 build/forage genome cross "$out/parent.genome" "$out/child.genome" --seed 3 --graft | grep '^# '
+echo "== forage eval tests/data/reference-walker.genome  (a valid forager of the test suite)"
+build/forage eval tests/data/reference-walker.genome
+echo "== forage eval parent.genome"
+build/forage eval "$out/parent.genome"
 echo "(files in $out)"
