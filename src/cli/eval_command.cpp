@@ -25,6 +25,8 @@ struct EvalOptions {
   bool random_placement = false;
   std::string food_distance = "10";
   std::string timer = "10";
+  std::string radius = "2";
+  std::string settle = "2";
   std::string fitness = "a";
   std::string description_file;
   bool json = false;
@@ -81,6 +83,14 @@ Result<EvaluationSpec> BuildSpec(const EvalOptions& o) {
   if (!timer.ok()) return timer.status();
   if (!(*timer > 0)) return Status::InvalidInput("--timer: " + o.timer + " must be > 0 seconds");
   spec.timer = *timer;
+  Result<double> radius = Real("--radius", o.radius);
+  if (!radius.ok()) return radius.status();
+  if (!(*radius > 0)) return Status::InvalidInput("--radius: " + o.radius + " must be > 0 metres");
+  spec.absorption_radius = *radius;
+  Result<double> settle = Real("--settle", o.settle);
+  if (!settle.ok()) return settle.status();
+  if (*settle < 0) return Status::InvalidInput("--settle: " + o.settle + " must be >= 0 seconds");
+  spec.settle_time = *settle;
   if (o.fitness == "a") {
     spec.fitness = FitnessKind::kA;
   } else if (o.fitness == "b") {
@@ -228,6 +238,8 @@ void AddEvalCommand(CLI::App& app, int* exit_code) {
                    "Metres from the organism to each food source")
       ->capture_default_str();
   eval->add_option("--timer", o->timer, "Seconds to reach each food source")->capture_default_str();
+  eval->add_option("--radius", o->radius, "Absorption radius in metres (ground plane)")->capture_default_str();
+  eval->add_option("--settle", o->settle, "Seconds of the activation sequence (brain off, motors holding)")->capture_default_str();
   eval->add_option("--fitness", o->fitness, "Fitness function a, b or c (SPEC.md section 5)")
       ->capture_default_str();
   eval->add_option("--description", o->description_file,

@@ -57,6 +57,10 @@ expect_error timer-zero "--timer: 0 must be > 0 seconds" "$forage" eval "$refere
 expect_error timer-negative "--timer: -3 must be > 0 seconds" "$forage" eval "$reference" --timer -3
 expect_error timer-nan "--timer: 'nan' is not a finite number" "$forage" eval "$reference" --timer nan
 expect_error noise-and-random "--noise and --random-placement exclude each other" "$forage" eval "$reference" --noise 0.1 --random-placement
+expect_error radius "--radius: 0 must be > 0 metres" "$forage" eval "$reference" --radius 0
+expect_error settle "--settle: -1 must be >= 0 seconds" "$forage" eval "$reference" --settle -1
+"$forage" eval "$reference" --directions 1 --timer 1 --radius 0.5 --settle 0 --food-distance 0.2 --json > "$work/r.json" \
+  && grep -qF '"foods_absorbed": 3' "$work/r.json" && pass || fail "eval: food inside the radius was not absorbed"
 expect_error seed "--seed: '1e99' is not an integer" "$forage" eval "$reference" --seed 1e99
 [ ! -e "$work/never.csv" ] && pass || fail "a refused eval left a trace file"
 "$forage" eval "$reference" --timer 0 --trace "$work/never.csv" > /dev/null 2>&1
