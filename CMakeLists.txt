@@ -32,16 +32,19 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
 
-# The default genome description is compiled into the binary so that `forage` works from
-# any directory; the file in descriptions/ stays the one to read and edit.
-set(FORAGE_DEFAULT_DESCRIPTION ${CMAKE_SOURCE_DIR}/descriptions/sims-walker.desc)
-set(EMBEDDED_CPP ${CMAKE_BINARY_DIR}/generated/default_description.cpp)
-add_custom_command(
-  OUTPUT ${EMBEDDED_CPP}
-  COMMAND ${CMAKE_COMMAND} -DINPUT=${FORAGE_DEFAULT_DESCRIPTION} -DOUTPUT=${EMBEDDED_CPP}
-          -P ${CMAKE_SOURCE_DIR}/cmake/embed_description.cmake
-  DEPENDS ${FORAGE_DEFAULT_DESCRIPTION} ${CMAKE_SOURCE_DIR}/cmake/embed_description.cmake
-  COMMENT "Embedding the default genome description")
+# Defaults compiled into the binary so that `forage` works from any directory; the files in
+# the source tree stay the ones to read and edit.
+function(forage_embed input function output)
+  add_custom_command(
+    OUTPUT ${output}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_SOURCE_DIR}/${input} -DOUTPUT=${output}
+            -DFUNCTION=${function} -DSOURCE_NAME=${input} -P ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+    DEPENDS ${CMAKE_SOURCE_DIR}/${input} ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+    COMMENT "Embedding ${input}")
+endfunction()
+set(GENERATED ${CMAKE_BINARY_DIR}/generated)
+forage_embed(descriptions/sims-walker.desc default_description_text ${GENERATED}/default_description.cpp)
+forage_embed(experiments/demo/default.toml default_config_text ${GENERATED}/default_config.cpp)
 
 add_library(forage_engine STATIC
   src/engine/util/status.cpp
@@ -75,19 +78,31 @@ add_library(forage_engine STATIC
   src/engine/sim/creature.cpp
   src/engine/sim/evaluation.cpp
   src/engine/sim/worker_pool.cpp
-  ${EMBEDDED_CPP})
+  src/engine/evolve/experiment_config.cpp
+  src/engine/evolve/selection.cpp
+  src/engine/evolve/evolution.cpp
+  ${GENERATED}/default_description.cpp
+  ${GENERATED}/default_config.cpp)
 target_include_directories(forage_engine PUBLIC ${CMAKE_SOURCE_DIR}/src ${RANDOM123_INCLUDE_DIR})
 target_link_libraries(forage_engine PUBLIC PkgConfig::XXHASH PkgConfig::ODE Eigen3::Eigen Threads::Threads)
 
-# The store layer arrives with the lineage store issue; the target exists so that the
-# layering (cli -> store -> engine) is fixed from the start.
-add_library(forage_store INTERFACE)
-target_link_libraries(forage_store INTERFACE forage_engine)
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+forage_embed(migrations/0001_initial.sql migration_0001_text ${GENERATED}/migration_0001.cpp)
+add_library(forage_store STATIC
+  src/store/sqlite.cpp
+  src/store/migrations.cpp
+  src/store/lineage_store.cpp
+  src/store/evolution_driver.cpp
+  src/store/store_queries.cpp
+  ${GENERATED}/migration_0001.cpp)
+target_link_libraries(forage_store PUBLIC forage_engine PkgConfig::SQLITE3)
 
 add_executable(forage
   src/cli/main.cpp
   src/cli/genome_commands.cpp
   src/cli/eval_command.cpp
+  src/cli/store_commands.cpp
+  src/cli/table_output.cpp
   src/cli/file_input.cpp)
 target_link_libraries(forage PRIVATE forage_store forage_engine CLI11::CLI11)
 

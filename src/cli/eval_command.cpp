@@ -238,8 +238,11 @@ void AddEvalCommand(CLI::App& app, int* exit_code) {
                    "Metres from the organism to each food source")
       ->capture_default_str();
   eval->add_option("--timer", o->timer, "Seconds to reach each food source")->capture_default_str();
-  eval->add_option("--radius", o->radius, "Absorption radius in metres (ground plane)")->capture_default_str();
-  eval->add_option("--settle", o->settle, "Seconds of the activation sequence (brain off, motors holding)")->capture_default_str();
+  eval->add_option("--radius", o->radius, "Absorption radius in metres (ground plane)")
+      ->capture_default_str();
+  eval->add_option("--settle", o->settle,
+                   "Seconds of the activation sequence (brain off, motors holding)")
+      ->capture_default_str();
   eval->add_option("--fitness", o->fitness, "Fitness function a, b or c (SPEC.md section 5)")
       ->capture_default_str();
   eval->add_option("--description", o->description_file,

@@ -3,6 +3,7 @@
 
 #include "cli/eval_command.h"
 #include "cli/genome_commands.h"
+#include "cli/store_commands.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"forage: evolve block creatures that forage, and keep every step of it"};
@@ -11,6 +12,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   forage::cli::AddGenomeCommands(app, &exit_code);
   forage::cli::AddEvalCommand(app, &exit_code);
+  forage::cli::AddStoreCommands(app, &exit_code);
   CLI11_PARSE(app, argc, argv);
   return exit_code;
 }

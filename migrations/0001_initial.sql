@@ -1,0 +1,184 @@
+-- The lineage store, version 1 (docs/schema.md). Every table is a log: rows are appended,
+-- never updated or deleted (the triggers at the end refuse it).
+
+CREATE TABLE experiments (
+  id INTEGER PRIMARY KEY,
+  name TEXT NOT NULL,
+  config_text TEXT NOT NULL,
+  config_hash TEXT NOT NULL,
+  description_text TEXT NOT NULL,
+  description_hash TEXT NOT NULL,
+  engine_version INTEGER NOT NULL,
+  build TEXT NOT NULL
+);
+
+CREATE TABLE runs (
+  id INTEGER PRIMARY KEY,
+  experiment_id INTEGER NOT NULL REFERENCES experiments (id),
+  repeat INTEGER NOT NULL,
+  seed INTEGER NOT NULL,
+  seed_organism INTEGER REFERENCES organisms (id),
+  generations INTEGER NOT NULL,
+  UNIQUE (experiment_id, repeat)
+);
+
+CREATE TABLE genomes (
+  hash TEXT PRIMARY KEY,
+  bytes BLOB NOT NULL
+) WITHOUT ROWID;
+
+CREATE TABLE organisms (
+  id INTEGER PRIMARY KEY,
+  run_id INTEGER NOT NULL REFERENCES runs (id),
+  birth_generation INTEGER NOT NULL,
+  birth_slot INTEGER NOT NULL,
+  genome_hash TEXT NOT NULL REFERENCES genomes (hash),
+  operator TEXT NOT NULL CHECK (operator IN ('random', 'clone', 'crossover', 'graft', 'seeded')),
+  parent1 INTEGER REFERENCES organisms (id),
+  parent2 INTEGER REFERENCES organisms (id),
+  rng_seed INTEGER NOT NULL,
+  rng_purpose INTEGER NOT NULL,
+  rng_run INTEGER NOT NULL,
+  rng_generation INTEGER NOT NULL,
+  rng_slot INTEGER NOT NULL
+);
+CREATE INDEX organisms_by_parent1 ON organisms (parent1);
+CREATE INDEX organisms_by_run ON organisms (run_id, birth_generation);
+
+CREATE TABLE mutations (
+  organism_id INTEGER NOT NULL REFERENCES organisms (id),
+  ordinal INTEGER NOT NULL,
+  phase TEXT NOT NULL CHECK (phase IN ('splice', 'mutation')),
+  site TEXT NOT NULL,
+  kind TEXT NOT NULL,
+  old_value TEXT NOT NULL,
+  new_value TEXT NOT NULL,
+  PRIMARY KEY (organism_id, ordinal)
+) WITHOUT ROWID;
+
+CREATE TABLE generations (
+  run_id INTEGER NOT NULL REFERENCES runs (id),
+  generation INTEGER NOT NULL,
+  food_seed INTEGER NOT NULL,
+  food_offsets TEXT NOT NULL,
+  PRIMARY KEY (run_id, generation)
+) WITHOUT ROWID;
+
+CREATE TABLE population (
+  run_id INTEGER NOT NULL,
+  generation INTEGER NOT NULL,
+  slot INTEGER NOT NULL,
+  organism_id INTEGER NOT NULL REFERENCES organisms (id),
+  PRIMARY KEY (run_id, generation, slot),
+  FOREIGN KEY (run_id, generation) REFERENCES generations (run_id, generation)
+) WITHOUT ROWID;
+
+CREATE TABLE evaluations (
+  run_id INTEGER NOT NULL,
+  generation INTEGER NOT NULL,
+  organism_id INTEGER NOT NULL REFERENCES organisms (id),
+  food_seed INTEGER NOT NULL,
+  valid INTEGER NOT NULL,
+  invalid_reason TEXT,
+  fitness REAL NOT NULL,
+  fitness_bits INTEGER NOT NULL,
+  foods_absorbed INTEGER NOT NULL,
+  trajectory_hash TEXT NOT NULL,
+  engine_version INTEGER NOT NULL,
+  PRIMARY KEY (run_id, generation, organism_id),
+  FOREIGN KEY (run_id, generation) REFERENCES generations (run_id, generation)
+) WITHOUT ROWID;
+CREATE INDEX evaluations_by_organism ON evaluations (organism_id);
+
+CREATE TABLE simulations (
+  run_id INTEGER NOT NULL,
+  generation INTEGER NOT NULL,
+  organism_id INTEGER NOT NULL,
+  sim INTEGER NOT NULL,
+  direction REAL,
+  foods TEXT NOT NULL,
+  foods_absorbed INTEGER NOT NULL,
+  steps INTEGER NOT NULL,
+  w_l REAL NOT NULL,
+  w_s TEXT NOT NULL,
+  w_r REAL NOT NULL,
+  w REAL NOT NULL,
+  log_w REAL NOT NULL,
+  outcome TEXT NOT NULL CHECK (outcome IN ('completed', 'diverged')),
+  diverged_at_step INTEGER NOT NULL,
+  trajectory_hash TEXT NOT NULL,
+  PRIMARY KEY (run_id, generation, organism_id, sim),
+  FOREIGN KEY (run_id, generation, organism_id) REFERENCES evaluations (run_id, generation, organism_id)
+) WITHOUT ROWID;
+
+CREATE TABLE selections (
+  run_id INTEGER NOT NULL,
+  generation INTEGER NOT NULL,
+  slot INTEGER NOT NULL,
+  organism_id INTEGER NOT NULL REFERENCES organisms (id),
+  method TEXT NOT NULL CHECK (method IN ('elite', 'roulette', 'tournament')),
+  PRIMARY KEY (run_id, generation, slot),
+  FOREIGN KEY (run_id, generation) REFERENCES generations (run_id, generation)
+) WITHOUT ROWID;
+
+CREATE TABLE run_ends (
+  run_id INTEGER PRIMARY KEY REFERENCES runs (id),
+  generations INTEGER NOT NULL
+);
+
+CREATE VIEW fitness_history AS
+WITH ranked AS (
+  SELECT run_id, generation, fitness, foods_absorbed,
+         ROW_NUMBER() OVER (PARTITION BY run_id, generation ORDER BY fitness) AS rank,
+         COUNT(*) OVER (PARTITION BY run_id, generation) AS n
+  FROM evaluations
+)
+SELECT run_id, generation, MAX(fitness) AS best, AVG(fitness) AS mean,
+       AVG(CASE WHEN rank IN ((n + 1) / 2, (n + 2) / 2) THEN fitness END) AS median,
+       MAX(foods_absorbed) AS max_foods_absorbed, n AS organisms
+FROM ranked
+GROUP BY run_id, generation;
+
+CREATE VIEW organism_summary AS
+SELECT o.id, o.run_id, o.birth_generation, o.operator, o.parent1, o.parent2, o.genome_hash,
+       (SELECT COUNT(*) FROM mutations m WHERE m.organism_id = o.id AND m.phase = 'mutation') AS mutations,
+       (SELECT COUNT(*) FROM evaluations e WHERE e.organism_id = o.id) AS evaluations,
+       (SELECT MAX(e.fitness) FROM evaluations e WHERE e.organism_id = o.id) AS best_fitness,
+       (SELECT MAX(e.foods_absorbed) FROM evaluations e WHERE e.organism_id = o.id) AS max_foods_absorbed
+FROM organisms o;
+
+-- Every organism's ancestors along first parents (the parent that keeps the root), crossing
+-- runs through seeded organisms. On a large store prefer the parameterised query of
+-- docs/sql.md, which starts from one organism.
+CREATE VIEW line_of_descent AS
+WITH RECURSIVE descent (organism_id, ancestor_id, depth) AS (
+  SELECT id, id, 0 FROM organisms
+  UNION ALL
+  SELECT d.organism_id, o.parent1, d.depth + 1
+  FROM descent d JOIN organisms o ON o.id = d.ancestor_id
+  WHERE o.parent1 IS NOT NULL
+)
+SELECT organism_id, ancestor_id, depth FROM descent;
+
+CREATE TRIGGER experiments_append_only_update BEFORE UPDATE ON experiments BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: experiments'); END;
+CREATE TRIGGER experiments_append_only_delete BEFORE DELETE ON experiments BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: experiments'); END;
+CREATE TRIGGER runs_append_only_update BEFORE UPDATE ON runs BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: runs'); END;
+CREATE TRIGGER runs_append_only_delete BEFORE DELETE ON runs BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: runs'); END;
+CREATE TRIGGER genomes_append_only_update BEFORE UPDATE ON genomes BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: genomes'); END;
+CREATE TRIGGER genomes_append_only_delete BEFORE DELETE ON genomes BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: genomes'); END;
+CREATE TRIGGER organisms_append_only_update BEFORE UPDATE ON organisms BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: organisms'); END;
+CREATE TRIGGER organisms_append_only_delete BEFORE DELETE ON organisms BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: organisms'); END;
+CREATE TRIGGER mutations_append_only_update BEFORE UPDATE ON mutations BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: mutations'); END;
+CREATE TRIGGER mutations_append_only_delete BEFORE DELETE ON mutations BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: mutations'); END;
+CREATE TRIGGER generations_append_only_update BEFORE UPDATE ON generations BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: generations'); END;
+CREATE TRIGGER generations_append_only_delete BEFORE DELETE ON generations BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: generations'); END;
+CREATE TRIGGER population_append_only_update BEFORE UPDATE ON population BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: population'); END;
+CREATE TRIGGER population_append_only_delete BEFORE DELETE ON population BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: population'); END;
+CREATE TRIGGER evaluations_append_only_update BEFORE UPDATE ON evaluations BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: evaluations'); END;
+CREATE TRIGGER evaluations_append_only_delete BEFORE DELETE ON evaluations BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: evaluations'); END;
+CREATE TRIGGER simulations_append_only_update BEFORE UPDATE ON simulations BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: simulations'); END;
+CREATE TRIGGER simulations_append_only_delete BEFORE DELETE ON simulations BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: simulations'); END;
+CREATE TRIGGER selections_append_only_update BEFORE UPDATE ON selections BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: selections'); END;
+CREATE TRIGGER selections_append_only_delete BEFORE DELETE ON selections BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: selections'); END;
+CREATE TRIGGER run_ends_append_only_update BEFORE UPDATE ON run_ends BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: run_ends'); END;
+CREATE TRIGGER run_ends_append_only_delete BEFORE DELETE ON run_ends BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: run_ends'); END;

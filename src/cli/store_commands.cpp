@@ -1,0 +1,274 @@
+#include "cli/store_commands.h"
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "cli/file_input.h"
+#include "cli/table_output.h"
+#include "engine/evolve/experiment_config.h"
+#include "engine/genome/description.h"
+#include "engine/genome/genome_summary.h"
+#include "engine/genome/limits.h"
+#include "engine/util/number_format.h"
+#include "store/evolution_driver.h"
+#include "store/store_queries.h"
+
+namespace forage::cli {
+namespace {
+
+struct StoreOptions {
+  std::string db = "lineage.db";
+  bool json = false;
+  std::string config_file;
+  std::string seed, repeats, generations, population, threads = "0";
+  std::string id, run, sql;
+  double time_limit = 10.0;
+};
+
+int Fail(const Status& status) {
+  std::fprintf(stderr, "forage: error: %s\n", status.message().c_str());
+  return 1;
+}
+
+Result<int64_t> PositiveId(const std::string& what, const std::string& text) {
+  std::optional<int64_t> v = ParseInt64(text);
+  if (!v || *v < 1)
+    return Status::InvalidInput(what + ": '" + text + "' is not an id (a positive integer)");
+  return *v;
+}
+
+Result<uint64_t> Count(const std::string& flag, const std::string& text, uint64_t lo, uint64_t hi) {
+  std::optional<uint64_t> v = ParseUint64(text);
+  if (!v || *v < lo || *v > hi) {
+    return Status::InvalidInput(flag + ": '" + text + "' is not an integer in [" +
+                                std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  return *v;
+}
+
+void ShowProgress(const store::Progress& p) {
+  std::fprintf(stderr,
+               "run %lld (repeat %u)  generation %u/%u  best %.6g  mean %.6g  %.1f evaluations/s  "
+               "%.0f s left\n",
+               static_cast<long long>(p.run_id), p.repeat, p.generation + 1, p.generations, p.best,
+               p.mean, p.evaluations_per_second, p.seconds_left);
+}
+
+Result<unsigned> Threads(const StoreOptions& o) {
+  Result<uint64_t> t = Count("--threads", o.threads, 0, 1024);
+  if (!t.ok()) return t.status();
+  return static_cast<unsigned>(*t);
+}
+
+int RunEvolve(const StoreOptions& o) {
+  std::string text(default_config_text());
+  std::string source = "<built-in config>";
+  if (!o.config_file.empty()) {
+    Result<std::string> file = ReadInputFile(o.config_file, 1u << 20);
+    if (!file.ok()) return Fail(file.status());
+    text = *file;
+    source = o.config_file;
+  }
+  Result<ExperimentConfig> config = ParseExperimentConfig(text, source);
+  if (!config.ok()) return Fail(config.status());
+  if (!o.seed.empty()) {
+    Result<uint64_t> v = Count("--seed", o.seed, 0, INT64_MAX);
+    if (!v.ok()) return Fail(v.status());
+    config->seed = *v;
+  }
+  if (!o.repeats.empty()) {
+    Result<uint64_t> v = Count("--repeats", o.repeats, 1, 100000);
+    if (!v.ok()) return Fail(v.status());
+    config->repeats = static_cast<uint32_t>(*v);
+  }
+  if (!o.generations.empty()) {
+    Result<uint64_t> v = Count("--generations", o.generations, 1, 1000000);
+    if (!v.ok()) return Fail(v.status());
+    config->generations = static_cast<uint32_t>(*v);
+  }
+  if (!o.population.empty()) {
+    Result<uint64_t> v = Count("--population", o.population, 1, 1000000);
+    if (!v.ok()) return Fail(v.status());
+    config->population = static_cast<uint32_t>(*v);
+  }
+  if (Status s = ValidateConfig(*config); !s.ok())
+    return Fail(s.WithContext("after the command-line overrides"));
+  Result<unsigned> threads = Threads(o);
+  if (!threads.ok()) return Fail(threads.status());
+  std::string description_text(default_description_text());
+  if (config->description != "built-in") {
+    Result<std::string> d = ReadInputFile(config->description, limits::kMaxDescriptionBytes);
+    if (!d.ok()) return Fail(d.status().WithContext("experiment.description"));
+    Result<Description> parsed = ParseDescription(*d, config->description);
+    if (!parsed.ok()) return Fail(parsed.status());
+    description_text = *d;
+  }
+  Result<std::unique_ptr<store::LineageStore>> s =
+      store::LineageStore::Open(o.db, store::LineageStore::Mode::kWrite);
+  if (!s.ok()) return Fail(s.status());
+  Result<int64_t> experiment =
+      store::Evolve(**s, *config, description_text, *threads, ShowProgress);
+  if (!experiment.ok()) return Fail(experiment.status());
+  Result<store::Table> best =
+      store::Collect((*s)->db(),
+                     "SELECT e.organism_id, e.run_id, e.generation, e.fitness, e.foods_absorbed "
+                     "FROM evaluations e "
+                     "JOIN runs r ON r.id = e.run_id WHERE r.experiment_id = ? "
+                     "ORDER BY e.generation DESC, e.fitness DESC, e.organism_id LIMIT 1",
+                     {*experiment});
+  if (!best.ok()) return Fail(best.status());
+  std::printf("experiment %lld stored in %s\n", static_cast<long long>(*experiment), o.db.c_str());
+  if (!best->rows.empty()) {
+    const auto id = std::get<int64_t>(best->rows[0][0]);
+    std::printf("best of the last generation: organism %lld (fitness %s)\n\n",
+                static_cast<long long>(id),
+                FormatDouble(std::get<double>(best->rows[0][3])).c_str());
+    Result<store::Table> lineage = store::LineageOf(**s, id);
+    if (!lineage.ok()) return Fail(lineage.status());
+    std::printf("line of descent of organism %lld (forage lineage %lld --db %s):\n",
+                static_cast<long long>(id), static_cast<long long>(id), o.db.c_str());
+    PrintTable(*lineage, false);
+  }
+  return 0;
+}
+
+int RunResume(const StoreOptions& o) {
+  Result<unsigned> threads = Threads(o);
+  if (!threads.ok()) return Fail(threads.status());
+  Result<std::unique_ptr<store::LineageStore>> s =
+      store::LineageStore::Open(o.db, store::LineageStore::Mode::kWrite);
+  if (!s.ok()) return Fail(s.status());
+  Result<int> touched = store::Resume(**s, *threads, ShowProgress);
+  if (!touched.ok()) return Fail(touched.status());
+  std::printf("%d run(s) resumed to completion in %s\n", *touched, o.db.c_str());
+  return 0;
+}
+
+Result<std::unique_ptr<store::LineageStore>> OpenForReading(const StoreOptions& o) {
+  return store::LineageStore::Open(o.db, store::LineageStore::Mode::kRead);
+}
+
+int RunShow(const StoreOptions& o) {
+  Result<int64_t> id = PositiveId("organism", o.id);
+  if (!id.ok()) return Fail(id.status());
+  auto s = OpenForReading(o);
+  if (!s.ok()) return Fail(s.status());
+  Result<store::Table> birth = store::BirthOf(**s, *id);
+  if (!birth.ok()) return Fail(birth.status());
+  Result<store::Table> mutations = store::MutationsOf(**s, *id);
+  Result<store::Table> evaluations = store::EvaluationsOf(**s, *id);
+  Result<Genome> genome = (*s)->OrganismGenome(*id);
+  if (!mutations.ok()) return Fail(mutations.status());
+  if (!evaluations.ok()) return Fail(evaluations.status());
+  if (!genome.ok()) return Fail(genome.status());
+  if (o.json) {
+    std::printf("{\"birth\": ");
+    PrintTable(*birth, true);
+    std::printf(", \"mutations\": ");
+    PrintTable(*mutations, true);
+    std::printf(", \"evaluations\": ");
+    PrintTable(*evaluations, true);
+    std::printf("}\n");
+    return 0;
+  }
+  const GenomeSummary summary =
+      Summarize(*genome, Grow(*genome, GrowthOptions::FromDescription(DefaultDescription())));
+  std::printf("organism %lld\n\nbirth\n", static_cast<long long>(*id));
+  PrintTable(*birth, false);
+  std::printf(
+      "\ngenome %s: %u node(s), %u block(s) grown, %u joint DOF(s), %u neuron(s), %u sensor(s)\n",
+      summary.hash.c_str(), summary.nodes, summary.blocks, summary.dofs, summary.neurons(),
+      summary.sensors());
+  std::printf("\nmutations (%zu)\n", mutations->rows.size());
+  PrintTable(*mutations, false);
+  std::printf("\nevaluations (%zu)\n", evaluations->rows.size());
+  PrintTable(*evaluations, false);
+  return 0;
+}
+
+int RunLineage(const StoreOptions& o) {
+  Result<int64_t> id = PositiveId("organism", o.id);
+  if (!id.ok()) return Fail(id.status());
+  auto s = OpenForReading(o);
+  if (!s.ok()) return Fail(s.status());
+  Result<store::Table> t = store::LineageOf(**s, *id);
+  if (!t.ok()) return Fail(t.status());
+  PrintTable(*t, o.json);
+  return 0;
+}
+
+int RunHistory(const StoreOptions& o) {
+  Result<int64_t> run = PositiveId("--run", o.run);
+  if (!run.ok()) return Fail(run.status());
+  auto s = OpenForReading(o);
+  if (!s.ok()) return Fail(s.status());
+  Result<store::Table> t = store::HistoryOf(**s, *run);
+  if (!t.ok()) return Fail(t.status());
+  PrintTable(*t, o.json);
+  return 0;
+}
+
+int RunSql(const StoreOptions& o) {
+  if (!(o.time_limit > 0) || o.time_limit > 3600) {
+    return Fail(Status::InvalidInput("--time-limit: must be in (0, 3600] seconds"));
+  }
+  Result<store::Table> t = store::ReadOnlySql(o.db, o.sql, o.time_limit);
+  if (!t.ok()) return Fail(t.status());
+  PrintTable(*t, o.json);
+  return 0;
+}
+
+void AddDb(CLI::App* cmd, StoreOptions& o) {
+  cmd->add_option("--db", o.db, "Lineage store file")->capture_default_str();
+}
+
+}  // namespace
+
+void AddStoreCommands(CLI::App& app, int* exit_code) {
+  auto o = std::make_shared<StoreOptions>();
+  CLI::App* evolve = app.add_subcommand("evolve", "Run a stage of evolution into a lineage store");
+  AddDb(evolve, *o);
+  evolve->add_option("--config", o->config_file, "Stage config (TOML; default: the built-in demo)");
+  evolve->add_option("--seed", o->seed, "Override experiment.seed");
+  evolve->add_option("--repeats", o->repeats, "Override experiment.repeats");
+  evolve->add_option("--generations", o->generations, "Override experiment.generations");
+  evolve->add_option("--population", o->population, "Override population.size");
+  evolve->add_option("--threads", o->threads, "Evaluation threads (0: every core)")
+      ->capture_default_str();
+  evolve->callback([o, exit_code] { *exit_code = RunEvolve(*o); });
+
+  CLI::App* resume = app.add_subcommand("resume", "Continue every unfinished run of a store");
+  AddDb(resume, *o);
+  resume->add_option("--threads", o->threads, "Evaluation threads (0: every core)")
+      ->capture_default_str();
+  resume->callback([o, exit_code] { *exit_code = RunResume(*o); });
+
+  CLI::App* show = app.add_subcommand("show", "An organism: birth, genome, mutations, evaluations");
+  show->add_option("ID", o->id, "Organism id")->required();
+  AddDb(show, *o);
+  show->add_flag("--json", o->json, "JSON output");
+  show->callback([o, exit_code] { *exit_code = RunShow(*o); });
+
+  CLI::App* lineage = app.add_subcommand("lineage", "An organism's line of descent, oldest first");
+  lineage->add_option("ID", o->id, "Organism id")->required();
+  AddDb(lineage, *o);
+  lineage->add_flag("--json", o->json, "JSON output");
+  lineage->callback([o, exit_code] { *exit_code = RunLineage(*o); });
+
+  CLI::App* history = app.add_subcommand("history", "A run's fitness history per generation");
+  history->add_option("--run", o->run, "Run id")->required();
+  AddDb(history, *o);
+  history->add_flag("--json", o->json, "JSON output");
+  history->callback([o, exit_code] { *exit_code = RunHistory(*o); });
+
+  CLI::App* sql = app.add_subcommand("sql", "One read-only SQL query on a store");
+  sql->add_option("QUERY", o->sql, "A single SELECT (or WITH ...) statement")->required();
+  AddDb(sql, *o);
+  sql->add_flag("--json", o->json, "JSON output");
+  sql->add_option("--time-limit", o->time_limit, "Seconds before the query is interrupted")
+      ->capture_default_str();
+  sql->callback([o, exit_code] { *exit_code = RunSql(*o); });
+}
+
+}  // namespace forage::cli

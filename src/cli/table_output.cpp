@@ -1,0 +1,80 @@
+#include "cli/table_output.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "engine/util/number_format.h"
+
+namespace forage::cli {
+namespace {
+
+std::string Text(const store::Value& v) {
+  if (std::holds_alternative<std::monostate>(v)) return "";
+  if (const auto* i = std::get_if<int64_t>(&v)) return std::to_string(*i);
+  if (const auto* d = std::get_if<double>(&v)) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", *d);
+    return buffer;
+  }
+  return std::get<std::string>(v);
+}
+
+std::string JsonString(const std::string& s) {
+  std::string out = "\"";
+  for (unsigned char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c < 0x20) {
+      char buffer[8];
+      std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
+      out += buffer;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out + "\"";
+}
+
+std::string Json(const store::Value& v) {
+  if (std::holds_alternative<std::monostate>(v)) return "null";
+  if (const auto* i = std::get_if<int64_t>(&v)) return std::to_string(*i);
+  if (const auto* d = std::get_if<double>(&v)) return std::isfinite(*d) ? FormatDouble(*d) : "null";
+  return JsonString(std::get<std::string>(v));
+}
+
+}  // namespace
+
+void PrintTable(const store::Table& table, bool json) {
+  if (json) {
+    std::printf("[");
+    for (size_t r = 0; r < table.rows.size(); ++r) {
+      std::printf("%s{", r ? ", " : "");
+      for (size_t c = 0; c < table.columns.size(); ++c) {
+        std::printf("%s%s: %s", c ? ", " : "", JsonString(table.columns[c]).c_str(),
+                    Json(table.rows[r][c]).c_str());
+      }
+      std::printf("}");
+    }
+    std::printf("]\n");
+    return;
+  }
+  std::vector<size_t> width;
+  for (const std::string& c : table.columns) width.push_back(c.size());
+  for (const auto& row : table.rows) {
+    for (size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], Text(row[c]).size());
+  }
+  for (size_t c = 0; c < table.columns.size(); ++c) {
+    std::printf("%s%-*s", c ? "  " : "", static_cast<int>(width[c]), table.columns[c].c_str());
+  }
+  std::printf("\n");
+  for (const auto& row : table.rows) {
+    for (size_t c = 0; c < row.size(); ++c) {
+      std::printf("%s%-*s", c ? "  " : "", static_cast<int>(width[c]), Text(row[c]).c_str());
+    }
+    std::printf("\n");
+  }
+}
+
+}  // namespace forage::cli

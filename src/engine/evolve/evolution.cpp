@@ -1,0 +1,151 @@
+#include "engine/evolve/evolution.h"
+
+#include <map>
+
+#include "engine/genome/variation.h"
+#include "engine/rng/distributions.h"
+#include "engine/sim/worker_pool.h"
+
+namespace forage {
+
+std::string_view Name(Operator op) {
+  switch (op) {
+    case Operator::kRandom:
+      return "random";
+    case Operator::kClone:
+      return "clone";
+    case Operator::kCrossover:
+      return "crossover";
+    case Operator::kGraft:
+      return "graft";
+    case Operator::kSeeded:
+      return "seeded";
+  }
+  return "?";
+}
+
+uint64_t FoodSeed(const RunIdentity& id, uint32_t generation) {
+  RandomStream stream(id.seed, Purpose::kFoodPlacement, id.run, generation);
+  return stream.NextU64() >> 1;  // 63 bits: stores as a non-negative SQLite integer
+}
+
+std::vector<Birth> InitialPopulation(const ExperimentConfig& config, const Description& d,
+                                     const RunIdentity& id, uint64_t first_id,
+                                     const Genome* seed_genome, uint64_t seed_organism) {
+  std::vector<Birth> births;
+  std::shared_ptr<const Genome> seed =
+      seed_genome != nullptr ? std::make_shared<const Genome>(*seed_genome) : nullptr;
+  for (uint32_t slot = 0; slot < config.population; ++slot) {
+    Birth b;
+    b.organism = first_id + slot;
+    b.slot = slot;
+    b.key = StreamKey{id.seed, Purpose::kRandomGenome, id.run, 0, slot};
+    if (seed) {
+      b.op = Operator::kSeeded;  // exact clones: the seed's genome, shared, no mutation
+      b.parent1 = seed_organism;
+      b.genome = seed;
+    } else {
+      RandomStream stream(b.key);
+      b.genome = std::make_shared<const Genome>(RandomGenome(d, stream));
+    }
+    births.push_back(std::move(b));
+  }
+  return births;
+}
+
+namespace {
+
+Birth Breed(const ExperimentConfig& config, const Description& d, const RunIdentity& id,
+            uint32_t generation, uint32_t slot, const std::vector<Member>& survivors) {
+  Birth b;
+  b.slot = slot;
+  b.key = StreamKey{id.seed, Purpose::kReproduction, id.run, generation, slot};
+  RandomStream choice(b.key);
+  const auto last = static_cast<int64_t>(survivors.size()) - 1;
+  Genome child;
+  if (Bernoulli(choice, config.clone_probability)) {
+    const Member& parent = survivors[static_cast<size_t>(UniformInt(choice, 0, last))];
+    b.op = Operator::kClone;
+    b.parent1 = parent.organism;
+    child = *parent.genome;
+  } else {
+    const auto first = static_cast<size_t>(UniformInt(choice, 0, last));
+    size_t second = first;
+    if (survivors.size() > 1) {  // two different survivor slots
+      second = static_cast<size_t>(UniformInt(choice, 0, last - 1));
+      if (second >= first) ++second;
+    }
+    const bool graft = Bernoulli(choice, config.graft_probability);
+    b.op = graft ? Operator::kGraft : Operator::kCrossover;
+    b.parent1 = survivors[first].organism;
+    b.parent2 = survivors[second].organism;
+    RandomStream splice(id.seed, graft ? Purpose::kGraft : Purpose::kCrossover, id.run, generation,
+                        slot);
+    RecombinationResult r =
+        graft ? Graft(*survivors[first].genome, *survivors[second].genome, d, splice)
+              : Crossover(*survivors[first].genome, *survivors[second].genome, d, splice);
+    child = std::move(r.child);
+    b.splice_events = std::move(r.events);
+  }
+  RandomStream mutation(id.seed, Purpose::kMutation, id.run, generation, slot);
+  b.mutation_events = Mutate(child, d, mutation).events;
+  b.genome = std::make_shared<const Genome>(std::move(child));
+  return b;
+}
+
+}  // namespace
+
+Result<GenerationOutcome> RunGeneration(const ExperimentConfig& config, const Description& d,
+                                        const RunIdentity& id, uint32_t generation,
+                                        const std::vector<Member>& population, uint64_t next_id,
+                                        unsigned threads) {
+  GenerationOutcome out;
+  out.generation = generation;
+  out.food_seed = FoodSeed(id, generation);
+
+  // Each distinct organism is evaluated once; a survivor picked twice fills two slots.
+  std::map<uint64_t, size_t> index_of;
+  std::vector<EvaluationJob> jobs;
+  EvaluationSpec spec = config.evaluation;
+  spec.food_seed = out.food_seed;
+  for (const Member& m : population) {
+    if (index_of.emplace(m.organism, out.evaluated.size()).second) {
+      out.evaluated.push_back(m.organism);
+      jobs.push_back({m.genome.get(), spec});
+    }
+  }
+  const GrowthOptions growth = GrowthOptions::FromDescription(d);
+  Result<std::vector<EvaluationResult>> results =
+      EvaluateAll(jobs, config.physics, growth, threads);
+  if (!results.ok()) return results.status();
+  out.evaluations = std::move(results).value();
+  if (generation + 1 >= config.generations) return out;
+
+  std::vector<Candidate> candidates;
+  for (size_t i = 0; i < out.evaluated.size(); ++i) {
+    candidates.push_back(
+        {out.evaluated[i], out.evaluations[i].valid ? out.evaluations[i].fitness : 0.0});
+  }
+  RandomStream selection(id.seed, Purpose::kSelection, id.run, generation);
+  out.survivors = SelectSurvivors(candidates, config.selection, config.tournament_size, selection);
+
+  std::vector<Member> survivors;
+  for (const Pick& p : out.survivors) {
+    for (const Member& m : population) {
+      if (m.organism == p.organism) {
+        survivors.push_back(m);
+        break;
+      }
+    }
+  }
+  out.next_population = survivors;
+  for (auto slot = static_cast<uint32_t>(survivors.size()); slot < config.population; ++slot) {
+    Birth b = Breed(config, d, id, generation + 1, slot, survivors);
+    b.organism = next_id++;
+    out.next_population.push_back({b.organism, b.genome});
+    out.births.push_back(std::move(b));
+  }
+  return out;
+}
+
+}  // namespace forage

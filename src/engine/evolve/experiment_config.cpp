@@ -1,0 +1,433 @@
+#include "engine/evolve/experiment_config.h"
+
+#define TOML_EXCEPTIONS 0
+#define TOML_ENABLE_FORMATTERS 0
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+
+#include "engine/util/number_format.h"
+
+namespace forage {
+
+std::string_view Name(SelectionMethod method) {
+  switch (method) {
+    case SelectionMethod::kElite:
+      return "elite";
+    case SelectionMethod::kRoulette:
+      return "roulette";
+    case SelectionMethod::kTournament:
+      return "tournament";
+  }
+  return "?";
+}
+
+uint32_t ExperimentConfig::survivors() const {
+  uint32_t total = 0;
+  for (const SelectionStep& s : selection) total += s.slots;
+  return total;
+}
+
+namespace {
+
+// One key of the schema: how to read it into a config.
+struct Key {
+  std::string name;  // "section.key"
+  std::function<Status(const toml::node&, ExperimentConfig&, const std::string& where)> read;
+};
+
+std::string Where(std::string_view source, const toml::node& node, const std::string& key) {
+  const auto line = node.source().begin.line;
+  return std::string(source) + (line > 0 ? ":" + std::to_string(line) : "") + ": key '" + key + "'";
+}
+
+Status TypeError(const std::string& where, const char* expected, const toml::node& node) {
+  std::string found = "something else";
+  switch (node.type()) {
+    case toml::node_type::string:
+      found = "a string";
+      break;
+    case toml::node_type::integer:
+      found = "an integer";
+      break;
+    case toml::node_type::floating_point:
+      found = "a float";
+      break;
+    case toml::node_type::boolean:
+      found = "a boolean";
+      break;
+    case toml::node_type::array:
+      found = "an array";
+      break;
+    case toml::node_type::table:
+      found = "a table";
+      break;
+    default:
+      break;
+  }
+  return Status::InvalidInput(where + ": expected " + expected + ", found " + found);
+}
+
+template <typename T>
+Key Integer(std::string name, int64_t lo, int64_t hi, T ExperimentConfig::*field) {
+  return {name, [=](const toml::node& n, ExperimentConfig& c, const std::string& where) -> Status {
+            const auto v = n.value_exact<int64_t>();
+            if (!v) return TypeError(where, "an integer", n);
+            if (*v < lo || *v > hi) {
+              return Status::InvalidInput(where + ": " + std::to_string(*v) + " is outside [" +
+                                          std::to_string(lo) + ", " + std::to_string(hi) + "]");
+            }
+            c.*field = static_cast<T>(*v);
+            return Status::Ok();
+          }};
+}
+
+// A real key read through an accessor, so nested structs (evaluation, physics) work too.
+Key Real(std::string name, double lo, double hi, std::function<double&(ExperimentConfig&)> at,
+         bool positive = false) {
+  return {name, [=](const toml::node& n, ExperimentConfig& c, const std::string& where) -> Status {
+            std::optional<double> v;
+            if (auto f = n.value_exact<double>()) v = *f;
+            if (auto i = n.value_exact<int64_t>()) v = static_cast<double>(*i);
+            if (!v) return TypeError(where, "a number", n);
+            if (!std::isfinite(*v) || *v < lo || *v > hi || (positive && !(*v > 0))) {
+              return Status::InvalidInput(where + ": " + FormatDouble(*v) + " is outside " +
+                                          (positive ? "(" : "[") + FormatDouble(lo) + ", " +
+                                          FormatDouble(hi) + "]");
+            }
+            at(c) = *v;
+            return Status::Ok();
+          }};
+}
+
+Key UnsignedAt(std::string name, int64_t lo, int64_t hi,
+               std::function<uint32_t&(ExperimentConfig&)> at) {
+  return {name, [=](const toml::node& n, ExperimentConfig& c, const std::string& where) -> Status {
+            const auto v = n.value_exact<int64_t>();
+            if (!v) return TypeError(where, "an integer", n);
+            if (*v < lo || *v > hi) {
+              return Status::InvalidInput(where + ": " + std::to_string(*v) + " is outside [" +
+                                          std::to_string(lo) + ", " + std::to_string(hi) + "]");
+            }
+            at(c) = static_cast<uint32_t>(*v);
+            return Status::Ok();
+          }};
+}
+
+Key SelectionSlots(std::string name, SelectionMethod method) {
+  return {name, [=](const toml::node& n, ExperimentConfig& c, const std::string& where) -> Status {
+            const auto v = n.value_exact<int64_t>();
+            if (!v) return TypeError(where, "an integer", n);
+            if (*v < 0 || *v > 1000000) {
+              return Status::InvalidInput(where + ": " + std::to_string(*v) +
+                                          " is outside [0, 1000000]");
+            }
+            for (SelectionStep& s : c.selection) {
+              if (s.method == method) s.slots = static_cast<uint32_t>(*v);
+            }
+            return Status::Ok();
+          }};
+}
+
+std::vector<Key> Schema() {
+  using C = ExperimentConfig;
+  std::vector<Key> keys;
+  keys.push_back(
+      {"experiment.name", [](const toml::node& n, C& c, const std::string& where) -> Status {
+         const auto v = n.value_exact<std::string>();
+         if (!v) return TypeError(where, "a string", n);
+         if (v->empty() || v->size() > 200)
+           return Status::InvalidInput(where + ": must be 1 to 200 characters");
+         c.name = *v;
+         return Status::Ok();
+       }});
+  keys.push_back(Integer("experiment.seed", 0, INT64_MAX, &C::seed));
+  keys.push_back(Integer("experiment.repeats", 1, 100000, &C::repeats));
+  keys.push_back(Integer("experiment.generations", 1, 1000000, &C::generations));
+  keys.push_back(
+      {"experiment.description", [](const toml::node& n, C& c, const std::string& where) -> Status {
+         const auto v = n.value_exact<std::string>();
+         if (!v) return TypeError(where, "a string (\"built-in\" or a file path)", n);
+         c.description = *v;
+         return Status::Ok();
+       }});
+  keys.push_back(Integer("population.size", 1, 1000000, &C::population));
+  keys.push_back(Integer("population.seed_organism", 0, INT64_MAX, &C::seed_organism));
+  keys.push_back(
+      {"selection.order", [](const toml::node& n, C& c, const std::string& where) -> Status {
+         const toml::array* a = n.as_array();
+         if (a == nullptr) return TypeError(where, "an array of method names", n);
+         std::vector<SelectionStep> order;
+         std::set<std::string> seen;
+         for (const toml::node& item : *a) {
+           const auto name = item.value_exact<std::string>();
+           if (!name) return TypeError(where, "method names (strings)", item);
+           SelectionMethod m;
+           if (*name == "elite")
+             m = SelectionMethod::kElite;
+           else if (*name == "roulette")
+             m = SelectionMethod::kRoulette;
+           else if (*name == "tournament")
+             m = SelectionMethod::kTournament;
+           else
+             return Status::InvalidInput(where + ": unknown method '" + *name +
+                                         "' (expected elite, roulette or tournament)");
+           if (!seen.insert(*name).second)
+             return Status::InvalidInput(where + ": '" + *name + "' appears twice");
+           uint32_t slots = 0;
+           for (const SelectionStep& s : c.selection) {
+             if (s.method == m) slots = s.slots;
+           }
+           order.push_back({m, slots});
+         }
+         if (order.size() != 3)
+           return Status::InvalidInput(where +
+                                       ": must name elite, roulette and tournament, each once");
+         c.selection = order;
+         return Status::Ok();
+       }});
+  keys.push_back(SelectionSlots("selection.elite", SelectionMethod::kElite));
+  keys.push_back(SelectionSlots("selection.roulette", SelectionMethod::kRoulette));
+  keys.push_back(SelectionSlots("selection.tournament", SelectionMethod::kTournament));
+  keys.push_back(Integer("selection.tournament_size", 1, 1000000, &C::tournament_size));
+  keys.push_back(Real("reproduction.clone_probability", 0, 1,
+                      [](C& c) -> double& { return c.clone_probability; }));
+  keys.push_back(Real("reproduction.graft_probability", 0, 1,
+                      [](C& c) -> double& { return c.graft_probability; }));
+  keys.push_back(
+      {"evaluation.fitness", [](const toml::node& n, C& c, const std::string& where) -> Status {
+         const auto v = n.value_exact<std::string>();
+         if (!v) return TypeError(where, "a string", n);
+         if (*v == "a")
+           c.evaluation.fitness = FitnessKind::kA;
+         else if (*v == "b")
+           c.evaluation.fitness = FitnessKind::kB;
+         else if (*v == "c")
+           c.evaluation.fitness = FitnessKind::kC;
+         else
+           return Status::InvalidInput(where + ": unknown fitness '" + *v +
+                                       "' (expected a, b or c)");
+         return Status::Ok();
+       }});
+  keys.push_back(UnsignedAt("evaluation.directions", 1, 64,
+                            [](C& c) -> uint32_t& { return c.evaluation.directions; }));
+  keys.push_back(UnsignedAt("evaluation.foods", 1, 100,
+                            [](C& c) -> uint32_t& { return c.evaluation.foods_per_simulation; }));
+  keys.push_back(
+      {"evaluation.placement", [](const toml::node& n, C& c, const std::string& where) -> Status {
+         const auto v = n.value_exact<std::string>();
+         if (!v) return TypeError(where, "a string", n);
+         if (*v == "directional")
+           c.evaluation.placement = Placement::kDirectional;
+         else if (*v == "random")
+           c.evaluation.placement = Placement::kRandom;
+         else
+           return Status::InvalidInput(where + ": unknown placement '" + *v +
+                                       "' (expected directional or random)");
+         return Status::Ok();
+       }});
+  keys.push_back(
+      Real("evaluation.noise", 0, 10, [](C& c) -> double& { return c.evaluation.noise; }));
+  keys.push_back(Real(
+      "evaluation.food_distance", 0, 1e4,
+      [](C& c) -> double& { return c.evaluation.food_distance; }, true));
+  keys.push_back(Real(
+      "evaluation.absorption_radius", 0, 1e4,
+      [](C& c) -> double& { return c.evaluation.absorption_radius; }, true));
+  keys.push_back(Real(
+      "evaluation.timer", 0, 3600, [](C& c) -> double& { return c.evaluation.timer; }, true));
+  keys.push_back(Real("evaluation.settle_time", 0, 600,
+                      [](C& c) -> double& { return c.evaluation.settle_time; }));
+  keys.push_back(Real(
+      "physics.dt", 0, 1, [](C& c) -> double& { return c.physics.dt; }, true));
+  keys.push_back(
+      Real("physics.gravity", -1000, 1000, [](C& c) -> double& { return c.physics.gravity; }));
+  keys.push_back(UnsignedAt("physics.solver_iterations", 1, 1000,
+                            [](C& c) -> uint32_t& { return c.physics.solver_iterations; }));
+  keys.push_back(Real("physics.erp", 0, 1, [](C& c) -> double& { return c.physics.erp; }));
+  keys.push_back(Real("physics.cfm", 0, 1, [](C& c) -> double& { return c.physics.cfm; }));
+  keys.push_back(
+      Real("physics.friction", 0, 1e9, [](C& c) -> double& { return c.physics.friction; }));
+  keys.push_back(
+      Real("physics.contact_erp", 0, 1, [](C& c) -> double& { return c.physics.contact_erp; }));
+  keys.push_back(
+      Real("physics.contact_cfm", 0, 1, [](C& c) -> double& { return c.physics.contact_cfm; }));
+  keys.push_back(UnsignedAt("physics.max_contacts", 1, 16,
+                            [](C& c) -> uint32_t& { return c.physics.max_contacts; }));
+  keys.push_back(Real(
+      "physics.density", 0, 1e6, [](C& c) -> double& { return c.physics.density; }, true));
+  keys.push_back(Real("physics.motor_strength", 0, 1e12,
+                      [](C& c) -> double& { return c.physics.motor_strength; }));
+  keys.push_back(Real("physics.max_joint_speed", 0, 1e6,
+                      [](C& c) -> double& { return c.physics.max_joint_speed; }));
+  keys.push_back(
+      Real("physics.spawn_gap", 0, 100, [](C& c) -> double& { return c.physics.spawn_gap; }));
+  keys.push_back(Real("physics.penetration_tolerance", 0, 100,
+                      [](C& c) -> double& { return c.physics.penetration_tolerance; }));
+  keys.push_back(UnsignedAt("physics.brain_updates_per_step", 1, 100,
+                            [](C& c) -> uint32_t& { return c.physics.brain_updates_per_step; }));
+  return keys;
+}
+
+}  // namespace
+
+Status ValidateConfig(const ExperimentConfig& c) {
+  if (c.survivors() == 0)
+    return Status::InvalidInput("selection keeps no survivor (elite + roulette + tournament is 0)");
+  if (c.survivors() > c.population) {
+    return Status::InvalidInput("survivors " + std::to_string(c.survivors()) +
+                                " (elite + roulette + tournament) exceed the population " +
+                                std::to_string(c.population));
+  }
+  if (c.seed > static_cast<uint64_t>(INT64_MAX)) {
+    return Status::InvalidInput("seed " + std::to_string(c.seed) +
+                                " is outside [0, 9223372036854775807]");
+  }
+  if (Status s = Validate(c.evaluation); !s.ok()) return s.WithContext("evaluation");
+  return Status::Ok();
+}
+
+Result<ExperimentConfig> ParseExperimentConfig(std::string_view text, std::string_view source) {
+  if (text.size() > (1u << 20)) {
+    return Status::LimitExceeded(std::string(source) + ": larger than the 1 MiB limit for configs");
+  }
+  toml::parse_result parsed = toml::parse(text, source);
+  if (!parsed) {
+    const toml::parse_error& e = parsed.error();
+    return Status::InvalidInput(std::string(source) + ":" + std::to_string(e.source().begin.line) +
+                                ":" + std::to_string(e.source().begin.column) + ": " +
+                                std::string(e.description()));
+  }
+  const toml::table& root = parsed.table();
+  const std::vector<Key> schema = Schema();
+  std::map<std::string, const Key*> by_name;
+  std::set<std::string> sections;
+  for (const Key& k : schema) {
+    by_name[k.name] = &k;
+    sections.insert(k.name.substr(0, k.name.find('.')));
+  }
+  ExperimentConfig config;
+  // Unknown sections and keys are errors: a typo must never fall back to a default.
+  for (const auto& [section_key, section_node] : root) {
+    const std::string section(section_key.str());
+    if (sections.count(section) == 0) {
+      return Status::InvalidInput(Where(source, section_node, section) +
+                                  ": unknown section (expected experiment, population, selection, "
+                                  "reproduction, evaluation or physics)");
+    }
+    const toml::table* table = section_node.as_table();
+    if (table == nullptr)
+      return TypeError(Where(source, section_node, section), "a [section] table", section_node);
+  }
+  // Keys in schema order, so that selection.order applies before or after the slot counts
+  // alike: read the order last.
+  for (const auto& [section_key, section_node] : root) {
+    for (const auto& [key, node] : *section_node.as_table()) {
+      const std::string name = std::string(section_key.str()) + "." + std::string(key.str());
+      if (by_name.count(name) == 0) {
+        std::string expected;
+        for (const Key& k : schema) {
+          if (k.name.rfind(std::string(section_key.str()) + ".", 0) == 0) {
+            expected += (expected.empty() ? "" : ", ") + k.name.substr(k.name.find('.') + 1);
+          }
+        }
+        return Status::InvalidInput(Where(source, node, name) +
+                                    ": unknown key (expected one of: " + expected + ")");
+      }
+    }
+  }
+  for (const Key& k : schema) {
+    if (k.name == "selection.order") continue;
+    const toml::node_view<const toml::node> node = root.at_path(k.name);
+    if (!node) continue;
+    if (Status s = k.read(*node.node(), config, Where(source, *node.node(), k.name)); !s.ok())
+      return s;
+  }
+  if (const auto order = root.at_path("selection.order")) {
+    if (Status s = by_name["selection.order"]->read(
+            *order.node(), config, Where(source, *order.node(), "selection.order"));
+        !s.ok()) {
+      return s;
+    }
+  }
+  if (Status s = ValidateConfig(config); !s.ok()) return s.WithContext(std::string(source));
+  return config;
+}
+
+std::string CanonicalConfigText(const ExperimentConfig& c) {
+  auto real = [](double v) {
+    std::string s = FormatDouble(v);
+    // TOML needs a fraction or an exponent to read a float back as a float.
+    if (s.find_first_of(".eE") == std::string::npos && s.find("inf") == std::string::npos)
+      s += ".0";
+    return s;
+  };
+  auto quoted = [](const std::string& s) {
+    std::string out = "\"";
+    for (char ch : s) {
+      if (ch == '"' || ch == '\\') out += '\\';
+      out += ch;
+    }
+    return out + "\"";
+  };
+  std::string t;
+  t += "[experiment]\n";
+  t += "name = " + quoted(c.name) + "\n";
+  t += "seed = " + std::to_string(c.seed) + "\n";
+  t += "repeats = " + std::to_string(c.repeats) + "\n";
+  t += "generations = " + std::to_string(c.generations) + "\n";
+  t += "description = " + quoted(c.description) + "\n\n";
+  t += "[population]\n";
+  t += "size = " + std::to_string(c.population) + "\n";
+  t += "seed_organism = " + std::to_string(c.seed_organism) + "\n\n";
+  t += "[selection]\norder = [";
+  for (size_t i = 0; i < c.selection.size(); ++i) {
+    t += std::string(i ? ", " : "") + "\"" + std::string(Name(c.selection[i].method)) + "\"";
+  }
+  t += "]\n";
+  for (SelectionMethod m :
+       {SelectionMethod::kElite, SelectionMethod::kRoulette, SelectionMethod::kTournament}) {
+    for (const SelectionStep& s : c.selection) {
+      if (s.method == m) t += std::string(Name(m)) + " = " + std::to_string(s.slots) + "\n";
+    }
+  }
+  t += "tournament_size = " + std::to_string(c.tournament_size) + "\n\n";
+  t += "[reproduction]\n";
+  t += "clone_probability = " + real(c.clone_probability) + "\n";
+  t += "graft_probability = " + real(c.graft_probability) + "\n\n";
+  const EvaluationSpec& e = c.evaluation;
+  t += "[evaluation]\n";
+  t += "fitness = \"" + std::string(Name(e.fitness)) + "\"\n";
+  t += "directions = " + std::to_string(e.directions) + "\n";
+  t += "foods = " + std::to_string(e.foods_per_simulation) + "\n";
+  t += std::string("placement = \"") +
+       (e.placement == Placement::kRandom ? "random" : "directional") + "\"\n";
+  t += "noise = " + real(e.noise) + "\n";
+  t += "food_distance = " + real(e.food_distance) + "\n";
+  t += "absorption_radius = " + real(e.absorption_radius) + "\n";
+  t += "timer = " + real(e.timer) + "\n";
+  t += "settle_time = " + real(e.settle_time) + "\n\n";
+  const PhysicsConfig& p = c.physics;
+  t += "[physics]\n";
+  t += "dt = " + real(p.dt) + "\n";
+  t += "gravity = " + real(p.gravity) + "\n";
+  t += "solver_iterations = " + std::to_string(p.solver_iterations) + "\n";
+  t += "erp = " + real(p.erp) + "\n";
+  t += "cfm = " + real(p.cfm) + "\n";
+  t += "friction = " + real(p.friction) + "\n";
+  t += "contact_erp = " + real(p.contact_erp) + "\n";
+  t += "contact_cfm = " + real(p.contact_cfm) + "\n";
+  t += "max_contacts = " + std::to_string(p.max_contacts) + "\n";
+  t += "density = " + real(p.density) + "\n";
+  t += "motor_strength = " + real(p.motor_strength) + "\n";
+  t += "max_joint_speed = " + real(p.max_joint_speed) + "\n";
+  t += "spawn_gap = " + real(p.spawn_gap) + "\n";
+  t += "penetration_tolerance = " + real(p.penetration_tolerance) + "\n";
+  t += "brain_updates_per_step = " + std::to_string(p.brain_updates_per_step) + "\n";
+  return t;
+}
+
+}  // namespace forage

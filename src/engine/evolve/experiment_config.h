@@ -1,0 +1,63 @@
+// A stage of evolution, as configured in TOML (docs/config.md): every parameter of SPEC.md
+// sections 1-7 has a key and a documented default. Parsing refuses unknown keys, wrong types
+// and meaningless values, naming the key and its line.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/sim/evaluation_spec.h"
+#include "engine/sim/physics_config.h"
+#include "engine/util/status.h"
+
+namespace forage {
+
+enum class SelectionMethod : uint8_t { kElite = 0, kRoulette, kTournament };
+std::string_view Name(SelectionMethod method);
+
+struct SelectionStep {
+  SelectionMethod method = SelectionMethod::kElite;
+  uint32_t slots = 0;
+};
+
+struct ExperimentConfig {
+  std::string name = "default";
+  uint64_t seed = 1;  // root of every stream of the experiment; at most 2^63 - 1
+  uint32_t repeats = 1;
+  uint32_t generations = 40;
+  std::string description = "built-in";  // the genome description: "built-in" or a file path
+
+  uint32_t population = 200;
+  uint64_t seed_organism = 0;  // 0: a random initial population; else clones of this organism
+
+  // Used in this order; each fills its number of survivor slots (SPEC.md section 6).
+  std::vector<SelectionStep> selection{{SelectionMethod::kElite, 8},
+                                       {SelectionMethod::kRoulette, 32},
+                                       {SelectionMethod::kTournament, 0}};
+  uint32_t tournament_size = 5;
+
+  double clone_probability = 0.3;  // else a recombination of two survivors
+  double graft_probability = 0.5;  // of recombinations, the share that are grafts
+
+  EvaluationSpec evaluation;  // its food_seed is drawn anew every generation
+  PhysicsConfig physics;
+
+  uint32_t survivors() const;
+};
+
+// Parses TOML text; `source` names it in messages ("stage.toml:12: key 'selection.elite' ...").
+Result<ExperimentConfig> ParseExperimentConfig(std::string_view text, std::string_view source);
+
+// Every key with its resolved value, in a fixed order: stored with every experiment and
+// hashed, and itself a valid config that parses back to the same values.
+std::string CanonicalConfigText(const ExperimentConfig& config);
+
+// Semantic checks shared by the parser and command-line overrides.
+Status ValidateConfig(const ExperimentConfig& config);
+
+// The built-in default (experiments/demo/default.toml, compiled in).
+std::string_view default_config_text();
+
+}  // namespace forage

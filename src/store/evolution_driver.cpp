@@ -1,0 +1,151 @@
+#include "store/evolution_driver.h"
+
+#include <chrono>
+#include <map>
+
+#include "engine/genome/description.h"
+
+namespace forage::store {
+namespace {
+
+Status CompleteExperiment(LineageStore& store, int64_t experiment_id,
+                          const ExperimentConfig& config, const Description& d, unsigned threads,
+                          const ProgressSink& progress, int* touched) {
+  Result<std::vector<RunInfo>> runs = store.Runs();
+  if (!runs.ok()) return runs.status();
+  std::map<uint32_t, RunInfo> existing;
+  for (const RunInfo& r : *runs) {
+    if (r.experiment_id == experiment_id) existing[r.repeat] = r;
+  }
+  for (uint32_t repeat = 0; repeat < config.repeats; ++repeat) {
+    const RunIdentity id{config.seed, repeat};
+    RunInfo run;
+    auto found = existing.find(repeat);
+    if (found != existing.end()) {
+      run = found->second;
+      if (run.ended) continue;
+    } else {
+      Result<uint64_t> first = store.NextOrganismId();
+      if (!first.ok()) return first.status();
+      std::optional<Genome> seed_genome;
+      std::optional<int64_t> seed_organism;
+      if (config.seed_organism != 0) {
+        Result<Genome> g = store.OrganismGenome(static_cast<int64_t>(config.seed_organism));
+        if (!g.ok()) return g.status().WithContext("population.seed_organism");
+        seed_genome = std::move(g).value();
+        seed_organism = static_cast<int64_t>(config.seed_organism);
+      }
+      const std::vector<Birth> births = InitialPopulation(
+          config, d, id, *first, seed_genome ? &*seed_genome : nullptr, config.seed_organism);
+      Result<int64_t> run_id =
+          store.CreateRun(experiment_id, repeat, config.seed, seed_organism, config.generations,
+                          births, FoodSeed(id, 0), config.evaluation);
+      if (!run_id.ok()) return run_id.status();
+      run.id = *run_id;
+      run.repeat = repeat;
+      run.generations = config.generations;
+      run.last_generation = 0;
+    }
+    ++*touched;
+    Result<std::vector<Member>> population = store.Population(run.id, run.last_generation);
+    if (!population.ok()) return population.status();
+    Result<uint64_t> next_id = store.NextOrganismId();
+    if (!next_id.ok()) return next_id.status();
+    std::vector<Member> members = std::move(population).value();
+    uint64_t next = *next_id;
+    const auto start = std::chrono::steady_clock::now();
+    size_t evaluated = 0;
+    for (auto g = static_cast<uint32_t>(run.last_generation); g < config.generations; ++g) {
+      Result<GenerationOutcome> outcome = RunGeneration(config, d, id, g, members, next, threads);
+      if (!outcome.ok()) return outcome.status();
+      const bool last = g + 1 >= config.generations;
+      if (Status s = store.AppendGeneration(run.id, *outcome, last, FoodSeed(id, g + 1),
+                                            config.evaluation);
+          !s.ok()) {
+        return s;
+      }
+      next += outcome->births.size();
+      members = std::move(outcome->next_population);
+      evaluated += outcome->evaluated.size();
+      if (progress) {
+        Progress p;
+        p.run_id = run.id;
+        p.repeat = repeat;
+        p.generation = g;
+        p.generations = config.generations;
+        double sum = 0;
+        p.best = 0;
+        for (const EvaluationResult& r : outcome->evaluations) {
+          p.best = std::max(p.best, r.fitness);
+          sum += r.fitness;
+        }
+        p.mean = outcome->evaluations.empty()
+                     ? 0
+                     : sum / static_cast<double>(outcome->evaluations.size());
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const uint32_t done = g + 1 - static_cast<uint32_t>(run.last_generation);
+        p.evaluations_per_second = seconds > 0 ? static_cast<double>(evaluated) / seconds : 0;
+        p.seconds_left = seconds / done * static_cast<double>(config.generations - g - 1);
+        progress(p);
+      }
+    }
+  }
+  return Status::Ok();
+}
+
+Result<Description> ParseStoredDescription(const std::string& text) {
+  return ParseDescription(text, "the experiment's stored description");
+}
+
+}  // namespace
+
+Result<int64_t> Evolve(LineageStore& store, const ExperimentConfig& config,
+                       const std::string& description_text, unsigned threads,
+                       const ProgressSink& progress) {
+  if (Status s = ValidateConfig(config); !s.ok()) return s;
+  Result<Description> d = ParseStoredDescription(description_text);
+  if (!d.ok()) return d.status();
+  if (config.seed_organism != 0) {  // refuse before anything is written
+    Result<Genome> g = store.OrganismGenome(static_cast<int64_t>(config.seed_organism));
+    if (!g.ok()) return g.status().WithContext("population.seed_organism");
+  }
+  Result<int64_t> experiment =
+      store.CreateExperiment(config.name, CanonicalConfigText(config), description_text);
+  if (!experiment.ok()) return experiment.status();
+  int touched = 0;
+  if (Status s = CompleteExperiment(store, *experiment, config, *d, threads, progress, &touched);
+      !s.ok())
+    return s;
+  return *experiment;
+}
+
+Result<int> Resume(LineageStore& store, unsigned threads, const ProgressSink& progress) {
+  Result<Statement> s = store.db().Prepare("SELECT id FROM experiments ORDER BY id");
+  if (!s.ok()) return s.status();
+  std::vector<int64_t> experiments;
+  for (;;) {
+    Result<bool> row = s->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) break;
+    experiments.push_back(s->Int(0));
+  }
+  int touched = 0;
+  for (int64_t experiment : experiments) {
+    Result<std::string> text = store.ExperimentConfigText(experiment);
+    if (!text.ok()) return text.status();
+    Result<ExperimentConfig> config =
+        ParseExperimentConfig(*text, "stored config of experiment " + std::to_string(experiment));
+    if (!config.ok()) return config.status();
+    Result<std::string> description = store.ExperimentDescriptionText(experiment);
+    if (!description.ok()) return description.status();
+    Result<Description> d = ParseStoredDescription(*description);
+    if (!d.ok()) return d.status();
+    if (Status st = CompleteExperiment(store, experiment, *config, *d, threads, progress, &touched);
+        !st.ok())
+      return st;
+  }
+  return touched;
+}
+
+}  // namespace forage::store

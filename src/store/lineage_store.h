@@ -1,0 +1,74 @@
+// The lineage store (DESIGN.md): one SQLite file, append-only, one transaction per
+// generation. Opening refuses files that are not forage stores and stores newer than this
+// build; writing takes a per-store writer lock so that a second writer is refused at once.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/evolve/evolution.h"
+#include "engine/genome/genome.h"
+#include "store/sqlite.h"
+
+namespace forage::store {
+
+struct RunInfo {
+  int64_t id = 0;
+  int64_t experiment_id = 0;
+  uint32_t repeat = 0;
+  uint64_t seed = 0;
+  std::optional<int64_t> seed_organism;
+  uint32_t generations = 0;  // planned
+  bool ended = false;
+  int64_t last_generation = -1;  // the last generation whose population is stored
+  bool last_evaluated = false;
+};
+
+class LineageStore {
+ public:
+  enum class Mode { kRead, kWrite };
+
+  // kWrite creates the file if it is missing and takes the writer lock.
+  static Result<std::unique_ptr<LineageStore>> Open(const std::string& path, Mode mode);
+  ~LineageStore();
+
+  Database& db() { return db_; }
+  const std::string& path() const { return path_; }
+
+  Result<int64_t> CreateExperiment(const std::string& name, const std::string& config_text,
+                                   const std::string& description_text);
+  // The run row, generation 0 (its food seed and offsets) and its population, in one
+  // transaction.
+  Result<int64_t> CreateRun(int64_t experiment_id, uint32_t repeat, uint64_t seed,
+                            std::optional<int64_t> seed_organism, uint32_t generations,
+                            const std::vector<Birth>& births, uint64_t food_seed,
+                            const EvaluationSpec& spec);
+  // One generation: its evaluations, then (unless it was the last) its survivors, the births
+  // and population of the next generation, or the run's end. One transaction.
+  Status AppendGeneration(int64_t run_id, const GenerationOutcome& outcome, bool last,
+                          uint64_t next_food_seed, const EvaluationSpec& spec);
+
+  Result<uint64_t> NextOrganismId();
+  Result<std::vector<RunInfo>> Runs();
+  Result<std::string> ExperimentConfigText(int64_t experiment_id);
+  Result<std::string> ExperimentDescriptionText(int64_t experiment_id);
+  Result<std::vector<Member>> Population(int64_t run_id, int64_t generation);
+  Result<Genome> OrganismGenome(int64_t organism_id);
+
+ private:
+  LineageStore(Database db, std::string path) : db_(std::move(db)), path_(std::move(path)) {}
+  Status InsertBirths(int64_t run_id, uint32_t generation, const std::vector<Birth>& births);
+  Status InsertGeneration(int64_t run_id, uint32_t generation, uint64_t food_seed,
+                          const EvaluationSpec& spec, const std::vector<Member>& population);
+
+  Database db_;
+  std::string path_;
+  int lock_fd_ = -1;
+};
+
+// "forage 0.1.0; engine 1; ODE ...; GCC ...": recorded with every experiment.
+std::string BuildFingerprint();
+
+}  // namespace forage::store

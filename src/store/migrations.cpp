@@ -1,0 +1,34 @@
+#include "store/migrations.h"
+
+namespace forage {
+std::string_view migration_0001_text();
+}
+
+namespace forage::store {
+
+const std::vector<Migration>& Migrations() {
+  static const std::vector<Migration> migrations = {
+      {1, "0001_initial", migration_0001_text()},
+  };
+  return migrations;
+}
+
+Status Migrate(Database& db) {
+  Result<int64_t> version = db.QueryInt("PRAGMA user_version");
+  if (!version.ok()) return version.status();
+  for (const Migration& m : Migrations()) {
+    if (m.version <= *version) continue;
+    Result<Transaction> txn = Transaction::Begin(db);
+    if (!txn.ok()) return txn.status();
+    if (Status s = db.Execute(m.sql); !s.ok())
+      return s.WithContext("migration " + std::string(m.name));
+    if (Status s = db.Execute("PRAGMA application_id = " + std::to_string(kApplicationId)); !s.ok())
+      return s;
+    if (Status s = db.Execute("PRAGMA user_version = " + std::to_string(m.version)); !s.ok())
+      return s;
+    if (Status s = txn->Commit(); !s.ok()) return s;
+  }
+  return Status::Ok();
+}
+
+}  // namespace forage::store

@@ -1,0 +1,160 @@
+#include "store/sqlite.h"
+
+namespace forage::store {
+
+Result<Database> Database::Open(const std::string& path, Access access) {
+  int flags = SQLITE_OPEN_NOMUTEX;
+  switch (access) {
+    case Access::kReadOnly:
+      flags |= SQLITE_OPEN_READONLY;
+      break;
+    case Access::kReadWrite:
+      flags |= SQLITE_OPEN_READWRITE;
+      break;
+    case Access::kReadWriteCreate:
+      flags |= SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+      break;
+  }
+  sqlite3* db = nullptr;
+  const int rc = sqlite3_open_v2(path.c_str(), &db, flags, nullptr);
+  if (rc != SQLITE_OK) {
+    std::string message = db != nullptr ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
+    sqlite3_close(db);
+    return Status::IoError(path + ": cannot open: " + message);
+  }
+  sqlite3_extended_result_codes(db, 1);
+  return Database(db, path);
+}
+
+Database& Database::operator=(Database&& other) noexcept {
+  if (this != &other) {
+    sqlite3_close(db_);
+    db_ = other.db_;
+    path_ = std::move(other.path_);
+    other.db_ = nullptr;
+  }
+  return *this;
+}
+
+Database::~Database() {
+  sqlite3_close(db_);
+}
+
+Status Database::Error(const std::string& what) const {
+  return Status::IoError(path_ + ": " + what + ": " + sqlite3_errmsg(db_));
+}
+
+Status Database::Execute(std::string_view sql) {
+  char* message = nullptr;
+  const std::string text(sql);
+  if (sqlite3_exec(db_, text.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
+    std::string m = message != nullptr ? message : sqlite3_errmsg(db_);
+    sqlite3_free(message);
+    return Status::IoError(path_ + ": " + m + " (in: " + text.substr(0, 80) + ")");
+  }
+  return Status::Ok();
+}
+
+Result<Statement> Database::Prepare(std::string_view sql) {
+  sqlite3_stmt* stmt = nullptr;
+  if (sqlite3_prepare_v2(db_, sql.data(), static_cast<int>(sql.size()), &stmt, nullptr) !=
+      SQLITE_OK) {
+    return Error("cannot prepare '" + std::string(sql.substr(0, 80)) + "'");
+  }
+  return Statement(stmt, db_);
+}
+
+Result<int64_t> Database::QueryInt(std::string_view sql) {
+  Result<Statement> s = Prepare(sql);
+  if (!s.ok()) return s.status();
+  Result<bool> row = s->Step();
+  if (!row.ok()) return row.status();
+  if (!*row) return Status::NotFound(path_ + ": no row from '" + std::string(sql) + "'");
+  return s->Int(0);
+}
+
+Statement::~Statement() {
+  sqlite3_finalize(stmt_);
+}
+
+Statement& Statement::Bind(int index, int64_t value) {
+  if (bind_error_ == SQLITE_OK) bind_error_ = sqlite3_bind_int64(stmt_, index, value);
+  return *this;
+}
+Statement& Statement::Bind(int index, double value) {
+  if (bind_error_ == SQLITE_OK) bind_error_ = sqlite3_bind_double(stmt_, index, value);
+  return *this;
+}
+Statement& Statement::Bind(int index, std::string_view text) {
+  if (bind_error_ == SQLITE_OK) {
+    bind_error_ = sqlite3_bind_text(stmt_, index, text.data(), static_cast<int>(text.size()),
+                                    SQLITE_TRANSIENT);
+  }
+  return *this;
+}
+Statement& Statement::BindBlob(int index, const void* data, size_t size) {
+  if (bind_error_ == SQLITE_OK) {
+    bind_error_ = sqlite3_bind_blob(stmt_, index, data, static_cast<int>(size), SQLITE_TRANSIENT);
+  }
+  return *this;
+}
+Statement& Statement::BindNull(int index) {
+  if (bind_error_ == SQLITE_OK) bind_error_ = sqlite3_bind_null(stmt_, index);
+  return *this;
+}
+Statement& Statement::BindOptional(int index, std::optional<int64_t> value) {
+  return value ? Bind(index, *value) : BindNull(index);
+}
+
+Result<bool> Statement::Step() {
+  if (bind_error_ != SQLITE_OK) {
+    return Status::Internal(std::string("cannot bind a parameter: ") + sqlite3_errstr(bind_error_));
+  }
+  const int rc = sqlite3_step(stmt_);
+  if (rc == SQLITE_ROW) return true;
+  if (rc == SQLITE_DONE) return false;
+  return Status::IoError(std::string(sqlite3_errmsg(db_)) +
+                         " (in: " + std::string(sqlite3_sql(stmt_)).substr(0, 80) + ")");
+}
+
+Status Statement::Run() {
+  Result<bool> r = Step();
+  while (r.ok() && *r) r = Step();
+  Reset();
+  return r.ok() ? Status::Ok() : r.status();
+}
+
+void Statement::Reset() {
+  sqlite3_reset(stmt_);
+  sqlite3_clear_bindings(stmt_);
+  bind_error_ = SQLITE_OK;
+}
+
+std::string Statement::Text(int column) const {
+  const auto* p = reinterpret_cast<const char*>(sqlite3_column_text(stmt_, column));
+  return p != nullptr ? std::string(p, static_cast<size_t>(sqlite3_column_bytes(stmt_, column)))
+                      : std::string();
+}
+
+std::string Statement::Blob(int column) const {
+  const auto* p = static_cast<const char*>(sqlite3_column_blob(stmt_, column));
+  return p != nullptr ? std::string(p, static_cast<size_t>(sqlite3_column_bytes(stmt_, column)))
+                      : std::string();
+}
+
+Result<Transaction> Transaction::Begin(Database& db) {
+  if (Status s = db.Execute("BEGIN IMMEDIATE"); !s.ok()) return s;
+  return Transaction(&db);
+}
+
+Transaction::~Transaction() {
+  if (open_) (void)db_->Execute("ROLLBACK");
+}
+
+Status Transaction::Commit() {
+  Status s = db_->Execute("COMMIT");
+  if (s.ok()) open_ = false;
+  return s;
+}
+
+}  // namespace forage::store

@@ -1,0 +1,196 @@
+#include "store/store_queries.h"
+
+#include <chrono>
+#include <cstring>
+
+namespace forage::store {
+
+namespace {
+
+// Every row of a prepared statement, values typed as SQLite stored them.
+Result<Table> ReadRows(Statement& s) {
+  Table t;
+  for (int c = 0; c < s.ColumnCount(); ++c) t.columns.push_back(s.ColumnName(c));
+  for (;;) {
+    Result<bool> row = s.Step();
+    if (!row.ok()) return row.status();
+    if (!*row) break;
+    std::vector<Value> values;
+    for (int c = 0; c < s.ColumnCount(); ++c) {
+      switch (s.ColumnType(c)) {
+        case SQLITE_INTEGER:
+          values.emplace_back(s.Int(c));
+          break;
+        case SQLITE_FLOAT:
+          values.emplace_back(s.Real(c));
+          break;
+        case SQLITE_NULL:
+          values.emplace_back(std::monostate{});
+          break;
+        case SQLITE_BLOB:
+          values.emplace_back("<" + std::to_string(s.Blob(c).size()) + " bytes>");
+          break;
+        default:
+          values.emplace_back(s.Text(c));
+          break;
+      }
+    }
+    t.rows.push_back(std::move(values));
+  }
+  return t;
+}
+
+}  // namespace
+
+Result<Table> Collect(Database& db, const std::string& sql, const std::vector<int64_t>& params) {
+  Result<Statement> s = db.Prepare(sql);
+  if (!s.ok()) return s.status();
+  for (size_t i = 0; i < params.size(); ++i) s->Bind(static_cast<int>(i + 1), params[i]);
+  return ReadRows(*s);
+}
+Result<Table> LineageOf(LineageStore& store, int64_t organism) {
+  Result<Table> birth = BirthOf(store, organism);
+  if (!birth.ok()) return birth.status();
+  return Collect(
+      store.db(),
+      "WITH RECURSIVE descent (id, depth) AS ("
+      "  SELECT ?, 0"
+      "  UNION ALL"
+      "  SELECT o.parent1, d.depth + 1 FROM descent d JOIN organisms o ON o.id = d.id"
+      "  WHERE o.parent1 IS NOT NULL)"
+      " SELECT o.id, o.run_id AS run, o.birth_generation AS generation, o.operator,"
+      "  (SELECT COUNT(*) FROM mutations m WHERE m.organism_id = o.id AND m.phase = 'mutation') AS "
+      "mutations,"
+      "  (SELECT MAX(e.fitness) FROM evaluations e WHERE e.organism_id = o.id) AS best_fitness,"
+      "  (SELECT MAX(e.foods_absorbed) FROM evaluations e WHERE e.organism_id = o.id) AS "
+      "foods_absorbed"
+      " FROM descent d JOIN organisms o ON o.id = d.id ORDER BY d.depth DESC",
+      {organism});
+}
+
+Result<Table> HistoryOf(LineageStore& store, int64_t run) {
+  Result<Table> exists = Collect(store.db(), "SELECT id FROM runs WHERE id = ?", {run});
+  if (!exists.ok()) return exists.status();
+  if (exists->rows.empty())
+    return Status::NotFound("no run " + std::to_string(run) + " in " + store.path());
+  return Collect(
+      store.db(),
+      "SELECT generation, best, mean, median, max_foods_absorbed, organisms FROM fitness_history "
+      "WHERE run_id = ? ORDER BY generation",
+      {run});
+}
+
+Result<Table> BirthOf(LineageStore& store, int64_t organism) {
+  Result<Table> t = Collect(
+      store.db(),
+      "SELECT id, run_id AS run, birth_generation AS generation, birth_slot AS slot, operator, "
+      "parent1, parent2, genome_hash, rng_seed, rng_purpose, rng_run, rng_generation, rng_slot "
+      "FROM organisms WHERE id = ?",
+      {organism});
+  if (!t.ok()) return t.status();
+  if (t->rows.empty())
+    return Status::NotFound("no organism " + std::to_string(organism) + " in " + store.path());
+  return t;
+}
+
+Result<Table> MutationsOf(LineageStore& store, int64_t organism) {
+  return Collect(store.db(),
+                 "SELECT ordinal, phase, kind, site, old_value, new_value FROM mutations WHERE "
+                 "organism_id = ? "
+                 "ORDER BY ordinal",
+                 {organism});
+}
+
+Result<Table> EvaluationsOf(LineageStore& store, int64_t organism) {
+  return Collect(store.db(),
+                 "SELECT generation, valid, invalid_reason, fitness, foods_absorbed, "
+                 "trajectory_hash, food_seed "
+                 "FROM evaluations WHERE organism_id = ? ORDER BY generation",
+                 {organism});
+}
+
+namespace {
+
+struct Guard {
+  std::chrono::steady_clock::time_point deadline;
+  bool timed_out = false;
+};
+
+int Authorize(void*, int action, const char* a, const char*, const char*, const char*) {
+  switch (action) {
+    case SQLITE_SELECT:
+    case SQLITE_READ:
+    case SQLITE_RECURSIVE:
+      return SQLITE_OK;
+    case SQLITE_FUNCTION:
+      return a != nullptr && std::strcmp(a, "load_extension") == 0 ? SQLITE_DENY : SQLITE_OK;
+    case SQLITE_PRAGMA: {
+      // Reading pragmas that describe the schema are fine; anything that sets a value is not.
+      static const char* const kAllowed[] = {"table_info",    "table_xinfo",      "index_list",
+                                             "index_info",    "foreign_key_list", "user_version",
+                                             "application_id"};
+      for (const char* allowed : kAllowed) {
+        if (a != nullptr && std::strcmp(a, allowed) == 0) return SQLITE_OK;
+      }
+      return SQLITE_DENY;
+    }
+    default:
+      return SQLITE_DENY;  // writes, ATTACH, DETACH, schema changes, transactions
+  }
+}
+
+int Progress(void* data) {
+  auto* guard = static_cast<Guard*>(data);
+  if (std::chrono::steady_clock::now() > guard->deadline) {
+    guard->timed_out = true;
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+Result<Table> ReadOnlySql(const std::string& path, const std::string& sql, double seconds) {
+  Result<std::unique_ptr<LineageStore>> store = LineageStore::Open(path, LineageStore::Mode::kRead);
+  if (!store.ok()) return store.status();
+  Database& db = (*store)->db();
+  // One statement only: whatever follows the first must be blank.
+  sqlite3_stmt* probe = nullptr;
+  const char* tail = nullptr;
+  if (sqlite3_prepare_v2(db.handle(), sql.c_str(), static_cast<int>(sql.size()), &probe, &tail) !=
+      SQLITE_OK) {
+    std::string message = sqlite3_errmsg(db.handle());
+    sqlite3_finalize(probe);
+    return Status::InvalidInput("sql: " + message);
+  }
+  sqlite3_finalize(probe);
+  for (const char* p = tail; p != nullptr && *p != '\0'; ++p) {
+    if (*p != ' ' && *p != '\n' && *p != '\t' && *p != '\r' && *p != ';') {
+      return Status::InvalidInput("sql: one statement only; found more after the first: '" +
+                                  std::string(p).substr(0, 40) + "'");
+    }
+  }
+  sqlite3_set_authorizer(db.handle(), Authorize, nullptr);
+  Guard guard{std::chrono::steady_clock::now() +
+              std::chrono::microseconds(static_cast<int64_t>(seconds * 1e6))};
+  sqlite3_progress_handler(db.handle(), 10000, Progress, &guard);
+  Result<Statement> s = db.Prepare(sql);
+  if (!s.ok()) {
+    return Status::InvalidInput(
+        "sql: refused: " + std::string(sqlite3_errmsg(db.handle())) +
+        " (forage sql is read-only: no writes, ATTACH, PRAGMA settings or extensions)");
+  }
+  if (!sqlite3_stmt_readonly(s->handle()))
+    return Status::InvalidInput("sql: refused: the statement would write");
+  Result<Table> t = ReadRows(*s);
+  if (!t.ok()) {
+    if (guard.timed_out) {
+      return Status::LimitExceeded("sql: interrupted after the time limit of " +
+                                   std::to_string(seconds) + " s");
+    }
+    return Status::InvalidInput("sql: " + t.status().message());
+  }
+  return t;
+}
+
+}  // namespace forage::store

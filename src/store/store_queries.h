@@ -1,0 +1,38 @@
+// The questions users ask of a store, answered as tables: an organism's birth and
+// evaluations, its line of descent, a run's fitness history, and read-only SQL.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "store/lineage_store.h"
+
+namespace forage::store {
+
+using Value = std::variant<std::monostate, int64_t, double, std::string>;
+
+struct Table {
+  std::vector<std::string> columns;
+  std::vector<std::vector<Value>> rows;
+};
+
+// Runs one prepared statement with integer parameters and collects its rows.
+Result<Table> Collect(Database& db, const std::string& sql, const std::vector<int64_t>& params);
+
+// Oldest first: id, run, generation, operator, mutations, best fitness, foods absorbed.
+Result<Table> LineageOf(LineageStore& store, int64_t organism);
+// Per generation: best, mean, median fitness, most foods absorbed, organisms evaluated.
+Result<Table> HistoryOf(LineageStore& store, int64_t run);
+// The organism's birth row, or NotFound.
+Result<Table> BirthOf(LineageStore& store, int64_t organism);
+Result<Table> MutationsOf(LineageStore& store, int64_t organism);
+Result<Table> EvaluationsOf(LineageStore& store, int64_t organism);
+
+// One read-only statement on a store opened read-only: refuses writes, ATTACH, PRAGMAs that
+// set anything, extension loading and more than one statement, and interrupts a query running
+// longer than `seconds`.
+Result<Table> ReadOnlySql(const std::string& path, const std::string& sql, double seconds);
+
+}  // namespace forage::store
