@@ -16,9 +16,12 @@ add_executable(forage_tests
   engine/brain/brain_test.cpp
   engine/fitness/fitness_test.cpp
   engine/sim/evaluation_spec_test.cpp
-  engine/sim/evaluation_test.cpp)
+  engine/sim/evaluation_test.cpp
+  engine/evolve/experiment_config_test.cpp
+  engine/evolve/selection_test.cpp
+  store/store_test.cpp)
 target_include_directories(forage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(forage_tests PRIVATE forage_engine GTest::gtest GTest::gtest_main)
+target_link_libraries(forage_tests PRIVATE forage_store forage_engine GTest::gtest GTest::gtest_main)
 target_compile_definitions(forage_tests PRIVATE FORAGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(forage_tests DISCOVERY_TIMEOUT 60)
 
@@ -27,3 +30,4 @@ add_test(NAME cli_genome COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/genome_cli
          $<TARGET_FILE:forage>)
 add_test(NAME cli_eval COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_cli_test.sh
          $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
+add_test(NAME cli_store COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/store_cli_test.sh $<TARGET_FILE:forage>)

@@ -188,6 +188,11 @@ Result<Table> ReadOnlySql(const std::string& path, const std::string& sql, doubl
       return Status::LimitExceeded("sql: interrupted after the time limit of " +
                                    std::to_string(seconds) + " s");
     }
+    if (t.status().message().find("not authorized") != std::string::npos) {
+      return Status::InvalidInput(
+          "sql: refused: " + t.status().message() +
+          " (forage sql is read-only: no writes, ATTACH, PRAGMA settings or extensions)");
+    }
     return Status::InvalidInput("sql: " + t.status().message());
   }
   return t;

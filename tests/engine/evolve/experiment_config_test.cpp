@@ -1,0 +1,97 @@
+#include "engine/evolve/experiment_config.h"
+
+#include <gtest/gtest.h>
+
+namespace forage {
+namespace {
+
+TEST(ExperimentConfig, DefaultsAreThePapers) {
+  const ExperimentConfig c;  // SPEC.md section 6
+  EXPECT_EQ(c.population, 200u);
+  EXPECT_EQ(c.survivors(), 40u);  // 20 %
+  EXPECT_EQ(c.selection[0].method, SelectionMethod::kElite);
+  EXPECT_EQ(c.selection[0].slots, 8u);
+  EXPECT_EQ(c.selection[1].method, SelectionMethod::kRoulette);
+  EXPECT_EQ(c.tournament_size, 5u);
+  EXPECT_EQ(c.clone_probability, 0.3);
+  EXPECT_EQ(c.physics.dt, 0.02);
+  EXPECT_EQ(c.evaluation.absorption_radius, 2.0);
+}
+
+TEST(ExperimentConfig, BuiltInDefaultParses) {
+  Result<ExperimentConfig> c = ParseExperimentConfig(default_config_text(), "<built-in>");
+  ASSERT_TRUE(c.ok()) << c.status().message();
+  EXPECT_EQ(c->population, 60u);
+  EXPECT_EQ(c->survivors(), 12u);
+}
+
+TEST(ExperimentConfig, CanonicalTextRoundTrips) {
+  Result<ExperimentConfig> c = ParseExperimentConfig(
+      "[selection]\norder = [\"tournament\", \"elite\", \"roulette\"]\nelite = 2\ntournament = "
+      "3\nroulette = 1\n"
+      "[evaluation]\nnoise = 0.05\nplacement = \"random\"\nfitness = \"b\"\n[physics]\ndt = 0.01\n",
+      "x.toml");
+  ASSERT_TRUE(c.ok()) << c.status().message();
+  EXPECT_EQ(c->selection[0].method, SelectionMethod::kTournament);
+  EXPECT_EQ(c->selection[0].slots, 3u);
+  const std::string canonical = CanonicalConfigText(*c);
+  Result<ExperimentConfig> again = ParseExperimentConfig(canonical, "canonical");
+  ASSERT_TRUE(again.ok()) << again.status().message() << "\n" << canonical;
+  EXPECT_EQ(CanonicalConfigText(*again), canonical);
+  EXPECT_EQ(again->physics.dt, 0.01);
+  EXPECT_EQ(again->evaluation.placement, Placement::kRandom);
+}
+
+struct Bad {
+  const char* name;
+  const char* text;
+  const char* expected;
+};
+
+class ExperimentConfigErrors : public ::testing::TestWithParam<Bad> {};
+
+void PrintTo(const Bad& b, std::ostream* os) {
+  *os << b.name;
+}
+
+TEST_P(ExperimentConfigErrors, NameTheKey) {
+  Result<ExperimentConfig> c = ParseExperimentConfig(GetParam().text, "stage.toml");
+  ASSERT_FALSE(c.ok());
+  EXPECT_NE(c.status().message().find(GetParam().expected), std::string::npos)
+      << c.status().message();
+  EXPECT_EQ(c.status().message().rfind("stage.toml", 0), 0u) << c.status().message();
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Catalogue, ExperimentConfigErrors,
+    ::testing::Values(
+        Bad{"UnknownKey", "[population]\nsise = 10\n",
+            "stage.toml:2: key 'population.sise': unknown key (expected one of: size, "
+            "seed_organism)"},
+        Bad{"UnknownSection", "[populations]\nsize = 10\n", "unknown section"},
+        Bad{"WrongType", "[population]\nsize = \"ten\"\n",
+            "key 'population.size': expected an integer, found a string"},
+        Bad{"PopulationZero", "[population]\nsize = 0\n",
+            "key 'population.size': 0 is outside [1, 1000000]"},
+        Bad{"SurvivorsAbovePopulation", "[population]\nsize = 10\n",
+            "survivors 40 (elite + roulette + tournament) exceed the population 10"},
+        Bad{"RateAboveOne", "[reproduction]\nclone_probability = 1.5\n",
+            "key 'reproduction.clone_probability': 1.5 is outside [0, 1]"},
+        Bad{"DtZero", "[physics]\ndt = 0.0\n", "key 'physics.dt': 0 is outside (0, 1]"},
+        Bad{"DirectionsThree", "[evaluation]\ndirections = 3\n",
+            "directions 3 is not one of 1, 2, 4, 8"},
+        Bad{"NegativeNoise", "[evaluation]\nnoise = -0.1\n",
+            "key 'evaluation.noise': -0.1 is outside [0, 10]"},
+        Bad{"TimerZero", "[evaluation]\ntimer = 0\n",
+            "key 'evaluation.timer': 0 is outside (0, 3600]"},
+        Bad{"SeedBeyond64Bits", "[experiment]\nseed = 18446744073709551616\n", "stage.toml:2"},
+        Bad{"NegativeSeed", "[experiment]\nseed = -1\n", "key 'experiment.seed': -1 is outside"},
+        Bad{"UnknownMethod", "[selection]\norder = [\"elite\", \"roulette\", \"lottery\"]\n",
+            "unknown method 'lottery'"},
+        Bad{"DuplicateKey", "[population]\nsize = 10\nsize = 20\n", "stage.toml:3"},
+        Bad{"NotToml", "this is not toml", "stage.toml:1"},
+        Bad{"UnknownFitness", "[evaluation]\nfitness = \"d\"\n", "unknown fitness 'd'"}),
+    [](const ::testing::TestParamInfo<Bad>& param) { return param.param.name; });
+
+}  // namespace
+}  // namespace forage
