@@ -21,8 +21,8 @@ TEST(ExperimentConfig, DefaultsAreThePapers) {
 TEST(ExperimentConfig, BuiltInDefaultParses) {
   Result<ExperimentConfig> c = ParseExperimentConfig(default_config_text(), "<built-in>");
   ASSERT_TRUE(c.ok()) << c.status().message();
-  EXPECT_EQ(c->population, 60u);
-  EXPECT_EQ(c->survivors(), 12u);
+  EXPECT_EQ(c->population, 80u);
+  EXPECT_EQ(c->survivors(), 16u);
 }
 
 TEST(ExperimentConfig, CanonicalTextRoundTrips) {
