@@ -15,7 +15,9 @@
 namespace forage {
 namespace {
 
-Input Neuron0(Scope scope, double weight) { return {SourceKind::kNeuron, scope, 0, 0, weight}; }
+Input Neuron0(Scope scope, double weight) {
+  return {SourceKind::kNeuron, scope, 0, 0, weight};
+}
 
 // Root 1 x 0.6 x 0.3 m with `legs` legs of `segments` segments under it, and a tail of
 // `tail` segments behind; every leg segment carries a Wave driving its joint. A `still`
@@ -55,8 +57,8 @@ Genome Walker(int legs, uint32_t segments, uint32_t tail, bool still) {
   wave.params = {1.0, 0.0};
   wave.inputs = {{SourceKind::kNeuron, Scope::kGlobal, 0, 0, 0.1}};
   leg.neurons = {wave};
-  leg.effectors[0] = still ? Input{SourceKind::kSensor, Scope::kSelf, 0, 0, 0.0}
-                          : Neuron0(Scope::kSelf, 1.0);
+  leg.effectors[0] =
+      still ? Input{SourceKind::kSensor, Scope::kSelf, 0, 0, 0.0} : Neuron0(Scope::kSelf, 1.0);
   g.nodes = {root, leg};
   Neuron global;
   global.type = NeuronType::kSum;
@@ -130,9 +132,9 @@ void BM_BareOde(benchmark::State& state) {
     }
     dGeomDestroy(ground);
   }
-  state.counters["us_per_step"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * steps * 1e-6,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["us_per_step"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * steps * 1e-6,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_BareOde)->Arg(4)->Arg(12)->Unit(benchmark::kMillisecond);
 
@@ -152,19 +154,25 @@ void BM_Evaluate(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(r->fitness);
   }
-  state.counters["us_per_step"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * 600 * 1e-6,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["us_per_step"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 600 * 1e-6,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 // Second argument: 0 still (like for like with BM_BareOde), 1 walking.
-BENCHMARK(BM_Evaluate)->Args({4, 0})->Args({12, 0})->Args({4, 1})->Args({12, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Evaluate)
+    ->Args({4, 0})
+    ->Args({12, 0})
+    ->Args({4, 1})
+    ->Args({12, 1})
+    ->Unit(benchmark::kMillisecond);
 
 void BM_Pool(benchmark::State& state) {
   const Genome g = ForBlocks(4, false);
   std::vector<EvaluationJob> jobs(16, EvaluationJob{&g, BenchSpec()});
   for (size_t i = 0; i < jobs.size(); ++i) jobs[i].spec.food_seed = i;
   for (auto _ : state) {
-    auto r = EvaluateAll(jobs, PhysicsConfig{}, GrowthOptions{}, static_cast<unsigned>(state.range(0)));
+    auto r =
+        EvaluateAll(jobs, PhysicsConfig{}, GrowthOptions{}, static_cast<unsigned>(state.range(0)));
     benchmark::DoNotOptimize(r.ok());
   }
   state.counters["evaluations_per_s"] =

@@ -1,5 +1,6 @@
 #include "store/store_queries.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 
@@ -73,11 +74,45 @@ Result<Table> HistoryOf(LineageStore& store, int64_t run) {
   if (!exists.ok()) return exists.status();
   if (exists->rows.empty())
     return Status::NotFound("no run " + std::to_string(run) + " in " + store.path());
-  return Collect(
-      store.db(),
-      "SELECT generation, best, mean, median, max_foods_absorbed, organisms FROM fitness_history "
-      "WHERE run_id = ? ORDER BY generation",
-      {run});
+  // What the fitness_history view computes, in one pass over the run's evaluations in key
+  // order: no sort of the whole run, which the view's window functions need.
+  Result<Statement> s = store.db().Prepare(
+      "SELECT generation, fitness, foods_absorbed FROM evaluations WHERE run_id = ? ORDER BY "
+      "generation");
+  if (!s.ok()) return s.status();
+  s->Bind(1, run);
+  Table t;
+  t.columns = {"generation", "best", "mean", "median", "max_foods_absorbed", "organisms"};
+  std::vector<double> fitness;
+  int64_t generation = -1, max_foods = 0;
+  auto flush = [&] {
+    if (fitness.empty()) return;
+    double sum = 0, best = fitness[0];
+    for (double f : fitness) {
+      sum += f;
+      best = std::max(best, f);
+    }
+    std::sort(fitness.begin(), fitness.end());
+    const size_t n = fitness.size();
+    const double median = n % 2 == 1 ? fitness[n / 2] : (fitness[n / 2 - 1] + fitness[n / 2]) / 2;
+    t.rows.push_back({generation, best, sum / static_cast<double>(n), median, max_foods,
+                      static_cast<int64_t>(n)});
+    fitness.clear();
+    max_foods = 0;
+  };
+  for (;;) {
+    Result<bool> row = s->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) break;
+    if (s->Int(0) != generation) {
+      flush();
+      generation = s->Int(0);
+    }
+    fitness.push_back(s->Real(1));
+    max_foods = std::max(max_foods, s->Int(2));
+  }
+  flush();
+  return t;
 }
 
 Result<Table> BirthOf(LineageStore& store, int64_t organism) {

@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -146,6 +147,30 @@ TEST(Store, SmallEvolutionHasTheExpectedRowsAndEveryReferenceResolves) {
     Result<Genome> g = DecodeBinary(st->Blob(1), "store");
     ASSERT_TRUE(g.ok()) << g.status().message();
     EXPECT_EQ(ContentHash(*g), st->Text(0));
+  }
+  // forage history computes what the fitness_history view does.
+  for (int64_t run = 1; run <= runs; ++run) {
+    Result<Table> history = HistoryOf(**s, run);
+    ASSERT_TRUE(history.ok());
+    Result<Table> view =
+        Collect(db,
+                "SELECT generation, best, mean, median, max_foods_absorbed, organisms "
+                "FROM fitness_history WHERE run_id = ? ORDER BY generation",
+                {run});
+    ASSERT_TRUE(view.ok());
+    ASSERT_EQ(history->rows.size(), view->rows.size());
+    for (size_t r = 0; r < view->rows.size(); ++r) {
+      for (size_t col = 0; col < view->rows[r].size(); ++col) {
+        const Value& a = history->rows[r][col];
+        const Value& b = view->rows[r][col];
+        if (std::holds_alternative<double>(a) && std::holds_alternative<double>(b)) {
+          EXPECT_NEAR(std::get<double>(a), std::get<double>(b),
+                      1e-9 * (1 + std::fabs(std::get<double>(b))));
+        } else {
+          EXPECT_EQ(a, b) << r << "," << col;
+        }
+      }
+    }
   }
   // Views answer.
   EXPECT_EQ(count("SELECT COUNT(*) FROM fitness_history"), runs * gens);
