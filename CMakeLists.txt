@@ -88,14 +88,22 @@ target_link_libraries(forage_engine PUBLIC PkgConfig::XXHASH PkgConfig::ODE Eige
 
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 forage_embed(migrations/0001_initial.sql migration_0001_text ${GENERATED}/migration_0001.cpp)
+forage_embed(migrations/0002_checkpoints_and_seals.sql migration_0002_text ${GENERATED}/migration_0002.cpp)
 add_library(forage_store STATIC
   src/store/sqlite.cpp
   src/store/migrations.cpp
   src/store/lineage_store.cpp
   src/store/evolution_driver.cpp
   src/store/store_queries.cpp
-  ${GENERATED}/migration_0001.cpp)
+  ${GENERATED}/migration_0001.cpp
+  ${GENERATED}/migration_0002.cpp
+  src/store/store_rows.cpp
+  src/store/seals.cpp
+  src/store/replay.cpp
+  src/store/verify.cpp)
 target_link_libraries(forage_store PUBLIC forage_engine PkgConfig::SQLITE3)
+target_compile_definitions(forage_store PRIVATE FORAGE_ODE_VERSION="${ODE_VERSION}"
+                                                FORAGE_VERSION="${PROJECT_VERSION}")
 
 add_executable(forage
   src/cli/main.cpp

@@ -1,6 +1,7 @@
--- The full current schema of the lineage store (user_version 1). A test proves that
--- applying every file of migrations/ in order yields exactly this schema.
-
+-- The full current schema of the lineage store (user_version 2), as SQLite holds it after
+-- every file of migrations/ has been applied in order; a test proves the two agree. Regenerate
+-- it with: for f in migrations/*.sql; do sqlite3 new.db < $f; done;
+--   sqlite3 new.db "SELECT sql || ';' FROM sqlite_master WHERE sql IS NOT NULL ORDER BY rowid"
 
 CREATE TABLE experiments (
   id INTEGER PRIMARY KEY,
@@ -12,7 +13,6 @@ CREATE TABLE experiments (
   engine_version INTEGER NOT NULL,
   build TEXT NOT NULL
 );
-
 CREATE TABLE runs (
   id INTEGER PRIMARY KEY,
   experiment_id INTEGER NOT NULL REFERENCES experiments (id),
@@ -22,12 +22,10 @@ CREATE TABLE runs (
   generations INTEGER NOT NULL,
   UNIQUE (experiment_id, repeat)
 );
-
 CREATE TABLE genomes (
   hash TEXT PRIMARY KEY,
   bytes BLOB NOT NULL
 ) WITHOUT ROWID;
-
 CREATE TABLE organisms (
   id INTEGER PRIMARY KEY,
   run_id INTEGER NOT NULL REFERENCES runs (id),
@@ -45,7 +43,6 @@ CREATE TABLE organisms (
 );
 CREATE INDEX organisms_by_parent1 ON organisms (parent1);
 CREATE INDEX organisms_by_run ON organisms (run_id, birth_generation);
-
 CREATE TABLE mutations (
   organism_id INTEGER NOT NULL REFERENCES organisms (id),
   ordinal INTEGER NOT NULL,
@@ -56,7 +53,6 @@ CREATE TABLE mutations (
   new_value TEXT NOT NULL,
   PRIMARY KEY (organism_id, ordinal)
 ) WITHOUT ROWID;
-
 CREATE TABLE generations (
   run_id INTEGER NOT NULL REFERENCES runs (id),
   generation INTEGER NOT NULL,
@@ -64,7 +60,6 @@ CREATE TABLE generations (
   food_offsets TEXT NOT NULL,
   PRIMARY KEY (run_id, generation)
 ) WITHOUT ROWID;
-
 CREATE TABLE population (
   run_id INTEGER NOT NULL,
   generation INTEGER NOT NULL,
@@ -73,7 +68,6 @@ CREATE TABLE population (
   PRIMARY KEY (run_id, generation, slot),
   FOREIGN KEY (run_id, generation) REFERENCES generations (run_id, generation)
 ) WITHOUT ROWID;
-
 CREATE TABLE evaluations (
   run_id INTEGER NOT NULL,
   generation INTEGER NOT NULL,
@@ -90,7 +84,6 @@ CREATE TABLE evaluations (
   FOREIGN KEY (run_id, generation) REFERENCES generations (run_id, generation)
 ) WITHOUT ROWID;
 CREATE INDEX evaluations_by_organism ON evaluations (organism_id);
-
 CREATE TABLE simulations (
   run_id INTEGER NOT NULL,
   generation INTEGER NOT NULL,
@@ -107,11 +100,10 @@ CREATE TABLE simulations (
   log_w REAL NOT NULL,
   outcome TEXT NOT NULL CHECK (outcome IN ('completed', 'diverged')),
   diverged_at_step INTEGER NOT NULL,
-  trajectory_hash TEXT NOT NULL,
+  trajectory_hash TEXT NOT NULL, checkpoints TEXT NOT NULL DEFAULT '[]',
   PRIMARY KEY (run_id, generation, organism_id, sim),
   FOREIGN KEY (run_id, generation, organism_id) REFERENCES evaluations (run_id, generation, organism_id)
 ) WITHOUT ROWID;
-
 CREATE TABLE selections (
   run_id INTEGER NOT NULL,
   generation INTEGER NOT NULL,
@@ -121,12 +113,10 @@ CREATE TABLE selections (
   PRIMARY KEY (run_id, generation, slot),
   FOREIGN KEY (run_id, generation) REFERENCES generations (run_id, generation)
 ) WITHOUT ROWID;
-
 CREATE TABLE run_ends (
   run_id INTEGER PRIMARY KEY REFERENCES runs (id),
   generations INTEGER NOT NULL
 );
-
 CREATE VIEW fitness_history AS
 WITH ranked AS (
   SELECT run_id, generation, fitness, foods_absorbed,
@@ -139,7 +129,6 @@ SELECT run_id, generation, MAX(fitness) AS best, AVG(fitness) AS mean,
        MAX(foods_absorbed) AS max_foods_absorbed, n AS organisms
 FROM ranked
 GROUP BY run_id, generation;
-
 CREATE VIEW organism_summary AS
 SELECT o.id, o.run_id, o.birth_generation, o.operator, o.parent1, o.parent2, o.genome_hash,
        (SELECT COUNT(*) FROM mutations m WHERE m.organism_id = o.id AND m.phase = 'mutation') AS mutations,
@@ -147,10 +136,6 @@ SELECT o.id, o.run_id, o.birth_generation, o.operator, o.parent1, o.parent2, o.g
        (SELECT MAX(e.fitness) FROM evaluations e WHERE e.organism_id = o.id) AS best_fitness,
        (SELECT MAX(e.foods_absorbed) FROM evaluations e WHERE e.organism_id = o.id) AS max_foods_absorbed
 FROM organisms o;
-
--- Every organism's ancestors along first parents (the parent that keeps the root), crossing
--- runs through seeded organisms. On a large store prefer the parameterised query of
--- docs/sql.md, which starts from one organism.
 CREATE VIEW line_of_descent AS
 WITH RECURSIVE descent (organism_id, ancestor_id, depth) AS (
   SELECT id, id, 0 FROM organisms
@@ -160,7 +145,6 @@ WITH RECURSIVE descent (organism_id, ancestor_id, depth) AS (
   WHERE o.parent1 IS NOT NULL
 )
 SELECT organism_id, ancestor_id, depth FROM descent;
-
 CREATE TRIGGER experiments_append_only_update BEFORE UPDATE ON experiments BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: experiments'); END;
 CREATE TRIGGER experiments_append_only_delete BEFORE DELETE ON experiments BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: experiments'); END;
 CREATE TRIGGER runs_append_only_update BEFORE UPDATE ON runs BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: runs'); END;
@@ -183,3 +167,13 @@ CREATE TRIGGER selections_append_only_update BEFORE UPDATE ON selections BEGIN S
 CREATE TRIGGER selections_append_only_delete BEFORE DELETE ON selections BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: selections'); END;
 CREATE TRIGGER run_ends_append_only_update BEFORE UPDATE ON run_ends BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: run_ends'); END;
 CREATE TRIGGER run_ends_append_only_delete BEFORE DELETE ON run_ends BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: run_ends'); END;
+CREATE TABLE seals (
+  run_id INTEGER NOT NULL REFERENCES runs (id),
+  commit_index INTEGER NOT NULL,
+  tables TEXT NOT NULL,
+  digest TEXT NOT NULL,
+  chain TEXT NOT NULL,
+  PRIMARY KEY (run_id, commit_index)
+) WITHOUT ROWID;
+CREATE TRIGGER seals_append_only_update BEFORE UPDATE ON seals BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: seals'); END;
+CREATE TRIGGER seals_append_only_delete BEFORE DELETE ON seals BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: seals'); END;

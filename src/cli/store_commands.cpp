@@ -12,7 +12,9 @@
 #include "engine/genome/limits.h"
 #include "engine/util/number_format.h"
 #include "store/evolution_driver.h"
+#include "store/replay.h"
 #include "store/store_queries.h"
+#include "store/verify.h"
 
 namespace forage::cli {
 namespace {
@@ -22,7 +24,7 @@ struct StoreOptions {
   bool json = false;
   std::string config_file;
   std::string seed, repeats, generations, population, threads = "0";
-  std::string id, run, sql;
+  std::string id, run, sql, generation, replay_count = "0", verify_seed = "1";
   double time_limit = 10.0;
 };
 
@@ -219,6 +221,69 @@ int RunSql(const StoreOptions& o) {
   return 0;
 }
 
+int PrintReplay(const Result<store::ReplayReport>& report) {
+  if (!report.ok()) return Fail(report.status());
+  if (!report->fingerprint_note.empty()) std::printf("%s\n", report->fingerprint_note.c_str());
+  for (const std::string& line : report->lines) std::printf("%s\n", line.c_str());
+  std::printf("%s\n", report->identical ? "identical" : "differs");
+  return report->identical ? 0 : 1;
+}
+
+int RunReplay(const StoreOptions& o, const std::string& what) {
+  Result<unsigned> threads = Threads(o);
+  if (!threads.ok()) return Fail(threads.status());
+  auto s = OpenForReading(o);
+  if (!s.ok()) return Fail(s.status());
+  if (what == "organism") {
+    Result<int64_t> id = PositiveId("organism", o.id);
+    if (!id.ok()) return Fail(id.status());
+    std::optional<int64_t> generation;
+    if (!o.generation.empty()) {
+      Result<uint64_t> g = Count("--generation", o.generation, 0, INT64_MAX);
+      if (!g.ok()) return Fail(g.status());
+      generation = static_cast<int64_t>(*g);
+    }
+    return PrintReplay(store::ReplayOrganism(**s, *id, generation, *threads));
+  }
+  Result<int64_t> run = PositiveId("run", o.run);
+  if (!run.ok()) return Fail(run.status());
+  if (what == "generation") {
+    Result<uint64_t> g = Count("--gen", o.generation, 0, INT64_MAX);
+    if (!g.ok()) return Fail(g.status());
+    return PrintReplay(store::ReplayGeneration(**s, *run, static_cast<int64_t>(*g), *threads));
+  }
+  return PrintReplay(store::ReplayRun(**s, *run, *threads));
+}
+
+int RunVerify(const StoreOptions& o) {
+  Result<unsigned> threads = Threads(o);
+  if (!threads.ok()) return Fail(threads.status());
+  Result<uint64_t> k = Count("--replay", o.replay_count, 0, 1000000);
+  if (!k.ok()) return Fail(k.status());
+  Result<uint64_t> seed = Count("--seed", o.verify_seed, 0, UINT64_MAX);
+  if (!seed.ok()) return Fail(seed.status());
+  auto s = OpenForReading(o);
+  if (!s.ok()) return Fail(s.status());
+  Result<store::VerifyReport> report =
+      store::Verify(**s, static_cast<uint32_t>(*k), *seed, *threads);
+  if (!report.ok()) return Fail(report.status());
+  for (const std::string& line : report->checked) std::printf("%s\n", line.c_str());
+  for (const std::string& line : report->problems) std::printf("problem: %s\n", line.c_str());
+  std::printf("%s\n", report->ok()
+                          ? "verified: no problem found"
+                          : (std::to_string(report->problems.size()) + " problem(s)").c_str());
+  return report->ok() ? 0 : 1;
+}
+
+int RunMigrate(const StoreOptions& o) {
+  Result<std::unique_ptr<store::LineageStore>> s =
+      store::LineageStore::Open(o.db, store::LineageStore::Mode::kMigrate);
+  if (!s.ok()) return Fail(s.status());
+  std::printf("%s: schema version %lld\n", o.db.c_str(),
+              static_cast<long long>(*(*s)->db().QueryInt("PRAGMA user_version")));
+  return 0;
+}
+
 void AddDb(CLI::App* cmd, StoreOptions& o) {
   cmd->add_option("--db", o.db, "Lineage store file")->capture_default_str();
 }
@@ -261,6 +326,43 @@ void AddStoreCommands(CLI::App& app, int* exit_code) {
   AddDb(history, *o);
   history->add_flag("--json", o->json, "JSON output");
   history->callback([o, exit_code] { *exit_code = RunHistory(*o); });
+
+  CLI::App* replay =
+      app.add_subcommand("replay", "Re-simulate what a store holds and compare bit for bit");
+  replay->require_subcommand(1);
+  CLI::App* r_org = replay->add_subcommand("organism", "Every stored evaluation of an organism");
+  r_org->add_option("ID", o->id, "Organism id")->required();
+  r_org->add_option("--generation", o->generation, "Only the evaluation of this generation");
+  CLI::App* r_gen = replay->add_subcommand(
+      "generation", "A generation, rebuilt from the stored generation before it");
+  r_gen->add_option("--run", o->run, "Run id")->required();
+  r_gen->add_option("--gen", o->generation, "Generation")->required();
+  CLI::App* r_run = replay->add_subcommand("run", "Every generation of a run");
+  r_run->add_option("RUN", o->run, "Run id")->required();
+  for (CLI::App* cmd : {r_org, r_gen, r_run}) {
+    AddDb(cmd, *o);
+    cmd->add_option("--threads", o->threads, "Evaluation threads (0: every core)")
+        ->capture_default_str();
+  }
+  r_org->callback([o, exit_code] { *exit_code = RunReplay(*o, "organism"); });
+  r_gen->callback([o, exit_code] { *exit_code = RunReplay(*o, "generation"); });
+  r_run->callback([o, exit_code] { *exit_code = RunReplay(*o, "run"); });
+
+  CLI::App* verify =
+      app.add_subcommand("verify", "Check a store's integrity, invariants and seals");
+  AddDb(verify, *o);
+  verify->add_option("--replay", o->replay_count, "Re-simulate this many organisms per generation")
+      ->capture_default_str();
+  verify->add_option("--seed", o->verify_seed, "Seed choosing the organisms to re-simulate")
+      ->capture_default_str();
+  verify->add_option("--threads", o->threads, "Evaluation threads (0: every core)")
+      ->capture_default_str();
+  verify->callback([o, exit_code] { *exit_code = RunVerify(*o); });
+
+  CLI::App* migrate = app.add_subcommand(
+      "migrate", "Bring an older store to this forage's schema (keeps a backup)");
+  AddDb(migrate, *o);
+  migrate->callback([o, exit_code] { *exit_code = RunMigrate(*o); });
 
   CLI::App* sql = app.add_subcommand("sql", "One read-only SQL query on a store");
   sql->add_option("QUERY", o->sql, "A single SELECT (or WITH ...) statement")->required();

@@ -68,12 +68,14 @@ void PrintTable(const store::Table& table, bool json) {
   // The last column is not padded, so that lines carry no trailing blanks.
   const size_t last = table.columns.empty() ? 0 : table.columns.size() - 1;
   for (size_t c = 0; c < table.columns.size(); ++c) {
-    std::printf("%s%-*s", c ? "  " : "", c == last ? 0 : static_cast<int>(width[c]), table.columns[c].c_str());
+    std::printf("%s%-*s", c ? "  " : "", c == last ? 0 : static_cast<int>(width[c]),
+                table.columns[c].c_str());
   }
   std::printf("\n");
   for (const auto& row : table.rows) {
     for (size_t c = 0; c < row.size(); ++c) {
-      std::printf("%s%-*s", c ? "  " : "", c == last ? 0 : static_cast<int>(width[c]), Text(row[c]).c_str());
+      std::printf("%s%-*s", c ? "  " : "", c == last ? 0 : static_cast<int>(width[c]),
+                  Text(row[c]).c_str());
     }
     std::printf("\n");
   }

@@ -5,7 +5,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <gnu/libc-version.h>
+
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -16,6 +19,8 @@
 #include "engine/sim/ode_runtime.h"
 #include "engine/util/number_format.h"
 #include "store/migrations.h"
+#include "store/seals.h"
+#include "store/store_rows.h"
 
 namespace forage::store {
 namespace {
@@ -26,45 +31,6 @@ std::string Hex128(std::string_view text) {
   std::snprintf(buffer, sizeof buffer, "%016llx%016llx", static_cast<unsigned long long>(h.high64),
                 static_cast<unsigned long long>(h.low64));
   return buffer;
-}
-
-std::string Hex64(uint64_t v) {
-  char buffer[17];
-  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(v));
-  return buffer;
-}
-
-std::string JsonNumber(double v) {
-  return std::isfinite(v) ? FormatDouble(v) : "null";
-}
-
-std::string JsonPoints(const std::vector<Vec2>& points) {
-  std::string s = "[";
-  for (size_t i = 0; i < points.size(); ++i) {
-    s += (i ? ", [" : "[") + JsonNumber(points[i][0]) + ", " + JsonNumber(points[i][1]) + "]";
-  }
-  return s + "]";
-}
-
-int64_t BitsOf(double v) {
-  int64_t bits;
-  std::memcpy(&bits, &v, sizeof bits);
-  return bits;
-}
-
-// The food positions an organism standing at the origin meets: per simulation, every food of
-// the sequence (each placed from the origin, since later ones depend on where the organism is).
-std::string FoodOffsets(const EvaluationSpec& spec, uint64_t food_seed) {
-  EvaluationSpec s = spec;
-  s.food_seed = food_seed;
-  std::string json = "[";
-  for (uint32_t sim = 0; sim < s.simulations(); ++sim) {
-    std::vector<Vec2> foods;
-    for (uint32_t f = 0; f < s.foods_per_simulation; ++f)
-      foods.push_back(PlaceFood(s, sim, f, {0, 0}));
-    json += (sim ? ", " : "") + JsonPoints(foods);
-  }
-  return json + "]";
 }
 
 Status CheckHeader(const std::string& path) {
@@ -79,6 +45,29 @@ Status CheckHeader(const std::string& path) {
   return Status::Ok();
 }
 
+// Seals every commit of every run that has none (stores made before seals existed).
+Status SealUnsealedCommits(Database& db) {
+  Result<Statement> runs = db.Prepare(
+      "SELECT r.id, (SELECT MAX(generation) FROM generations g WHERE g.run_id = r.id), "
+      "EXISTS (SELECT 1 FROM run_ends e WHERE e.run_id = r.id) FROM runs r ORDER BY r.id");
+  if (!runs.ok()) return runs.status();
+  std::vector<std::pair<int64_t, int64_t>> todo;
+  for (;;) {
+    Result<bool> row = runs->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) break;
+    todo.push_back({runs->Int(0), runs->Int(1) + 1 + runs->Int(2)});
+  }
+  Result<Transaction> txn = Transaction::Begin(db);
+  if (!txn.ok()) return txn.status();
+  for (auto [run, commits] : todo) {
+    for (int64_t c = 0; c < commits; ++c) {
+      if (Status s = WriteSeal(db, run, c); !s.ok()) return s;
+    }
+  }
+  return txn->Commit();
+}
+
 }  // namespace
 
 std::string BuildFingerprint() {
@@ -88,8 +77,22 @@ std::string BuildFingerprint() {
 #elif defined(__GNUC__)
   compiler = "GCC " __VERSION__;
 #endif
-  return "forage 0.1.0; engine " + std::to_string(kEngineVersion) + "; ODE " + OdeConfiguration() +
-         "; " + compiler + "; -ffp-contract=off";
+  // libm: glibc picks FMA variants of atan2 & co. by CPU unless told not to (ODE-NOTES.md);
+  // ODE's joint angles go through it, so whether it was pinned decides cross-CPU replay.
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  const bool pinned = tunables != nullptr &&
+                      std::strstr(tunables, "glibc.cpu.hwcaps=-AVX2") != nullptr &&
+                      std::strstr(tunables, "-FMA") != nullptr;
+  std::string cpu;
+#if defined(__x86_64__)
+  __builtin_cpu_init();
+  cpu = std::string("x86-64") + (__builtin_cpu_supports("avx2") ? " avx2" : "") +
+        (__builtin_cpu_supports("fma") ? " fma" : "");
+#endif
+  return "forage " FORAGE_VERSION "; engine " + std::to_string(kEngineVersion) +
+         "; ODE " FORAGE_ODE_VERSION " (" + OdeConfiguration() + "); " + compiler +
+         "; -ffp-contract=off; glibc " + gnu_get_libc_version() + "; libm " +
+         (pinned ? "pinned" : "not pinned") + "; cpu " + cpu;
 }
 
 Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path, Mode mode) {
@@ -103,7 +106,8 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
   }
 
   int lock_fd = -1;
-  if (mode == Mode::kWrite) {
+  const bool writing = mode != Mode::kRead;
+  if (writing) {
     // The writer lock: held for the process's lifetime and released by the kernel when it
     // dies, so a killed run never leaves a stale lock behind.
     const std::string lock_path = path + ".lock";
@@ -128,9 +132,8 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
     if (lock_fd >= 0) ::close(lock_fd);
   };
 
-  Result<Database> db =
-      Database::Open(path, mode == Mode::kWrite ? Database::Access::kReadWriteCreate
-                                                : Database::Access::kReadOnly);
+  Result<Database> db = Database::Open(
+      path, writing ? Database::Access::kReadWriteCreate : Database::Access::kReadOnly);
   if (!db.ok()) {
     release();
     return db.status();
@@ -164,14 +167,23 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
     release();
     return Status::InvalidInput(path + ": an empty file, not a forage lineage store");
   }
-  if (!empty && *version < CurrentSchemaVersion()) {
+  const bool older = !empty && *version < CurrentSchemaVersion();
+  if (older && mode != Mode::kMigrate) {
     release();
     return Status::InvalidInput(path + ": store schema version " + std::to_string(*version) +
                                 " is older than this forage's (" +
                                 std::to_string(CurrentSchemaVersion()) +
-                                "); migrating needs an explicit request");
+                                "); run 'forage migrate --db " + path + "' (it keeps a backup)");
   }
-  if (mode == Mode::kWrite) {
+  if (older) {
+    // A consistent copy taken through SQLite, so that a WAL is included.
+    const std::string backup = path + ".v" + std::to_string(*version) + ".bak";
+    if (Status s = db->Execute("VACUUM INTO '" + backup + "'"); !s.ok()) {
+      release();
+      return s.WithContext("backup before migrating");
+    }
+  }
+  if (writing) {
     for (const char* pragma : {"PRAGMA journal_mode = WAL", "PRAGMA synchronous = FULL",
                                "PRAGMA foreign_keys = ON", "PRAGMA busy_timeout = 0"}) {
       if (Status s = db->Execute(pragma); !s.ok()) {
@@ -179,10 +191,16 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
         return s;
       }
     }
-    if (empty) {
+    if (empty || older) {
       if (Status s = Migrate(*db); !s.ok()) {
         release();
         return s;
+      }
+    }
+    if (older) {
+      if (Status s = SealUnsealedCommits(*db); !s.ok()) {
+        release();
+        return s.WithContext(path + ": sealing the migrated store");
       }
     }
   } else {
@@ -222,80 +240,17 @@ Result<int64_t> LineageStore::CreateExperiment(const std::string& name,
 
 Status LineageStore::InsertBirths(int64_t run_id, uint32_t generation,
                                   const std::vector<Birth>& births) {
-  Result<Statement> genome =
-      db_.Prepare("INSERT OR IGNORE INTO genomes (hash, bytes) VALUES (?, ?)");
-  Result<Statement> organism = db_.Prepare(
-      "INSERT INTO organisms (id, run_id, birth_generation, birth_slot, genome_hash, operator, "
-      "parent1, "
-      "parent2, rng_seed, rng_purpose, rng_run, rng_generation, rng_slot) VALUES "
-      "(?,?,?,?,?,?,?,?,?,?,?,?,?)");
-  Result<Statement> mutation = db_.Prepare(
-      "INSERT INTO mutations (organism_id, ordinal, phase, site, kind, old_value, new_value) "
-      "VALUES (?,?,?,?,?,?,?)");
-  if (!genome.ok()) return genome.status();
-  if (!organism.ok()) return organism.status();
-  if (!mutation.ok()) return mutation.status();
-  for (const Birth& b : births) {
-    const std::vector<uint8_t> bytes = EncodeBinary(*b.genome);
-    const std::string hash = ContentHash(*b.genome);
-    genome->Bind(1, hash).BindBlob(2, bytes.data(), bytes.size());
-    if (Status s = genome->Run(); !s.ok()) return s;
-    organism->Bind(1, static_cast<int64_t>(b.organism))
-        .Bind(2, run_id)
-        .Bind(3, int64_t{generation})
-        .Bind(4, int64_t{b.slot})
-        .Bind(5, hash)
-        .Bind(6, Name(b.op))
-        .BindOptional(
-            7, b.parent1 ? std::optional<int64_t>(static_cast<int64_t>(b.parent1)) : std::nullopt)
-        .BindOptional(
-            8, b.parent2 ? std::optional<int64_t>(static_cast<int64_t>(b.parent2)) : std::nullopt)
-        .Bind(9, static_cast<int64_t>(b.key.root_seed))
-        .Bind(10, static_cast<int64_t>(b.key.purpose))
-        .Bind(11, static_cast<int64_t>(b.key.id0))
-        .Bind(12, static_cast<int64_t>(b.key.id1))
-        .Bind(13, static_cast<int64_t>(b.key.id2));
-    if (Status s = organism->Run(); !s.ok()) return s;
-    int64_t ordinal = 0;
-    for (const auto* list : {&b.splice_events, &b.mutation_events}) {
-      const char* phase = list == &b.splice_events ? "splice" : "mutation";
-      for (const MutationEvent& e : *list) {
-        mutation->Bind(1, static_cast<int64_t>(b.organism))
-            .Bind(2, ordinal++)
-            .Bind(3, std::string_view(phase))
-            .Bind(4, e.site)
-            .Bind(5, Name(e.kind))
-            .Bind(6, e.old_value)
-            .Bind(7, e.new_value);
-        if (Status s = mutation->Run(); !s.ok()) return s;
-      }
-    }
-  }
-  return Status::Ok();
+  if (Status s = InsertGenomes(db_, births); !s.ok()) return s;
+  if (Status s = InsertRows(db_, OrganismRows(run_id, generation, births)); !s.ok()) return s;
+  return InsertRows(db_, MutationRows(births));
 }
 
 Status LineageStore::InsertGeneration(int64_t run_id, uint32_t generation, uint64_t food_seed,
                                       const EvaluationSpec& spec,
                                       const std::vector<Member>& population) {
-  Result<Statement> g = db_.Prepare(
-      "INSERT INTO generations (run_id, generation, food_seed, food_offsets) VALUES (?,?,?,?)");
-  if (!g.ok()) return g.status();
-  g->Bind(1, run_id)
-      .Bind(2, int64_t{generation})
-      .Bind(3, static_cast<int64_t>(food_seed))
-      .Bind(4, FoodOffsets(spec, food_seed));
-  if (Status s = g->Run(); !s.ok()) return s;
-  Result<Statement> p = db_.Prepare(
-      "INSERT INTO population (run_id, generation, slot, organism_id) VALUES (?,?,?,?)");
-  if (!p.ok()) return p.status();
-  for (size_t slot = 0; slot < population.size(); ++slot) {
-    p->Bind(1, run_id)
-        .Bind(2, int64_t{generation})
-        .Bind(3, static_cast<int64_t>(slot))
-        .Bind(4, static_cast<int64_t>(population[slot].organism));
-    if (Status s = p->Run(); !s.ok()) return s;
-  }
-  return Status::Ok();
+  if (Status s = InsertRows(db_, GenerationRows(run_id, generation, food_seed, spec)); !s.ok())
+    return s;
+  return InsertRows(db_, PopulationRows(run_id, generation, population));
 }
 
 Result<int64_t> LineageStore::CreateRun(int64_t experiment_id, uint32_t repeat, uint64_t seed,
@@ -319,6 +274,7 @@ Result<int64_t> LineageStore::CreateRun(int64_t experiment_id, uint32_t repeat, 
   std::vector<Member> population;
   for (const Birth& b : births) population.push_back({b.organism, b.genome});
   if (Status st = InsertGeneration(run_id, 0, food_seed, spec, population); !st.ok()) return st;
+  if (Status st = WriteSeal(db_, run_id, 0); !st.ok()) return st;
   if (Status st = txn->Commit(); !st.ok()) return st;
   return run_id;
 }
@@ -327,91 +283,22 @@ Status LineageStore::AppendGeneration(int64_t run_id, const GenerationOutcome& o
                                       uint64_t next_food_seed, const EvaluationSpec& spec) {
   Result<Transaction> txn = Transaction::Begin(db_);
   if (!txn.ok()) return txn.status();
-  Result<Statement> e = db_.Prepare(
-      "INSERT INTO evaluations (run_id, generation, organism_id, food_seed, valid, invalid_reason, "
-      "fitness, "
-      "fitness_bits, foods_absorbed, trajectory_hash, engine_version) VALUES "
-      "(?,?,?,?,?,?,?,?,?,?,?)");
-  Result<Statement> sim = db_.Prepare(
-      "INSERT INTO simulations (run_id, generation, organism_id, sim, direction, foods, "
-      "foods_absorbed, steps, "
-      "w_l, w_s, w_r, w, log_w, outcome, diverged_at_step, trajectory_hash) VALUES "
-      "(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
-  if (!e.ok()) return e.status();
-  if (!sim.ok()) return sim.status();
-  for (size_t i = 0; i < o.evaluated.size(); ++i) {
-    const EvaluationResult& r = o.evaluations[i];
-    const auto organism = static_cast<int64_t>(o.evaluated[i]);
-    int64_t absorbed = 0;
-    for (const SimulationResult& s : r.simulations) absorbed += s.foods_absorbed;
-    e->Bind(1, run_id)
-        .Bind(2, int64_t{o.generation})
-        .Bind(3, organism)
-        .Bind(4, static_cast<int64_t>(o.food_seed))
-        .Bind(5, int64_t{r.valid ? 1 : 0});
-    if (r.valid) {
-      e->BindNull(6);
-    } else {
-      e->Bind(6, r.invalid_reason);
-    }
-    e->Bind(7, r.fitness)
-        .Bind(8, BitsOf(r.fitness))
-        .Bind(9, absorbed)
-        .Bind(10, Hex64(r.trajectory_hash))
-        .Bind(11, int64_t{r.engine_version});
-    if (Status s = e->Run(); !s.ok()) return s;
-    for (const SimulationResult& s : r.simulations) {
-      std::string w_s = "[";
-      for (size_t k = 0; k < s.score.w_s.size(); ++k)
-        w_s += (k ? ", " : "") + JsonNumber(s.score.w_s[k]);
-      w_s += "]";
-      sim->Bind(1, run_id)
-          .Bind(2, int64_t{o.generation})
-          .Bind(3, organism)
-          .Bind(4, int64_t{s.index});
-      if (std::isfinite(s.direction)) {
-        sim->Bind(5, s.direction);
-      } else {
-        sim->BindNull(5);
-      }
-      sim->Bind(6, JsonPoints(s.foods))
-          .Bind(7, int64_t{s.foods_absorbed})
-          .Bind(8, int64_t{s.steps})
-          .Bind(9, s.score.w_l)
-          .Bind(10, w_s)
-          .Bind(11, s.score.w_r)
-          .Bind(12, s.score.w)
-          .Bind(13, s.score.log_w)
-          .Bind(14, Name(s.outcome))
-          .Bind(15, int64_t{s.diverged_at_step})
-          .Bind(16, Hex64(s.trajectory_hash));
-      if (Status st = sim->Run(); !st.ok()) return st;
-    }
-  }
+  if (Status s = InsertRows(db_, EvaluationRows(run_id, o)); !s.ok()) return s;
+  if (Status s = InsertRows(db_, SimulationRows(run_id, o)); !s.ok()) return s;
   if (last) {
     Result<Statement> end = db_.Prepare("INSERT INTO run_ends (run_id, generations) VALUES (?, ?)");
     if (!end.ok()) return end.status();
     end->Bind(1, run_id).Bind(2, int64_t{o.generation} + 1);
     if (Status s = end->Run(); !s.ok()) return s;
   } else {
-    Result<Statement> sel = db_.Prepare(
-        "INSERT INTO selections (run_id, generation, slot, organism_id, method) VALUES "
-        "(?,?,?,?,?)");
-    if (!sel.ok()) return sel.status();
-    for (size_t slot = 0; slot < o.survivors.size(); ++slot) {
-      sel->Bind(1, run_id)
-          .Bind(2, int64_t{o.generation})
-          .Bind(3, static_cast<int64_t>(slot))
-          .Bind(4, static_cast<int64_t>(o.survivors[slot].organism))
-          .Bind(5, Name(o.survivors[slot].method));
-      if (Status s = sel->Run(); !s.ok()) return s;
-    }
+    if (Status s = InsertRows(db_, SelectionRows(run_id, o)); !s.ok()) return s;
     if (Status s = InsertBirths(run_id, o.generation + 1, o.births); !s.ok()) return s;
     if (Status s =
             InsertGeneration(run_id, o.generation + 1, next_food_seed, spec, o.next_population);
         !s.ok())
       return s;
   }
+  if (Status s = WriteSeal(db_, run_id, int64_t{o.generation} + 1); !s.ok()) return s;
   return txn->Commit();
 }
 

@@ -28,9 +28,11 @@ struct RunInfo {
 
 class LineageStore {
  public:
-  enum class Mode { kRead, kWrite };
+  enum class Mode { kRead, kWrite, kMigrate };
 
-  // kWrite creates the file if it is missing and takes the writer lock.
+  // kWrite creates the file if it is missing and takes the writer lock. kMigrate is kWrite
+  // that also accepts an older schema: it copies the file to PATH.v<N>.bak, migrates it and
+  // seals the commits the older schema could not seal.
   static Result<std::unique_ptr<LineageStore>> Open(const std::string& path, Mode mode);
   ~LineageStore();
 

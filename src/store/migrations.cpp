@@ -2,13 +2,15 @@
 
 namespace forage {
 std::string_view migration_0001_text();
-}
+std::string_view migration_0002_text();
+}  // namespace forage
 
 namespace forage::store {
 
 const std::vector<Migration>& Migrations() {
   static const std::vector<Migration> migrations = {
       {1, "0001_initial", migration_0001_text()},
+      {2, "0002_checkpoints_and_seals", migration_0002_text()},
   };
   return migrations;
 }

@@ -4,19 +4,12 @@
 
 #include <cstdint>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include "store/lineage_store.h"
+#include "store/table.h"
 
 namespace forage::store {
-
-using Value = std::variant<std::monostate, int64_t, double, std::string>;
-
-struct Table {
-  std::vector<std::string> columns;
-  std::vector<std::vector<Value>> rows;
-};
 
 // Runs one prepared statement with integer parameters and collects its rows.
 Result<Table> Collect(Database& db, const std::string& sql, const std::vector<int64_t>& params);

@@ -206,6 +206,7 @@ class Simulation {
     state_.clear();
     creature_->AppendState(state_);
     XXH3_64bits_update(hash_, state_.data(), state_.size() * sizeof(double));
+    if (step % kCheckpointInterval == 0) r.checkpoints.push_back(XXH3_64bits_digest(hash_));
     return true;
   }
 

@@ -33,7 +33,12 @@ struct SimulationResult {
   Outcome outcome = Outcome::kCompleted;
   uint32_t diverged_at_step = 0;  // with Outcome::kDiverged: the settle + active step
   uint64_t trajectory_hash = 0;   // XXH3-64 of every body state at every step
+  // The running trajectory hash after every kCheckpointInterval steps, so that a replay that
+  // differs can say between which steps it first did.
+  std::vector<uint64_t> checkpoints;
 };
+
+inline constexpr uint32_t kCheckpointInterval = 50;
 
 struct EvaluationResult {
   bool valid = false;

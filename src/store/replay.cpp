@@ -1,0 +1,325 @@
+#include "store/replay.h"
+
+#include "engine/genome/description.h"
+#include "engine/sim/worker_pool.h"
+#include "store/store_rows.h"
+
+namespace forage::store {
+namespace {
+
+// Everything a run's replay needs, loaded once.
+struct RunContext {
+  RunInfo run;
+  ExperimentConfig config;
+  Description description;
+  RunIdentity identity;
+};
+
+Result<RunContext> LoadRun(LineageStore& store, int64_t run_id, ReplayReport& report) {
+  Result<std::vector<RunInfo>> runs = store.Runs();
+  if (!runs.ok()) return runs.status();
+  RunContext ctx;
+  bool found = false;
+  for (const RunInfo& r : *runs) {
+    if (r.id == run_id) {
+      ctx.run = r;
+      found = true;
+    }
+  }
+  if (!found) return Status::NotFound("no run " + std::to_string(run_id) + " in " + store.path());
+  Result<std::string> text = store.ExperimentConfigText(ctx.run.experiment_id);
+  if (!text.ok()) return text.status();
+  Result<ExperimentConfig> config = ParseExperimentConfig(*text, "stored config");
+  if (!config.ok()) return config.status();
+  ctx.config = *config;
+  Result<std::string> description = store.ExperimentDescriptionText(ctx.run.experiment_id);
+  if (!description.ok()) return description.status();
+  Result<Description> d = ParseDescription(*description, "stored description");
+  if (!d.ok()) return d.status();
+  ctx.description = *d;
+  ctx.identity = RunIdentity{ctx.run.seed, ctx.run.repeat};
+  Result<Statement> build = store.db().Prepare("SELECT build FROM experiments WHERE id = ?");
+  if (!build.ok()) return build.status();
+  build->Bind(1, ctx.run.experiment_id);
+  if (Result<bool> row = build->Step(); row.ok() && *row && build->Text(0) != BuildFingerprint()) {
+    report.fingerprint_note =
+        "note: the store was written by a different build; comparing anyway\n  stored: " +
+        build->Text(0) + "\n  here:   " + BuildFingerprint();
+  }
+  return ctx;
+}
+
+Result<TableRows> Stored(LineageStore& store, const TableRows& shape, const std::string& where,
+                         const std::vector<int64_t>& params) {
+  return StoredRows(store.db(), shape.table, shape.columns, where, params);
+}
+
+// The first organism id born into `generation` (where newborns were numbered from).
+Result<uint64_t> FirstBornId(LineageStore& store, int64_t run, int64_t generation) {
+  Result<Statement> s = store.db().Prepare(
+      "SELECT COALESCE(MIN(id), (SELECT COALESCE(MAX(id), 0) + 1 FROM organisms)) FROM organisms "
+      "WHERE run_id = ? AND birth_generation = ?");
+  if (!s.ok()) return s.status();
+  s->Bind(1, run).Bind(2, generation);
+  Result<bool> row = s->Step();
+  if (!row.ok()) return row.status();
+  return static_cast<uint64_t>(s->Int(0));
+}
+
+Status CheckGeneration(const RunContext& ctx, int64_t generation) {
+  if (generation < 0 || generation > ctx.run.last_generation) {
+    return Status::NotFound("run " + std::to_string(ctx.run.id) + " has no generation " +
+                            std::to_string(generation) + " (it has generations 0.." +
+                            std::to_string(ctx.run.last_generation) + ")");
+  }
+  return Status::Ok();
+}
+
+// Generation 0 as the seed makes it: births and population.
+Status ReplayInitial(LineageStore& store, const RunContext& ctx, ReplayReport& report) {
+  Result<uint64_t> first = FirstBornId(store, ctx.run.id, 0);
+  if (!first.ok()) return first.status();
+  std::optional<Genome> seed;
+  if (ctx.run.seed_organism) {
+    Result<Genome> g = store.OrganismGenome(*ctx.run.seed_organism);
+    if (!g.ok()) return g.status();
+    seed = std::move(g).value();
+  }
+  const std::vector<Birth> births =
+      InitialPopulation(ctx.config, ctx.description, ctx.identity, *first, seed ? &*seed : nullptr,
+                        ctx.run.seed_organism ? static_cast<uint64_t>(*ctx.run.seed_organism) : 0);
+  std::vector<Member> population;
+  for (const Birth& b : births) population.push_back({b.organism, b.genome});
+  const std::string where = "generation 0 of run " + std::to_string(ctx.run.id);
+  for (TableRows rows :
+       {OrganismRows(ctx.run.id, 0, births), MutationRows(births),
+        PopulationRows(ctx.run.id, 0, population),
+        GenerationRows(ctx.run.id, 0, FoodSeed(ctx.identity, 0), ctx.config.evaluation)}) {
+    rows.SortByKey();
+    const std::string filter =
+        rows.table == "organisms" ? "run_id = ? AND birth_generation = ?"
+        : rows.table == "mutations"
+            ? "organism_id IN (SELECT id FROM organisms WHERE run_id = ? AND birth_generation = ?)"
+            : "run_id = ? AND generation = ?";
+    Result<TableRows> stored = Stored(store, rows, filter, {ctx.run.id, 0});
+    if (!stored.ok()) return stored.status();
+    CompareRows(rows, *stored, where, report);
+  }
+  return Status::Ok();
+}
+
+// Generation g from its stored population: its evaluations and, unless it is the last, its
+// selections and the births and population of generation g + 1.
+Status ReplayStep(LineageStore& store, const RunContext& ctx, int64_t g, unsigned threads,
+                  bool with_offspring, ReplayReport& report) {
+  Result<std::vector<Member>> population = store.Population(ctx.run.id, g);
+  if (!population.ok()) return population.status();
+  Result<uint64_t> next = FirstBornId(store, ctx.run.id, g + 1);
+  if (!next.ok()) return next.status();
+  Result<GenerationOutcome> out =
+      RunGeneration(ctx.config, ctx.description, ctx.identity, static_cast<uint32_t>(g),
+                    *population, *next, threads);
+  if (!out.ok()) return out.status();
+  const std::string where =
+      "generation " + std::to_string(g) + " of run " + std::to_string(ctx.run.id);
+  const bool evaluated = g < ctx.run.last_generation || ctx.run.ended;
+  if (!evaluated) {
+    report.lines.push_back(
+        where + ": not evaluated in the store yet (an unfinished run); evaluations not compared");
+  } else {
+    for (TableRows rows : {EvaluationRows(ctx.run.id, *out), SimulationRows(ctx.run.id, *out)}) {
+      rows.SortByKey();
+      Result<TableRows> stored =
+          Stored(store, rows, "run_id = ? AND generation = ?", {ctx.run.id, g});
+      if (!stored.ok()) return stored.status();
+      CompareRows(rows, *stored, where, report);
+    }
+  }
+  const bool last = g + 1 >= ctx.config.generations;
+  if (!with_offspring || last || g + 1 > ctx.run.last_generation) return Status::Ok();
+  const std::string next_where =
+      "generation " + std::to_string(g + 1) + " of run " + std::to_string(ctx.run.id);
+  TableRows selections = SelectionRows(ctx.run.id, *out);
+  Result<TableRows> stored =
+      Stored(store, selections, "run_id = ? AND generation = ?", {ctx.run.id, g});
+  if (!stored.ok()) return stored.status();
+  CompareRows(selections, *stored, where, report);
+  for (TableRows rows :
+       {OrganismRows(ctx.run.id, static_cast<uint32_t>(g + 1), out->births),
+        MutationRows(out->births),
+        PopulationRows(ctx.run.id, static_cast<uint32_t>(g + 1), out->next_population),
+        GenerationRows(ctx.run.id, static_cast<uint32_t>(g + 1),
+                       FoodSeed(ctx.identity, static_cast<uint32_t>(g + 1)),
+                       ctx.config.evaluation)}) {
+    rows.SortByKey();
+    const std::string filter =
+        rows.table == "organisms" ? "run_id = ? AND birth_generation = ?"
+        : rows.table == "mutations"
+            ? "organism_id IN (SELECT id FROM organisms WHERE run_id = ? AND birth_generation = ?)"
+            : "run_id = ? AND generation = ?";
+    Result<TableRows> s = Stored(store, rows, filter, {ctx.run.id, g + 1});
+    if (!s.ok()) return s.status();
+    CompareRows(rows, *s, next_where, report);
+  }
+  return Status::Ok();
+}
+
+// The strings of a JSON array of strings, however it is spaced.
+std::vector<std::string> QuotedItems(const std::string& json) {
+  std::vector<std::string> items;
+  for (size_t i = json.find('"'); i != std::string::npos; i = json.find('"', i + 1)) {
+    const size_t end = json.find('"', i + 1);
+    if (end == std::string::npos) break;
+    items.push_back(json.substr(i + 1, end - i - 1));
+    i = end;
+  }
+  return items;
+}
+
+std::string KeyOf(const TableRows& t, const Row& row) {
+  std::string key;
+  for (size_t c = 0; c < t.key && c < row.size(); ++c)
+    key += (c ? ", " : "") + t.columns[c] + " " + Show(row[c]);
+  return key;
+}
+
+}  // namespace
+
+void CompareRows(const TableRows& replayed, const TableRows& stored, const std::string& where,
+                 ReplayReport& report) {
+  const std::string head = where + ": " + replayed.table + ": ";
+  const size_t n = std::min(replayed.rows.size(), stored.rows.size());
+  for (size_t r = 0; r < n; ++r) {
+    const Row& a = replayed.rows[r];
+    const Row& b = stored.rows[r];
+    for (size_t c = 0; c < a.size(); ++c) {
+      if (a[c] == b[c]) continue;
+      // Stores migrated from schema version 1 never recorded checkpoints.
+      if (replayed.columns[c] == "checkpoints" && b[c] == Value(std::string("[]"))) continue;
+      report.identical = false;
+      std::string line = head + "differs at (" + KeyOf(replayed, a) + "): " + replayed.columns[c] +
+                         " stored " + Show(b[c]) + ", replayed " + Show(a[c]);
+      if (replayed.table == "simulations" && replayed.columns[c] == "trajectory_hash") {
+        // Locate the divergence through the checkpoints (the last column).
+        const std::vector<std::string> ca = QuotedItems(std::get<std::string>(a.back()));
+        const std::vector<std::string> cb = QuotedItems(std::get<std::string>(b.back()));
+        size_t k = 0;
+        while (k < ca.size() && k < cb.size() && ca[k] == cb[k]) ++k;
+        line += "; the trajectory first differs between steps " +
+                std::to_string(k * kCheckpointInterval) + " and " +
+                std::to_string((k + 1) * kCheckpointInterval);
+      }
+      report.lines.push_back(line);
+      return;
+    }
+  }
+  if (replayed.rows.size() != stored.rows.size()) {
+    report.identical = false;
+    const Row& extra = replayed.rows.size() > n ? replayed.rows[n] : stored.rows[n];
+    report.lines.push_back(head + "differs: " + std::to_string(stored.rows.size()) +
+                           " row(s) stored, " + std::to_string(replayed.rows.size()) +
+                           " replayed; first unmatched (" + KeyOf(replayed, extra) + ") only " +
+                           (replayed.rows.size() > n ? "replayed" : "stored"));
+    return;
+  }
+  report.lines.push_back(head + std::to_string(n) + " row(s) identical");
+}
+
+Result<ReplayReport> ReplayOrganism(LineageStore& store, int64_t organism,
+                                    std::optional<int64_t> generation, unsigned threads) {
+  ReplayReport report;
+  Result<Statement> s = store.db().Prepare(
+      "SELECT run_id, generation, food_seed FROM evaluations WHERE organism_id = ? AND (? IS NULL "
+      "OR generation = ?) "
+      "ORDER BY generation");
+  if (!s.ok()) return s.status();
+  s->Bind(1, organism);
+  if (generation) {
+    s->Bind(2, *generation).Bind(3, *generation);
+  } else {
+    s->BindNull(2).BindNull(3);
+  }
+  struct Item {
+    int64_t run, generation;
+    uint64_t food_seed;
+  };
+  std::vector<Item> items;
+  for (;;) {
+    Result<bool> row = s->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) break;
+    items.push_back({s->Int(0), s->Int(1), static_cast<uint64_t>(s->Int(2))});
+  }
+  if (items.empty()) {
+    Result<Statement> exists = store.db().Prepare("SELECT 1 FROM organisms WHERE id = ?");
+    if (!exists.ok()) return exists.status();
+    exists->Bind(1, organism);
+    Result<bool> row = exists->Step();
+    if (!row.ok()) return row.status();
+    if (!*row)
+      return Status::NotFound("no organism " + std::to_string(organism) + " in " + store.path());
+    return Status::NotFound(
+        "organism " + std::to_string(organism) + " has no stored evaluation" +
+        (generation ? " in generation " + std::to_string(*generation) : std::string()));
+  }
+  Result<Genome> genome = store.OrganismGenome(organism);
+  if (!genome.ok()) return genome.status();
+  Result<RunContext> ctx = LoadRun(store, items[0].run, report);
+  if (!ctx.ok()) return ctx.status();
+  std::vector<EvaluationJob> jobs;
+  for (const Item& item : items) {
+    EvaluationSpec spec = ctx->config.evaluation;
+    spec.food_seed = item.food_seed;
+    jobs.push_back({&*genome, spec});
+  }
+  Result<std::vector<EvaluationResult>> results = EvaluateAll(
+      jobs, ctx->config.physics, GrowthOptions::FromDescription(ctx->description), threads);
+  if (!results.ok()) return results.status();
+  for (size_t i = 0; i < items.size(); ++i) {
+    GenerationOutcome out;
+    out.generation = static_cast<uint32_t>(items[i].generation);
+    out.food_seed = items[i].food_seed;
+    out.evaluated = {static_cast<uint64_t>(organism)};
+    out.evaluations = {(*results)[i]};
+    const std::string where = "organism " + std::to_string(organism) + ", generation " +
+                              std::to_string(items[i].generation);
+    for (TableRows rows : {EvaluationRows(items[i].run, out), SimulationRows(items[i].run, out)}) {
+      rows.SortByKey();
+      Result<TableRows> stored =
+          Stored(store, rows, "run_id = ? AND generation = ? AND organism_id = ?",
+                 {items[i].run, items[i].generation, organism});
+      if (!stored.ok()) return stored.status();
+      CompareRows(rows, *stored, where, report);
+    }
+  }
+  return report;
+}
+
+Result<ReplayReport> ReplayGeneration(LineageStore& store, int64_t run, int64_t generation,
+                                      unsigned threads) {
+  ReplayReport report;
+  Result<RunContext> ctx = LoadRun(store, run, report);
+  if (!ctx.ok()) return ctx.status();
+  if (Status s = CheckGeneration(*ctx, generation); !s.ok()) return s;
+  if (generation == 0) {
+    if (Status s = ReplayInitial(store, *ctx, report); !s.ok()) return s;
+  } else {
+    if (Status s = ReplayStep(store, *ctx, generation - 1, threads, true, report); !s.ok())
+      return s;
+  }
+  if (Status s = ReplayStep(store, *ctx, generation, threads, false, report); !s.ok()) return s;
+  return report;
+}
+
+Result<ReplayReport> ReplayRun(LineageStore& store, int64_t run, unsigned threads) {
+  ReplayReport report;
+  Result<RunContext> ctx = LoadRun(store, run, report);
+  if (!ctx.ok()) return ctx.status();
+  if (Status s = ReplayInitial(store, *ctx, report); !s.ok()) return s;
+  for (int64_t g = 0; g <= ctx->run.last_generation; ++g) {
+    if (Status s = ReplayStep(store, *ctx, g, threads, true, report); !s.ok()) return s;
+  }
+  return report;
+}
+
+}  // namespace forage::store

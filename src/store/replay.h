@@ -1,0 +1,33 @@
+// Replay: re-derive what the store holds from what it holds, and compare bit for bit. An
+// organism's evaluations from its genome, seed and config; a generation from the stored
+// state of the generation before it (selection, reproduction, mutation, evaluation); a run,
+// generation by generation. docs/replay.md says what is guaranteed.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "store/lineage_store.h"
+#include "store/store_rows.h"
+
+namespace forage::store {
+
+struct ReplayReport {
+  std::vector<std::string> lines;  // what was checked, and every first difference
+  bool identical = true;
+  std::string fingerprint_note;  // set when the store was written by another build
+};
+
+Result<ReplayReport> ReplayOrganism(LineageStore& store, int64_t organism,
+                                    std::optional<int64_t> generation, unsigned threads);
+Result<ReplayReport> ReplayGeneration(LineageStore& store, int64_t run, int64_t generation,
+                                      unsigned threads);
+Result<ReplayReport> ReplayRun(LineageStore& store, int64_t run, unsigned threads);
+
+// Compares rebuilt rows with stored ones; appends "identical" or the first difference to
+// `report`. Used by replay and verify.
+void CompareRows(const TableRows& replayed, const TableRows& stored, const std::string& where,
+                 ReplayReport& report);
+
+}  // namespace forage::store

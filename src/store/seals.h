@@ -1,0 +1,35 @@
+// Per-commit seals: a digest of every row a generation's transaction wrote, table by table,
+// chained run by run (chain_c = H(chain_{c-1} + digest_c)), so that a lost, duplicated or
+// altered generation breaks the chain at the commit where it happened. Commit 0 is a run's
+// creation (generation 0's births and population); commit c >= 1 holds generation c-1's
+// evaluations and selections and generation c's births and population.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "store/sqlite.h"
+#include "store/store_rows.h"
+
+namespace forage::store {
+
+struct Seal {
+  std::string tables;  // "evaluations=<hex>;simulations=<hex>;..."
+  std::string digest;
+  std::string chain;
+};
+
+// The rows commit `commit` of run `run` holds, as stored now.
+Result<std::vector<TableRows>> StoredCommit(Database& db, int64_t run, int64_t commit);
+
+// Digest of one table's rows: XXH3-128 of their exact values, as 32 hex digits.
+std::string DigestOf(const TableRows& rows);
+
+// The seal of the commit's stored rows, chained to `previous_chain` ("" for commit 0).
+Result<Seal> ComputeSeal(Database& db, int64_t run, int64_t commit,
+                         const std::string& previous_chain);
+
+// Computes and appends the seal of a commit (inside the commit's own transaction).
+Status WriteSeal(Database& db, int64_t run, int64_t commit);
+
+}  // namespace forage::store

@@ -1,0 +1,258 @@
+#include "store/store_rows.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "engine/genome/genome_codec.h"
+#include "engine/util/number_format.h"
+
+namespace forage::store {
+
+std::string Show(const Value& v) {
+  if (std::holds_alternative<std::monostate>(v)) return "NULL";
+  if (const auto* i = std::get_if<int64_t>(&v)) return std::to_string(*i);
+  if (const auto* d = std::get_if<double>(&v)) return FormatDouble(*d);
+  return "'" + std::get<std::string>(v) + "'";
+}
+
+namespace {
+
+std::string Hex64(uint64_t v) {
+  char buffer[17];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(v));
+  return buffer;
+}
+
+std::string JsonNumber(double v) {
+  return std::isfinite(v) ? FormatDouble(v) : "null";
+}
+
+std::string JsonPoints(const std::vector<Vec2>& points) {
+  std::string s = "[";
+  for (size_t i = 0; i < points.size(); ++i) {
+    s += (i ? ", [" : "[") + JsonNumber(points[i][0]) + ", " + JsonNumber(points[i][1]) + "]";
+  }
+  return s + "]";
+}
+
+int64_t BitsOf(double v) {
+  int64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  return bits;
+}
+
+Value Optional(uint64_t id) {
+  return id != 0 ? Value(static_cast<int64_t>(id)) : Value(std::monostate{});
+}
+
+}  // namespace
+
+void TableRows::SortByKey() {
+  auto less = [&](const Row& a, const Row& b) {
+    for (size_t c = 0; c < key; ++c) {
+      if (a[c] != b[c]) return a[c] < b[c];
+    }
+    return false;
+  };
+  std::stable_sort(rows.begin(), rows.end(), less);
+}
+
+TableRows EvaluationRows(int64_t run, const GenerationOutcome& o) {
+  TableRows t{"evaluations",
+              {"run_id", "generation", "organism_id", "food_seed", "valid", "invalid_reason",
+               "fitness", "fitness_bits", "foods_absorbed", "trajectory_hash", "engine_version"},
+              3,
+              {}};
+  for (size_t i = 0; i < o.evaluated.size(); ++i) {
+    const EvaluationResult& r = o.evaluations[i];
+    int64_t absorbed = 0;
+    for (const SimulationResult& s : r.simulations) absorbed += s.foods_absorbed;
+    t.rows.push_back({run, int64_t{o.generation}, static_cast<int64_t>(o.evaluated[i]),
+                      static_cast<int64_t>(o.food_seed), int64_t{r.valid ? 1 : 0},
+                      r.valid ? Value(std::monostate{}) : Value(r.invalid_reason), r.fitness,
+                      BitsOf(r.fitness), absorbed, Hex64(r.trajectory_hash),
+                      int64_t{r.engine_version}});
+  }
+  return t;
+}
+
+TableRows SimulationRows(int64_t run, const GenerationOutcome& o) {
+  TableRows t{"simulations",
+              {"run_id", "generation", "organism_id", "sim", "direction", "foods", "foods_absorbed",
+               "steps", "w_l", "w_s", "w_r", "w", "log_w", "outcome", "diverged_at_step",
+               "trajectory_hash", "checkpoints"},
+              4,
+              {}};
+  for (size_t i = 0; i < o.evaluated.size(); ++i) {
+    for (const SimulationResult& s : o.evaluations[i].simulations) {
+      std::string w_s = "[";
+      for (size_t k = 0; k < s.score.w_s.size(); ++k)
+        w_s += (k ? ", " : "") + JsonNumber(s.score.w_s[k]);
+      std::string checkpoints = "[";
+      for (size_t k = 0; k < s.checkpoints.size(); ++k)
+        checkpoints += (k ? ", \"" : "\"") + Hex64(s.checkpoints[k]) + "\"";
+      t.rows.push_back(
+          {run, int64_t{o.generation}, static_cast<int64_t>(o.evaluated[i]), int64_t{s.index},
+           std::isfinite(s.direction) ? Value(s.direction) : Value(std::monostate{}),
+           JsonPoints(s.foods), int64_t{s.foods_absorbed}, int64_t{s.steps}, s.score.w_l, w_s + "]",
+           s.score.w_r, s.score.w, s.score.log_w, std::string(Name(s.outcome)),
+           int64_t{s.diverged_at_step}, Hex64(s.trajectory_hash), checkpoints + "]"});
+    }
+  }
+  return t;
+}
+
+TableRows SelectionRows(int64_t run, const GenerationOutcome& o) {
+  TableRows t{"selections", {"run_id", "generation", "slot", "organism_id", "method"}, 3, {}};
+  for (size_t slot = 0; slot < o.survivors.size(); ++slot) {
+    t.rows.push_back({run, int64_t{o.generation}, static_cast<int64_t>(slot),
+                      static_cast<int64_t>(o.survivors[slot].organism),
+                      std::string(Name(o.survivors[slot].method))});
+  }
+  return t;
+}
+
+TableRows OrganismRows(int64_t run, uint32_t generation, const std::vector<Birth>& births) {
+  TableRows t{
+      "organisms",
+      {"id", "run_id", "birth_generation", "birth_slot", "genome_hash", "operator", "parent1",
+       "parent2", "rng_seed", "rng_purpose", "rng_run", "rng_generation", "rng_slot"},
+      1,
+      {}};
+  for (const Birth& b : births) {
+    t.rows.push_back({static_cast<int64_t>(b.organism), run, int64_t{generation}, int64_t{b.slot},
+                      ContentHash(*b.genome), std::string(Name(b.op)), Optional(b.parent1),
+                      Optional(b.parent2), static_cast<int64_t>(b.key.root_seed),
+                      static_cast<int64_t>(b.key.purpose), static_cast<int64_t>(b.key.id0),
+                      static_cast<int64_t>(b.key.id1), static_cast<int64_t>(b.key.id2)});
+  }
+  return t;
+}
+
+TableRows MutationRows(const std::vector<Birth>& births) {
+  TableRows t{"mutations",
+              {"organism_id", "ordinal", "phase", "site", "kind", "old_value", "new_value"},
+              2,
+              {}};
+  for (const Birth& b : births) {
+    int64_t ordinal = 0;
+    for (const auto* list : {&b.splice_events, &b.mutation_events}) {
+      const std::string phase = list == &b.splice_events ? "splice" : "mutation";
+      for (const MutationEvent& e : *list) {
+        t.rows.push_back({static_cast<int64_t>(b.organism), ordinal++, phase, e.site,
+                          std::string(Name(e.kind)), e.old_value, e.new_value});
+      }
+    }
+  }
+  return t;
+}
+
+TableRows PopulationRows(int64_t run, uint32_t generation, const std::vector<Member>& population) {
+  TableRows t{"population", {"run_id", "generation", "slot", "organism_id"}, 3, {}};
+  for (size_t slot = 0; slot < population.size(); ++slot) {
+    t.rows.push_back({run, int64_t{generation}, static_cast<int64_t>(slot),
+                      static_cast<int64_t>(population[slot].organism)});
+  }
+  return t;
+}
+
+TableRows GenerationRows(int64_t run, uint32_t generation, uint64_t food_seed,
+                         const EvaluationSpec& spec) {
+  // The food positions an organism standing at the origin meets: per simulation, every food of
+  // the sequence (each placed from the origin; later ones depend on where the organism is).
+  EvaluationSpec s = spec;
+  s.food_seed = food_seed;
+  std::string json = "[";
+  for (uint32_t sim = 0; sim < s.simulations(); ++sim) {
+    std::vector<Vec2> foods;
+    for (uint32_t f = 0; f < s.foods_per_simulation; ++f)
+      foods.push_back(PlaceFood(s, sim, f, {0, 0}));
+    json += (sim ? ", " : "") + JsonPoints(foods);
+  }
+  TableRows t{"generations", {"run_id", "generation", "food_seed", "food_offsets"}, 2, {}};
+  t.rows.push_back({run, int64_t{generation}, static_cast<int64_t>(food_seed), json + "]"});
+  return t;
+}
+
+Status InsertRows(Database& db, const TableRows& rows) {
+  if (rows.rows.empty()) return Status::Ok();
+  std::string sql = "INSERT INTO " + rows.table + " (";
+  std::string marks;
+  for (size_t c = 0; c < rows.columns.size(); ++c) {
+    sql += (c ? ", " : "") + rows.columns[c];
+    marks += c ? ", ?" : "?";
+  }
+  sql += ") VALUES (" + marks + ")";
+  Result<Statement> s = db.Prepare(sql);
+  if (!s.ok()) return s.status();
+  for (const Row& row : rows.rows) {
+    for (size_t c = 0; c < row.size(); ++c) {
+      const int index = static_cast<int>(c + 1);
+      std::visit(
+          [&](const auto& v) {
+            using T = std::decay_t<decltype(v)>;
+            if constexpr (std::is_same_v<T, std::monostate>) {
+              s->BindNull(index);
+            } else if constexpr (std::is_same_v<T, std::string>) {
+              s->Bind(index, std::string_view(v));
+            } else {
+              s->Bind(index, v);
+            }
+          },
+          row[c]);
+    }
+    if (Status st = s->Run(); !st.ok()) return st;
+  }
+  return Status::Ok();
+}
+
+Status InsertGenomes(Database& db, const std::vector<Birth>& births) {
+  Result<Statement> s = db.Prepare("INSERT OR IGNORE INTO genomes (hash, bytes) VALUES (?, ?)");
+  if (!s.ok()) return s.status();
+  for (const Birth& b : births) {
+    const std::vector<uint8_t> bytes = EncodeBinary(*b.genome);
+    s->Bind(1, ContentHash(*b.genome)).BindBlob(2, bytes.data(), bytes.size());
+    if (Status st = s->Run(); !st.ok()) return st;
+  }
+  return Status::Ok();
+}
+
+Result<TableRows> StoredRows(Database& db, const std::string& table,
+                             const std::vector<std::string>& columns, const std::string& where,
+                             const std::vector<int64_t>& params) {
+  TableRows t{table, columns, 1, {}};
+  // Ordered by every column, which is key order: the key columns lead and keys are distinct.
+  std::string list;
+  for (size_t c = 0; c < columns.size(); ++c) list += (c ? ", " : "") + columns[c];
+  Result<Statement> s =
+      db.Prepare("SELECT " + list + " FROM " + table + " WHERE " + where + " ORDER BY " + list);
+  if (!s.ok()) return s.status();
+  for (size_t i = 0; i < params.size(); ++i) s->Bind(static_cast<int>(i + 1), params[i]);
+  for (;;) {
+    Result<bool> row = s->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) break;
+    Row values;
+    for (int c = 0; c < s->ColumnCount(); ++c) {
+      switch (s->ColumnType(c)) {
+        case SQLITE_INTEGER:
+          values.emplace_back(s->Int(c));
+          break;
+        case SQLITE_FLOAT:
+          values.emplace_back(s->Real(c));
+          break;
+        case SQLITE_NULL:
+          values.emplace_back(std::monostate{});
+          break;
+        default:
+          values.emplace_back(s->Text(c));
+          break;
+      }
+    }
+    t.rows.push_back(std::move(values));
+  }
+  return t;
+}
+
+}  // namespace forage::store

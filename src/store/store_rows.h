@@ -1,0 +1,42 @@
+// The rows a generation's outcome becomes, table by table, in the tables' column order. The
+// writer inserts exactly these; replay rebuilds them and compares them with the stored rows.
+#pragma once
+
+#include "engine/evolve/evolution.h"
+#include "store/sqlite.h"
+#include "store/table.h"
+
+namespace forage::store {
+
+struct TableRows {
+  std::string table;
+  std::vector<std::string> columns;
+  size_t key = 1;  // the leading columns that form the table's primary key
+  std::vector<Row> rows;
+
+  // Rows in key order, as StoredRows returns them.
+  void SortByKey();
+};
+
+// Evaluations and their simulations of the generation the outcome evaluated.
+TableRows EvaluationRows(int64_t run, const GenerationOutcome& outcome);
+TableRows SimulationRows(int64_t run, const GenerationOutcome& outcome);
+TableRows SelectionRows(int64_t run, const GenerationOutcome& outcome);
+// Organisms born into `generation`, and their variation events.
+TableRows OrganismRows(int64_t run, uint32_t generation, const std::vector<Birth>& births);
+TableRows MutationRows(const std::vector<Birth>& births);
+TableRows PopulationRows(int64_t run, uint32_t generation, const std::vector<Member>& population);
+TableRows GenerationRows(int64_t run, uint32_t generation, uint64_t food_seed,
+                         const EvaluationSpec& spec);
+
+Status InsertRows(Database& db, const TableRows& rows);
+// The genomes of the births, each once.
+Status InsertGenomes(Database& db, const std::vector<Birth>& births);
+
+// The stored rows of `table` that `where` selects (with integer parameters), in key order,
+// in the same column order as the builders above.
+Result<TableRows> StoredRows(Database& db, const std::string& table,
+                             const std::vector<std::string>& columns, const std::string& where,
+                             const std::vector<int64_t>& params);
+
+}  // namespace forage::store

@@ -1,0 +1,102 @@
+#!/usr/bin/env bash
+# Replay and verify end to end: a fresh store replays identical (organisms, a generation, a
+# whole run) and verifies clean; a store altered behind forage's back (a fitness bit, a genome
+# byte, a mutation row, a deleted generation, made with sqlite3 after dropping the triggers)
+# is caught, with a message naming the altered row; unknown ids are clear errors.
+# Usage: replay_cli_test.sh FORAGE_BINARY
+set -u
+forage=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+fail() { echo "FAIL: $*"; failed=$((failed + 1)); }
+pass() { passed=$((passed + 1)); }
+cd "$work"
+cat > stage.toml <<'TOML'
+[experiment]
+seed = 5
+generations = 5
+[population]
+size = 20
+[selection]
+elite = 2
+roulette = 3
+tournament = 1
+[evaluation]
+directions = 2
+timer = 2.0
+settle_time = 0.5
+TOML
+"$forage" evolve --config stage.toml --db s.db > /dev/null 2>&1 || fail "evolve"
+
+expect() {  # expect NAME RC FRAGMENT COMMAND...
+  local name=$1 rc_expected=$2 fragment=$3; shift 3
+  "$@" > out 2>&1
+  local rc=$?
+  if [ "$rc_expected" = 0 ] && [ $rc -ne 0 ]; then fail "$name: exit $rc: $(tail -3 out)"; return; fi
+  if [ "$rc_expected" != 0 ] && [ $rc -eq 0 ]; then fail "$name: exit 0, expected failure: $(tail -3 out)"; return; fi
+  grep -qF -- "$fragment" out || { fail "$name: output lacks '$fragment': $(head -c 400 out)"; return; }
+  pass
+}
+
+organism=$(sqlite3 s.db "SELECT organism_id FROM evaluations WHERE valid = 1 AND generation = 2 ORDER BY fitness DESC LIMIT 1")
+expect replay-organism 0 "identical" "$forage" replay organism "$organism" --db s.db
+expect replay-organism-one 0 "organism $organism, generation 2: simulations: 2 row(s) identical" "$forage" replay organism "$organism" --generation 2 --db s.db
+expect replay-generation 0 "generation 3 of run 1: mutations:" "$forage" replay generation --run 1 --gen 3 --db s.db
+expect replay-generation-0 0 "generation 0 of run 1: organisms: 20 row(s) identical" "$forage" replay generation --run 1 --gen 0 --db s.db
+expect replay-run 0 "generation 4 of run 1: evaluations:" "$forage" replay run 1 --db s.db --threads 2
+grep -q "^identical$" out && pass || fail "replay run: last line"
+expect verify 0 "verified: no problem found" "$forage" verify --db s.db --replay 2
+
+expect unknown-generation 1 "run 1 has no generation 99 (it has generations 0..4)" "$forage" replay generation --run 1 --gen 99 --db s.db
+expect unknown-organism 1 "no organism 424242 in s.db" "$forage" replay organism 424242 --db s.db
+expect unknown-run 1 "no run 9 in s.db" "$forage" replay run 9 --db s.db
+expect bad-run-id 1 "run: 'x' is not an id" "$forage" replay run x --db s.db
+
+untrigger() { for t in $(sqlite3 "$1" "SELECT name FROM sqlite_master WHERE type = 'trigger'"); do sqlite3 "$1" "DROP TRIGGER $t"; done; }
+
+# A fitness bit.
+cp s.db fit.db; untrigger fit.db
+sqlite3 fit.db "UPDATE evaluations SET fitness_bits = fitness_bits + 1 WHERE organism_id = $organism AND generation = 2"
+expect fitness-replay 1 "differs at (run_id 1, generation 2, organism_id $organism): fitness_bits stored" "$forage" replay organism "$organism" --db fit.db
+expect fitness-verify 1 "run 1, commit 3 (evaluation of generation 2, births of generation 3): the stored rows of evaluations differ" "$forage" verify --db fit.db
+
+# A simulation's trajectory: located between checkpoints.
+cp s.db traj.db; untrigger traj.db
+sqlite3 traj.db "UPDATE simulations SET trajectory_hash = '0000000000000000', checkpoints = json_set(checkpoints, '\$[1]', '0000000000000000') WHERE organism_id = $organism AND generation = 2 AND sim = 1"
+expect trajectory-replay 1 "the trajectory first differs between steps 50 and 100" "$forage" replay organism "$organism" --generation 2 --db traj.db
+
+# A genome byte.
+cp s.db genome.db; untrigger genome.db
+hash=$(sqlite3 genome.db "SELECT genome_hash FROM organisms WHERE id = $organism")
+sqlite3 genome.db "UPDATE genomes SET bytes = substr(bytes, 1, 20) || x'3f' || substr(bytes, 22) WHERE hash = '$hash'"
+expect genome-verify 1 "genomes row hash $hash: the bytes" "$forage" verify --db genome.db
+expect genome-replay 1 "organism $organism" "$forage" replay organism "$organism" --db genome.db
+
+# A mutation row.
+cp s.db mutation.db; untrigger mutation.db
+read -r m_org m_ord < <(sqlite3 -separator ' ' mutation.db "SELECT organism_id, ordinal FROM mutations m JOIN organisms o ON o.id = m.organism_id WHERE o.birth_generation = 3 AND m.phase = 'mutation' ORDER BY organism_id, ordinal LIMIT 1")
+sqlite3 mutation.db "UPDATE mutations SET new_value = 'tampered' WHERE organism_id = $m_org AND ordinal = $m_ord"
+expect mutation-replay 1 "mutations: differs at (organism_id $m_org, ordinal $m_ord): new_value stored 'tampered'" "$forage" replay generation --run 1 --gen 3 --db mutation.db
+expect mutation-verify 1 "the stored rows of mutations differ from what was sealed" "$forage" verify --db mutation.db
+
+# A deleted generation.
+cp s.db deleted.db; untrigger deleted.db
+sqlite3 deleted.db "PRAGMA foreign_keys = OFF; DELETE FROM simulations WHERE generation = 2; DELETE FROM evaluations WHERE generation = 2; DELETE FROM selections WHERE generation = 2; DELETE FROM population WHERE generation = 2; DELETE FROM generations WHERE generation = 2;"
+expect deleted-verify 1 "run 1: generation 2 is missing" "$forage" verify --db deleted.db
+
+# A newer forage's store; an older store is migrated on request only, after a backup.
+cp s.db newer.db; sqlite3 newer.db "PRAGMA user_version = 7"
+expect newer 1 "schema version 7 is newer than this forage supports" "$forage" verify --db newer.db
+cp s.db old.db
+sqlite3 old.db "DROP TABLE seals; ALTER TABLE simulations DROP COLUMN checkpoints; PRAGMA user_version = 1;"
+before=$(sha256sum old.db)
+expect older-refused 1 "store schema version 1 is older than this forage's (2); run 'forage migrate --db old.db'" "$forage" verify --db old.db
+[ "$(sha256sum old.db)" = "$before" ] && pass || fail "refusing an older store changed it"
+expect migrate 0 "old.db: schema version 2" "$forage" migrate --db old.db
+[ -s old.db.v1.bak ] && [ "$(sqlite3 old.db.v1.bak 'PRAGMA user_version')" = 1 ] && pass || fail "migrate: no backup of version 1"
+expect migrated-verify 0 "verified: no problem found" "$forage" verify --db old.db --replay 1
+expect migrated-replay 0 "identical" "$forage" replay run 1 --db old.db
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
