@@ -1,4 +1,4 @@
--- The full current schema of the lineage store (user_version 2), as SQLite holds it after
+-- The full current schema of the lineage store (user_version 3), as SQLite holds it after
 -- every file of migrations/ has been applied in order; a test proves the two agree. Regenerate
 -- it with: for f in migrations/*.sql; do sqlite3 new.db < $f; done;
 --   sqlite3 new.db "SELECT sql || ';' FROM sqlite_master WHERE sql IS NOT NULL ORDER BY rowid"
@@ -177,3 +177,24 @@ CREATE TABLE seals (
 ) WITHOUT ROWID;
 CREATE TRIGGER seals_append_only_update BEFORE UPDATE ON seals BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: seals'); END;
 CREATE TRIGGER seals_append_only_delete BEFORE DELETE ON seals BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: seals'); END;
+CREATE TABLE key_candidates (
+  experiment_id INTEGER NOT NULL REFERENCES experiments (id),
+  validation_seed INTEGER NOT NULL,
+  organism_id INTEGER NOT NULL REFERENCES organisms (id),
+  run_id INTEGER NOT NULL REFERENCES runs (id),
+  foods_absorbed INTEGER NOT NULL,
+  first_food_success REAL NOT NULL,
+  approach_speed REAL NOT NULL,
+  rank INTEGER NOT NULL,
+  PRIMARY KEY (experiment_id, validation_seed, organism_id)
+) WITHOUT ROWID;
+CREATE TABLE key_organisms (
+  experiment_id INTEGER PRIMARY KEY REFERENCES experiments (id),
+  organism_id INTEGER NOT NULL REFERENCES organisms (id),
+  chosen_by TEXT NOT NULL CHECK (chosen_by IN ('ranking', 'hand')),
+  validation_seed INTEGER NOT NULL
+);
+CREATE TRIGGER key_candidates_append_only_update BEFORE UPDATE ON key_candidates BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: key_candidates'); END;
+CREATE TRIGGER key_candidates_append_only_delete BEFORE DELETE ON key_candidates BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: key_candidates'); END;
+CREATE TRIGGER key_organisms_append_only_update BEFORE UPDATE ON key_organisms BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: key_organisms'); END;
+CREATE TRIGGER key_organisms_append_only_delete BEFORE DELETE ON key_organisms BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: key_organisms'); END;

@@ -12,6 +12,7 @@
 #include "engine/genome/limits.h"
 #include "engine/util/number_format.h"
 #include "store/evolution_driver.h"
+#include "store/key_organism.h"
 #include "store/replay.h"
 #include "store/store_queries.h"
 #include "store/verify.h"
@@ -25,6 +26,7 @@ struct StoreOptions {
   std::string config_file;
   std::string seed, repeats, generations, population, threads = "0";
   std::string id, run, sql, generation, replay_count = "0", verify_seed = "1";
+  std::string stage, validation_seed = "2012";
   double time_limit = 10.0;
 };
 
@@ -284,6 +286,89 @@ int RunMigrate(const StoreOptions& o) {
   return 0;
 }
 
+int RunKey(const StoreOptions& o) {
+  Result<unsigned> threads = Threads(o);
+  if (!threads.ok()) return Fail(threads.status());
+  Result<uint64_t> seed = Count("--validation-seed", o.validation_seed, 0, INT64_MAX);
+  if (!seed.ok()) return Fail(seed.status());
+  std::optional<int64_t> by_hand;
+  if (!o.id.empty()) {
+    Result<int64_t> id = PositiveId("--organism", o.id);
+    if (!id.ok()) return Fail(id.status());
+    by_hand = *id;
+  }
+  Result<std::unique_ptr<store::LineageStore>> s =
+      store::LineageStore::Open(o.db, store::LineageStore::Mode::kWrite);
+  if (!s.ok()) return Fail(s.status());
+  Result<int64_t> experiment = store::FindStage(**s, o.stage);
+  if (!experiment.ok()) return Fail(experiment.status());
+  Result<store::KeyChoice> choice = store::ChooseKey(**s, *experiment, *seed, by_hand, *threads);
+  if (!choice.ok()) return Fail(choice.status());
+  store::Table t;
+  t.columns = {"rank", "organism", "run", "foods_absorbed", "first_food_success", "approach_speed"};
+  for (const store::KeyCandidate& c : choice->candidates) {
+    t.rows.push_back({int64_t{c.rank}, c.organism, c.run, c.foods_absorbed, c.first_food_success,
+                      c.approach_speed});
+  }
+  if (!o.json)
+    std::printf("candidates of stage %lld on validation seed %llu:\n",
+                static_cast<long long>(*experiment), static_cast<unsigned long long>(*seed));
+  PrintTable(t, o.json);
+  if (!o.json) {
+    std::printf("key organism of stage %lld: %lld (chosen by %s)\n",
+                static_cast<long long>(*experiment), static_cast<long long>(choice->organism),
+                choice->chosen_by.c_str());
+  }
+  return 0;
+}
+
+int RunStagesCommand(const StoreOptions& o) {
+  Result<unsigned> threads = Threads(o);
+  if (!threads.ok()) return Fail(threads.status());
+  Result<std::string> text = ReadInputFile(o.config_file, 1u << 20);
+  if (!text.ok()) return Fail(text.status());
+  Result<StagePlan> plan = ParseStagePlan(*text, o.config_file);
+  if (!plan.ok()) return Fail(plan.status());
+  const std::string dir = o.config_file.find('/') == std::string::npos
+                              ? std::string()
+                              : o.config_file.substr(0, o.config_file.rfind('/') + 1);
+  std::vector<store::StageSpec> stages;
+  for (const StagePlan::Stage& stage : plan->stages) {
+    const std::string path =
+        !stage.config.empty() && stage.config[0] == '/' ? stage.config : dir + stage.config;
+    Result<std::string> stage_text = ReadInputFile(path, 1u << 20);
+    if (!stage_text.ok())
+      return Fail(stage_text.status().WithContext("stage '" + stage.name + "'"));
+    Result<ExperimentConfig> config = ParseExperimentConfig(*stage_text, path);
+    if (!config.ok()) return Fail(config.status());
+    config->name = stage.name;
+    std::string description_text(default_description_text());
+    if (config->description != "built-in") {
+      Result<std::string> d = ReadInputFile(config->description, limits::kMaxDescriptionBytes);
+      if (!d.ok()) return Fail(d.status().WithContext("experiment.description"));
+      description_text = *d;
+    }
+    stages.push_back({*config, description_text});
+  }
+  Result<std::unique_ptr<store::LineageStore>> s =
+      store::LineageStore::Open(o.db, store::LineageStore::Mode::kWrite);
+  if (!s.ok()) return Fail(s.status());
+  Result<std::vector<int64_t>> experiments =
+      store::RunStages(**s, stages, plan->validation_seed, *threads, ShowProgress,
+                       [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
+  if (!experiments.ok()) return Fail(experiments.status());
+  Result<std::optional<int64_t>> key = store::RecordedKey(**s, experiments->back());
+  if (!key.ok()) return Fail(key.status());
+  std::printf("%zu stage(s) in %s; the last key organism is %lld\n\n", experiments->size(),
+              o.db.c_str(), static_cast<long long>(key->value_or(0)));
+  if (*key) {
+    Result<store::Table> lineage = store::LineageOf(**s, **key);
+    if (!lineage.ok()) return Fail(lineage.status());
+    PrintTable(*lineage, false);
+  }
+  return 0;
+}
+
 void AddDb(CLI::App* cmd, StoreOptions& o) {
   cmd->add_option("--db", o.db, "Lineage store file")->capture_default_str();
 }
@@ -326,6 +411,30 @@ void AddStoreCommands(CLI::App& app, int* exit_code) {
   AddDb(history, *o);
   history->add_flag("--json", o->json, "JSON output");
   history->callback([o, exit_code] { *exit_code = RunHistory(*o); });
+
+  CLI::App* key = app.add_subcommand(
+      "key", "Rank a stage's final bests on a validation set and record its key organism");
+  key->add_option("--stage", o->stage, "Stage: experiment id or name")->required();
+  key->add_option("--organism", o->id,
+                  "Record this organism as the key instead of the best ranked");
+  key->add_option("--validation-seed", o->validation_seed, "Seed of the validation set")
+      ->capture_default_str();
+  key->add_option("--threads", o->threads, "Evaluation threads (0: every core)")
+      ->capture_default_str();
+  key->add_flag("--json", o->json, "JSON output");
+  AddDb(key, *o);
+  key->callback([o, exit_code] { *exit_code = RunKey(*o); });
+
+  CLI::App* stages =
+      app.add_subcommand("stages", "Run a staged experiment with transfer of key organisms");
+  stages
+      ->add_option("--config", o->config_file,
+                   "Staged experiment file (TOML with [[stage]] entries)")
+      ->required();
+  stages->add_option("--threads", o->threads, "Evaluation threads (0: every core)")
+      ->capture_default_str();
+  AddDb(stages, *o);
+  stages->callback([o, exit_code] { *exit_code = RunStagesCommand(*o); });
 
   CLI::App* replay =
       app.add_subcommand("replay", "Re-simulate what a store holds and compare bit for bit");

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "engine/genome/description.h"
+#include "store/key_organism.h"
 
 namespace forage::store {
 namespace {
@@ -118,6 +119,61 @@ Result<int64_t> Evolve(LineageStore& store, const ExperimentConfig& config,
       !s.ok())
     return s;
   return *experiment;
+}
+
+Result<std::vector<int64_t>> RunStages(LineageStore& store, const std::vector<StageSpec>& stages,
+                                       uint64_t validation_seed, unsigned threads,
+                                       const ProgressSink& progress,
+                                       const std::function<void(const std::string&)>& say) {
+  std::vector<int64_t> experiments;
+  uint64_t key = 0;
+  for (size_t i = 0; i < stages.size(); ++i) {
+    ExperimentConfig config = stages[i].config;
+    if (i > 0) config.seed_organism = key;  // transfer: clones of the previous key organism
+    if (Status s = ValidateConfig(config); !s.ok())
+      return s.WithContext("stage '" + config.name + "'");
+    Result<Description> d = ParseStoredDescription(stages[i].description_text);
+    if (!d.ok()) return d.status();
+    const std::string canonical = CanonicalConfigText(config);
+    Result<Statement> find = store.db().Prepare(
+        "SELECT id FROM experiments WHERE name = ? AND config_text = ? ORDER BY id LIMIT 1");
+    if (!find.ok()) return find.status();
+    find->Bind(1, config.name).Bind(2, canonical);
+    Result<bool> row = find->Step();
+    if (!row.ok()) return row.status();
+    int64_t experiment = 0;
+    if (*row) {
+      experiment = find->Int(0);
+      if (say)
+        say("stage '" + config.name + "': experiment " + std::to_string(experiment) +
+            " already in the store; continuing it");
+      int touched = 0;
+      if (Status s = CompleteExperiment(store, experiment, config, *d, threads, progress, &touched);
+          !s.ok())
+        return s;
+    } else {
+      if (say)
+        say("stage '" + config.name + "'" +
+            (i > 0 ? ": seeded with clones of key organism " + std::to_string(key) : ""));
+      Result<int64_t> created =
+          Evolve(store, config, stages[i].description_text, threads, progress);
+      if (!created.ok()) return created.status();
+      experiment = *created;
+    }
+    Result<std::optional<int64_t>> recorded = RecordedKey(store, experiment);
+    if (!recorded.ok()) return recorded.status();
+    if (*recorded) {
+      key = static_cast<uint64_t>(**recorded);
+    } else {
+      Result<KeyChoice> choice =
+          ChooseKey(store, experiment, validation_seed, std::nullopt, threads);
+      if (!choice.ok()) return choice.status();
+      key = static_cast<uint64_t>(choice->organism);
+    }
+    if (say) say("stage '" + config.name + "': key organism " + std::to_string(key));
+    experiments.push_back(experiment);
+  }
+  return experiments;
 }
 
 Result<int> Resume(LineageStore& store, unsigned threads, const ProgressSink& progress) {

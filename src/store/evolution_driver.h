@@ -30,6 +30,19 @@ Result<int64_t> Evolve(LineageStore& store, const ExperimentConfig& config,
                        const std::string& description_text, unsigned threads,
                        const ProgressSink& progress);
 
+// A staged experiment: stage after stage, each seeded with clones of the previous stage's key
+// organism (ranked on the validation set, unless one was recorded by hand). Stages already in
+// the store (same name, same resolved config) are continued, not repeated, so running it
+// again after an interruption finishes it. Returns each stage's experiment id.
+struct StageSpec {
+  ExperimentConfig config;  // its name is the stage's name
+  std::string description_text;
+};
+Result<std::vector<int64_t>> RunStages(LineageStore& store, const std::vector<StageSpec>& stages,
+                                       uint64_t validation_seed, unsigned threads,
+                                       const ProgressSink& progress,
+                                       const std::function<void(const std::string&)>& say);
+
 // Continues every unfinished run of every experiment, and creates repeats not yet begun.
 // Returns how many runs it touched.
 Result<int> Resume(LineageStore& store, unsigned threads, const ProgressSink& progress);

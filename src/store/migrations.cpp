@@ -3,6 +3,7 @@
 namespace forage {
 std::string_view migration_0001_text();
 std::string_view migration_0002_text();
+std::string_view migration_0003_text();
 }  // namespace forage
 
 namespace forage::store {
@@ -11,6 +12,7 @@ const std::vector<Migration>& Migrations() {
   static const std::vector<Migration> migrations = {
       {1, "0001_initial", migration_0001_text()},
       {2, "0002_checkpoints_and_seals", migration_0002_text()},
+      {3, "0003_key_organisms", migration_0003_text()},
   };
   return migrations;
 }

@@ -14,7 +14,7 @@ namespace forage::store {
 // Runs one prepared statement with integer parameters and collects its rows.
 Result<Table> Collect(Database& db, const std::string& sql, const std::vector<int64_t>& params);
 
-// Oldest first: id, run, generation, operator, mutations, best fitness, foods absorbed.
+// Oldest first: id, stage, run, generation, operator, mutations, best fitness, foods absorbed.
 Result<Table> LineageOf(LineageStore& store, int64_t organism);
 // Per generation: best, mean, median fitness, most foods absorbed, organisms evaluated.
 Result<Table> HistoryOf(LineageStore& store, int64_t run);

@@ -74,7 +74,7 @@ best=$(sqlite3 whole.db "SELECT organism_id FROM evaluations WHERE run_id = 1 OR
 grep -q "^birth" show.out && grep -q "^mutations" show.out && grep -q "^evaluations" show.out && pass || fail "show: sections"
 "$forage" show "$best" --db whole.db --json | grep -q '"birth": \[{"id": ' && pass || fail "show --json"
 "$forage" lineage "$best" --db whole.db > lineage.out && pass || fail "lineage"
-head -1 lineage.out | grep -q "^id  *run  *generation  *operator  *mutations  *best_fitness  *foods_absorbed" && pass || fail "lineage: header"
+head -1 lineage.out | grep -q "^id  *stage  *run  *generation  *operator  *mutations  *best_fitness  *foods_absorbed" && pass || fail "lineage: header"
 sed -n 2p lineage.out | grep -q " random " && pass || fail "lineage: oldest first, from a random ancestor"
 tail -1 lineage.out | grep -q "^$best " && pass || fail "lineage: ends at the organism"
 "$forage" lineage "$best" --db whole.db --json | grep -q '"operator": "random"' && pass || fail "lineage --json"

@@ -181,7 +181,7 @@ TEST(Store, SmallEvolutionHasTheExpectedRowsAndEveryReferenceResolves) {
   ASSERT_TRUE(lineage.ok());
   EXPECT_GE(lineage->rows.size(), 2u);
   EXPECT_EQ(std::get<int64_t>(lineage->rows.back()[0]), newest);
-  EXPECT_EQ(std::get<std::string>(lineage->rows.front()[3]), "random");
+  EXPECT_EQ(std::get<std::string>(lineage->rows.front()[4]), "random");
   EXPECT_EQ(
       count("SELECT COUNT(*) FROM line_of_descent WHERE organism_id = " + std::to_string(newest)),
       static_cast<int64_t>(lineage->rows.size()));
@@ -261,7 +261,7 @@ TEST(Store, RefusesWhatIsNotAForageStoreAndLeavesItAlone) {
          (void)Migrate(*db);
          (void)db->Execute("PRAGMA user_version = 99");
        },
-       LineageStore::Mode::kWrite, "schema version 99 is newer than this forage supports (2)"},
+       LineageStore::Mode::kWrite, "schema version 99 is newer than this forage supports (3)"},
   };
   for (const Case& c : cases) {
     const std::string path = TempPath("bad.db");

@@ -357,6 +357,62 @@ Result<ExperimentConfig> ParseExperimentConfig(std::string_view text, std::strin
   return config;
 }
 
+Result<StagePlan> ParseStagePlan(std::string_view text, std::string_view source) {
+  toml::parse_result parsed = toml::parse(text, source);
+  if (!parsed) {
+    const toml::parse_error& e = parsed.error();
+    return Status::InvalidInput(std::string(source) + ":" + std::to_string(e.source().begin.line) +
+                                ":" + std::to_string(e.source().begin.column) + ": " +
+                                std::string(e.description()));
+  }
+  const toml::table& root = parsed.table();
+  StagePlan plan;
+  for (const auto& [key, node] : root) {
+    const std::string k(key.str());
+    if (k == "validation_seed") {
+      const auto v = node.value_exact<int64_t>();
+      if (!v || *v < 0)
+        return Status::InvalidInput(Where(source, node, k) + ": expected a non-negative integer");
+      plan.validation_seed = static_cast<uint64_t>(*v);
+    } else if (k == "stage") {
+      const toml::array* stages = node.as_array();
+      if (stages == nullptr) return TypeError(Where(source, node, k), "[[stage]] tables", node);
+      for (const toml::node& item : *stages) {
+        const toml::table* t = item.as_table();
+        if (t == nullptr) return TypeError(Where(source, item, k), "a [[stage]] table", item);
+        StagePlan::Stage stage;
+        for (const auto& [sk, sv] : *t) {
+          const std::string name = "stage." + std::string(sk.str());
+          const auto value = sv.value_exact<std::string>();
+          if (sk.str() != "name" && sk.str() != "config") {
+            return Status::InvalidInput(Where(source, sv, name) +
+                                        ": unknown key (expected name, config)");
+          }
+          if (!value || value->empty())
+            return TypeError(Where(source, sv, name), "a non-empty string", sv);
+          (sk.str() == "name" ? stage.name : stage.config) = *value;
+        }
+        if (stage.name.empty() || stage.config.empty()) {
+          return Status::InvalidInput(Where(source, item, "stage") +
+                                      ": every [[stage]] needs name and config");
+        }
+        for (const StagePlan::Stage& other : plan.stages) {
+          if (other.name == stage.name) {
+            return Status::InvalidInput(Where(source, item, "stage.name") + ": stage '" +
+                                        stage.name + "' appears twice");
+          }
+        }
+        plan.stages.push_back(stage);
+      }
+    } else {
+      return Status::InvalidInput(Where(source, node, k) +
+                                  ": unknown key (expected validation_seed, [[stage]])");
+    }
+  }
+  if (plan.stages.empty()) return Status::InvalidInput(std::string(source) + ": no [[stage]]");
+  return plan;
+}
+
 std::string CanonicalConfigText(const ExperimentConfig& c) {
   auto real = [](double v) {
     std::string s = FormatDouble(v);

@@ -57,6 +57,18 @@ std::string CanonicalConfigText(const ExperimentConfig& config);
 // Semantic checks shared by the parser and command-line overrides.
 Status ValidateConfig(const ExperimentConfig& config);
 
+// A staged experiment (docs/config.md, "Staged experiments"): stages in order, each a stage
+// config file; every stage after the first is seeded with the previous stage's key organism.
+struct StagePlan {
+  uint64_t validation_seed = 2012;
+  struct Stage {
+    std::string name;
+    std::string config;  // path, relative to the plan file
+  };
+  std::vector<Stage> stages;
+};
+Result<StagePlan> ParseStagePlan(std::string_view text, std::string_view source);
+
 // The built-in default (experiments/demo/default.toml, compiled in).
 std::string_view default_config_text();
 

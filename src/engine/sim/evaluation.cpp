@@ -115,6 +115,8 @@ class Simulation {
     SimulationRecord record;
     r.first_position = creature_->RootGroundPosition();
     ApproachReward reward(1, Distance(r.first_position, food));
+    r.first_food_start_distance = reward.last_distance();
+    bool first_food_done = false;
     bool all_absorbed = false;
     uint32_t timer_left = timer_steps;
     const uint32_t updates = std::max<uint32_t>(1, physics_.brain_updates_per_step);
@@ -142,6 +144,11 @@ class Simulation {
       bool absorbed_now = false;
       if (!all_absorbed) {
         reward.Step(d);
+        if (!first_food_done) {
+          r.first_food_end_distance = d;
+          r.first_food_seconds = static_cast<double>(r.steps) * physics_.dt;
+          first_food_done = d <= spec_.absorption_radius;
+        }
         if (d <= spec_.absorption_radius) {
           absorbed_now = true;
           ++r.foods_absorbed;
