@@ -19,6 +19,7 @@ add_executable(forage_tests
   engine/sim/evaluation_test.cpp
   engine/evolve/experiment_config_test.cpp
   engine/evolve/selection_test.cpp
+  engine/evolve/shipped_configs_test.cpp
   store/store_test.cpp)
 target_include_directories(forage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(forage_tests PRIVATE forage_store forage_engine GTest::gtest GTest::gtest_main)

@@ -134,9 +134,14 @@ void PrintJson(const EvaluationResult& r, const std::string& hash) {
                 s.foods_absorbed, s.steps, Json(s.score.w_l).c_str());
     for (size_t f = 0; f < s.score.w_s.size(); ++f)
       std::printf("%s%s", f ? ", " : "", Json(s.score.w_s[f]).c_str());
-    std::printf("], \"W_r\": %s, \"W\": %s, \"outcome\": \"%s\", \"trajectory_hash\": \"%s\"}",
-                Json(s.score.w_r).c_str(), Json(s.score.w).c_str(),
-                std::string(Name(s.outcome)).c_str(), Hex(s.trajectory_hash).c_str());
+    const double dx = s.last_position[0] - s.first_position[0];
+    const double dy = s.last_position[1] - s.first_position[1];
+    std::printf(
+        "], \"W_r\": %s, \"W\": %s, \"outcome\": \"%s\", \"trajectory_hash\": \"%s\", "
+        "\"displacement\": %s, \"first_food_start_distance\": %s, \"first_food_end_distance\": %s}",
+        Json(s.score.w_r).c_str(), Json(s.score.w).c_str(), std::string(Name(s.outcome)).c_str(),
+        Hex(s.trajectory_hash).c_str(), Json(std::sqrt(dx * dx + dy * dy)).c_str(),
+        Json(s.first_food_start_distance).c_str(), Json(s.first_food_end_distance).c_str());
   }
   std::printf("]}\n");
 }

@@ -8,6 +8,7 @@
 #include "cli/table_output.h"
 #include "engine/evolve/experiment_config.h"
 #include "engine/genome/description.h"
+#include "engine/genome/genome_codec.h"
 #include "engine/genome/genome_summary.h"
 #include "engine/genome/limits.h"
 #include "engine/util/number_format.h"
@@ -27,6 +28,7 @@ struct StoreOptions {
   std::string seed, repeats, generations, population, threads = "0";
   std::string id, run, sql, generation, replay_count = "0", verify_seed = "1";
   std::string stage, validation_seed = "2012";
+  bool genome_text = false;
   double time_limit = 10.0;
 };
 
@@ -166,6 +168,10 @@ int RunShow(const StoreOptions& o) {
   if (!mutations.ok()) return Fail(mutations.status());
   if (!evaluations.ok()) return Fail(evaluations.status());
   if (!genome.ok()) return Fail(genome.status());
+  if (o.genome_text) {
+    std::printf("%s", EncodeText(*genome).c_str());
+    return 0;
+  }
   if (o.json) {
     std::printf("{\"birth\": ");
     PrintTable(*birth, true);
@@ -398,6 +404,7 @@ void AddStoreCommands(CLI::App& app, int* exit_code) {
   show->add_option("ID", o->id, "Organism id")->required();
   AddDb(show, *o);
   show->add_flag("--json", o->json, "JSON output");
+  show->add_flag("--genome", o->genome_text, "Print only the organism's genome, in text form");
   show->callback([o, exit_code] { *exit_code = RunShow(*o); });
 
   CLI::App* lineage = app.add_subcommand("lineage", "An organism's line of descent, oldest first");

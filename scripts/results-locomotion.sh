@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Evidence that locomotion evolves (docs/results.md): runs experiments/demo/locomotion.toml
+# (10 repeats, 21 generations) into a store, then re-evaluates each repeat's best organism of
+# generations 0, 10 and 20 for one 10 s simulation (food ahead) and reports its displacement.
+# Usage: scripts/results-locomotion.sh [STORE]   (about two minutes on 2 cores)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+forage=build/forage
+db=${1:-results-locomotion.db}
+rm -f "$db" "$db-wal" "$db-shm"
+$forage evolve --config experiments/demo/locomotion.toml --db "$db" > /dev/null 2>&1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+moved=0
+runs=$($forage sql "SELECT id FROM runs ORDER BY id" --db "$db" | tail -n +2)
+printf 'run  gen0_m  gen10_m  gen20_m\n'
+for run in $runs; do
+  line="$run"
+  for g in 0 10 20; do
+    id=$($forage sql "SELECT organism_id FROM evaluations WHERE run_id = $run AND generation = $g ORDER BY fitness DESC, organism_id LIMIT 1" --db "$db" | tail -1)
+    $forage show "$id" --genome --db "$db" > "$tmp/g"
+    d=$($forage eval "$tmp/g" --directions 1 --foods 1 --timer 10 --seed 99 --json | grep -o '"displacement": [0-9.e+-]*' | head -1 | cut -d' ' -f2)
+    line="$line  $(printf '%.2f' "${d:-0}")"
+    if [ "$g" = 20 ] && awk "BEGIN {exit !(${d:-0} >= 1.0)}"; then moved=$((moved + 1)); fi
+  done
+  echo "$line"
+done
+echo "repeats whose generation-20 best moves at least 1 m in 10 s: $moved of $(echo "$runs" | wc -w)"
