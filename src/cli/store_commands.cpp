@@ -113,6 +113,18 @@ int RunEvolve(const StoreOptions& o) {
   Result<std::unique_ptr<store::LineageStore>> s =
       store::LineageStore::Open(o.db, store::LineageStore::Mode::kWrite);
   if (!s.ok()) return Fail(s.status());
+  if (!config->seed_key_of.empty()) {
+    Result<int64_t> stage = store::FindStage(**s, config->seed_key_of);
+    if (!stage.ok()) return Fail(stage.status().WithContext("population.seed_organism"));
+    Result<std::optional<int64_t>> key = store::RecordedKey(**s, *stage);
+    if (!key.ok()) return Fail(key.status());
+    if (!*key) {
+      return Fail(Status::InvalidInput("population.seed_organism: stage '" + config->seed_key_of +
+                                       "' has no key organism yet (forage key --stage ...)"));
+    }
+    config->seed_organism = static_cast<uint64_t>(**key);
+    config->seed_key_of.clear();
+  }
   Result<int64_t> experiment =
       store::Evolve(**s, *config, description_text, *threads, ShowProgress);
   if (!experiment.ok()) return Fail(experiment.status());

@@ -129,7 +129,10 @@ Result<std::vector<int64_t>> RunStages(LineageStore& store, const std::vector<St
   uint64_t key = 0;
   for (size_t i = 0; i < stages.size(); ++i) {
     ExperimentConfig config = stages[i].config;
-    if (i > 0) config.seed_organism = key;  // transfer: clones of the previous key organism
+    if (i > 0) {  // transfer: clones of the previous key organism
+      config.seed_organism = key;
+      config.seed_key_of.clear();
+    }
     if (Status s = ValidateConfig(config); !s.ok())
       return s.WithContext("stage '" + config.name + "'");
     Result<Description> d = ParseStoredDescription(stages[i].description_text);

@@ -68,5 +68,10 @@ grep -q "^rank  *organism  *run  *foods_absorbed  *first_food_success  *approach
 "$forage" key --stage nowhere --db hand.db > none.out 2>&1; [ $? -ne 0 ] && grep -q "no stage (experiment) named or numbered 'nowhere'" none.out && pass || fail "unknown stage"
 printf '[[stage]]\nname = "a"\n' > broken.toml
 "$forage" stages --config broken.toml --db x.db > broken.out 2>&1; [ $? -ne 0 ] && grep -q "every \[\[stage\]\] needs name and config" broken.out && pass || fail "broken plan: $(cat broken.out)"
+# A single stage seeded with "key of STAGE".
+sed 's/^size = 16$/size = 16\nseed_organism = "key of locomotion"/' two.toml > keyed.toml
+"$forage" evolve --config keyed.toml --db whole.db --repeats 1 --generations 2 > keyed.out 2>&1 && pass || fail "key of: $(tail -3 keyed.out)"
+[ "$(sqlite3 whole.db "SELECT seed_organism FROM runs WHERE id = (SELECT MAX(id) FROM runs)")" = "$key" ] && pass || fail "key of: not seeded from the key"
+"$forage" evolve --config keyed.toml --db hand2.db > nokey.out 2>&1; [ $? -ne 0 ] && grep -q "no stage (experiment) named or numbered 'locomotion'" nokey.out && pass || fail "key of a missing stage: $(cat nokey.out)"
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

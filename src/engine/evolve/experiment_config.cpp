@@ -155,7 +155,31 @@ std::vector<Key> Schema() {
          return Status::Ok();
        }});
   keys.push_back(Integer("population.size", 1, 1000000, &C::population));
-  keys.push_back(Integer("population.seed_organism", 0, INT64_MAX, &C::seed_organism));
+  keys.push_back({"population.seed_organism",
+                  [](const toml::node& n, C& c, const std::string& where) -> Status {
+                    if (const auto text = n.value_exact<std::string>()) {
+                      if (*text == "random") {
+                        c.seed_organism = 0;
+                        return Status::Ok();
+                      }
+                      if (text->rfind("key of ", 0) == 0 && text->size() > 7) {
+                        c.seed_key_of = text->substr(7);
+                        return Status::Ok();
+                      }
+                      return Status::InvalidInput(
+                          where +
+                          ": expected an organism id, \"random\" or \"key of STAGE\", found \"" +
+                          *text + "\"");
+                    }
+                    const auto v = n.value_exact<int64_t>();
+                    if (!v)
+                      return TypeError(where, "an organism id, \"random\" or \"key of STAGE\"", n);
+                    if (*v < 0)
+                      return Status::InvalidInput(where + ": " + std::to_string(*v) +
+                                                  " is not an organism id");
+                    c.seed_organism = static_cast<uint64_t>(*v);
+                    return Status::Ok();
+                  }});
   keys.push_back(
       {"selection.order", [](const toml::node& n, C& c, const std::string& where) -> Status {
          const toml::array* a = n.as_array();
@@ -438,7 +462,10 @@ std::string CanonicalConfigText(const ExperimentConfig& c) {
   t += "description = " + quoted(c.description) + "\n\n";
   t += "[population]\n";
   t += "size = " + std::to_string(c.population) + "\n";
-  t += "seed_organism = " + std::to_string(c.seed_organism) + "\n\n";
+  t += "seed_organism = " +
+       (c.seed_key_of.empty() ? std::to_string(c.seed_organism)
+                              : quoted("key of " + c.seed_key_of)) +
+       "\n\n";
   t += "[selection]\norder = [";
   for (size_t i = 0; i < c.selection.size(); ++i) {
     t += std::string(i ? ", " : "") + "\"" + std::string(Name(c.selection[i].method)) + "\"";

@@ -31,6 +31,9 @@ struct ExperimentConfig {
 
   uint32_t population = 200;
   uint64_t seed_organism = 0;  // 0: a random initial population; else clones of this organism
+  // "key of STAGE" in the file: clones of that stage's key organism, resolved against the store
+  // when the experiment starts (the resolved id is what the store keeps).
+  std::string seed_key_of;
 
   // Used in this order; each fills its number of survivor slots (SPEC.md section 6).
   std::vector<SelectionStep> selection{{SelectionMethod::kElite, 8},

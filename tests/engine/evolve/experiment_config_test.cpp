@@ -42,6 +42,29 @@ TEST(ExperimentConfig, CanonicalTextRoundTrips) {
   EXPECT_EQ(again->evaluation.placement, Placement::kRandom);
 }
 
+TEST(ExperimentConfig, SeedOrganismByIdRandomOrKeyOfAStage) {
+  Result<ExperimentConfig> key =
+      ParseExperimentConfig("[population]\nseed_organism = \"key of 3069\"\n", "k.toml");
+  ASSERT_TRUE(key.ok()) << key.status().message();
+  EXPECT_EQ(key->seed_key_of, "3069");
+  Result<ExperimentConfig> again = ParseExperimentConfig(CanonicalConfigText(*key), "canonical");
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again->seed_key_of, "3069");
+  Result<ExperimentConfig> id =
+      ParseExperimentConfig("[population]\nseed_organism = 7513\n", "k.toml");
+  ASSERT_TRUE(id.ok());
+  EXPECT_EQ(id->seed_organism, 7513u);
+  Result<ExperimentConfig> random =
+      ParseExperimentConfig("[population]\nseed_organism = \"random\"\n", "k.toml");
+  ASSERT_TRUE(random.ok());
+  EXPECT_EQ(random->seed_organism, 0u);
+  Result<ExperimentConfig> bad =
+      ParseExperimentConfig("[population]\nseed_organism = \"best\"\n", "k.toml");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("expected an organism id, \"random\" or \"key of STAGE\""),
+            std::string::npos);
+}
+
 struct Bad {
   const char* name;
   const char* text;

@@ -19,14 +19,16 @@ std::string Read(const std::filesystem::path& p) {
 
 TEST(ShippedConfigs, EveryStageAndPlanParses) {
   int stages = 0, plans = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(std::string(FORAGE_SOURCE_DIR) + "/experiments")) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(
+           std::string(FORAGE_SOURCE_DIR) + "/experiments")) {
     if (entry.path().extension() != ".toml") continue;
     const std::string text = Read(entry.path());
     if (entry.path().filename() == "stages.toml") {
       Result<StagePlan> plan = ParseStagePlan(text, entry.path().string());
       ASSERT_TRUE(plan.ok()) << plan.status().message();
       for (const StagePlan::Stage& s : plan->stages) {
-        Result<ExperimentConfig> c = ParseExperimentConfig(Read(entry.path().parent_path() / s.config), s.config);
+        Result<ExperimentConfig> c =
+            ParseExperimentConfig(Read(entry.path().parent_path() / s.config), s.config);
         ASSERT_TRUE(c.ok()) << c.status().message();
       }
       ++plans;
