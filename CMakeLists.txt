@@ -81,6 +81,7 @@ add_library(forage_engine STATIC
   src/engine/evolve/experiment_config.cpp
   src/engine/evolve/selection.cpp
   src/engine/evolve/evolution.cpp
+  src/engine/forage/foraging_map.cpp
   ${GENERATED}/default_description.cpp
   ${GENERATED}/default_config.cpp)
 target_include_directories(forage_engine PUBLIC ${CMAKE_SOURCE_DIR}/src ${RANDOM123_INCLUDE_DIR})
@@ -114,6 +115,8 @@ add_executable(forage
   src/cli/eval_command.cpp
   src/cli/store_commands.cpp
   src/cli/table_output.cpp
+  src/cli/forage_commands.cpp
+  src/cli/png_canvas.cpp
   src/cli/file_input.cpp)
 target_link_libraries(forage PRIVATE forage_store forage_engine CLI11::CLI11)
 

@@ -20,6 +20,7 @@ add_executable(forage_tests
   engine/evolve/experiment_config_test.cpp
   engine/evolve/selection_test.cpp
   engine/evolve/shipped_configs_test.cpp
+  engine/forage/foraging_map_test.cpp
   store/store_test.cpp)
 target_include_directories(forage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(forage_tests PRIVATE forage_store forage_engine GTest::gtest GTest::gtest_main)
@@ -34,3 +35,4 @@ add_test(NAME cli_eval COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_cli_tes
 add_test(NAME cli_store COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/store_cli_test.sh $<TARGET_FILE:forage>)
 add_test(NAME cli_replay COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/replay_cli_test.sh $<TARGET_FILE:forage>)
 add_test(NAME cli_stages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/stages_cli_test.sh $<TARGET_FILE:forage>)
+add_test(NAME cli_forage COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/forage_cli_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})

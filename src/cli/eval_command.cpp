@@ -141,7 +141,8 @@ void PrintJson(const EvaluationResult& r, const std::string& hash) {
         "\"displacement\": %s, \"first_food_start_distance\": %s, \"first_food_end_distance\": %s}",
         Json(s.score.w_r).c_str(), Json(s.score.w).c_str(), std::string(Name(s.outcome)).c_str(),
         Hex(s.trajectory_hash).c_str(), Json(std::sqrt(dx * dx + dy * dy)).c_str(),
-        Json(s.first_food_start_distance).c_str(), Json(s.first_food_end_distance).c_str());
+        Json(s.episodes.empty() ? 0.0 : s.episodes[0].start_distance).c_str(),
+        Json(s.episodes.empty() ? 0.0 : s.episodes[0].end_distance).c_str());
   }
   std::printf("]}\n");
 }

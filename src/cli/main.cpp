@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/eval_command.h"
+#include "cli/forage_commands.h"
 #include "cli/genome_commands.h"
 #include "cli/store_commands.h"
 
@@ -13,6 +14,7 @@ int main(int argc, char** argv) {
   forage::cli::AddGenomeCommands(app, &exit_code);
   forage::cli::AddEvalCommand(app, &exit_code);
   forage::cli::AddStoreCommands(app, &exit_code);
+  forage::cli::AddForagingCommands(app, &exit_code);
   CLI11_PARSE(app, argc, argv);
   return exit_code;
 }

@@ -89,8 +89,9 @@ Result<KeyChoice> RankCandidates(LineageStore& store, int64_t experiment, uint64
     for (const SimulationResult& s : r.simulations) {
       c.foods_absorbed += s.foods_absorbed;
       reached += s.foods_absorbed > 0 ? 1 : 0;
-      if (s.first_food_seconds > 0) {
-        speed += (s.first_food_start_distance - s.first_food_end_distance) / s.first_food_seconds;
+      if (!s.episodes.empty() && s.episodes[0].seconds > 0) {
+        speed +=
+            (s.episodes[0].start_distance - s.episodes[0].end_distance) / s.episodes[0].seconds;
       }
     }
     const double sims = static_cast<double>(std::max<size_t>(1, r.simulations.size()));

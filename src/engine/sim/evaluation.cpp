@@ -115,8 +115,8 @@ class Simulation {
     SimulationRecord record;
     r.first_position = creature_->RootGroundPosition();
     ApproachReward reward(1, Distance(r.first_position, food));
-    r.first_food_start_distance = reward.last_distance();
-    bool first_food_done = false;
+    r.episodes.push_back({reward.last_distance(), reward.last_distance(), 0.0, false});
+    uint32_t episode_start = 0;
     bool all_absorbed = false;
     uint32_t timer_left = timer_steps;
     const uint32_t updates = std::max<uint32_t>(1, physics_.brain_updates_per_step);
@@ -144,13 +144,12 @@ class Simulation {
       bool absorbed_now = false;
       if (!all_absorbed) {
         reward.Step(d);
-        if (!first_food_done) {
-          r.first_food_end_distance = d;
-          r.first_food_seconds = static_cast<double>(r.steps) * physics_.dt;
-          first_food_done = d <= spec_.absorption_radius;
-        }
+        SimulationResult::FoodEpisode& episode = r.episodes.back();
+        episode.end_distance = d;
+        episode.seconds = static_cast<double>(r.steps - episode_start) * physics_.dt;
         if (d <= spec_.absorption_radius) {
           absorbed_now = true;
+          r.episodes.back().absorbed = true;
           ++r.foods_absorbed;
           record.log_w_s.push_back(reward.log_reward());
           timer_left = timer_steps;
@@ -159,6 +158,8 @@ class Simulation {
             r.foods.push_back(food);
             reward =
                 ApproachReward(static_cast<uint32_t>(r.foods.size()), Distance(position, food));
+            r.episodes.push_back({reward.last_distance(), reward.last_distance(), 0.0, false});
+            episode_start = r.steps;
           } else {
             all_absorbed = true;  // the last food stays in place until the timer expires
           }

@@ -36,12 +36,15 @@ struct SimulationResult {
   // The running trajectory hash after every kCheckpointInterval steps, so that a replay that
   // differs can say between which steps it first did.
   std::vector<uint64_t> checkpoints;
-  // The first food source's episode, for measures of foraging ability: the distance when the
-  // brain was switched on, the distance when it was absorbed or its timer ran out, and how long
-  // that took.
-  double first_food_start_distance = 0;
-  double first_food_end_distance = 0;
-  double first_food_seconds = 0;
+  // Every food source's episode, for measures of foraging ability: the distance when it
+  // appeared, the distance when it was absorbed or the simulation ended, and how long it took.
+  struct FoodEpisode {
+    double start_distance = 0;
+    double end_distance = 0;
+    double seconds = 0;
+    bool absorbed = false;
+  };
+  std::vector<FoodEpisode> episodes;
 };
 
 inline constexpr uint32_t kCheckpointInterval = 50;

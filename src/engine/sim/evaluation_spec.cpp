@@ -1,5 +1,6 @@
 #include "engine/sim/evaluation_spec.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/math/det_math.h"
@@ -28,6 +29,10 @@ Status Validate(const EvaluationSpec& s) {
   }
   if (s.directions < 1 || s.directions > 64) {
     return bad("simulations " + std::to_string(s.directions) + " is outside [1, 64]");
+  }
+  if (s.placement == Placement::kFixed &&
+      (s.fixed_foods.size() != s.foods_per_simulation || s.directions != 1)) {
+    return bad("fixed placement needs one simulation and one position per food");
   }
   if (s.foods_per_simulation < 1 || s.foods_per_simulation > 100) {
     return bad("foods " + std::to_string(s.foods_per_simulation) + " is outside [1, 100]");
@@ -64,6 +69,10 @@ double PrimaryDirection(const EvaluationSpec& spec, uint32_t sim) {
 Vec2 PlaceFood(const EvaluationSpec& spec, uint32_t sim, uint32_t food, const Vec2& organism) {
   // The same draws for every organism of a generation: they depend on the food seed and the
   // food's place in the protocol only.
+  if (spec.placement == Placement::kFixed) {
+    const Vec2& offset = spec.fixed_foods[std::min<size_t>(food, spec.fixed_foods.size() - 1)];
+    return {organism[0] + offset[0], organism[1] + offset[1]};
+  }
   RandomStream stream(spec.food_seed, Purpose::kFoodPlacement, sim, food);
   if (spec.placement == Placement::kRandom) {
     const double h = spec.random_half_width;

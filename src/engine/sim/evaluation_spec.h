@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "engine/util/status.h"
 
@@ -16,7 +17,9 @@ namespace forage {
 inline constexpr int kEngineVersion = 1;
 
 enum class FitnessKind : uint8_t { kA = 0, kB, kC };
-enum class Placement : uint8_t { kDirectional = 0, kRandom };
+// kFixed: the foods at `fixed_foods`, each relative to where the organism is when it appears
+// (foraging maps and conditional maps).
+enum class Placement : uint8_t { kDirectional = 0, kRandom, kFixed };
 
 std::string_view Name(FitnessKind kind);
 
@@ -35,6 +38,7 @@ struct EvaluationSpec {
   double random_half_width = 10.0;   // random placement: half the side of the square
   double random_min_distance = 4.0;  // random placement: no food closer than this
   uint64_t food_seed = 0;            // the generation's food draw (noise and random placement)
+  std::vector<std::array<double, 2>> fixed_foods;  // kFixed only: one offset per food
 
   uint32_t simulations() const { return directions; }
 };

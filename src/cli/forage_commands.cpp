@@ -1,0 +1,332 @@
+#include "cli/forage_commands.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "cli/file_input.h"
+#include "cli/png_canvas.h"
+#include "engine/forage/foraging_map.h"
+#include "engine/genome/description.h"
+#include "engine/genome/genome_codec.h"
+#include "engine/genome/limits.h"
+#include "engine/util/number_format.h"
+#include "store/lineage_store.h"
+
+namespace forage::cli {
+namespace {
+
+struct ForageOptions {
+  std::string target;  // an organism id in --db, or a genome file
+  std::string db = "lineage.db";
+  std::string resolution = "11";
+  std::string timer = "60";
+  std::string threads = "0";
+  std::string out;
+  std::string conditional;
+  std::string scale;
+  std::string foods = "10";
+  std::string trials = "100";
+  std::string seed = "1";
+  bool json = false;
+};
+
+int Fail(const Status& status) {
+  std::fprintf(stderr, "forage: error: %s\n", status.message().c_str());
+  return 1;
+}
+
+Result<double> Real(const std::string& flag, const std::string& text) {
+  std::optional<double> v = ParseFiniteDouble(text);
+  if (!v) return Status::InvalidInput(flag + ": '" + text + "' is not a finite number");
+  return *v;
+}
+
+Result<uint64_t> Count(const std::string& flag, const std::string& text, uint64_t lo, uint64_t hi) {
+  std::optional<uint64_t> v = ParseUint64(text);
+  if (!v || *v < lo || *v > hi) {
+    return Status::InvalidInput(flag + ": '" + text + "' is not an integer in [" +
+                                std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  return *v;
+}
+
+// The genome and a label: organism N of the store, or a genome file.
+Result<std::pair<Genome, std::string>> Target(const ForageOptions& o) {
+  if (std::optional<int64_t> id = ParseInt64(o.target); id && *id > 0) {
+    Result<std::unique_ptr<store::LineageStore>> s =
+        store::LineageStore::Open(o.db, store::LineageStore::Mode::kRead);
+    if (!s.ok()) return s.status();
+    Result<Genome> g = (*s)->OrganismGenome(*id);
+    if (!g.ok()) return g.status();
+    return std::make_pair(std::move(g).value(), "organism " + o.target);
+  }
+  Result<std::string> bytes = ReadInputFile(o.target, limits::kMaxGenomeFileBytes);
+  if (!bytes.ok()) return bytes.status();
+  Result<Genome> g = DecodeAny(*bytes, o.target);
+  if (!g.ok()) return g.status();
+  return std::make_pair(std::move(g).value(), "genome " + ContentHash(*g).substr(0, 12));
+}
+
+ProgressCallback Progress(const char* what) {
+  auto start = std::chrono::steady_clock::now();
+  return [what, start](size_t done, size_t total) {
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(
+        stderr, "\r%s: %zu/%zu simulations, %.1f s, %.0f s left   ", what, done, total, s,
+        done > 0 ? s / static_cast<double>(done) * static_cast<double>(total - done) : 0.0);
+    if (done == total) std::fprintf(stderr, "\n");
+  };
+}
+
+std::string Fixed(double v, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
+  return buffer;
+}
+
+Status DrawMap(const ForagingMap& map, const std::string& label, double scale,
+               const std::string& path) {
+  const uint32_t n = map.settings.resolution;
+  const int cell = std::max(2, 600 / static_cast<int>(n));
+  const int side = cell * static_cast<int>(n);
+  const int margin = 20, title = 56, legend = 70;
+  Canvas c(side + 2 * margin, title + side + legend, Rgb{245, 245, 245});
+  const Rgb ink{20, 20, 20};
+  std::string heading = label + " - " +
+                        (map.settings.conditional ? "conditional foraging map" : "foraging map") +
+                        " " + std::to_string(n) + " x " + std::to_string(n) + ", timer " +
+                        FormatDouble(map.settings.timer) + " s";
+  c.Text(margin, 10, heading, Canvas::TextWidth(heading, 2) <= c.width() - 2 * margin ? 2 : 1, ink);
+  std::string sub = std::to_string(map.cells.size()) +
+                    " cells over 20 x 20 m, none within 4 m; colour: mean approach speed";
+  if (map.settings.conditional) {
+    sub = "first food at (" + FormatDouble((*map.settings.conditional)[0]) + ", " +
+          FormatDouble((*map.settings.conditional)[1]) +
+          "); cells: the second food, from where the first was reached";
+  }
+  c.Text(margin, 34, sub, 1, ink);
+  const double w = map.settings.half_width;
+  const double spacing = 2 * w / static_cast<double>(n - 1);
+  c.Fill(margin, title, side, side, Rgb{200, 200, 200});
+  for (const MapCell& m : map.cells) {
+    const int col = static_cast<int>(std::lround((m.position[0] + w) / spacing));
+    const int row =
+        static_cast<int>(n) - 1 - static_cast<int>(std::lround((m.position[1] + w) / spacing));
+    const Rgb colour = m.missed_first ? kMissedColour : SpeedColour(m.speed, scale);
+    c.Fill(margin + col * cell, title + row * cell, cell, cell, colour);
+    if (m.missed_first && cell >= 6)
+      c.Line(margin + col * cell, title + row * cell, margin + (col + 1) * cell - 1,
+             title + (row + 1) * cell - 1, Rgb{200, 230, 200});
+  }
+  // The organism's start at the centre, heading +x (right).
+  const int cx = margin + side / 2, cy = title + side / 2;
+  c.Fill(cx - 4, cy - 4, 9, 9, Rgb{255, 255, 255});
+  for (int t = -1; t <= 1; ++t)
+    c.Line(cx, cy + t, cx + std::max(24, cell * 2), cy + t, Rgb{255, 255, 255});
+  c.Text(cx + std::max(26, cell * 2 + 2), cy - 6, "heading", 1, Rgb{255, 255, 255});
+  // Legend: away (blue) .. slow (dark) .. toward (red).
+  const int ly = title + side + 14, lw = side / 2;
+  for (int i = 0; i < lw; ++i) {
+    const double s = scale * (2.0 * i / (lw - 1) - 1.0);
+    c.Fill(margin + i, ly, 1, 16, SpeedColour(s, scale));
+  }
+  c.Text(margin, ly + 22, "-" + Fixed(scale, 2) + " m/s away", 1, ink);
+  c.Text(margin + lw / 2 - 4, ly + 22, "0", 1, ink);
+  const std::string toward = "+" + Fixed(scale, 2) + " m/s toward";
+  c.Text(margin + lw - Canvas::TextWidth(toward, 1), ly + 22, toward, 1, ink);
+  if (map.settings.conditional) {
+    c.Fill(margin + lw + 30, ly, 16, 16, kMissedColour);
+    c.Text(margin + lw + 52, ly + 4, "first food missed", 1, ink);
+  }
+  return c.WritePng(path);
+}
+
+int RunMap(const ForageOptions& o) {
+  MapSettings settings;
+  Result<uint64_t> n = Count("--resolution", o.resolution, 2, 1001);
+  if (!n.ok()) return Fail(n.status());
+  settings.resolution = static_cast<uint32_t>(*n);
+  Result<double> timer = Real("--timer", o.timer);
+  if (!timer.ok()) return Fail(timer.status());
+  if (!(*timer > 0) || *timer > 3600)
+    return Fail(Status::InvalidInput("--timer: must be in (0, 3600] seconds"));
+  settings.timer = *timer;
+  if (!o.conditional.empty()) {
+    const size_t comma = o.conditional.find(',');
+    std::optional<double> x, y;
+    if (comma != std::string::npos) {
+      x = ParseFiniteDouble(o.conditional.substr(0, comma));
+      y = ParseFiniteDouble(o.conditional.substr(comma + 1));
+    }
+    if (!x || !y)
+      return Fail(
+          Status::InvalidInput("--conditional: '" + o.conditional + "' is not X,Y in metres"));
+    settings.conditional = Vec2{*x, *y};
+  }
+  Result<uint64_t> threads = Count("--threads", o.threads, 0, 1024);
+  if (!threads.ok()) return Fail(threads.status());
+  auto target = Target(o);
+  if (!target.ok()) return Fail(target.status());
+  Result<ForagingMap> map = ComputeMap(target->first, settings, PhysicsConfig{},
+                                       GrowthOptions::FromDescription(DefaultDescription()),
+                                       static_cast<unsigned>(*threads), Progress("map"));
+  if (!map.ok()) return Fail(map.status());
+  double scale = 0, mean = 0;
+  size_t reached = 0, missed = 0;
+  for (const MapCell& c : map->cells) {
+    if (!c.missed_first) scale = std::max(scale, std::fabs(c.speed));
+    mean += c.speed;
+    reached += c.absorbed ? 1 : 0;
+    missed += c.missed_first ? 1 : 0;
+  }
+  if (!o.scale.empty()) {
+    Result<double> s = Real("--scale", o.scale);
+    if (!s.ok()) return Fail(s.status());
+    scale = *s;
+  }
+  if (!(scale > 0)) scale = 1.0;
+  if (o.json) {
+    std::printf("[");
+    for (size_t i = 0; i < map->cells.size(); ++i) {
+      const MapCell& c = map->cells[i];
+      std::printf(
+          "%s{\"x\": %s, \"y\": %s, \"speed\": %s, \"absorbed\": %s, \"missed_first\": %s, "
+          "\"seconds\": %s}",
+          i ? ", " : "", FormatDouble(c.position[0]).c_str(), FormatDouble(c.position[1]).c_str(),
+          FormatDouble(c.speed).c_str(), c.absorbed ? "true" : "false",
+          c.missed_first ? "true" : "false", FormatDouble(c.seconds).c_str());
+    }
+    std::printf("]\n");
+  } else {
+    std::printf(
+        "%s: %zu cells, %zu reached (%.1f %%), %zu with the first food missed, mean approach speed "
+        "%.3f m/s\n",
+        target->second.c_str(), map->cells.size(), reached,
+        100.0 * static_cast<double>(reached) / static_cast<double>(map->cells.size()), missed,
+        mean / static_cast<double>(map->cells.size()));
+  }
+  if (!o.out.empty()) {
+    if (Status s = DrawMap(*map, target->second, scale, o.out); !s.ok()) return Fail(s);
+    if (!o.json)
+      std::printf("map written to %s (colour scale +-%s m/s)\n", o.out.c_str(),
+                  Fixed(scale, 3).c_str());
+  }
+  return 0;
+}
+
+Status DrawProfile(const ForagingProfile& p, const std::string& label, const std::string& path) {
+  const int bars = static_cast<int>(p.settings.foods);
+  const int bw = 48, gap = 16, left = 60, top = 60, height = 300;
+  Canvas c(left + bars * (bw + gap) + 40, top + height + 70, Rgb{245, 245, 245});
+  const Rgb ink{20, 20, 20};
+  const std::string heading = label + " - foraging profile, " + std::to_string(p.settings.trials) +
+                              " trials of " + std::to_string(p.settings.foods) +
+                              " random food sources, timer " + FormatDouble(p.settings.timer) +
+                              " s";
+  c.Text(20, 10, heading, Canvas::TextWidth(heading, 2) <= c.width() - 40 ? 2 : 1, ink);
+  c.Text(20, 36,
+         "bars: share of trials that reached at least k food sources; below: chance to go on after "
+         "k-1",
+         1, ink);
+  c.Line(left - 4, top, left - 4, top + height, ink);
+  c.Line(left - 4, top + height, left + bars * (bw + gap), top + height, ink);
+  for (int tick = 0; tick <= 4; ++tick) {
+    const int y = top + height - tick * height / 4;
+    c.Line(left - 8, y, left - 4, y, ink);
+    c.Text(14, y - 4, std::to_string(tick * 25) + "%", 1, ink);
+  }
+  for (int k = 0; k < bars; ++k) {
+    const int x = left + k * (bw + gap);
+    const int h = static_cast<int>(std::lround(p.success[static_cast<size_t>(k)] * height));
+    c.Fill(x, top + height - h, bw, h, Rgb{200, 60, 50});
+    c.Text(x + 8, top + height - h - 12, Fixed(100 * p.success[static_cast<size_t>(k)], 1), 1, ink);
+    c.Text(x + bw / 2 - 4, top + height + 8, std::to_string(k + 1), 1, ink);
+    c.Text(x + 6, top + height + 24, Fixed(p.ratio[static_cast<size_t>(k)], 2), 1, Rgb{90, 90, 90});
+  }
+  c.Text(left, top + height + 44, "k (food sources reached); grey: success(k) / success(k-1)", 1,
+         ink);
+  return c.WritePng(path);
+}
+
+int RunProfile(const ForageOptions& o) {
+  ProfileSettings settings;
+  Result<uint64_t> foods = Count("--foods", o.foods, 1, 100);
+  if (!foods.ok()) return Fail(foods.status());
+  settings.foods = static_cast<uint32_t>(*foods);
+  Result<uint64_t> trials = Count("--trials", o.trials, 1, 100000);
+  if (!trials.ok()) return Fail(trials.status());
+  settings.trials = static_cast<uint32_t>(*trials);
+  Result<double> timer = Real("--timer", o.timer);
+  if (!timer.ok()) return Fail(timer.status());
+  if (!(*timer > 0) || *timer > 3600)
+    return Fail(Status::InvalidInput("--timer: must be in (0, 3600] seconds"));
+  settings.timer = *timer;
+  Result<uint64_t> seed = Count("--seed", o.seed, 0, UINT64_MAX);
+  if (!seed.ok()) return Fail(seed.status());
+  settings.seed = *seed;
+  Result<uint64_t> threads = Count("--threads", o.threads, 0, 1024);
+  if (!threads.ok()) return Fail(threads.status());
+  auto target = Target(o);
+  if (!target.ok()) return Fail(target.status());
+  Result<ForagingProfile> p = ComputeProfile(target->first, settings, PhysicsConfig{},
+                                             GrowthOptions::FromDescription(DefaultDescription()),
+                                             static_cast<unsigned>(*threads), Progress("profile"));
+  if (!p.ok()) return Fail(p.status());
+  if (o.json) {
+    std::printf("[");
+    for (size_t k = 0; k < p->success.size(); ++k) {
+      std::printf("%s{\"k\": %zu, \"success\": %s, \"ratio\": %s}", k ? ", " : "", k + 1,
+                  FormatDouble(p->success[k]).c_str(), FormatDouble(p->ratio[k]).c_str());
+    }
+    std::printf("]\n");
+  } else {
+    std::printf("%s: %u trials of up to %u food sources\nk   success  ratio\n",
+                target->second.c_str(), settings.trials, settings.foods);
+    for (size_t k = 0; k < p->success.size(); ++k) {
+      std::printf("%-3zu %6.1f %%  %.3f\n", k + 1, 100 * p->success[k], p->ratio[k]);
+    }
+  }
+  if (!o.out.empty()) {
+    if (Status s = DrawProfile(*p, target->second, o.out); !s.ok()) return Fail(s);
+    if (!o.json) std::printf("profile written to %s\n", o.out.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void AddForagingCommands(CLI::App& app, int* exit_code) {
+  auto o = std::make_shared<ForageOptions>();
+  CLI::App* map = app.add_subcommand(
+      "map", "Foraging map: one simulation per grid cell, coloured by approach speed");
+  map->add_option("TARGET", o->target, "Organism id in --db, or a genome file")->required();
+  map->add_option("--db", o->db, "Lineage store")->capture_default_str();
+  map->add_option("--resolution", o->resolution, "n of the n x n grid (11: 112 cells, 101: 8956)")
+      ->capture_default_str();
+  map->add_option("--timer", o->timer, "Seconds to reach each food source")->capture_default_str();
+  map->add_option("--conditional", o->conditional, "X,Y of the first food: map the second one");
+  map->add_option("--scale", o->scale, "Colour scale in m/s (default: the fastest cell)");
+  map->add_option("--threads", o->threads, "Threads (0: every core)")->capture_default_str();
+  map->add_option("--out", o->out, "PNG file to draw");
+  map->add_flag("--json", o->json, "Every cell as JSON");
+  map->callback([o, exit_code] { *exit_code = RunMap(*o); });
+
+  CLI::App* profile = app.add_subcommand(
+      "profile", "Foraging profile: success rates over sequences of random food");
+  profile->add_option("TARGET", o->target, "Organism id in --db, or a genome file")->required();
+  profile->add_option("--db", o->db, "Lineage store")->capture_default_str();
+  profile->add_option("--foods", o->foods, "Food sources per trial")->capture_default_str();
+  profile->add_option("--trials", o->trials, "Trials")->capture_default_str();
+  profile->add_option("--timer", o->timer, "Seconds to reach each food source")
+      ->capture_default_str();
+  profile->add_option("--seed", o->seed, "Seed of the trials' food")->capture_default_str();
+  profile->add_option("--threads", o->threads, "Threads (0: every core)")->capture_default_str();
+  profile->add_option("--out", o->out, "PNG file to draw");
+  profile->add_flag("--json", o->json, "Rates as JSON");
+  profile->callback([o, exit_code] { *exit_code = RunProfile(*o); });
+}
+
+}  // namespace forage::cli

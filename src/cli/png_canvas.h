@@ -1,0 +1,31 @@
+// A small RGB canvas for the charts forage draws (maps, profiles): rectangles, lines and text
+// (stb_easy_font), written as PNG (stb_image_write). Drawing only; no science here.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/forage/foraging_map.h"
+#include "engine/util/status.h"
+
+namespace forage::cli {
+
+class Canvas {
+ public:
+  Canvas(int width, int height, Rgb background);
+  void Fill(int x, int y, int w, int h, Rgb colour);
+  void Line(int x0, int y0, int x1, int y1, Rgb colour);  // 1 px, any direction
+  // Text with its top-left corner at (x, y); `scale` multiplies stb_easy_font's 7 px glyphs.
+  void Text(int x, int y, const std::string& text, int scale, Rgb colour);
+  static int TextWidth(const std::string& text, int scale);
+  Status WritePng(const std::string& path) const;
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  int width_, height_;
+  std::vector<uint8_t> pixels_;
+};
+
+}  // namespace forage::cli

@@ -1,0 +1,163 @@
+#include "engine/forage/foraging_map.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/rng/philox_stream.h"
+#include "engine/sim/worker_pool.h"
+
+namespace forage {
+
+std::vector<Vec2> MapCells(const MapSettings& s) {
+  std::vector<Vec2> cells;
+  if (s.resolution < 2) return cells;
+  const double spacing = 2 * s.half_width / static_cast<double>(s.resolution - 1);
+  const double min2 = s.min_distance * s.min_distance;
+  for (uint32_t row = 0; row < s.resolution; ++row) {
+    for (uint32_t col = 0; col < s.resolution; ++col) {
+      // Computed from the index, never accumulated, so every cell is exact and symmetric.
+      const double x = -s.half_width + spacing * col, y = -s.half_width + spacing * row;
+      if (x * x + y * y < min2 - 1e-9) continue;
+      cells.push_back({x, y});
+    }
+  }
+  return cells;
+}
+
+namespace {
+
+// Runs jobs in batches so that progress can be told; results are the same for any batch size.
+Result<std::vector<EvaluationResult>> RunBatched(const std::vector<EvaluationJob>& jobs,
+                                                 const PhysicsConfig& physics,
+                                                 const GrowthOptions& growth, unsigned threads,
+                                                 const ProgressCallback& progress) {
+  std::vector<EvaluationResult> all;
+  const size_t batch = 64;
+  for (size_t start = 0; start < jobs.size(); start += batch) {
+    const std::vector<EvaluationJob> part(
+        jobs.begin() + static_cast<long>(start),
+        jobs.begin() + static_cast<long>(std::min(jobs.size(), start + batch)));
+    Result<std::vector<EvaluationResult>> r = EvaluateAll(part, physics, growth, threads);
+    if (!r.ok()) return r.status();
+    for (EvaluationResult& e : *r) all.push_back(std::move(e));
+    if (progress) progress(all.size(), jobs.size());
+  }
+  return all;
+}
+
+}  // namespace
+
+Result<ForagingMap> ComputeMap(const Genome& genome, const MapSettings& settings,
+                               const PhysicsConfig& physics, const GrowthOptions& growth,
+                               unsigned threads, const ProgressCallback& progress) {
+  if (settings.resolution < 2 || settings.resolution > 1001) {
+    return Status::InvalidInput("--resolution " + std::to_string(settings.resolution) +
+                                " is outside [2, 1001]");
+  }
+  if (!(settings.timer > 0)) return Status::InvalidInput("--timer must be > 0 seconds");
+  ForagingMap map;
+  map.settings = settings;
+  const std::vector<Vec2> cells = MapCells(settings);
+  std::vector<EvaluationJob> jobs;
+  for (const Vec2& cell : cells) {
+    EvaluationSpec spec;
+    spec.directions = 1;
+    spec.placement = Placement::kFixed;
+    spec.timer = settings.timer;
+    spec.settle_time = settings.settle_time;
+    spec.absorption_radius = settings.absorption_radius;
+    spec.fitness = FitnessKind::kC;
+    if (settings.conditional) {
+      spec.foods_per_simulation = 2;
+      spec.fixed_foods = {*settings.conditional, cell};
+    } else {
+      spec.foods_per_simulation = 1;
+      spec.fixed_foods = {cell};
+    }
+    jobs.push_back({&genome, spec});
+  }
+  Result<std::vector<EvaluationResult>> results =
+      RunBatched(jobs, physics, growth, threads, progress);
+  if (!results.ok()) return results.status();
+  for (size_t i = 0; i < cells.size(); ++i) {
+    MapCell c;
+    c.position = cells[i];
+    const EvaluationResult& r = (*results)[i];
+    if (!r.valid || r.simulations.empty()) {
+      c.missed_first = settings.conditional.has_value();
+      map.cells.push_back(c);
+      continue;
+    }
+    const SimulationResult& s = r.simulations[0];
+    c.trajectory_hash = s.trajectory_hash;
+    const size_t which = settings.conditional ? 1 : 0;
+    if (which >= s.episodes.size()) {
+      c.missed_first = true;  // the first food was never absorbed, so the cell's never appeared
+    } else {
+      const SimulationResult::FoodEpisode& e = s.episodes[which];
+      c.absorbed = e.absorbed;
+      c.seconds = e.seconds;
+      c.speed = e.seconds > 0 ? (e.start_distance - e.end_distance) / e.seconds : 0.0;
+    }
+    map.cells.push_back(c);
+  }
+  return map;
+}
+
+Rgb SpeedColour(double speed, double scale) {
+  const double t = scale > 0 ? std::clamp(std::fabs(speed) / scale, 0.0, 1.0) : 0.0;
+  const auto strong = static_cast<uint8_t>(std::lround(30 + 225 * t));
+  const auto weak = static_cast<uint8_t>(std::lround(30 + 170 * t * t));
+  if (speed > 0) return {strong, weak, weak};
+  if (speed < 0) return {weak, weak, strong};
+  return {30, 30, 30};
+}
+
+void ComputeRates(ForagingProfile& p) {
+  p.success.assign(p.settings.foods, 0.0);
+  p.ratio.assign(p.settings.foods, 0.0);
+  const double trials = static_cast<double>(std::max<size_t>(1, p.absorbed.size()));
+  for (uint32_t k = 1; k <= p.settings.foods; ++k) {
+    size_t reached = 0;
+    for (uint32_t a : p.absorbed) reached += a >= k ? 1 : 0;
+    p.success[k - 1] = static_cast<double>(reached) / trials;
+    const double previous = k == 1 ? 1.0 : p.success[k - 2];
+    p.ratio[k - 1] = previous > 0 ? p.success[k - 1] / previous : 0.0;
+  }
+}
+
+Result<ForagingProfile> ComputeProfile(const Genome& genome, const ProfileSettings& settings,
+                                       const PhysicsConfig& physics, const GrowthOptions& growth,
+                                       unsigned threads, const ProgressCallback& progress) {
+  if (settings.foods < 1 || settings.foods > 100)
+    return Status::InvalidInput("--foods must be in [1, 100]");
+  if (settings.trials < 1 || settings.trials > 100000)
+    return Status::InvalidInput("--trials must be in [1, 100000]");
+  ForagingProfile profile;
+  profile.settings = settings;
+  std::vector<EvaluationJob> jobs;
+  for (uint32_t trial = 0; trial < settings.trials; ++trial) {
+    EvaluationSpec spec;
+    spec.directions = 1;
+    spec.placement = Placement::kRandom;
+    spec.foods_per_simulation = settings.foods;
+    spec.timer = settings.timer;
+    spec.settle_time = settings.settle_time;
+    spec.absorption_radius = settings.absorption_radius;
+    spec.fitness = FitnessKind::kC;
+    RandomStream stream(settings.seed, Purpose::kValidation, 1, trial);
+    spec.food_seed = stream.NextU64() >> 1;
+    jobs.push_back({&genome, spec});
+  }
+  Result<std::vector<EvaluationResult>> results =
+      RunBatched(jobs, physics, growth, threads, progress);
+  if (!results.ok()) return results.status();
+  for (const EvaluationResult& r : *results) {
+    profile.absorbed.push_back(r.valid && !r.simulations.empty() ? r.simulations[0].foods_absorbed
+                                                                 : 0);
+  }
+  ComputeRates(profile);
+  return profile;
+}
+
+}  // namespace forage

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# forage map and forage profile end to end: PNGs written, cell counts, conditional maps, the
+# same output twice, and clear refusals. Usage: forage_cli_test.sh FORAGE_BINARY SOURCE_DIR
+set -u
+forage=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+reference=$2/tests/data/reference-walker.genome
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+fail() { echo "FAIL: $*"; failed=$((failed + 1)); }
+pass() { passed=$((passed + 1)); }
+cd "$work"
+png() { [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]; }
+
+"$forage" map "$reference" --resolution 11 --timer 1 --out map.png > map.out 2> map.err && pass || fail "map: $(tail -2 map.err)"
+grep -q "112 cells" map.out && pass || fail "map: not 112 cells: $(cat map.out)"
+png map.png && pass || fail "map: not a PNG"
+grep -q "map: 112/112 simulations" map.err && pass || fail "map: no progress on stderr"
+"$forage" map "$reference" --resolution 11 --timer 1 --json > a.json 2>/dev/null
+"$forage" map "$reference" --resolution 11 --timer 1 --json --threads 1 > b.json 2>/dev/null
+cmp -s a.json b.json && pass || fail "map: different cells on 1 thread and all cores"
+[ "$(grep -o '"x": ' a.json | wc -l)" -eq 112 ] && pass || fail "map --json: not 112 cells"
+"$forage" map "$reference" --resolution 5 --timer 1 --conditional 0.5,0 --out cond.png > cond.out 2>/dev/null && png cond.png && pass || fail "conditional map"
+"$forage" map "$reference" --resolution 5 --timer 0.5 --conditional 9,9 --json 2>/dev/null | grep -q '"missed_first": true' && pass || fail "conditional map: missed first food not marked"
+"$forage" profile "$reference" --trials 10 --foods 3 --timer 2 --out profile.png > profile.out 2>/dev/null && png profile.png && pass || fail "profile"
+grep -q "^k   success  ratio" profile.out && [ "$(grep -c '%' profile.out)" -eq 3 ] && pass || fail "profile: table"
+"$forage" profile "$reference" --trials 10 --foods 3 --timer 2 --json 2>/dev/null | grep -q '"k": 3' && pass || fail "profile --json"
+
+expect_error() {
+  local name=$1 fragment=$2; shift 2
+  "$@" > out 2>&1
+  [ $? -ne 0 ] && grep -qF -- "$fragment" out && pass || fail "$name: $(head -c 300 out)"
+}
+expect_error resolution "--resolution: '1' is not an integer in [2, 1001]" "$forage" map "$reference" --resolution 1
+expect_error timer "--timer: must be in (0, 3600] seconds" "$forage" map "$reference" --timer 0
+expect_error conditional "--conditional: 'a,b' is not X,Y in metres" "$forage" map "$reference" --conditional a,b
+expect_error organism "nothing.db: no such store" "$forage" map 12 --db nothing.db
+expect_error trials "--trials: '0' is not an integer in [1, 100000]" "$forage" profile "$reference" --trials 0
+expect_error missing "missing.genome: cannot open" "$forage" profile missing.genome
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
