@@ -3,7 +3,7 @@
 # same output twice, and clear refusals. Usage: forage_cli_test.sh FORAGE_BINARY SOURCE_DIR
 set -u
 forage=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
-reference=$2/tests/data/reference-walker.genome
+reference=$(cd "$2" && pwd)/tests/data/reference-walker.genome
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 passed=0
