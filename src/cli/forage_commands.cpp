@@ -12,6 +12,7 @@
 #include "engine/genome/genome_codec.h"
 #include "engine/genome/limits.h"
 #include "engine/util/number_format.h"
+#include "store/foraging_store.h"
 #include "store/lineage_store.h"
 
 namespace forage::cli {
@@ -52,21 +53,39 @@ Result<uint64_t> Count(const std::string& flag, const std::string& text, uint64_
   return *v;
 }
 
-// The genome and a label: organism N of the store, or a genome file.
-Result<std::pair<Genome, std::string>> Target(const ForageOptions& o) {
+// The genome and a label: organism N of the store (kept open, to store what is computed), or a
+// genome file.
+struct TargetGenome {
+  Genome genome;
+  std::string label;
+  std::optional<int64_t> organism;
+  std::unique_ptr<store::LineageStore> store;
+};
+
+Result<TargetGenome> Target(const ForageOptions& o) {
+  TargetGenome t;
   if (std::optional<int64_t> id = ParseInt64(o.target); id && *id > 0) {
+    // Read first: a missing or foreign store is refused before anything could create it.
+    if (auto r = store::LineageStore::Open(o.db, store::LineageStore::Mode::kRead); !r.ok())
+      return r.status();
     Result<std::unique_ptr<store::LineageStore>> s =
-        store::LineageStore::Open(o.db, store::LineageStore::Mode::kRead);
+        store::LineageStore::Open(o.db, store::LineageStore::Mode::kWrite);
     if (!s.ok()) return s.status();
     Result<Genome> g = (*s)->OrganismGenome(*id);
     if (!g.ok()) return g.status();
-    return std::make_pair(std::move(g).value(), "organism " + o.target);
+    t.genome = std::move(g).value();
+    t.label = "organism " + o.target;
+    t.organism = *id;
+    t.store = std::move(s).value();
+    return t;
   }
   Result<std::string> bytes = ReadInputFile(o.target, limits::kMaxGenomeFileBytes);
   if (!bytes.ok()) return bytes.status();
   Result<Genome> g = DecodeAny(*bytes, o.target);
   if (!g.ok()) return g.status();
-  return std::make_pair(std::move(g).value(), "genome " + ContentHash(*g).substr(0, 12));
+  t.label = "genome " + ContentHash(*g).substr(0, 12);
+  t.genome = std::move(g).value();
+  return t;
 }
 
 ProgressCallback Progress(const char* what) {
@@ -170,10 +189,24 @@ int RunMap(const ForageOptions& o) {
   if (!threads.ok()) return Fail(threads.status());
   auto target = Target(o);
   if (!target.ok()) return Fail(target.status());
-  Result<ForagingMap> map = ComputeMap(target->first, settings, PhysicsConfig{},
-                                       GrowthOptions::FromDescription(DefaultDescription()),
-                                       static_cast<unsigned>(*threads), Progress("map"));
+  std::optional<ForagingMap> stored;
+  if (target->store) {
+    Result<std::optional<ForagingMap>> found =
+        store::FindMap(*target->store, *target->organism, settings);
+    if (!found.ok()) return Fail(found.status());
+    stored = std::move(found).value();
+  }
+  Result<ForagingMap> map = stored
+                                ? Result<ForagingMap>(*stored)
+                                : ComputeMap(target->genome, settings, PhysicsConfig{},
+                                             GrowthOptions::FromDescription(DefaultDescription()),
+                                             static_cast<unsigned>(*threads), Progress("map"));
   if (!map.ok()) return Fail(map.status());
+  if (target->store && !stored) {
+    Result<int64_t> id = store::SaveMap(*target->store, *target->organism, *map);
+    if (!id.ok()) return Fail(id.status());
+  }
+  if (stored) std::fprintf(stderr, "map: found in %s, drawn without simulating\n", o.db.c_str());
   double scale = 0, mean = 0;
   size_t reached = 0, missed = 0;
   for (const MapCell& c : map->cells) {
@@ -204,12 +237,12 @@ int RunMap(const ForageOptions& o) {
     std::printf(
         "%s: %zu cells, %zu reached (%.1f %%), %zu with the first food missed, mean approach speed "
         "%.3f m/s\n",
-        target->second.c_str(), map->cells.size(), reached,
+        target->label.c_str(), map->cells.size(), reached,
         100.0 * static_cast<double>(reached) / static_cast<double>(map->cells.size()), missed,
         mean / static_cast<double>(map->cells.size()));
   }
   if (!o.out.empty()) {
-    if (Status s = DrawMap(*map, target->second, scale, o.out); !s.ok()) return Fail(s);
+    if (Status s = DrawMap(*map, target->label, scale, o.out); !s.ok()) return Fail(s);
     if (!o.json)
       std::printf("map written to %s (colour scale +-%s m/s)\n", o.out.c_str(),
                   Fixed(scale, 3).c_str());
@@ -271,10 +304,25 @@ int RunProfile(const ForageOptions& o) {
   if (!threads.ok()) return Fail(threads.status());
   auto target = Target(o);
   if (!target.ok()) return Fail(target.status());
-  Result<ForagingProfile> p = ComputeProfile(target->first, settings, PhysicsConfig{},
-                                             GrowthOptions::FromDescription(DefaultDescription()),
-                                             static_cast<unsigned>(*threads), Progress("profile"));
+  std::optional<ForagingProfile> stored;
+  if (target->store) {
+    Result<std::optional<ForagingProfile>> found =
+        store::FindProfile(*target->store, *target->organism, settings);
+    if (!found.ok()) return Fail(found.status());
+    stored = std::move(found).value();
+  }
+  Result<ForagingProfile> p =
+      stored ? Result<ForagingProfile>(*stored)
+             : ComputeProfile(target->genome, settings, PhysicsConfig{},
+                              GrowthOptions::FromDescription(DefaultDescription()),
+                              static_cast<unsigned>(*threads), Progress("profile"));
   if (!p.ok()) return Fail(p.status());
+  if (target->store && !stored) {
+    Result<int64_t> id = store::SaveProfile(*target->store, *target->organism, *p);
+    if (!id.ok()) return Fail(id.status());
+  }
+  if (stored)
+    std::fprintf(stderr, "profile: found in %s, shown without simulating\n", o.db.c_str());
   if (o.json) {
     std::printf("[");
     for (size_t k = 0; k < p->success.size(); ++k) {
@@ -284,13 +332,13 @@ int RunProfile(const ForageOptions& o) {
     std::printf("]\n");
   } else {
     std::printf("%s: %u trials of up to %u food sources\nk   success  ratio\n",
-                target->second.c_str(), settings.trials, settings.foods);
+                target->label.c_str(), settings.trials, settings.foods);
     for (size_t k = 0; k < p->success.size(); ++k) {
       std::printf("%-3zu %6.1f %%  %.3f\n", k + 1, 100 * p->success[k], p->ratio[k]);
     }
   }
   if (!o.out.empty()) {
-    if (Status s = DrawProfile(*p, target->second, o.out); !s.ok()) return Fail(s);
+    if (Status s = DrawProfile(*p, target->label, o.out); !s.ok()) return Fail(s);
     if (!o.json) std::printf("profile written to %s\n", o.out.c_str());
   }
   return 0;

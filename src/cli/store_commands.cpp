@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/file_input.h"
+#include "cli/png_canvas.h"
 #include "cli/table_output.h"
 #include "engine/evolve/experiment_config.h"
 #include "engine/genome/description.h"
@@ -27,7 +28,7 @@ struct StoreOptions {
   std::string config_file;
   std::string seed, repeats, generations, population, threads = "0";
   std::string id, run, sql, generation, replay_count = "0", verify_seed = "1";
-  std::string stage, validation_seed = "2012";
+  std::string stage, validation_seed = "2012", plot;
   bool genome_text = false;
   double time_limit = 10.0;
 };
@@ -220,7 +221,111 @@ int RunLineage(const StoreOptions& o) {
   return 0;
 }
 
+struct Series {
+  std::string label;
+  Rgb colour;
+  std::vector<std::pair<int64_t, double>> points;  // (generation, fitness)
+};
+
+// Fitness per generation on a log scale, one line per series.
+Status PlotSeries(const std::vector<Series>& series, const std::string& title,
+                  const std::string& path) {
+  const int left = 70, top = 50, w = 640, h = 320;
+  Canvas c(left + w + 30, top + h + 60, Rgb{245, 245, 245});
+  const Rgb ink{20, 20, 20};
+  c.Text(20, 12, title, 2, ink);
+  double lo = 1e300, hi = 0;
+  int64_t last = 1;
+  for (const Series& s : series) {
+    for (const auto& [g, v] : s.points) {
+      last = std::max(last, g);
+      if (v > 0) {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+    }
+  }
+  if (!(hi > 0)) {
+    lo = 1;
+    hi = 10;
+  }
+  const double l0 = std::floor(std::log10(lo)), l1 = std::max(l0 + 1, std::ceil(std::log10(hi)));
+  auto y_of = [&](double v) {
+    const double l = v > 0 ? std::log10(v) : l0;
+    return top + h - static_cast<int>(std::lround((l - l0) / (l1 - l0) * h));
+  };
+  auto x_of = [&](int64_t g) { return left + static_cast<int>(g * w / last); };
+  c.Line(left, top, left, top + h, ink);
+  c.Line(left, top + h, left + w, top + h, ink);
+  for (double e = l0; e <= l1; e += 1) {
+    const int y = y_of(std::pow(10.0, e));
+    c.Line(left - 5, y, left, y, ink);
+    c.Text(8, y - 4, "1e" + std::to_string(static_cast<int>(e)), 1, ink);
+  }
+  for (int64_t g = 0; g <= last; g += std::max<int64_t>(1, last / 10)) {
+    c.Text(x_of(g) - 4, top + h + 8, std::to_string(g), 1, ink);
+  }
+  c.Text(left + w / 2 - 30, top + h + 24, "generation", 1, ink);
+  int legend_x = left + 10;
+  for (const Series& s : series) {
+    for (size_t i = 1; i < s.points.size(); ++i) {
+      c.Line(x_of(s.points[i - 1].first), y_of(s.points[i - 1].second), x_of(s.points[i].first),
+             y_of(s.points[i].second), s.colour);
+    }
+    if (series.size() <= 12) {
+      c.Fill(legend_x, top + 8, 12, 4, s.colour);
+      c.Text(legend_x + 16, top + 4, s.label, 1, ink);
+      legend_x += 24 + Canvas::TextWidth(s.label, 1);
+    }
+  }
+  return c.WritePng(path);
+}
+
+Rgb Palette(size_t i) {
+  static const Rgb colours[] = {{200, 50, 40},  {40, 90, 200},  {30, 150, 70}, {200, 130, 20},
+                                {140, 60, 170}, {20, 160, 170}, {120, 80, 40}, {200, 60, 140}};
+  return colours[i % 8];
+}
+
+int RunStageHistory(const StoreOptions& o) {
+  auto s = OpenForReading(o);
+  if (!s.ok()) return Fail(s.status());
+  Result<int64_t> experiment = store::FindStage(**s, o.stage);
+  if (!experiment.ok()) return Fail(experiment.status());
+  Result<store::Table> runs = store::Collect(
+      (*s)->db(), "SELECT id FROM runs WHERE experiment_id = ? ORDER BY id", {*experiment});
+  if (!runs.ok()) return Fail(runs.status());
+  std::vector<Series> series;
+  store::Table all;
+  all.columns = {"run", "generation", "best", "mean", "median", "max_foods_absorbed", "organisms"};
+  for (size_t i = 0; i < runs->rows.size(); ++i) {
+    const auto run = std::get<int64_t>(runs->rows[i][0]);
+    Result<store::Table> t = store::HistoryOf(**s, run);
+    if (!t.ok()) return Fail(t.status());
+    Series line{"run " + std::to_string(run), Palette(i), {}};
+    for (const store::Row& row : t->rows) {
+      line.points.push_back({std::get<int64_t>(row[0]), std::get<double>(row[1])});
+      store::Row r{run};
+      r.insert(r.end(), row.begin(), row.end());
+      all.rows.push_back(r);
+    }
+    series.push_back(line);
+  }
+  PrintTable(all, o.json);
+  if (!o.plot.empty()) {
+    if (Status st = PlotSeries(
+            series, "stage " + o.stage + " - best fitness of each repeat (log scale)", o.plot);
+        !st.ok()) {
+      return Fail(st);
+    }
+    if (!o.json) std::printf("plot written to %s\n", o.plot.c_str());
+  }
+  return 0;
+}
+
 int RunHistory(const StoreOptions& o) {
+  if (!o.stage.empty()) return RunStageHistory(o);
+  if (o.run.empty()) return Fail(Status::InvalidInput("history: give --run R or --stage S"));
   Result<int64_t> run = PositiveId("--run", o.run);
   if (!run.ok()) return Fail(run.status());
   auto s = OpenForReading(o);
@@ -228,6 +333,20 @@ int RunHistory(const StoreOptions& o) {
   Result<store::Table> t = store::HistoryOf(**s, *run);
   if (!t.ok()) return Fail(t.status());
   PrintTable(*t, o.json);
+  if (!o.plot.empty()) {
+    Series best{"best", Rgb{200, 50, 40}, {}}, mean{"mean", Rgb{110, 110, 110}, {}};
+    for (const store::Row& row : t->rows) {
+      best.points.push_back({std::get<int64_t>(row[0]), std::get<double>(row[1])});
+      mean.points.push_back({std::get<int64_t>(row[0]), std::get<double>(row[2])});
+    }
+    if (Status st = PlotSeries(
+            {best, mean}, "run " + std::to_string(*run) + " - fitness per generation (log scale)",
+            o.plot);
+        !st.ok()) {
+      return Fail(st);
+    }
+    if (!o.json) std::printf("plot written to %s\n", o.plot.c_str());
+  }
   return 0;
 }
 
@@ -426,9 +545,11 @@ void AddStoreCommands(CLI::App& app, int* exit_code) {
   lineage->callback([o, exit_code] { *exit_code = RunLineage(*o); });
 
   CLI::App* history = app.add_subcommand("history", "A run's fitness history per generation");
-  history->add_option("--run", o->run, "Run id")->required();
+  history->add_option("--run", o->run, "Run id");
+  history->add_option("--stage", o->stage, "Every repeat of a stage (experiment id or name)");
   AddDb(history, *o);
   history->add_flag("--json", o->json, "JSON output");
+  history->add_option("--plot", o->plot, "Draw best and mean fitness (log scale) to this PNG");
   history->callback([o, exit_code] { *exit_code = RunHistory(*o); });
 
   CLI::App* key = app.add_subcommand(

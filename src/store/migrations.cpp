@@ -4,6 +4,7 @@ namespace forage {
 std::string_view migration_0001_text();
 std::string_view migration_0002_text();
 std::string_view migration_0003_text();
+std::string_view migration_0004_text();
 }  // namespace forage
 
 namespace forage::store {
@@ -13,6 +14,7 @@ const std::vector<Migration>& Migrations() {
       {1, "0001_initial", migration_0001_text()},
       {2, "0002_checkpoints_and_seals", migration_0002_text()},
       {3, "0003_key_organisms", migration_0003_text()},
+      {4, "0004_maps_and_profiles", migration_0004_text()},
   };
   return migrations;
 }

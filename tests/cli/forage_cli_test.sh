@@ -38,5 +38,19 @@ expect_error conditional "--conditional: 'a,b' is not X,Y in metres" "$forage" m
 expect_error organism "nothing.db: no such store" "$forage" map 12 --db nothing.db
 expect_error trials "--trials: '0' is not an integer in [1, 100000]" "$forage" profile "$reference" --trials 0
 expect_error missing "missing.genome: cannot open" "$forage" profile missing.genome
+# Maps and profiles of a stored organism are stored, and redrawn from the store at once.
+printf '[experiment]\ngenerations = 2\n[population]\nsize = 8\n[selection]\nelite = 1\nroulette = 1\n[evaluation]\ndirections = 1\ntimer = 1.0\n' > tiny.toml
+"$forage" evolve --config tiny.toml --db s.db > /dev/null 2>&1
+id=$(sqlite3 s.db "SELECT organism_id FROM evaluations WHERE valid = 1 LIMIT 1")
+"$forage" map "$id" --db s.db --resolution 5 --timer 1 --json > first.json 2> first.err
+"$forage" map "$id" --db s.db --resolution 5 --timer 1 --json --out again.png > second.json 2> second.err
+cmp -s first.json second.json && grep -q "found in s.db, drawn without simulating" second.err && pass || fail "stored map not reused: $(cat second.err)"
+[ "$(sqlite3 s.db 'SELECT COUNT(*) FROM map_cells')" = "$(grep -o '"x": ' first.json | wc -l)" ] && pass || fail "map cells not stored"
+"$forage" profile "$id" --db s.db --trials 4 --foods 2 --timer 1 > p1.out 2>/dev/null
+"$forage" profile "$id" --db s.db --trials 4 --foods 2 --timer 1 > p2.out 2> p2.err
+cmp -s p1.out p2.out && grep -q "found in s.db" p2.err && pass || fail "stored profile not reused"
+[ "$(sqlite3 s.db 'SELECT COUNT(*) FROM profile_rates')" = "2" ] && pass || fail "profile rates not stored"
+"$forage" history --run 1 --db s.db --plot history.png > /dev/null && png history.png && pass || fail "history --plot"
+"$forage" history --stage 1 --db s.db --plot stage.png > stage.out && png stage.png && grep -q "^run  generation  best" stage.out && pass || fail "history --stage --plot"
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

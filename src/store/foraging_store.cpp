@@ -1,0 +1,176 @@
+#include "store/foraging_store.h"
+
+#include <cstdio>
+
+namespace forage::store {
+namespace {
+
+std::string Hex64(uint64_t v) {
+  char buffer[17];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(v));
+  return buffer;
+}
+
+Vec2 First(const MapSettings& s) {
+  return s.conditional ? *s.conditional : Vec2{0, 0};
+}
+
+}  // namespace
+
+Result<std::optional<ForagingMap>> FindMap(LineageStore& store, int64_t organism,
+                                           const MapSettings& settings) {
+  Result<Statement> s = store.db().Prepare(
+      "SELECT id FROM maps WHERE organism_id = ? AND kind = ? AND resolution = ? AND timer = ? AND "
+      "settle_time = ? "
+      "AND absorption_radius = ? AND first_x = ? AND first_y = ? AND engine_version = ?");
+  if (!s.ok()) return s.status();
+  s->Bind(1, organism)
+      .Bind(2, std::string_view(settings.conditional ? "conditional" : "map"))
+      .Bind(3, int64_t{settings.resolution})
+      .Bind(4, settings.timer)
+      .Bind(5, settings.settle_time)
+      .Bind(6, settings.absorption_radius)
+      .Bind(7, First(settings)[0])
+      .Bind(8, First(settings)[1])
+      .Bind(9, int64_t{kEngineVersion});
+  Result<bool> row = s->Step();
+  if (!row.ok()) return row.status();
+  if (!*row) return std::optional<ForagingMap>();
+  const int64_t id = s->Int(0);
+  Result<Statement> cells = store.db().Prepare(
+      "SELECT x, y, speed, absorbed, seconds, missed_first, trajectory_hash FROM map_cells WHERE "
+      "map_id = ? ORDER BY cell");
+  if (!cells.ok()) return cells.status();
+  cells->Bind(1, id);
+  ForagingMap map;
+  map.settings = settings;
+  for (;;) {
+    Result<bool> r = cells->Step();
+    if (!r.ok()) return r.status();
+    if (!*r) break;
+    MapCell c;
+    c.position = {cells->Real(0), cells->Real(1)};
+    c.speed = cells->Real(2);
+    c.absorbed = cells->Int(3) != 0;
+    c.seconds = cells->Real(4);
+    c.missed_first = cells->Int(5) != 0;
+    c.trajectory_hash = std::stoull(cells->Text(6), nullptr, 16);
+    map.cells.push_back(c);
+  }
+  return std::optional<ForagingMap>(std::move(map));
+}
+
+Result<int64_t> SaveMap(LineageStore& store, int64_t organism, const ForagingMap& map) {
+  Result<Transaction> txn = Transaction::Begin(store.db());
+  if (!txn.ok()) return txn.status();
+  Result<Statement> m = store.db().Prepare(
+      "INSERT INTO maps (organism_id, kind, resolution, timer, settle_time, absorption_radius, "
+      "first_x, first_y, "
+      "engine_version) VALUES (?,?,?,?,?,?,?,?,?)");
+  if (!m.ok()) return m.status();
+  const MapSettings& s = map.settings;
+  m->Bind(1, organism)
+      .Bind(2, std::string_view(s.conditional ? "conditional" : "map"))
+      .Bind(3, int64_t{s.resolution})
+      .Bind(4, s.timer)
+      .Bind(5, s.settle_time)
+      .Bind(6, s.absorption_radius)
+      .Bind(7, First(s)[0])
+      .Bind(8, First(s)[1])
+      .Bind(9, int64_t{kEngineVersion});
+  if (Status st = m->Run(); !st.ok()) return st;
+  const int64_t id = sqlite3_last_insert_rowid(store.db().handle());
+  Result<Statement> c = store.db().Prepare(
+      "INSERT INTO map_cells (map_id, cell, x, y, speed, absorbed, seconds, missed_first, "
+      "trajectory_hash) "
+      "VALUES (?,?,?,?,?,?,?,?,?)");
+  if (!c.ok()) return c.status();
+  for (size_t i = 0; i < map.cells.size(); ++i) {
+    const MapCell& cell = map.cells[i];
+    c->Bind(1, id)
+        .Bind(2, static_cast<int64_t>(i))
+        .Bind(3, cell.position[0])
+        .Bind(4, cell.position[1])
+        .Bind(5, cell.speed)
+        .Bind(6, int64_t{cell.absorbed ? 1 : 0})
+        .Bind(7, cell.seconds)
+        .Bind(8, int64_t{cell.missed_first ? 1 : 0})
+        .Bind(9, Hex64(cell.trajectory_hash));
+    if (Status st = c->Run(); !st.ok()) return st;
+  }
+  if (Status st = txn->Commit(); !st.ok()) return st;
+  return id;
+}
+
+Result<std::optional<ForagingProfile>> FindProfile(LineageStore& store, int64_t organism,
+                                                   const ProfileSettings& s) {
+  Result<Statement> q = store.db().Prepare(
+      "SELECT id FROM profiles WHERE organism_id = ? AND foods = ? AND trials = ? AND timer = ? "
+      "AND settle_time = ? "
+      "AND absorption_radius = ? AND seed = ? AND engine_version = ?");
+  if (!q.ok()) return q.status();
+  q->Bind(1, organism)
+      .Bind(2, int64_t{s.foods})
+      .Bind(3, int64_t{s.trials})
+      .Bind(4, s.timer)
+      .Bind(5, s.settle_time)
+      .Bind(6, s.absorption_radius)
+      .Bind(7, static_cast<int64_t>(s.seed))
+      .Bind(8, int64_t{kEngineVersion});
+  Result<bool> row = q->Step();
+  if (!row.ok()) return row.status();
+  if (!*row) return std::optional<ForagingProfile>();
+  Result<Statement> t =
+      store.db().Prepare("SELECT absorbed FROM profile_trials WHERE profile_id = ? ORDER BY trial");
+  if (!t.ok()) return t.status();
+  t->Bind(1, q->Int(0));
+  ForagingProfile p;
+  p.settings = s;
+  for (;;) {
+    Result<bool> r = t->Step();
+    if (!r.ok()) return r.status();
+    if (!*r) break;
+    p.absorbed.push_back(static_cast<uint32_t>(t->Int(0)));
+  }
+  ComputeRates(p);
+  return std::optional<ForagingProfile>(std::move(p));
+}
+
+Result<int64_t> SaveProfile(LineageStore& store, int64_t organism, const ForagingProfile& p) {
+  Result<Transaction> txn = Transaction::Begin(store.db());
+  if (!txn.ok()) return txn.status();
+  const ProfileSettings& s = p.settings;
+  Result<Statement> q = store.db().Prepare(
+      "INSERT INTO profiles (organism_id, foods, trials, timer, settle_time, absorption_radius, "
+      "seed, engine_version) "
+      "VALUES (?,?,?,?,?,?,?,?)");
+  if (!q.ok()) return q.status();
+  q->Bind(1, organism)
+      .Bind(2, int64_t{s.foods})
+      .Bind(3, int64_t{s.trials})
+      .Bind(4, s.timer)
+      .Bind(5, s.settle_time)
+      .Bind(6, s.absorption_radius)
+      .Bind(7, static_cast<int64_t>(s.seed))
+      .Bind(8, int64_t{kEngineVersion});
+  if (Status st = q->Run(); !st.ok()) return st;
+  const int64_t id = sqlite3_last_insert_rowid(store.db().handle());
+  Result<Statement> t =
+      store.db().Prepare("INSERT INTO profile_trials (profile_id, trial, absorbed) VALUES (?,?,?)");
+  Result<Statement> r = store.db().Prepare(
+      "INSERT INTO profile_rates (profile_id, k, success, ratio) VALUES (?,?,?,?)");
+  if (!t.ok()) return t.status();
+  if (!r.ok()) return r.status();
+  for (size_t i = 0; i < p.absorbed.size(); ++i) {
+    t->Bind(1, id).Bind(2, static_cast<int64_t>(i)).Bind(3, int64_t{p.absorbed[i]});
+    if (Status st = t->Run(); !st.ok()) return st;
+  }
+  for (size_t k = 0; k < p.success.size(); ++k) {
+    r->Bind(1, id).Bind(2, static_cast<int64_t>(k + 1)).Bind(3, p.success[k]).Bind(4, p.ratio[k]);
+    if (Status st = r->Run(); !st.ok()) return st;
+  }
+  if (Status st = txn->Commit(); !st.ok()) return st;
+  return id;
+}
+
+}  // namespace forage::store
