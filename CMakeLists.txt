@@ -50,6 +50,7 @@ add_library(forage_engine STATIC
   src/engine/util/status.cpp
   src/engine/util/number_format.cpp
   src/engine/util/text_checks.cpp
+  src/engine/util/hex.cpp
   src/engine/rng/philox_stream.cpp
   src/engine/rng/distributions.cpp
   src/engine/math/det_math.cpp
@@ -120,7 +121,8 @@ add_executable(forage
   src/cli/table_output.cpp
   src/cli/forage_commands.cpp
   src/cli/png_canvas.cpp
-  src/cli/file_input.cpp)
+  src/cli/file_input.cpp
+  src/cli/arguments.cpp)
 target_link_libraries(forage PRIVATE forage_store forage_engine CLI11::CLI11)
 
 if(FORAGE_BUILD_TESTS)

@@ -6,11 +6,13 @@
 #include <fstream>
 #include <memory>
 
+#include "cli/arguments.h"
 #include "cli/file_input.h"
 #include "engine/genome/description.h"
 #include "engine/genome/genome_codec.h"
 #include "engine/genome/limits.h"
 #include "engine/sim/evaluation.h"
+#include "engine/util/hex.h"
 #include "engine/util/number_format.h"
 
 namespace forage::cli {
@@ -32,17 +34,6 @@ struct EvalOptions {
   bool json = false;
   std::string trace_file;
 };
-
-int Fail(const Status& status) {
-  std::fprintf(stderr, "forage: error: %s\n", status.message().c_str());
-  return 1;
-}
-
-Result<double> Real(const std::string& flag, const std::string& text) {
-  std::optional<double> v = ParseFiniteDouble(text);
-  if (!v) return Status::InvalidInput(flag + ": '" + text + "' is not a finite number");
-  return *v;
-}
 
 Result<uint64_t> Unsigned(const std::string& flag, const std::string& text, uint64_t max) {
   std::optional<uint64_t> v = ParseUint64(text);
@@ -69,25 +60,25 @@ Result<EvaluationSpec> BuildSpec(const EvalOptions& o) {
   }
   if (o.random_placement) spec.placement = Placement::kRandom;
   if (!o.noise.empty()) {
-    Result<double> noise = Real("--noise", o.noise);
+    Result<double> noise = FiniteNumber("--noise", o.noise);
     if (!noise.ok()) return noise.status();
     if (*noise < 0)
       return Status::InvalidInput("--noise: " + o.noise +
                                   " is negative (expected a fraction >= 0, e.g. 0.05 for 5 %)");
     spec.noise = *noise;
   }
-  Result<double> distance = Real("--food-distance", o.food_distance);
+  Result<double> distance = FiniteNumber("--food-distance", o.food_distance);
   if (!distance.ok()) return distance.status();
   spec.food_distance = *distance;
-  Result<double> timer = Real("--timer", o.timer);
+  Result<double> timer = FiniteNumber("--timer", o.timer);
   if (!timer.ok()) return timer.status();
   if (!(*timer > 0)) return Status::InvalidInput("--timer: " + o.timer + " must be > 0 seconds");
   spec.timer = *timer;
-  Result<double> radius = Real("--radius", o.radius);
+  Result<double> radius = FiniteNumber("--radius", o.radius);
   if (!radius.ok()) return radius.status();
   if (!(*radius > 0)) return Status::InvalidInput("--radius: " + o.radius + " must be > 0 metres");
   spec.absorption_radius = *radius;
-  Result<double> settle = Real("--settle", o.settle);
+  Result<double> settle = FiniteNumber("--settle", o.settle);
   if (!settle.ok()) return settle.status();
   if (*settle < 0) return Status::InvalidInput("--settle: " + o.settle + " must be >= 0 seconds");
   spec.settle_time = *settle;
@@ -105,12 +96,6 @@ Result<EvaluationSpec> BuildSpec(const EvalOptions& o) {
   return spec;
 }
 
-std::string Hex(uint64_t v) {
-  char buffer[17];
-  std::snprintf(buffer, sizeof buffer, "%016" PRIx64, v);
-  return buffer;
-}
-
 std::string Json(double v) {
   return std::isfinite(v) ? FormatDouble(v) : "null";
 }
@@ -121,7 +106,7 @@ void PrintJson(const EvaluationResult& r, const std::string& hash) {
       "\"trajectory_hash\": \"%s\", \"engine_version\": %d, \"simulations\": [",
       hash.c_str(), r.valid ? "true" : "false",
       r.valid ? "null" : ("\"" + r.invalid_reason + "\"").c_str(), Json(r.fitness).c_str(),
-      Hex(r.trajectory_hash).c_str(), r.engine_version);
+      Hex64(r.trajectory_hash).c_str(), r.engine_version);
   for (size_t i = 0; i < r.simulations.size(); ++i) {
     const SimulationResult& s = r.simulations[i];
     std::printf("%s{\"index\": %u, \"direction\": %s, \"foods\": [", i ? ", " : "", s.index,
@@ -140,7 +125,7 @@ void PrintJson(const EvaluationResult& r, const std::string& hash) {
         "], \"W_r\": %s, \"W\": %s, \"outcome\": \"%s\", \"trajectory_hash\": \"%s\", "
         "\"displacement\": %s, \"first_food_start_distance\": %s, \"first_food_end_distance\": %s}",
         Json(s.score.w_r).c_str(), Json(s.score.w).c_str(), std::string(Name(s.outcome)).c_str(),
-        Hex(s.trajectory_hash).c_str(), Json(std::sqrt(dx * dx + dy * dy)).c_str(),
+        Hex64(s.trajectory_hash).c_str(), Json(std::sqrt(dx * dx + dy * dy)).c_str(),
         Json(s.episodes.empty() ? 0.0 : s.episodes[0].start_distance).c_str(),
         Json(s.episodes.empty() ? 0.0 : s.episodes[0].end_distance).c_str());
   }
@@ -155,7 +140,7 @@ void PrintSummary(const EvaluationResult& r, const std::string& hash, const Eval
   }
   std::printf("fitness (%s)     %s\n", std::string(Name(spec.fitness)).c_str(),
               FormatDouble(r.fitness).c_str());
-  std::printf("trajectory      %s (engine version %d)\n", Hex(r.trajectory_hash).c_str(),
+  std::printf("trajectory      %s (engine version %d)\n", Hex64(r.trajectory_hash).c_str(),
               r.engine_version);
   std::printf("sim  direction  absorbed  steps        W_l          W_r            W  outcome\n");
   for (const SimulationResult& s : r.simulations) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "cli/arguments.h"
 #include "cli/file_input.h"
 #include "cli/png_canvas.h"
 #include "engine/forage/foraging_map.h"
@@ -32,26 +33,6 @@ struct ForageOptions {
   std::string seed = "1";
   bool json = false;
 };
-
-int Fail(const Status& status) {
-  std::fprintf(stderr, "forage: error: %s\n", status.message().c_str());
-  return 1;
-}
-
-Result<double> Real(const std::string& flag, const std::string& text) {
-  std::optional<double> v = ParseFiniteDouble(text);
-  if (!v) return Status::InvalidInput(flag + ": '" + text + "' is not a finite number");
-  return *v;
-}
-
-Result<uint64_t> Count(const std::string& flag, const std::string& text, uint64_t lo, uint64_t hi) {
-  std::optional<uint64_t> v = ParseUint64(text);
-  if (!v || *v < lo || *v > hi) {
-    return Status::InvalidInput(flag + ": '" + text + "' is not an integer in [" +
-                                std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  }
-  return *v;
-}
 
 // The genome and a label: organism N of the store (kept open, to store what is computed), or a
 // genome file.
@@ -165,10 +146,10 @@ Status DrawMap(const ForagingMap& map, const std::string& label, double scale,
 
 int RunMap(const ForageOptions& o) {
   MapSettings settings;
-  Result<uint64_t> n = Count("--resolution", o.resolution, 2, 1001);
+  Result<uint64_t> n = Integer("--resolution", o.resolution, 2, 1001);
   if (!n.ok()) return Fail(n.status());
   settings.resolution = static_cast<uint32_t>(*n);
-  Result<double> timer = Real("--timer", o.timer);
+  Result<double> timer = FiniteNumber("--timer", o.timer);
   if (!timer.ok()) return Fail(timer.status());
   if (!(*timer > 0) || *timer > 3600)
     return Fail(Status::InvalidInput("--timer: must be in (0, 3600] seconds"));
@@ -185,7 +166,7 @@ int RunMap(const ForageOptions& o) {
           Status::InvalidInput("--conditional: '" + o.conditional + "' is not X,Y in metres"));
     settings.conditional = Vec2{*x, *y};
   }
-  Result<uint64_t> threads = Count("--threads", o.threads, 0, 1024);
+  Result<uint64_t> threads = Integer("--threads", o.threads, 0, 1024);
   if (!threads.ok()) return Fail(threads.status());
   auto target = Target(o);
   if (!target.ok()) return Fail(target.status());
@@ -216,7 +197,7 @@ int RunMap(const ForageOptions& o) {
     missed += c.missed_first ? 1 : 0;
   }
   if (!o.scale.empty()) {
-    Result<double> s = Real("--scale", o.scale);
+    Result<double> s = FiniteNumber("--scale", o.scale);
     if (!s.ok()) return Fail(s.status());
     scale = *s;
   }
@@ -286,21 +267,21 @@ Status DrawProfile(const ForagingProfile& p, const std::string& label, const std
 
 int RunProfile(const ForageOptions& o) {
   ProfileSettings settings;
-  Result<uint64_t> foods = Count("--foods", o.foods, 1, 100);
+  Result<uint64_t> foods = Integer("--foods", o.foods, 1, 100);
   if (!foods.ok()) return Fail(foods.status());
   settings.foods = static_cast<uint32_t>(*foods);
-  Result<uint64_t> trials = Count("--trials", o.trials, 1, 100000);
+  Result<uint64_t> trials = Integer("--trials", o.trials, 1, 100000);
   if (!trials.ok()) return Fail(trials.status());
   settings.trials = static_cast<uint32_t>(*trials);
-  Result<double> timer = Real("--timer", o.timer);
+  Result<double> timer = FiniteNumber("--timer", o.timer);
   if (!timer.ok()) return Fail(timer.status());
   if (!(*timer > 0) || *timer > 3600)
     return Fail(Status::InvalidInput("--timer: must be in (0, 3600] seconds"));
   settings.timer = *timer;
-  Result<uint64_t> seed = Count("--seed", o.seed, 0, UINT64_MAX);
+  Result<uint64_t> seed = Integer("--seed", o.seed, 0, UINT64_MAX);
   if (!seed.ok()) return Fail(seed.status());
   settings.seed = *seed;
-  Result<uint64_t> threads = Count("--threads", o.threads, 0, 1024);
+  Result<uint64_t> threads = Integer("--threads", o.threads, 0, 1024);
   if (!threads.ok()) return Fail(threads.status());
   auto target = Target(o);
   if (!target.ok()) return Fail(target.status());

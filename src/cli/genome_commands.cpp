@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/arguments.h"
 #include "cli/file_input.h"
 #include "engine/genome/description.h"
 #include "engine/genome/genome_check.h"
@@ -27,11 +28,6 @@ struct Options {
   bool graft = false;
   bool blocks = false;
 };
-
-int Fail(const Status& status) {
-  std::fprintf(stderr, "forage: error: %s\n", status.message().c_str());
-  return 1;
-}
 
 Result<uint64_t> ParseSeed(const std::string& text) {
   std::optional<uint64_t> seed = ParseUint64(text);

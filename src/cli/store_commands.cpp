@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "cli/arguments.h"
 #include "cli/file_input.h"
 #include "cli/png_canvas.h"
 #include "cli/table_output.h"
@@ -33,27 +34,6 @@ struct StoreOptions {
   double time_limit = 10.0;
 };
 
-int Fail(const Status& status) {
-  std::fprintf(stderr, "forage: error: %s\n", status.message().c_str());
-  return 1;
-}
-
-Result<int64_t> PositiveId(const std::string& what, const std::string& text) {
-  std::optional<int64_t> v = ParseInt64(text);
-  if (!v || *v < 1)
-    return Status::InvalidInput(what + ": '" + text + "' is not an id (a positive integer)");
-  return *v;
-}
-
-Result<uint64_t> Count(const std::string& flag, const std::string& text, uint64_t lo, uint64_t hi) {
-  std::optional<uint64_t> v = ParseUint64(text);
-  if (!v || *v < lo || *v > hi) {
-    return Status::InvalidInput(flag + ": '" + text + "' is not an integer in [" +
-                                std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  }
-  return *v;
-}
-
 void ShowProgress(const store::Progress& p) {
   std::fprintf(stderr,
                "run %lld (repeat %u)  generation %u/%u  best %.6g  mean %.6g  %.1f evaluations/s  "
@@ -63,7 +43,7 @@ void ShowProgress(const store::Progress& p) {
 }
 
 Result<unsigned> Threads(const StoreOptions& o) {
-  Result<uint64_t> t = Count("--threads", o.threads, 0, 1024);
+  Result<uint64_t> t = Integer("--threads", o.threads, 0, 1024);
   if (!t.ok()) return t.status();
   return static_cast<unsigned>(*t);
 }
@@ -80,22 +60,22 @@ int RunEvolve(const StoreOptions& o) {
   Result<ExperimentConfig> config = ParseExperimentConfig(text, source);
   if (!config.ok()) return Fail(config.status());
   if (!o.seed.empty()) {
-    Result<uint64_t> v = Count("--seed", o.seed, 0, INT64_MAX);
+    Result<uint64_t> v = Integer("--seed", o.seed, 0, INT64_MAX);
     if (!v.ok()) return Fail(v.status());
     config->seed = *v;
   }
   if (!o.repeats.empty()) {
-    Result<uint64_t> v = Count("--repeats", o.repeats, 1, 100000);
+    Result<uint64_t> v = Integer("--repeats", o.repeats, 1, 100000);
     if (!v.ok()) return Fail(v.status());
     config->repeats = static_cast<uint32_t>(*v);
   }
   if (!o.generations.empty()) {
-    Result<uint64_t> v = Count("--generations", o.generations, 1, 1000000);
+    Result<uint64_t> v = Integer("--generations", o.generations, 1, 1000000);
     if (!v.ok()) return Fail(v.status());
     config->generations = static_cast<uint32_t>(*v);
   }
   if (!o.population.empty()) {
-    Result<uint64_t> v = Count("--population", o.population, 1, 1000000);
+    Result<uint64_t> v = Integer("--population", o.population, 1, 1000000);
     if (!v.ok()) return Fail(v.status());
     config->population = static_cast<uint32_t>(*v);
   }
@@ -378,7 +358,7 @@ int RunReplay(const StoreOptions& o, const std::string& what) {
     if (!id.ok()) return Fail(id.status());
     std::optional<int64_t> generation;
     if (!o.generation.empty()) {
-      Result<uint64_t> g = Count("--generation", o.generation, 0, INT64_MAX);
+      Result<uint64_t> g = Integer("--generation", o.generation, 0, INT64_MAX);
       if (!g.ok()) return Fail(g.status());
       generation = static_cast<int64_t>(*g);
     }
@@ -387,7 +367,7 @@ int RunReplay(const StoreOptions& o, const std::string& what) {
   Result<int64_t> run = PositiveId("run", o.run);
   if (!run.ok()) return Fail(run.status());
   if (what == "generation") {
-    Result<uint64_t> g = Count("--gen", o.generation, 0, INT64_MAX);
+    Result<uint64_t> g = Integer("--gen", o.generation, 0, INT64_MAX);
     if (!g.ok()) return Fail(g.status());
     return PrintReplay(store::ReplayGeneration(**s, *run, static_cast<int64_t>(*g), *threads));
   }
@@ -397,9 +377,9 @@ int RunReplay(const StoreOptions& o, const std::string& what) {
 int RunVerify(const StoreOptions& o) {
   Result<unsigned> threads = Threads(o);
   if (!threads.ok()) return Fail(threads.status());
-  Result<uint64_t> k = Count("--replay", o.replay_count, 0, 1000000);
+  Result<uint64_t> k = Integer("--replay", o.replay_count, 0, 1000000);
   if (!k.ok()) return Fail(k.status());
-  Result<uint64_t> seed = Count("--seed", o.verify_seed, 0, UINT64_MAX);
+  Result<uint64_t> seed = Integer("--seed", o.verify_seed, 0, UINT64_MAX);
   if (!seed.ok()) return Fail(seed.status());
   auto s = OpenForReading(o);
   if (!s.ok()) return Fail(s.status());
@@ -426,7 +406,7 @@ int RunMigrate(const StoreOptions& o) {
 int RunKey(const StoreOptions& o) {
   Result<unsigned> threads = Threads(o);
   if (!threads.ok()) return Fail(threads.status());
-  Result<uint64_t> seed = Count("--validation-seed", o.validation_seed, 0, INT64_MAX);
+  Result<uint64_t> seed = Integer("--validation-seed", o.validation_seed, 0, INT64_MAX);
   if (!seed.ok()) return Fail(seed.status());
   std::optional<int64_t> by_hand;
   if (!o.id.empty()) {

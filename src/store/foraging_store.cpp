@@ -2,14 +2,10 @@
 
 #include <cstdio>
 
+#include "engine/util/hex.h"
+
 namespace forage::store {
 namespace {
-
-std::string Hex64(uint64_t v) {
-  char buffer[17];
-  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(v));
-  return buffer;
-}
 
 Vec2 First(const MapSettings& s) {
   return s.conditional ? *s.conditional : Vec2{0, 0};

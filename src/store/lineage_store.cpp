@@ -13,8 +13,6 @@
 #include <fstream>
 #include <map>
 
-#include <xxhash.h>
-
 #include "engine/genome/genome_codec.h"
 #include "engine/sim/ode_runtime.h"
 #include "engine/util/number_format.h"
@@ -22,16 +20,10 @@
 #include "store/seals.h"
 #include "store/store_rows.h"
 
+#include "engine/util/hex.h"
+
 namespace forage::store {
 namespace {
-
-std::string Hex128(std::string_view text) {
-  const XXH128_hash_t h = XXH3_128bits(text.data(), text.size());
-  char buffer[33];
-  std::snprintf(buffer, sizeof buffer, "%016llx%016llx", static_cast<unsigned long long>(h.high64),
-                static_cast<unsigned long long>(h.low64));
-  return buffer;
-}
 
 Status CheckHeader(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -227,9 +219,9 @@ Result<int64_t> LineageStore::CreateExperiment(const std::string& name,
   if (!s.ok()) return s.status();
   s->Bind(1, name)
       .Bind(2, config_text)
-      .Bind(3, Hex128(config_text))
+      .Bind(3, Xxh128Hex(config_text))
       .Bind(4, description_text)
-      .Bind(5, Hex128(description_text))
+      .Bind(5, Xxh128Hex(description_text))
       .Bind(6, int64_t{kEngineVersion})
       .Bind(7, BuildFingerprint());
   if (Status st = s->Run(); !st.ok()) return st;

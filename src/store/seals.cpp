@@ -1,21 +1,11 @@
 #include "store/seals.h"
 
-#include <xxhash.h>
-
 #include <cstdio>
 
+#include "engine/util/hex.h"
+
 namespace forage::store {
-namespace {
-
-std::string Hex128(std::string_view text) {
-  const XXH128_hash_t h = XXH3_128bits(text.data(), text.size());
-  char buffer[33];
-  std::snprintf(buffer, sizeof buffer, "%016llx%016llx", static_cast<unsigned long long>(h.high64),
-                static_cast<unsigned long long>(h.low64));
-  return buffer;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::string DigestOf(const TableRows& rows) {
   std::string text = rows.table + "\n";
@@ -26,7 +16,7 @@ std::string DigestOf(const TableRows& rows) {
     }
     text += '\n';
   }
-  return Hex128(text);
+  return Xxh128Hex(text);
 }
 
 Result<std::vector<TableRows>> StoredCommit(Database& db, int64_t run, int64_t commit) {
@@ -70,8 +60,8 @@ Result<Seal> ComputeSeal(Database& db, int64_t run, int64_t commit,
   if (!tables.ok()) return tables.status();
   Seal seal;
   for (const TableRows& t : *tables) seal.tables += t.table + "=" + DigestOf(t) + ";";
-  seal.digest = Hex128(seal.tables);
-  seal.chain = Hex128(previous_chain + seal.digest);
+  seal.digest = Xxh128Hex(seal.tables);
+  seal.chain = Xxh128Hex(previous_chain + seal.digest);
   return seal;
 }
 

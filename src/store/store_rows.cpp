@@ -7,6 +7,8 @@
 #include "engine/genome/genome_codec.h"
 #include "engine/util/number_format.h"
 
+#include "engine/util/hex.h"
+
 namespace forage::store {
 
 std::string Show(const Value& v) {
@@ -17,12 +19,6 @@ std::string Show(const Value& v) {
 }
 
 namespace {
-
-std::string Hex64(uint64_t v) {
-  char buffer[17];
-  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(v));
-  return buffer;
-}
 
 std::string JsonNumber(double v) {
   return std::isfinite(v) ? FormatDouble(v) : "null";

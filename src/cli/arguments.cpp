@@ -1,0 +1,37 @@
+#include "cli/arguments.h"
+
+#include <cstdio>
+
+#include "engine/util/number_format.h"
+
+namespace forage::cli {
+
+int Fail(const Status& status) {
+  std::fprintf(stderr, "forage: error: %s\n", status.message().c_str());
+  return 1;
+}
+
+Result<double> FiniteNumber(const std::string& flag, const std::string& text) {
+  std::optional<double> v = ParseFiniteDouble(text);
+  if (!v) return Status::InvalidInput(flag + ": '" + text + "' is not a finite number");
+  return *v;
+}
+
+Result<uint64_t> Integer(const std::string& flag, const std::string& text, uint64_t lo,
+                         uint64_t hi) {
+  std::optional<uint64_t> v = ParseUint64(text);
+  if (!v || *v < lo || *v > hi) {
+    return Status::InvalidInput(flag + ": '" + text + "' is not an integer in [" +
+                                std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  return *v;
+}
+
+Result<int64_t> PositiveId(const std::string& what, const std::string& text) {
+  std::optional<int64_t> v = ParseInt64(text);
+  if (!v || *v < 1)
+    return Status::InvalidInput(what + ": '" + text + "' is not an id (a positive integer)");
+  return *v;
+}
+
+}  // namespace forage::cli
