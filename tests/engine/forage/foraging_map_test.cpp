@@ -71,6 +71,28 @@ TEST(Profile, RatesFromCounts) {
   EXPECT_DOUBLE_EQ(p.ratio[3], 1.0);
 }
 
+// Synthetic foragers whose outcome is known: with an absorption radius larger than any food
+// distance (at most 10 sqrt(2) m) every food is absorbed at once; with a timer too short to walk
+// 4 m, none is.
+TEST(Profile, KnownOutcomes) {
+  ProfileSettings always;
+  always.foods = 5;
+  always.trials = 6;
+  always.timer = 1.0;
+  always.settle_time = 0.0;
+  always.absorption_radius = 15.0;
+  Result<ForagingProfile> all = ComputeProfile(Reference(), always, PhysicsConfig{}, Growth(), 2, nullptr);
+  ASSERT_TRUE(all.ok());
+  EXPECT_EQ(all->success, (std::vector<double>(5, 1.0)));
+  EXPECT_EQ(all->ratio, (std::vector<double>(5, 1.0)));
+  ProfileSettings never = always;
+  never.absorption_radius = 2.0;
+  never.timer = 0.2;
+  Result<ForagingProfile> none = ComputeProfile(Reference(), never, PhysicsConfig{}, Growth(), 2, nullptr);
+  ASSERT_TRUE(none.ok());
+  EXPECT_EQ(none->success, (std::vector<double>(5, 0.0)));
+}
+
 TEST(Map, SameBitsForAnyThreadCountAndOnRecomputation) {
   MapSettings s;
   s.resolution = 7;
