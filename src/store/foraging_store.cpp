@@ -11,6 +11,32 @@ Vec2 First(const MapSettings& s) {
   return s.conditional ? *s.conditional : Vec2{0, 0};
 }
 
+// The columns that identify a stored map (parameters 1-9, in the table's column order), for
+// both the lookup and the insert.
+void BindMapKey(Statement& q, int64_t organism, const MapSettings& s) {
+  q.Bind(1, organism)
+      .Bind(2, std::string_view(s.conditional ? "conditional" : "map"))
+      .Bind(3, int64_t{s.resolution})
+      .Bind(4, s.timer)
+      .Bind(5, s.settle_time)
+      .Bind(6, s.absorption_radius)
+      .Bind(7, First(s)[0])
+      .Bind(8, First(s)[1])
+      .Bind(9, int64_t{kEngineVersion});
+}
+
+// Likewise for a stored profile (parameters 1-8).
+void BindProfileKey(Statement& q, int64_t organism, const ProfileSettings& s) {
+  q.Bind(1, organism)
+      .Bind(2, int64_t{s.foods})
+      .Bind(3, int64_t{s.trials})
+      .Bind(4, s.timer)
+      .Bind(5, s.settle_time)
+      .Bind(6, s.absorption_radius)
+      .Bind(7, static_cast<int64_t>(s.seed))
+      .Bind(8, int64_t{kEngineVersion});
+}
+
 }  // namespace
 
 Result<std::optional<ForagingMap>> FindMap(LineageStore& store, int64_t organism,
@@ -20,15 +46,7 @@ Result<std::optional<ForagingMap>> FindMap(LineageStore& store, int64_t organism
       "settle_time = ? "
       "AND absorption_radius = ? AND first_x = ? AND first_y = ? AND engine_version = ?");
   if (!s.ok()) return s.status();
-  s->Bind(1, organism)
-      .Bind(2, std::string_view(settings.conditional ? "conditional" : "map"))
-      .Bind(3, int64_t{settings.resolution})
-      .Bind(4, settings.timer)
-      .Bind(5, settings.settle_time)
-      .Bind(6, settings.absorption_radius)
-      .Bind(7, First(settings)[0])
-      .Bind(8, First(settings)[1])
-      .Bind(9, int64_t{kEngineVersion});
+  BindMapKey(*s, organism, settings);
   Result<bool> row = s->Step();
   if (!row.ok()) return row.status();
   if (!*row) return std::optional<ForagingMap>();
@@ -65,15 +83,7 @@ Result<int64_t> SaveMap(LineageStore& store, int64_t organism, const ForagingMap
       "engine_version) VALUES (?,?,?,?,?,?,?,?,?)");
   if (!m.ok()) return m.status();
   const MapSettings& s = map.settings;
-  m->Bind(1, organism)
-      .Bind(2, std::string_view(s.conditional ? "conditional" : "map"))
-      .Bind(3, int64_t{s.resolution})
-      .Bind(4, s.timer)
-      .Bind(5, s.settle_time)
-      .Bind(6, s.absorption_radius)
-      .Bind(7, First(s)[0])
-      .Bind(8, First(s)[1])
-      .Bind(9, int64_t{kEngineVersion});
+  BindMapKey(*m, organism, s);
   if (Status st = m->Run(); !st.ok()) return st;
   const int64_t id = sqlite3_last_insert_rowid(store.db().handle());
   Result<Statement> c = store.db().Prepare(
@@ -105,14 +115,7 @@ Result<std::optional<ForagingProfile>> FindProfile(LineageStore& store, int64_t 
       "AND settle_time = ? "
       "AND absorption_radius = ? AND seed = ? AND engine_version = ?");
   if (!q.ok()) return q.status();
-  q->Bind(1, organism)
-      .Bind(2, int64_t{s.foods})
-      .Bind(3, int64_t{s.trials})
-      .Bind(4, s.timer)
-      .Bind(5, s.settle_time)
-      .Bind(6, s.absorption_radius)
-      .Bind(7, static_cast<int64_t>(s.seed))
-      .Bind(8, int64_t{kEngineVersion});
+  BindProfileKey(*q, organism, s);
   Result<bool> row = q->Step();
   if (!row.ok()) return row.status();
   if (!*row) return std::optional<ForagingProfile>();
@@ -141,14 +144,7 @@ Result<int64_t> SaveProfile(LineageStore& store, int64_t organism, const Foragin
       "seed, engine_version) "
       "VALUES (?,?,?,?,?,?,?,?)");
   if (!q.ok()) return q.status();
-  q->Bind(1, organism)
-      .Bind(2, int64_t{s.foods})
-      .Bind(3, int64_t{s.trials})
-      .Bind(4, s.timer)
-      .Bind(5, s.settle_time)
-      .Bind(6, s.absorption_radius)
-      .Bind(7, static_cast<int64_t>(s.seed))
-      .Bind(8, int64_t{kEngineVersion});
+  BindProfileKey(*q, organism, s);
   if (Status st = q->Run(); !st.ok()) return st;
   const int64_t id = sqlite3_last_insert_rowid(store.db().handle());
   Result<Statement> t =

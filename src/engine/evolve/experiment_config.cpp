@@ -117,6 +117,26 @@ Key UnsignedAt(std::string name, int64_t lo, int64_t hi,
           }};
 }
 
+// A string key with a fixed set of values.
+template <typename E>
+Key Enumerated(std::string name, std::string noun, std::vector<std::pair<std::string, E>> values,
+               std::function<E&(ExperimentConfig&)> at) {
+  return {name, [=](const toml::node& n, ExperimentConfig& c, const std::string& where) -> Status {
+            const auto v = n.value_exact<std::string>();
+            if (!v) return TypeError(where, "a string", n);
+            std::string expected;
+            for (size_t i = 0; i < values.size(); ++i) {
+              if (*v == values[i].first) {
+                at(c) = values[i].second;
+                return Status::Ok();
+              }
+              expected += (i == 0 ? "" : i + 1 == values.size() ? " or " : ", ") + values[i].first;
+            }
+            return Status::InvalidInput(where + ": unknown " + noun + " '" + *v + "' (expected " +
+                                        expected + ")");
+          }};
+}
+
 Key SelectionSlots(std::string name, SelectionMethod method) {
   return {name, [=](const toml::node& n, ExperimentConfig& c, const std::string& where) -> Status {
             const auto v = n.value_exact<int64_t>();
@@ -221,38 +241,18 @@ std::vector<Key> Schema() {
                       [](C& c) -> double& { return c.clone_probability; }));
   keys.push_back(Real("reproduction.graft_probability", 0, 1,
                       [](C& c) -> double& { return c.graft_probability; }));
-  keys.push_back(
-      {"evaluation.fitness", [](const toml::node& n, C& c, const std::string& where) -> Status {
-         const auto v = n.value_exact<std::string>();
-         if (!v) return TypeError(where, "a string", n);
-         if (*v == "a")
-           c.evaluation.fitness = FitnessKind::kA;
-         else if (*v == "b")
-           c.evaluation.fitness = FitnessKind::kB;
-         else if (*v == "c")
-           c.evaluation.fitness = FitnessKind::kC;
-         else
-           return Status::InvalidInput(where + ": unknown fitness '" + *v +
-                                       "' (expected a, b or c)");
-         return Status::Ok();
-       }});
+  keys.push_back(Enumerated<FitnessKind>(
+      "evaluation.fitness", "fitness",
+      {{"a", FitnessKind::kA}, {"b", FitnessKind::kB}, {"c", FitnessKind::kC}},
+      [](C& c) -> FitnessKind& { return c.evaluation.fitness; }));
   keys.push_back(UnsignedAt("evaluation.directions", 1, 64,
                             [](C& c) -> uint32_t& { return c.evaluation.directions; }));
   keys.push_back(UnsignedAt("evaluation.foods", 1, 100,
                             [](C& c) -> uint32_t& { return c.evaluation.foods_per_simulation; }));
-  keys.push_back(
-      {"evaluation.placement", [](const toml::node& n, C& c, const std::string& where) -> Status {
-         const auto v = n.value_exact<std::string>();
-         if (!v) return TypeError(where, "a string", n);
-         if (*v == "directional")
-           c.evaluation.placement = Placement::kDirectional;
-         else if (*v == "random")
-           c.evaluation.placement = Placement::kRandom;
-         else
-           return Status::InvalidInput(where + ": unknown placement '" + *v +
-                                       "' (expected directional or random)");
-         return Status::Ok();
-       }});
+  keys.push_back(Enumerated<Placement>(
+      "evaluation.placement", "placement",
+      {{"directional", Placement::kDirectional}, {"random", Placement::kRandom}},
+      [](C& c) -> Placement& { return c.evaluation.placement; }));
   keys.push_back(
       Real("evaluation.noise", 0, 10, [](C& c) -> double& { return c.evaluation.noise; }));
   keys.push_back(Real(
