@@ -51,6 +51,7 @@ add_library(forage_engine STATIC
   src/engine/util/number_format.cpp
   src/engine/util/text_checks.cpp
   src/engine/util/hex.cpp
+  src/engine/util/stop_request.cpp
   src/engine/rng/philox_stream.cpp
   src/engine/rng/distributions.cpp
   src/engine/math/det_math.cpp
@@ -107,6 +108,9 @@ add_library(forage_store STATIC
   src/store/key_organism.cpp
   src/store/store_rows.cpp
   src/store/seals.cpp
+  src/store/file_identity.cpp
+  src/store/writer_lock.cpp
+  src/store/bounded_printf.cpp
   src/store/replay.cpp
   src/store/verify.cpp)
 target_link_libraries(forage_store PUBLIC forage_engine PkgConfig::SQLITE3)
@@ -122,6 +126,8 @@ add_executable(forage
   src/cli/forage_commands.cpp
   src/cli/png_canvas.cpp
   src/cli/file_input.cpp
+  src/cli/output_file.cpp
+  src/cli/interrupts.cpp
   src/cli/arguments.cpp)
 target_link_libraries(forage PRIVATE forage_store forage_engine CLI11::CLI11)
 

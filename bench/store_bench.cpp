@@ -41,7 +41,7 @@ void Evolve(benchmark::State& state, bool with_store) {
     int64_t run = 0;
     const std::vector<Birth> births = InitialPopulation(config, d, id, 1, nullptr, 0);
     if (with_store) {
-      s = std::move(store::LineageStore::Open(path, store::LineageStore::Mode::kWrite)).value();
+      s = std::move(store::LineageStore::Open(path, store::LineageStore::Mode::kCreate)).value();
       const int64_t experiment = *s->CreateExperiment("bench", CanonicalConfigText(config),
                                                       std::string(default_description_text()));
       run = *s->CreateRun(experiment, 0, config.seed, std::nullopt, config.generations, births,

@@ -6,6 +6,15 @@
 
 namespace forage::cli {
 
+const CLI::Validator& NonEmptyPath() {
+  static const CLI::Validator validator(
+      [](std::string& path) {
+        return path.empty() ? std::string("an empty path; name a file") : std::string();
+      },
+      "PATH");
+  return validator;
+}
+
 int Fail(const Status& status) {
   std::fprintf(stderr, "forage: error: %s\n", status.message().c_str());
   return 1;

@@ -8,6 +8,7 @@
 
 #include "cli/arguments.h"
 #include "cli/file_input.h"
+#include "cli/output_file.h"
 #include "engine/genome/description.h"
 #include "engine/genome/genome_codec.h"
 #include "engine/genome/limits.h"
@@ -168,34 +169,37 @@ int Run(const EvalOptions& o) {
     if (!parsed.ok()) return Fail(parsed.status());
     description = *parsed;
   }
-  std::unique_ptr<std::ofstream> trace_out;
+  if (!o.trace_file.empty()) {
+    OutputGuard guard;
+    guard.ProtectInput(o.genome_file);
+    guard.ProtectInput(o.description_file);
+    if (Status s = guard.Check("--trace", o.trace_file); !s.ok()) return Fail(s);
+  }
+  // The trace is kept in memory and written whole once the evaluation succeeded, so a
+  // failed run never leaves a partial trace behind.
+  std::string trace_text;
   TraceSink sink;
   const TraceSink* trace = nullptr;
-  const std::string temporary = o.trace_file + ".tmp-forage";
   if (!o.trace_file.empty()) {
-    trace_out = std::make_unique<std::ofstream>(temporary, std::ios::trunc);
-    if (!*trace_out) return Fail(Status::IoError(o.trace_file + ": cannot write"));
-    *trace_out << "sim,step,t,phase,root_x,root_y,root_z,food_index,food_x,food_y,distance,"
-                  "absorbed,foods_absorbed\n";
+    trace_text =
+        "sim,step,t,phase,root_x,root_y,root_z,food_index,food_x,food_y,distance,"
+        "absorbed,foods_absorbed\n";
     sink = [&](const TraceRow& row) {
-      *trace_out << row.sim << ',' << row.step << ',' << FormatDouble(row.t) << ','
-                 << (row.active ? "active" : "settle") << ',' << FormatDouble(row.root_x) << ','
-                 << FormatDouble(row.root_y) << ',' << FormatDouble(row.root_z) << ','
-                 << row.food_index << ',' << FormatDouble(row.food_x) << ','
-                 << FormatDouble(row.food_y) << ',' << FormatDouble(row.distance) << ','
-                 << (row.absorbed ? 1 : 0) << ',' << row.foods_absorbed << '\n';
+      trace_text += std::to_string(row.sim) + ',' + std::to_string(row.step) + ',' +
+                    FormatDouble(row.t) + ',' + (row.active ? "active" : "settle") + ',' +
+                    FormatDouble(row.root_x) + ',' + FormatDouble(row.root_y) + ',' +
+                    FormatDouble(row.root_z) + ',' + std::to_string(row.food_index) + ',' +
+                    FormatDouble(row.food_x) + ',' + FormatDouble(row.food_y) + ',' +
+                    FormatDouble(row.distance) + ',' + (row.absorbed ? "1" : "0") + ',' +
+                    std::to_string(row.foods_absorbed) + '\n';
     };
     trace = &sink;
   }
   const PhysicsConfig physics;
   Result<EvaluationResult> result =
       Evaluate(*genome, *spec, physics, GrowthOptions::FromDescription(description), trace);
-  if (trace_out) {
-    trace_out->close();
-    if (!result.ok() || std::rename(temporary.c_str(), o.trace_file.c_str()) != 0) {
-      std::remove(temporary.c_str());
-      if (result.ok()) return Fail(Status::IoError(o.trace_file + ": cannot write"));
-    }
+  if (result.ok() && trace != nullptr) {
+    if (Status s = WriteOutputFile(o.trace_file, trace_text); !s.ok()) return Fail(s);
   }
   if (!result.ok()) return Fail(result.status());
   const std::string hash = ContentHash(*genome);
@@ -213,6 +217,7 @@ void AddEvalCommand(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<EvalOptions>();
   CLI::App* eval = app.add_subcommand("eval", "Evaluate one genome in ODE physics");
   eval->add_option("GENOME_FILE", o->genome_file, "Genome (text or binary; - for stdin)")
+      ->check(NonEmptyPath())
       ->required();
   eval->add_option("--seed", o->seed, "Evaluation seed: food noise and placement, solver shuffle")
       ->capture_default_str();
@@ -237,9 +242,11 @@ void AddEvalCommand(CLI::App& app, int* exit_code) {
   eval->add_option("--fitness", o->fitness, "Fitness function a, b or c (SPEC.md section 5)")
       ->capture_default_str();
   eval->add_option("--description", o->description_file,
-                   "Genome description (block cap, size bounds)");
+                   "Genome description (block cap, size bounds)")
+      ->check(NonEmptyPath());
   eval->add_flag("--json", o->json, "Print the result as one JSON object");
-  eval->add_option("--trace", o->trace_file, "Write one CSV row per simulated step to this file");
+  eval->add_option("--trace", o->trace_file, "Write one CSV row per simulated step to this file")
+      ->check(NonEmptyPath());
   eval->callback([o, exit_code] { *exit_code = Run(*o); });
 }
 

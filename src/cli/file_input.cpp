@@ -1,15 +1,33 @@
 #include "cli/file_input.h"
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <iostream>
-#include <iterator>
 
 namespace forage::cli {
+namespace {
+
+const char* KindOf(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode) || S_ISBLK(mode)) return "a device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+// Closes the descriptor however the read ends.
+struct Descriptor {
+  int fd;
+  ~Descriptor() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+}  // namespace
 
 Result<std::string> ReadInputFile(const std::string& path, size_t max_bytes) {
   auto too_big = [&](size_t size) {
@@ -17,6 +35,7 @@ Result<std::string> ReadInputFile(const std::string& path, size_t max_bytes) {
                                  " bytes exceeds the limit of " + std::to_string(max_bytes) +
                                  " bytes for this kind of file");
   };
+  if (path.empty()) return Status::InvalidInput("an empty file name; name a file, or - for stdin");
   if (path == "-") {
     std::string text;
     char buffer[65536];
@@ -26,44 +45,30 @@ Result<std::string> ReadInputFile(const std::string& path, size_t max_bytes) {
     }
     return text;
   }
+  // O_NONBLOCK: opening a FIFO must not wait for a writer; what was opened is then checked.
+  Descriptor file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
+  if (file.fd < 0) return Status::NotFound(path + ": cannot open: " + std::strerror(errno));
   struct stat info {};
-  if (::stat(path.c_str(), &info) != 0) {
-    return Status::NotFound(path + ": cannot open: " + std::strerror(errno));
+  if (::fstat(file.fd, &info) != 0)
+    return Status::IoError(path + ": cannot stat: " + std::strerror(errno));
+  if (!S_ISREG(info.st_mode)) {
+    return Status::InvalidInput(path + ": " + KindOf(info.st_mode) +
+                                ", expected a regular file (or - for standard input)");
   }
-  if (S_ISDIR(info.st_mode))
-    return Status::InvalidInput(path + ": is a directory, expected a file");
-  if (S_ISREG(info.st_mode) && static_cast<size_t>(info.st_size) > max_bytes) {
+  if (static_cast<size_t>(info.st_size) > max_bytes) {
     return too_big(static_cast<size_t>(info.st_size));
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::IoError(path + ": cannot open: " + std::strerror(errno));
   std::string text;
   char buffer[65536];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    text.append(buffer, static_cast<size_t>(in.gcount()));
+  for (;;) {
+    const ssize_t n = ::read(file.fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return Status::IoError(path + ": read failed: " + std::strerror(errno));
+    if (n == 0) break;
+    text.append(buffer, static_cast<size_t>(n));
     if (text.size() > max_bytes) return too_big(text.size());
   }
-  if (in.bad()) return Status::IoError(path + ": read failed");
   return text;
-}
-
-Status WriteOutputFile(const std::string& path, std::string_view bytes) {
-  const std::string temporary = path + ".tmp-forage";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) return Status::IoError(path + ": cannot write: " + std::strerror(errno));
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) {
-      std::remove(temporary.c_str());
-      return Status::IoError(path + ": write failed");
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    return Status::IoError(path + ": cannot replace: " + std::strerror(errno));
-  }
-  return Status::Ok();
 }
 
 }  // namespace forage::cli

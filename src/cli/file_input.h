@@ -8,12 +8,9 @@
 
 namespace forage::cli {
 
-// The whole file, or "-" for standard input. Refuses a missing file, a directory, and a
-// file larger than `max_bytes`, naming the file.
+// The whole file, or "-" for standard input. Accepts regular files only: a FIFO, device,
+// socket or directory is refused before it is read (a FIFO would block forever), and so is
+// a file larger than `max_bytes`; every message names the file.
 Result<std::string> ReadInputFile(const std::string& path, size_t max_bytes);
-
-// Writes `bytes` to `path` through a temporary file and a rename, so that a failure never
-// leaves a half-written file behind.
-Status WriteOutputFile(const std::string& path, std::string_view bytes);
 
 }  // namespace forage::cli

@@ -7,6 +7,7 @@
 
 #include "cli/arguments.h"
 #include "cli/file_input.h"
+#include "cli/output_file.h"
 #include "cli/png_canvas.h"
 #include "engine/forage/foraging_map.h"
 #include "engine/genome/description.h"
@@ -46,11 +47,8 @@ struct TargetGenome {
 Result<TargetGenome> Target(const ForageOptions& o) {
   TargetGenome t;
   if (std::optional<int64_t> id = ParseInt64(o.target); id && *id > 0) {
-    // Read first: a missing or foreign store is refused before anything could create it.
-    if (auto r = store::LineageStore::Open(o.db, store::LineageStore::Mode::kRead); !r.ok())
-      return r.status();
     Result<std::unique_ptr<store::LineageStore>> s =
-        store::LineageStore::Open(o.db, store::LineageStore::Mode::kWrite);
+        store::LineageStore::Open(o.db, store::LineageStore::Mode::kAppend);
     if (!s.ok()) return s.status();
     Result<Genome> g = (*s)->OrganismGenome(*id);
     if (!g.ok()) return g.status();
@@ -67,6 +65,18 @@ Result<TargetGenome> Target(const ForageOptions& o) {
   t.label = "genome " + ContentHash(*g).substr(0, 12);
   t.genome = std::move(g).value();
   return t;
+}
+
+// --out must not reach the store or the genome file the target was read from.
+Status CheckOut(const ForageOptions& o) {
+  if (o.out.empty()) return Status::Ok();
+  OutputGuard guard;
+  if (std::optional<int64_t> id = ParseInt64(o.target); id && *id > 0) {
+    guard.ProtectStore(o.db);
+  } else {
+    guard.ProtectInput(o.target);
+  }
+  return guard.Check("--out", o.out);
 }
 
 ProgressCallback Progress(const char* what) {
@@ -168,6 +178,7 @@ int RunMap(const ForageOptions& o) {
   }
   Result<uint64_t> threads = Integer("--threads", o.threads, 0, 1024);
   if (!threads.ok()) return Fail(threads.status());
+  if (Status s = CheckOut(o); !s.ok()) return Fail(s);
   auto target = Target(o);
   if (!target.ok()) return Fail(target.status());
   std::optional<ForagingMap> stored;
@@ -283,6 +294,7 @@ int RunProfile(const ForageOptions& o) {
   settings.seed = *seed;
   Result<uint64_t> threads = Integer("--threads", o.threads, 0, 1024);
   if (!threads.ok()) return Fail(threads.status());
+  if (Status s = CheckOut(o); !s.ok()) return Fail(s);
   auto target = Target(o);
   if (!target.ok()) return Fail(target.status());
   std::optional<ForagingProfile> stored;
@@ -331,29 +343,33 @@ void AddForagingCommands(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<ForageOptions>();
   CLI::App* map = app.add_subcommand(
       "map", "Foraging map: one simulation per grid cell, coloured by approach speed");
-  map->add_option("TARGET", o->target, "Organism id in --db, or a genome file")->required();
-  map->add_option("--db", o->db, "Lineage store")->capture_default_str();
+  map->add_option("TARGET", o->target, "Organism id in --db, or a genome file")
+      ->check(NonEmptyPath())
+      ->required();
+  map->add_option("--db", o->db, "Lineage store")->check(NonEmptyPath())->capture_default_str();
   map->add_option("--resolution", o->resolution, "n of the n x n grid (11: 112 cells, 101: 8956)")
       ->capture_default_str();
   map->add_option("--timer", o->timer, "Seconds to reach each food source")->capture_default_str();
   map->add_option("--conditional", o->conditional, "X,Y of the first food: map the second one");
   map->add_option("--scale", o->scale, "Colour scale in m/s (default: the fastest cell)");
   map->add_option("--threads", o->threads, "Threads (0: every core)")->capture_default_str();
-  map->add_option("--out", o->out, "PNG file to draw");
+  map->add_option("--out", o->out, "PNG file to draw")->check(NonEmptyPath());
   map->add_flag("--json", o->json, "Every cell as JSON");
   map->callback([o, exit_code] { *exit_code = RunMap(*o); });
 
   CLI::App* profile = app.add_subcommand(
       "profile", "Foraging profile: success rates over sequences of random food");
-  profile->add_option("TARGET", o->target, "Organism id in --db, or a genome file")->required();
-  profile->add_option("--db", o->db, "Lineage store")->capture_default_str();
+  profile->add_option("TARGET", o->target, "Organism id in --db, or a genome file")
+      ->check(NonEmptyPath())
+      ->required();
+  profile->add_option("--db", o->db, "Lineage store")->check(NonEmptyPath())->capture_default_str();
   profile->add_option("--foods", o->foods, "Food sources per trial")->capture_default_str();
   profile->add_option("--trials", o->trials, "Trials")->capture_default_str();
   profile->add_option("--timer", o->timer, "Seconds to reach each food source")
       ->capture_default_str();
   profile->add_option("--seed", o->seed, "Seed of the trials' food")->capture_default_str();
   profile->add_option("--threads", o->threads, "Threads (0: every core)")->capture_default_str();
-  profile->add_option("--out", o->out, "PNG file to draw");
+  profile->add_option("--out", o->out, "PNG file to draw")->check(NonEmptyPath());
   profile->add_flag("--json", o->json, "Rates as JSON");
   profile->callback([o, exit_code] { *exit_code = RunProfile(*o); });
 }

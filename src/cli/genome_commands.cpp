@@ -6,6 +6,7 @@
 
 #include "cli/arguments.h"
 #include "cli/file_input.h"
+#include "cli/output_file.h"
 #include "engine/genome/description.h"
 #include "engine/genome/genome_check.h"
 #include "engine/genome/genome_codec.h"
@@ -173,6 +174,9 @@ int RunConvert(const Options& o) {
     std::fwrite(bytes.data(), 1, bytes.size(), stdout);
     return 0;
   }
+  OutputGuard guard;
+  guard.ProtectInput(o.genome_file);
+  if (Status s = guard.Check("--out", o.out_file); !s.ok()) return Fail(s);
   if (Status s = WriteOutputFile(o.out_file, bytes); !s.ok()) return Fail(s);
   return 0;
 }
@@ -201,45 +205,49 @@ void AddGenomeCommands(CLI::App& app, int* exit_code) {
 
   CLI::App* random = genome->add_subcommand("random", "Print a random genome in text form");
   random->add_option("--seed", options->seed, "Root seed (unsigned 64-bit)")->capture_default_str();
-  random->add_option("--description", options->description_file, kDescriptionHelp);
+  random->add_option("--description", options->description_file, kDescriptionHelp)->check(NonEmptyPath());
   random->callback([options, exit_code] { *exit_code = RunRandom(*options); });
 
   CLI::App* mutate = genome->add_subcommand("mutate", "Print a mutant and its mutation events");
   mutate->add_option("FILE", options->genome_file, "Parent genome (text or binary; - for stdin)")
+      ->check(NonEmptyPath())
       ->required();
-  mutate->add_option("--seed", options->seed, "Root seed (unsigned 64-bit)")->capture_default_str();
-  mutate->add_option("--description", options->description_file, kDescriptionHelp);
+  mutate->add_option("--seed", options->seed, "Root seed (unsigned 64-bit)")->required();
+  mutate->add_option("--description", options->description_file, kDescriptionHelp)->check(NonEmptyPath());
   mutate->callback([options, exit_code] { *exit_code = RunMutate(*options); });
 
   CLI::App* cross = genome->add_subcommand("cross", "Print the recombination of two genomes");
-  cross->add_option("A", options->genome_file, "First parent (keeps the root)")->required();
-  cross->add_option("B", options->second_file, "Second parent")->required();
-  cross->add_option("--seed", options->seed, "Root seed (unsigned 64-bit)")->capture_default_str();
+  cross->add_option("A", options->genome_file, "First parent (keeps the root)")->check(NonEmptyPath())->required();
+  cross->add_option("B", options->second_file, "Second parent")->check(NonEmptyPath())->required();
+  cross->add_option("--seed", options->seed, "Root seed (unsigned 64-bit)")->required();
   cross->add_flag("--graft", options->graft, "Graft B into A instead of crossing over");
-  cross->add_option("--description", options->description_file, kDescriptionHelp);
+  cross->add_option("--description", options->description_file, kDescriptionHelp)->check(NonEmptyPath());
   cross->callback([options, exit_code] { *exit_code = RunCross(*options); });
 
   CLI::App* show = genome->add_subcommand("show", "Summarise a genome and its grown body");
   show->add_option("FILE", options->genome_file, "Genome (text or binary; - for stdin)")
+      ->check(NonEmptyPath())
       ->required();
-  show->add_option("--description", options->description_file, kDescriptionHelp);
+  show->add_option("--description", options->description_file, kDescriptionHelp)->check(NonEmptyPath());
   show->add_flag("--blocks", options->blocks, "Also list every grown block");
   show->callback([options, exit_code] { *exit_code = RunShow(*options); });
 
   CLI::App* convert = genome->add_subcommand("convert", "Rewrite a genome as text or binary");
   convert->add_option("FILE", options->genome_file, "Genome (text or binary; - for stdin)")
+      ->check(NonEmptyPath())
       ->required();
   convert->add_option("--to", options->to_format, "text or binary")
       ->check(CLI::IsMember({"text", "binary"}))
       ->capture_default_str();
-  convert->add_option("--out", options->out_file, "Output file (default: stdout)");
+  convert->add_option("--out", options->out_file, "Output file (default: stdout)")
+      ->check(NonEmptyPath());
   convert->callback([options, exit_code] { *exit_code = RunConvert(*options); });
 
   CLI::App* description = app.add_subcommand("description", "Genome description files");
   description->require_subcommand(1);
   CLI::App* dshow =
       description->add_subcommand("show", "Print the built-in description, or check the one given");
-  dshow->add_option("FILE", options->description_file, "Description to check");
+  dshow->add_option("FILE", options->description_file, "Description to check")->check(NonEmptyPath());
   dshow->callback([options, exit_code] { *exit_code = RunDescriptionShow(*options); });
 }
 

@@ -1,6 +1,11 @@
 // forage: a deterministic, event-sourced evolution database for Sims-style foragers.
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+
 #include "cli/eval_command.h"
 #include "cli/forage_commands.h"
 #include "cli/genome_commands.h"
@@ -15,6 +20,22 @@ int main(int argc, char** argv) {
   forage::cli::AddEvalCommand(app, &exit_code);
   forage::cli::AddStoreCommands(app, &exit_code);
   forage::cli::AddForagingCommands(app, &exit_code);
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help, --version
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    (void)app.exit(e);  // prints the message and the usage hint
+    return 1;
+  }
+  // What could not reach standard output (a full disk, /dev/full, a closed descriptor) is
+  // an error: a result nobody received is not a success.
+  std::cout.flush();
+  errno = 0;
+  if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {
+    std::fprintf(stderr, "forage: error: cannot write to standard output: %s\n",
+                 errno != 0 ? std::strerror(errno) : "write failed");
+    return 1;
+  }
   return exit_code;
 }

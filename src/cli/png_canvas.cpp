@@ -18,7 +18,7 @@
 #include <stb/stb_image_write.h>
 #pragma GCC diagnostic pop
 
-#include "cli/file_input.h"
+#include "cli/output_file.h"
 
 namespace forage::cli {
 

@@ -1,11 +1,14 @@
 #include "cli/store_commands.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 
 #include "cli/arguments.h"
 #include "cli/file_input.h"
+#include "cli/interrupts.h"
+#include "cli/output_file.h"
 #include "cli/png_canvas.h"
 #include "cli/table_output.h"
 #include "engine/evolve/experiment_config.h"
@@ -34,6 +37,19 @@ struct StoreOptions {
   double time_limit = 10.0;
 };
 
+// A path as one shell word, for the commands forage suggests.
+std::string ShellWord(const std::string& path) {
+  bool plain = !path.empty();
+  for (char c : path) {
+    plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || c == '/' || c == '.' ||
+                      c == '_' || c == '-' || c == '+' || c == ',');
+  }
+  if (plain) return path;
+  std::string quoted = "'";
+  for (char c : path) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
 void ShowProgress(const store::Progress& p) {
   std::fprintf(stderr,
                "run %lld (repeat %u)  generation %u/%u  best %.6g  mean %.6g  %.1f evaluations/s  "
@@ -49,6 +65,7 @@ Result<unsigned> Threads(const StoreOptions& o) {
 }
 
 int RunEvolve(const StoreOptions& o) {
+  StopSafelyOnSignals();
   std::string text(default_config_text());
   std::string source = "<built-in config>";
   if (!o.config_file.empty()) {
@@ -92,7 +109,7 @@ int RunEvolve(const StoreOptions& o) {
     description_text = *d;
   }
   Result<std::unique_ptr<store::LineageStore>> s =
-      store::LineageStore::Open(o.db, store::LineageStore::Mode::kWrite);
+      store::LineageStore::Open(o.db, store::LineageStore::Mode::kCreate);
   if (!s.ok()) return Fail(s.status());
   if (!config->seed_key_of.empty()) {
     Result<int64_t> stage = store::FindStage(**s, config->seed_key_of);
@@ -108,7 +125,7 @@ int RunEvolve(const StoreOptions& o) {
   }
   Result<int64_t> experiment =
       store::Evolve(**s, *config, description_text, *threads, ShowProgress);
-  if (!experiment.ok()) return Fail(experiment.status());
+  if (!experiment.ok()) return FailOrStopped(experiment.status(), "forage resume --db " + ShellWord(o.db));
   Result<store::Table> best =
       store::Collect((*s)->db(),
                      "SELECT e.organism_id, e.run_id, e.generation, e.fitness, e.foods_absorbed "
@@ -133,13 +150,14 @@ int RunEvolve(const StoreOptions& o) {
 }
 
 int RunResume(const StoreOptions& o) {
+  StopSafelyOnSignals();
   Result<unsigned> threads = Threads(o);
   if (!threads.ok()) return Fail(threads.status());
   Result<std::unique_ptr<store::LineageStore>> s =
-      store::LineageStore::Open(o.db, store::LineageStore::Mode::kWrite);
+      store::LineageStore::Open(o.db, store::LineageStore::Mode::kAppend);
   if (!s.ok()) return Fail(s.status());
   Result<int> touched = store::Resume(**s, *threads, ShowProgress);
-  if (!touched.ok()) return Fail(touched.status());
+  if (!touched.ok()) return FailOrStopped(touched.status(), "forage resume --db " + ShellWord(o.db));
   std::printf("%d run(s) resumed to completion in %s\n", *touched, o.db.c_str());
   return 0;
 }
@@ -267,7 +285,15 @@ Rgb Palette(size_t i) {
   return colours[i % 8];
 }
 
+Status CheckPlot(const StoreOptions& o) {
+  if (o.plot.empty()) return Status::Ok();
+  OutputGuard guard;
+  guard.ProtectStore(o.db);
+  return guard.Check("--plot", o.plot);
+}
+
 int RunStageHistory(const StoreOptions& o) {
+  if (Status st = CheckPlot(o); !st.ok()) return Fail(st);
   auto s = OpenForReading(o);
   if (!s.ok()) return Fail(s.status());
   Result<int64_t> experiment = store::FindStage(**s, o.stage);
@@ -308,6 +334,7 @@ int RunHistory(const StoreOptions& o) {
   if (o.run.empty()) return Fail(Status::InvalidInput("history: give --run R or --stage S"));
   Result<int64_t> run = PositiveId("--run", o.run);
   if (!run.ok()) return Fail(run.status());
+  if (Status st = CheckPlot(o); !st.ok()) return Fail(st);
   auto s = OpenForReading(o);
   if (!s.ok()) return Fail(s.status());
   Result<store::Table> t = store::HistoryOf(**s, *run);
@@ -398,12 +425,14 @@ int RunMigrate(const StoreOptions& o) {
   Result<std::unique_ptr<store::LineageStore>> s =
       store::LineageStore::Open(o.db, store::LineageStore::Mode::kMigrate);
   if (!s.ok()) return Fail(s.status());
-  std::printf("%s: schema version %lld\n", o.db.c_str(),
-              static_cast<long long>(*(*s)->db().QueryInt("PRAGMA user_version")));
+  Result<int64_t> version = (*s)->db().QueryInt("PRAGMA user_version");
+  if (!version.ok()) return Fail(version.status());
+  std::printf("%s: schema version %lld\n", o.db.c_str(), static_cast<long long>(*version));
   return 0;
 }
 
 int RunKey(const StoreOptions& o) {
+  StopSafelyOnSignals();
   Result<unsigned> threads = Threads(o);
   if (!threads.ok()) return Fail(threads.status());
   Result<uint64_t> seed = Integer("--validation-seed", o.validation_seed, 0, INT64_MAX);
@@ -415,12 +444,12 @@ int RunKey(const StoreOptions& o) {
     by_hand = *id;
   }
   Result<std::unique_ptr<store::LineageStore>> s =
-      store::LineageStore::Open(o.db, store::LineageStore::Mode::kWrite);
+      store::LineageStore::Open(o.db, store::LineageStore::Mode::kAppend);
   if (!s.ok()) return Fail(s.status());
   Result<int64_t> experiment = store::FindStage(**s, o.stage);
   if (!experiment.ok()) return Fail(experiment.status());
   Result<store::KeyChoice> choice = store::ChooseKey(**s, *experiment, *seed, by_hand, *threads);
-  if (!choice.ok()) return Fail(choice.status());
+  if (!choice.ok()) return FailOrStopped(choice.status(), "the same forage key command");
   store::Table t;
   t.columns = {"rank", "organism", "run", "foods_absorbed", "first_food_success", "approach_speed"};
   for (const store::KeyCandidate& c : choice->candidates) {
@@ -440,6 +469,7 @@ int RunKey(const StoreOptions& o) {
 }
 
 int RunStagesCommand(const StoreOptions& o) {
+  StopSafelyOnSignals();
   Result<unsigned> threads = Threads(o);
   if (!threads.ok()) return Fail(threads.status());
   Result<std::string> text = ReadInputFile(o.config_file, 1u << 20);
@@ -468,12 +498,12 @@ int RunStagesCommand(const StoreOptions& o) {
     stages.push_back({*config, description_text});
   }
   Result<std::unique_ptr<store::LineageStore>> s =
-      store::LineageStore::Open(o.db, store::LineageStore::Mode::kWrite);
+      store::LineageStore::Open(o.db, store::LineageStore::Mode::kCreate);
   if (!s.ok()) return Fail(s.status());
   Result<std::vector<int64_t>> experiments =
       store::RunStages(**s, stages, plan->validation_seed, *threads, ShowProgress,
                        [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
-  if (!experiments.ok()) return Fail(experiments.status());
+  if (!experiments.ok()) return FailOrStopped(experiments.status(), "forage stages --config " + ShellWord(o.config_file) + " --db " + ShellWord(o.db));
   Result<std::optional<int64_t>> key = store::RecordedKey(**s, experiments->back());
   if (!key.ok()) return Fail(key.status());
   std::printf("%zu stage(s) in %s; the last key organism is %lld\n\n", experiments->size(),
@@ -487,7 +517,7 @@ int RunStagesCommand(const StoreOptions& o) {
 }
 
 void AddDb(CLI::App* cmd, StoreOptions& o) {
-  cmd->add_option("--db", o.db, "Lineage store file")->capture_default_str();
+  cmd->add_option("--db", o.db, "Lineage store file")->check(NonEmptyPath())->capture_default_str();
 }
 
 }  // namespace
@@ -496,7 +526,8 @@ void AddStoreCommands(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<StoreOptions>();
   CLI::App* evolve = app.add_subcommand("evolve", "Run a stage of evolution into a lineage store");
   AddDb(evolve, *o);
-  evolve->add_option("--config", o->config_file, "Stage config (TOML; default: the built-in demo)");
+  evolve->add_option("--config", o->config_file, "Stage config (TOML; default: the built-in demo)")
+      ->check(NonEmptyPath());
   evolve->add_option("--seed", o->seed, "Override experiment.seed");
   evolve->add_option("--repeats", o->repeats, "Override experiment.repeats");
   evolve->add_option("--generations", o->generations, "Override experiment.generations");
@@ -529,7 +560,8 @@ void AddStoreCommands(CLI::App& app, int* exit_code) {
   history->add_option("--stage", o->stage, "Every repeat of a stage (experiment id or name)");
   AddDb(history, *o);
   history->add_flag("--json", o->json, "JSON output");
-  history->add_option("--plot", o->plot, "Draw best and mean fitness (log scale) to this PNG");
+  history->add_option("--plot", o->plot, "Draw best and mean fitness (log scale) to this PNG")
+      ->check(NonEmptyPath());
   history->callback([o, exit_code] { *exit_code = RunHistory(*o); });
 
   CLI::App* key = app.add_subcommand(
@@ -550,6 +582,7 @@ void AddStoreCommands(CLI::App& app, int* exit_code) {
   stages
       ->add_option("--config", o->config_file,
                    "Staged experiment file (TOML with [[stage]] entries)")
+      ->check(NonEmptyPath())
       ->required();
   stages->add_option("--threads", o->threads, "Evaluation threads (0: every core)")
       ->capture_default_str();

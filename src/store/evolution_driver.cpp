@@ -4,6 +4,7 @@
 #include <map>
 
 #include "engine/genome/description.h"
+#include "engine/util/stop_request.h"
 #include "store/key_organism.h"
 
 namespace forage::store {
@@ -57,6 +58,10 @@ Status CompleteExperiment(LineageStore& store, int64_t experiment_id,
     const auto start = std::chrono::steady_clock::now();
     size_t evaluated = 0;
     for (auto g = static_cast<uint32_t>(run.last_generation); g < config.generations; ++g) {
+      if (StopRequested() != 0) {
+        return Status::Interrupted("stopped before generation " + std::to_string(g) + " of run " +
+                                   std::to_string(run.id));
+      }
       Result<GenerationOutcome> outcome = RunGeneration(config, d, id, g, members, next, threads);
       if (!outcome.ok()) return outcome.status();
       const bool last = g + 1 >= config.generations;

@@ -30,7 +30,7 @@ Status CheckHeader(const std::string& path) {
   if (!in) return Status::IoError(path + ": cannot read: " + std::strerror(errno));
   char header[16] = {};
   in.read(header, sizeof header);
-  if (in.gcount() == 0) return Status::Ok();  // empty: becomes a store (write) or is refused later
+  if (in.gcount() == 0) return Status::Ok();  // empty: refused once SQLite has opened it
   if (in.gcount() < 16 || std::memcmp(header, "SQLite format 3", 16) != 0) {
     return Status::InvalidInput(path + ": not a forage lineage store (not an SQLite database)");
   }
@@ -87,54 +87,80 @@ std::string BuildFingerprint() {
          (pinned ? "pinned" : "not pinned") + "; cpu " + cpu;
 }
 
+namespace {
+
+const char* KindOfFile(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode) || S_ISBLK(mode)) return "a device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+// SQLite's quick check, before anything is appended: a store whose pages are damaged must
+// not grow on top of the damage.
+Status QuickCheck(Database& db, const std::string& path) {
+  Result<Statement> s = db.Prepare("PRAGMA quick_check");
+  std::string found;
+  if (s.ok()) {
+    for (;;) {
+      Result<bool> row = s->Step();
+      if (!row.ok()) {
+        found = row.status().message();
+        break;
+      }
+      if (!*row) break;
+      if (s->Text(0) != "ok") found += (found.empty() ? "" : "; ") + s->Text(0);
+    }
+  } else {
+    found = s.status().message();
+  }
+  if (found.empty()) return Status::Ok();
+  return Status::InvalidInput(path + ": the store is damaged (SQLite quick_check: " +
+                              found.substr(0, 300) +
+                              "); nothing was written. 'forage verify --db " + path +
+                              "' shows what is wrong");
+}
+
+}  // namespace
+
 Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path, Mode mode) {
+  if (path.empty()) return Status::InvalidInput("--db: an empty path; name the store file");
+  struct stat link {};
   struct stat info {};
+  const bool named = ::lstat(path.c_str(), &link) == 0;
   const bool exists = ::stat(path.c_str(), &info) == 0;
-  if (!exists && mode == Mode::kRead) return Status::NotFound(path + ": no such store");
-  if (exists && S_ISDIR(info.st_mode))
-    return Status::InvalidInput(path + ": is a directory, expected a store file");
+  if (named && !exists) {
+    return Status::InvalidInput(path + ": a dangling symbolic link, not a store");
+  }
+  if (!exists && mode != Mode::kCreate) {
+    return Status::NotFound(path + ": no such store" +
+                            (mode == Mode::kRead ? std::string()
+                                                 : " (only evolve and stages create stores)"));
+  }
+  if (exists && !S_ISREG(info.st_mode)) {
+    return Status::InvalidInput(path + ": " + KindOfFile(info.st_mode) +
+                                ", expected a store file");
+  }
   if (exists) {
     if (Status s = CheckHeader(path); !s.ok()) return s;
   }
 
-  int lock_fd = -1;
   const bool writing = mode != Mode::kRead;
+  std::optional<WriterLock> lock;
   if (writing) {
-    // The writer lock: held for the process's lifetime and released by the kernel when it
-    // dies, so a killed run never leaves a stale lock behind.
-    const std::string lock_path = path + ".lock";
-    lock_fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (lock_fd < 0)
-      return Status::IoError(lock_path + ": cannot open the writer lock: " + std::strerror(errno));
-    if (::flock(lock_fd, LOCK_EX | LOCK_NB) != 0) {
-      char holder[32] = {};
-      const ssize_t n = ::pread(lock_fd, holder, sizeof holder - 1, 0);
-      ::close(lock_fd);
-      return Status::IoError(
-          path + ": another forage process (pid " +
-          std::string(n > 0 ? std::string(holder, static_cast<size_t>(n)) : "unknown") +
-          ") is writing this store; wait for it to finish or stop it");
-    }
-    const std::string pid = std::to_string(::getpid());
-    if (::ftruncate(lock_fd, 0) != 0 || ::pwrite(lock_fd, pid.data(), pid.size(), 0) < 0) {
-      // The pid is only a courtesy for the message above; the lock itself holds.
-    }
+    Result<WriterLock> taken = WriterLock::Acquire(path);
+    if (!taken.ok()) return taken.status();
+    lock = std::move(taken).value();
   }
-  auto release = [&] {
-    if (lock_fd >= 0) ::close(lock_fd);
-  };
-
   Result<Database> db = Database::Open(
-      path, writing ? Database::Access::kReadWriteCreate : Database::Access::kReadOnly);
-  if (!db.ok()) {
-    release();
-    return db.status();
-  }
+      path, !writing ? Database::Access::kReadOnly
+                     : (exists ? Database::Access::kReadWrite : Database::Access::kReadWriteCreate));
+  if (!db.ok()) return db.status();
   Result<int64_t> app = db->QueryInt("PRAGMA application_id");
   Result<int64_t> version = db->QueryInt("PRAGMA user_version");
   Result<int64_t> objects = db->QueryInt("SELECT COUNT(*) FROM sqlite_master");
   if (!app.ok() || !version.ok() || !objects.ok()) {
-    release();
     return Status::InvalidInput(path + ": not a readable forage lineage store (" +
                                 (!app.ok()       ? app.status()
                                  : !version.ok() ? version.status()
@@ -143,68 +169,61 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
                                 ")");
   }
   const bool empty = *app == 0 && *version == 0 && *objects == 0;
+  if (empty && exists) {
+    return Status::InvalidInput(path +
+                                ": an empty file, not a forage lineage store (a new store is "
+                                "made only where no file exists; remove it if it is a leftover)");
+  }
   if (!empty && *app != kApplicationId) {
-    release();
     return Status::InvalidInput(path +
                                 ": an SQLite database of another application (application_id " +
                                 std::to_string(*app) + "), not a forage lineage store");
   }
   if (*version > CurrentSchemaVersion()) {
-    release();
     return Status::InvalidInput(path + ": store schema version " + std::to_string(*version) +
                                 " is newer than this forage supports (" +
                                 std::to_string(CurrentSchemaVersion()) + "); use a newer forage");
   }
-  if (empty && mode == Mode::kRead) {
-    release();
-    return Status::InvalidInput(path + ": an empty file, not a forage lineage store");
-  }
   const bool older = !empty && *version < CurrentSchemaVersion();
   if (older && mode != Mode::kMigrate) {
-    release();
     return Status::InvalidInput(path + ": store schema version " + std::to_string(*version) +
                                 " is older than this forage's (" +
                                 std::to_string(CurrentSchemaVersion()) +
                                 "); run 'forage migrate --db " + path + "' (it keeps a backup)");
   }
+  if (writing && !empty) {
+    if (Status s = QuickCheck(*db, path); !s.ok()) return s;
+  }
   if (older) {
-    // A consistent copy taken through SQLite, so that a WAL is included.
+    // A consistent copy taken through SQLite, so that a WAL is included; the path is bound,
+    // never spliced into the SQL.
     const std::string backup = path + ".v" + std::to_string(*version) + ".bak";
-    if (Status s = db->Execute("VACUUM INTO '" + backup + "'"); !s.ok()) {
-      release();
-      return s.WithContext("backup before migrating");
+    struct stat existing {};
+    if (::lstat(backup.c_str(), &existing) == 0) {
+      return Status::InvalidInput(backup + ": a backup is already there; move it away first");
     }
+    Result<Statement> vacuum = db->Prepare("VACUUM INTO ?");
+    if (!vacuum.ok()) return vacuum.status().WithContext("backup before migrating");
+    vacuum->Bind(1, backup);
+    if (Status s = vacuum->Run(); !s.ok()) return s.WithContext("backup before migrating");
   }
   if (writing) {
     for (const char* pragma : {"PRAGMA journal_mode = WAL", "PRAGMA synchronous = FULL",
                                "PRAGMA foreign_keys = ON", "PRAGMA busy_timeout = 0"}) {
-      if (Status s = db->Execute(pragma); !s.ok()) {
-        release();
-        return s;
-      }
+      if (Status s = db->Execute(pragma); !s.ok()) return s;
     }
     if (empty || older) {
-      if (Status s = Migrate(*db); !s.ok()) {
-        release();
-        return s;
-      }
+      if (Status s = Migrate(*db); !s.ok()) return s;
     }
     if (older) {
-      if (Status s = SealUnsealedCommits(*db); !s.ok()) {
-        release();
+      if (Status s = SealUnsealedCommits(*db); !s.ok())
         return s.WithContext(path + ": sealing the migrated store");
-      }
     }
-  } else {
-    (void)db->Execute("PRAGMA query_only = ON");
+    if (Status s = lock->LockStoreFile(path); !s.ok()) return s;
+    db->CheckpointAfterCommit(true);
   }
-  auto store = std::unique_ptr<LineageStore>(new LineageStore(std::move(db).value(), path));
-  store->lock_fd_ = lock_fd;
-  return store;
-}
-
-LineageStore::~LineageStore() {
-  if (lock_fd_ >= 0) ::close(lock_fd_);
+  return std::unique_ptr<LineageStore>(
+      new LineageStore(std::move(lock), std::move(db).value(), path));
 }
 
 Result<int64_t> LineageStore::CreateExperiment(const std::string& name,

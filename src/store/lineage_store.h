@@ -1,6 +1,6 @@
-// The lineage store (DESIGN.md): one SQLite file, append-only, one transaction per
-// generation. Opening refuses files that are not forage stores and stores newer than this
-// build; writing takes a per-store writer lock so that a second writer is refused at once.
+// The lineage store: one SQLite file, append-only, one transaction per generation. Opening
+// refuses files that are not forage stores and stores newer than this build; writing takes
+// the writer lock so that a second writer is refused at once, and refuses a damaged store.
 #pragma once
 
 #include <memory>
@@ -11,6 +11,7 @@
 #include "engine/evolve/evolution.h"
 #include "engine/genome/genome.h"
 #include "store/sqlite.h"
+#include "store/writer_lock.h"
 
 namespace forage::store {
 
@@ -28,13 +29,14 @@ struct RunInfo {
 
 class LineageStore {
  public:
-  enum class Mode { kRead, kWrite, kMigrate };
+  // kRead never writes (not even a pragma). kCreate makes a new store when nothing exists at
+  // the path, or appends to the store there; kAppend appends to an existing store only; both
+  // take the writer lock and run SQLite's quick check first. kMigrate is kAppend that also
+  // accepts an older schema: it copies the file to PATH.v<N>.bak, migrates it and seals the
+  // commits the older schema could not seal.
+  enum class Mode { kRead, kCreate, kAppend, kMigrate };
 
-  // kWrite creates the file if it is missing and takes the writer lock. kMigrate is kWrite
-  // that also accepts an older schema: it copies the file to PATH.v<N>.bak, migrates it and
-  // seals the commits the older schema could not seal.
   static Result<std::unique_ptr<LineageStore>> Open(const std::string& path, Mode mode);
-  ~LineageStore();
 
   Database& db() { return db_; }
   const std::string& path() const { return path_; }
@@ -60,14 +62,15 @@ class LineageStore {
   Result<Genome> OrganismGenome(int64_t organism_id);
 
  private:
-  LineageStore(Database db, std::string path) : db_(std::move(db)), path_(std::move(path)) {}
+  LineageStore(std::optional<WriterLock> lock, Database db, std::string path)
+      : lock_(std::move(lock)), db_(std::move(db)), path_(std::move(path)) {}
   Status InsertBirths(int64_t run_id, uint32_t generation, const std::vector<Birth>& births);
   Status InsertGeneration(int64_t run_id, uint32_t generation, uint64_t food_seed,
                           const EvaluationSpec& spec, const std::vector<Member>& population);
 
+  std::optional<WriterLock> lock_;  // declared first: released after db_ closes
   Database db_;
   std::string path_;
-  int lock_fd_ = -1;
 };
 
 // "forage 0.1.0; engine 1; ODE ...; GCC ...": recorded with every experiment.

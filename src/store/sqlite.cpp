@@ -1,12 +1,56 @@
 #include "store/sqlite.h"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 namespace forage::store {
+namespace {
+
+bool FolderWritable(const std::string& path) {
+  const size_t slash = path.rfind('/');
+  const std::string folder =
+      slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+  return ::access(folder.c_str(), W_OK) == 0;
+}
+
+bool NonEmptyFile(const std::string& path) {
+  struct stat info {};
+  return ::stat(path.c_str(), &info) == 0 && info.st_size > 0;
+}
+
+}  // namespace
+
+std::string FileUri(const std::string& path) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string uri = "file:";
+  for (unsigned char c : path) {
+    const bool plain = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+                       c == '/' || c == '.' || c == '_' || c == '~' || c == '-';
+    if (plain) {
+      uri += static_cast<char>(c);
+    } else {
+      uri += '%';
+      uri += hex[c >> 4];
+      uri += hex[c & 15];
+    }
+  }
+  return uri;
+}
 
 Result<Database> Database::Open(const std::string& path, Access access) {
   int flags = SQLITE_OPEN_NOMUTEX;
+  std::string name = path;
   switch (access) {
     case Access::kReadOnly:
-      flags |= SQLITE_OPEN_READONLY;
+      flags |= SQLITE_OPEN_READONLY | SQLITE_OPEN_URI;
+      if (path != ":memory:") {
+        // A reader must work where it cannot write: a read-only folder cannot take the -shm
+        // file WAL mode needs, so there the file is read as immutable, which is exact as long
+        // as no WAL holds commits the main file lacks (writers checkpoint at every commit,
+        // and a clean exit removes the WAL).
+        const bool immutable = !FolderWritable(path) && !NonEmptyFile(path + "-wal");
+        name = FileUri(path) + (immutable ? "?mode=ro&immutable=1" : "?mode=ro");
+      }
       break;
     case Access::kReadWrite:
       flags |= SQLITE_OPEN_READWRITE;
@@ -16,7 +60,7 @@ Result<Database> Database::Open(const std::string& path, Access access) {
       break;
   }
   sqlite3* db = nullptr;
-  const int rc = sqlite3_open_v2(path.c_str(), &db, flags, nullptr);
+  const int rc = sqlite3_open_v2(name.c_str(), &db, flags, nullptr);
   if (rc != SQLITE_OK) {
     std::string message = db != nullptr ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
     sqlite3_close(db);
@@ -31,6 +75,7 @@ Database& Database::operator=(Database&& other) noexcept {
     sqlite3_close(db_);
     db_ = other.db_;
     path_ = std::move(other.path_);
+    checkpoint_after_commit_ = other.checkpoint_after_commit_;
     other.db_ = nullptr;
   }
   return *this;
@@ -60,6 +105,9 @@ Result<Statement> Database::Prepare(std::string_view sql) {
   if (sqlite3_prepare_v2(db_, sql.data(), static_cast<int>(sql.size()), &stmt, nullptr) !=
       SQLITE_OK) {
     return Error("cannot prepare '" + std::string(sql.substr(0, 80)) + "'");
+  }
+  if (stmt == nullptr) {  // only blanks, ';' or comments: SQLite prepares nothing
+    return Status::InvalidInput(path_ + ": an empty SQL statement (nothing but blanks or comments)");
   }
   return Statement(stmt, db_);
 }
@@ -153,7 +201,14 @@ Transaction::~Transaction() {
 
 Status Transaction::Commit() {
   Status s = db_->Execute("COMMIT");
-  if (s.ok()) open_ = false;
+  if (!s.ok()) return s;
+  open_ = false;
+  if (db_->checkpoint_after_commit()) {
+    // PASSIVE never waits for readers; a checkpoint that cannot finish leaves the commit
+    // safe in the WAL, so its failure is not the commit's.
+    (void)sqlite3_wal_checkpoint_v2(db_->handle(), nullptr, SQLITE_CHECKPOINT_PASSIVE, nullptr,
+                                    nullptr);
+  }
   return s;
 }
 

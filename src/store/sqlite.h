@@ -19,10 +19,15 @@ class Statement;
 
 class Database {
  public:
+  // kReadOnly never writes anything, not even a -shm file where it cannot: it opens with
+  // mode=ro, and as immutable when the folder is not writable and no WAL is pending.
   enum class Access { kReadOnly, kReadWrite, kReadWriteCreate };
 
   static Result<Database> Open(const std::string& path, Access access);
-  Database(Database&& other) noexcept : db_(other.db_), path_(std::move(other.path_)) {
+  Database(Database&& other) noexcept
+      : db_(other.db_),
+        path_(std::move(other.path_)),
+        checkpoint_after_commit_(other.checkpoint_after_commit_) {
     other.db_ = nullptr;
   }
   Database& operator=(Database&& other) noexcept;
@@ -40,11 +45,20 @@ class Database {
   const std::string& path() const { return path_; }
   Status Error(const std::string& what) const;
 
+  // A writer's main file then holds every committed transaction even if its -wal is lost:
+  // each commit is followed by a PASSIVE checkpoint.
+  void CheckpointAfterCommit(bool on) { checkpoint_after_commit_ = on; }
+  bool checkpoint_after_commit() const { return checkpoint_after_commit_; }
+
  private:
   Database(sqlite3* db, std::string path) : db_(db), path_(std::move(path)) {}
   sqlite3* db_ = nullptr;
   std::string path_;
+  bool checkpoint_after_commit_ = false;
 };
+
+// "file:" URI of a path, every byte outside [A-Za-z0-9/._~-] percent-encoded.
+std::string FileUri(const std::string& path);
 
 class Statement {
  public:

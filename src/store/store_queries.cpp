@@ -1,5 +1,7 @@
 #include "store/store_queries.h"
 
+#include "store/bounded_printf.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cstring>
@@ -187,6 +189,9 @@ int Progress(void* data) {
 
 }  // namespace
 
+constexpr int kMaxSqlValueBytes = 64 << 20;
+constexpr int64_t kMaxSqlHeapBytes = int64_t{1} << 30;
+
 Result<Table> ReadOnlySql(const std::string& path, const std::string& sql, double seconds) {
   Result<std::unique_ptr<LineageStore>> store = LineageStore::Open(path, LineageStore::Mode::kRead);
   if (!store.ok()) return store.status();
@@ -200,6 +205,10 @@ Result<Table> ReadOnlySql(const std::string& path, const std::string& sql, doubl
     sqlite3_finalize(probe);
     return Status::InvalidInput("sql: " + message);
   }
+  if (probe == nullptr) {
+    return Status::InvalidInput(
+        "sql: an empty statement (only blanks, ';' or comments); give one SELECT or WITH query");
+  }
   sqlite3_finalize(probe);
   for (const char* p = tail; p != nullptr && *p != '\0'; ++p) {
     if (*p != ' ' && *p != '\n' && *p != '\t' && *p != '\r' && *p != ';') {
@@ -208,6 +217,12 @@ Result<Table> ReadOnlySql(const std::string& path, const std::string& sql, doubl
     }
   }
   sqlite3_set_authorizer(db.handle(), Authorize, nullptr);
+  // The time limit is checked between virtual-machine steps, and one SQL function call
+  // (printf('%.*c', 2000000000, 'x'), zeroblob(1e9)) is a single step: so bound what one
+  // value and the whole query may allocate, and exceeding either is an error.
+  sqlite3_limit(db.handle(), SQLITE_LIMIT_LENGTH, kMaxSqlValueBytes);
+  sqlite3_hard_heap_limit64(kMaxSqlHeapBytes);
+  if (Status st = InstallBoundedPrintf(db.handle(), kMaxSqlValueBytes); !st.ok()) return st;
   Guard guard{std::chrono::steady_clock::now() +
               std::chrono::microseconds(static_cast<int64_t>(seconds * 1e6))};
   sqlite3_progress_handler(db.handle(), 10000, Progress, &guard);
@@ -230,7 +245,14 @@ Result<Table> ReadOnlySql(const std::string& path, const std::string& sql, doubl
           "sql: refused: " + t.status().message() +
           " (forage sql is read-only: no writes, ATTACH, PRAGMA settings or extensions)");
     }
-    return Status::InvalidInput("sql: " + t.status().message());
+    const std::string& m = t.status().message();
+    if (m.find("too big") != std::string::npos || m.find("out of memory") != std::string::npos) {
+      return Status::LimitExceeded("sql: " + m + " (one value may hold at most " +
+                                   std::to_string(kMaxSqlValueBytes >> 20) +
+                                   " MiB and a query may use at most " +
+                                   std::to_string(kMaxSqlHeapBytes >> 20) + " MiB of memory)");
+    }
+    return Status::InvalidInput("sql: " + m);
   }
   return t;
 }

@@ -75,7 +75,7 @@ std::string DumpAll(Database& db) {
 }
 
 std::string EvolveInto(const std::string& path, const ExperimentConfig& config, unsigned threads) {
-  Result<std::unique_ptr<LineageStore>> s = LineageStore::Open(path, LineageStore::Mode::kWrite);
+  Result<std::unique_ptr<LineageStore>> s = LineageStore::Open(path, LineageStore::Mode::kCreate);
   EXPECT_TRUE(s.ok()) << s.status().message();
   Result<int64_t> e =
       Evolve(**s, config, std::string(default_description_text()), threads, nullptr);
@@ -243,7 +243,7 @@ TEST(Store, RefusesWhatIsNotAForageStoreAndLeavesItAlone) {
   };
   const std::vector<Case> cases = {
       {"text", [](const std::string& p) { WriteFile(p, "hello, I am a text file\n"); },
-       LineageStore::Mode::kWrite, "not a forage lineage store (not an SQLite database)"},
+       LineageStore::Mode::kCreate, "not a forage lineage store (not an SQLite database)"},
       {"random bytes",
        [](const std::string& p) { WriteFile(p, std::string("\x13\x37\x00\xff garbage", 13)); },
        LineageStore::Mode::kRead, "not an SQLite database"},
@@ -254,14 +254,14 @@ TEST(Store, RefusesWhatIsNotAForageStoreAndLeavesItAlone) {
          Result<Database> db = Database::Open(p, Database::Access::kReadWriteCreate);
          (void)db->Execute("CREATE TABLE accounts (id INTEGER); PRAGMA application_id = 1234");
        },
-       LineageStore::Mode::kWrite, "another application (application_id 1234)"},
+       LineageStore::Mode::kCreate, "another application (application_id 1234)"},
       {"newer schema",
        [](const std::string& p) {
          Result<Database> db = Database::Open(p, Database::Access::kReadWriteCreate);
          (void)Migrate(*db);
          (void)db->Execute("PRAGMA user_version = 99");
        },
-       LineageStore::Mode::kWrite, "schema version 99 is newer than this forage supports (4)"},
+       LineageStore::Mode::kCreate, "schema version 99 is newer than this forage supports (4)"},
   };
   for (const Case& c : cases) {
     const std::string path = TempPath("bad.db");
@@ -279,10 +279,10 @@ TEST(Store, RefusesWhatIsNotAForageStoreAndLeavesItAlone) {
 TEST(Store, SecondWriterIsRefusedAtOnce) {
   const std::string path = TempPath("locked.db");
   Result<std::unique_ptr<LineageStore>> first =
-      LineageStore::Open(path, LineageStore::Mode::kWrite);
+      LineageStore::Open(path, LineageStore::Mode::kCreate);
   ASSERT_TRUE(first.ok());
   Result<std::unique_ptr<LineageStore>> second =
-      LineageStore::Open(path, LineageStore::Mode::kWrite);
+      LineageStore::Open(path, LineageStore::Mode::kCreate);
   ASSERT_FALSE(second.ok());
   EXPECT_NE(second.status().message().find("another forage process (pid " +
                                            std::to_string(::getpid()) + ")"),
@@ -291,7 +291,7 @@ TEST(Store, SecondWriterIsRefusedAtOnce) {
   // Readers are welcome meanwhile.
   EXPECT_TRUE(LineageStore::Open(path, LineageStore::Mode::kRead).ok());
   first->reset();
-  EXPECT_TRUE(LineageStore::Open(path, LineageStore::Mode::kWrite).ok());
+  EXPECT_TRUE(LineageStore::Open(path, LineageStore::Mode::kCreate).ok());
 }
 
 TEST(Sql, ReadOnlyAndOneStatement) {

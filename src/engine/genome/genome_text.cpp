@@ -121,14 +121,14 @@ class TextParser {
 
   Result<Genome> Parse() {
     if (text_.empty())
-      return Fail(1, 1, "empty file: expected '" + std::string(kGenomeTextMagic) + " 1'");
+      return Failed(1, 1, "empty file: expected '" + std::string(kGenomeTextMagic) + " 1'");
     if (size_t bad = FirstInvalidUtf8(text_); bad != std::string_view::npos) {
       int line = 1 + static_cast<int>(
                          std::count(text_.begin(), text_.begin() + static_cast<long>(bad), '\n'));
-      return Fail(line, 0, "invalid UTF-8 (this does not look like a genome text file)");
+      return Failed(line, 0, "invalid UTF-8 (this does not look like a genome text file)");
     }
     if (text_.find('\0') != std::string_view::npos) {
-      return Fail(1, 0, "NUL byte: binary data, not a genome text file");
+      return Failed(1, 0, "NUL byte: binary data, not a genome text file");
     }
     size_t pos = 0;
     int line_number = 0;
@@ -143,14 +143,14 @@ class TextParser {
     }
     if (!status_.ok()) return status_;
     if (!seen_header_)
-      return Fail(line_number, 0, "no '" + std::string(kGenomeTextMagic) + " 1' header");
-    if (genome_.nodes.empty()) return Fail(line_number, 0, "truncated: the genome has no node");
+      return Failed(line_number, 0, "no '" + std::string(kGenomeTextMagic) + " 1' header");
+    if (genome_.nodes.empty()) return Failed(line_number, 0, "truncated: the genome has no node");
     if (Status s = CloseNode(line_number); !s.ok()) return s;
     if (Status s = CheckGenome(genome_); !s.ok()) return Located(s);
     if (declared_hash_) {
       const std::string actual = ContentHash(genome_);
       if (actual != declared_hash_->first) {
-        return Fail(declared_hash_->second, 0,
+        return Failed(declared_hash_->second, 0,
                     "hash mismatch: the file declares " + declared_hash_->first +
                         " but its content hashes to " + actual +
                         " (the genome was altered after it was written)");
@@ -160,10 +160,14 @@ class TextParser {
   }
 
  private:
-  Status Fail(int line, int column, const std::string& message) {
+  // Records the first failure at line:column; parsing goes on only to return.
+  void Fail(int line, int column, const std::string& message) {
     std::string where = std::string(source_) + ":" + std::to_string(line);
     if (column > 0) where += ":" + std::to_string(column);
     status_ = Status::InvalidInput(where + ": " + message);
+  }
+  Status Failed(int line, int column, const std::string& message) {
+    Fail(line, column, message);
     return status_;
   }
 
@@ -333,7 +337,7 @@ class TextParser {
   Status CloseNode(int line) {
     if (genome_.nodes.empty() || in_global_) return Status::Ok();
     if (effectors_seen_ != 2) {
-      return Fail(line, 0,
+      return Failed(line, 0,
                   "truncated: node " + std::to_string(genome_.nodes.size() - 1) + " has " +
                       std::to_string(effectors_seen_) +
                       " effector line(s), expected 2 (one per degree of freedom)");

@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "engine/sim/ode_runtime.h"
+#include "engine/util/stop_request.h"
 
 namespace forage {
 
@@ -23,6 +24,10 @@ Result<std::vector<EvaluationResult>> EvaluateAll(const std::vector<EvaluationJo
   std::atomic<size_t> next{0};
   auto work = [&] {
     for (size_t i = next.fetch_add(1); i < jobs.size(); i = next.fetch_add(1)) {
+      if (StopRequested() != 0) {
+        failures[i] = Status::Interrupted("stopped on request before evaluating everything");
+        continue;
+      }
       Result<EvaluationResult> r = Evaluate(*jobs[i].genome, jobs[i].spec, physics, growth);
       if (r.ok()) {
         results[i] = std::move(r).value();
@@ -35,6 +40,9 @@ Result<std::vector<EvaluationResult>> EvaluateAll(const std::vector<EvaluationJo
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
   work();
   for (std::thread& t : pool) t.join();
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    if (failures[i].code() == Status::Code::kInterrupted) return failures[i];
+  }
   for (size_t i = 0; i < jobs.size(); ++i) {
     if (!failures[i].ok()) return failures[i].WithContext("job " + std::to_string(i));
   }

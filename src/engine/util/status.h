@@ -10,9 +10,17 @@
 
 namespace forage {
 
-class Status {
+class [[nodiscard]] Status {
  public:
-  enum class Code { kOk = 0, kInvalidInput, kNotFound, kLimitExceeded, kIoError, kInternal };
+  enum class Code {
+    kOk = 0,
+    kInvalidInput,
+    kNotFound,
+    kLimitExceeded,
+    kIoError,
+    kInternal,
+    kInterrupted
+  };
 
   Status() = default;
   static Status Ok() { return Status(); }
@@ -28,6 +36,10 @@ class Status {
   static Status IoError(std::string message) { return Status(Code::kIoError, std::move(message)); }
   static Status Internal(std::string message) {
     return Status(Code::kInternal, std::move(message));
+  }
+  // Stopped on request (a signal) at a safe point; nothing half-done was kept.
+  static Status Interrupted(std::string message) {
+    return Status(Code::kInterrupted, std::move(message));
   }
 
   bool ok() const { return code_ == Code::kOk; }
@@ -45,7 +57,7 @@ class Status {
 
 // A value or the Status that explains why there is none.
 template <typename T>
-class Result {
+class [[nodiscard]] Result {
  public:
   Result(T value) : value_(std::move(value)) {}  // NOLINT: implicit by design
   Result(Status status) : status_(std::move(status)) { assert(!status_.ok()); }  // NOLINT

@@ -1,0 +1,18 @@
+// SIGINT, SIGTERM and SIGHUP during a command that writes the store: the first asks it to
+// stop at the next safe point (a generation is committed whole or not at all), a second
+// one ends the process at once (still safe: the store keeps whole generations only).
+#pragma once
+
+#include <string>
+
+#include "engine/util/status.h"
+
+namespace forage::cli {
+
+void StopSafelyOnSignals();
+
+// For a failed writing command: an interruption says what was kept and how to continue
+// (`resume_command`), and exits 128 + the signal number; anything else is Fail().
+int FailOrStopped(const Status& status, const std::string& resume_command);
+
+}  // namespace forage::cli

@@ -1,0 +1,129 @@
+#include "cli/output_file.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+#include "store/file_identity.h"
+
+namespace forage::cli {
+namespace {
+
+const char* KindOf(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode) || S_ISBLK(mode)) return "a device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+std::string FolderOf(const std::string& path) {
+  const size_t slash = path.rfind('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+}  // namespace
+
+void OutputGuard::ProtectStore(const std::string& db_path) {
+  for (const char* suffix : {"", "-wal", "-shm", "-journal", ".lock"}) {
+    const std::string p = db_path + suffix;
+    protected_.push_back({p, store::ResolvedPath(p)});
+  }
+  // SQLite names its side files after the resolved store, so protect those names too.
+  const std::string real = store::ResolvedPath(db_path);
+  for (const char* suffix : {"-wal", "-shm", "-journal", ".lock"}) {
+    protected_.push_back({real + suffix, real + suffix});
+  }
+}
+
+void OutputGuard::ProtectInput(const std::string& path) {
+  if (path.empty() || path == "-") return;
+  protected_.push_back({path, store::ResolvedPath(path)});
+}
+
+Status OutputGuard::Check(const std::string& flag, const std::string& path) const {
+  if (path.empty()) return Status::InvalidInput(flag + ": an empty path; name the file to write");
+  struct stat link {};
+  struct stat info {};
+  const bool named = ::lstat(path.c_str(), &link) == 0;
+  const bool exists = ::stat(path.c_str(), &info) == 0;
+  if (named && !exists) {
+    return Status::InvalidInput(flag + ": " + path +
+                                " is a dangling symbolic link; forage writes regular files only");
+  }
+  if (exists && !S_ISREG(info.st_mode)) {
+    return Status::InvalidInput(flag + ": " + path + " is " + KindOf(info.st_mode) +
+                                "; forage writes regular files only");
+  }
+  const std::optional<store::FileIdentity> target = store::IdentityOf(path);
+  const std::string resolved = store::ResolvedPath(path);
+  for (const Protected& p : protected_) {
+    const std::optional<store::FileIdentity> other = store::IdentityOf(p.path);
+    const bool same = (target && other && *target == *other) || resolved == p.resolved;
+    if (same) {
+      return Status::InvalidInput(flag + ": " + path + " is " + p.path +
+                                  ", an input of this command; choose another output file");
+    }
+  }
+  if (!exists) {
+    struct stat folder {};
+    const std::string dir = FolderOf(path);
+    if (::stat(dir.c_str(), &folder) != 0 || !S_ISDIR(folder.st_mode)) {
+      return Status::NotFound(flag + ": " + path + ": no such folder '" + dir + "'");
+    }
+  }
+  return Status::Ok();
+}
+
+Status WriteOutputFile(const std::string& path, std::string_view bytes) {
+  const std::string target = store::ResolvedPath(path);
+  struct stat info {};
+  const bool exists = ::stat(target.c_str(), &info) == 0;
+  if (exists && !S_ISREG(info.st_mode)) {
+    return Status::InvalidInput(path + ": " + KindOf(info.st_mode) +
+                                "; forage writes regular files only");
+  }
+  std::string temporary = FolderOf(target) + "/.forage-output-XXXXXX";
+  const int fd = ::mkstemp(temporary.data());
+  if (fd < 0) return Status::IoError(path + ": cannot write: " + std::strerror(errno));
+  auto fail = [&](const std::string& what) {
+    const std::string reason = std::strerror(errno);
+    ::close(fd);
+    ::unlink(temporary.c_str());
+    return Status::IoError(path + ": " + what + ": " + reason);
+  };
+  size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return fail("write failed");
+    done += static_cast<size_t>(n);
+  }
+  // The new file keeps an existing file's permissions, or gets the usual ones under umask.
+  mode_t mode = exists ? (info.st_mode & 07777) : 0666;
+  if (!exists) {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    mode &= ~mask;
+  }
+  if (::fchmod(fd, mode) != 0) return fail("cannot set permissions");
+  if (::fsync(fd) != 0) return fail("cannot flush to disk");
+  if (::close(fd) != 0) {
+    const std::string reason = std::strerror(errno);
+    ::unlink(temporary.c_str());
+    return Status::IoError(path + ": write failed: " + reason);
+  }
+  if (std::rename(temporary.c_str(), target.c_str()) != 0) {
+    const std::string reason = std::strerror(errno);
+    ::unlink(temporary.c_str());
+    return Status::IoError(path + ": cannot replace: " + reason);
+  }
+  return Status::Ok();
+}
+
+}  // namespace forage::cli

@@ -1,0 +1,72 @@
+#include "store/writer_lock.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "store/file_identity.h"
+
+namespace forage::store {
+
+Result<WriterLock> WriterLock::Acquire(const std::string& store_path) {
+  const std::string lock_path = ResolvedPath(store_path) + ".lock";
+  WriterLock lock;
+  lock.lock_file_fd_ = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+  if (lock.lock_file_fd_ < 0) {
+    return Status::IoError(lock_path + ": cannot open the writer lock: " + std::strerror(errno));
+  }
+  if (::flock(lock.lock_file_fd_, LOCK_EX | LOCK_NB) != 0) {
+    char holder[32] = {};
+    const ssize_t n = ::pread(lock.lock_file_fd_, holder, sizeof holder - 1, 0);
+    return Status::IoError(store_path + ": another forage process (pid " +
+                           (n > 0 ? std::string(holder, static_cast<size_t>(n)) : "unknown") +
+                           ") is writing this store; wait for it to finish or stop it");
+  }
+  const std::string pid = std::to_string(::getpid());
+  if (::ftruncate(lock.lock_file_fd_, 0) != 0 ||
+      ::pwrite(lock.lock_file_fd_, pid.data(), pid.size(), 0) < 0) {
+    // The pid only serves the message above; the lock itself holds.
+  }
+  return lock;
+}
+
+Status WriterLock::LockStoreFile(const std::string& store_path) {
+  store_file_fd_ = ::open(store_path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (store_file_fd_ < 0) {
+    return Status::IoError(store_path + ": cannot open to lock: " + std::strerror(errno));
+  }
+  if (::flock(store_file_fd_, LOCK_EX | LOCK_NB) != 0) {
+    return Status::IoError(store_path +
+                           ": another forage process is writing this store through another path "
+                           "(a hard link or another mount); wait for it to finish or stop it");
+  }
+  return Status::Ok();
+}
+
+WriterLock::WriterLock(WriterLock&& other) noexcept
+    : lock_file_fd_(other.lock_file_fd_), store_file_fd_(other.store_file_fd_) {
+  other.lock_file_fd_ = other.store_file_fd_ = -1;
+}
+
+WriterLock& WriterLock::operator=(WriterLock&& other) noexcept {
+  if (this != &other) {
+    Release();
+    lock_file_fd_ = other.lock_file_fd_;
+    store_file_fd_ = other.store_file_fd_;
+    other.lock_file_fd_ = other.store_file_fd_ = -1;
+  }
+  return *this;
+}
+
+WriterLock::~WriterLock() { Release(); }
+
+void WriterLock::Release() {
+  if (store_file_fd_ >= 0) ::close(store_file_fd_);
+  if (lock_file_fd_ >= 0) ::close(lock_file_fd_);
+  store_file_fd_ = lock_file_fd_ = -1;
+}
+
+}  // namespace forage::store
