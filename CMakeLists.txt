@@ -94,6 +94,7 @@ forage_embed(migrations/0001_initial.sql migration_0001_text ${GENERATED}/migrat
 forage_embed(migrations/0002_checkpoints_and_seals.sql migration_0002_text ${GENERATED}/migration_0002.cpp)
 forage_embed(migrations/0003_key_organisms.sql migration_0003_text ${GENERATED}/migration_0003.cpp)
 forage_embed(migrations/0004_maps_and_profiles.sql migration_0004_text ${GENERATED}/migration_0004.cpp)
+forage_embed(migrations/0005_record_seals_and_map_contexts.sql migration_0005_text ${GENERATED}/migration_0005.cpp)
 add_library(forage_store STATIC
   src/store/sqlite.cpp
   src/store/migrations.cpp
@@ -104,6 +105,7 @@ add_library(forage_store STATIC
   ${GENERATED}/migration_0002.cpp
   ${GENERATED}/migration_0003.cpp
   ${GENERATED}/migration_0004.cpp
+  ${GENERATED}/migration_0005.cpp
   src/store/foraging_store.cpp
   src/store/key_organism.cpp
   src/store/store_rows.cpp

@@ -1,4 +1,4 @@
--- The full current schema of the lineage store (user_version 4), as SQLite holds it after
+-- The full current schema of the lineage store (user_version 5), as SQLite holds it after
 -- every file of migrations/ has been applied in order; a test proves the two agree. Regenerate
 -- it with: for f in migrations/*.sql; do sqlite3 new.db < $f; done;
 --   sqlite3 new.db "SELECT sql || ';' FROM sqlite_master WHERE sql IS NOT NULL ORDER BY rowid"
@@ -208,7 +208,7 @@ CREATE TABLE maps (
   absorption_radius REAL NOT NULL,
   first_x REAL NOT NULL,
   first_y REAL NOT NULL,
-  engine_version INTEGER NOT NULL,
+  engine_version INTEGER NOT NULL, context_hash TEXT,
   UNIQUE (organism_id, kind, resolution, timer, settle_time, absorption_radius, first_x, first_y, engine_version)
 );
 CREATE TABLE map_cells (
@@ -232,7 +232,7 @@ CREATE TABLE profiles (
   settle_time REAL NOT NULL,
   absorption_radius REAL NOT NULL,
   seed INTEGER NOT NULL,
-  engine_version INTEGER NOT NULL,
+  engine_version INTEGER NOT NULL, context_hash TEXT,
   UNIQUE (organism_id, foods, trials, timer, settle_time, absorption_radius, seed, engine_version)
 );
 CREATE TABLE profile_trials (
@@ -258,3 +258,11 @@ CREATE TRIGGER profile_trials_append_only_update BEFORE UPDATE ON profile_trials
 CREATE TRIGGER profile_trials_append_only_delete BEFORE DELETE ON profile_trials BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: profile_trials'); END;
 CREATE TRIGGER profile_rates_append_only_update BEFORE UPDATE ON profile_rates BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: profile_rates'); END;
 CREATE TRIGGER profile_rates_append_only_delete BEFORE DELETE ON profile_rates BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: profile_rates'); END;
+CREATE TABLE record_seals (
+  table_name TEXT NOT NULL,
+  row_key INTEGER NOT NULL,
+  digest TEXT NOT NULL,
+  PRIMARY KEY (table_name, row_key)
+) WITHOUT ROWID;
+CREATE TRIGGER record_seals_append_only_update BEFORE UPDATE ON record_seals BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: record_seals'); END;
+CREATE TRIGGER record_seals_append_only_delete BEFORE DELETE ON record_seals BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: record_seals'); END;

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "engine/util/number_format.h"
+#include "engine/util/text_checks.h"
 
 namespace forage::cli {
 
@@ -16,7 +17,8 @@ const CLI::Validator& NonEmptyPath() {
 }
 
 int Fail(const Status& status) {
-  std::fprintf(stderr, "forage: error: %s\n", status.message().c_str());
+  // Messages quote what users and stores supplied: print it escaped, never raw.
+  std::fprintf(stderr, "forage: error: %s\n", EscapeControl(status.message(), true).c_str());
   return 1;
 }
 

@@ -35,12 +35,15 @@ struct ForageOptions {
   bool json = false;
 };
 
-// The genome and a label: organism N of the store (kept open, to store what is computed), or a
-// genome file.
+// The genome, what it is simulated under, and a label: organism N of the store (its
+// experiment's physics and description; the store kept open to store what is computed), or
+// a genome file (the built-in physics and description).
 struct TargetGenome {
   Genome genome;
+  PhysicsConfig physics;
+  Description description = DefaultDescription();
   std::string label;
-  std::optional<int64_t> organism;
+  std::optional<store::OrganismContext> organism;
   std::unique_ptr<store::LineageStore> store;
 };
 
@@ -50,11 +53,13 @@ Result<TargetGenome> Target(const ForageOptions& o) {
     Result<std::unique_ptr<store::LineageStore>> s =
         store::LineageStore::Open(o.db, store::LineageStore::Mode::kAppend);
     if (!s.ok()) return s.status();
-    Result<Genome> g = (*s)->OrganismGenome(*id);
-    if (!g.ok()) return g.status();
-    t.genome = std::move(g).value();
+    Result<store::OrganismContext> organism = (*s)->Organism(*id);
+    if (!organism.ok()) return organism.status();
+    t.genome = organism->genome;
+    t.physics = organism->physics;
+    t.description = organism->description;
     t.label = "organism " + o.target;
-    t.organism = *id;
+    t.organism = std::move(organism).value();
     t.store = std::move(s).value();
     return t;
   }
@@ -188,15 +193,19 @@ int RunMap(const ForageOptions& o) {
     if (!found.ok()) return Fail(found.status());
     stored = std::move(found).value();
   }
-  Result<ForagingMap> map = stored
-                                ? Result<ForagingMap>(*stored)
-                                : ComputeMap(target->genome, settings, PhysicsConfig{},
-                                             GrowthOptions::FromDescription(DefaultDescription()),
-                                             static_cast<unsigned>(*threads), Progress("map"));
+  Result<ForagingMap> map = stored ? Result<ForagingMap>(*stored)
+                                   : ComputeMap(target->genome, settings, target->physics,
+                                                GrowthOptions::FromDescription(target->description),
+                                                static_cast<unsigned>(*threads), Progress("map"));
   if (!map.ok()) return Fail(map.status());
   if (target->store && !stored) {
-    Result<int64_t> id = store::SaveMap(*target->store, *target->organism, *map);
+    Result<std::optional<int64_t>> id = store::SaveMap(*target->store, *target->organism, *map);
     if (!id.ok()) return Fail(id.status());
+    if (!*id)
+      std::fprintf(stderr,
+                   "map: not stored: %s holds a map of these settings made by an older forage "
+                   "under the built-in physics\n",
+                   o.db.c_str());
   }
   if (stored) std::fprintf(stderr, "map: found in %s, drawn without simulating\n", o.db.c_str());
   double scale = 0, mean = 0;
@@ -306,13 +315,18 @@ int RunProfile(const ForageOptions& o) {
   }
   Result<ForagingProfile> p =
       stored ? Result<ForagingProfile>(*stored)
-             : ComputeProfile(target->genome, settings, PhysicsConfig{},
-                              GrowthOptions::FromDescription(DefaultDescription()),
+             : ComputeProfile(target->genome, settings, target->physics,
+                              GrowthOptions::FromDescription(target->description),
                               static_cast<unsigned>(*threads), Progress("profile"));
   if (!p.ok()) return Fail(p.status());
   if (target->store && !stored) {
-    Result<int64_t> id = store::SaveProfile(*target->store, *target->organism, *p);
+    Result<std::optional<int64_t>> id = store::SaveProfile(*target->store, *target->organism, *p);
     if (!id.ok()) return Fail(id.status());
+    if (!*id)
+      std::fprintf(stderr,
+                   "profile: not stored: %s holds a profile of these settings made by an older "
+                   "forage under the built-in physics\n",
+                   o.db.c_str());
   }
   if (stored)
     std::fprintf(stderr, "profile: found in %s, shown without simulating\n", o.db.c_str());

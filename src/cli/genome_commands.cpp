@@ -205,7 +205,8 @@ void AddGenomeCommands(CLI::App& app, int* exit_code) {
 
   CLI::App* random = genome->add_subcommand("random", "Print a random genome in text form");
   random->add_option("--seed", options->seed, "Root seed (unsigned 64-bit)")->capture_default_str();
-  random->add_option("--description", options->description_file, kDescriptionHelp)->check(NonEmptyPath());
+  random->add_option("--description", options->description_file, kDescriptionHelp)
+      ->check(NonEmptyPath());
   random->callback([options, exit_code] { *exit_code = RunRandom(*options); });
 
   CLI::App* mutate = genome->add_subcommand("mutate", "Print a mutant and its mutation events");
@@ -213,22 +214,27 @@ void AddGenomeCommands(CLI::App& app, int* exit_code) {
       ->check(NonEmptyPath())
       ->required();
   mutate->add_option("--seed", options->seed, "Root seed (unsigned 64-bit)")->required();
-  mutate->add_option("--description", options->description_file, kDescriptionHelp)->check(NonEmptyPath());
+  mutate->add_option("--description", options->description_file, kDescriptionHelp)
+      ->check(NonEmptyPath());
   mutate->callback([options, exit_code] { *exit_code = RunMutate(*options); });
 
   CLI::App* cross = genome->add_subcommand("cross", "Print the recombination of two genomes");
-  cross->add_option("A", options->genome_file, "First parent (keeps the root)")->check(NonEmptyPath())->required();
+  cross->add_option("A", options->genome_file, "First parent (keeps the root)")
+      ->check(NonEmptyPath())
+      ->required();
   cross->add_option("B", options->second_file, "Second parent")->check(NonEmptyPath())->required();
   cross->add_option("--seed", options->seed, "Root seed (unsigned 64-bit)")->required();
   cross->add_flag("--graft", options->graft, "Graft B into A instead of crossing over");
-  cross->add_option("--description", options->description_file, kDescriptionHelp)->check(NonEmptyPath());
+  cross->add_option("--description", options->description_file, kDescriptionHelp)
+      ->check(NonEmptyPath());
   cross->callback([options, exit_code] { *exit_code = RunCross(*options); });
 
   CLI::App* show = genome->add_subcommand("show", "Summarise a genome and its grown body");
   show->add_option("FILE", options->genome_file, "Genome (text or binary; - for stdin)")
       ->check(NonEmptyPath())
       ->required();
-  show->add_option("--description", options->description_file, kDescriptionHelp)->check(NonEmptyPath());
+  show->add_option("--description", options->description_file, kDescriptionHelp)
+      ->check(NonEmptyPath());
   show->add_flag("--blocks", options->blocks, "Also list every grown block");
   show->callback([options, exit_code] { *exit_code = RunShow(*options); });
 
@@ -247,7 +253,8 @@ void AddGenomeCommands(CLI::App& app, int* exit_code) {
   description->require_subcommand(1);
   CLI::App* dshow =
       description->add_subcommand("show", "Print the built-in description, or check the one given");
-  dshow->add_option("FILE", options->description_file, "Description to check")->check(NonEmptyPath());
+  dshow->add_option("FILE", options->description_file, "Description to check")
+      ->check(NonEmptyPath());
   dshow->callback([options, exit_code] { *exit_code = RunDescriptionShow(*options); });
 }
 

@@ -17,6 +17,7 @@
 #include "engine/genome/genome_summary.h"
 #include "engine/genome/limits.h"
 #include "engine/util/number_format.h"
+#include "engine/util/text_checks.h"
 #include "store/evolution_driver.h"
 #include "store/key_organism.h"
 #include "store/replay.h"
@@ -125,7 +126,8 @@ int RunEvolve(const StoreOptions& o) {
   }
   Result<int64_t> experiment =
       store::Evolve(**s, *config, description_text, *threads, ShowProgress);
-  if (!experiment.ok()) return FailOrStopped(experiment.status(), "forage resume --db " + ShellWord(o.db));
+  if (!experiment.ok())
+    return FailOrStopped(experiment.status(), "forage resume --db " + ShellWord(o.db));
   Result<store::Table> best =
       store::Collect((*s)->db(),
                      "SELECT e.organism_id, e.run_id, e.generation, e.fitness, e.foods_absorbed "
@@ -157,7 +159,8 @@ int RunResume(const StoreOptions& o) {
       store::LineageStore::Open(o.db, store::LineageStore::Mode::kAppend);
   if (!s.ok()) return Fail(s.status());
   Result<int> touched = store::Resume(**s, *threads, ShowProgress);
-  if (!touched.ok()) return FailOrStopped(touched.status(), "forage resume --db " + ShellWord(o.db));
+  if (!touched.ok())
+    return FailOrStopped(touched.status(), "forage resume --db " + ShellWord(o.db));
   std::printf("%d run(s) resumed to completion in %s\n", *touched, o.db.c_str());
   return 0;
 }
@@ -175,12 +178,13 @@ int RunShow(const StoreOptions& o) {
   if (!birth.ok()) return Fail(birth.status());
   Result<store::Table> mutations = store::MutationsOf(**s, *id);
   Result<store::Table> evaluations = store::EvaluationsOf(**s, *id);
-  Result<Genome> genome = (*s)->OrganismGenome(*id);
+  Result<store::OrganismContext> organism = (*s)->Organism(*id);
   if (!mutations.ok()) return Fail(mutations.status());
   if (!evaluations.ok()) return Fail(evaluations.status());
-  if (!genome.ok()) return Fail(genome.status());
+  if (!organism.ok()) return Fail(organism.status());
+  const Genome& genome = organism->genome;
   if (o.genome_text) {
-    std::printf("%s", EncodeText(*genome).c_str());
+    std::printf("%s", EncodeText(genome).c_str());
     return 0;
   }
   if (o.json) {
@@ -194,7 +198,7 @@ int RunShow(const StoreOptions& o) {
     return 0;
   }
   const GenomeSummary summary =
-      Summarize(*genome, Grow(*genome, GrowthOptions::FromDescription(DefaultDescription())));
+      Summarize(genome, Grow(genome, GrowthOptions::FromDescription(organism->description)));
   std::printf("organism %lld\n\nbirth\n", static_cast<long long>(*id));
   PrintTable(*birth, false);
   std::printf(
@@ -370,9 +374,9 @@ int RunSql(const StoreOptions& o) {
 int PrintReplay(const Result<store::ReplayReport>& report) {
   if (!report.ok()) return Fail(report.status());
   if (!report->fingerprint_note.empty()) std::printf("%s\n", report->fingerprint_note.c_str());
-  for (const std::string& line : report->lines) std::printf("%s\n", line.c_str());
-  std::printf("%s\n", report->identical ? "identical" : "differs");
-  return report->identical ? 0 : 1;
+  for (const std::string& line : report->lines) std::printf("%s\n", EscapeControl(line).c_str());
+  std::printf("%s\n", report->identical() ? "identical" : "differs");
+  return report->identical() ? 0 : 1;
 }
 
 int RunReplay(const StoreOptions& o, const std::string& what) {
@@ -413,11 +417,20 @@ int RunVerify(const StoreOptions& o) {
   Result<store::VerifyReport> report =
       store::Verify(**s, static_cast<uint32_t>(*k), *seed, *threads);
   if (!report.ok()) return Fail(report.status());
-  for (const std::string& line : report->checked) std::printf("%s\n", line.c_str());
-  for (const std::string& line : report->problems) std::printf("problem: %s\n", line.c_str());
+  if (!report->fingerprint_note.empty()) std::printf("%s\n", report->fingerprint_note.c_str());
+  for (const store::VerifyCheck& check : report->checks) {
+    std::printf("%s: %s\n", EscapeControl(check.name).c_str(),
+                check.problems.empty()
+                    ? "ok"
+                    : (std::to_string(check.problems.size()) + " PROBLEM(S)").c_str());
+  }
+  for (const store::VerifyCheck& check : report->checks) {
+    for (const std::string& line : check.problems)
+      std::printf("problem: %s\n", EscapeControl(line).c_str());
+  }
   std::printf("%s\n", report->ok()
                           ? "verified: no problem found"
-                          : (std::to_string(report->problems.size()) + " problem(s)").c_str());
+                          : (std::to_string(report->problem_count()) + " problem(s)").c_str());
   return report->ok() ? 0 : 1;
 }
 
@@ -503,7 +516,10 @@ int RunStagesCommand(const StoreOptions& o) {
   Result<std::vector<int64_t>> experiments =
       store::RunStages(**s, stages, plan->validation_seed, *threads, ShowProgress,
                        [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
-  if (!experiments.ok()) return FailOrStopped(experiments.status(), "forage stages --config " + ShellWord(o.config_file) + " --db " + ShellWord(o.db));
+  if (!experiments.ok())
+    return FailOrStopped(
+        experiments.status(),
+        "forage stages --config " + ShellWord(o.config_file) + " --db " + ShellWord(o.db));
   Result<std::optional<int64_t>> key = store::RecordedKey(**s, experiments->back());
   if (!key.ok()) return Fail(key.status());
   std::printf("%zu stage(s) in %s; the last key organism is %lld\n\n", experiments->size(),

@@ -1,5 +1,7 @@
 #include "cli/table_output.h"
 
+#include "engine/util/text_checks.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,7 +19,7 @@ std::string Text(const store::Value& v) {
     std::snprintf(buffer, sizeof buffer, "%.6g", *d);
     return buffer;
   }
-  return std::get<std::string>(v);
+  return EscapeControl(std::get<std::string>(v));
 }
 
 std::string JsonString(const std::string& s) {
@@ -26,7 +28,7 @@ std::string JsonString(const std::string& s) {
     if (c == '"' || c == '\\') {
       out += '\\';
       out += static_cast<char>(c);
-    } else if (c < 0x20) {
+    } else if (c < 0x20 || c == 0x7f) {
       char buffer[8];
       std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
       out += buffer;

@@ -17,7 +17,9 @@ struct Helper {
   }
 };
 
-void DestroyHelper(void* p) { delete static_cast<Helper*>(p); }
+void DestroyHelper(void* p) {
+  delete static_cast<Helper*>(p);
+}
 
 // Whether every width and precision the format asks for (as digits or through '*' from the
 // arguments) stays within `max`.
@@ -30,15 +32,15 @@ bool WithinLimit(const char* format, int argc, sqlite3_value** argv, int max) {
     if (*p != '%') continue;
     ++p;
     if (*p == '%') continue;
-    while (*p == '-' || *p == '+' || *p == ' ' || *p == '#' || *p == '0' || *p == '!' ||
-           *p == ',')
+    while (*p == '-' || *p == '+' || *p == ' ' || *p == '#' || *p == '0' || *p == '!' || *p == ',')
       ++p;
     long long width = 0;
     if (*p == '*') {
       width = star();
       ++p;
     } else {
-      while (*p >= '0' && *p <= '9') width = std::min<long long>(width * 10 + (*p++ - '0'), 1LL << 40);
+      while (*p >= '0' && *p <= '9')
+        width = std::min<long long>(width * 10 + (*p++ - '0'), 1LL << 40);
     }
     long long precision = 0;
     if (*p == '.') {

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "engine/genome/description.h"
+#include "engine/util/hex.h"
 #include "engine/util/stop_request.h"
 #include "store/key_organism.h"
 
@@ -144,11 +145,20 @@ Result<std::vector<int64_t>> RunStages(LineageStore& store, const std::vector<St
     if (!d.ok()) return d.status();
     const std::string canonical = CanonicalConfigText(config);
     Result<Statement> find = store.db().Prepare(
-        "SELECT id FROM experiments WHERE name = ? AND config_text = ? ORDER BY id LIMIT 1");
+        "SELECT id, config_text, config_hash FROM experiments WHERE name = ? ORDER BY id LIMIT 1");
     if (!find.ok()) return find.status();
-    find->Bind(1, config.name).Bind(2, canonical);
+    find->Bind(1, config.name);
     Result<bool> row = find->Step();
     if (!row.ok()) return row.status();
+    if (*row && find->Text(1) != canonical) {
+      // Running a changed stage into the same store would give two experiments one name,
+      // and the plan's later stages would transfer from whichever was found first.
+      return Status::InvalidInput(
+          "stage '" + config.name + "': the store already holds experiment " +
+          std::to_string(find->Int(0)) + " of this name with config hash " + find->Text(2) +
+          ", but the plan's config now hashes to " + Xxh128Hex(canonical) +
+          "; restore the stage's config, rename the stage, or use another store");
+    }
     int64_t experiment = 0;
     if (*row) {
       experiment = find->Int(0);

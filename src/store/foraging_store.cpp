@@ -1,6 +1,9 @@
 #include "store/foraging_store.h"
 
 #include <cstdio>
+#include <functional>
+
+#include "store/seals.h"
 
 #include "engine/util/hex.h"
 
@@ -37,16 +40,46 @@ void BindProfileKey(Statement& q, int64_t organism, const ProfileSettings& s) {
       .Bind(8, int64_t{kEngineVersion});
 }
 
+// The context condition of a lookup (parameter `n`): rows from before contexts were stored
+// were computed under the built-in defaults.
+std::string ContextCondition(const OrganismContext& o, int n) {
+  const std::string p = "?" + std::to_string(n);
+  return o.context_hash == DefaultContextHash()
+             ? " AND (context_hash = " + p + " OR context_hash IS NULL)"
+             : " AND context_hash = " + p;
+}
+
+// Whether a row of `table` already holds these settings (under any context).
+Result<bool> SettingsTaken(LineageStore& store, const std::string& sql,
+                           const std::function<void(Statement&)>& bind) {
+  Result<Statement> q = store.db().Prepare(sql);
+  if (!q.ok()) return q.status();
+  bind(*q);
+  return q->Step();
+}
+
+uint64_t ParseHash64(const std::string& text) {
+  uint64_t v = 0;
+  for (char c : text) {
+    const int d = c >= '0' && c <= '9' ? c - '0' : (c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1);
+    if (d < 0) return 0;  // a damaged value; verify reports it, drawing does not need it
+    v = v * 16 + static_cast<uint64_t>(d);
+  }
+  return v;
+}
+
 }  // namespace
 
-Result<std::optional<ForagingMap>> FindMap(LineageStore& store, int64_t organism,
+Result<std::optional<ForagingMap>> FindMap(LineageStore& store, const OrganismContext& organism,
                                            const MapSettings& settings) {
   Result<Statement> s = store.db().Prepare(
       "SELECT id FROM maps WHERE organism_id = ? AND kind = ? AND resolution = ? AND timer = ? AND "
       "settle_time = ? "
-      "AND absorption_radius = ? AND first_x = ? AND first_y = ? AND engine_version = ?");
+      "AND absorption_radius = ? AND first_x = ? AND first_y = ? AND engine_version = ?" +
+      ContextCondition(organism, 10));
   if (!s.ok()) return s.status();
-  BindMapKey(*s, organism, settings);
+  BindMapKey(*s, organism.organism, settings);
+  s->Bind(10, organism.context_hash);
   Result<bool> row = s->Step();
   if (!row.ok()) return row.status();
   if (!*row) return std::optional<ForagingMap>();
@@ -68,22 +101,32 @@ Result<std::optional<ForagingMap>> FindMap(LineageStore& store, int64_t organism
     c.absorbed = cells->Int(3) != 0;
     c.seconds = cells->Real(4);
     c.missed_first = cells->Int(5) != 0;
-    c.trajectory_hash = std::stoull(cells->Text(6), nullptr, 16);
+    c.trajectory_hash = ParseHash64(cells->Text(6));
     map.cells.push_back(c);
   }
   return std::optional<ForagingMap>(std::move(map));
 }
 
-Result<int64_t> SaveMap(LineageStore& store, int64_t organism, const ForagingMap& map) {
+Result<std::optional<int64_t>> SaveMap(LineageStore& store, const OrganismContext& organism,
+                                       const ForagingMap& map) {
+  const MapSettings& s = map.settings;
+  Result<bool> taken = SettingsTaken(
+      store,
+      "SELECT 1 FROM maps WHERE organism_id = ? AND kind = ? AND resolution = ? AND timer = ? AND "
+      "settle_time = ? AND absorption_radius = ? AND first_x = ? AND first_y = ? AND "
+      "engine_version = ?",
+      [&](Statement& q) { BindMapKey(q, organism.organism, s); });
+  if (!taken.ok()) return taken.status();
+  if (*taken) return std::optional<int64_t>();
   Result<Transaction> txn = Transaction::Begin(store.db());
   if (!txn.ok()) return txn.status();
   Result<Statement> m = store.db().Prepare(
       "INSERT INTO maps (organism_id, kind, resolution, timer, settle_time, absorption_radius, "
       "first_x, first_y, "
-      "engine_version) VALUES (?,?,?,?,?,?,?,?,?)");
+      "engine_version, context_hash) VALUES (?,?,?,?,?,?,?,?,?,?)");
   if (!m.ok()) return m.status();
-  const MapSettings& s = map.settings;
-  BindMapKey(*m, organism, s);
+  BindMapKey(*m, organism.organism, s);
+  m->Bind(10, organism.context_hash);
   if (Status st = m->Run(); !st.ok()) return st;
   const int64_t id = sqlite3_last_insert_rowid(store.db().handle());
   Result<Statement> c = store.db().Prepare(
@@ -104,18 +147,22 @@ Result<int64_t> SaveMap(LineageStore& store, int64_t organism, const ForagingMap
         .Bind(9, Hex64(cell.trajectory_hash));
     if (Status st = c->Run(); !st.ok()) return st;
   }
+  if (Status st = SealRecord(store.db(), "maps", id); !st.ok()) return st;
   if (Status st = txn->Commit(); !st.ok()) return st;
-  return id;
+  return std::optional<int64_t>(id);
 }
 
-Result<std::optional<ForagingProfile>> FindProfile(LineageStore& store, int64_t organism,
+Result<std::optional<ForagingProfile>> FindProfile(LineageStore& store,
+                                                   const OrganismContext& organism,
                                                    const ProfileSettings& s) {
   Result<Statement> q = store.db().Prepare(
       "SELECT id FROM profiles WHERE organism_id = ? AND foods = ? AND trials = ? AND timer = ? "
       "AND settle_time = ? "
-      "AND absorption_radius = ? AND seed = ? AND engine_version = ?");
+      "AND absorption_radius = ? AND seed = ? AND engine_version = ?" +
+      ContextCondition(organism, 9));
   if (!q.ok()) return q.status();
-  BindProfileKey(*q, organism, s);
+  BindProfileKey(*q, organism.organism, s);
+  q->Bind(9, organism.context_hash);
   Result<bool> row = q->Step();
   if (!row.ok()) return row.status();
   if (!*row) return std::optional<ForagingProfile>();
@@ -135,16 +182,25 @@ Result<std::optional<ForagingProfile>> FindProfile(LineageStore& store, int64_t 
   return std::optional<ForagingProfile>(std::move(p));
 }
 
-Result<int64_t> SaveProfile(LineageStore& store, int64_t organism, const ForagingProfile& p) {
+Result<std::optional<int64_t>> SaveProfile(LineageStore& store, const OrganismContext& organism,
+                                           const ForagingProfile& p) {
+  const ProfileSettings& s = p.settings;
+  Result<bool> taken = SettingsTaken(
+      store,
+      "SELECT 1 FROM profiles WHERE organism_id = ? AND foods = ? AND trials = ? AND timer = ? "
+      "AND settle_time = ? AND absorption_radius = ? AND seed = ? AND engine_version = ?",
+      [&](Statement& q) { BindProfileKey(q, organism.organism, s); });
+  if (!taken.ok()) return taken.status();
+  if (*taken) return std::optional<int64_t>();
   Result<Transaction> txn = Transaction::Begin(store.db());
   if (!txn.ok()) return txn.status();
-  const ProfileSettings& s = p.settings;
   Result<Statement> q = store.db().Prepare(
       "INSERT INTO profiles (organism_id, foods, trials, timer, settle_time, absorption_radius, "
-      "seed, engine_version) "
-      "VALUES (?,?,?,?,?,?,?,?)");
+      "seed, engine_version, context_hash) "
+      "VALUES (?,?,?,?,?,?,?,?,?)");
   if (!q.ok()) return q.status();
-  BindProfileKey(*q, organism, s);
+  BindProfileKey(*q, organism.organism, s);
+  q->Bind(9, organism.context_hash);
   if (Status st = q->Run(); !st.ok()) return st;
   const int64_t id = sqlite3_last_insert_rowid(store.db().handle());
   Result<Statement> t =
@@ -161,8 +217,9 @@ Result<int64_t> SaveProfile(LineageStore& store, int64_t organism, const Foragin
     r->Bind(1, id).Bind(2, static_cast<int64_t>(k + 1)).Bind(3, p.success[k]).Bind(4, p.ratio[k]);
     if (Status st = r->Run(); !st.ok()) return st;
   }
+  if (Status st = SealRecord(store.db(), "profiles", id); !st.ok()) return st;
   if (Status st = txn->Commit(); !st.ok()) return st;
-  return id;
+  return std::optional<int64_t>(id);
 }
 
 }  // namespace forage::store

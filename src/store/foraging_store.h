@@ -1,5 +1,7 @@
-// Foraging maps and profiles in the lineage store: stored once per organism and settings
-// (and engine version), queryable with SQL, and redrawn from the store without simulating.
+// Foraging maps and profiles in the lineage store: stored once per organism, settings,
+// context (the experiment's physics and description, ContextHash) and engine version,
+// queryable with SQL, and redrawn from the store without simulating. Rows stored before
+// contexts were recorded count as computed under the built-in defaults.
 #pragma once
 
 #include <optional>
@@ -9,12 +11,17 @@
 
 namespace forage::store {
 
-Result<std::optional<ForagingMap>> FindMap(LineageStore& store, int64_t organism,
+Result<std::optional<ForagingMap>> FindMap(LineageStore& store, const OrganismContext& organism,
                                            const MapSettings& settings);
-Result<int64_t> SaveMap(LineageStore& store, int64_t organism, const ForagingMap& map);
+// The new map's id, or nothing when an older row under other defaults holds its settings
+// (it cannot be replaced in an append-only store; the map is then shown but not stored).
+Result<std::optional<int64_t>> SaveMap(LineageStore& store, const OrganismContext& organism,
+                                       const ForagingMap& map);
 
-Result<std::optional<ForagingProfile>> FindProfile(LineageStore& store, int64_t organism,
+Result<std::optional<ForagingProfile>> FindProfile(LineageStore& store,
+                                                   const OrganismContext& organism,
                                                    const ProfileSettings& settings);
-Result<int64_t> SaveProfile(LineageStore& store, int64_t organism, const ForagingProfile& profile);
+Result<std::optional<int64_t>> SaveProfile(LineageStore& store, const OrganismContext& organism,
+                                           const ForagingProfile& profile);
 
 }  // namespace forage::store

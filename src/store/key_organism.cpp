@@ -1,5 +1,7 @@
 #include "store/key_organism.h"
 
+#include "store/seals.h"
+
 #include <algorithm>
 
 #include "engine/genome/description.h"
@@ -173,6 +175,7 @@ Result<KeyChoice> ChooseKey(LineageStore& store, int64_t experiment, uint64_t va
   key.rows.push_back(
       {experiment, choice->organism, choice->chosen_by, static_cast<int64_t>(validation_seed)});
   if (Status s = InsertRows(store.db(), key); !s.ok()) return s;
+  if (Status s = SealRecord(store.db(), "key_organisms", experiment); !s.ok()) return s;
   if (Status s = txn->Commit(); !s.ok()) return s;
   return choice;
 }

@@ -20,6 +20,7 @@
 #include "store/seals.h"
 #include "store/store_rows.h"
 
+#include "engine/evolve/experiment_config.h"
 #include "engine/util/hex.h"
 
 namespace forage::store {
@@ -57,6 +58,7 @@ Status SealUnsealedCommits(Database& db) {
       if (Status s = WriteSeal(db, run, c); !s.ok()) return s;
     }
   }
+  if (Status s = SealUnsealedRecords(db); !s.ok()) return s;
   return txn->Commit();
 }
 
@@ -116,10 +118,9 @@ Status QuickCheck(Database& db, const std::string& path) {
     found = s.status().message();
   }
   if (found.empty()) return Status::Ok();
-  return Status::InvalidInput(path + ": the store is damaged (SQLite quick_check: " +
-                              found.substr(0, 300) +
-                              "); nothing was written. 'forage verify --db " + path +
-                              "' shows what is wrong");
+  return Status::InvalidInput(
+      path + ": the store is damaged (SQLite quick_check: " + found.substr(0, 300) +
+      "); nothing was written. 'forage verify --db " + path + "' shows what is wrong");
 }
 
 }  // namespace
@@ -134,13 +135,12 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
     return Status::InvalidInput(path + ": a dangling symbolic link, not a store");
   }
   if (!exists && mode != Mode::kCreate) {
-    return Status::NotFound(path + ": no such store" +
-                            (mode == Mode::kRead ? std::string()
-                                                 : " (only evolve and stages create stores)"));
+    return Status::NotFound(
+        path + ": no such store" +
+        (mode == Mode::kRead ? std::string() : " (only evolve and stages create stores)"));
   }
   if (exists && !S_ISREG(info.st_mode)) {
-    return Status::InvalidInput(path + ": " + KindOfFile(info.st_mode) +
-                                ", expected a store file");
+    return Status::InvalidInput(path + ": " + KindOfFile(info.st_mode) + ", expected a store file");
   }
   if (exists) {
     if (Status s = CheckHeader(path); !s.ok()) return s;
@@ -154,8 +154,9 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
     lock = std::move(taken).value();
   }
   Result<Database> db = Database::Open(
-      path, !writing ? Database::Access::kReadOnly
-                     : (exists ? Database::Access::kReadWrite : Database::Access::kReadWriteCreate));
+      path, !writing
+                ? Database::Access::kReadOnly
+                : (exists ? Database::Access::kReadWrite : Database::Access::kReadWriteCreate));
   if (!db.ok()) return db.status();
   Result<int64_t> app = db->QueryInt("PRAGMA application_id");
   Result<int64_t> version = db->QueryInt("PRAGMA user_version");
@@ -245,6 +246,7 @@ Result<int64_t> LineageStore::CreateExperiment(const std::string& name,
       .Bind(7, BuildFingerprint());
   if (Status st = s->Run(); !st.ok()) return st;
   const int64_t id = sqlite3_last_insert_rowid(db_.handle());
+  if (Status st = SealRecord(db_, "experiments", id); !st.ok()) return st;
   if (Status st = txn->Commit(); !st.ok()) return st;
   return id;
 }
@@ -281,6 +283,7 @@ Result<int64_t> LineageStore::CreateRun(int64_t experiment_id, uint32_t repeat, 
       .Bind(5, int64_t{generations});
   if (Status st = s->Run(); !st.ok()) return st;
   const int64_t run_id = sqlite3_last_insert_rowid(db_.handle());
+  if (Status st = SealRecord(db_, "runs", run_id); !st.ok()) return st;
   if (Status st = InsertBirths(run_id, 0, births); !st.ok()) return st;
   std::vector<Member> population;
   for (const Birth& b : births) population.push_back({b.organism, b.genome});
@@ -387,6 +390,57 @@ Result<Genome> LineageStore::OrganismGenome(int64_t organism_id) {
                                 s->Text(1));
   }
   return g;
+}
+
+std::string ContextHash(const PhysicsConfig& p, const std::string& description_text) {
+  std::string text = "physics";
+  for (double v :
+       {p.dt, p.gravity, p.erp, p.cfm, p.friction, p.contact_erp, p.contact_cfm, p.density,
+        p.motor_strength, p.max_joint_speed, p.spawn_gap, p.penetration_tolerance}) {
+    text += " " + FormatDouble(v);
+  }
+  for (uint32_t v : {p.solver_iterations, p.max_contacts, p.brain_updates_per_step}) {
+    text += " " + std::to_string(v);
+  }
+  return Xxh128Hex(text + "\ndescription " + Xxh128Hex(description_text));
+}
+
+std::string DefaultContextHash() {
+  return ContextHash(PhysicsConfig{}, std::string(default_description_text()));
+}
+
+Result<OrganismContext> LineageStore::Organism(int64_t organism_id) {
+  OrganismContext c;
+  c.organism = organism_id;
+  Result<Genome> genome = OrganismGenome(organism_id);
+  if (!genome.ok()) return genome.status();
+  c.genome = std::move(genome).value();
+  Result<Statement> s = db_.Prepare(
+      "SELECT r.experiment_id FROM organisms o JOIN runs r ON r.id = o.run_id WHERE o.id = ?");
+  if (!s.ok()) return s.status();
+  s->Bind(1, organism_id);
+  Result<bool> row = s->Step();
+  if (!row.ok()) return row.status();
+  if (!*row) {
+    return Status::InvalidInput(path_ + ": organism " + std::to_string(organism_id) +
+                                " belongs to no stored run");
+  }
+  c.experiment_id = s->Int(0);
+  Result<std::string> config_text = ExperimentConfigText(c.experiment_id);
+  if (!config_text.ok()) return config_text.status();
+  Result<ExperimentConfig> config = ParseExperimentConfig(
+      *config_text, path_ + ": stored config of experiment " + std::to_string(c.experiment_id));
+  if (!config.ok()) return config.status();
+  Result<std::string> description_text = ExperimentDescriptionText(c.experiment_id);
+  if (!description_text.ok()) return description_text.status();
+  Result<Description> description =
+      ParseDescription(*description_text, path_ + ": stored description of experiment " +
+                                              std::to_string(c.experiment_id));
+  if (!description.ok()) return description.status();
+  c.physics = config->physics;
+  c.description = std::move(description).value();
+  c.context_hash = ContextHash(c.physics, *description_text);
+  return c;
 }
 
 Result<std::vector<Member>> LineageStore::Population(int64_t run_id, int64_t generation) {

@@ -9,11 +9,29 @@
 #include <vector>
 
 #include "engine/evolve/evolution.h"
+#include "engine/genome/description.h"
 #include "engine/genome/genome.h"
+#include "engine/sim/physics_config.h"
 #include "store/sqlite.h"
 #include "store/writer_lock.h"
 
 namespace forage::store {
+
+// A stored organism with what it is simulated under: its experiment's physics and genome
+// description. Every command that simulates or grows a stored organism starts here.
+struct OrganismContext {
+  int64_t organism = 0;
+  int64_t experiment_id = 0;
+  Genome genome;
+  PhysicsConfig physics;
+  Description description;
+  std::string context_hash;  // ContextHash(physics, description text)
+};
+
+// Identifies the physics and description a map or profile was computed under.
+std::string ContextHash(const PhysicsConfig& physics, const std::string& description_text);
+// The context of the built-in physics and description (a genome file's context).
+std::string DefaultContextHash();
 
 struct RunInfo {
   int64_t id = 0;
@@ -60,6 +78,7 @@ class LineageStore {
   Result<std::string> ExperimentDescriptionText(int64_t experiment_id);
   Result<std::vector<Member>> Population(int64_t run_id, int64_t generation);
   Result<Genome> OrganismGenome(int64_t organism_id);
+  Result<OrganismContext> Organism(int64_t organism_id);
 
  private:
   LineageStore(std::optional<WriterLock> lock, Database db, std::string path)

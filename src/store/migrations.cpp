@@ -5,6 +5,7 @@ std::string_view migration_0001_text();
 std::string_view migration_0002_text();
 std::string_view migration_0003_text();
 std::string_view migration_0004_text();
+std::string_view migration_0005_text();
 }  // namespace forage
 
 namespace forage::store {
@@ -15,6 +16,7 @@ const std::vector<Migration>& Migrations() {
       {2, "0002_checkpoints_and_seals", migration_0002_text()},
       {3, "0003_key_organisms", migration_0003_text()},
       {4, "0004_maps_and_profiles", migration_0004_text()},
+      {5, "0005_record_seals_and_map_contexts", migration_0005_text()},
   };
   return migrations;
 }

@@ -2,6 +2,7 @@
 
 #include "engine/genome/description.h"
 #include "engine/sim/worker_pool.h"
+#include "store/seals.h"
 #include "store/store_rows.h"
 
 namespace forage::store {
@@ -64,6 +65,19 @@ Result<uint64_t> FirstBornId(LineageStore& store, int64_t run, int64_t generatio
   Result<bool> row = s->Step();
   if (!row.ok()) return row.status();
   return static_cast<uint64_t>(s->Int(0));
+}
+
+// The run's seal chain, so that a deleted generation, end or seal cannot replay as identical.
+Status CheckSealed(LineageStore& store, const RunContext& ctx, ReplayReport& report) {
+  std::vector<std::string> problems;
+  const int64_t commits = ctx.run.last_generation + 1 + (ctx.run.ended ? 1 : 0);
+  if (Status s = CheckSealChain(store.db(), ctx.run.id, commits, problems); !s.ok()) return s;
+  for (const std::string& p : problems) report.Differs(p);
+  if (problems.empty()) {
+    report.lines.push_back("run " + std::to_string(ctx.run.id) + ": seal chain over " +
+                           std::to_string(commits) + " commit(s) holds");
+  }
+  return Status::Ok();
 }
 
 Status CheckGeneration(const RunContext& ctx, int64_t generation) {
@@ -196,7 +210,6 @@ void CompareRows(const TableRows& replayed, const TableRows& stored, const std::
       if (a[c] == b[c]) continue;
       // Stores migrated from schema version 1 never recorded checkpoints.
       if (replayed.columns[c] == "checkpoints" && b[c] == Value(std::string("[]"))) continue;
-      report.identical = false;
       std::string line = head + "differs at (" + KeyOf(replayed, a) + "): " + replayed.columns[c] +
                          " stored " + Show(b[c]) + ", replayed " + Show(a[c]);
       if (replayed.table == "simulations" && replayed.columns[c] == "trajectory_hash") {
@@ -209,17 +222,16 @@ void CompareRows(const TableRows& replayed, const TableRows& stored, const std::
                 std::to_string(k * kCheckpointInterval) + " and " +
                 std::to_string((k + 1) * kCheckpointInterval);
       }
-      report.lines.push_back(line);
+      report.Differs(line);
       return;
     }
   }
   if (replayed.rows.size() != stored.rows.size()) {
-    report.identical = false;
     const Row& extra = replayed.rows.size() > n ? replayed.rows[n] : stored.rows[n];
-    report.lines.push_back(head + "differs: " + std::to_string(stored.rows.size()) +
-                           " row(s) stored, " + std::to_string(replayed.rows.size()) +
-                           " replayed; first unmatched (" + KeyOf(replayed, extra) + ") only " +
-                           (replayed.rows.size() > n ? "replayed" : "stored"));
+    report.Differs(head + "differs: " + std::to_string(stored.rows.size()) + " row(s) stored, " +
+                   std::to_string(replayed.rows.size()) + " replayed; first unmatched (" +
+                   KeyOf(replayed, extra) + ") only " +
+                   (replayed.rows.size() > n ? "replayed" : "stored"));
     return;
   }
   report.lines.push_back(head + std::to_string(n) + " row(s) identical");
@@ -292,6 +304,7 @@ Result<ReplayReport> ReplayOrganism(LineageStore& store, int64_t organism,
       CompareRows(rows, *stored, where, report);
     }
   }
+  if (Status st = CheckSealed(store, *ctx, report); !st.ok()) return st;
   return report;
 }
 
@@ -308,6 +321,7 @@ Result<ReplayReport> ReplayGeneration(LineageStore& store, int64_t run, int64_t 
       return s;
   }
   if (Status s = ReplayStep(store, *ctx, generation, threads, false, report); !s.ok()) return s;
+  if (Status s = CheckSealed(store, *ctx, report); !s.ok()) return s;
   return report;
 }
 
@@ -318,6 +332,13 @@ Result<ReplayReport> ReplayRun(LineageStore& store, int64_t run, unsigned thread
   if (Status s = ReplayInitial(store, *ctx, report); !s.ok()) return s;
   for (int64_t g = 0; g <= ctx->run.last_generation; ++g) {
     if (Status s = ReplayStep(store, *ctx, g, threads, true, report); !s.ok()) return s;
+  }
+  if (Status s = CheckSealed(store, *ctx, report); !s.ok()) return s;
+  if (!ctx->run.ended) {
+    report.Differs("run " + std::to_string(run) + " is not complete: generations 0.." +
+                   std::to_string(ctx->run.last_generation) + " of " +
+                   std::to_string(ctx->config.generations) +
+                   " stored and no end recorded ('forage resume' finishes it)");
   }
   return report;
 }

@@ -13,10 +13,17 @@
 
 namespace forage::store {
 
+// Replay also checks what re-simulation alone cannot see: that the run's seal chain holds
+// (no generation, end or seal deleted) and, for a whole run, that it is complete.
 struct ReplayReport {
-  std::vector<std::string> lines;  // what was checked, and every first difference
-  bool identical = true;
+  std::vector<std::string> lines;        // what was checked, and every first difference
+  std::vector<std::string> differences;  // only the differences and problems
+  bool identical() const { return differences.empty(); }
   std::string fingerprint_note;  // set when the store was written by another build
+  void Differs(const std::string& line) {
+    lines.push_back(line);
+    differences.push_back(line);
+  }
 };
 
 Result<ReplayReport> ReplayOrganism(LineageStore& store, int64_t organism,

@@ -1,11 +1,187 @@
 #include "store/seals.h"
 
 #include <cstdio>
+#include <map>
 
 #include "engine/util/hex.h"
 
 namespace forage::store {
-namespace {}  // namespace
+namespace {
+
+// Every row `sql` returns for `key`, as values (blobs as hex, so that a digest sees them).
+Result<std::vector<Row>> RowsOf(Database& db, const std::string& sql, int64_t key) {
+  Result<Statement> s = db.Prepare(sql);
+  if (!s.ok()) return s.status();
+  s->Bind(1, key);
+  std::vector<Row> rows;
+  for (;;) {
+    Result<bool> row = s->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) break;
+    Row values;
+    for (int c = 0; c < s->ColumnCount(); ++c) {
+      switch (s->ColumnType(c)) {
+        case SQLITE_INTEGER:
+          values.emplace_back(s->Int(c));
+          break;
+        case SQLITE_FLOAT:
+          values.emplace_back(s->Real(c));
+          break;
+        case SQLITE_NULL:
+          values.emplace_back(std::monostate{});
+          break;
+        case SQLITE_BLOB:
+          values.emplace_back("x'" + HexBytes(s->Blob(c)) + "'");
+          break;
+        default:
+          values.emplace_back(s->Text(c));
+          break;
+      }
+    }
+    rows.push_back(std::move(values));
+  }
+  return rows;
+}
+
+}  // namespace
+
+Status CheckSealChain(Database& db, int64_t run, int64_t commits,
+                      std::vector<std::string>& problems) {
+  Result<Statement> q = db.Prepare(
+      "SELECT commit_index, tables, chain FROM seals WHERE run_id = ? ORDER BY commit_index");
+  if (!q.ok()) return q.status();
+  q->Bind(1, run);
+  struct Stored {
+    std::string tables, chain;
+  };
+  std::map<int64_t, Stored> stored;
+  for (;;) {
+    Result<bool> row = q->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) break;
+    stored[q->Int(0)] = {q->Text(1), q->Text(2)};
+  }
+  const std::string name = "run " + std::to_string(run);
+  std::string chain;
+  for (int64_t c = 0; c < commits; ++c) {
+    Result<Seal> seal = ComputeSeal(db, run, c, chain);
+    if (!seal.ok()) return seal.status();
+    const std::string commit = name + ", commit " + std::to_string(c) + " (" +
+                               (c == 0 ? std::string("creation of generation 0")
+                                       : "evaluation of generation " + std::to_string(c - 1) +
+                                             ", births of generation " + std::to_string(c)) +
+                               ")";
+    auto found = stored.find(c);
+    if (found == stored.end()) {
+      problems.push_back(commit + ": no seal (a commit was lost or never sealed)");
+      chain = seal->chain;
+      continue;
+    }
+    const std::string& stored_tables = found->second.tables;
+    if (stored_tables != seal->tables) {
+      std::string which;
+      size_t a = 0, b = 0;
+      while (a < stored_tables.size() && b < seal->tables.size()) {
+        const size_t ea = stored_tables.find(';', a), eb = seal->tables.find(';', b);
+        const std::string sa = stored_tables.substr(a, ea - a), sb = seal->tables.substr(b, eb - b);
+        if (sa != sb) which += (which.empty() ? "" : ", ") + sb.substr(0, sb.find('='));
+        if (ea == std::string::npos || eb == std::string::npos) break;
+        a = ea + 1;
+        b = eb + 1;
+      }
+      problems.push_back(commit + ": the stored rows of " + (which.empty() ? "a table" : which) +
+                         " differ from what was sealed");
+    } else if (found->second.chain != seal->chain) {
+      problems.push_back(commit +
+                         ": the seal chain breaks here (an earlier commit was altered or lost)");
+    }
+    chain = found->second.chain;
+  }
+  for (const auto& [c, seal] : stored) {
+    if (c >= commits) {
+      problems.push_back(name + ", commit " + std::to_string(c) +
+                         ": sealed, but the run holds only " + std::to_string(commits) +
+                         " commit(s) (a generation or the run's end was deleted)");
+    }
+  }
+  return Status::Ok();
+}
+
+const std::vector<RecordKind>& RecordKinds() {
+  static const std::vector<RecordKind> kinds = {
+      {"experiments", "id", {}},
+      {"runs", "id", {}},
+      {"key_organisms",
+       "experiment_id",
+       {{"key_candidates", "experiment_id", "validation_seed, organism_id"}}},
+      {"maps", "id", {{"map_cells", "map_id", "cell"}}},
+      {"profiles",
+       "id",
+       {{"profile_trials", "profile_id", "trial"}, {"profile_rates", "profile_id", "k"}}},
+  };
+  return kinds;
+}
+
+const RecordKind* FindRecordKind(const std::string& table) {
+  for (const RecordKind& k : RecordKinds()) {
+    if (k.table == table) return &k;
+  }
+  return nullptr;
+}
+
+Result<std::string> RecordDigest(Database& db, const RecordKind& kind, int64_t key) {
+  std::string digests;
+  TableRows main{kind.table, {}, 1, {}};
+  Result<std::vector<Row>> rows =
+      RowsOf(db, "SELECT * FROM " + kind.table + " WHERE " + kind.key + " = ?", key);
+  if (!rows.ok()) return rows.status();
+  main.rows = std::move(rows).value();
+  digests += DigestOf(main);
+  for (const RecordKind::Part& part : kind.parts) {
+    TableRows t{part.table, {}, 1, {}};
+    Result<std::vector<Row>> r = RowsOf(
+        db, "SELECT * FROM " + part.table + " WHERE " + part.column + " = ? ORDER BY " + part.order,
+        key);
+    if (!r.ok()) return r.status();
+    t.rows = std::move(r).value();
+    digests += DigestOf(t);
+  }
+  return Xxh128Hex(digests);
+}
+
+Status SealRecord(Database& db, const std::string& table, int64_t key) {
+  const RecordKind* kind = FindRecordKind(table);
+  if (kind == nullptr) return Status::Internal("no record kind '" + table + "'");
+  Result<std::string> digest = RecordDigest(db, *kind, key);
+  if (!digest.ok()) return digest.status();
+  Result<Statement> s =
+      db.Prepare("INSERT INTO record_seals (table_name, row_key, digest) VALUES (?, ?, ?)");
+  if (!s.ok()) return s.status();
+  s->Bind(1, table).Bind(2, key).Bind(3, *digest);
+  return s->Run();
+}
+
+Status SealUnsealedRecords(Database& db) {
+  for (const RecordKind& kind : RecordKinds()) {
+    Result<Statement> s =
+        db.Prepare("SELECT " + kind.key + " FROM " + kind.table + " WHERE " + kind.key +
+                   " NOT IN (SELECT row_key FROM record_seals WHERE table_name "
+                   "= ?) ORDER BY 1");
+    if (!s.ok()) return s.status();
+    s->Bind(1, kind.table);
+    std::vector<int64_t> keys;
+    for (;;) {
+      Result<bool> row = s->Step();
+      if (!row.ok()) return row.status();
+      if (!*row) break;
+      keys.push_back(s->Int(0));
+    }
+    for (int64_t key : keys) {
+      if (Status st = SealRecord(db, kind.table, key); !st.ok()) return st;
+    }
+  }
+  return Status::Ok();
+}
 
 std::string DigestOf(const TableRows& rows) {
   std::string text = rows.table + "\n";

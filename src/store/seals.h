@@ -32,4 +32,30 @@ Result<Seal> ComputeSeal(Database& db, int64_t run, int64_t commit,
 // Computes and appends the seal of a commit (inside the commit's own transaction).
 Status WriteSeal(Database& db, int64_t run, int64_t commit);
 
+// Recomputes the seal chain of a run over its `commits` commits and appends a problem,
+// naming the commit, for each seal that is missing, differs or breaks the chain, and for
+// seals of commits the run no longer holds.
+Status CheckSealChain(Database& db, int64_t run, int64_t commits,
+                      std::vector<std::string>& problems);
+
+// Rows written outside a run's commits (an experiment, a run, a key organism, a map, a
+// profile) are each sealed on their own, in the transaction that writes them: a digest of
+// the row and of the rows that belong to it (a map's cells), kept in record_seals.
+struct RecordKind {
+  std::string table;
+  std::string key;  // the integer column that names one record
+  struct Part {
+    std::string table, column, order;  // rows of `table` whose `column` is the key
+  };
+  std::vector<Part> parts;
+};
+const std::vector<RecordKind>& RecordKinds();
+const RecordKind* FindRecordKind(const std::string& table);
+
+// The digest of one record as stored now.
+Result<std::string> RecordDigest(Database& db, const RecordKind& kind, int64_t key);
+Status SealRecord(Database& db, const std::string& table, int64_t key);
+// Seals every record that has no seal yet (stores made before record seals existed).
+Status SealUnsealedRecords(Database& db);
+
 }  // namespace forage::store

@@ -107,7 +107,8 @@ Result<Statement> Database::Prepare(std::string_view sql) {
     return Error("cannot prepare '" + std::string(sql.substr(0, 80)) + "'");
   }
   if (stmt == nullptr) {  // only blanks, ';' or comments: SQLite prepares nothing
-    return Status::InvalidInput(path_ + ": an empty SQL statement (nothing but blanks or comments)");
+    return Status::InvalidInput(path_ +
+                                ": an empty SQL statement (nothing but blanks or comments)");
   }
   return Statement(stmt, db_);
 }

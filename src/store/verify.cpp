@@ -1,10 +1,12 @@
 #include "store/verify.h"
 
+#include <functional>
 #include <map>
-#include <set>
 
 #include "engine/genome/genome_codec.h"
 #include "engine/rng/distributions.h"
+#include "engine/util/hex.h"
+#include "store/migrations.h"
 #include "store/replay.h"
 #include "store/seals.h"
 #include "store/store_queries.h"
@@ -12,222 +14,356 @@
 namespace forage::store {
 namespace {
 
-void Add(VerifyReport& report, const std::string& what, size_t problems_before) {
-  report.checked.push_back(what +
-                           (report.problems.size() == problems_before ? ": ok" : ": PROBLEMS"));
+using Problems = std::vector<std::string>;
+
+Status IntegrityCheck(Database& db, Problems& problems) {
+  Result<Table> integrity = Collect(db, "PRAGMA integrity_check", {});
+  if (!integrity.ok()) return integrity.status();
+  for (const Row& row : integrity->rows) {
+    const std::string line = Show(row[0]);
+    if (line != "'ok'")
+      problems.push_back("SQLite integrity check: " + std::get<std::string>(row[0]));
+  }
+  return Status::Ok();
+}
+
+// Objects as (type name) -> sql, without SQLite's own.
+Result<std::map<std::string, std::string>> SchemaOf(Database& db) {
+  Result<Table> t = Collect(db,
+                            "SELECT type || ' ' || name, COALESCE(sql, '') FROM sqlite_master "
+                            "WHERE name NOT LIKE 'sqlite_%' ORDER BY 1",
+                            {});
+  if (!t.ok()) return t.status();
+  std::map<std::string, std::string> objects;
+  for (const Row& row : t->rows) {
+    objects[std::get<std::string>(row[0])] = std::get<std::string>(row[1]);
+  }
+  return objects;
+}
+
+// Tampering usually starts by dropping an append-only trigger: the schema must be exactly
+// what this forage's migrations make.
+Status SchemaCheck(Database& db, Problems& problems) {
+  Result<Database> fresh = Database::Open(":memory:", Database::Access::kReadWriteCreate);
+  if (!fresh.ok()) return fresh.status();
+  if (Status s = Migrate(*fresh); !s.ok()) return s;
+  Result<std::map<std::string, std::string>> expected = SchemaOf(*fresh);
+  if (!expected.ok()) return expected.status();
+  Result<std::map<std::string, std::string>> actual = SchemaOf(db);
+  if (!actual.ok()) return actual.status();
+  for (const auto& [object, sql] : *expected) {
+    auto found = actual->find(object);
+    if (found == actual->end()) {
+      problems.push_back("schema: " + object + " is missing");
+    } else if (found->second != sql) {
+      problems.push_back("schema: " + object + " differs from this forage's definition");
+    }
+  }
+  for (const auto& [object, sql] : *actual) {
+    if (expected->count(object) == 0) problems.push_back("schema: " + object + " is not forage's");
+  }
+  return Status::Ok();
+}
+
+// Every foreign key of every table, with the offending row named by its primary key.
+Status ReferenceCheck(Database& db, Problems& problems) {
+  Result<Table> tables = Collect(
+      db,
+      "SELECT name FROM sqlite_master WHERE type = 'table' AND name NOT LIKE 'sqlite_%' ORDER BY 1",
+      {});
+  if (!tables.ok()) return tables.status();
+  for (const Row& t : tables->rows) {
+    const std::string table = std::get<std::string>(t[0]);
+    Result<Table> info = Collect(db, "SELECT name, pk FROM pragma_table_info('" + table + "')", {});
+    if (!info.ok()) return info.status();
+    std::map<int64_t, std::string> key_columns;
+    for (const Row& c : info->rows) {
+      if (std::get<int64_t>(c[1]) > 0)
+        key_columns[std::get<int64_t>(c[1])] = std::get<std::string>(c[0]);
+    }
+    std::string keyed;
+    for (const auto& [n, column] : key_columns) {
+      keyed += (keyed.empty() ? "" : " || ', ' || ") +
+               ("'" + column + " ' || quote(c.\"" + column + "\")");
+    }
+    if (keyed.empty()) keyed = "'rowid ' || c.rowid";
+    Result<Table> fks =
+        Collect(db,
+                "SELECT id, \"table\", \"from\", \"to\" FROM pragma_foreign_key_list('" + table +
+                    "') ORDER BY id, seq",
+                {});
+    if (!fks.ok()) return fks.status();
+    std::map<int64_t, std::vector<Row>> by_id;
+    for (const Row& fk : fks->rows) by_id[std::get<int64_t>(fk[0])].push_back(fk);
+    for (const auto& [id, parts] : by_id) {
+      const std::string parent = std::get<std::string>(parts[0][1]);
+      std::string present, match, shown;
+      for (const Row& part : parts) {
+        const std::string from = std::get<std::string>(part[2]);
+        const std::string to =
+            std::holds_alternative<std::string>(part[3]) ? std::get<std::string>(part[3]) : from;
+        present += (present.empty() ? "" : " AND ") + ("c.\"" + from + "\" IS NOT NULL");
+        match += (match.empty() ? "" : " AND ") + ("p.\"" + to + "\" = c.\"" + from + "\"");
+        shown += (shown.empty() ? "" : " || ', ' || ") +
+                 ("'" + from + " ' || quote(c.\"" + from + "\")");
+      }
+      Result<Table> orphans = Collect(
+          db,
+          "SELECT " + keyed + ", " + shown + " FROM \"" + table + "\" c WHERE " + present +
+              " AND NOT EXISTS (SELECT 1 FROM \"" + parent + "\" p WHERE " + match + ") LIMIT 100",
+          {});
+      if (!orphans.ok()) return orphans.status();
+      for (const Row& o : orphans->rows) {
+        problems.push_back(table + " row (" + std::get<std::string>(o[0]) +
+                           "): " + std::get<std::string>(o[1]) + " refers to no row of " + parent);
+      }
+    }
+  }
+  return Status::Ok();
+}
+
+Status GenomeCheck(Database& db, Problems& problems, size_t& count) {
+  Result<Statement> genomes = db.Prepare("SELECT hash, bytes FROM genomes ORDER BY hash");
+  if (!genomes.ok()) return genomes.status();
+  for (;;) {
+    Result<bool> row = genomes->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) break;
+    ++count;
+    const std::string hash = genomes->Text(0);
+    Result<Genome> g = DecodeBinary(genomes->Blob(1), "genome " + hash);
+    if (!g.ok()) {
+      problems.push_back("genomes row hash " + hash +
+                         ": the bytes do not decode: " + g.status().message());
+    } else if (ContentHash(*g) != hash) {
+      problems.push_back("genomes row hash " + hash + ": the bytes hash to " + ContentHash(*g));
+    }
+  }
+  return Status::Ok();
+}
+
+Status ExperimentTextCheck(Database& db, Problems& problems) {
+  Result<Statement> s = db.Prepare(
+      "SELECT id, config_text, config_hash, description_text, description_hash FROM experiments "
+      "ORDER BY id");
+  if (!s.ok()) return s.status();
+  for (;;) {
+    Result<bool> row = s->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) break;
+    const std::string where = "experiments row id " + std::to_string(s->Int(0));
+    if (Xxh128Hex(s->Text(1)) != s->Text(2))
+      problems.push_back(where + ": config_text does not match its config_hash " + s->Text(2));
+    if (Xxh128Hex(s->Text(3)) != s->Text(4))
+      problems.push_back(where + ": description_text does not match its description_hash " +
+                         s->Text(4));
+    Result<ExperimentConfig> config = ParseExperimentConfig(s->Text(1), where + " config_text");
+    if (!config.ok())
+      problems.push_back(where + ": its config does not parse: " + config.status().message());
+  }
+  return Status::Ok();
+}
+
+Status RecordSealCheck(Database& db, Problems& problems, size_t& count) {
+  for (const RecordKind& kind : RecordKinds()) {
+    Result<Table> keys = Collect(db,
+                                 "SELECT t." + kind.key + ", s.digest FROM " + kind.table +
+                                     " t LEFT JOIN record_seals s ON s.table_name = '" +
+                                     kind.table + "' AND s.row_key = t." + kind.key + " ORDER BY 1",
+                                 {});
+    if (!keys.ok()) return keys.status();
+    for (const Row& row : keys->rows) {
+      ++count;
+      const int64_t key = std::get<int64_t>(row[0]);
+      const std::string where = kind.table + " row " + kind.key + " " + std::to_string(key);
+      if (std::holds_alternative<std::monostate>(row[1])) {
+        problems.push_back(where + ": no seal (written outside forage, or its seal was deleted)");
+        continue;
+      }
+      Result<std::string> digest = RecordDigest(db, kind, key);
+      if (!digest.ok()) return digest.status();
+      if (*digest != std::get<std::string>(row[1]))
+        problems.push_back(
+            where + (kind.parts.empty() ? ": the stored row differs" : ": the stored rows differ") +
+            " from what was sealed");
+    }
+    Result<Table> orphans = Collect(db,
+                                    "SELECT row_key FROM record_seals WHERE table_name = '" +
+                                        kind.table + "' AND row_key NOT IN (SELECT " + kind.key +
+                                        " FROM " + kind.table + ") ORDER BY 1",
+                                    {});
+    if (!orphans.ok()) return orphans.status();
+    for (const Row& row : orphans->rows) {
+      problems.push_back("record_seals row (" + kind.table + ", " + Show(row[0]) +
+                         "): sealed, but " + kind.table + " has no such row (it was deleted)");
+    }
+  }
+  return Status::Ok();
+}
+
+Status RunInvariants(LineageStore& store, const RunInfo& run, Problems& problems) {
+  Database& db = store.db();
+  const std::string name = "run " + std::to_string(run.id);
+  Result<Table> gens = Collect(
+      db, "SELECT generation FROM generations WHERE run_id = ? ORDER BY generation", {run.id});
+  if (!gens.ok()) return gens.status();
+  for (size_t i = 0; i < gens->rows.size(); ++i) {
+    if (std::get<int64_t>(gens->rows[i][0]) != static_cast<int64_t>(i)) {
+      problems.push_back(name + ": generation " + std::to_string(i) +
+                         " is missing (next stored: " + Show(gens->rows[i][0]) + ")");
+      break;
+    }
+  }
+  Result<std::string> text = store.ExperimentConfigText(run.experiment_id);
+  if (!text.ok()) return text.status();
+  Result<ExperimentConfig> config = ParseExperimentConfig(*text, "stored config");
+  if (!config.ok()) {
+    problems.push_back(name +
+                       ": its experiment's config does not parse: " + config.status().message());
+    return Status::Ok();
+  }
+  if (run.ended && run.last_generation + 1 != config->generations) {
+    problems.push_back(name + ": ended after " + std::to_string(run.last_generation + 1) +
+                       " generation(s), the config says " + std::to_string(config->generations));
+  }
+  Result<Table> sizes =
+      Collect(db,
+              "SELECT g.generation, (SELECT COUNT(*) FROM population p WHERE p.run_id = "
+              "g.run_id AND p.generation = g.generation) FROM generations g WHERE "
+              "g.run_id = ? ORDER BY 1",
+              {run.id});
+  if (!sizes.ok()) return sizes.status();
+  for (const Row& row : sizes->rows) {
+    if (std::get<int64_t>(row[1]) != config->population) {
+      problems.push_back(name + ", generation " + Show(row[0]) + ": population has " +
+                         Show(row[1]) + " slot(s), the config says " +
+                         std::to_string(config->population));
+    }
+  }
+  Result<Table> unborn = Collect(db,
+                                 "SELECT o.id, o.birth_generation, o.birth_slot FROM organisms o "
+                                 "WHERE o.run_id = ? AND NOT EXISTS "
+                                 "(SELECT 1 FROM population p WHERE p.run_id = o.run_id AND "
+                                 "p.generation = o.birth_generation "
+                                 "AND p.slot = o.birth_slot AND p.organism_id = o.id)",
+                                 {run.id});
+  if (!unborn.ok()) return unborn.status();
+  for (const Row& row : unborn->rows) {
+    problems.push_back("organisms row id " + Show(row[0]) +
+                       ": not in the population of its birth generation " + Show(row[1]) +
+                       " at slot " + Show(row[2]));
+  }
+  Result<Table> strangers =
+      Collect(db,
+              "SELECT p.generation, p.slot, p.organism_id FROM population p LEFT JOIN "
+              "organisms o ON o.id = p.organism_id WHERE p.run_id = ? AND (o.id IS "
+              "NULL OR o.run_id <> p.run_id OR o.birth_generation > p.generation)",
+              {run.id});
+  if (!strangers.ok()) return strangers.status();
+  for (const Row& row : strangers->rows) {
+    problems.push_back(name + ", generation " + Show(row[0]) + ", slot " + Show(row[1]) +
+                       ": organism " + Show(row[2]) +
+                       " was not born in this run before this generation");
+  }
+  return Status::Ok();
+}
+
+// K valid evaluations per generation, chosen by the seed; an invalid organism was never
+// simulated, so re-deriving its zero would prove nothing.
+Status ReplaySample(LineageStore& store, const RunInfo& run, uint32_t k, uint64_t seed,
+                    unsigned threads, Problems& problems, size_t& replayed) {
+  for (int64_t g = 0; g <= run.last_generation; ++g) {
+    Result<Table> evaluated = Collect(store.db(),
+                                      "SELECT organism_id FROM evaluations WHERE run_id = ? AND "
+                                      "generation = ? AND valid = 1 ORDER BY organism_id",
+                                      {run.id, g});
+    if (!evaluated.ok()) return evaluated.status();
+    std::vector<int64_t> ids;
+    for (const Row& row : evaluated->rows) ids.push_back(std::get<int64_t>(row[0]));
+    RandomStream pick(seed, Purpose::kValidation, static_cast<uint64_t>(run.id),
+                      static_cast<uint64_t>(g));
+    for (uint32_t i = 0; i < k && !ids.empty(); ++i) {
+      const auto at =
+          static_cast<size_t>(UniformInt(pick, 0, static_cast<int64_t>(ids.size()) - 1));
+      Result<ReplayReport> r = ReplayOrganism(store, ids[at], g, threads);
+      if (!r.ok()) {
+        problems.push_back("run " + std::to_string(run.id) + ", generation " + std::to_string(g) +
+                           ", organism " + std::to_string(ids[at]) + ": " + r.status().message());
+      } else {
+        for (const std::string& d : r->differences) problems.push_back(d);
+      }
+      ids.erase(ids.begin() + static_cast<long>(at));
+      ++replayed;
+    }
+  }
+  return Status::Ok();
 }
 
 }  // namespace
+
+size_t VerifyReport::problem_count() const {
+  size_t n = 0;
+  for (const VerifyCheck& c : checks) n += c.problems.size();
+  return n;
+}
 
 Result<VerifyReport> Verify(LineageStore& store, uint32_t replay_per_generation, uint64_t seed,
                             unsigned threads) {
   VerifyReport report;
   Database& db = store.db();
-
-  size_t before = report.problems.size();
-  Result<Table> integrity = Collect(db, "PRAGMA integrity_check", {});
-  if (!integrity.ok()) {
-    report.problems.push_back("integrity check could not run: " + integrity.status().message());
-  } else {
-    for (const Row& row : integrity->rows) {
-      const std::string line = std::get<std::string>(row[0]);
-      if (line != "ok") report.problems.push_back("SQLite integrity check: " + line);
-    }
-  }
-  Add(report, "SQLite integrity check", before);
-
-  before = report.problems.size();
-  Result<Table> fk = Collect(db, "PRAGMA foreign_key_check", {});
-  if (fk.ok()) {
-    for (const Row& row : fk->rows) {
-      report.problems.push_back("table " + Show(row[0]) + " row " + Show(row[1]) +
-                                " refers to a missing row of " + Show(row[2]));
-    }
-  }
-  Result<Table> parents = Collect(
-      db,
-      "SELECT id, parent1, parent2 FROM organisms o WHERE "
-      "(parent1 IS NOT NULL AND NOT EXISTS (SELECT 1 FROM organisms p WHERE p.id = o.parent1)) OR "
-      "(parent2 IS NOT NULL AND NOT EXISTS (SELECT 1 FROM organisms p WHERE p.id = o.parent2))",
-      {});
-  if (parents.ok()) {
-    for (const Row& row : parents->rows) {
-      report.problems.push_back("organisms row id " + Show(row[0]) + ": a parent (" + Show(row[1]) +
-                                ", " + Show(row[2]) + ") is not in the store");
-    }
-  }
-  Add(report, "every reference resolves", before);
-
-  before = report.problems.size();
-  Result<Statement> genomes = db.Prepare("SELECT hash, bytes FROM genomes ORDER BY hash");
-  if (!genomes.ok()) return genomes.status();
-  size_t genome_count = 0;
-  for (;;) {
-    Result<bool> row = genomes->Step();
-    if (!row.ok()) return row.status();
-    if (!*row) break;
-    ++genome_count;
-    const std::string hash = genomes->Text(0);
-    Result<Genome> g = DecodeBinary(genomes->Blob(1), "genome " + hash);
-    if (!g.ok()) {
-      report.problems.push_back("genomes row hash " + hash +
-                                ": the bytes do not decode: " + g.status().message());
-    } else if (ContentHash(*g) != hash) {
-      report.problems.push_back("genomes row hash " + hash + ": the bytes hash to " +
-                                ContentHash(*g));
-    }
-  }
-  Add(report, std::to_string(genome_count) + " genome(s) match their hashes", before);
+  // Runs one named check; a check that cannot run is a problem of that check.
+  auto run_check = [&](const std::string& name, const std::function<Status(Problems&)>& check) {
+    VerifyCheck c{name, {}};
+    if (Status s = check(c.problems); !s.ok())
+      c.problems.push_back("the check could not run: " + s.message());
+    report.checks.push_back(std::move(c));
+  };
+  size_t genomes = 0, records = 0;
+  run_check("SQLite integrity check", [&](Problems& p) { return IntegrityCheck(db, p); });
+  run_check("schema is this forage's (tables, views, triggers)",
+            [&](Problems& p) { return SchemaCheck(db, p); });
+  run_check("every reference resolves", [&](Problems& p) { return ReferenceCheck(db, p); });
+  run_check("genomes match their hashes", [&](Problems& p) { return GenomeCheck(db, p, genomes); });
+  report.checks.back().name = std::to_string(genomes) + " genome(s) match their hashes";
+  run_check("experiments' config and description match their hashes",
+            [&](Problems& p) { return ExperimentTextCheck(db, p); });
+  run_check("records match their seals",
+            [&](Problems& p) { return RecordSealCheck(db, p, records); });
+  report.checks.back().name =
+      std::to_string(records) +
+      " record(s) (experiments, runs, key organisms, maps, profiles) match their seals";
 
   Result<std::vector<RunInfo>> runs = store.Runs();
-  if (!runs.ok()) return runs.status();
+  if (!runs.ok()) {
+    report.checks.push_back({"runs", {"the runs could not be read: " + runs.status().message()}});
+    return report;
+  }
   for (const RunInfo& run : *runs) {
     const std::string name = "run " + std::to_string(run.id);
-    before = report.problems.size();
-    Result<Table> gens = Collect(
-        db, "SELECT generation FROM generations WHERE run_id = ? ORDER BY generation", {run.id});
-    if (!gens.ok()) return gens.status();
-    for (size_t i = 0; i < gens->rows.size(); ++i) {
-      if (std::get<int64_t>(gens->rows[i][0]) != static_cast<int64_t>(i)) {
-        report.problems.push_back(name + ": generation " + std::to_string(i) +
-                                  " is missing (next stored: " + Show(gens->rows[i][0]) + ")");
-        break;
-      }
-    }
-    Result<std::string> text = store.ExperimentConfigText(run.experiment_id);
-    Result<ExperimentConfig> config = text.ok() ? ParseExperimentConfig(*text, "stored config")
-                                                : Result<ExperimentConfig>(text.status());
-    if (!config.ok()) {
-      report.problems.push_back(
-          name + ": its experiment's config does not parse: " + config.status().message());
-      continue;
-    }
-    Result<Table> sizes = Collect(
-        db,
-        "SELECT g.generation, (SELECT COUNT(*) FROM population p WHERE p.run_id = g.run_id AND "
-        "p.generation = g.generation) FROM generations g WHERE g.run_id = ? ORDER BY 1",
-        {run.id});
-    if (sizes.ok()) {
-      for (const Row& row : sizes->rows) {
-        if (std::get<int64_t>(row[1]) != config->population) {
-          report.problems.push_back(name + ", generation " + Show(row[0]) + ": population has " +
-                                    Show(row[1]) + " slot(s), the config says " +
-                                    std::to_string(config->population));
-        }
-      }
-    }
-    Result<Table> unborn = Collect(db,
-                                   "SELECT o.id, o.birth_generation, o.birth_slot FROM organisms o "
-                                   "WHERE o.run_id = ? AND NOT EXISTS "
-                                   "(SELECT 1 FROM population p WHERE p.run_id = o.run_id AND "
-                                   "p.generation = o.birth_generation "
-                                   "AND p.slot = o.birth_slot AND p.organism_id = o.id)",
-                                   {run.id});
-    if (unborn.ok()) {
-      for (const Row& row : unborn->rows) {
-        report.problems.push_back("organisms row id " + Show(row[0]) +
-                                  ": not in the population of its birth generation " +
-                                  Show(row[1]) + " at slot " + Show(row[2]));
-      }
-    }
-    Result<Table> strangers = Collect(
-        db,
-        "SELECT p.generation, p.slot, p.organism_id FROM population p LEFT JOIN organisms o ON "
-        "o.id = p.organism_id WHERE p.run_id = ? AND (o.id IS NULL OR o.run_id <> p.run_id OR "
-        "o.birth_generation > p.generation)",
-        {run.id});
-    if (strangers.ok()) {
-      for (const Row& row : strangers->rows) {
-        report.problems.push_back(name + ", generation " + Show(row[0]) + ", slot " + Show(row[1]) +
-                                  ": organism " + Show(row[2]) +
-                                  " was not born in this run before this generation");
-      }
-    }
-    Add(report,
+    run_check(
         name + ": contiguous generations, full populations, every organism born once in its slot",
-        before);
-
-    // The seal chain.
-    before = report.problems.size();
+        [&](Problems& p) { return RunInvariants(store, run, p); });
     const int64_t commits = run.last_generation + 1 + (run.ended ? 1 : 0);
-    Result<Table> seals = Collect(
-        db, "SELECT commit_index, tables, chain FROM seals WHERE run_id = ? ORDER BY commit_index",
-        {run.id});
-    if (!seals.ok()) return seals.status();
-    std::string chain;
-    for (int64_t c = 0; c < commits; ++c) {
-      const Row* stored = nullptr;
-      for (const Row& row : seals->rows) {
-        if (std::get<int64_t>(row[0]) == c) stored = &row;
-      }
-      Result<Seal> seal = ComputeSeal(db, run.id, c, chain);
-      if (!seal.ok()) return seal.status();
-      const std::string commit = name + ", commit " + std::to_string(c) + " (" +
-                                 (c == 0 ? std::string("creation of generation 0")
-                                         : "evaluation of generation " + std::to_string(c - 1) +
-                                               ", births of generation " + std::to_string(c)) +
-                                 ")";
-      if (stored == nullptr) {
-        report.problems.push_back(commit + ": no seal (a commit was lost or never sealed)");
-        chain = seal->chain;
-        continue;
-      }
-      const std::string stored_tables = std::get<std::string>((*stored)[1]);
-      if (stored_tables != seal->tables) {
-        std::string which;
-        size_t a = 0, b = 0;
-        while (a < stored_tables.size() && b < seal->tables.size()) {
-          const size_t ea = stored_tables.find(';', a), eb = seal->tables.find(';', b);
-          const std::string sa = stored_tables.substr(a, ea - a),
-                            sb = seal->tables.substr(b, eb - b);
-          if (sa != sb) which += (which.empty() ? "" : ", ") + sb.substr(0, sb.find('='));
-          a = ea + 1;
-          b = eb + 1;
-        }
-        report.problems.push_back(commit + ": the stored rows of " + which +
-                                  " differ from what was sealed");
-      } else if (std::get<std::string>((*stored)[2]) != seal->chain) {
-        report.problems.push_back(
-            commit + ": the seal chain breaks here (an earlier commit was altered or lost)");
-      }
-      chain = std::get<std::string>((*stored)[2]);
-    }
-    if (static_cast<int64_t>(seals->rows.size()) > commits) {
-      report.problems.push_back(name + ": " + std::to_string(seals->rows.size()) + " seals for " +
-                                std::to_string(commits) + " commits (a generation is missing)");
-    }
-    Add(report, name + ": seal chain over " + std::to_string(commits) + " commit(s)", before);
-
+    run_check(name + ": seal chain over " + std::to_string(commits) + " commit(s)",
+              [&](Problems& p) { return CheckSealChain(db, run.id, commits, p); });
     if (replay_per_generation == 0) continue;
-    before = report.problems.size();
     size_t replayed = 0;
-    for (int64_t g = 0; g <= run.last_generation; ++g) {
-      Result<Table> evaluated = Collect(db,
-                                        "SELECT organism_id FROM evaluations WHERE run_id = ? AND "
-                                        "generation = ? ORDER BY organism_id",
-                                        {run.id, g});
-      if (!evaluated.ok()) return evaluated.status();
-      std::vector<int64_t> ids;
-      for (const Row& row : evaluated->rows) ids.push_back(std::get<int64_t>(row[0]));
-      RandomStream pick(seed, Purpose::kValidation, static_cast<uint64_t>(run.id),
-                        static_cast<uint64_t>(g));
-      for (uint32_t k = 0; k < replay_per_generation && !ids.empty(); ++k) {
-        const auto i =
-            static_cast<size_t>(UniformInt(pick, 0, static_cast<int64_t>(ids.size()) - 1));
-        Result<ReplayReport> r = ReplayOrganism(store, ids[i], g, threads);
-        if (!r.ok()) {
-          report.problems.push_back(r.status().message());
-        } else {
-          for (const std::string& line : r->lines) {
-            if (line.find("differs") != std::string::npos) report.problems.push_back(line);
-          }
-        }
-        ids.erase(ids.begin() + static_cast<long>(i));
-        ++replayed;
+    run_check(name + ": valid evaluations re-simulated bit for bit", [&](Problems& p) {
+      return ReplaySample(store, run, replay_per_generation, seed, threads, p, replayed);
+    });
+    report.checks.back().name =
+        name + ": " + std::to_string(replayed) + " valid evaluation(s) re-simulated bit for bit";
+  }
+  Result<Table> builds = Collect(db, "SELECT DISTINCT build FROM experiments ORDER BY 1", {});
+  if (builds.ok()) {
+    for (const Row& row : builds->rows) {
+      const std::string build = std::get<std::string>(row[0]);
+      if (build != BuildFingerprint()) {
+        report.fingerprint_note =
+            "note: the store was written by a different build\n  stored: " + build +
+            "\n  here:   " + BuildFingerprint();
       }
     }
-    Add(report, name + ": " + std::to_string(replayed) + " evaluation(s) re-simulated bit for bit",
-        before);
   }
   return report;
 }

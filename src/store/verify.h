@@ -1,8 +1,10 @@
-// forage verify: what can be checked of a store without trusting it. SQLite's integrity
-// check; every reference resolves; the append-only invariants (contiguous generations, full
-// populations, every organism born exactly once into its birth slot, genome bytes matching
-// their hashes); the seal chain of every run; and, optionally, re-simulation of K organisms
-// per generation chosen by a seed.
+// forage verify: what can be checked of a store without trusting it, as a table of named
+// checks. A check whose own query fails reports that as a problem, never as a pass. The
+// checks: SQLite's integrity check; the schema is forage's own (no trigger dropped, no table
+// altered); every reference resolves; genome bytes match their hashes; experiments' config
+// and description texts match their hashes; every record (experiment, run, key organism,
+// map, profile) matches its seal; per run, the append-only invariants and the seal chain;
+// and, optionally, re-simulation of K valid evaluations per generation chosen by a seed.
 #pragma once
 
 #include <string>
@@ -12,10 +14,16 @@
 
 namespace forage::store {
 
+struct VerifyCheck {
+  std::string name;
+  std::vector<std::string> problems;  // each names the row it was found in
+};
+
 struct VerifyReport {
-  std::vector<std::string> checked;   // what was verified
-  std::vector<std::string> problems;  // each with the row it was found in
-  bool ok() const { return problems.empty(); }
+  std::vector<VerifyCheck> checks;
+  std::string fingerprint_note;  // set when the store was written by another build
+  size_t problem_count() const;
+  bool ok() const { return problem_count() == 0; }
 };
 
 Result<VerifyReport> Verify(LineageStore& store, uint32_t replay_per_generation, uint64_t seed,

@@ -61,7 +61,9 @@ WriterLock& WriterLock::operator=(WriterLock&& other) noexcept {
   return *this;
 }
 
-WriterLock::~WriterLock() { Release(); }
+WriterLock::~WriterLock() {
+  Release();
+}
 
 void WriterLock::Release() {
   if (store_file_fd_ >= 0) ::close(store_file_fd_);

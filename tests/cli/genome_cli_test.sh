@@ -83,7 +83,7 @@ sed 's/count 2..4/count 2..1000000000/' "$in/walker.desc" > "$in/bomb.desc"
 mkdir -p "$work/a-directory"
 
 expect_error missing-file "no-such.genome: cannot open" "$forage" genome show "$work/no-such.genome"
-expect_error directory "is a directory" "$forage" genome show "$work/a-directory"
+expect_error directory "a directory, expected a regular file" "$forage" genome show "$work/a-directory"
 expect_error empty "empty.genome:1:1: empty file" "$forage" genome show "$in/empty.genome"
 expect_error truncated "truncated.genome:2" "$forage" genome show "$in/truncated.genome"
 expect_error garbage "garbage.genome" "$forage" genome show "$in/garbage.genome"

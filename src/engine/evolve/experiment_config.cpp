@@ -1,5 +1,7 @@
 #include "engine/evolve/experiment_config.h"
 
+#include "engine/util/text_checks.h"
+
 #define TOML_EXCEPTIONS 0
 #define TOML_ENABLE_FORMATTERS 0
 #include <toml++/toml.h>
@@ -161,6 +163,8 @@ std::vector<Key> Schema() {
          if (!v) return TypeError(where, "a string", n);
          if (v->empty() || v->size() > 200)
            return Status::InvalidInput(where + ": must be 1 to 200 characters");
+         if (std::string problem = ControlCharacterProblem(*v, where); !problem.empty())
+           return Status::InvalidInput(problem);
          c.name = *v;
          return Status::Ok();
        }});
@@ -171,6 +175,9 @@ std::vector<Key> Schema() {
       {"experiment.description", [](const toml::node& n, C& c, const std::string& where) -> Status {
          const auto v = n.value_exact<std::string>();
          if (!v) return TypeError(where, "a string (\"built-in\" or a file path)", n);
+         if (v->empty()) return Status::InvalidInput(where + ": an empty path");
+         if (std::string problem = ControlCharacterProblem(*v, where); !problem.empty())
+           return Status::InvalidInput(problem);
          c.description = *v;
          return Status::Ok();
        }});
@@ -414,6 +421,9 @@ Result<StagePlan> ParseStagePlan(std::string_view text, std::string_view source)
           }
           if (!value || value->empty())
             return TypeError(Where(source, sv, name), "a non-empty string", sv);
+          if (std::string problem = ControlCharacterProblem(*value, Where(source, sv, name));
+              !problem.empty())
+            return Status::InvalidInput(problem);
           (sk.str() == "name" ? stage.name : stage.config) = *value;
         }
         if (stage.name.empty() || stage.config.empty()) {

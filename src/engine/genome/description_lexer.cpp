@@ -73,6 +73,9 @@ Result<std::vector<Token>> LexDescription(std::string_view text, std::string_vie
       if (size_t bad = FirstInvalidUtf8(text.substr(i, end - i)); bad != std::string_view::npos) {
         return error(i + bad, "invalid UTF-8 in a comment");
       }
+      if (size_t nul = text.substr(i, end - i).find('\0'); nul != std::string_view::npos) {
+        return error(i + nul, "NUL byte in a comment: this looks like a binary file");
+      }
       i = end;
       continue;
     }

@@ -151,9 +151,9 @@ class TextParser {
       const std::string actual = ContentHash(genome_);
       if (actual != declared_hash_->first) {
         return Failed(declared_hash_->second, 0,
-                    "hash mismatch: the file declares " + declared_hash_->first +
-                        " but its content hashes to " + actual +
-                        " (the genome was altered after it was written)");
+                      "hash mismatch: the file declares " + declared_hash_->first +
+                          " but its content hashes to " + actual +
+                          " (the genome was altered after it was written)");
       }
     }
     return std::move(genome_);
@@ -338,9 +338,9 @@ class TextParser {
     if (genome_.nodes.empty() || in_global_) return Status::Ok();
     if (effectors_seen_ != 2) {
       return Failed(line, 0,
-                  "truncated: node " + std::to_string(genome_.nodes.size() - 1) + " has " +
-                      std::to_string(effectors_seen_) +
-                      " effector line(s), expected 2 (one per degree of freedom)");
+                    "truncated: node " + std::to_string(genome_.nodes.size() - 1) + " has " +
+                        std::to_string(effectors_seen_) +
+                        " effector line(s), expected 2 (one per degree of freedom)");
     }
     return Status::Ok();
   }

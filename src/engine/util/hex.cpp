@@ -17,4 +17,15 @@ std::string Xxh128Hex(std::string_view text) {
   return Hex64(h.high64) + Hex64(h.low64);
 }
 
+std::string HexBytes(std::string_view bytes) {
+  static const char* digits = "0123456789abcdef";
+  std::string out;
+  out.reserve(bytes.size() * 2);
+  for (unsigned char c : bytes) {
+    out += digits[c >> 4];
+    out += digits[c & 15];
+  }
+  return out;
+}
+
 }  // namespace forage

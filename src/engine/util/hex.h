@@ -11,5 +11,7 @@ namespace forage {
 std::string Hex64(uint64_t value);
 // XXH3-128 of `text`, as 32 hex digits.
 std::string Xxh128Hex(std::string_view text);
+// Every byte as two hex digits.
+std::string HexBytes(std::string_view bytes);
 
 }  // namespace forage

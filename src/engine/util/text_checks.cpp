@@ -1,5 +1,7 @@
 #include "engine/util/text_checks.h"
 
+#include <cstdio>
+
 namespace forage {
 
 size_t FirstInvalidUtf8(std::string_view text) {
@@ -35,6 +37,57 @@ size_t FirstInvalidUtf8(std::string_view text) {
     i += length;
   }
   return std::string_view::npos;
+}
+
+size_t FirstControlCharacter(std::string_view text) {
+  for (size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 || c == 0x7f) return i;
+    if (c == 0xC2 && i + 1 < text.size()) {
+      const auto next = static_cast<unsigned char>(text[i + 1]);
+      if (next >= 0x80 && next <= 0x9f) return i;
+    }
+  }
+  return std::string_view::npos;
+}
+
+std::string EscapeControl(std::string_view text, bool keep_newlines) {
+  std::string out;
+  out.reserve(text.size());
+  for (size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    char buffer[8];
+    if (c == '\n' && keep_newlines) {
+      out += '\n';
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c < 0x20 || c == 0x7f) {
+      std::snprintf(buffer, sizeof buffer, "\\x%02x", c);
+      out += buffer;
+    } else if (c == 0xC2 && i + 1 < text.size() &&
+               static_cast<unsigned char>(text[i + 1]) >= 0x80 &&
+               static_cast<unsigned char>(text[i + 1]) <= 0x9f) {
+      std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned char>(text[i + 1]));
+      out += buffer;
+      ++i;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
+std::string ControlCharacterProblem(std::string_view text, const std::string& where) {
+  const size_t at = FirstControlCharacter(text);
+  if (at == std::string_view::npos) return "";
+  return where + ": a control character (" +
+         EscapeControl(text.substr(at, text[at] == '\xC2' ? 2 : 1)) + ") at byte " +
+         std::to_string(at) + " of '" + EscapeControl(text) +
+         "'; names may not contain control characters";
 }
 
 }  // namespace forage

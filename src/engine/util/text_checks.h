@@ -1,11 +1,24 @@
 // Checks every text reader runs before it parses.
 #pragma once
 
+#include <string>
 #include <string_view>
 
 namespace forage {
 
 // Offset of the first byte that does not belong to well-formed UTF-8, or npos.
 size_t FirstInvalidUtf8(std::string_view text);
+
+// Offset of the first control character (C0, DEL, or C1 as UTF-8), or npos. Names must have
+// none: printed raw they could move the cursor or clear a terminal, and a newline breaks
+// every line-oriented format a name is written into.
+size_t FirstControlCharacter(std::string_view text);
+
+// The text with every control character written as an escape (\n, \t, \x1b, \u0085),
+// for printing text a user or a store supplied. `keep_newlines` leaves '\n' as it is.
+std::string EscapeControl(std::string_view text, bool keep_newlines = false);
+
+// "a name" check for config values: an error message naming `where`, or "" when fine.
+std::string ControlCharacterProblem(std::string_view text, const std::string& where);
 
 }  // namespace forage
