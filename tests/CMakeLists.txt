@@ -21,7 +21,9 @@ add_executable(forage_tests
   engine/evolve/selection_test.cpp
   engine/evolve/shipped_configs_test.cpp
   engine/forage/foraging_map_test.cpp
-  store/store_test.cpp)
+  engine/util/text_checks_test.cpp
+  store/store_test.cpp
+  store/hardening_test.cpp)
 target_include_directories(forage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(forage_tests PRIVATE forage_store forage_engine GTest::gtest GTest::gtest_main)
 target_compile_definitions(forage_tests PRIVATE FORAGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -36,3 +38,4 @@ add_test(NAME cli_store COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/store_cli_t
 add_test(NAME cli_replay COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/replay_cli_test.sh $<TARGET_FILE:forage>)
 add_test(NAME cli_stages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/stages_cli_test.sh $<TARGET_FILE:forage>)
 add_test(NAME cli_forage COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/forage_cli_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
+add_test(NAME cli_bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_inputs_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})

@@ -38,7 +38,8 @@ Status CheckHeader(const std::string& path) {
   return Status::Ok();
 }
 
-// Seals every commit of every run that has none (stores made before seals existed).
+// Seals every commit of every run that has none, and every record without a seal (stores
+// made before commit seals or record seals existed).
 Status SealUnsealedCommits(Database& db) {
   Result<Statement> runs = db.Prepare(
       "SELECT r.id, (SELECT MAX(generation) FROM generations g WHERE g.run_id = r.id), "
@@ -53,8 +54,16 @@ Status SealUnsealedCommits(Database& db) {
   }
   Result<Transaction> txn = Transaction::Begin(db);
   if (!txn.ok()) return txn.status();
+  Result<Statement> sealed =
+      db.Prepare("SELECT 1 FROM seals WHERE run_id = ? AND commit_index = ?");
+  if (!sealed.ok()) return sealed.status();
   for (auto [run, commits] : todo) {
     for (int64_t c = 0; c < commits; ++c) {
+      sealed->Bind(1, run).Bind(2, c);
+      Result<bool> has = sealed->Step();
+      sealed->Reset();
+      if (!has.ok()) return has.status();
+      if (*has) continue;
       if (Status s = WriteSeal(db, run, c); !s.ok()) return s;
     }
   }

@@ -52,5 +52,17 @@ cmp -s p1.out p2.out && grep -q "found in s.db" p2.err && pass || fail "stored p
 [ "$(sqlite3 s.db 'SELECT COUNT(*) FROM profile_rates')" = "2" ] && pass || fail "profile rates not stored"
 "$forage" history --run 1 --db s.db --plot history.png > /dev/null && png history.png && pass || fail "history --plot"
 "$forage" history --stage 1 --db s.db --plot stage.png > stage.out && png stage.png && grep -q "^run  generation  best" stage.out && pass || fail "history --stage --plot"
+# A stored organism is mapped and profiled under its experiment's physics, not the defaults:
+# the same genome from a file (built-in physics) gives other cells.
+printf '[experiment]\ngenerations = 1\n[population]\nsize = 8\n[selection]\nelite = 1\nroulette = 1\n[evaluation]\ndirections = 1\ntimer = 1.0\n[physics]\ngravity = -3.0\nfriction = 0.3\n' > light.toml
+"$forage" evolve --config light.toml --db light.db > /dev/null 2>&1 || fail "evolve under other physics"
+lid=$(sqlite3 light.db "SELECT organism_id FROM evaluations WHERE valid = 1 ORDER BY fitness DESC LIMIT 1")
+"$forage" show "$lid" --db light.db --genome > light.genome
+"$forage" map "$lid" --db light.db --resolution 3 --timer 1 --json > stored-physics.json 2>/dev/null
+"$forage" map light.genome --resolution 3 --timer 1 --json > default-physics.json 2>/dev/null
+[ -s stored-physics.json ] && ! cmp -s stored-physics.json default-physics.json && pass || fail "map of a stored organism ignored its experiment's physics"
+[ "$(sqlite3 light.db 'SELECT COUNT(*) FROM maps WHERE context_hash IS NOT NULL')" = 1 ] && pass || fail "stored map lacks its context"
+"$forage" profile "$lid" --db light.db --trials 3 --foods 1 --timer 1 --json > stored-profile.json 2>/dev/null
+"$forage" verify --db light.db > verify.out 2>&1 && pass || fail "verify after map and profile: $(grep problem verify.out | head -3)"
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -1,0 +1,319 @@
+#!/usr/bin/env bash
+# The bad-input catalogue (docs/bad-inputs.md), end to end: every command against careless
+# and hostile inputs. Each row must exit non-zero, print its message, and leave every file
+# of the work folder byte-identical (SQLite's -wal/-shm housekeeping and writer locks aside).
+# Then the cases that need timing: a second writer through a link, kill -9 with the WAL
+# deleted, SIGINT/SIGTERM/SIGHUP and resume, a read-only store read by another user.
+# Usage: bad_inputs_test.sh FORAGE_BINARY SOURCE_DIR
+set -u
+forage=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+source_dir=$(cd "$2" && pwd)
+work=$(mktemp -d)
+trap 'kill $(jobs -p) 2>/dev/null; chmod -R u+w "$work" 2>/dev/null; rm -rf "$work"' EXIT
+passed=0
+failed=0
+fail() { echo "FAIL: $*"; failed=$((failed + 1)); }
+pass() { passed=$((passed + 1)); }
+mkdir "$work/f"
+cd "$work/f"
+
+snapshot() {
+  find . \( -type f -o -type l \) ! -name '*.lock' ! -name '*-shm' ! -name '*-wal' -print0 | sort -z |
+    xargs -0 -r sha256sum 2>/dev/null
+  find . -maxdepth 1 -printf '%f %y\n' | grep -v -e '\.lock ' -e '-shm ' -e '-wal ' | sort
+}
+
+# refuse_live NAME FRAGMENT COMMAND...: as refuse, for a store another process is writing.
+refuse_live() {
+  local name=$1 fragment=$2
+  shift 2
+  timeout 60 "$@" > "$work/out" 2> "$work/err" < /dev/null
+  local rc=$?
+  if [ $rc -eq 0 ]; then fail "$name: exit 0, expected a refusal"; return; fi
+  grep -qF -- "$fragment" "$work/err" && pass || fail "$name: stderr lacks '$fragment': $(head -c 400 "$work/err")"
+}
+
+# refuse NAME FRAGMENT COMMAND...: non-zero exit, FRAGMENT on stderr, nothing changed.
+refuse() {
+  local name=$1 fragment=$2
+  shift 2
+  local before after rc
+  before=$(snapshot)
+  timeout 60 "$@" > "$work/out" 2> "$work/err" < /dev/null
+  rc=$?
+  after=$(snapshot)
+  if [ $rc -eq 0 ]; then fail "$name: exit 0, expected a refusal"; return; fi
+  if [ $rc -eq 124 ]; then fail "$name: hung (killed after 60 s)"; return; fi
+  if [ $rc -ge 128 ]; then fail "$name: died of signal $((rc - 128)): $(head -c 300 "$work/err")"; return; fi
+  if ! grep -qF -- "$fragment" "$work/err"; then
+    fail "$name: stderr lacks '$fragment': $(head -c 400 "$work/err")"
+    return
+  fi
+  if [ "$before" != "$after" ]; then
+    fail "$name: files changed: $(diff <(echo "$before") <(echo "$after") | head -5)"
+    return
+  fi
+  pass
+}
+
+# ---- fixtures ----
+cat > tiny.toml <<'TOML'
+[experiment]
+name = "tiny"
+seed = 3
+generations = 3
+[population]
+size = 8
+[selection]
+elite = 2
+roulette = 2
+tournament = 0
+[evaluation]
+directions = 1
+timer = 2.0
+settle_time = 0.5
+TOML
+"$forage" evolve --config tiny.toml --db s.db --threads 1 > /dev/null 2>&1 || fail "fixture: evolve"
+"$forage" genome random --seed 7 > g.txt || fail "fixture: genome"
+"$forage" genome random --seed 8 > h.txt
+organism=$(sqlite3 s.db "SELECT MIN(organism_id) FROM evaluations WHERE valid = 1")
+mkfifo fifo
+mkdir folder
+ln -s s.db store-link
+ln -s missing dangling
+ln s.db hard.db
+: > empty.db
+printf 'not a database at all, just text\n' > text.db
+printf 'PK\003\004binary\000\001\002' > binary.txt
+cp "$source_dir/descriptions/sims-walker.desc" walker.desc
+printf '# a comment with a NUL \000 byte\n' | cat - walker.desc > nul.desc
+cp s.db damaged.db
+# Garbage over the middle of the file: SQLite's pages, not its header.
+pages=$(sqlite3 damaged.db "PRAGMA page_count")
+dd if=/dev/urandom of=damaged.db bs=4096 seek=$((pages / 2)) count=2 conv=notrunc 2> /dev/null
+printf '[experiment]\nname = "a\\nb"\n' > newline-name.toml
+printf '[experiment]\nname = "a\\u001b[2Jb"\n' > escape-name.toml
+printf '[experiment]\nname = "a\\u0000b"\n' > nul-name.toml
+printf '[experiment]\nname = "del\\u007f"\n' > del-name.toml
+
+# ---- outputs never destroy inputs ----
+refuse out-is-store "is s.db, an input" "$forage" map "$organism" --db s.db --out s.db --resolution 2 --timer 1
+refuse out-is-store-link "an input of this command" "$forage" map "$organism" --db s.db --out store-link --resolution 2 --timer 1
+refuse out-is-hard-link "an input of this command" "$forage" profile "$organism" --db s.db --out hard.db --trials 1 --foods 1
+refuse out-is-wal "an input of this command" "$forage" map "$organism" --db s.db --out s.db-wal --resolution 2 --timer 1
+refuse out-is-shm "an input of this command" "$forage" profile "$organism" --db s.db --out s.db-shm --trials 1
+refuse plot-is-store "an input of this command" "$forage" history --run 1 --db s.db --plot s.db
+refuse stage-plot-is-store "an input of this command" "$forage" history --stage tiny --db s.db --plot store-link
+refuse map-out-is-genome "an input of this command" "$forage" map g.txt --out g.txt --resolution 2 --timer 1
+refuse trace-is-genome "an input of this command" "$forage" eval g.txt --trace g.txt --timer 1
+refuse trace-is-description "an input of this command" "$forage" eval g.txt --description walker.desc --trace walker.desc --timer 1
+refuse convert-out-is-input "an input of this command" "$forage" genome convert g.txt --to binary --out g.txt
+refuse out-fifo "is a FIFO" "$forage" genome convert g.txt --out fifo
+refuse out-device "is a device" "$forage" eval g.txt --trace /dev/null --timer 1
+refuse out-directory "is a directory" "$forage" history --run 1 --db s.db --plot folder
+refuse out-dangling "dangling symbolic link" "$forage" genome convert g.txt --out dangling
+refuse out-no-folder "no such folder" "$forage" genome convert g.txt --out nowhere/g.txt
+refuse out-empty "--out: an empty path" "$forage" genome convert g.txt --out ''
+refuse plot-empty "--plot: an empty path" "$forage" history --run 1 --db s.db --plot ''
+refuse trace-empty "--trace: an empty path" "$forage" eval g.txt --trace ''
+refuse stdout-full "cannot write to standard output" sh -c "'$forage' genome random --seed 1 > /dev/full"
+refuse stdout-full-sql "cannot write to standard output" sh -c "'$forage' sql 'SELECT * FROM organisms' --db s.db > /dev/full"
+refuse stdout-closed "cannot write to standard output" sh -c "'$forage' genome show g.txt >&-"
+
+# ---- the store ----
+refuse db-empty-path "--db: an empty path" "$forage" evolve --config tiny.toml --db ''
+refuse db-empty-path-show "--db: an empty path" "$forage" show 1 --db ''
+refuse config-empty-path "--config: an empty path" "$forage" evolve --config '' --db new.db
+refuse damaged-evolve "the store is damaged" "$forage" evolve --config tiny.toml --db damaged.db
+refuse damaged-resume "the store is damaged" "$forage" resume --db damaged.db
+refuse empty-resume "an empty file, not a forage lineage store" "$forage" resume --db empty.db
+refuse empty-migrate "an empty file, not a forage lineage store" "$forage" migrate --db empty.db
+refuse empty-evolve "an empty file, not a forage lineage store" "$forage" evolve --config tiny.toml --db empty.db
+refuse empty-show "an empty file, not a forage lineage store" "$forage" show 1 --db empty.db
+refuse missing-resume "no such store (only evolve and stages create stores)" "$forage" resume --db none.db
+refuse missing-key "no such store" "$forage" key --stage 1 --db none.db
+refuse missing-map "no such store" "$forage" map 1 --db none.db --resolution 2
+refuse text-store "not a forage lineage store (not an SQLite database)" "$forage" verify --db text.db
+refuse fifo-store "a FIFO, expected a store file" "$forage" show 1 --db fifo
+refuse fifo-store-evolve "a FIFO, expected a store file" "$forage" evolve --config tiny.toml --db fifo
+refuse device-store "a device, expected a store file" "$forage" sql "SELECT 1" --db /dev/zero
+refuse dangling-store "a dangling symbolic link" "$forage" evolve --config tiny.toml --db dangling
+refuse folder-store "a directory, expected a store file" "$forage" lineage 1 --db folder
+for case in newline escape nul del; do
+  refuse "$case-in-name" "control character" "$forage" evolve --config "$case-name.toml" --db new.db
+done
+
+# ---- forage sql ----
+for q in "" " " ";" "-- comment" "/* nothing */" " ; ; "; do
+  refuse "sql-empty '$q'" "an empty statement" "$forage" sql "$q" --db s.db
+done
+refuse sql-printf-bomb "string or blob too big" "$forage" sql "SELECT printf('%.*c', 2000000000, 'x')" --db s.db
+refuse sql-format-bomb "string or blob too big" "$forage" sql "SELECT format('%2000000000d', 1)" --db s.db
+refuse sql-zeroblob "string or blob too big" "$forage" sql "SELECT zeroblob(1000000000)" --db s.db
+refuse sql-repeat "string or blob too big" "$forage" sql "SELECT length(replace(hex(zeroblob(40000000)), '0', '00'))" --db s.db
+refuse sql-write "refused" "$forage" sql "DELETE FROM organisms" --db s.db
+refuse sql-two "one statement only" "$forage" sql "SELECT 1; SELECT 2" --db s.db
+
+# ---- inputs ----
+refuse fifo-genome "a FIFO, expected a regular file" "$forage" genome show fifo
+refuse fifo-description "a FIFO, expected a regular file" "$forage" genome random --description fifo
+refuse fifo-config "a FIFO, expected a regular file" "$forage" evolve --config fifo --db new.db
+refuse fifo-stage-plan "a FIFO, expected a regular file" "$forage" stages --config fifo --db new.db
+refuse device-genome "a device, expected a regular file" "$forage" eval /dev/zero
+refuse folder-genome "a directory, expected a regular file" "$forage" genome show folder
+refuse empty-genome-name "an empty path" "$forage" genome show ''
+refuse nul-description "NUL byte in a comment" "$forage" description show nul.desc
+refuse binary-genome "" "$forage" genome show binary.txt
+refuse mutate-needs-seed "--seed is required" "$forage" genome mutate g.txt
+refuse cross-needs-seed "--seed is required" "$forage" genome cross g.txt h.txt
+refuse sql-id "not an id" "$forage" show "1 OR 1=1" --db s.db
+
+# ---- a changed stage of a stage plan ----
+mkdir plan
+cp tiny.toml plan/one.toml
+printf '[[stage]]\nname = "one"\nconfig = "one.toml"\n' > plan/plan.toml
+"$forage" stages --config plan/plan.toml --db plan.db --threads 1 > /dev/null 2>&1 || fail "stage plan fixture"
+sed -i 's/seed = 3/seed = 4/' plan/one.toml
+refuse stage-config-changed "already holds experiment 1 of this name with config hash" "$forage" stages --config plan/plan.toml --db plan.db
+[ "$(sqlite3 plan.db 'SELECT COUNT(*) FROM experiments')" = 1 ] && pass || fail "a changed stage created an experiment"
+
+# ---- migrate binds the backup path ----
+mkdir "it's here"
+cp s.db "it's here/o'ld.db"
+sqlite3 "it's here/o'ld.db" "DROP TABLE record_seals; ALTER TABLE maps DROP COLUMN context_hash; ALTER TABLE profiles DROP COLUMN context_hash; PRAGMA user_version = 4;"
+if "$forage" migrate --db "it's here/o'ld.db" > "$work/out" 2>&1 && [ -s "it's here/o'ld.db.v4.bak" ]; then pass; else fail "migrate with an apostrophe: $(cat "$work/out")"; fi
+"$forage" verify --db "it's here/o'ld.db" > "$work/out" 2>&1 && pass || fail "verify after migrate: $(grep problem "$work/out" | head -3)"
+
+# ---- verify: tampering is found, and named ----
+tamper() {  # tamper NAME FRAGMENT SQL
+  cp s.db t.db
+  sqlite3 t.db "$3" 2> /dev/null
+  if "$forage" verify --db t.db > "$work/out" 2>&1; then fail "verify passed $1"; return; fi
+  grep -qF -- "$2" "$work/out" && pass || fail "verify $1: lacks '$2': $(grep problem "$work/out" | head -3)"
+}
+unlock() { echo "DROP TRIGGER $1_append_only_update; DROP TRIGGER $1_append_only_delete;"; }
+tamper config-text "experiments row id 1: config_text does not match" "$(unlock experiments) UPDATE experiments SET config_text = replace(config_text, 'seed = 3', 'seed = 4')"
+tamper description-text "description_text does not match" "$(unlock experiments) UPDATE experiments SET description_text = description_text || ' '"
+tamper build "experiments row id 1: the stored row differs from what was sealed" "$(unlock experiments) UPDATE experiments SET build = 'forged'"
+tamper name "experiments row id 1: the stored row differs" "$(unlock experiments) UPDATE experiments SET name = 'renamed'"
+tamper run-seed "runs row id 1: the stored row differs" "$(unlock runs) UPDATE runs SET seed = 99"
+tamper trigger-dropped "schema: trigger organisms_append_only_delete is missing" "DROP TRIGGER organisms_append_only_delete"
+tamper seal-dropped "commit 1 (evaluation of generation 0, births of generation 1): no seal" "$(unlock seals) DELETE FROM seals WHERE commit_index = 1"
+tamper table-dropped "the check could not run" "$(unlock selections) DROP TABLE selections"
+tamper orphan "population row (run_id 1, generation 0, slot 0): organism_id 9999 refers to no row of organisms" "$(unlock population) UPDATE population SET organism_id = 9999 WHERE generation = 0 AND slot = 0"
+
+# ---- replay cannot say identical for a truncated run ----
+replay_refuses() {  # NAME FRAGMENT SQL
+  cp s.db t.db
+  sqlite3 t.db "$3" 2> /dev/null
+  if "$forage" replay run 1 --db t.db > "$work/out" 2>&1; then fail "replay identical after $1"; return; fi
+  grep -qF -- "$2" "$work/out" && pass || fail "replay $1: lacks '$2': $(tail -3 "$work/out")"
+}
+last=$(sqlite3 s.db "SELECT MAX(generation) FROM generations")
+replay_refuses run-end-deleted "is not complete" "$(unlock run_ends) DELETE FROM run_ends"
+replay_refuses last-generation-deleted "sealed, but the run holds only" "$(unlock run_ends) $(unlock evaluations) $(unlock simulations) DELETE FROM run_ends; DELETE FROM simulations WHERE generation = $last; DELETE FROM evaluations WHERE generation = $last"
+replay_refuses seal-deleted "no seal" "$(unlock seals) DELETE FROM seals WHERE commit_index = 2"
+
+# ---- verify --replay counts valid evaluations only ----
+"$forage" verify --db s.db --replay 100 > "$work/out" 2>&1 || fail "verify --replay: $(tail -3 "$work/out")"
+valid=$(sqlite3 s.db "SELECT COUNT(*) FROM evaluations WHERE valid = 1")
+grep -q "run 1: $valid valid evaluation(s) re-simulated bit for bit: ok" "$work/out" && pass || fail "verify --replay counted other than the $valid valid evaluations: $(grep re-simulated "$work/out")"
+
+# ---- a second writer through a symlink or a hard link is refused at once ----
+cat > slow.toml <<'TOML'
+[experiment]
+name = "slow"
+seed = 5
+generations = 200
+[population]
+size = 8
+[selection]
+elite = 2
+roulette = 2
+tournament = 0
+[evaluation]
+directions = 1
+timer = 2.0
+settle_time = 0.5
+TOML
+"$forage" evolve --config slow.toml --db w.db --threads 1 > /dev/null 2>&1 &
+writer=$!
+for _ in $(seq 100); do [ -s w.db ] && [ "$(sqlite3 w.db 'SELECT COUNT(*) FROM generations' 2>/dev/null)" -ge 2 ] 2>/dev/null && break; sleep 0.1; done
+ln -s w.db w-link.db
+ln w.db w-hard.db
+refuse_live second-writer-symlink "another forage process (pid $writer) is writing this store" "$forage" resume --db w-link.db
+refuse_live second-writer-hard-link "is writing this store" "$forage" resume --db w-hard.db
+
+# ---- kill -9, then the WAL deleted: the main file holds what was committed ----
+committed=$(sqlite3 w.db "SELECT COUNT(*) FROM generations")
+kill -9 $writer
+wait $writer 2> /dev/null
+rm -f w.db-wal w.db-shm
+after=$(sqlite3 w.db "SELECT COUNT(*) FROM generations")
+[ "$after" -ge "$committed" ] && [ "$after" -ge 2 ] && pass || fail "kill -9 and a deleted WAL lost generations: $committed committed, $after left"
+"$forage" verify --db w.db > "$work/out" 2>&1 && pass || fail "verify after kill -9 and a deleted WAL: $(grep problem "$work/out" | head -3)"
+rm -f w-link.db w-hard.db
+
+# ---- signals: stop at a safe point, say how to resume, exit 128+N; resume = uninterrupted ----
+cat > sig.toml <<'TOML'
+[experiment]
+name = "signals"
+seed = 9
+generations = 12
+[population]
+size = 8
+[selection]
+elite = 2
+roulette = 2
+tournament = 0
+[evaluation]
+directions = 1
+timer = 2.0
+settle_time = 0.5
+TOML
+"$forage" evolve --config sig.toml --db whole.db --threads 1 > /dev/null 2>&1 || fail "uninterrupted run"
+dump() { sqlite3 "$1" "SELECT * FROM organisms; SELECT * FROM evaluations; SELECT * FROM simulations; SELECT * FROM seals; SELECT * FROM population; SELECT * FROM run_ends;" | sha256sum; }
+for sig in INT TERM HUP; do
+  rm -f "sig-$sig.db"
+  "$forage" evolve --config sig.toml --db "sig-$sig.db" --threads 2 > /dev/null 2> "$work/sig.err" &
+  pid=$!
+  # (sqlite3 would create an empty file where none is yet: ask only once the store exists.)
+  for _ in $(seq 100); do [ -s "sig-$sig.db" ] && [ "$(sqlite3 "sig-$sig.db" 'SELECT COUNT(*) FROM generations' 2>/dev/null || echo 0)" -ge 2 ] 2>/dev/null && break; sleep 0.1; done
+  kill -$sig $pid
+  wait $pid
+  rc=$?
+  expected=$((128 + $(kill -l $sig)))
+  [ $rc -eq $expected ] && pass || fail "SIG$sig: exit $rc, expected $expected ($(tail -2 "$work/sig.err"))"
+  grep -qF "forage resume --db sig-$sig.db" "$work/sig.err" && pass || fail "SIG$sig: no resume hint: $(tail -2 "$work/sig.err")"
+  "$forage" resume --db "sig-$sig.db" --threads 1 > /dev/null 2>&1 || fail "SIG$sig: resume failed"
+  [ "$(dump "sig-$sig.db")" = "$(dump whole.db)" ] && pass || fail "SIG$sig: resumed store differs from an uninterrupted run"
+done
+
+# ---- a read-only store: another user, a folder and file without write permission ----
+mkdir ro
+cp s.db ro/s.db
+cp "$forage" ro/forage
+chmod 444 ro/s.db
+chmod 555 ro
+as_other=()
+if [ "$(id -u)" = 0 ] && command -v setpriv > /dev/null; then
+  as_other=(setpriv --reuid=65534 --regid=65534 --clear-groups)
+  chmod 755 "$work" "$work/f"
+fi
+if [ "$(id -u)" != 0 ] || [ ${#as_other[@]} -gt 0 ]; then
+  before=$(sha256sum ro/s.db)
+  for cmd in "show $organism" "lineage $organism" "history --run 1" "sql SELECT_COUNT" "verify" "replay organism $organism"; do
+    set -- ${cmd/SELECT_COUNT/}
+    if [ "$1" = sql ]; then set -- sql "SELECT COUNT(*) FROM organisms"; fi
+    if (cd ro && "${as_other[@]}" ./forage "$@" --db s.db > "$work/out" 2>&1); then pass; else fail "read-only store: $cmd: $(tail -2 "$work/out")"; fi
+  done
+  [ "$(sha256sum ro/s.db)" = "$before" ] && pass || fail "a reader changed a read-only store"
+  [ -z "$(ls ro | grep -v -e '^s.db$' -e '^forage$')" ] && pass || fail "a reader left files in a read-only folder: $(ls ro)"
+  if (cd ro && "${as_other[@]}" ./forage resume --db s.db > "$work/out" 2>&1); then fail "resume wrote into a read-only store"; else pass; fi
+else
+  echo "note: read-only cases skipped (root without setpriv)"
+fi
+chmod 755 ro
+
+echo "$passed passed, $failed failed"
+[ $failed -eq 0 ]
