@@ -27,6 +27,11 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     (void)app.exit(e);  // prints the message and the usage hint
     return 1;
+  } catch (const std::exception& e) {
+    // A last net, not a way to report errors: a value of an unexpected type in a tampered
+    // store, or memory exhausted, ends with a message instead of an abort.
+    std::fprintf(stderr, "forage: error: %s\n", e.what());
+    return 1;
   }
   // What could not reach standard output (a full disk, /dev/full, a closed descriptor) is
   // an error: a result nobody received is not a success.

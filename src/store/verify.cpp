@@ -1,5 +1,6 @@
 #include "store/verify.h"
 
+#include <exception>
 #include <functional>
 #include <map>
 
@@ -314,8 +315,14 @@ Result<VerifyReport> Verify(LineageStore& store, uint32_t replay_per_generation,
   // Runs one named check; a check that cannot run is a problem of that check.
   auto run_check = [&](const std::string& name, const std::function<Status(Problems&)>& check) {
     VerifyCheck c{name, {}};
-    if (Status s = check(c.problems); !s.ok())
-      c.problems.push_back("the check could not run: " + s.message());
+    try {
+      if (Status s = check(c.problems); !s.ok())
+        c.problems.push_back("the check could not run: " + s.message());
+    } catch (const std::exception& e) {
+      // A tampered column can hold a value of the wrong type (text in an integer column).
+      c.problems.push_back(std::string("the check could not run: a value of an unexpected type (") +
+                           e.what() + ")");
+    }
     report.checks.push_back(std::move(c));
   };
   size_t genomes = 0, records = 0;

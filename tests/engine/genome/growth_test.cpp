@@ -58,7 +58,7 @@ TEST(Growth, AttachmentPointAndOrientation) {
   c.u = 0.5;   // along the face's first tangent (y for +x): 0.5 of the half width 0.5
   c.v = -1.0;  // along the second tangent (z): the bottom edge, half height 0.25
   c.orientation = std::numbers::pi / 2;
-  const GrownBlock& leg = Grow(g, Options()).blocks[1];
+  const GrownBlock leg = Grow(g, Options()).blocks[1];  // a copy: the phenotype is a temporary
   ExpectVec(leg.anchor, 1, 0.25, -0.25);
   ExpectVec(leg.position, 1.5, 0.25, -0.25);
   // A quarter turn about the face normal (+x) takes the child's y axis to +z.
@@ -69,7 +69,7 @@ TEST(Growth, AttachmentPointAndOrientation) {
 TEST(Growth, LegUnderTheBottomFace) {
   Genome g = test::TwoBlocks();
   g.nodes[0].connections[0].face = Face::kNegZ;
-  const GrownBlock& leg = Grow(g, Options()).blocks[1];
+  const GrownBlock leg = Grow(g, Options()).blocks[1];  // a copy: the phenotype is a temporary
   // Out of the bottom (half height 0.25) by the leg's half length 0.5.
   ExpectVec(leg.position, 0, 0, -0.75);
   ExpectVec(leg.rotation.col(0), 0, 0, -1);  // the leg's x axis points down
