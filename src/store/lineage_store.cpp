@@ -161,6 +161,11 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
     Result<WriterLock> taken = WriterLock::Acquire(path);
     if (!taken.ok()) return taken.status();
     lock = std::move(taken).value();
+    // Before SQLite opens it: a second path to the same file (a hard link) has another -wal
+    // name, so a writer through it would not see the first writer's commits at all.
+    if (exists) {
+      if (Status s = lock->LockStoreFile(path); !s.ok()) return s;
+    }
   }
   Result<Database> db = Database::Open(
       path, !writing
@@ -229,7 +234,9 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
       if (Status s = SealUnsealedCommits(*db); !s.ok())
         return s.WithContext(path + ": sealing the migrated store");
     }
-    if (Status s = lock->LockStoreFile(path); !s.ok()) return s;
+    if (!exists) {
+      if (Status s = lock->LockStoreFile(path); !s.ok()) return s;
+    }
     db->CheckpointAfterCommit(true);
   }
   return std::unique_ptr<LineageStore>(
