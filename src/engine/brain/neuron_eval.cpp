@@ -93,15 +93,31 @@ double EvaluateNeuron(NeuronType type, std::span<const double> params,
       state.value = Sanitize(state.value + x0 * clock.dt);
       out = state.value;
       break;
-    case NeuronType::kDifferentiate:
-      out = state.started ? (x0 - state.previous) / clock.dt : 0.0;
-      state.previous = x0;
-      state.started = true;
+    case NeuronType::kDifferentiate: {
+      // A backward difference over one physics step: a sensor changes once per step, so a
+      // difference over one update would see each change once at `updates` times its rate
+      // and then 0, and an effector read after the step's last update would see only the 0.
+      const uint32_t window = std::max<uint32_t>(1, clock.updates_per_step);
+      if (state.history.size() != window) state.history.assign(window, 0.0);
+      const size_t slot = static_cast<size_t>(state.seen % window);
+      out = state.seen >= window
+                ? (x0 - state.history[slot]) / (clock.dt * static_cast<double>(window))
+                : 0.0;
+      state.history[slot] = x0;
+      ++state.seen;
       break;
-    case NeuronType::kSmooth:
-      state.value = Sanitize(state.value + params[0] * (x0 - state.value));
+    }
+    case NeuronType::kSmooth: {
+      const double steps = clock.dt / kSmoothReferenceDt;
+      const double r = params[0];
+      const double rate = steps == 1.0 ? r
+                          : r >= 1.0   ? 1.0
+                          : r <= 0.0   ? 0.0
+                                       : 1.0 - det::Exp(steps * det::Log(1.0 - r));
+      state.value = Sanitize(state.value + rate * (x0 - state.value));
       out = state.value;
       break;
+    }
     case NeuronType::kMemory:
       if (x1 > 0) state.value = Sanitize(x0);
       out = state.value;

@@ -122,6 +122,7 @@ class Simulation {
     const uint32_t updates = std::max<uint32_t>(1, physics_.brain_updates_per_step);
     BrainClock clock;
     clock.dt = physics_.dt / updates;
+    clock.updates_per_step = updates;
     for (uint32_t active = 0;; ++active) {
       Collide();
       Sense(food);

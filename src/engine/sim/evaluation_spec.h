@@ -14,7 +14,9 @@ namespace forage {
 
 // Bumped whenever a change alters any simulated trajectory or fitness bit; stored with every
 // result so that replays can tell a changed engine from a changed store.
-inline constexpr int kEngineVersion = 1;
+// 2: Differentiate looks one physics step back (it never reached an effector at 2 brain
+// updates per step); Smooth's rate is per 0.01 s of brain time.
+inline constexpr int kEngineVersion = 2;
 
 enum class FitnessKind : uint8_t { kA = 0, kB, kC };
 // kFixed: the foods at `fixed_foods`, each relative to where the organism is when it appears

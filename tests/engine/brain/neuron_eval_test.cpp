@@ -100,13 +100,40 @@ TEST(Neuron, DifferentiateStartsAtZero) {
       1e-12);
 }
 
+TEST(Neuron, DifferentiateLooksOnePhysicsStepBack) {
+  // Two updates per physics step of 0.02 s (brain dt 0.01): the input is a sensor that holds
+  // 1.0 through step 0 and 1.1 through step 1, so its rate is 0.1 / 0.02 = 5 per second, and
+  // both updates of step 1 must say so (the last is what an effector reads).
+  NeuronState state;
+  BrainClock clock{0, 0.01, 2};
+  const std::vector<double> none;
+  auto at = [&](double x) {
+    return EvaluateNeuron(NeuronType::kDifferentiate, none, std::vector<double>{x}, state, clock);
+  };
+  EXPECT_EQ(at(1.0), 0.0);
+  EXPECT_EQ(at(1.0), 0.0);  // no full step seen yet
+  EXPECT_NEAR(at(1.1), 5.0, 1e-12);
+  EXPECT_NEAR(at(1.1), 5.0, 1e-12);
+  EXPECT_NEAR(at(1.1), 0.0, 1e-12);  // step 2: no change over the last step
+}
+
 TEST(Neuron, SmoothMovesAFractionTowardTheInput) {
   NeuronState state;
-  BrainClock clock{0, 0.1};
+  BrainClock clock{0, 0.01};  // the reference brain dt: the rate applies as it is
   const std::vector<double> rate{0.25};
   EXPECT_EQ(EvaluateNeuron(NeuronType::kSmooth, rate, std::vector<double>{4.0}, state, clock), 1.0);
   EXPECT_EQ(EvaluateNeuron(NeuronType::kSmooth, rate, std::vector<double>{4.0}, state, clock),
             1.75);
+}
+
+TEST(Neuron, SmoothSettlesEquallyFastAtAnyUpdateCount) {
+  // Two updates of 0.005 s close as much of the gap as one of 0.01 s: 1 - 0.75 = 0.25 of 4.
+  NeuronState state;
+  BrainClock clock{0, 0.005, 4};
+  const std::vector<double> rate{0.25};
+  (void)EvaluateNeuron(NeuronType::kSmooth, rate, std::vector<double>{4.0}, state, clock);
+  EXPECT_NEAR(EvaluateNeuron(NeuronType::kSmooth, rate, std::vector<double>{4.0}, state, clock),
+              1.0, 1e-14);
 }
 
 TEST(Neuron, MemoryHoldsUntilTriggered) {

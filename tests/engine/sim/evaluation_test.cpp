@@ -269,9 +269,43 @@ TEST(Golden, ReferenceGenomeTrajectoryAndFitness) {
   EXPECT_EQ(ContentHash(g), "a9bff89858a6054185d71520a44bc950");
   const EvaluationResult r = EvaluateOk(g, EvaluationSpec{});
   ASSERT_TRUE(r.valid) << r.invalid_reason;
-  EXPECT_EQ(r.engine_version, 1);
+  EXPECT_EQ(r.engine_version, 2);  // 2: Differentiate and Smooth; the walker has neither
   EXPECT_EQ(r.trajectory_hash, 0xabf1aedd74eb847eULL);
   EXPECT_EQ(Bits(r.fitness), 0x4057d82a15e8efd6ULL);  // 95.377568700291...
+}
+
+}  // namespace
+}  // namespace forage
+
+namespace forage {
+namespace {
+
+// The defect that engine version 2 fixed: an effector that reads Differentiate(a joint angle)
+// moved exactly like one that reads the constant 0, because the derivative was 0 whenever an
+// effector read it (after the step's second brain update). Here a pacemaker swings one leg,
+// and a second leg's motor reads the derivative of the first leg's angle, directly.
+TEST(BrainInTheBody, DifferentiateOfAJointAngleReachesTheMotor) {
+  auto walker = [](double derivative_weight) {
+    Genome g = test::TwoBlocks();
+    Neuron rate;
+    rate.type = NeuronType::kDifferentiate;
+    rate.inputs = {{SourceKind::kSensor, Scope::kChild, 0, 1, 1.0}};  // the first leg's angle
+    g.nodes[0].neurons.push_back(rate);
+    g.nodes[0].connections.push_back(test::Attach(2, Face::kNegX));
+    BlockNode second = g.nodes[1];
+    second.effectors[0] = {SourceKind::kNeuron, Scope::kParent, 0, 1, derivative_weight};
+    second.effectors[1] = {SourceKind::kConstant, Scope::kSelf, 0, 0, 0.0};
+    g.nodes.push_back(second);
+    return g;
+  };
+  EvaluationSpec spec;
+  spec.directions = 1;
+  spec.timer = 2.0;
+  const EvaluationResult still = EvaluateOk(walker(0.0), spec);
+  const EvaluationResult driven = EvaluateOk(walker(1.0), spec);
+  ASSERT_TRUE(still.valid) << still.invalid_reason;
+  ASSERT_TRUE(driven.valid) << driven.invalid_reason;
+  EXPECT_NE(still.trajectory_hash, driven.trajectory_hash);
 }
 
 }  // namespace
