@@ -127,7 +127,8 @@ Result<GenerationOutcome> RunGeneration(const ExperimentConfig& config, const De
         {out.evaluated[i], out.evaluations[i].valid ? out.evaluations[i].fitness : 0.0});
   }
   RandomStream selection(id.seed, Purpose::kSelection, id.run, generation);
-  out.survivors = SelectSurvivors(candidates, config.selection, config.tournament_size, selection);
+  out.survivors =
+      SelectSurvivors(candidates, config.SurvivorSlots(), config.tournament_size, selection);
 
   std::vector<Member> survivors;
   for (const Pick& p : out.survivors) {

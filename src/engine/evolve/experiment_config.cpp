@@ -6,6 +6,7 @@
 #define TOML_ENABLE_FORMATTERS 0
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -27,9 +28,33 @@ std::string_view Name(SelectionMethod method) {
   return "?";
 }
 
+std::vector<SelectionStep> ExperimentConfig::SurvivorSlots() const {
+  // Shares become slots by largest remainder: the shares' total, rounded, is split so that
+  // each gets its share's floor and the largest fractions (ties: the earlier method) one more.
+  std::vector<SelectionStep> steps = selection;
+  const auto n = static_cast<double>(population);
+  double share_total = 0;
+  for (const SelectionStep& s : steps) share_total += s.share.value_or(0.0);
+  auto to_fill = static_cast<int64_t>(std::floor(share_total * n + 0.5));
+  std::vector<std::pair<double, size_t>> remainders;
+  for (size_t i = 0; i < steps.size(); ++i) {
+    if (!steps[i].share) continue;
+    const double exact = *steps[i].share * n;
+    steps[i].slots = static_cast<uint32_t>(std::floor(exact));
+    to_fill -= steps[i].slots;
+    remainders.push_back({exact - std::floor(exact), i});
+  }
+  std::stable_sort(remainders.begin(), remainders.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (size_t k = 0; to_fill > 0 && k < remainders.size(); ++k, --to_fill) {
+    ++steps[remainders[k].second].slots;
+  }
+  return steps;
+}
+
 uint32_t ExperimentConfig::survivors() const {
   uint32_t total = 0;
-  for (const SelectionStep& s : selection) total += s.slots;
+  for (const SelectionStep& s : SurvivorSlots()) total += s.slots;
   return total;
 }
 
@@ -141,14 +166,28 @@ Key Enumerated(std::string name, std::string noun, std::vector<std::pair<std::st
 
 Key SelectionSlots(std::string name, SelectionMethod method) {
   return {name, [=](const toml::node& n, ExperimentConfig& c, const std::string& where) -> Status {
+            if (const auto share = n.value_exact<double>()) {
+              if (!(*share >= 0.0 && *share <= 1.0)) {
+                return Status::InvalidInput(where + ": " + FormatDouble(*share) +
+                                            " is outside [0, 1] (a share of the population; "
+                                            "write an integer for a count)");
+              }
+              for (SelectionStep& s : c.selection) {
+                if (s.method == method) s.share = *share;
+              }
+              return Status::Ok();
+            }
             const auto v = n.value_exact<int64_t>();
-            if (!v) return TypeError(where, "an integer", n);
+            if (!v) return TypeError(where, "a share of the population (0.04) or a count (8)", n);
             if (*v < 0 || *v > 1000000) {
               return Status::InvalidInput(where + ": " + std::to_string(*v) +
                                           " is outside [0, 1000000]");
             }
             for (SelectionStep& s : c.selection) {
-              if (s.method == method) s.slots = static_cast<uint32_t>(*v);
+              if (s.method == method) {
+                s.slots = static_cast<uint32_t>(*v);
+                s.share.reset();
+              }
             }
             return Status::Ok();
           }};
@@ -228,11 +267,11 @@ std::vector<Key> Schema() {
                                          "' (expected elite, roulette or tournament)");
            if (!seen.insert(*name).second)
              return Status::InvalidInput(where + ": '" + *name + "' appears twice");
-           uint32_t slots = 0;
+           SelectionStep step{m, 0, std::nullopt};
            for (const SelectionStep& s : c.selection) {
-             if (s.method == m) slots = s.slots;
+             if (s.method == m) step = s;
            }
-           order.push_back({m, slots});
+           order.push_back(step);
          }
          if (order.size() != 3)
            return Status::InvalidInput(where +
@@ -306,6 +345,12 @@ std::vector<Key> Schema() {
 }  // namespace
 
 Status ValidateConfig(const ExperimentConfig& c) {
+  double shares = 0;
+  for (const SelectionStep& s : c.selection) shares += s.share.value_or(0.0);
+  if (shares > 1.0 + 1e-12) {
+    return Status::InvalidInput("selection shares add up to " + FormatDouble(shares) +
+                                ", more than the whole population");
+  }
   if (c.survivors() == 0)
     return Status::InvalidInput("selection keeps no survivor (elite + roulette + tournament is 0)");
   if (c.survivors() > c.population) {
@@ -484,7 +529,11 @@ std::string CanonicalConfigText(const ExperimentConfig& c) {
   for (SelectionMethod m :
        {SelectionMethod::kElite, SelectionMethod::kRoulette, SelectionMethod::kTournament}) {
     for (const SelectionStep& s : c.selection) {
-      if (s.method == m) t += std::string(Name(m)) + " = " + std::to_string(s.slots) + "\n";
+      if (s.method != m) continue;
+      // A share is written as a float, a count as an integer, so that the text parses back
+      // to the same kind.
+      t += std::string(Name(m)) + " = " + (s.share ? real(*s.share) : std::to_string(s.slots)) +
+           "\n";
     }
   }
   t += "tournament_size = " + std::to_string(c.tournament_size) + "\n\n";

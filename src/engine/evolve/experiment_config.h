@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,9 +18,13 @@ namespace forage {
 enum class SelectionMethod : uint8_t { kElite = 0, kRoulette, kTournament };
 std::string_view Name(SelectionMethod method);
 
+// A method's survivor slots: a share of the population (a TOML float, `elite = 0.04`), so that
+// a population of any size keeps the same proportion, or an absolute count (an integer,
+// `elite = 8`), kept whatever the size.
 struct SelectionStep {
   SelectionMethod method = SelectionMethod::kElite;
-  uint32_t slots = 0;
+  uint32_t slots = 0;           // the count, when `share` is not set
+  std::optional<double> share;  // of the population, in [0, 1]
 };
 
 struct ExperimentConfig {
@@ -35,10 +40,11 @@ struct ExperimentConfig {
   // when the experiment starts (the resolved id is what the store keeps).
   std::string seed_key_of;
 
-  // Used in this order; each fills its number of survivor slots (SPEC.md section 6).
-  std::vector<SelectionStep> selection{{SelectionMethod::kElite, 8},
-                                       {SelectionMethod::kRoulette, 32},
-                                       {SelectionMethod::kTournament, 0}};
+  // Used in this order; each fills its survivor slots (SPEC.md section 6): by default 20 % of
+  // the population, 4 % elite and 16 % roulette (8 and 32 of the paper's 200).
+  std::vector<SelectionStep> selection{{SelectionMethod::kElite, 0, 0.04},
+                                       {SelectionMethod::kRoulette, 0, 0.16},
+                                       {SelectionMethod::kTournament, 0, 0.0}};
   uint32_t tournament_size = 5;
 
   double clone_probability = 0.3;  // else a recombination of two survivors
@@ -48,6 +54,8 @@ struct ExperimentConfig {
   PhysicsConfig physics;
 
   uint32_t survivors() const;
+  // The selection steps with every share turned into slots for `population`.
+  std::vector<SelectionStep> SurvivorSlots() const;
 };
 
 // Parses TOML text; `source` names it in messages ("stage.toml:12: key 'selection.elite' ...").

@@ -5,13 +5,43 @@
 namespace forage {
 namespace {
 
+// SPEC.md section 6 keeps 20 % whatever the size: shares give the same proportion at any
+// population, apportioned by largest remainder; counts stay counts.
+TEST(ExperimentConfig, SurvivorSharesKeepTheirProportionAtAnySize) {
+  ExperimentConfig c;  // elite 0.04, roulette 0.16
+  auto slots = [&](uint32_t population) {
+    c.population = population;
+    const std::vector<SelectionStep> s = c.SurvivorSlots();
+    return std::vector<uint32_t>{s[0].slots, s[1].slots, s[2].slots};
+  };
+  EXPECT_EQ(slots(200), (std::vector<uint32_t>{8, 32, 0}));
+  EXPECT_EQ(slots(100), (std::vector<uint32_t>{4, 16, 0}));
+  // 40: 1.6 elite and 6.4 roulette, 8 in all: floors 1 + 6, the larger remainder (elite) +1.
+  EXPECT_EQ(slots(40), (std::vector<uint32_t>{2, 6, 0}));
+  // 7: 0.28 and 1.12, 1.4 in all rounds to 1: floors 0 + 1 fill it.
+  EXPECT_EQ(slots(7), (std::vector<uint32_t>{0, 1, 0}));
+  Result<ExperimentConfig> counts = ParseExperimentConfig(
+      "[population]\nsize = 100\n[selection]\nelite = 8\nroulette = 0.1\n", "mixed.toml");
+  ASSERT_TRUE(counts.ok()) << counts.status().message();
+  EXPECT_EQ(counts->SurvivorSlots()[0].slots, 8u);   // a count stays a count
+  EXPECT_EQ(counts->SurvivorSlots()[1].slots, 10u);  // 10 % of 100
+  // The canonical text keeps each kind, so it parses back to the same slots.
+  Result<ExperimentConfig> again = ParseExperimentConfig(CanonicalConfigText(*counts), "again");
+  ASSERT_TRUE(again.ok()) << again.status().message();
+  EXPECT_EQ(CanonicalConfigText(*again), CanonicalConfigText(*counts));
+  again->population = 50;
+  EXPECT_EQ(again->SurvivorSlots()[0].slots, 8u);
+  EXPECT_EQ(again->SurvivorSlots()[1].slots, 5u);
+}
+
 TEST(ExperimentConfig, DefaultsAreThePapers) {
   const ExperimentConfig c;  // SPEC.md section 6
   EXPECT_EQ(c.population, 200u);
   EXPECT_EQ(c.survivors(), 40u);  // 20 %
   EXPECT_EQ(c.selection[0].method, SelectionMethod::kElite);
-  EXPECT_EQ(c.selection[0].slots, 8u);
+  EXPECT_EQ(c.SurvivorSlots()[0].slots, 8u);
   EXPECT_EQ(c.selection[1].method, SelectionMethod::kRoulette);
+  EXPECT_EQ(c.SurvivorSlots()[1].slots, 32u);
   EXPECT_EQ(c.tournament_size, 5u);
   EXPECT_EQ(c.clone_probability, 0.3);
   EXPECT_EQ(c.physics.dt, 0.02);
@@ -96,8 +126,13 @@ INSTANTIATE_TEST_SUITE_P(
             "key 'population.size': expected an integer, found a string"},
         Bad{"PopulationZero", "[population]\nsize = 0\n",
             "key 'population.size': 0 is outside [1, 1000000]"},
-        Bad{"SurvivorsAbovePopulation", "[population]\nsize = 10\n",
+        Bad{"SurvivorsAbovePopulation",
+            "[population]\nsize = 10\n[selection]\nelite = 8\nroulette = 32\n",
             "survivors 40 (elite + roulette + tournament) exceed the population 10"},
+        Bad{"SharesAboveOne", "[selection]\nelite = 0.6\nroulette = 0.6\n",
+            "selection shares add up to 1.2, more than the whole population"},
+        Bad{"ShareAboveOne", "[selection]\nelite = 1.5\n",
+            "key 'selection.elite': 1.5 is outside [0, 1] (a share of the population"},
         Bad{"RateAboveOne", "[reproduction]\nclone_probability = 1.5\n",
             "key 'reproduction.clone_probability': 1.5 is outside [0, 1]"},
         Bad{"DtZero", "[physics]\ndt = 0.0\n", "key 'physics.dt': 0 is outside (0, 1]"},

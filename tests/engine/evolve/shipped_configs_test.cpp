@@ -50,13 +50,13 @@ TEST(ShippedConfigs, PaperStagesCarryThePapersParameters) {
   EXPECT_EQ(first->repeats, 400u);
   EXPECT_EQ(first->evaluation.noise, 0.001);
   EXPECT_EQ(first->evaluation.directions, 4u);
-  EXPECT_EQ(first->selection[0].slots, 8u);  // 8 elites, then roulette
-  EXPECT_EQ(first->selection[1].slots, 32u);
+  EXPECT_EQ(first->SurvivorSlots()[0].slots, 8u);  // 8 elites, then roulette
+  EXPECT_EQ(first->SurvivorSlots()[1].slots, 32u);
   Result<ExperimentConfig> fourth = ParseExperimentConfig(Read(dir + "stage4-7046.toml"), "stage4");
   ASSERT_TRUE(fourth.ok());
   EXPECT_EQ(fourth->evaluation.fitness, FitnessKind::kB);
   EXPECT_EQ(fourth->evaluation.placement, Placement::kRandom);
-  EXPECT_EQ(fourth->selection[2].slots, 32u);  // 8 elites, then tournaments of 5
+  EXPECT_EQ(fourth->SurvivorSlots()[2].slots, 32u);  // 8 elites, then tournaments of 5
   EXPECT_EQ(fourth->tournament_size, 5u);
   Result<ExperimentConfig> last = ParseExperimentConfig(Read(dir + "stage6-7513.toml"), "stage6");
   ASSERT_TRUE(last.ok());
