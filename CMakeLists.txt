@@ -95,6 +95,7 @@ forage_embed(migrations/0002_checkpoints_and_seals.sql migration_0002_text ${GEN
 forage_embed(migrations/0003_key_organisms.sql migration_0003_text ${GENERATED}/migration_0003.cpp)
 forage_embed(migrations/0004_maps_and_profiles.sql migration_0004_text ${GENERATED}/migration_0004.cpp)
 forage_embed(migrations/0005_record_seals_and_map_contexts.sql migration_0005_text ${GENERATED}/migration_0005.cpp)
+forage_embed(migrations/0006_implausible_outcome.sql migration_0006_text ${GENERATED}/migration_0006.cpp)
 add_library(forage_store STATIC
   src/store/sqlite.cpp
   src/store/migrations.cpp
@@ -106,6 +107,7 @@ add_library(forage_store STATIC
   ${GENERATED}/migration_0003.cpp
   ${GENERATED}/migration_0004.cpp
   ${GENERATED}/migration_0005.cpp
+  ${GENERATED}/migration_0006.cpp
   src/store/foraging_store.cpp
   src/store/key_organism.cpp
   src/store/store_rows.cpp

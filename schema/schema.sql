@@ -1,4 +1,4 @@
--- The full current schema of the lineage store (user_version 5), as SQLite holds it after
+-- The full current schema of the lineage store (user_version 6), as SQLite holds it after
 -- every file of migrations/ has been applied in order; a test proves the two agree. Regenerate
 -- it with: for f in migrations/*.sql; do sqlite3 new.db < $f; done;
 --   sqlite3 new.db "SELECT sql || ';' FROM sqlite_master WHERE sql IS NOT NULL ORDER BY rowid"
@@ -98,9 +98,9 @@ CREATE TABLE simulations (
   w_r REAL NOT NULL,
   w REAL NOT NULL,
   log_w REAL NOT NULL,
-  outcome TEXT NOT NULL CHECK (outcome IN ('completed', 'diverged')),
+  outcome TEXT NOT NULL CHECK (outcome IN ('completed', 'diverged', 'implausible')),
   diverged_at_step INTEGER NOT NULL,
-  trajectory_hash TEXT NOT NULL, checkpoints TEXT NOT NULL DEFAULT '[]',
+  trajectory_hash TEXT NOT NULL, checkpoints TEXT NOT NULL DEFAULT '[]', end_reason TEXT NOT NULL DEFAULT '',
   PRIMARY KEY (run_id, generation, organism_id, sim),
   FOREIGN KEY (run_id, generation, organism_id) REFERENCES evaluations (run_id, generation, organism_id)
 ) WITHOUT ROWID;

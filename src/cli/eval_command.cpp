@@ -97,6 +97,17 @@ Result<EvaluationSpec> BuildSpec(const EvalOptions& o) {
   return spec;
 }
 
+// A JSON string; the texts here (reasons forage writes) hold no quote or control character,
+// but escape them anyway.
+std::string JsonText(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) >= 0x20) out += c;
+  }
+  return out + "\"";
+}
+
 std::string Json(double v) {
   return std::isfinite(v) ? FormatDouble(v) : "null";
 }
@@ -123,10 +134,12 @@ void PrintJson(const EvaluationResult& r, const std::string& hash) {
     const double dx = s.last_position[0] - s.first_position[0];
     const double dy = s.last_position[1] - s.first_position[1];
     std::printf(
-        "], \"W_r\": %s, \"W\": %s, \"outcome\": \"%s\", \"trajectory_hash\": \"%s\", "
+        "], \"W_r\": %s, \"W\": %s, \"outcome\": \"%s\", \"end_reason\": %s, "
+        "\"ended_at_step\": %u, \"trajectory_hash\": \"%s\", "
         "\"displacement\": %s, \"first_food_start_distance\": %s, \"first_food_end_distance\": %s}",
         Json(s.score.w_r).c_str(), Json(s.score.w).c_str(), std::string(Name(s.outcome)).c_str(),
-        Hex64(s.trajectory_hash).c_str(), Json(std::sqrt(dx * dx + dy * dy)).c_str(),
+        JsonText(s.end_reason).c_str(), s.diverged_at_step, Hex64(s.trajectory_hash).c_str(),
+        Json(std::sqrt(dx * dx + dy * dy)).c_str(),
         Json(s.episodes.empty() ? 0.0 : s.episodes[0].start_distance).c_str(),
         Json(s.episodes.empty() ? 0.0 : s.episodes[0].end_distance).c_str());
   }
@@ -151,6 +164,9 @@ void PrintSummary(const EvaluationResult& r, const std::string& hash, const Eval
                                        : "random",
                 s.foods_absorbed, s.foods.size(), s.steps, s.score.w_l, s.score.w_r, s.score.w,
                 std::string(Name(s.outcome)).c_str());
+    if (!s.end_reason.empty()) {
+      std::printf("     ended at step %u: %s\n", s.diverged_at_step, s.end_reason.c_str());
+    }
   }
 }
 

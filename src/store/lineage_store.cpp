@@ -410,9 +410,10 @@ Result<Genome> LineageStore::OrganismGenome(int64_t organism_id) {
 
 std::string ContextHash(const PhysicsConfig& p, const std::string& description_text) {
   std::string text = "physics";
-  for (double v :
-       {p.dt, p.gravity, p.erp, p.cfm, p.friction, p.contact_erp, p.contact_cfm, p.density,
-        p.motor_strength, p.max_joint_speed, p.spawn_gap, p.penetration_tolerance}) {
+  for (double v : {p.dt, p.gravity, p.erp, p.cfm, p.friction, p.contact_erp, p.contact_cfm,
+                   p.density, p.motor_strength, p.max_joint_speed, p.spawn_gap,
+                   p.penetration_tolerance, p.contact_max_correcting_vel, p.max_motor_acceleration,
+                   p.max_root_speed, p.max_ground_penetration, p.max_settle_energy_gain}) {
     text += " " + FormatDouble(v);
   }
   for (uint32_t v : {p.solver_iterations, p.max_contacts, p.brain_updates_per_step}) {

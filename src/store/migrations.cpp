@@ -6,6 +6,7 @@ std::string_view migration_0002_text();
 std::string_view migration_0003_text();
 std::string_view migration_0004_text();
 std::string_view migration_0005_text();
+std::string_view migration_0006_text();
 }  // namespace forage
 
 namespace forage::store {
@@ -17,6 +18,7 @@ const std::vector<Migration>& Migrations() {
       {3, "0003_key_organisms", migration_0003_text()},
       {4, "0004_maps_and_profiles", migration_0004_text()},
       {5, "0005_record_seals_and_map_contexts", migration_0005_text()},
+      {6, "0006_implausible_outcome", migration_0006_text()},
   };
   return migrations;
 }
@@ -30,6 +32,13 @@ Status Migrate(Database& db) {
     if (!txn.ok()) return txn.status();
     if (Status s = db.Execute(m.sql); !s.ok())
       return s.WithContext("migration " + std::string(m.name));
+    if (m.sql.find("writable_schema") != std::string_view::npos) {
+      // A definition edited in sqlite_master takes effect once the schema cookie moves.
+      Result<int64_t> cookie = db.QueryInt("PRAGMA schema_version");
+      if (!cookie.ok()) return cookie.status();
+      if (Status s = db.Execute("PRAGMA schema_version = " + std::to_string(*cookie + 1)); !s.ok())
+        return s.WithContext("migration " + std::string(m.name));
+    }
     if (Status s = db.Execute("PRAGMA application_id = " + std::to_string(kApplicationId)); !s.ok())
       return s;
     if (Status s = db.Execute("PRAGMA user_version = " + std::to_string(m.version)); !s.ok())

@@ -213,9 +213,16 @@ void CompareRows(const TableRows& replayed, const TableRows& stored, const std::
       std::string line = head + "differs at (" + KeyOf(replayed, a) + "): " + replayed.columns[c] +
                          " stored " + Show(b[c]) + ", replayed " + Show(a[c]);
       if (replayed.table == "simulations" && replayed.columns[c] == "trajectory_hash") {
-        // Locate the divergence through the checkpoints (the last column).
-        const std::vector<std::string> ca = QuotedItems(std::get<std::string>(a.back()));
-        const std::vector<std::string> cb = QuotedItems(std::get<std::string>(b.back()));
+        // Locate the divergence through the checkpoints.
+        size_t at = 0;
+        while (at < replayed.columns.size() && replayed.columns[at] != "checkpoints") ++at;
+        const auto text = [&](const Row& row) {
+          return at < row.size() && std::holds_alternative<std::string>(row[at])
+                     ? std::get<std::string>(row[at])
+                     : std::string();
+        };
+        const std::vector<std::string> ca = QuotedItems(text(a));
+        const std::vector<std::string> cb = QuotedItems(text(b));
         size_t k = 0;
         while (k < ca.size() && k < cb.size() && ca[k] == cb[k]) ++k;
         line += "; the trajectory first differs between steps " +

@@ -183,11 +183,19 @@ Status SealUnsealedRecords(Database& db) {
   return Status::Ok();
 }
 
+// Columns added after seals existed count in a digest only when they hold something, so
+// that every seal made before them still verifies.
+bool LateAndEmpty(const TableRows& rows, size_t column, const Value& v) {
+  return column < rows.columns.size() && rows.table == "simulations" &&
+         rows.columns[column] == "end_reason" && v == Value(std::string());
+}
+
 std::string DigestOf(const TableRows& rows) {
   std::string text = rows.table + "\n";
   for (const Row& row : rows.rows) {
-    for (const Value& v : row) {
-      text += Show(v);
+    for (size_t c = 0; c < row.size(); ++c) {
+      if (LateAndEmpty(rows, c, row[c])) continue;
+      text += Show(row[c]);
       text += '\x1f';
     }
     text += '\n';

@@ -77,7 +77,7 @@ TableRows SimulationRows(int64_t run, const GenerationOutcome& o) {
   TableRows t{"simulations",
               {"run_id", "generation", "organism_id", "sim", "direction", "foods", "foods_absorbed",
                "steps", "w_l", "w_s", "w_r", "w", "log_w", "outcome", "diverged_at_step",
-               "trajectory_hash", "checkpoints"},
+               "trajectory_hash", "checkpoints", "end_reason"},
               4,
               {}};
   for (size_t i = 0; i < o.evaluated.size(); ++i) {
@@ -93,7 +93,7 @@ TableRows SimulationRows(int64_t run, const GenerationOutcome& o) {
            std::isfinite(s.direction) ? Value(s.direction) : Value(std::monostate{}),
            JsonPoints(s.foods), int64_t{s.foods_absorbed}, int64_t{s.steps}, s.score.w_l, w_s + "]",
            s.score.w_r, s.score.w, s.score.log_w, std::string(Name(s.outcome)),
-           int64_t{s.diverged_at_step}, Hex64(s.trajectory_hash), checkpoints + "]"});
+           int64_t{s.diverged_at_step}, Hex64(s.trajectory_hash), checkpoints + "]", s.end_reason});
     }
   }
   return t;

@@ -339,6 +339,16 @@ std::vector<Key> Schema() {
                       [](C& c) -> double& { return c.physics.penetration_tolerance; }));
   keys.push_back(UnsignedAt("physics.brain_updates_per_step", 1, 100,
                             [](C& c) -> uint32_t& { return c.physics.brain_updates_per_step; }));
+  keys.push_back(Real("physics.contact_max_correcting_vel", 1e-6, 1e6,
+                      [](C& c) -> double& { return c.physics.contact_max_correcting_vel; }));
+  keys.push_back(Real("physics.max_motor_acceleration", 0, 1e9,
+                      [](C& c) -> double& { return c.physics.max_motor_acceleration; }));
+  keys.push_back(Real("physics.max_root_speed", 1e-6, 1e9,
+                      [](C& c) -> double& { return c.physics.max_root_speed; }));
+  keys.push_back(Real("physics.max_ground_penetration", 0, 1e9,
+                      [](C& c) -> double& { return c.physics.max_ground_penetration; }));
+  keys.push_back(Real("physics.max_settle_energy_gain", 0, 1e9,
+                      [](C& c) -> double& { return c.physics.max_settle_energy_gain; }));
   return keys;
 }
 
@@ -569,6 +579,11 @@ std::string CanonicalConfigText(const ExperimentConfig& c) {
   t += "spawn_gap = " + real(p.spawn_gap) + "\n";
   t += "penetration_tolerance = " + real(p.penetration_tolerance) + "\n";
   t += "brain_updates_per_step = " + std::to_string(p.brain_updates_per_step) + "\n";
+  t += "contact_max_correcting_vel = " + real(p.contact_max_correcting_vel) + "\n";
+  t += "max_motor_acceleration = " + real(p.max_motor_acceleration) + "\n";
+  t += "max_root_speed = " + real(p.max_root_speed) + "\n";
+  t += "max_ground_penetration = " + real(p.max_ground_penetration) + "\n";
+  t += "max_settle_energy_gain = " + real(p.max_settle_energy_gain) + "\n";
   return t;
 }
 

@@ -50,6 +50,16 @@ void SetUniversalAxes(dJointID j, const Eigen::Vector3d& a, const Eigen::Vector3
   }
 }
 
+// A box's moment of inertia about an axis through its centre (world frame).
+double InertiaAbout(const GrownBlock& b, double density, const Eigen::Vector3d& axis) {
+  const double m = density * b.size.x() * b.size.y() * b.size.z();
+  const Eigen::Vector3d a = b.rotation.transpose() * axis.normalized();  // in the box's frame
+  const double x2 = b.size.x() * b.size.x(), y2 = b.size.y() * b.size.y(),
+               z2 = b.size.z() * b.size.z();
+  return m / 12.0 *
+         ((y2 + z2) * a.x() * a.x() + (x2 + z2) * a.y() * a.y() + (x2 + y2) * a.z() * a.z());
+}
+
 }  // namespace
 
 Creature::Creature(OdeWorld& world, const Phenotype& phenotype, const PhysicsConfig& physics) {
@@ -86,8 +96,17 @@ Creature::Creature(OdeWorld& world, const Phenotype& phenotype, const PhysicsCon
   for (size_t i = 1; i < phenotype.blocks.size(); ++i) {
     const GrownBlock& b = phenotype.blocks[i];
     const Eigen::Vector3d anchor = b.anchor + lift;
-    // Motor strength scales with the cross-section of the child's attached face.
-    const double fmax = physics.motor_strength * b.size.y() * b.size.z();
+    // Motor strength scales with the cross-section of the child's attached face, and is
+    // bounded by the angular acceleration it may give the lighter of the two bodies.
+    const double strength = physics.motor_strength * b.size.y() * b.size.z();
+    auto bounded = [&](const Eigen::Vector3d& axis) {
+      if (!(physics.max_motor_acceleration > 0)) return strength;
+      const double inertia =
+          std::min(InertiaAbout(phenotype.blocks[b.parent], physics.density, axis),
+                   InertiaAbout(b, physics.density, axis));
+      return std::min(strength, physics.max_motor_acceleration * inertia);
+    };
+    const double fmax = bounded(b.axes[0]);
     dJointID j = nullptr;
     if (b.joint == JointType::kHinge) {
       j = dJointCreateHinge(world.world(), nullptr);
@@ -108,7 +127,7 @@ Creature::Creature(OdeWorld& world, const Phenotype& phenotype, const PhysicsCon
       dJointSetUniversalParam(j, dParamLoStop2, b.dof_min[1]);
       dJointSetUniversalParam(j, dParamHiStop2, b.dof_max[1]);
       dJointSetUniversalParam(j, dParamFMax, fmax);
-      dJointSetUniversalParam(j, dParamFMax2, fmax);
+      dJointSetUniversalParam(j, dParamFMax2, bounded(b.axes[1]));
       dJointSetUniversalParam(j, dParamVel, 0);
       dJointSetUniversalParam(j, dParamVel2, 0);
     }
@@ -139,6 +158,55 @@ std::optional<std::string> Creature::FindInterpenetration(double tolerance) cons
     }
   }
   return std::nullopt;
+}
+
+double Creature::RootSpeed() const {
+  const dReal* v = dBodyGetLinearVel(bodies_[0]);
+  return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+}
+
+double Creature::GroundPenetration() const {
+  double deepest = 0;
+  for (dGeomID g : geoms_) {
+    dReal aabb[6];  // min x, max x, min y, max y, min z, max z
+    dGeomGetAABB(g, aabb);
+    deepest = std::max(deepest, -aabb[4]);
+  }
+  return deepest;
+}
+
+double Creature::MechanicalEnergy(double gravity) const {
+  double energy = 0;
+  for (dBodyID body : bodies_) {
+    dMass m;
+    dBodyGetMass(body, &m);
+    const dReal* v = dBodyGetLinearVel(body);
+    const dReal* w = dBodyGetAngularVel(body);  // world frame
+    const dReal* r = dBodyGetRotation(body);    // row-major, rows of 4
+    const dReal* p = dBodyGetPosition(body);
+    // The angular velocity in the body's frame, against the body-frame inertia tensor.
+    double wb[3];
+    for (int i = 0; i < 3; ++i) {
+      wb[i] = r[0 * 4 + i] * w[0] + r[1 * 4 + i] * w[1] + r[2 * 4 + i] * w[2];
+    }
+    double rotational = 0;
+    for (int i = 0; i < 3; ++i) {
+      for (int k = 0; k < 3; ++k) rotational += wb[i] * m.I[i * 4 + k] * wb[k];
+    }
+    energy += 0.5 * m.mass * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) + 0.5 * rotational -
+              m.mass * gravity * p[2];
+  }
+  return energy;
+}
+
+double Creature::TotalMass() const {
+  double total = 0;
+  for (dBodyID body : bodies_) {
+    dMass m;
+    dBodyGetMass(body, &m);
+    total += m.mass;
+  }
+  return total;
 }
 
 double Creature::JointAngle(size_t block, uint32_t dof) const {

@@ -35,6 +35,13 @@ class Creature {
   Vec2 RootForward() const;
 
   bool StateIsFinite() const;
+
+  // For the plausibility monitor: the root's speed (m/s), how far the lowest block reaches
+  // below the ground plane (m, 0 when none does), kinetic plus potential energy (J), mass (kg).
+  double RootSpeed() const;
+  double GroundPenetration() const;
+  double MechanicalEnergy(double gravity) const;
+  double TotalMass() const;
   // Appends every body's position, quaternion, linear and angular velocity.
   void AppendState(std::vector<double>& out) const;
 

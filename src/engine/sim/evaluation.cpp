@@ -12,11 +12,20 @@
 #include "engine/rng/philox_stream.h"
 #include "engine/sim/creature.h"
 #include "engine/sim/ode_runtime.h"
+#include "engine/util/number_format.h"
 
 namespace forage {
 
 std::string_view Name(Outcome outcome) {
-  return outcome == Outcome::kCompleted ? "completed" : "diverged";
+  switch (outcome) {
+    case Outcome::kCompleted:
+      return "completed";
+    case Outcome::kDiverged:
+      return "diverged";
+    case Outcome::kImplausible:
+      return "implausible";
+  }
+  return "?";
 }
 
 namespace {
@@ -79,6 +88,7 @@ class Simulation {
     dWorldSetERP(world_.world(), physics.erp);
     dWorldSetCFM(world_.world(), physics.cfm);
     dWorldSetQuickStepNumIterations(world_.world(), static_cast<int>(physics.solver_iterations));
+    dWorldSetContactMaxCorrectingVel(world_.world(), physics.contact_max_correcting_vel);
     ground_ = dCreatePlane(world_.space(), 0, 0, 1, 0);
     dGeomSetData(ground_, reinterpret_cast<void*>(intptr_t{-1}));
     creature_ = std::make_unique<Creature>(world_, phenotype, physics);
@@ -106,9 +116,11 @@ class Simulation {
     const auto timer_steps =
         static_cast<uint32_t>(std::max(1L, std::lround(spec_.timer / physics_.dt)));
     uint32_t step = 0;
+    settle_energy_limit_ = creature_->MechanicalEnergy(physics_.gravity) +
+                           physics_.max_settle_energy_gain * creature_->TotalMass();
     for (uint32_t k = 0; k < settle_steps; ++k) {
       Collide();
-      if (!Advance(++step, r)) return Finish(r);
+      if (!Advance(++step, r, true)) return Finish(r);
       Trace(step, false, 0, food, false, 0);
     }
 
@@ -135,7 +147,7 @@ class Simulation {
         creature_->SetMotor(brain_.EffectorBlock(e), brain_.EffectorDof(e),
                             out * physics_.max_joint_speed);
       }
-      if (!Advance(++step, r)) {
+      if (!Advance(++step, r, false)) {
         record.diverged = true;
         break;
       }
@@ -203,8 +215,9 @@ class Simulation {
     sensors_[brain_.FoodDistanceSlot()] = std::sqrt(tx * tx + ty * ty);
   }
 
-  // Steps the world, hashes the state; false when the simulation diverged.
-  bool Advance(uint32_t step, SimulationResult& r) {
+  // Steps the world, hashes the state; false when the simulation diverged or became
+  // implausible (then its outcome, step and reason say so).
+  bool Advance(uint32_t step, SimulationResult& r, bool settling) {
     const bool stepped = world_.Step(physics_.dt);
     dJointGroupEmpty(world_.contacts());
     if (!stepped || !creature_->StateIsFinite()) {
@@ -216,12 +229,41 @@ class Simulation {
     creature_->AppendState(state_);
     XXH3_64bits_update(hash_, state_.data(), state_.size() * sizeof(double));
     if (step % kCheckpointInterval == 0) r.checkpoints.push_back(XXH3_64bits_digest(hash_));
+    if (std::string reason = Implausibility(settling); !reason.empty()) {
+      r.outcome = Outcome::kImplausible;
+      r.diverged_at_step = step;
+      r.end_reason = std::move(reason);
+      return false;
+    }
     return true;
+  }
+
+  // What no real body does: a root faster than a sprinter, a block deep in the ground, or
+  // energy appearing while the motors only hold still. "" when nothing.
+  std::string Implausibility(bool settling) const {
+    const double speed = creature_->RootSpeed();
+    if (speed > physics_.max_root_speed) {
+      return "root speed " + FormatDouble(speed) + " m/s exceeds " +
+             FormatDouble(physics_.max_root_speed) + " m/s";
+    }
+    const double depth = creature_->GroundPenetration();
+    if (depth > physics_.max_ground_penetration) {
+      return "a block reaches " + FormatDouble(depth) + " m below the ground (at most " +
+             FormatDouble(physics_.max_ground_penetration) + " m)";
+    }
+    if (settling) {
+      const double energy = creature_->MechanicalEnergy(physics_.gravity);
+      if (energy > settle_energy_limit_) {
+        return "energy " + FormatDouble(energy) + " J exceeds the start's by more than " +
+               FormatDouble(physics_.max_settle_energy_gain) + " J/kg while motors hold still";
+      }
+    }
+    return "";
   }
 
   SimulationResult& Finish(SimulationResult& r) {
     r.trajectory_hash = XXH3_64bits_digest(hash_);
-    if (r.outcome == Outcome::kDiverged) {
+    if (r.outcome != Outcome::kCompleted) {
       SimulationRecord record;
       record.diverged = true;
       r.score = ScoreSimulation(record, spec_.fitness);
@@ -263,6 +305,7 @@ class Simulation {
   std::vector<double> sensors_;
   std::vector<double> state_;
   XXH3_state_t* hash_ = nullptr;
+  double settle_energy_limit_ = 0;  // J: the start's energy plus the allowed gain
 };
 
 }  // namespace
@@ -300,7 +343,7 @@ Result<EvaluationResult> Evaluate(const Genome& genome, const EvaluationSpec& sp
     XXH3_64bits_update(hash, &r.trajectory_hash, sizeof r.trajectory_hash);
     SimulationRecord record;
     record.absorbed = r.foods_absorbed;
-    record.diverged = r.outcome == Outcome::kDiverged;
+    record.diverged = r.outcome != Outcome::kCompleted;
     records.push_back(record);
     result.simulations.push_back(std::move(r));
   }

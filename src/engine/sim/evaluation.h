@@ -17,7 +17,9 @@
 
 namespace forage {
 
-enum class Outcome : uint8_t { kCompleted = 0, kDiverged };
+// kImplausible: the plausibility monitor ended the simulation (PhysicsConfig: root speed,
+// ground penetration, energy gained while motors hold still); it scores 0 like a divergence.
+enum class Outcome : uint8_t { kCompleted = 0, kDiverged, kImplausible };
 std::string_view Name(Outcome outcome);
 
 struct SimulationResult {
@@ -31,7 +33,8 @@ struct SimulationResult {
   SimulationScore score;        // W_l, W_s, W_r, W
   std::vector<double> log_w_s;
   Outcome outcome = Outcome::kCompleted;
-  uint32_t diverged_at_step = 0;  // with Outcome::kDiverged: the settle + active step
+  uint32_t diverged_at_step = 0;  // unless completed: the settle + active step it ended at
+  std::string end_reason;         // with Outcome::kImplausible: what was implausible
   uint64_t trajectory_hash = 0;   // XXH3-64 of every body state at every step
   // The running trajectory hash after every kCheckpointInterval steps, so that a replay that
   // differs can say between which steps it first did.

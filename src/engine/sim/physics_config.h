@@ -22,6 +22,21 @@ struct PhysicsConfig {
   double spawn_gap = 0.05;              // m between the lowest point and the ground at birth
   double penetration_tolerance = 1e-3;  // m of overlap at birth that counts as interpenetration
   uint32_t brain_updates_per_step = 2;  // neural updates per physics step (Sims used 2)
+
+  // Physics that does not reward explosions. Contacts push interpenetrating bodies apart at
+  // most this fast (ODE's default is unbounded: a block driven 1 m into the ground leaves
+  // it at 10 m/s and more).
+  double contact_max_correcting_vel = 1.0;  // m/s
+  // A motor's torque is at most this angular acceleration of the lighter of the two bodies
+  // it joins (about the joint axis, through its centre of mass): a 4 kg block cannot swing a
+  // 100 kg one at 1870 N m. 0: no bound.
+  double max_motor_acceleration = 5000.0;  // rad/s^2
+
+  // The plausibility monitor: a simulation that breaks one of these ends at once with the
+  // outcome `implausible`, the step and the reason stored, and scores 0 like a divergence.
+  double max_root_speed = 20.0;          // m/s of the root, at any step
+  double max_ground_penetration = 0.25;  // m of any block below the ground plane
+  double max_settle_energy_gain = 2.0;   // J per kg gained while motors hold still (settle)
 };
 
 }  // namespace forage

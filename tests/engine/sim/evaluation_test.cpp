@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <thread>
 
@@ -164,6 +165,56 @@ TEST(Episode, EveryComponentIsKept) {
   EXPECT_NEAR(r.fitness, std::exp(log_sum / 4), 1e-9 * r.fitness);
 }
 
+// The plausibility monitor: a simulation that breaks a limit ends at that step as
+// `implausible`, with its reason, scores 0, and does so the same way every time.
+TEST(Plausibility, ALimitBrokenEndsTheSimulationAsImplausible) {
+  struct Case {
+    const char* name;
+    std::function<void(PhysicsConfig&)> limit;
+    const char* reason;
+  };
+  const std::vector<Case> cases = {
+      // The reference walker falls its spawn gap at birth: faster than 0.05 m/s at once.
+      {"root speed", [](PhysicsConfig& p) { p.max_root_speed = 0.05; }, "root speed "},
+      // Its blocks rest on soft contacts, a little below the plane.
+      {"ground", [](PhysicsConfig& p) { p.max_ground_penetration = 0.0; }, "below the ground"},
+  };
+  for (const Case& c : cases) {
+    PhysicsConfig physics;
+    c.limit(physics);
+    EvaluationSpec spec;
+    spec.directions = 1;
+    Result<EvaluationResult> a = Evaluate(Reference(), spec, physics, Growth());
+    Result<EvaluationResult> b = Evaluate(Reference(), spec, physics, Growth());
+    ASSERT_TRUE(a.ok() && b.ok()) << c.name;
+    ASSERT_TRUE(a->valid) << c.name;
+    ASSERT_EQ(a->simulations.size(), 1u);
+    const SimulationResult& s = a->simulations[0];
+    EXPECT_EQ(s.outcome, Outcome::kImplausible) << c.name;
+    EXPECT_NE(s.end_reason.find(c.reason), std::string::npos) << c.name << ": " << s.end_reason;
+    EXPECT_GT(s.diverged_at_step, 0u) << c.name;
+    EXPECT_EQ(s.score.w, 0.0) << c.name;
+    EXPECT_EQ(a->fitness, 0.0) << c.name;
+    EXPECT_EQ(a->trajectory_hash, b->trajectory_hash) << c.name;
+  }
+  // Under the defaults the reference walker is a normal run.
+  const EvaluationResult normal = EvaluateOk(Reference(), EvaluationSpec{});
+  for (const SimulationResult& s : normal.simulations) EXPECT_EQ(s.outcome, Outcome::kCompleted);
+}
+
+// A motor may accelerate the lighter body it joins by at most max_motor_acceleration: with a
+// tiny bound the leg cannot follow its pacemaker, so the body moves differently.
+TEST(Plausibility, MotorTorqueIsBoundedByTheDrivenInertia) {
+  PhysicsConfig weak;
+  weak.max_motor_acceleration = 1.0;
+  EvaluationSpec spec;
+  spec.directions = 1;
+  Result<EvaluationResult> bounded = Evaluate(Reference(), spec, weak, Growth());
+  ASSERT_TRUE(bounded.ok());
+  const EvaluationResult free = EvaluateOk(Reference(), spec);
+  EXPECT_NE(bounded->trajectory_hash, free.trajectory_hash);
+}
+
 TEST(Episode, DivergenceIsARecordedOutcome) {
   PhysicsConfig wild;
   wild.motor_strength = 1e15;
@@ -171,6 +222,12 @@ TEST(Episode, DivergenceIsARecordedOutcome) {
   wild.solver_iterations = 1;
   wild.erp = 1.0;
   wild.cfm = 0;
+  // Without the bounds and the monitor, which would otherwise end these first.
+  wild.max_motor_acceleration = 0;
+  wild.contact_max_correcting_vel = 1e6;
+  wild.max_root_speed = 1e9;
+  wild.max_ground_penetration = 1e9;
+  wild.max_settle_energy_gain = 1e9;
   EvaluationSpec spec;
   spec.directions = 1;
   int diverged = 0;
