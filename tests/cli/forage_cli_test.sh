@@ -64,5 +64,10 @@ lid=$(sqlite3 light.db "SELECT organism_id FROM evaluations WHERE valid = 1 ORDE
 [ "$(sqlite3 light.db 'SELECT COUNT(*) FROM maps WHERE context_hash IS NOT NULL')" = 1 ] && pass || fail "stored map lacks its context"
 "$forage" profile "$lid" --db light.db --trials 3 --foods 1 --timer 1 --json > stored-profile.json 2>/dev/null
 "$forage" verify --db light.db > verify.out 2>&1 && pass || fail "verify after map and profile: $(grep problem verify.out | head -3)"
+# The built-in demo forages: a shortened run (6 of its 20 generations) already has organisms
+# that absorb food (the seed is fixed, so this is the same run every time).
+"$forage" evolve --db demo.db --generations 6 > /dev/null 2>&1 || fail "shortened demo"
+absorbed=$(sqlite3 demo.db "SELECT MAX(foods_absorbed) FROM evaluations")
+[ "${absorbed:-0}" -ge 1 ] && pass || fail "the built-in demo absorbed no food in 6 generations"
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
