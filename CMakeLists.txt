@@ -84,6 +84,7 @@ add_library(forage_engine STATIC
   src/engine/evolve/selection.cpp
   src/engine/evolve/evolution.cpp
   src/engine/forage/foraging_map.cpp
+  src/engine/forage/knockout.cpp
   ${GENERATED}/default_description.cpp
   ${GENERATED}/default_config.cpp)
 target_include_directories(forage_engine PUBLIC ${CMAKE_SOURCE_DIR}/src ${RANDOM123_INCLUDE_DIR})
@@ -96,6 +97,7 @@ forage_embed(migrations/0003_key_organisms.sql migration_0003_text ${GENERATED}/
 forage_embed(migrations/0004_maps_and_profiles.sql migration_0004_text ${GENERATED}/migration_0004.cpp)
 forage_embed(migrations/0005_record_seals_and_map_contexts.sql migration_0005_text ${GENERATED}/migration_0005.cpp)
 forage_embed(migrations/0006_implausible_outcome.sql migration_0006_text ${GENERATED}/migration_0006.cpp)
+forage_embed(migrations/0007_knockouts.sql migration_0007_text ${GENERATED}/migration_0007.cpp)
 add_library(forage_store STATIC
   src/store/sqlite.cpp
   src/store/migrations.cpp
@@ -108,6 +110,7 @@ add_library(forage_store STATIC
   ${GENERATED}/migration_0004.cpp
   ${GENERATED}/migration_0005.cpp
   ${GENERATED}/migration_0006.cpp
+  ${GENERATED}/migration_0007.cpp
   src/store/foraging_store.cpp
   src/store/key_organism.cpp
   src/store/store_rows.cpp

@@ -1,4 +1,4 @@
--- The full current schema of the lineage store (user_version 6), as SQLite holds it after
+-- The full current schema of the lineage store (user_version 7), as SQLite holds it after
 -- every file of migrations/ has been applied in order; a test proves the two agree. Regenerate
 -- it with: for f in migrations/*.sql; do sqlite3 new.db < $f; done;
 --   sqlite3 new.db "SELECT sql || ';' FROM sqlite_master WHERE sql IS NOT NULL ORDER BY rowid"
@@ -266,3 +266,30 @@ CREATE TABLE record_seals (
 ) WITHOUT ROWID;
 CREATE TRIGGER record_seals_append_only_update BEFORE UPDATE ON record_seals BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: record_seals'); END;
 CREATE TRIGGER record_seals_append_only_delete BEFORE DELETE ON record_seals BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: record_seals'); END;
+CREATE TABLE knockouts (
+  id INTEGER PRIMARY KEY,
+  organism_id INTEGER NOT NULL REFERENCES organisms (id),
+  food_seed INTEGER NOT NULL,
+  engine_version INTEGER NOT NULL,
+  context_hash TEXT NOT NULL,
+  fitness REAL NOT NULL,
+  foods_absorbed INTEGER NOT NULL,
+  trajectory_hash TEXT NOT NULL,
+  UNIQUE (organism_id, food_seed, engine_version, context_hash)
+);
+CREATE TABLE knockout_results (
+  knockout_id INTEGER NOT NULL REFERENCES knockouts (id),
+  row INTEGER NOT NULL,
+  target TEXT NOT NULL CHECK (target IN ('neuron', 'food sensors')),
+  neuron INTEGER,
+  block INTEGER,
+  type TEXT,
+  fitness REAL NOT NULL,
+  foods_absorbed INTEGER NOT NULL,
+  trajectory_hash TEXT NOT NULL,
+  PRIMARY KEY (knockout_id, row)
+) WITHOUT ROWID;
+CREATE TRIGGER knockouts_append_only_update BEFORE UPDATE ON knockouts BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: knockouts'); END;
+CREATE TRIGGER knockouts_append_only_delete BEFORE DELETE ON knockouts BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: knockouts'); END;
+CREATE TRIGGER knockout_results_append_only_update BEFORE UPDATE ON knockout_results BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: knockout_results'); END;
+CREATE TRIGGER knockout_results_append_only_delete BEFORE DELETE ON knockout_results BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: knockout_results'); END;

@@ -21,6 +21,7 @@ add_executable(forage_tests
   engine/evolve/selection_test.cpp
   engine/evolve/shipped_configs_test.cpp
   engine/forage/foraging_map_test.cpp
+  engine/forage/knockout_test.cpp
   engine/util/text_checks_test.cpp
   store/store_test.cpp
   store/hardening_test.cpp)

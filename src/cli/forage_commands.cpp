@@ -9,7 +9,9 @@
 #include "cli/file_input.h"
 #include "cli/output_file.h"
 #include "cli/png_canvas.h"
+#include "engine/evolve/experiment_config.h"
 #include "engine/forage/foraging_map.h"
+#include "engine/forage/knockout.h"
 #include "engine/genome/description.h"
 #include "engine/genome/genome_codec.h"
 #include "engine/genome/limits.h"
@@ -351,6 +353,91 @@ int RunProfile(const ForageOptions& o) {
   return 0;
 }
 
+std::string KnockoutName(const KnockoutEntry& e) {
+  if (e.food_sensors) return "food sensors";
+  return "neuron " + std::to_string(e.neuron) + " (" + std::string(Info(e.type).name) + ", " +
+         (e.block >= 0 ? "block " + std::to_string(e.block) : std::string("global")) + ")";
+}
+
+int RunKnockout(const ForageOptions& o) {
+  Result<uint64_t> seed = Integer("--seed", o.seed, 0, UINT64_MAX);
+  if (!seed.ok()) return Fail(seed.status());
+  Result<uint64_t> threads = Integer("--threads", o.threads, 0, 1024);
+  if (!threads.ok()) return Fail(threads.status());
+  auto target = Target(o);
+  if (!target.ok()) return Fail(target.status());
+  // A stored organism is knocked out under its experiment's own protocol; a genome file
+  // under the built-in one.
+  EvaluationSpec spec;
+  if (target->organism) {
+    Result<std::string> text = target->store->ExperimentConfigText(target->organism->experiment_id);
+    if (!text.ok()) return Fail(text.status());
+    Result<ExperimentConfig> config = ParseExperimentConfig(*text, o.db + ": stored config");
+    if (!config.ok()) return Fail(config.status());
+    spec = config->evaluation;
+  }
+  spec.food_seed = *seed;
+  std::optional<KnockoutReport> stored;
+  if (target->store) {
+    Result<std::optional<KnockoutReport>> found =
+        store::FindKnockouts(*target->store, *target->organism, *seed);
+    if (!found.ok()) return Fail(found.status());
+    stored = std::move(found).value();
+  }
+  Result<KnockoutReport> report =
+      stored ? Result<KnockoutReport>(*stored)
+             : ComputeKnockouts(target->genome, spec, target->physics,
+                                GrowthOptions::FromDescription(target->description),
+                                static_cast<unsigned>(*threads));
+  if (!report.ok()) return Fail(report.status());
+  if (!report->valid) {
+    return Fail(Status::InvalidInput(target->label + " is not simulated (" +
+                                     report->invalid_reason + "); nothing to knock out"));
+  }
+  if (target->store && !stored) {
+    Result<int64_t> id = store::SaveKnockouts(*target->store, *target->organism, *seed, *report);
+    if (!id.ok()) return Fail(id.status());
+  }
+  if (stored)
+    std::fprintf(stderr, "knockout: found in %s, shown without simulating\n", o.db.c_str());
+  if (o.json) {
+    std::printf("{\"fitness\": %s, \"foods_absorbed\": %u, \"knockouts\": [",
+                FormatDouble(report->fitness).c_str(), report->foods_absorbed);
+    for (size_t i = 0; i < report->knockouts.size(); ++i) {
+      const KnockoutEntry& e = report->knockouts[i];
+      if (e.food_sensors) {
+        std::printf(
+            "%s{\"target\": \"food sensors\", \"neuron\": null, \"block\": null, "
+            "\"type\": null, ",
+            i ? ", " : "");
+      } else {
+        std::printf("%s{\"target\": \"neuron\", \"neuron\": %u, \"block\": %s, \"type\": \"%s\", ",
+                    i ? ", " : "", e.neuron,
+                    e.block >= 0 ? std::to_string(e.block).c_str() : "null",
+                    std::string(Info(e.type).name).c_str());
+      }
+      std::printf("\"fitness\": %s, \"foods_absorbed\": %u}", FormatDouble(e.fitness).c_str(),
+                  e.foods_absorbed);
+    }
+    std::printf("]}\n");
+    return 0;
+  }
+  std::printf("%s: intact fitness %s, %u food(s) absorbed (food seed %llu)\n",
+              target->label.c_str(), FormatDouble(report->fitness).c_str(), report->foods_absorbed,
+              static_cast<unsigned long long>(*seed));
+  std::printf("%-34s %14s %10s %6s\n", "knocked out", "fitness", "change", "foods");
+  size_t neutral = 0;
+  for (const KnockoutEntry& e : report->knockouts) {
+    const double change = report->fitness != 0 ? e.fitness / report->fitness - 1.0 : 0.0;
+    if (e.fitness == report->fitness && !e.food_sensors) ++neutral;
+    std::printf("%-34s %14.6g %+9.1f%% %6u\n", KnockoutName(e).c_str(), e.fitness, 100.0 * change,
+                e.foods_absorbed);
+  }
+  std::printf("%zu of %zu neuron(s) neutral (the same fitness without them)\n", neutral,
+              report->knockouts.size() - 1);
+  return 0;
+}
+
 }  // namespace
 
 void AddForagingCommands(CLI::App& app, int* exit_code) {
@@ -386,6 +473,19 @@ void AddForagingCommands(CLI::App& app, int* exit_code) {
   profile->add_option("--out", o->out, "PNG file to draw")->check(NonEmptyPath());
   profile->add_flag("--json", o->json, "Rates as JSON");
   profile->callback([o, exit_code] { *exit_code = RunProfile(*o); });
+
+  CLI::App* knockout = app.add_subcommand(
+      "knockout", "Knockout analysis: fitness with each neuron, and the food sensors, silenced");
+  knockout->add_option("TARGET", o->target, "Organism id in --db, or a genome file")
+      ->check(NonEmptyPath())
+      ->required();
+  knockout->add_option("--db", o->db, "Lineage store")
+      ->check(NonEmptyPath())
+      ->capture_default_str();
+  knockout->add_option("--seed", o->seed, "Food seed of every evaluation")->capture_default_str();
+  knockout->add_option("--threads", o->threads, "Threads (0: every core)")->capture_default_str();
+  knockout->add_flag("--json", o->json, "The result as JSON");
+  knockout->callback([o, exit_code] { *exit_code = RunKnockout(*o); });
 }
 
 }  // namespace forage::cli

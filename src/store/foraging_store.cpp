@@ -222,4 +222,92 @@ Result<std::optional<int64_t>> SaveProfile(LineageStore& store, const OrganismCo
   return std::optional<int64_t>(id);
 }
 
+Result<std::optional<KnockoutReport>> FindKnockouts(LineageStore& store,
+                                                    const OrganismContext& organism,
+                                                    uint64_t food_seed) {
+  Result<Statement> q = store.db().Prepare(
+      "SELECT id, fitness, foods_absorbed, trajectory_hash FROM knockouts WHERE organism_id = ? "
+      "AND food_seed = ? AND engine_version = ? AND context_hash = ?");
+  if (!q.ok()) return q.status();
+  q->Bind(1, organism.organism)
+      .Bind(2, static_cast<int64_t>(food_seed))
+      .Bind(3, int64_t{kEngineVersion})
+      .Bind(4, organism.context_hash);
+  Result<bool> row = q->Step();
+  if (!row.ok()) return row.status();
+  if (!*row) return std::optional<KnockoutReport>();
+  KnockoutReport report;
+  report.valid = true;
+  report.fitness = q->Real(1);
+  report.foods_absorbed = static_cast<uint32_t>(q->Int(2));
+  report.trajectory_hash = ParseHash64(q->Text(3));
+  Result<Statement> r = store.db().Prepare(
+      "SELECT target, neuron, block, type, fitness, foods_absorbed, trajectory_hash FROM "
+      "knockout_results WHERE knockout_id = ? ORDER BY row");
+  if (!r.ok()) return r.status();
+  r->Bind(1, q->Int(0));
+  for (;;) {
+    Result<bool> next = r->Step();
+    if (!next.ok()) return next.status();
+    if (!*next) break;
+    KnockoutEntry e;
+    e.food_sensors = r->Text(0) == "food sensors";
+    if (!e.food_sensors) {
+      e.neuron = static_cast<uint32_t>(r->Int(1));
+      e.block = r->IsNull(2) ? -1 : static_cast<int32_t>(r->Int(2));
+      e.type = NeuronTypeFromName(r->Text(3)).value_or(NeuronType::kSum);
+    }
+    e.fitness = r->Real(4);
+    e.foods_absorbed = static_cast<uint32_t>(r->Int(5));
+    e.trajectory_hash = ParseHash64(r->Text(6));
+    report.knockouts.push_back(e);
+  }
+  return std::optional<KnockoutReport>(std::move(report));
+}
+
+Result<int64_t> SaveKnockouts(LineageStore& store, const OrganismContext& organism,
+                              uint64_t food_seed, const KnockoutReport& report) {
+  Result<Transaction> txn = Transaction::Begin(store.db());
+  if (!txn.ok()) return txn.status();
+  Result<Statement> k = store.db().Prepare(
+      "INSERT INTO knockouts (organism_id, food_seed, engine_version, context_hash, fitness, "
+      "foods_absorbed, trajectory_hash) VALUES (?,?,?,?,?,?,?)");
+  if (!k.ok()) return k.status();
+  k->Bind(1, organism.organism)
+      .Bind(2, static_cast<int64_t>(food_seed))
+      .Bind(3, int64_t{kEngineVersion})
+      .Bind(4, organism.context_hash)
+      .Bind(5, report.fitness)
+      .Bind(6, int64_t{report.foods_absorbed})
+      .Bind(7, Hex64(report.trajectory_hash));
+  if (Status st = k->Run(); !st.ok()) return st;
+  const int64_t id = sqlite3_last_insert_rowid(store.db().handle());
+  Result<Statement> r = store.db().Prepare(
+      "INSERT INTO knockout_results (knockout_id, row, target, neuron, block, type, fitness, "
+      "foods_absorbed, trajectory_hash) VALUES (?,?,?,?,?,?,?,?,?)");
+  if (!r.ok()) return r.status();
+  for (size_t i = 0; i < report.knockouts.size(); ++i) {
+    const KnockoutEntry& e = report.knockouts[i];
+    r->Bind(1, id)
+        .Bind(2, static_cast<int64_t>(i))
+        .Bind(3, std::string_view(e.food_sensors ? "food sensors" : "neuron"));
+    if (e.food_sensors) {
+      r->BindNull(4).BindNull(5).BindNull(6);
+    } else {
+      r->Bind(4, int64_t{e.neuron});
+      if (e.block >= 0) {
+        r->Bind(5, int64_t{e.block});
+      } else {
+        r->BindNull(5);
+      }
+      r->Bind(6, Info(e.type).name);
+    }
+    r->Bind(7, e.fitness).Bind(8, int64_t{e.foods_absorbed}).Bind(9, Hex64(e.trajectory_hash));
+    if (Status st = r->Run(); !st.ok()) return st;
+  }
+  if (Status st = SealRecord(store.db(), "knockouts", id); !st.ok()) return st;
+  if (Status st = txn->Commit(); !st.ok()) return st;
+  return id;
+}
+
 }  // namespace forage::store

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "engine/forage/foraging_map.h"
+#include "engine/forage/knockout.h"
 #include "store/lineage_store.h"
 
 namespace forage::store {
@@ -23,5 +24,12 @@ Result<std::optional<ForagingProfile>> FindProfile(LineageStore& store,
                                                    const ProfileSettings& settings);
 Result<std::optional<int64_t>> SaveProfile(LineageStore& store, const OrganismContext& organism,
                                            const ForagingProfile& profile);
+
+// A knockout analysis on `food_seed`, under the organism's context and this engine version.
+Result<std::optional<KnockoutReport>> FindKnockouts(LineageStore& store,
+                                                    const OrganismContext& organism,
+                                                    uint64_t food_seed);
+Result<int64_t> SaveKnockouts(LineageStore& store, const OrganismContext& organism,
+                              uint64_t food_seed, const KnockoutReport& report);
 
 }  // namespace forage::store

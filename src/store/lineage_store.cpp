@@ -176,12 +176,16 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
   Result<int64_t> version = db->QueryInt("PRAGMA user_version");
   Result<int64_t> objects = db->QueryInt("SELECT COUNT(*) FROM sqlite_master");
   if (!app.ok() || !version.ok() || !objects.ok()) {
-    return Status::InvalidInput(path + ": not a readable forage lineage store (" +
-                                (!app.ok()       ? app.status()
-                                 : !version.ok() ? version.status()
-                                                 : objects.status())
-                                    .message() +
-                                ")");
+    const std::string why = (!app.ok()       ? app.status()
+                             : !version.ok() ? version.status()
+                                             : objects.status())
+                                .message();
+    if (why.find("malformed") != std::string::npos) {
+      return Status::InvalidInput(path + ": the store is damaged (" + why + "); nothing was " +
+                                  "written. 'forage verify --db " + path +
+                                  "' shows what is wrong");
+    }
+    return Status::InvalidInput(path + ": not a readable forage lineage store (" + why + ")");
   }
   const bool empty = *app == 0 && *version == 0 && *objects == 0;
   if (empty && exists) {

@@ -7,6 +7,7 @@ std::string_view migration_0003_text();
 std::string_view migration_0004_text();
 std::string_view migration_0005_text();
 std::string_view migration_0006_text();
+std::string_view migration_0007_text();
 }  // namespace forage
 
 namespace forage::store {
@@ -19,6 +20,7 @@ const std::vector<Migration>& Migrations() {
       {4, "0004_maps_and_profiles", migration_0004_text()},
       {5, "0005_record_seals_and_map_contexts", migration_0005_text()},
       {6, "0006_implausible_outcome", migration_0006_text()},
+      {7, "0007_knockouts", migration_0007_text()},
   };
   return migrations;
 }

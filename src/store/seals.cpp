@@ -118,6 +118,7 @@ const std::vector<RecordKind>& RecordKinds() {
       {"profiles",
        "id",
        {{"profile_trials", "profile_id", "trial"}, {"profile_rates", "profile_id", "k"}}},
+      {"knockouts", "id", {{"knockout_results", "knockout_id", "row"}}},
   };
   return kinds;
 }

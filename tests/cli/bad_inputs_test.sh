@@ -88,9 +88,10 @@ printf 'PK\003\004binary\000\001\002' > binary.txt
 cp "$source_dir/descriptions/sims-walker.desc" walker.desc
 printf '# a comment with a NUL \000 byte\n' | cat - walker.desc > nul.desc
 cp s.db damaged.db
-# Garbage over the middle of the file: SQLite's pages, not its header.
-pages=$(sqlite3 damaged.db "PRAGMA page_count")
-dd if=/dev/urandom of=damaged.db bs=4096 seek=$((pages / 2)) count=2 conv=notrunc 2> /dev/null
+# Garbage over one b-tree page (an index's root), the same bytes every run.
+page=$(sqlite3 damaged.db "SELECT rootpage FROM sqlite_master WHERE name = 'organisms_by_run'")
+size=$(sqlite3 damaged.db "PRAGMA page_size")
+head -c "$size" /dev/zero | tr '\0' 'x' | dd of=damaged.db bs="$size" seek=$((page - 1)) count=1 conv=notrunc 2> /dev/null
 printf '[experiment]\nname = "a\\nb"\n' > newline-name.toml
 printf '[experiment]\nname = "a\\u001b[2Jb"\n' > escape-name.toml
 printf '[experiment]\nname = "a\\u0000b"\n' > nul-name.toml
@@ -180,7 +181,7 @@ refuse stage-config-changed "already holds experiment 1 of this name with config
 # ---- migrate binds the backup path ----
 mkdir "it's here"
 cp s.db "it's here/o'ld.db"
-sqlite3 "it's here/o'ld.db" "DROP TABLE record_seals; ALTER TABLE maps DROP COLUMN context_hash; ALTER TABLE profiles DROP COLUMN context_hash; ALTER TABLE simulations DROP COLUMN end_reason; PRAGMA user_version = 4;"
+sqlite3 "it's here/o'ld.db" "DROP TABLE record_seals; ALTER TABLE maps DROP COLUMN context_hash; ALTER TABLE profiles DROP COLUMN context_hash; ALTER TABLE simulations DROP COLUMN end_reason; DROP TABLE knockout_results; DROP TABLE knockouts; PRAGMA user_version = 4;"
 if "$forage" migrate --db "it's here/o'ld.db" > "$work/out" 2>&1 && [ -s "it's here/o'ld.db.v4.bak" ]; then pass; else fail "migrate with an apostrophe: $(cat "$work/out")"; fi
 "$forage" verify --db "it's here/o'ld.db" > "$work/out" 2>&1 && pass || fail "verify after migrate: $(grep problem "$work/out" | head -3)"
 
@@ -259,7 +260,7 @@ cat > sig.toml <<'TOML'
 [experiment]
 name = "signals"
 seed = 9
-generations = 12
+generations = 150
 [population]
 size = 8
 [selection]
@@ -278,7 +279,7 @@ for sig in INT TERM HUP; do
   "$forage" evolve --config sig.toml --db "sig-$sig.db" --threads 2 > /dev/null 2> "$work/sig.err" &
   pid=$!
   # (sqlite3 would create an empty file where none is yet: ask only once the store exists.)
-  for _ in $(seq 100); do [ -s "sig-$sig.db" ] && [ "$(sqlite3 "sig-$sig.db" 'SELECT COUNT(*) FROM generations' 2>/dev/null || echo 0)" -ge 2 ] 2>/dev/null && break; sleep 0.1; done
+  for _ in $(seq 500); do [ -s "sig-$sig.db" ] && [ "$(sqlite3 "sig-$sig.db" 'SELECT COUNT(*) FROM generations' 2>/dev/null || echo 0)" -ge 2 ] 2>/dev/null && break; sleep 0.02; done
   kill -$sig $pid
   wait $pid
   rc=$?

@@ -64,6 +64,21 @@ lid=$(sqlite3 light.db "SELECT organism_id FROM evaluations WHERE valid = 1 ORDE
 [ "$(sqlite3 light.db 'SELECT COUNT(*) FROM maps WHERE context_hash IS NOT NULL')" = 1 ] && pass || fail "stored map lacks its context"
 "$forage" profile "$lid" --db light.db --trials 3 --foods 1 --timer 1 --json > stored-profile.json 2>/dev/null
 "$forage" verify --db light.db > verify.out 2>&1 && pass || fail "verify after map and profile: $(grep problem verify.out | head -3)"
+# Knockout: every neuron, then the food sensors; stored for a stored organism and shown again
+# without simulating; --json as documented.
+"$forage" knockout "$id" --db s.db --json > k1.json 2>/dev/null && pass || fail "knockout of a stored organism"
+"$forage" knockout "$id" --db s.db --json > k2.json 2> k2.err
+cmp -s k1.json k2.json && grep -q "found in s.db, shown without simulating" k2.err && pass || fail "stored knockout not reused: $(cat k2.err)"
+python3 -c "
+import json, sys
+d = json.load(open('k1.json'))
+assert isinstance(d['fitness'], float) and d['knockouts'][-1]['target'] == 'food sensors'
+assert all(k['target'] == 'neuron' and isinstance(k['neuron'], int) for k in d['knockouts'][:-1])
+" && pass || fail "knockout --json shape: $(head -c 300 k1.json)"
+[ "$(sqlite3 s.db 'SELECT COUNT(*) FROM knockout_results')" = "$(python3 -c "import json; print(len(json.load(open('k1.json'))['knockouts']))")" ] && pass || fail "knockout rows not stored"
+"$forage" knockout "$reference" > kfile.out 2>&1 && grep -q "food sensors" kfile.out && pass || fail "knockout of a genome file: $(tail -2 kfile.out)"
+"$forage" verify --db s.db > kverify.out 2>&1 && pass || fail "verify after knockout: $(grep problem kverify.out | head -3)"
+
 # The built-in demo forages: a shortened run (6 of its 20 generations) already has organisms
 # that absorb food (the seed is fixed, so this is the same run every time).
 "$forage" evolve --db demo.db --generations 6 > /dev/null 2>&1 || fail "shortened demo"

@@ -71,11 +71,14 @@ Brain Brain::Build(const Genome& genome, const Phenotype& phenotype) {
   for (size_t b = 0; b < phenotype.blocks.size(); ++b) {
     for (const Neuron& n : genome.nodes[phenotype.blocks[b].node].neurons) {
       brain.neurons_.push_back(Instantiate(n, static_cast<int32_t>(b), genome, phenotype, layout));
+      brain.neuron_block_.push_back(static_cast<int32_t>(b));
     }
   }
   for (const Neuron& n : genome.global_neurons) {
     brain.neurons_.push_back(Instantiate(n, 0, genome, phenotype, layout));
+    brain.neuron_block_.push_back(-1);
   }
+  brain.silenced_.assign(brain.neurons_.size(), false);
   for (size_t b = 1; b < phenotype.blocks.size(); ++b) {
     const GrownBlock& block = phenotype.blocks[b];
     const BlockNode& node = genome.nodes[block.node];
@@ -99,6 +102,7 @@ double Brain::Read(const ResolvedInput& in, const std::vector<double>& sensors) 
     case ResolvedInput::Kind::kConstant:
       return in.weight;
     case ResolvedInput::Kind::kSensor:
+      if (food_sensors_off_ && in.slot >= FoodAngleSlot()) return 0.0;
       return in.weight * sensors[in.slot];
     case ResolvedInput::Kind::kNeuron:
       return in.weight * outputs_[in.slot];
@@ -112,12 +116,20 @@ void Brain::Update(const std::vector<double>& sensors, const BrainClock& clock) 
     scratch_.clear();
     for (const ResolvedInput& in : n.inputs) scratch_.push_back(Sanitize(Read(in, sensors)));
     next_[i] = EvaluateNeuron(n.type, n.params, scratch_, states_[i], clock);
+    if (silenced_[i]) next_[i] = 0.0;
   }
   outputs_.swap(next_);
 }
 
 double Brain::Effector(size_t e, const std::vector<double>& sensors) const {
   return Sanitize(Read(effectors_[e], sensors));
+}
+
+void Brain::Apply(const Knockout& knockout) {
+  for (uint32_t i : knockout.neurons) {
+    if (i < silenced_.size()) silenced_[i] = true;
+  }
+  food_sensors_off_ = knockout.food_sensors;
 }
 
 bool Brain::HasSensorToEffectorPath() const {

@@ -25,6 +25,13 @@ struct NeuronInstance {
   std::vector<ResolvedInput> inputs;
 };
 
+// The paper's knockout analysis: neurons whose output is held at 0, and the food sensors
+// (angle and distance to the food) read as 0.
+struct Knockout {
+  std::vector<uint32_t> neurons;  // neuron instances, as Brain numbers them
+  bool food_sensors = false;
+};
+
 class Brain {
  public:
   // Sensor slots: per block (contact, angle of DOF 0, angle of DOF 1), then the organism's
@@ -51,6 +58,11 @@ class Brain {
   bool HasSensorToEffectorPath() const;
 
   size_t neuron_count() const { return neurons_.size(); }
+  NeuronType neuron_type(size_t i) const { return neurons_[i].type; }
+  // The block a neuron instance lives in, or -1 for a global neuron.
+  int32_t neuron_block(size_t i) const { return neuron_block_[i]; }
+
+  void Apply(const Knockout& knockout);
   const std::vector<double>& outputs() const { return outputs_; }
 
  private:
@@ -58,6 +70,9 @@ class Brain {
 
   uint32_t block_count_ = 0;
   std::vector<NeuronInstance> neurons_;
+  std::vector<int32_t> neuron_block_;
+  std::vector<bool> silenced_;  // knocked out: output held at 0
+  bool food_sensors_off_ = false;
   std::vector<NeuronState> states_;
   std::vector<double> outputs_, next_;
   std::vector<double> scratch_;

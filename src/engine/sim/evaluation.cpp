@@ -312,7 +312,7 @@ class Simulation {
 
 Result<EvaluationResult> Evaluate(const Genome& genome, const EvaluationSpec& spec,
                                   const PhysicsConfig& physics, const GrowthOptions& growth,
-                                  const TraceSink* trace) {
+                                  const TraceSink* trace, const Knockout* knockout) {
   if (Status s = Validate(spec); !s.ok()) return s;
   if (const Status& s = OdeSelfCheck(); !s.ok()) return s;
   OdeThread thread_data;  // idempotent per thread
@@ -322,11 +322,12 @@ Result<EvaluationResult> Evaluate(const Genome& genome, const EvaluationSpec& sp
     result.invalid_reason = "one block: nothing can move";
     return result;
   }
-  const Brain brain = Brain::Build(genome, phenotype);
+  Brain brain = Brain::Build(genome, phenotype);
   if (!brain.HasSensorToEffectorPath()) {
     result.invalid_reason = "no path in the network connects a sensor to an effector";
     return result;
   }
+  if (knockout != nullptr) brain.Apply(*knockout);
   XXH3_state_t* hash = XXH3_createState();
   XXH3_64bits_reset(hash);
   std::vector<SimulationRecord> records;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/brain/brain.h"
 #include "engine/fitness/fitness.h"
 #include "engine/genome/genome.h"
 #include "engine/genome/growth.h"
@@ -78,8 +79,10 @@ using TraceSink = std::function<void(const TraceRow&)>;
 
 // Evaluates `genome`. Fails (without a result) only if ODE's shuffle override is not active,
 // since the result would then not be reproducible.
+// `knockout` silences neurons or the food sensors of an organism that is valid intact.
 Result<EvaluationResult> Evaluate(const Genome& genome, const EvaluationSpec& spec,
                                   const PhysicsConfig& physics, const GrowthOptions& growth,
-                                  const TraceSink* trace = nullptr);
+                                  const TraceSink* trace = nullptr,
+                                  const Knockout* knockout = nullptr);
 
 }  // namespace forage

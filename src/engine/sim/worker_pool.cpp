@@ -28,7 +28,8 @@ Result<std::vector<EvaluationResult>> EvaluateAll(const std::vector<EvaluationJo
         failures[i] = Status::Interrupted("stopped on request before evaluating everything");
         continue;
       }
-      Result<EvaluationResult> r = Evaluate(*jobs[i].genome, jobs[i].spec, physics, growth);
+      Result<EvaluationResult> r =
+          Evaluate(*jobs[i].genome, jobs[i].spec, physics, growth, nullptr, jobs[i].knockout);
       if (r.ok()) {
         results[i] = std::move(r).value();
       } else {

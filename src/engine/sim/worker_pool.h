@@ -11,6 +11,7 @@ namespace forage {
 struct EvaluationJob {
   const Genome* genome = nullptr;
   EvaluationSpec spec;
+  const Knockout* knockout = nullptr;
 };
 
 // threads = 0 means every core. Fails before evaluating anything if parallel evaluation
