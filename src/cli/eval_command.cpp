@@ -33,6 +33,7 @@ struct EvalOptions {
   std::string fitness = "a";
   std::string description_file;
   bool json = false;
+  bool no_food_sensors = false;
   std::string trace_file;
 };
 
@@ -212,8 +213,10 @@ int Run(const EvalOptions& o) {
     trace = &sink;
   }
   const PhysicsConfig physics;
+  const Knockout food_blind{{}, true};  // the control of a foraging claim
   Result<EvaluationResult> result =
-      Evaluate(*genome, *spec, physics, GrowthOptions::FromDescription(description), trace);
+      Evaluate(*genome, *spec, physics, GrowthOptions::FromDescription(description), trace,
+               o.no_food_sensors ? &food_blind : nullptr);
   if (result.ok() && trace != nullptr) {
     if (Status s = WriteOutputFile(o.trace_file, trace_text); !s.ok()) return Fail(s);
   }
@@ -261,6 +264,8 @@ void AddEvalCommand(CLI::App& app, int* exit_code) {
                    "Genome description (block cap, size bounds)")
       ->check(NonEmptyPath());
   eval->add_flag("--json", o->json, "Print the result as one JSON object");
+  eval->add_flag("--no-food-sensors", o->no_food_sensors,
+                 "Knock out the food sensors (angle and distance read 0): the food-blind control");
   eval->add_option("--trace", o->trace_file, "Write one CSV row per simulated step to this file")
       ->check(NonEmptyPath());
   eval->callback([o, exit_code] { *exit_code = Run(*o); });
