@@ -168,6 +168,10 @@ refuse binary-genome "" "$forage" genome show binary.txt
 refuse mutate-needs-seed "--seed is required" "$forage" genome mutate g.txt
 refuse cross-needs-seed "--seed is required" "$forage" genome cross g.txt h.txt
 refuse sql-id "not an id" "$forage" show "1 OR 1=1" --db s.db
+refuse knockout-fifo "a FIFO, expected a regular file" "$forage" knockout fifo
+refuse knockout-missing-store "no such store" "$forage" knockout 1 --db none.db
+refuse knockout-unknown-organism "no organism 99999" "$forage" knockout 99999 --db s.db
+refuse knockout-seed "--seed: '-1' is not an integer" "$forage" knockout g.txt --seed -1
 
 # ---- a changed stage of a stage plan ----
 mkdir plan
@@ -245,13 +249,14 @@ ln w.db w-hard.db
 refuse_live second-writer-symlink "another forage process (pid $writer) is writing this store" "$forage" resume --db w-link.db
 refuse_live second-writer-hard-link "is writing this store" "$forage" resume --db w-hard.db
 
-# ---- kill -9, then the WAL deleted: the main file holds what was committed ----
+# ---- kill -9, then the WAL deleted: the main file holds what was committed, but for the
+# generation whose checkpoint the kill interrupted (or that a reader's snapshot held back) ----
 committed=$(sqlite3 w.db "SELECT COUNT(*) FROM generations")
 kill -9 $writer
 wait $writer 2> /dev/null
 rm -f w.db-wal w.db-shm
 after=$(sqlite3 w.db "SELECT COUNT(*) FROM generations")
-[ "$after" -ge "$committed" ] && [ "$after" -ge 2 ] && pass || fail "kill -9 and a deleted WAL lost generations: $committed committed, $after left"
+[ "$after" -ge $((committed - 1)) ] && [ "$after" -ge 2 ] && pass || fail "kill -9 and a deleted WAL lost generations: $committed committed, $after left"
 "$forage" verify --db w.db > "$work/out" 2>&1 && pass || fail "verify after kill -9 and a deleted WAL: $(grep problem "$work/out" | head -3)"
 rm -f w-link.db w-hard.db
 
