@@ -229,7 +229,7 @@ cat > slow.toml <<'TOML'
 [experiment]
 name = "slow"
 seed = 5
-generations = 200
+generations = 5000
 [population]
 size = 8
 [selection]
