@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-# Determinism contract (DESIGN.md): no fused multiply-add contraction and no fast-math on
+# Determinism contract (docs/design.md): no fused multiply-add contraction and no fast-math on
 # any target, because either changes result bits between machines and optimisation levels.
 foreach(flag IN ITEMS -ffast-math -Ofast -funsafe-math-optimizations)
   string(FIND "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}" "${flag}" found)
@@ -25,7 +25,7 @@ option(FORAGE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 # ODE must be the shared library: forage's dRandInt overrides libode's only through dynamic
-# symbol binding (ODE-NOTES.md); a start-up self-check refuses to simulate otherwise.
+# symbol binding (docs/determinism.md); a start-up self-check refuses to simulate otherwise.
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 find_package(Threads REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)

@@ -1,4 +1,4 @@
--- Version 3: key organisms (SPEC.md section 7). The candidates of a stage are its runs' final
+-- Version 3: key organisms (docs/protocol.md section 7). The candidates of a stage are its runs' final
 -- best organisms, each measured on a fixed, seeded validation set; the key organism is the
 -- best of them, or one chosen by hand, and seeds the next stage.
 

@@ -1,4 +1,4 @@
--- Version 4: foraging maps and profiles (SPEC.md section 8), so that they are queryable and a
+-- Version 4: foraging maps and profiles (docs/protocol.md section 8), so that they are queryable and a
 -- stored one is redrawn instantly instead of re-simulated.
 
 CREATE TABLE maps (

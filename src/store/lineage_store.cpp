@@ -80,7 +80,7 @@ std::string BuildFingerprint() {
 #elif defined(__GNUC__)
   compiler = "GCC " __VERSION__;
 #endif
-  // libm: glibc picks FMA variants of atan2 & co. by CPU unless told not to (ODE-NOTES.md);
+  // libm: glibc picks FMA variants of atan2 & co. by CPU unless told not to (docs/determinism.md);
   // ODE's joint angles go through it, so whether it was pinned decides cross-CPU replay.
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   const bool pinned = tunables != nullptr &&

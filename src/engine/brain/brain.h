@@ -54,7 +54,7 @@ class Brain {
   uint32_t EffectorBlock(size_t e) const { return effector_block_[e]; }
   uint32_t EffectorDof(size_t e) const { return effector_dof_[e]; }
 
-  // SPEC.md section 2: some effector is reached from some sensor through the network.
+  // docs/protocol.md section 2: some effector is reached from some sensor through the network.
   bool HasSensorToEffectorPath() const;
 
   size_t neuron_count() const { return neurons_.size(); }

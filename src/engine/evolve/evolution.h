@@ -1,4 +1,4 @@
-// The steady-state genetic algorithm of SPEC.md section 6 as pure functions: a generation's
+// The steady-state genetic algorithm of docs/protocol.md section 6 as pure functions: a generation's
 // outcome (evaluations, survivors, the births of the next generation) is a function of its
 // population, the config, the run and the seed alone. The store layer persists outcomes; the
 // engine never touches it.

@@ -1,4 +1,4 @@
-// A stage of evolution, as configured in TOML (docs/config.md): every parameter of SPEC.md
+// A stage of evolution, as configured in TOML (docs/config.md): every parameter of docs/protocol.md
 // sections 1-7 has a key and a documented default. Parsing refuses unknown keys, wrong types
 // and meaningless values, naming the key and its line.
 #pragma once
@@ -40,7 +40,7 @@ struct ExperimentConfig {
   // when the experiment starts (the resolved id is what the store keeps).
   std::string seed_key_of;
 
-  // Used in this order; each fills its survivor slots (SPEC.md section 6): by default 20 % of
+  // Used in this order; each fills its survivor slots (docs/protocol.md section 6): by default 20 % of
   // the population, 4 % elite and 16 % roulette (8 and 32 of the paper's 200).
   std::vector<SelectionStep> selection{{SelectionMethod::kElite, 0, 0.04},
                                        {SelectionMethod::kRoulette, 0, 0.16},

@@ -1,4 +1,4 @@
-// Survivor selection (SPEC.md section 6): elite, roulette and tournament, used in the
+// Survivor selection (docs/protocol.md section 6): elite, roulette and tournament, used in the
 // configured order, each filling its number of slots. An organism picked by one method cannot
 // be picked by a later one; roulette and tournament may pick the same organism again.
 #pragma once

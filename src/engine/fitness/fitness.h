@@ -1,4 +1,4 @@
-// The fitness functions of SPEC.md section 5, as pure functions of what a simulation
+// The fitness functions of docs/protocol.md section 5, as pure functions of what a simulation
 // recorded, computed in log space where products could overflow.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The paper's instruments for judging a forager (SPEC.md section 8): foraging maps,
+// The paper's instruments for judging a forager (docs/protocol.md section 8): foraging maps,
 // conditional foraging maps and foraging profiles. Pure functions of the genome and settings:
 // the same bits on any thread count.
 #pragma once
@@ -50,7 +50,7 @@ Result<ForagingMap> ComputeMap(const Genome& genome, const MapSettings& settings
                                const PhysicsConfig& physics, const GrowthOptions& growth,
                                unsigned threads, const ProgressCallback& progress);
 
-// Colour of a cell (SPEC.md section 8): red toward, blue away, lighter = faster, dark = slow;
+// Colour of a cell (docs/protocol.md section 8): red toward, blue away, lighter = faster, dark = slow;
 // |speed| >= scale is full brightness.
 struct Rgb {
   uint8_t r, g, b;

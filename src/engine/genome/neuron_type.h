@@ -1,4 +1,4 @@
-// The neuron types of SPEC.md section 2, with how many inputs each takes and the names of
+// The neuron types of docs/protocol.md section 2, with how many inputs each takes and the names of
 // its evolvable parameters. The formulas themselves belong to the brain (docs/neurons.md);
 // the genome only needs the shape of each type.
 #pragma once

@@ -1,4 +1,4 @@
-// The variation operators of SPEC.md section 6. Each takes its randomness from one keyed
+// The variation operators of docs/protocol.md section 6. Each takes its randomness from one keyed
 // stream, so a child is a pure function of its parents, the description and the stream's
 // name. From genomes that satisfy CheckGenomeAgainst(description) each produces a genome
 // that does too.

@@ -1,7 +1,7 @@
 // Elementary functions of forage's own, built from + - * / and exact bit operations only.
 //
 // glibc selects FMA or non-FMA variants of log, exp, sin, ... at run time, and they differ
-// in the last bit on a small share of inputs (ODE-NOTES.md). A result that must replay
+// in the last bit on a small share of inputs (docs/determinism.md). A result that must replay
 // bit-exactly on another x86-64 CPU therefore cannot call them. These are accurate to a few
 // ulps; their point is that they give the same bits everywhere.
 #pragma once

@@ -1,4 +1,4 @@
-// What one evaluation of an organism consists of (SPEC.md sections 3-5): the food protocol,
+// What one evaluation of an organism consists of (docs/protocol.md sections 3-5): the food protocol,
 // the timers and the fitness function. Together with the genome bytes, the physics config
 // and the seed it determines the result bit for bit.
 #pragma once

@@ -88,7 +88,7 @@ const Status& OdeSelfCheck() {
       return Status::Internal(
           "ODE's dRandInt is not forage's: quickstep would shuffle constraints with one "
           "process-wide seed, so parallel evaluations would not be deterministic (link ODE "
-          "dynamically; see ODE-NOTES.md)");
+          "dynamically; see docs/determinism.md)");
     }
     return Status::Ok();
   }();

@@ -1,4 +1,4 @@
-// ODE's process-wide state, made safe for parallel, bit-exact simulation (ODE-NOTES.md).
+// ODE's process-wide state, made safe for parallel, bit-exact simulation (docs/determinism.md).
 //
 // 1. dRandInt: quickstep shuffles constraint rows with ODE's one process-wide seed. forage
 //    defines dRandInt itself (ode_rand_override.cpp); the dynamic linker binds libode's calls

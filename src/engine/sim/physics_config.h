@@ -1,4 +1,4 @@
-// Every physical constant of a simulation (SPEC.md section 1). Stored with every run; the
+// Every physical constant of a simulation (docs/protocol.md section 1). Stored with every run; the
 // defaults are documented in docs/physics.md.
 #pragma once
 

@@ -1,5 +1,5 @@
 // Evaluating many genomes on a pool of threads. Results land in input order whatever the
-// thread count, and each is the same bits as a serial evaluation (DESIGN.md).
+// thread count, and each is the same bits as a serial evaluation (docs/design.md).
 #pragma once
 
 #include <vector>

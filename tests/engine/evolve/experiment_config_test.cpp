@@ -5,7 +5,7 @@
 namespace forage {
 namespace {
 
-// SPEC.md section 6 keeps 20 % whatever the size: shares give the same proportion at any
+// docs/protocol.md section 6 keeps 20 % whatever the size: shares give the same proportion at any
 // population, apportioned by largest remainder; counts stay counts.
 TEST(ExperimentConfig, SurvivorSharesKeepTheirProportionAtAnySize) {
   ExperimentConfig c;  // elite 0.04, roulette 0.16
@@ -35,7 +35,7 @@ TEST(ExperimentConfig, SurvivorSharesKeepTheirProportionAtAnySize) {
 }
 
 TEST(ExperimentConfig, DefaultsAreThePapers) {
-  const ExperimentConfig c;  // SPEC.md section 6
+  const ExperimentConfig c;  // docs/protocol.md section 6
   EXPECT_EQ(c.population, 200u);
   EXPECT_EQ(c.survivors(), 40u);  // 20 %
   EXPECT_EQ(c.selection[0].method, SelectionMethod::kElite);

@@ -1,4 +1,4 @@
-// Fitness (SPEC.md section 5) on trajectories computed by hand.
+// Fitness (docs/protocol.md section 5) on trajectories computed by hand.
 #include "engine/fitness/fitness.h"
 
 #include <gtest/gtest.h>

@@ -25,7 +25,7 @@ GrowthOptions Growth() {
 TEST(MapCells, PaperCounts) {
   MapSettings s;
   s.resolution = 11;
-  EXPECT_EQ(MapCells(s).size(), 112u);  // SPEC.md section 8
+  EXPECT_EQ(MapCells(s).size(), 112u);  // docs/protocol.md section 8
   s.resolution = 101;
   EXPECT_EQ(MapCells(s).size(), 8956u);
 }

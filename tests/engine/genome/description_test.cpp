@@ -26,7 +26,7 @@ TEST(DefaultDescription, IsTheShippedFileCompiledIn) {
 TEST(DefaultDescription, ParsesWithTheDocumentedValues) {
   const Description& d = DefaultDescription();
   EXPECT_EQ(d.name, "sims-walker");
-  EXPECT_EQ(d.rate, 0.01);  // SPEC.md section 6: 1 % per-site mutation
+  EXPECT_EQ(d.rate, 0.01);  // docs/protocol.md section 6: 1 % per-site mutation
   EXPECT_EQ(d.block_cap, 24u);
   EXPECT_EQ(d.node.count_lo, 2u);
   EXPECT_EQ(d.node.count_hi, 4u);
@@ -40,7 +40,7 @@ TEST(DefaultDescription, ParsesWithTheDocumentedValues) {
   EXPECT_EQ(d.connection.field("reflect").weights, (std::vector<double>{3, 1}));
   EXPECT_EQ(d.input.field("weight").init, InitKind::kNormal);
   EXPECT_EQ(d.input.field("weight").init_b, 1.0);
-  // Every neuron type of SPEC.md section 2 is available to evolution.
+  // Every neuron type of docs/protocol.md section 2 is available to evolution.
   EXPECT_EQ(d.neuron_types.size(), static_cast<size_t>(kNeuronTypeCount));
   const NeuronTypeSpec* wave = d.TypeSpec(NeuronType::kWave);
   ASSERT_NE(wave, nullptr);

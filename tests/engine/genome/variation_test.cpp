@@ -54,11 +54,11 @@ TEST(RandomGenome, IsValidWithinTheDescriptionAndWhole) {
     multi_block += p.blocks.size() >= 2 ? 1 : 0;
   }
   // A terminal-only or recursion-limited root connection can leave a one-block organism,
-  // which the validity test of SPEC.md section 2 rejects; it must stay rare.
+  // which the validity test of docs/protocol.md section 2 rejects; it must stay rare.
   EXPECT_GE(multi_block, 1900);
 }
 
-// SPEC.md section 6: 1 % per site, about 1 to 10 events per genome.
+// docs/protocol.md section 6: 1 % per site, about 1 to 10 events per genome.
 TEST(Mutation, PerSiteRateAndEventsPerGenome) {
   uint64_t sites = 0, hits = 0, events = 0;
   const int genomes = 3000;
