@@ -258,7 +258,8 @@ void AddEvalCommand(CLI::App& app, int* exit_code) {
   eval->add_option("--settle", o->settle,
                    "Seconds of the activation sequence (brain off, motors holding)")
       ->capture_default_str();
-  eval->add_option("--fitness", o->fitness, "Fitness function a, b or c (docs/protocol.md section 5)")
+  eval->add_option("--fitness", o->fitness,
+                   "Fitness function a, b or c (docs/protocol.md section 5)")
       ->capture_default_str();
   eval->add_option("--description", o->description_file,
                    "Genome description (block cap, size bounds)")

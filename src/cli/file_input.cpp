@@ -8,16 +8,10 @@
 #include <cstring>
 #include <iostream>
 
+#include "store/file_identity.h"
+
 namespace forage::cli {
 namespace {
-
-const char* KindOf(mode_t mode) {
-  if (S_ISDIR(mode)) return "a directory";
-  if (S_ISFIFO(mode)) return "a FIFO";
-  if (S_ISCHR(mode) || S_ISBLK(mode)) return "a device";
-  if (S_ISSOCK(mode)) return "a socket";
-  return "not a regular file";
-}
 
 // Closes the descriptor however the read ends.
 struct Descriptor {
@@ -52,7 +46,7 @@ Result<std::string> ReadInputFile(const std::string& path, size_t max_bytes) {
   if (::fstat(file.fd, &info) != 0)
     return Status::IoError(path + ": cannot stat: " + std::strerror(errno));
   if (!S_ISREG(info.st_mode)) {
-    return Status::InvalidInput(path + ": " + KindOf(info.st_mode) +
+    return Status::InvalidInput(path + ": " + store::KindOfFile(info.st_mode) +
                                 ", expected a regular file (or - for standard input)");
   }
   if (static_cast<size_t>(info.st_size) > max_bytes) {

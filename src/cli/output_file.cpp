@@ -11,23 +11,9 @@
 #include "store/file_identity.h"
 
 namespace forage::cli {
-namespace {
 
-const char* KindOf(mode_t mode) {
-  if (S_ISDIR(mode)) return "a directory";
-  if (S_ISFIFO(mode)) return "a FIFO";
-  if (S_ISCHR(mode) || S_ISBLK(mode)) return "a device";
-  if (S_ISSOCK(mode)) return "a socket";
-  return "not a regular file";
-}
-
-std::string FolderOf(const std::string& path) {
-  const size_t slash = path.rfind('/');
-  if (slash == std::string::npos) return ".";
-  return slash == 0 ? "/" : path.substr(0, slash);
-}
-
-}  // namespace
+using store::FolderOf;
+using store::KindOfFile;
 
 void OutputGuard::ProtectStore(const std::string& db_path) {
   for (const char* suffix : {"", "-wal", "-shm", "-journal", ".lock"}) {
@@ -57,7 +43,7 @@ Status OutputGuard::Check(const std::string& flag, const std::string& path) cons
                                 " is a dangling symbolic link; forage writes regular files only");
   }
   if (exists && !S_ISREG(info.st_mode)) {
-    return Status::InvalidInput(flag + ": " + path + " is " + KindOf(info.st_mode) +
+    return Status::InvalidInput(flag + ": " + path + " is " + KindOfFile(info.st_mode) +
                                 "; forage writes regular files only");
   }
   const std::optional<store::FileIdentity> target = store::IdentityOf(path);
@@ -85,7 +71,7 @@ Status WriteOutputFile(const std::string& path, std::string_view bytes) {
   struct stat info {};
   const bool exists = ::stat(target.c_str(), &info) == 0;
   if (exists && !S_ISREG(info.st_mode)) {
-    return Status::InvalidInput(path + ": " + KindOf(info.st_mode) +
+    return Status::InvalidInput(path + ": " + KindOfFile(info.st_mode) +
                                 "; forage writes regular files only");
   }
   std::string temporary = FolderOf(target) + "/.forage-output-XXXXXX";

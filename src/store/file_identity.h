@@ -18,6 +18,12 @@ struct FileIdentity {
 // The file `path` reaches (following links), or nothing when there is none.
 std::optional<FileIdentity> IdentityOf(const std::string& path);
 
+// "a directory", "a FIFO", "a device", "a socket" or "not a regular file", for messages.
+const char* KindOfFile(mode_t mode);
+
+// The folder part of a path: "." for a bare name, "/" for a file at the root.
+std::string FolderOf(const std::string& path);
+
 // The absolute path with every link resolved; for a file not yet created, its folder's
 // resolved path and its name. Returns `path` unchanged when even the folder does not exist.
 std::string ResolvedPath(const std::string& path);

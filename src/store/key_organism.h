@@ -1,5 +1,5 @@
-// Key organisms (docs/protocol.md section 7): a stage's candidates are the final best organisms of its
-// runs; each is measured on a fixed, seeded validation set that no run evolved on (foods
+// Key organisms (docs/protocol.md section 7): a stage's candidates are the final best organisms of
+// its runs; each is measured on a fixed, seeded validation set that no run evolved on (foods
 // absorbed, first-food success rate, mean approach speed to the first food) and ranked; the
 // best, or one chosen by hand, is recorded as the stage's key organism and seeds the next.
 #pragma once

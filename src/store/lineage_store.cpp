@@ -16,6 +16,7 @@
 #include "engine/genome/genome_codec.h"
 #include "engine/sim/ode_runtime.h"
 #include "engine/util/number_format.h"
+#include "store/file_identity.h"
 #include "store/migrations.h"
 #include "store/seals.h"
 #include "store/store_rows.h"
@@ -100,14 +101,6 @@ std::string BuildFingerprint() {
 
 namespace {
 
-const char* KindOfFile(mode_t mode) {
-  if (S_ISDIR(mode)) return "a directory";
-  if (S_ISFIFO(mode)) return "a FIFO";
-  if (S_ISCHR(mode) || S_ISBLK(mode)) return "a device";
-  if (S_ISSOCK(mode)) return "a socket";
-  return "not a regular file";
-}
-
 // SQLite's quick check, before anything is appended: a store whose pages are damaged must
 // not grow on top of the damage.
 Status QuickCheck(Database& db, const std::string& path) {
@@ -182,8 +175,7 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
                                 .message();
     if (why.find("malformed") != std::string::npos) {
       return Status::InvalidInput(path + ": the store is damaged (" + why + "); nothing was " +
-                                  "written. 'forage verify --db " + path +
-                                  "' shows what is wrong");
+                                  "written. 'forage verify --db " + path + "' shows what is wrong");
     }
     return Status::InvalidInput(path + ": not a readable forage lineage store (" + why + ")");
   }

@@ -245,7 +245,8 @@ void CompareRows(const TableRows& replayed, const TableRows& stored, const std::
 }
 
 Result<ReplayReport> ReplayOrganism(LineageStore& store, int64_t organism,
-                                    std::optional<int64_t> generation, unsigned threads) {
+                                    std::optional<int64_t> generation, unsigned threads,
+                                    bool check_seals) {
   ReplayReport report;
   Result<Statement> s = store.db().Prepare(
       "SELECT run_id, generation, food_seed FROM evaluations WHERE organism_id = ? AND (? IS NULL "
@@ -311,7 +312,9 @@ Result<ReplayReport> ReplayOrganism(LineageStore& store, int64_t organism,
       CompareRows(rows, *stored, where, report);
     }
   }
-  if (Status st = CheckSealed(store, *ctx, report); !st.ok()) return st;
+  if (check_seals) {
+    if (Status st = CheckSealed(store, *ctx, report); !st.ok()) return st;
+  }
   return report;
 }
 

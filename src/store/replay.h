@@ -26,8 +26,11 @@ struct ReplayReport {
   }
 };
 
+// `check_seals`: also check the run's seal chain (verify, which checks every chain once
+// itself, replays many organisms without it).
 Result<ReplayReport> ReplayOrganism(LineageStore& store, int64_t organism,
-                                    std::optional<int64_t> generation, unsigned threads);
+                                    std::optional<int64_t> generation, unsigned threads,
+                                    bool check_seals = true);
 Result<ReplayReport> ReplayGeneration(LineageStore& store, int64_t run, int64_t generation,
                                       unsigned threads);
 Result<ReplayReport> ReplayRun(LineageStore& store, int64_t run, unsigned threads);

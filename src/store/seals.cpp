@@ -8,7 +8,7 @@
 namespace forage::store {
 namespace {
 
-// Every row `sql` returns for `key`, as values (blobs as hex, so that a digest sees them).
+// Every row `sql` returns for `key`, as values.
 Result<std::vector<Row>> RowsOf(Database& db, const std::string& sql, int64_t key) {
   Result<Statement> s = db.Prepare(sql);
   if (!s.ok()) return s.status();
@@ -18,27 +18,7 @@ Result<std::vector<Row>> RowsOf(Database& db, const std::string& sql, int64_t ke
     Result<bool> row = s->Step();
     if (!row.ok()) return row.status();
     if (!*row) break;
-    Row values;
-    for (int c = 0; c < s->ColumnCount(); ++c) {
-      switch (s->ColumnType(c)) {
-        case SQLITE_INTEGER:
-          values.emplace_back(s->Int(c));
-          break;
-        case SQLITE_FLOAT:
-          values.emplace_back(s->Real(c));
-          break;
-        case SQLITE_NULL:
-          values.emplace_back(std::monostate{});
-          break;
-        case SQLITE_BLOB:
-          values.emplace_back("x'" + HexBytes(s->Blob(c)) + "'");
-          break;
-        default:
-          values.emplace_back(s->Text(c));
-          break;
-      }
-    }
-    rows.push_back(std::move(values));
+    rows.push_back(RowValues(*s));
   }
   return rows;
 }

@@ -3,14 +3,13 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "store/file_identity.h"
+
 namespace forage::store {
 namespace {
 
 bool FolderWritable(const std::string& path) {
-  const size_t slash = path.rfind('/');
-  const std::string folder =
-      slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
-  return ::access(folder.c_str(), W_OK) == 0;
+  return ::access(FolderOf(path).c_str(), W_OK) == 0;
 }
 
 bool NonEmptyFile(const std::string& path) {

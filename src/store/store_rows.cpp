@@ -229,26 +229,33 @@ Result<TableRows> StoredRows(Database& db, const std::string& table,
     Result<bool> row = s->Step();
     if (!row.ok()) return row.status();
     if (!*row) break;
-    Row values;
-    for (int c = 0; c < s->ColumnCount(); ++c) {
-      switch (s->ColumnType(c)) {
-        case SQLITE_INTEGER:
-          values.emplace_back(s->Int(c));
-          break;
-        case SQLITE_FLOAT:
-          values.emplace_back(s->Real(c));
-          break;
-        case SQLITE_NULL:
-          values.emplace_back(std::monostate{});
-          break;
-        default:
-          values.emplace_back(s->Text(c));
-          break;
-      }
-    }
-    t.rows.push_back(std::move(values));
+    t.rows.push_back(RowValues(*s));
   }
   return t;
+}
+
+Row RowValues(const Statement& s) {
+  Row values;
+  for (int c = 0; c < s.ColumnCount(); ++c) {
+    switch (s.ColumnType(c)) {
+      case SQLITE_INTEGER:
+        values.emplace_back(s.Int(c));
+        break;
+      case SQLITE_FLOAT:
+        values.emplace_back(s.Real(c));
+        break;
+      case SQLITE_NULL:
+        values.emplace_back(std::monostate{});
+        break;
+      case SQLITE_BLOB:
+        values.emplace_back("x'" + HexBytes(s.Blob(c)) + "'");
+        break;
+      default:
+        values.emplace_back(s.Text(c));
+        break;
+    }
+  }
+  return values;
 }
 
 }  // namespace forage::store

@@ -30,6 +30,8 @@ TableRows GenerationRows(int64_t run, uint32_t generation, uint64_t food_seed,
                          const EvaluationSpec& spec);
 
 Status InsertRows(Database& db, const TableRows& rows);
+// The current row of a statement as values (a blob as x'<hex>', so that digests see it).
+Row RowValues(const Statement& s);
 // The genomes of the births, each once.
 Status InsertGenomes(Database& db, const std::vector<Birth>& births);
 

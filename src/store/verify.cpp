@@ -286,7 +286,7 @@ Status ReplaySample(LineageStore& store, const RunInfo& run, uint32_t k, uint64_
     for (uint32_t i = 0; i < k && !ids.empty(); ++i) {
       const auto at =
           static_cast<size_t>(UniformInt(pick, 0, static_cast<int64_t>(ids.size()) - 1));
-      Result<ReplayReport> r = ReplayOrganism(store, ids[at], g, threads);
+      Result<ReplayReport> r = ReplayOrganism(store, ids[at], g, threads, false);
       if (!r.ok()) {
         problems.push_back("run " + std::to_string(run.id) + ", generation " + std::to_string(g) +
                            ", organism " + std::to_string(ids[at]) + ": " + r.status().message());

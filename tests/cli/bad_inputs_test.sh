@@ -56,23 +56,15 @@ refuse() {
   pass
 }
 
+# A small stage: 8 organisms, 1 direction, 2 s timers. Usage: stage_config NAME SEED GENERATIONS
+stage_config() {
+  printf '[experiment]\nname = "%s"\nseed = %s\ngenerations = %s\n[population]\nsize = 8\n' "$1" "$2" "$3"
+  printf '[selection]\nelite = 2\nroulette = 2\ntournament = 0\n'
+  printf '[evaluation]\ndirections = 1\ntimer = 2.0\nsettle_time = 0.5\n'
+}
+
 # ---- fixtures ----
-cat > tiny.toml <<'TOML'
-[experiment]
-name = "tiny"
-seed = 3
-generations = 3
-[population]
-size = 8
-[selection]
-elite = 2
-roulette = 2
-tournament = 0
-[evaluation]
-directions = 1
-timer = 2.0
-settle_time = 0.5
-TOML
+stage_config tiny 3 3 > tiny.toml
 "$forage" evolve --config tiny.toml --db s.db --threads 1 > /dev/null 2>&1 || fail "fixture: evolve"
 "$forage" genome random --seed 7 > g.txt || fail "fixture: genome"
 "$forage" genome random --seed 8 > h.txt
@@ -225,22 +217,7 @@ valid=$(sqlite3 s.db "SELECT COUNT(*) FROM evaluations WHERE valid = 1")
 grep -q "run 1: $valid valid evaluation(s) re-simulated bit for bit: ok" "$work/out" && pass || fail "verify --replay counted other than the $valid valid evaluations: $(grep re-simulated "$work/out")"
 
 # ---- a second writer through a symlink or a hard link is refused at once ----
-cat > slow.toml <<'TOML'
-[experiment]
-name = "slow"
-seed = 5
-generations = 5000
-[population]
-size = 8
-[selection]
-elite = 2
-roulette = 2
-tournament = 0
-[evaluation]
-directions = 1
-timer = 2.0
-settle_time = 0.5
-TOML
+stage_config slow 5 5000 > slow.toml
 "$forage" evolve --config slow.toml --db w.db --threads 1 > /dev/null 2>&1 &
 writer=$!
 for _ in $(seq 100); do [ -s w.db ] && [ "$(sqlite3 w.db 'SELECT COUNT(*) FROM generations' 2>/dev/null)" -ge 2 ] 2>/dev/null && break; sleep 0.1; done
@@ -261,22 +238,7 @@ after=$(sqlite3 w.db "SELECT COUNT(*) FROM generations")
 rm -f w-link.db w-hard.db
 
 # ---- signals: stop at a safe point, say how to resume, exit 128+N; resume = uninterrupted ----
-cat > sig.toml <<'TOML'
-[experiment]
-name = "signals"
-seed = 9
-generations = 150
-[population]
-size = 8
-[selection]
-elite = 2
-roulette = 2
-tournament = 0
-[evaluation]
-directions = 1
-timer = 2.0
-settle_time = 0.5
-TOML
+stage_config signals 9 150 > sig.toml
 "$forage" evolve --config sig.toml --db whole.db --threads 1 > /dev/null 2>&1 || fail "uninterrupted run"
 dump() { sqlite3 "$1" "SELECT * FROM organisms; SELECT * FROM evaluations; SELECT * FROM simulations; SELECT * FROM seals; SELECT * FROM population; SELECT * FROM run_ends;" | sha256sum; }
 for sig in INT TERM HUP; do

@@ -23,8 +23,8 @@ std::string_view Name(SelectionMethod method);
 // `elite = 8`), kept whatever the size.
 struct SelectionStep {
   SelectionMethod method = SelectionMethod::kElite;
-  uint32_t slots = 0;           // the count, when `share` is not set
-  std::optional<double> share;  // of the population, in [0, 1]
+  uint32_t slots = 0;                          // the count, when `share` is not set
+  std::optional<double> share = std::nullopt;  // of the population, in [0, 1]
 };
 
 struct ExperimentConfig {
@@ -40,8 +40,8 @@ struct ExperimentConfig {
   // when the experiment starts (the resolved id is what the store keeps).
   std::string seed_key_of;
 
-  // Used in this order; each fills its survivor slots (docs/protocol.md section 6): by default 20 % of
-  // the population, 4 % elite and 16 % roulette (8 and 32 of the paper's 200).
+  // Used in this order; each fills its survivor slots (docs/protocol.md section 6): by default 20 %
+  // of the population, 4 % elite and 16 % roulette (8 and 32 of the paper's 200).
   std::vector<SelectionStep> selection{{SelectionMethod::kElite, 0, 0.04},
                                        {SelectionMethod::kRoulette, 0, 0.16},
                                        {SelectionMethod::kTournament, 0, 0.0}};

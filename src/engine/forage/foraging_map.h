@@ -26,7 +26,7 @@ struct MapSettings {
 };
 
 // Cell centres in row-major order from (-w, -w): spacing 2w/(n-1), cells nearer than the
-// minimum distance left out (SPEC: 112 cells at 11, 8956 at 101).
+// minimum distance left out (docs/protocol.md section 8: 112 cells at 11, 8956 at 101).
 std::vector<Vec2> MapCells(const MapSettings& settings);
 
 struct MapCell {

@@ -167,7 +167,7 @@ INSTANTIATE_TEST_SUITE_P(Types, TimeDependentNeuron,
                                            TimeCase{NeuronType::kSmooth, {0.5}, false},
                                            TimeCase{NeuronType::kMemory, {}, true},
                                            TimeCase{NeuronType::kWave, {1.5, 0.25}, false}),
-                         [](const auto& info) { return std::string(Info(info.param.type).name); });
+                         [](const auto& test) { return std::string(Info(test.param.type).name); });
 
 }  // namespace
 }  // namespace forage
