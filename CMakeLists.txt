@@ -8,16 +8,28 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-# Determinism contract (docs/design.md): no fused multiply-add contraction and no fast-math on
-# any target, because either changes result bits between machines and optimisation levels.
-foreach(flag IN ITEMS -ffast-math -Ofast -funsafe-math-optimizations)
-  string(FIND "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}" "${flag}" found)
+# Determinism contract (docs/determinism.md): build flags must not change result bits. Fast-math
+# and x87 arithmetic are refused here; fused multiply-add is switched off on every target after
+# the user's flags (so -march=native keeps its other instructions but cannot fuse), and
+# src/engine/math/fp_guard.h makes any configuration that slips past this fail to compile.
+foreach(flag IN ITEMS -ffast-math -Ofast -funsafe-math-optimizations -fassociative-math
+                      -freciprocal-math -ffinite-math-only -mfpmath=387 -mfpmath=both)
+  string(FIND "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE} ${CMAKE_CXX_FLAGS_RELWITHDEBINFO}"
+              "${flag}" found)
   if(NOT found EQUAL -1)
-    message(FATAL_ERROR "${flag} breaks forage's determinism contract; remove it from the flags")
+    message(FATAL_ERROR "${flag} changes floating-point results between builds, which breaks "
+                        "forage's determinism contract (docs/determinism.md); remove it")
   endif()
 endforeach()
-add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra -Wpedantic -Wshadow
-                    -Wconversion -Wno-sign-conversion)
+set(FORAGE_FP_FLAGS -ffp-contract=off -fno-fast-math)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  list(APPEND FORAGE_FP_FLAGS -mno-fma -mno-fma4)
+endif()
+add_compile_options(${FORAGE_FP_FLAGS} -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                    -Wno-sign-conversion)
+# Eigen's explicit SIMD (packet) code sums in an order that depends on the vector width the
+# flags allow (SSE2 vs AVX); scalar Eigen sums the same way under any -march.
+add_compile_definitions(EIGEN_DONT_VECTORIZE)
 
 option(FORAGE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FORAGE_BUILD_BENCH "Build the Google Benchmark programs" ON)
@@ -31,6 +43,8 @@ find_package(Threads REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
+# SLEEF's scalar pure-C functions: the CPU-independent libm (src/engine/math/det_math.h).
+pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 
 # Defaults compiled into the binary so that `forage` works from any directory; the files in
 # the source tree stay the ones to read and edit.
@@ -55,6 +69,8 @@ add_library(forage_engine STATIC
   src/engine/rng/philox_stream.cpp
   src/engine/rng/distributions.cpp
   src/engine/math/det_math.cpp
+  src/engine/math/libm_interposition.cpp
+  src/engine/sim/build_fingerprint.cpp
   src/engine/genome/neuron_type.cpp
   src/engine/genome/genome.cpp
   src/engine/genome/genome_check.cpp
@@ -88,7 +104,16 @@ add_library(forage_engine STATIC
   ${GENERATED}/default_description.cpp
   ${GENERATED}/default_config.cpp)
 target_include_directories(forage_engine PUBLIC ${CMAKE_SOURCE_DIR}/src ${RANDOM123_INCLUDE_DIR})
-target_link_libraries(forage_engine PUBLIC PkgConfig::XXHASH PkgConfig::ODE Eigen3::Eigen Threads::Threads)
+target_link_libraries(forage_engine PUBLIC PkgConfig::XXHASH PkgConfig::ODE PkgConfig::SLEEF
+                      Eigen3::Eigen Threads::Threads ${CMAKE_DL_LIBS})
+# The fingerprint records the flags the engine was really compiled with (docs/determinism.md).
+string(TOUPPER "${CMAKE_BUILD_TYPE}" FORAGE_BUILD_TYPE_UPPER)
+string(JOIN " " FORAGE_FP_FLAGS_TEXT ${FORAGE_FP_FLAGS})
+string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${FORAGE_BUILD_TYPE_UPPER}} ${FORAGE_FP_FLAGS_TEXT}"
+       FORAGE_COMPILE_FLAGS_TEXT)
+string(REGEX REPLACE "  +" " " FORAGE_COMPILE_FLAGS_TEXT "${FORAGE_COMPILE_FLAGS_TEXT}")
+set_source_files_properties(src/engine/sim/build_fingerprint.cpp PROPERTIES COMPILE_DEFINITIONS
+  "FORAGE_COMPILE_FLAGS=\"${FORAGE_COMPILE_FLAGS_TEXT}\";FORAGE_COMPILER_ID=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\";FORAGE_ODE_VERSION=\"${ODE_VERSION}\";FORAGE_VERSION=\"${PROJECT_VERSION}\"")
 
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 forage_embed(migrations/0001_initial.sql migration_0001_text ${GENERATED}/migration_0001.cpp)
@@ -119,10 +144,10 @@ add_library(forage_store STATIC
   src/store/writer_lock.cpp
   src/store/bounded_printf.cpp
   src/store/replay.cpp
+  src/store/divergence.cpp
   src/store/verify.cpp)
 target_link_libraries(forage_store PUBLIC forage_engine PkgConfig::SQLITE3)
-target_compile_definitions(forage_store PRIVATE FORAGE_ODE_VERSION="${ODE_VERSION}"
-                                                FORAGE_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(forage_store PRIVATE FORAGE_VERSION="${PROJECT_VERSION}")
 
 add_executable(forage
   src/cli/main.cpp

@@ -24,11 +24,31 @@ add_executable(forage_tests
   engine/forage/knockout_test.cpp
   engine/util/text_checks_test.cpp
   store/store_test.cpp
-  store/hardening_test.cpp)
+  store/hardening_test.cpp
+  store/divergence_test.cpp
+  engine/sim/build_fingerprint_test.cpp)
 target_include_directories(forage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(forage_tests PRIVATE forage_store forage_engine GTest::gtest GTest::gtest_main)
 target_compile_definitions(forage_tests PRIVATE FORAGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(forage_tests DISCOVERY_TIMEOUT 60)
+
+# Results independent of the CPU's libm variant (docs/determinism.md).
+add_executable(libm_variant_probe engine/math/libm_variant_probe.cpp)
+target_link_libraries(libm_variant_probe PRIVATE forage_engine)
+add_test(NAME libm_variants COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/engine/math/libm_variants_test.sh
+         $<TARGET_FILE:forage> $<TARGET_FILE:libm_variant_probe>)
+# Build flags cannot change results: a -march=native -mfma -O3 build of the engine agrees.
+add_executable(golden_probe engine/sim/golden_probe.cpp)
+target_link_libraries(golden_probe PRIVATE forage_engine)
+add_test(NAME native_flags COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build/native_flags_test.sh
+         ${CMAKE_SOURCE_DIR} $<TARGET_FILE:forage> $<TARGET_FILE:golden_probe>)
+set_tests_properties(native_flags PROPERTIES TIMEOUT 900 COST 1000)
+# The golden trajectories once more under the most restrictive libm variant: CI runs them
+# both unpinned (above) and pinned.
+add_test(NAME golden_pinned_libm
+         COMMAND forage_tests --gtest_filter=Golden*:DetMath*:LibmInterposition*:BuildFingerprint*:OdeRuntime*)
+set_tests_properties(golden_pinned_libm PROPERTIES
+  ENVIRONMENT "GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA,-FMA4,-AVX")
 
 # The command line, end to end: run the built binary on good and bad inputs.
 add_test(NAME cli_genome COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/genome_cli_test.sh

@@ -5,7 +5,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <gnu/libc-version.h>
 
 #include <cerrno>
 #include <cstdlib>
@@ -73,31 +72,6 @@ Status SealUnsealedCommits(Database& db) {
 }
 
 }  // namespace
-
-std::string BuildFingerprint() {
-  std::string compiler;
-#if defined(__clang__)
-  compiler = "clang " __clang_version__;
-#elif defined(__GNUC__)
-  compiler = "GCC " __VERSION__;
-#endif
-  // libm: glibc picks FMA variants of atan2 & co. by CPU unless told not to (docs/determinism.md);
-  // ODE's joint angles go through it, so whether it was pinned decides cross-CPU replay.
-  const char* tunables = std::getenv("GLIBC_TUNABLES");
-  const bool pinned = tunables != nullptr &&
-                      std::strstr(tunables, "glibc.cpu.hwcaps=-AVX2") != nullptr &&
-                      std::strstr(tunables, "-FMA") != nullptr;
-  std::string cpu;
-#if defined(__x86_64__)
-  __builtin_cpu_init();
-  cpu = std::string("x86-64") + (__builtin_cpu_supports("avx2") ? " avx2" : "") +
-        (__builtin_cpu_supports("fma") ? " fma" : "");
-#endif
-  return "forage " FORAGE_VERSION "; engine " + std::to_string(kEngineVersion) +
-         "; ODE " FORAGE_ODE_VERSION " (" + OdeConfiguration() + "); " + compiler +
-         "; -ffp-contract=off; glibc " + gnu_get_libc_version() + "; libm " +
-         (pinned ? "pinned" : "not pinned") + "; cpu " + cpu;
-}
 
 namespace {
 

@@ -11,6 +11,7 @@
 #include "engine/evolve/evolution.h"
 #include "engine/genome/description.h"
 #include "engine/genome/genome.h"
+#include "engine/sim/build_fingerprint.h"
 #include "engine/sim/physics_config.h"
 #include "store/sqlite.h"
 #include "store/writer_lock.h"
@@ -92,7 +93,5 @@ class LineageStore {
   std::string path_;
 };
 
-// "forage 0.1.0; engine 1; ODE ...; GCC ...": recorded with every experiment.
-std::string BuildFingerprint();
 
 }  // namespace forage::store

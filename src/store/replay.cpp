@@ -2,6 +2,7 @@
 
 #include "engine/genome/description.h"
 #include "engine/sim/worker_pool.h"
+#include "store/divergence.h"
 #include "store/seals.h"
 #include "store/store_rows.h"
 
@@ -42,11 +43,8 @@ Result<RunContext> LoadRun(LineageStore& store, int64_t run_id, ReplayReport& re
   Result<Statement> build = store.db().Prepare("SELECT build FROM experiments WHERE id = ?");
   if (!build.ok()) return build.status();
   build->Bind(1, ctx.run.experiment_id);
-  if (Result<bool> row = build->Step(); row.ok() && *row && build->Text(0) != BuildFingerprint()) {
-    report.fingerprint_note =
-        "note: the store was written by a different build; comparing anyway\n  stored: " +
-        build->Text(0) + "\n  here:   " + BuildFingerprint();
-  }
+  if (Result<bool> row = build->Step(); row.ok() && *row)
+    report.fingerprint_note = FingerprintNote(build->Text(0));
   return ctx;
 }
 
@@ -146,7 +144,8 @@ Status ReplayStep(LineageStore& store, const RunContext& ctx, int64_t g, unsigne
       Result<TableRows> stored =
           Stored(store, rows, "run_id = ? AND generation = ?", {ctx.run.id, g});
       if (!stored.ok()) return stored.status();
-      CompareRows(rows, *stored, where, report);
+      CompareRows(rows, *stored, where, report,
+                  SettleSteps(ctx.config.evaluation, ctx.config.physics));
     }
   }
   const bool last = g + 1 >= ctx.config.generations;
@@ -178,18 +177,6 @@ Status ReplayStep(LineageStore& store, const RunContext& ctx, int64_t g, unsigne
   return Status::Ok();
 }
 
-// The strings of a JSON array of strings, however it is spaced.
-std::vector<std::string> QuotedItems(const std::string& json) {
-  std::vector<std::string> items;
-  for (size_t i = json.find('"'); i != std::string::npos; i = json.find('"', i + 1)) {
-    const size_t end = json.find('"', i + 1);
-    if (end == std::string::npos) break;
-    items.push_back(json.substr(i + 1, end - i - 1));
-    i = end;
-  }
-  return items;
-}
-
 std::string KeyOf(const TableRows& t, const Row& row) {
   std::string key;
   for (size_t c = 0; c < t.key && c < row.size(); ++c)
@@ -200,7 +187,7 @@ std::string KeyOf(const TableRows& t, const Row& row) {
 }  // namespace
 
 void CompareRows(const TableRows& replayed, const TableRows& stored, const std::string& where,
-                 ReplayReport& report) {
+                 ReplayReport& report, uint32_t settle_steps) {
   const std::string head = where + ": " + replayed.table + ": ";
   const size_t n = std::min(replayed.rows.size(), stored.rows.size());
   for (size_t r = 0; r < n; ++r) {
@@ -212,23 +199,8 @@ void CompareRows(const TableRows& replayed, const TableRows& stored, const std::
       if (replayed.columns[c] == "checkpoints" && b[c] == Value(std::string("[]"))) continue;
       std::string line = head + "differs at (" + KeyOf(replayed, a) + "): " + replayed.columns[c] +
                          " stored " + Show(b[c]) + ", replayed " + Show(a[c]);
-      if (replayed.table == "simulations" && replayed.columns[c] == "trajectory_hash") {
-        // Locate the divergence through the checkpoints.
-        size_t at = 0;
-        while (at < replayed.columns.size() && replayed.columns[at] != "checkpoints") ++at;
-        const auto text = [&](const Row& row) {
-          return at < row.size() && std::holds_alternative<std::string>(row[at])
-                     ? std::get<std::string>(row[at])
-                     : std::string();
-        };
-        const std::vector<std::string> ca = QuotedItems(text(a));
-        const std::vector<std::string> cb = QuotedItems(text(b));
-        size_t k = 0;
-        while (k < ca.size() && k < cb.size() && ca[k] == cb[k]) ++k;
-        line += "; the trajectory first differs between steps " +
-                std::to_string(k * kCheckpointInterval) + " and " +
-                std::to_string((k + 1) * kCheckpointInterval);
-      }
+      if (replayed.table == "simulations")
+        line += ExplainSimulationDifference(replayed, a, b, settle_steps);
       report.Differs(line);
       return;
     }
@@ -309,7 +281,8 @@ Result<ReplayReport> ReplayOrganism(LineageStore& store, int64_t organism,
           Stored(store, rows, "run_id = ? AND generation = ? AND organism_id = ?",
                  {items[i].run, items[i].generation, organism});
       if (!stored.ok()) return stored.status();
-      CompareRows(rows, *stored, where, report);
+      CompareRows(rows, *stored, where, report,
+                  SettleSteps(ctx->config.evaluation, ctx->config.physics));
     }
   }
   if (check_seals) {

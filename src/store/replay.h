@@ -36,8 +36,9 @@ Result<ReplayReport> ReplayGeneration(LineageStore& store, int64_t run, int64_t 
 Result<ReplayReport> ReplayRun(LineageStore& store, int64_t run, unsigned threads);
 
 // Compares rebuilt rows with stored ones; appends "identical" or the first difference to
-// `report`. Used by replay and verify.
+// `report`, and for a simulation also where it first diverged (divergence.h), for which
+// `settle_steps` is the spec's activation sequence in steps. Used by replay and verify.
 void CompareRows(const TableRows& replayed, const TableRows& stored, const std::string& where,
-                 ReplayReport& report);
+                 ReplayReport& report, uint32_t settle_steps = 0);
 
 }  // namespace forage::store

@@ -364,12 +364,9 @@ Result<VerifyReport> Verify(LineageStore& store, uint32_t replay_per_generation,
   Result<Table> builds = Collect(db, "SELECT DISTINCT build FROM experiments ORDER BY 1", {});
   if (builds.ok()) {
     for (const Row& row : builds->rows) {
-      const std::string build = std::get<std::string>(row[0]);
-      if (build != BuildFingerprint()) {
-        report.fingerprint_note =
-            "note: the store was written by a different build\n  stored: " + build +
-            "\n  here:   " + BuildFingerprint();
-      }
+      const std::string note = FingerprintNote(std::get<std::string>(row[0]));
+      if (note.empty()) continue;
+      report.fingerprint_note += (report.fingerprint_note.empty() ? "" : "\n") + note;
     }
   }
   return report;

@@ -65,7 +65,27 @@ expect fitness-verify 1 "run 1, commit 3 (evaluation of generation 2, births of 
 # A simulation's trajectory: located between checkpoints.
 cp s.db traj.db; untrigger traj.db
 sqlite3 traj.db "UPDATE simulations SET trajectory_hash = '0000000000000000', checkpoints = json_set(checkpoints, '\$[1]', '0000000000000000') WHERE organism_id = $organism AND generation = 2 AND sim = 1"
-expect trajectory-replay 1 "the trajectory first differs between steps 50 and 100" "$forage" replay organism "$organism" --generation 2 --db traj.db
+expect trajectory-replay 1 "simulation 1 diverged between steps 50 and 100" "$forage" replay organism "$organism" --generation 2 --db traj.db
+# The same when the first column to differ is another (W_l comes before the hash).
+cp s.db wl.db; untrigger wl.db
+sqlite3 wl.db "UPDATE simulations SET w_l = w_l + 1, trajectory_hash = '0000000000000000', checkpoints = json_set(checkpoints, '\$[0]', '0000000000000000') WHERE organism_id = $organism AND generation = 2 AND sim = 0"
+expect wl-replay 1 "w_l stored" "$forage" replay organism "$organism" --generation 2 --db wl.db
+grep -qF "simulation 0 diverged between steps 0 and 50" out && pass || fail "wl-replay: no window: $(cat out)"
+# Only the last, partial window differs: it ends where the simulation did (settle_time 0.5 s
+# is 25 steps of 0.02 s before the counted ones), not at the next multiple of 50.
+cp s.db tail.db; untrigger tail.db
+sqlite3 tail.db "UPDATE simulations SET trajectory_hash = '0000000000000000' WHERE organism_id = $organism AND generation = 2 AND sim = 0"
+last=$(sqlite3 tail.db "SELECT 50 * json_array_length(checkpoints) FROM simulations WHERE organism_id = $organism AND generation = 2 AND sim = 0")
+end=$(sqlite3 tail.db "SELECT CASE outcome WHEN 'completed' THEN 25 + steps ELSE diverged_at_step END FROM simulations WHERE organism_id = $organism AND generation = 2 AND sim = 0")
+if [ "$end" -gt "$last" ]; then
+  expect tail-replay 1 "simulation 0 diverged between steps $last and $end" "$forage" replay organism "$organism" --generation 2 --db tail.db
+else
+  expect tail-replay 1 "simulation 0's checkpoints agree through its end at step $end" "$forage" replay organism "$organism" --generation 2 --db tail.db
+fi
+# A food source moved: reported as an input, not as a diverged trajectory.
+cp s.db food.db; untrigger food.db
+sqlite3 food.db "UPDATE simulations SET foods = json_set(foods, '\$[0][0]', 1.5) WHERE organism_id = $organism AND generation = 2 AND sim = 1"
+expect food-replay 1 "the inputs of simulation 1 differ: food source 0 is at (1.5," "$forage" replay organism "$organism" --generation 2 --db food.db
 
 # A genome byte.
 cp s.db genome.db; untrigger genome.db

@@ -1,29 +1,36 @@
-// Elementary functions of forage's own, built from + - * / and exact bit operations only.
+// Elementary functions that give the same bits on every x86-64 CPU: SLEEF's scalar pure-C
+// functions, accurate to 1 ulp (docs/determinism.md).
 //
-// glibc selects FMA or non-FMA variants of log, exp, sin, ... at run time, and they differ
-// in the last bit on a small share of inputs (docs/determinism.md). A result that must replay
-// bit-exactly on another x86-64 CPU therefore cannot call them. These are accurate to a few
-// ulps; their point is that they give the same bits everywhere.
+// glibc's libm picks an FMA, AVX or SSE2 variant of atan2, sin, exp, log, ... at run time from
+// the CPU, and the variants differ in the last bit on a share of inputs. SLEEF's "purec"
+// functions are compiled for baseline x86-64 and never dispatch on CPU features, so a result
+// computed through them replays bit-exactly on another machine. Every elementary function on
+// forage's result path goes through here, and the same functions stand in for ODE's libm
+// imports (libm_interposition.cpp), so ODE's joint angles and rotations agree too.
 #pragma once
+
+#include "engine/math/fp_guard.h"
 
 namespace forage::det {
 
-// Natural logarithm. Log(0) = -inf; Log(x < 0) and Log(NaN) = NaN; Log(+inf) = +inf.
-double Log(double x);
-
-// Sine and cosine, with Cody-Waite reduction by pi/2: accurate to a few ulps for
-// |x| < 1e6, deterministic (though less accurate) beyond. Non-finite x gives NaN.
+// The C library's conventions for special values (NaN, infinities, signed zeros) hold for all.
 double Sin(double x);
 double Cos(double x);
+// Sine and cosine of one argument; the same bits as Sin and Cos.
+void SinCos(double x, double* sine, double* cosine);
+double Atan(double x);             // in [-pi/2, pi/2]
+double Atan2(double y, double x);  // in [-pi, pi]; Atan2(0, 0) = 0
+double Asin(double x);             // NaN outside [-1, 1]
+double Acos(double x);             // NaN outside [-1, 1]
+double Exp(double x);              // +inf above about 709.78, 0 below about -745.13
+double Log(double x);              // Log(0) = -inf; NaN below 0
+double Log1p(double x);            // log(1 + x), accurate for small x; Log1p(-1) = -inf
+double Log10(double x);
+double Exp10(double x);
+float AsinF(float x);
+float AcosF(float x);
 
-// e^x: overflows to +inf above about 709.78, underflows to 0 below about -745.
-double Exp(double x);
-// log(1 + x), accurate for small x. Log1p(-1) = -inf; below -1, NaN.
-double Log1p(double x);
-// Arctangent in [-pi/2, pi/2].
-double Atan(double x);
-// The angle of (x, y) in [-pi, pi], following the C library's conventions for signs and
-// zeros of finite arguments. Atan2(0, 0) = 0.
-double Atan2(double y, double x);
+// "SLEEF 3.5.1 purec u10": which functions these are, for build fingerprints.
+const char* Implementation();
 
 }  // namespace forage::det

@@ -112,7 +112,7 @@ class Simulation {
     Vec2 food = PlaceFood(spec_, index_, 0, creature_->RootGroundPosition());
     r.foods.push_back(food);
 
-    const auto settle_steps = static_cast<uint32_t>(std::lround(spec_.settle_time / physics_.dt));
+    const uint32_t settle_steps = SettleSteps(spec_, physics_);
     const auto timer_steps =
         static_cast<uint32_t>(std::max(1L, std::lround(spec_.timer / physics_.dt)));
     uint32_t step = 0;
@@ -355,6 +355,10 @@ Result<EvaluationResult> Evaluate(const Genome& genome, const EvaluationSpec& sp
   result.valid = true;
   result.fitness = CombineScores(scores, records, spec.fitness);
   return result;
+}
+
+uint32_t SettleSteps(const EvaluationSpec& spec, const PhysicsConfig& physics) {
+  return static_cast<uint32_t>(std::lround(spec.settle_time / physics.dt));
 }
 
 }  // namespace forage

@@ -53,6 +53,10 @@ struct SimulationResult {
 
 inline constexpr uint32_t kCheckpointInterval = 50;
 
+// The activation sequence's length in physics steps: the steps every simulation takes before
+// the ones SimulationResult::steps counts.
+uint32_t SettleSteps(const EvaluationSpec& spec, const PhysicsConfig& physics);
+
 struct EvaluationResult {
   bool valid = false;
   std::string invalid_reason;  // empty when valid

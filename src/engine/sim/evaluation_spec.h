@@ -16,7 +16,9 @@ namespace forage {
 // result so that replays can tell a changed engine from a changed store.
 // 2: Differentiate looks one physics step back (it never reached an effector at 2 brain
 // updates per step); Smooth's rate is per 0.01 s of brain time.
-inline constexpr int kEngineVersion = 2;
+// 3: every elementary function, forage's and ODE's libm imports, is SLEEF's CPU-independent
+// pure-C code (1 ulp) instead of hand-written kernels and the CPU's libm variant.
+inline constexpr int kEngineVersion = 3;
 
 enum class FitnessKind : uint8_t { kA = 0, kB, kC };
 // kFixed: the foods at `fixed_foods`, each relative to where the organism is when it appears

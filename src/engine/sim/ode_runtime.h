@@ -1,10 +1,12 @@
 // ODE's process-wide state, made safe for parallel, bit-exact simulation (docs/determinism.md).
 //
 // 1. dRandInt: quickstep shuffles constraint rows with ODE's one process-wide seed. forage
-//    defines dRandInt itself (ode_rand_override.cpp); the dynamic linker binds libode's calls
-//    to it, and it draws from the state of the world being stepped, selected through a
-//    thread-local pointer that StepWorld sets. SelfCheck proves the override is live.
-// 2. Threading: every world gets its own self-threaded implementation, and every thread that
+//    defines dRandInt itself (ode_runtime.cpp); the dynamic linker binds libode's calls to
+//    it, and it draws from the state of the world being stepped, selected through a
+//    thread-local pointer that OdeWorld::Step sets.
+// 2. libm: libode's atan2, sincos, acos and asin calls are bound the same way to forage's
+//    CPU-independent definitions (engine/math/libm_interposition.h).
+// 3. Threading: every world gets its own self-threaded implementation, and every thread that
 //    calls ODE allocates its ODE data first (OdeThread).
 #pragma once
 
@@ -61,8 +63,9 @@ class OdeWorld {
   uint64_t draws_ = 0;
 };
 
-// Ok when the dRandInt override is the one libode calls; otherwise a message saying that
-// parallel evaluation would not be deterministic. Runs once and caches the answer.
+// Ok when the dRandInt override and every libm definition are the ones libode calls (each
+// is exercised through ODE and its call counted); otherwise a message saying what would
+// not be deterministic. Runs once and caches the answer.
 const Status& OdeSelfCheck();
 
 // "0.16.2 double" and the like, for build fingerprints.

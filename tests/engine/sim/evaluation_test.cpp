@@ -326,8 +326,11 @@ TEST(Golden, ReferenceGenomeTrajectoryAndFitness) {
   EXPECT_EQ(ContentHash(g), "a9bff89858a6054185d71520a44bc950");
   const EvaluationResult r = EvaluateOk(g, EvaluationSpec{});
   ASSERT_TRUE(r.valid) << r.invalid_reason;
-  EXPECT_EQ(r.engine_version, 2);  // 2: Differentiate and Smooth; the walker has neither
-  EXPECT_EQ(r.trajectory_hash, 0xabf1aedd74eb847eULL);
+  // 2: Differentiate and Smooth; the walker has neither. 3: SLEEF's CPU-independent math,
+  // in forage and behind ODE's libm imports; the walker's open-loop brain moves exactly as
+  // before (the same fitness bits), but the joint angles its state records changed.
+  EXPECT_EQ(r.engine_version, 3);
+  EXPECT_EQ(r.trajectory_hash, 0x130926cca7f24252ULL);
   EXPECT_EQ(Bits(r.fitness), 0x4057d82a15e8efd6ULL);  // 95.377568700291...
 }
 

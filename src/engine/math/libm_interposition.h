@@ -1,0 +1,25 @@
+// forage's definitions of the libm functions that libode imports, so that ODE's joint angles,
+// rotations and contact culling use det:: math and give the same bits on every CPU.
+//
+// The executable defines atan2, sincos, acos, asin, acosf and asinf itself; the dynamic linker
+// binds libode's calls (and those of any other library in the process) to these definitions
+// before libm's, the same mechanism as ODE's dRandInt override (ode_runtime.h). The other
+// libm functions libode imports (sqrt, sqrtf, fmax, frexp, ldexp, nextafter) are exact in
+// IEEE arithmetic and so already CPU-independent. OdeSelfCheck proves each binding is live.
+#pragma once
+
+#include <cstdint>
+
+namespace forage {
+
+enum class LibmImport : uint8_t { kAtan2 = 0, kSincos, kAcos, kAsin, kAcosf, kAsinf };
+inline constexpr int kLibmImportCount = 6;
+
+// The C name, "atan2" and so on.
+const char* Name(LibmImport f);
+// forage's definition, to compare with what the dynamic linker resolves the name to.
+void* InterposedAddress(LibmImport f);
+// How many calls reached forage's definition on the calling thread.
+uint64_t InterposedCalls(LibmImport f);
+
+}  // namespace forage
