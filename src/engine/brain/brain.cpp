@@ -92,6 +92,13 @@ Brain Brain::Build(const Genome& genome, const Phenotype& phenotype) {
   brain.states_.assign(brain.neurons_.size(), NeuronState{});
   brain.outputs_.assign(brain.neurons_.size(), 0.0);
   brain.next_.assign(brain.neurons_.size(), 0.0);
+  brain.reads_sensor_.assign(brain.sensor_count(), false);
+  const auto note = [&](const ResolvedInput& in) {
+    if (in.kind == ResolvedInput::Kind::kSensor) brain.reads_sensor_[in.slot] = true;
+  };
+  for (const NeuronInstance& n : brain.neurons_)
+    for (const ResolvedInput& in : n.inputs) note(in);
+  for (const ResolvedInput& e : brain.effectors_) note(e);
   return brain;
 }
 

@@ -54,6 +54,10 @@ class Brain {
   uint32_t EffectorBlock(size_t e) const { return effector_block_[e]; }
   uint32_t EffectorDof(size_t e) const { return effector_dof_[e]; }
 
+  // Whether any neuron or effector reads sensor `slot`: a sensor nothing reads need not be
+  // measured (a joint angle costs ODE two atan2 calls), and its value cannot matter.
+  bool ReadsSensor(uint32_t slot) const { return reads_sensor_[slot]; }
+
   // docs/protocol.md section 2: some effector is reached from some sensor through the network.
   bool HasSensorToEffectorPath() const;
 
@@ -78,6 +82,7 @@ class Brain {
   std::vector<double> scratch_;
   std::vector<ResolvedInput> effectors_;
   std::vector<uint32_t> effector_block_, effector_dof_;
+  std::vector<bool> reads_sensor_;
 };
 
 }  // namespace forage

@@ -203,16 +203,23 @@ class Simulation {
 
   void Sense(const Vec2& food) {
     for (uint32_t b = 1; b < phenotype_.blocks.size(); ++b) {
-      sensors_[Brain::AngleSlot(b, 0)] = creature_->JointAngle(b, 0);
-      sensors_[Brain::AngleSlot(b, 1)] = creature_->JointAngle(b, 1);
+      for (uint32_t dof = 0; dof < 2; ++dof) {
+        const uint32_t slot = Brain::AngleSlot(b, dof);
+        if (brain_.ReadsSensor(slot)) sensors_[slot] = creature_->JointAngle(b, dof);
+      }
     }
+    const bool angle = brain_.ReadsSensor(brain_.FoodAngleSlot());
+    const bool distance = brain_.ReadsSensor(brain_.FoodDistanceSlot());
+    if (!angle && !distance) return;
     const Vec2 root = creature_->RootGroundPosition();
     const Vec2 forward = creature_->RootForward();
     const double tx = food[0] - root[0], ty = food[1] - root[1];
     // Signed angle from forward to the food, counter-clockwise positive (food on the left).
-    sensors_[brain_.FoodAngleSlot()] =
-        det::Atan2(forward[0] * ty - forward[1] * tx, forward[0] * tx + forward[1] * ty);
-    sensors_[brain_.FoodDistanceSlot()] = std::sqrt(tx * tx + ty * ty);
+    if (angle) {
+      sensors_[brain_.FoodAngleSlot()] =
+          det::Atan2(forward[0] * ty - forward[1] * tx, forward[0] * tx + forward[1] * ty);
+    }
+    if (distance) sensors_[brain_.FoodDistanceSlot()] = std::sqrt(tx * tx + ty * ty);
   }
 
   // Steps the world, hashes the state; false when the simulation diverged or became
