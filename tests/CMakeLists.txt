@@ -37,6 +37,9 @@ add_executable(libm_variant_probe engine/math/libm_variant_probe.cpp)
 target_link_libraries(libm_variant_probe PRIVATE forage_engine)
 add_test(NAME libm_variants COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/engine/math/libm_variants_test.sh
          $<TARGET_FILE:forage> $<TARGET_FILE:libm_variant_probe>)
+# Nothing on the result path reaches a CPU-dependent libm function (libode's imports, our code).
+add_test(NAME libm_imports COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build/libm_imports_test.sh
+         ${CMAKE_SOURCE_DIR} $<TARGET_FILE:forage>)
 # Build flags cannot change results: a -march=native -mfma -O3 build of the engine agrees.
 add_executable(golden_probe engine/sim/golden_probe.cpp)
 target_link_libraries(golden_probe PRIVATE forage_engine)

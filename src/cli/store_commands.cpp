@@ -16,6 +16,7 @@
 #include "engine/genome/genome_codec.h"
 #include "engine/genome/genome_summary.h"
 #include "engine/genome/limits.h"
+#include "engine/math/det_math.h"
 #include "engine/util/number_format.h"
 #include "engine/util/text_checks.h"
 #include "store/evolution_driver.h"
@@ -251,16 +252,17 @@ Status PlotSeries(const std::vector<Series>& series, const std::string& title,
     lo = 1;
     hi = 10;
   }
-  const double l0 = std::floor(std::log10(lo)), l1 = std::max(l0 + 1, std::ceil(std::log10(hi)));
+  // det:: rather than libm, so that the same store draws the same pixels on every CPU.
+  const double l0 = std::floor(det::Log10(lo)), l1 = std::max(l0 + 1, std::ceil(det::Log10(hi)));
   auto y_of = [&](double v) {
-    const double l = v > 0 ? std::log10(v) : l0;
+    const double l = v > 0 ? det::Log10(v) : l0;
     return top + h - static_cast<int>(std::lround((l - l0) / (l1 - l0) * h));
   };
   auto x_of = [&](int64_t g) { return left + static_cast<int>(g * w / last); };
   c.Line(left, top, left, top + h, ink);
   c.Line(left, top + h, left + w, top + h, ink);
   for (double e = l0; e <= l1; e += 1) {
-    const int y = y_of(std::pow(10.0, e));
+    const int y = y_of(det::Exp10(e));
     c.Line(left - 5, y, left, y, ink);
     c.Text(8, y - 4, "1e" + std::to_string(static_cast<int>(e)), 1, ink);
   }

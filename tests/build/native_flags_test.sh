@@ -26,7 +26,7 @@ genomes+=("$source_dir/tests/data/reference-walker.genome")
 "$golden_probe" "${genomes[@]}" >"$work/ordinary.txt" 2>"$work/ordinary.flags" ||
   fail "the ordinary build's probe failed"
 
-if cmake -S "$source_dir" -B "$work/native" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+if cmake -S "$source_dir" -B "$work/native" -DCMAKE_BUILD_TYPE=Release \
   "-DCMAKE_CXX_FLAGS=-march=native -mtune=native -mfma -O3" -DFORAGE_BUILD_BENCH=OFF \
   >"$work/configure.log" 2>&1; then
   pass
@@ -51,7 +51,7 @@ else
 fi
 
 for flag in -ffast-math -Ofast -funsafe-math-optimizations -ffinite-math-only; do
-  if cmake -S "$source_dir" -B "$work/fast" -G Ninja "-DCMAKE_CXX_FLAGS=-O2 $flag" \
+  if cmake -S "$source_dir" -B "$work/fast" "-DCMAKE_CXX_FLAGS=-O2 $flag" \
     >"$work/fast.log" 2>&1; then
     fail "configure accepted $flag"
   else

@@ -82,6 +82,12 @@ for pair in "0:$pinned" "$last:"; do
     pass || fail "replay across libm variants does not say what differs: $(echo "$out" | head -2)"
 done
 
+# verify keeps the note, and re-simulates clean.
+out=$(GLIBC_TUNABLES=$pinned "$forage" verify --db "$work/store.0.db" --replay 2 2>&1)
+[ $? -eq 0 ] && echo "$out" | grep -q "differs in: glibc); comparing anyway" &&
+  echo "$out" | grep -q "verified: no problem found" && pass ||
+  fail "verify under '$pinned' of a store written unpinned: $(echo "$out" | head -3)"
+
 # The evaluations were real (not 24 copies of an invalid genome's empty result).
 valid=$(grep -l '"valid": true' "$work"/eval.0.* | wc -l)
 [ "$valid" -ge 10 ] && pass || fail "only $valid of $genomes random genomes were valid: too few compared"
