@@ -5,7 +5,9 @@
 // binds libode's calls (and those of any other library in the process) to these definitions
 // before libm's, the same mechanism as ODE's dRandInt override (ode_runtime.h). The other
 // libm functions libode imports (sqrt, sqrtf, fmax, frexp, ldexp, nextafter) are exact in
-// IEEE arithmetic and so already CPU-independent. OdeSelfCheck proves each binding is live.
+// IEEE arithmetic and so already CPU-independent. OdeSelfCheck proves each binding is live:
+// every name resolves to forage's definition, and ODE's own atan2 and sincos calls (the ones on
+// the simulation path; acos and asin serve only triangle meshes) arrive and are counted.
 #pragma once
 
 #include <cstdint>

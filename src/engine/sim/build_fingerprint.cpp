@@ -10,7 +10,14 @@
 
 #if defined(__x86_64__)
 #include <cpuid.h>
+// glibc's header spells its return type _Bool, which only GCC accepts in C++.
+#if defined(__clang__)
+#define _Bool bool
 #include <sys/platform/x86.h>
+#undef _Bool
+#else
+#include <sys/platform/x86.h>
+#endif
 #endif
 
 namespace forage {

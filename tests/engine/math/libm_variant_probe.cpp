@@ -4,7 +4,14 @@
 // variant: glibc's hash must change between variants (so the variants are real on this CPU)
 // while forage's must not.
 #include <dlfcn.h>
+// glibc's header spells its return type _Bool, which only GCC accepts in C++.
+#if defined(__clang__)
+#define _Bool bool
 #include <sys/platform/x86.h>
+#undef _Bool
+#else
+#include <sys/platform/x86.h>
+#endif
 #include <xxhash.h>
 
 #include <cmath>
