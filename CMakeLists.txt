@@ -127,7 +127,6 @@ add_library(forage_store STATIC
   src/store/sqlite.cpp
   src/store/migrations.cpp
   src/store/lineage_store.cpp
-  src/store/evolution_driver.cpp
   src/store/store_queries.cpp
   ${GENERATED}/migration_0001.cpp
   ${GENERATED}/migration_0002.cpp
@@ -137,16 +136,24 @@ add_library(forage_store STATIC
   ${GENERATED}/migration_0006.cpp
   ${GENERATED}/migration_0007.cpp
   src/store/foraging_store.cpp
-  src/store/key_organism.cpp
+  src/store/key_store.cpp
   src/store/store_rows.cpp
   src/store/seals.cpp
   src/store/file_identity.cpp
   src/store/writer_lock.cpp
   src/store/bounded_printf.cpp
-  src/store/replay.cpp
-  src/store/divergence.cpp
-  src/store/verify.cpp)
+  src/store/integrity.cpp)
 target_link_libraries(forage_store PUBLIC forage_engine PkgConfig::SQLITE3)
+
+# Orchestration between the engine and the commands: evolution runs and stages, key
+# ranking, replay and verify. It reaches the store only through the store's functions.
+add_library(forage_run STATIC
+  src/run/evolution_driver.cpp
+  src/run/key_ranking.cpp
+  src/run/replay.cpp
+  src/run/divergence.cpp
+  src/run/verify.cpp)
+target_link_libraries(forage_run PUBLIC forage_store forage_engine)
 target_compile_definitions(forage_store PRIVATE FORAGE_VERSION="${PROJECT_VERSION}")
 
 add_executable(forage
@@ -161,7 +168,7 @@ add_executable(forage
   src/cli/output_file.cpp
   src/cli/interrupts.cpp
   src/cli/arguments.cpp)
-target_link_libraries(forage PRIVATE forage_store forage_engine CLI11::CLI11)
+target_link_libraries(forage PRIVATE forage_run forage_store forage_engine CLI11::CLI11)
 
 if(FORAGE_BUILD_TESTS)
   enable_testing()

@@ -4,4 +4,4 @@ target_link_libraries(forage_bench_genome PRIVATE forage_engine benchmark::bench
 add_executable(forage_bench_sim sim_bench.cpp)
 target_link_libraries(forage_bench_sim PRIVATE forage_engine benchmark::benchmark)
 add_executable(forage_bench_store store_bench.cpp)
-target_link_libraries(forage_bench_store PRIVATE forage_store forage_engine benchmark::benchmark)
+target_link_libraries(forage_bench_store PRIVATE forage_run forage_store forage_engine benchmark::benchmark)

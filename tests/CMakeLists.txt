@@ -25,10 +25,10 @@ add_executable(forage_tests
   engine/util/text_checks_test.cpp
   store/store_test.cpp
   store/hardening_test.cpp
-  store/divergence_test.cpp
+  run/divergence_test.cpp
   engine/sim/build_fingerprint_test.cpp)
 target_include_directories(forage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(forage_tests PRIVATE forage_store forage_engine GTest::gtest GTest::gtest_main)
+target_link_libraries(forage_tests PRIVATE forage_run forage_store forage_engine GTest::gtest GTest::gtest_main)
 target_compile_definitions(forage_tests PRIVATE FORAGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(forage_tests DISCOVERY_TIMEOUT 60)
 
@@ -37,6 +37,8 @@ add_executable(libm_variant_probe engine/math/libm_variant_probe.cpp)
 target_link_libraries(libm_variant_probe PRIVATE forage_engine)
 add_test(NAME libm_variants COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/engine/math/libm_variants_test.sh
          $<TARGET_FILE:forage> $<TARGET_FILE:libm_variant_probe>)
+# Dependencies point down only; only the store reaches its database handle.
+add_test(NAME layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build/layers_test.sh ${CMAKE_SOURCE_DIR})
 # Nothing on the result path reaches a CPU-dependent libm function (libode's imports, our code).
 add_test(NAME libm_imports COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build/libm_imports_test.sh
          ${CMAKE_SOURCE_DIR} $<TARGET_FILE:forage>)

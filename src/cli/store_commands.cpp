@@ -19,11 +19,11 @@
 #include "engine/math/det_math.h"
 #include "engine/util/number_format.h"
 #include "engine/util/text_checks.h"
-#include "store/evolution_driver.h"
-#include "store/key_organism.h"
-#include "store/replay.h"
+#include "run/evolution_driver.h"
+#include "run/key_ranking.h"
+#include "run/replay.h"
+#include "run/verify.h"
 #include "store/store_queries.h"
-#include "store/verify.h"
 
 namespace forage::cli {
 namespace {
@@ -52,7 +52,7 @@ std::string ShellWord(const std::string& path) {
   return quoted + "'";
 }
 
-void ShowProgress(const store::Progress& p) {
+void ShowProgress(const run::Progress& p) {
   std::fprintf(stderr,
                "run %lld (repeat %u)  generation %u/%u  best %.6g  mean %.6g  %.1f evaluations/s  "
                "%.0f s left\n",
@@ -125,17 +125,10 @@ int RunEvolve(const StoreOptions& o) {
     config->seed_organism = static_cast<uint64_t>(**key);
     config->seed_key_of.clear();
   }
-  Result<int64_t> experiment =
-      store::Evolve(**s, *config, description_text, *threads, ShowProgress);
+  Result<int64_t> experiment = run::Evolve(**s, *config, description_text, *threads, ShowProgress);
   if (!experiment.ok())
     return FailOrStopped(experiment.status(), "forage resume --db " + ShellWord(o.db));
-  Result<store::Table> best =
-      store::Collect((*s)->db(),
-                     "SELECT e.organism_id, e.run_id, e.generation, e.fitness, e.foods_absorbed "
-                     "FROM evaluations e "
-                     "JOIN runs r ON r.id = e.run_id WHERE r.experiment_id = ? "
-                     "ORDER BY e.generation DESC, e.fitness DESC, e.organism_id LIMIT 1",
-                     {*experiment});
+  Result<store::Table> best = store::BestOfExperiment(**s, *experiment);
   if (!best.ok()) return Fail(best.status());
   std::printf("experiment %lld stored in %s\n", static_cast<long long>(*experiment), o.db.c_str());
   if (!best->rows.empty()) {
@@ -159,7 +152,7 @@ int RunResume(const StoreOptions& o) {
   Result<std::unique_ptr<store::LineageStore>> s =
       store::LineageStore::Open(o.db, store::LineageStore::Mode::kAppend);
   if (!s.ok()) return Fail(s.status());
-  Result<int> touched = store::Resume(**s, *threads, ShowProgress);
+  Result<int> touched = run::Resume(**s, *threads, ShowProgress);
   if (!touched.ok())
     return FailOrStopped(touched.status(), "forage resume --db " + ShellWord(o.db));
   std::printf("%d run(s) resumed to completion in %s\n", *touched, o.db.c_str());
@@ -304,14 +297,13 @@ int RunStageHistory(const StoreOptions& o) {
   if (!s.ok()) return Fail(s.status());
   Result<int64_t> experiment = store::FindStage(**s, o.stage);
   if (!experiment.ok()) return Fail(experiment.status());
-  Result<store::Table> runs = store::Collect(
-      (*s)->db(), "SELECT id FROM runs WHERE experiment_id = ? ORDER BY id", {*experiment});
+  Result<std::vector<int64_t>> runs = store::RunIdsOf(**s, *experiment);
   if (!runs.ok()) return Fail(runs.status());
   std::vector<Series> series;
   store::Table all;
   all.columns = {"run", "generation", "best", "mean", "median", "max_foods_absorbed", "organisms"};
-  for (size_t i = 0; i < runs->rows.size(); ++i) {
-    const auto run = std::get<int64_t>(runs->rows[i][0]);
+  for (size_t i = 0; i < runs->size(); ++i) {
+    const int64_t run = (*runs)[i];
     Result<store::Table> t = store::HistoryOf(**s, run);
     if (!t.ok()) return Fail(t.status());
     Series line{"run " + std::to_string(run), Palette(i), {}};
@@ -373,7 +365,7 @@ int RunSql(const StoreOptions& o) {
   return 0;
 }
 
-int PrintReplay(const Result<store::ReplayReport>& report) {
+int PrintReplay(const Result<run::ReplayReport>& report) {
   if (!report.ok()) return Fail(report.status());
   if (!report->fingerprint_note.empty()) std::printf("%s\n", report->fingerprint_note.c_str());
   for (const std::string& line : report->lines) std::printf("%s\n", EscapeControl(line).c_str());
@@ -395,16 +387,16 @@ int RunReplay(const StoreOptions& o, const std::string& what) {
       if (!g.ok()) return Fail(g.status());
       generation = static_cast<int64_t>(*g);
     }
-    return PrintReplay(store::ReplayOrganism(**s, *id, generation, *threads));
+    return PrintReplay(run::ReplayOrganism(**s, *id, generation, *threads));
   }
   Result<int64_t> run = PositiveId("run", o.run);
   if (!run.ok()) return Fail(run.status());
   if (what == "generation") {
     Result<uint64_t> g = Integer("--gen", o.generation, 0, INT64_MAX);
     if (!g.ok()) return Fail(g.status());
-    return PrintReplay(store::ReplayGeneration(**s, *run, static_cast<int64_t>(*g), *threads));
+    return PrintReplay(run::ReplayGeneration(**s, *run, static_cast<int64_t>(*g), *threads));
   }
-  return PrintReplay(store::ReplayRun(**s, *run, *threads));
+  return PrintReplay(run::ReplayRun(**s, *run, *threads));
 }
 
 int RunVerify(const StoreOptions& o) {
@@ -416,17 +408,16 @@ int RunVerify(const StoreOptions& o) {
   if (!seed.ok()) return Fail(seed.status());
   auto s = OpenForReading(o);
   if (!s.ok()) return Fail(s.status());
-  Result<store::VerifyReport> report =
-      store::Verify(**s, static_cast<uint32_t>(*k), *seed, *threads);
+  Result<run::VerifyReport> report = run::Verify(**s, static_cast<uint32_t>(*k), *seed, *threads);
   if (!report.ok()) return Fail(report.status());
   if (!report->fingerprint_note.empty()) std::printf("%s\n", report->fingerprint_note.c_str());
-  for (const store::VerifyCheck& check : report->checks) {
+  for (const run::VerifyCheck& check : report->checks) {
     std::printf("%s: %s\n", EscapeControl(check.name).c_str(),
                 check.problems.empty()
                     ? "ok"
                     : (std::to_string(check.problems.size()) + " PROBLEM(S)").c_str());
   }
-  for (const store::VerifyCheck& check : report->checks) {
+  for (const run::VerifyCheck& check : report->checks) {
     for (const std::string& line : check.problems)
       std::printf("problem: %s\n", EscapeControl(line).c_str());
   }
@@ -440,7 +431,7 @@ int RunMigrate(const StoreOptions& o) {
   Result<std::unique_ptr<store::LineageStore>> s =
       store::LineageStore::Open(o.db, store::LineageStore::Mode::kMigrate);
   if (!s.ok()) return Fail(s.status());
-  Result<int64_t> version = (*s)->db().QueryInt("PRAGMA user_version");
+  Result<int64_t> version = (*s)->SchemaVersion();
   if (!version.ok()) return Fail(version.status());
   std::printf("%s: schema version %lld\n", o.db.c_str(), static_cast<long long>(*version));
   return 0;
@@ -463,7 +454,7 @@ int RunKey(const StoreOptions& o) {
   if (!s.ok()) return Fail(s.status());
   Result<int64_t> experiment = store::FindStage(**s, o.stage);
   if (!experiment.ok()) return Fail(experiment.status());
-  Result<store::KeyChoice> choice = store::ChooseKey(**s, *experiment, *seed, by_hand, *threads);
+  Result<store::KeyChoice> choice = run::ChooseKey(**s, *experiment, *seed, by_hand, *threads);
   if (!choice.ok()) return FailOrStopped(choice.status(), "the same forage key command");
   store::Table t;
   t.columns = {"rank", "organism", "run", "foods_absorbed", "first_food_success", "approach_speed"};
@@ -494,7 +485,7 @@ int RunStagesCommand(const StoreOptions& o) {
   const std::string dir = o.config_file.find('/') == std::string::npos
                               ? std::string()
                               : o.config_file.substr(0, o.config_file.rfind('/') + 1);
-  std::vector<store::StageSpec> stages;
+  std::vector<run::StageSpec> stages;
   for (const StagePlan::Stage& stage : plan->stages) {
     const std::string path =
         !stage.config.empty() && stage.config[0] == '/' ? stage.config : dir + stage.config;
@@ -516,8 +507,8 @@ int RunStagesCommand(const StoreOptions& o) {
       store::LineageStore::Open(o.db, store::LineageStore::Mode::kCreate);
   if (!s.ok()) return Fail(s.status());
   Result<std::vector<int64_t>> experiments =
-      store::RunStages(**s, stages, plan->validation_seed, *threads, ShowProgress,
-                       [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
+      run::RunStages(**s, stages, plan->validation_seed, *threads, ShowProgress,
+                     [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
   if (!experiments.ok())
     return FailOrStopped(
         experiments.status(),

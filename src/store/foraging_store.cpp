@@ -1,5 +1,7 @@
 #include "store/foraging_store.h"
 
+#include "store/store_access.h"
+
 #include <cstdio>
 #include <functional>
 
@@ -52,7 +54,7 @@ std::string ContextCondition(const OrganismContext& o, int n) {
 // Whether a row of `table` already holds these settings (under any context).
 Result<bool> SettingsTaken(LineageStore& store, const std::string& sql,
                            const std::function<void(Statement&)>& bind) {
-  Result<Statement> q = store.db().Prepare(sql);
+  Result<Statement> q = StoreAccess::Db(store).Prepare(sql);
   if (!q.ok()) return q.status();
   bind(*q);
   return q->Step();
@@ -72,7 +74,7 @@ uint64_t ParseHash64(const std::string& text) {
 
 Result<std::optional<ForagingMap>> FindMap(LineageStore& store, const OrganismContext& organism,
                                            const MapSettings& settings) {
-  Result<Statement> s = store.db().Prepare(
+  Result<Statement> s = StoreAccess::Db(store).Prepare(
       "SELECT id FROM maps WHERE organism_id = ? AND kind = ? AND resolution = ? AND timer = ? AND "
       "settle_time = ? "
       "AND absorption_radius = ? AND first_x = ? AND first_y = ? AND engine_version = ?" +
@@ -84,7 +86,7 @@ Result<std::optional<ForagingMap>> FindMap(LineageStore& store, const OrganismCo
   if (!row.ok()) return row.status();
   if (!*row) return std::optional<ForagingMap>();
   const int64_t id = s->Int(0);
-  Result<Statement> cells = store.db().Prepare(
+  Result<Statement> cells = StoreAccess::Db(store).Prepare(
       "SELECT x, y, speed, absorbed, seconds, missed_first, trajectory_hash FROM map_cells WHERE "
       "map_id = ? ORDER BY cell");
   if (!cells.ok()) return cells.status();
@@ -118,9 +120,9 @@ Result<std::optional<int64_t>> SaveMap(LineageStore& store, const OrganismContex
       [&](Statement& q) { BindMapKey(q, organism.organism, s); });
   if (!taken.ok()) return taken.status();
   if (*taken) return std::optional<int64_t>();
-  Result<Transaction> txn = Transaction::Begin(store.db());
+  Result<Transaction> txn = Transaction::Begin(StoreAccess::Db(store));
   if (!txn.ok()) return txn.status();
-  Result<Statement> m = store.db().Prepare(
+  Result<Statement> m = StoreAccess::Db(store).Prepare(
       "INSERT INTO maps (organism_id, kind, resolution, timer, settle_time, absorption_radius, "
       "first_x, first_y, "
       "engine_version, context_hash) VALUES (?,?,?,?,?,?,?,?,?,?)");
@@ -128,8 +130,8 @@ Result<std::optional<int64_t>> SaveMap(LineageStore& store, const OrganismContex
   BindMapKey(*m, organism.organism, s);
   m->Bind(10, organism.context_hash);
   if (Status st = m->Run(); !st.ok()) return st;
-  const int64_t id = sqlite3_last_insert_rowid(store.db().handle());
-  Result<Statement> c = store.db().Prepare(
+  const int64_t id = sqlite3_last_insert_rowid(StoreAccess::Db(store).handle());
+  Result<Statement> c = StoreAccess::Db(store).Prepare(
       "INSERT INTO map_cells (map_id, cell, x, y, speed, absorbed, seconds, missed_first, "
       "trajectory_hash) "
       "VALUES (?,?,?,?,?,?,?,?,?)");
@@ -147,7 +149,7 @@ Result<std::optional<int64_t>> SaveMap(LineageStore& store, const OrganismContex
         .Bind(9, Hex64(cell.trajectory_hash));
     if (Status st = c->Run(); !st.ok()) return st;
   }
-  if (Status st = SealRecord(store.db(), "maps", id); !st.ok()) return st;
+  if (Status st = SealRecord(StoreAccess::Db(store), "maps", id); !st.ok()) return st;
   if (Status st = txn->Commit(); !st.ok()) return st;
   return std::optional<int64_t>(id);
 }
@@ -155,7 +157,7 @@ Result<std::optional<int64_t>> SaveMap(LineageStore& store, const OrganismContex
 Result<std::optional<ForagingProfile>> FindProfile(LineageStore& store,
                                                    const OrganismContext& organism,
                                                    const ProfileSettings& s) {
-  Result<Statement> q = store.db().Prepare(
+  Result<Statement> q = StoreAccess::Db(store).Prepare(
       "SELECT id FROM profiles WHERE organism_id = ? AND foods = ? AND trials = ? AND timer = ? "
       "AND settle_time = ? "
       "AND absorption_radius = ? AND seed = ? AND engine_version = ?" +
@@ -166,8 +168,8 @@ Result<std::optional<ForagingProfile>> FindProfile(LineageStore& store,
   Result<bool> row = q->Step();
   if (!row.ok()) return row.status();
   if (!*row) return std::optional<ForagingProfile>();
-  Result<Statement> t =
-      store.db().Prepare("SELECT absorbed FROM profile_trials WHERE profile_id = ? ORDER BY trial");
+  Result<Statement> t = StoreAccess::Db(store).Prepare(
+      "SELECT absorbed FROM profile_trials WHERE profile_id = ? ORDER BY trial");
   if (!t.ok()) return t.status();
   t->Bind(1, q->Int(0));
   ForagingProfile p;
@@ -192,9 +194,9 @@ Result<std::optional<int64_t>> SaveProfile(LineageStore& store, const OrganismCo
       [&](Statement& q) { BindProfileKey(q, organism.organism, s); });
   if (!taken.ok()) return taken.status();
   if (*taken) return std::optional<int64_t>();
-  Result<Transaction> txn = Transaction::Begin(store.db());
+  Result<Transaction> txn = Transaction::Begin(StoreAccess::Db(store));
   if (!txn.ok()) return txn.status();
-  Result<Statement> q = store.db().Prepare(
+  Result<Statement> q = StoreAccess::Db(store).Prepare(
       "INSERT INTO profiles (organism_id, foods, trials, timer, settle_time, absorption_radius, "
       "seed, engine_version, context_hash) "
       "VALUES (?,?,?,?,?,?,?,?,?)");
@@ -202,10 +204,10 @@ Result<std::optional<int64_t>> SaveProfile(LineageStore& store, const OrganismCo
   BindProfileKey(*q, organism.organism, s);
   q->Bind(9, organism.context_hash);
   if (Status st = q->Run(); !st.ok()) return st;
-  const int64_t id = sqlite3_last_insert_rowid(store.db().handle());
-  Result<Statement> t =
-      store.db().Prepare("INSERT INTO profile_trials (profile_id, trial, absorbed) VALUES (?,?,?)");
-  Result<Statement> r = store.db().Prepare(
+  const int64_t id = sqlite3_last_insert_rowid(StoreAccess::Db(store).handle());
+  Result<Statement> t = StoreAccess::Db(store).Prepare(
+      "INSERT INTO profile_trials (profile_id, trial, absorbed) VALUES (?,?,?)");
+  Result<Statement> r = StoreAccess::Db(store).Prepare(
       "INSERT INTO profile_rates (profile_id, k, success, ratio) VALUES (?,?,?,?)");
   if (!t.ok()) return t.status();
   if (!r.ok()) return r.status();
@@ -217,7 +219,7 @@ Result<std::optional<int64_t>> SaveProfile(LineageStore& store, const OrganismCo
     r->Bind(1, id).Bind(2, static_cast<int64_t>(k + 1)).Bind(3, p.success[k]).Bind(4, p.ratio[k]);
     if (Status st = r->Run(); !st.ok()) return st;
   }
-  if (Status st = SealRecord(store.db(), "profiles", id); !st.ok()) return st;
+  if (Status st = SealRecord(StoreAccess::Db(store), "profiles", id); !st.ok()) return st;
   if (Status st = txn->Commit(); !st.ok()) return st;
   return std::optional<int64_t>(id);
 }
@@ -225,7 +227,7 @@ Result<std::optional<int64_t>> SaveProfile(LineageStore& store, const OrganismCo
 Result<std::optional<KnockoutReport>> FindKnockouts(LineageStore& store,
                                                     const OrganismContext& organism,
                                                     uint64_t food_seed) {
-  Result<Statement> q = store.db().Prepare(
+  Result<Statement> q = StoreAccess::Db(store).Prepare(
       "SELECT id, fitness, foods_absorbed, trajectory_hash FROM knockouts WHERE organism_id = ? "
       "AND food_seed = ? AND engine_version = ? AND context_hash = ?");
   if (!q.ok()) return q.status();
@@ -241,7 +243,7 @@ Result<std::optional<KnockoutReport>> FindKnockouts(LineageStore& store,
   report.fitness = q->Real(1);
   report.foods_absorbed = static_cast<uint32_t>(q->Int(2));
   report.trajectory_hash = ParseHash64(q->Text(3));
-  Result<Statement> r = store.db().Prepare(
+  Result<Statement> r = StoreAccess::Db(store).Prepare(
       "SELECT target, neuron, block, type, fitness, foods_absorbed, trajectory_hash FROM "
       "knockout_results WHERE knockout_id = ? ORDER BY row");
   if (!r.ok()) return r.status();
@@ -267,9 +269,9 @@ Result<std::optional<KnockoutReport>> FindKnockouts(LineageStore& store,
 
 Result<int64_t> SaveKnockouts(LineageStore& store, const OrganismContext& organism,
                               uint64_t food_seed, const KnockoutReport& report) {
-  Result<Transaction> txn = Transaction::Begin(store.db());
+  Result<Transaction> txn = Transaction::Begin(StoreAccess::Db(store));
   if (!txn.ok()) return txn.status();
-  Result<Statement> k = store.db().Prepare(
+  Result<Statement> k = StoreAccess::Db(store).Prepare(
       "INSERT INTO knockouts (organism_id, food_seed, engine_version, context_hash, fitness, "
       "foods_absorbed, trajectory_hash) VALUES (?,?,?,?,?,?,?)");
   if (!k.ok()) return k.status();
@@ -281,8 +283,8 @@ Result<int64_t> SaveKnockouts(LineageStore& store, const OrganismContext& organi
       .Bind(6, int64_t{report.foods_absorbed})
       .Bind(7, Hex64(report.trajectory_hash));
   if (Status st = k->Run(); !st.ok()) return st;
-  const int64_t id = sqlite3_last_insert_rowid(store.db().handle());
-  Result<Statement> r = store.db().Prepare(
+  const int64_t id = sqlite3_last_insert_rowid(StoreAccess::Db(store).handle());
+  Result<Statement> r = StoreAccess::Db(store).Prepare(
       "INSERT INTO knockout_results (knockout_id, row, target, neuron, block, type, fitness, "
       "foods_absorbed, trajectory_hash) VALUES (?,?,?,?,?,?,?,?,?)");
   if (!r.ok()) return r.status();
@@ -305,7 +307,7 @@ Result<int64_t> SaveKnockouts(LineageStore& store, const OrganismContext& organi
     r->Bind(7, e.fitness).Bind(8, int64_t{e.foods_absorbed}).Bind(9, Hex64(e.trajectory_hash));
     if (Status st = r->Run(); !st.ok()) return st;
   }
-  if (Status st = SealRecord(store.db(), "knockouts", id); !st.ok()) return st;
+  if (Status st = SealRecord(StoreAccess::Db(store), "knockouts", id); !st.ok()) return st;
   if (Status st = txn->Commit(); !st.ok()) return st;
   return id;
 }

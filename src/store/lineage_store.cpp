@@ -5,7 +5,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -452,6 +451,116 @@ Result<std::vector<Member>> LineageStore::Population(int64_t run_id, int64_t gen
     members.push_back({static_cast<uint64_t>(id), it->second});
   }
   return members;
+}
+
+}  // namespace forage::store
+
+namespace forage::store {
+namespace {
+
+// The first column of every row a query returns, as integers.
+Result<std::vector<int64_t>> Ints(Database& db, const std::string& sql,
+                                  const std::vector<int64_t>& params) {
+  Result<Statement> s = db.Prepare(sql);
+  if (!s.ok()) return s.status();
+  for (size_t i = 0; i < params.size(); ++i) s->Bind(static_cast<int>(i + 1), params[i]);
+  std::vector<int64_t> out;
+  for (;;) {
+    Result<bool> row = s->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) return out;
+    out.push_back(s->Int(0));
+  }
+}
+
+}  // namespace
+
+Result<std::vector<int64_t>> LineageStore::ExperimentIds() {
+  return Ints(db_, "SELECT id FROM experiments ORDER BY id", {});
+}
+
+Result<std::string> LineageStore::ExperimentBuild(int64_t experiment_id) {
+  Result<Statement> s = db_.Prepare("SELECT build FROM experiments WHERE id = ?");
+  if (!s.ok()) return s.status();
+  s->Bind(1, experiment_id);
+  Result<bool> row = s->Step();
+  if (!row.ok()) return row.status();
+  if (!*row)
+    return Status::NotFound("no experiment " + std::to_string(experiment_id) + " in " + path_);
+  return s->Text(0);
+}
+
+Result<std::vector<std::string>> LineageStore::Builds() {
+  Result<Statement> s = db_.Prepare("SELECT DISTINCT build FROM experiments ORDER BY 1");
+  if (!s.ok()) return s.status();
+  std::vector<std::string> out;
+  for (;;) {
+    Result<bool> row = s->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) return out;
+    out.push_back(s->Text(0));
+  }
+}
+
+Result<std::optional<LineageStore::NamedExperiment>> LineageStore::ExperimentNamed(
+    const std::string& name) {
+  Result<Statement> s = db_.Prepare(
+      "SELECT id, config_text, config_hash FROM experiments WHERE name = ? ORDER BY id LIMIT 1");
+  if (!s.ok()) return s.status();
+  s->Bind(1, name);
+  Result<bool> row = s->Step();
+  if (!row.ok()) return row.status();
+  if (!*row) return std::optional<NamedExperiment>();
+  return std::optional<NamedExperiment>(NamedExperiment{s->Int(0), s->Text(1), s->Text(2)});
+}
+
+Result<uint64_t> LineageStore::FirstBornId(int64_t run_id, int64_t generation) {
+  Result<std::vector<int64_t>> id = Ints(
+      db_,
+      "SELECT COALESCE(MIN(id), (SELECT COALESCE(MAX(id), 0) + 1 FROM organisms)) FROM organisms "
+      "WHERE run_id = ? AND birth_generation = ?",
+      {run_id, generation});
+  if (!id.ok()) return id.status();
+  return static_cast<uint64_t>(id->at(0));
+}
+
+Result<bool> LineageStore::HasOrganism(int64_t organism_id) {
+  Result<std::vector<int64_t>> found =
+      Ints(db_, "SELECT 1 FROM organisms WHERE id = ?", {organism_id});
+  if (!found.ok()) return found.status();
+  return !found->empty();
+}
+
+Result<std::vector<LineageStore::EvaluationKey>> LineageStore::EvaluationKeys(
+    int64_t organism_id, std::optional<int64_t> generation) {
+  Result<Statement> s = db_.Prepare(
+      "SELECT run_id, generation, food_seed FROM evaluations WHERE organism_id = ? AND (? IS NULL "
+      "OR generation = ?) ORDER BY generation");
+  if (!s.ok()) return s.status();
+  s->Bind(1, organism_id);
+  if (generation) {
+    s->Bind(2, *generation).Bind(3, *generation);
+  } else {
+    s->BindNull(2).BindNull(3);
+  }
+  std::vector<EvaluationKey> keys;
+  for (;;) {
+    Result<bool> row = s->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) return keys;
+    keys.push_back({s->Int(0), s->Int(1), static_cast<uint64_t>(s->Int(2))});
+  }
+}
+
+Result<std::vector<int64_t>> LineageStore::ValidlyEvaluated(int64_t run_id, int64_t generation) {
+  return Ints(db_,
+              "SELECT organism_id FROM evaluations WHERE run_id = ? AND generation = ? AND valid = "
+              "1 ORDER BY organism_id",
+              {run_id, generation});
+}
+
+Result<int64_t> LineageStore::SchemaVersion() {
+  return db_.QueryInt("PRAGMA user_version");
 }
 
 }  // namespace forage::store

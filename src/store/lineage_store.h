@@ -57,7 +57,6 @@ class LineageStore {
 
   static Result<std::unique_ptr<LineageStore>> Open(const std::string& path, Mode mode);
 
-  Database& db() { return db_; }
   const std::string& path() const { return path_; }
 
   Result<int64_t> CreateExperiment(const std::string& name, const std::string& config_text,
@@ -81,7 +80,35 @@ class LineageStore {
   Result<Genome> OrganismGenome(int64_t organism_id);
   Result<OrganismContext> Organism(int64_t organism_id);
 
+  // What replay, verify and resume read.
+  Result<std::vector<int64_t>> ExperimentIds();
+  // The build fingerprint an experiment was written by.
+  Result<std::string> ExperimentBuild(int64_t experiment_id);
+  // Every distinct build fingerprint in the store.
+  Result<std::vector<std::string>> Builds();
+  struct NamedExperiment {
+    int64_t id = 0;
+    std::string config_text, config_hash;
+  };
+  // The first experiment of that name, if any.
+  Result<std::optional<NamedExperiment>> ExperimentNamed(const std::string& name);
+  // The first organism id born into `generation` (where its newborns were numbered from):
+  // the next free id when it has none yet.
+  Result<uint64_t> FirstBornId(int64_t run_id, int64_t generation);
+  Result<bool> HasOrganism(int64_t organism_id);
+  struct EvaluationKey {
+    int64_t run = 0, generation = 0;
+    uint64_t food_seed = 0;
+  };
+  // An organism's stored evaluations, by generation (only `generation`'s when given).
+  Result<std::vector<EvaluationKey>> EvaluationKeys(int64_t organism_id,
+                                                    std::optional<int64_t> generation);
+  // The organisms of a run's generation whose evaluation was valid, by id.
+  Result<std::vector<int64_t>> ValidlyEvaluated(int64_t run_id, int64_t generation);
+  Result<int64_t> SchemaVersion();
+
  private:
+  friend class StoreAccess;  // store_access.h: the handle, for the store library only
   LineageStore(std::optional<WriterLock> lock, Database db, std::string path)
       : lock_(std::move(lock)), db_(std::move(db)), path_(std::move(path)) {}
   Status InsertBirths(int64_t run_id, uint32_t generation, const std::vector<Birth>& births);
@@ -92,6 +119,5 @@ class LineageStore {
   Database db_;
   std::string path_;
 };
-
 
 }  // namespace forage::store

@@ -1,5 +1,7 @@
 #include "store/seals.h"
 
+#include "store/store_access.h"
+
 #include <cstdio>
 #include <map>
 
@@ -248,6 +250,11 @@ Status WriteSeal(Database& db, int64_t run, int64_t commit) {
   if (!s.ok()) return s.status();
   s->Bind(1, run).Bind(2, commit).Bind(3, seal->tables).Bind(4, seal->digest).Bind(5, seal->chain);
   return s->Run();
+}
+
+Status CheckSealChain(LineageStore& store, int64_t run, int64_t commits,
+                      std::vector<std::string>& problems) {
+  return CheckSealChain(StoreAccess::Db(store), run, commits, problems);
 }
 
 }  // namespace forage::store

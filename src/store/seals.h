@@ -37,6 +37,9 @@ Status WriteSeal(Database& db, int64_t run, int64_t commit);
 // seals of commits the run no longer holds.
 Status CheckSealChain(Database& db, int64_t run, int64_t commits,
                       std::vector<std::string>& problems);
+class LineageStore;
+Status CheckSealChain(LineageStore& store, int64_t run, int64_t commits,
+                      std::vector<std::string>& problems);
 
 // Rows written outside a run's commits (an experiment, a run, a key organism, a map, a
 // profile) are each sealed on their own, in the transaction that writes them: a digest of

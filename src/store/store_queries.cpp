@@ -1,5 +1,7 @@
 #include "store/store_queries.h"
 
+#include "store/store_access.h"
+
 #include "store/bounded_printf.h"
 
 #include <algorithm>
@@ -55,7 +57,7 @@ Result<Table> LineageOf(LineageStore& store, int64_t organism) {
   Result<Table> birth = BirthOf(store, organism);
   if (!birth.ok()) return birth.status();
   return Collect(
-      store.db(),
+      StoreAccess::Db(store),
       "WITH RECURSIVE descent (id, depth) AS ("
       "  SELECT ?, 0"
       "  UNION ALL"
@@ -74,13 +76,13 @@ Result<Table> LineageOf(LineageStore& store, int64_t organism) {
 }
 
 Result<Table> HistoryOf(LineageStore& store, int64_t run) {
-  Result<Table> exists = Collect(store.db(), "SELECT id FROM runs WHERE id = ?", {run});
+  Result<Table> exists = Collect(StoreAccess::Db(store), "SELECT id FROM runs WHERE id = ?", {run});
   if (!exists.ok()) return exists.status();
   if (exists->rows.empty())
     return Status::NotFound("no run " + std::to_string(run) + " in " + store.path());
   // What the fitness_history view computes, in one pass over the run's evaluations in key
   // order: no sort of the whole run, which the view's window functions need.
-  Result<Statement> s = store.db().Prepare(
+  Result<Statement> s = StoreAccess::Db(store).Prepare(
       "SELECT generation, fitness, foods_absorbed FROM evaluations WHERE run_id = ? ORDER BY "
       "generation");
   if (!s.ok()) return s.status();
@@ -121,7 +123,7 @@ Result<Table> HistoryOf(LineageStore& store, int64_t run) {
 
 Result<Table> BirthOf(LineageStore& store, int64_t organism) {
   Result<Table> t = Collect(
-      store.db(),
+      StoreAccess::Db(store),
       "SELECT id, run_id AS run, birth_generation AS generation, birth_slot AS slot, operator, "
       "parent1, parent2, genome_hash, rng_seed, rng_purpose, rng_run, rng_generation, rng_slot "
       "FROM organisms WHERE id = ?",
@@ -133,7 +135,7 @@ Result<Table> BirthOf(LineageStore& store, int64_t organism) {
 }
 
 Result<Table> MutationsOf(LineageStore& store, int64_t organism) {
-  return Collect(store.db(),
+  return Collect(StoreAccess::Db(store),
                  "SELECT ordinal, phase, kind, site, old_value, new_value FROM mutations WHERE "
                  "organism_id = ? "
                  "ORDER BY ordinal",
@@ -141,7 +143,7 @@ Result<Table> MutationsOf(LineageStore& store, int64_t organism) {
 }
 
 Result<Table> EvaluationsOf(LineageStore& store, int64_t organism) {
-  return Collect(store.db(),
+  return Collect(StoreAccess::Db(store),
                  "SELECT generation, valid, invalid_reason, fitness, foods_absorbed, "
                  "trajectory_hash, food_seed "
                  "FROM evaluations WHERE organism_id = ? ORDER BY generation",
@@ -195,7 +197,7 @@ constexpr int64_t kMaxSqlHeapBytes = int64_t{1} << 30;
 Result<Table> ReadOnlySql(const std::string& path, const std::string& sql, double seconds) {
   Result<std::unique_ptr<LineageStore>> store = LineageStore::Open(path, LineageStore::Mode::kRead);
   if (!store.ok()) return store.status();
-  Database& db = (*store)->db();
+  Database& db = StoreAccess::Db(**store);
   // One statement only: whatever follows the first must be blank.
   sqlite3_stmt* probe = nullptr;
   const char* tail = nullptr;
@@ -255,6 +257,24 @@ Result<Table> ReadOnlySql(const std::string& path, const std::string& sql, doubl
     return Status::InvalidInput("sql: " + m);
   }
   return t;
+}
+
+Result<Table> BestOfExperiment(LineageStore& store, int64_t experiment) {
+  return Collect(StoreAccess::Db(store),
+                 "SELECT e.organism_id, e.run_id, e.generation, e.fitness, e.foods_absorbed "
+                 "FROM evaluations e JOIN runs r ON r.id = e.run_id WHERE r.experiment_id = ? "
+                 "ORDER BY e.generation DESC, e.fitness DESC, e.organism_id LIMIT 1",
+                 {experiment});
+}
+
+Result<std::vector<int64_t>> RunIdsOf(LineageStore& store, int64_t experiment) {
+  Result<Table> t =
+      Collect(StoreAccess::Db(store), "SELECT id FROM runs WHERE experiment_id = ? ORDER BY id",
+              {experiment});
+  if (!t.ok()) return t.status();
+  std::vector<int64_t> ids;
+  for (const Row& row : t->rows) ids.push_back(std::get<int64_t>(row[0]));
+  return ids;
 }
 
 }  // namespace forage::store

@@ -22,6 +22,11 @@ Result<Table> HistoryOf(LineageStore& store, int64_t run);
 Result<Table> BirthOf(LineageStore& store, int64_t organism);
 Result<Table> MutationsOf(LineageStore& store, int64_t organism);
 Result<Table> EvaluationsOf(LineageStore& store, int64_t organism);
+// The best evaluation of an experiment's last evaluated generation: organism_id, run_id,
+// generation, fitness, foods_absorbed (no row when nothing was evaluated).
+Result<Table> BestOfExperiment(LineageStore& store, int64_t experiment);
+// An experiment's run ids, in order.
+Result<std::vector<int64_t>> RunIdsOf(LineageStore& store, int64_t experiment);
 
 // One read-only statement on a store opened read-only: refuses writes, ATTACH, PRAGMAs that
 // set anything, extension loading and more than one statement, and interrupts a query running

@@ -1,5 +1,7 @@
 #include "store/store_rows.h"
 
+#include "store/store_access.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -256,6 +258,11 @@ Row RowValues(const Statement& s) {
     }
   }
   return values;
+}
+
+Result<TableRows> StoredRows(LineageStore& store, const TableRows& shape, const std::string& where,
+                             const std::vector<int64_t>& params) {
+  return StoredRows(StoreAccess::Db(store), shape.table, shape.columns, where, params);
 }
 
 }  // namespace forage::store

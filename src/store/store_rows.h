@@ -40,5 +40,9 @@ Status InsertGenomes(Database& db, const std::vector<Birth>& births);
 Result<TableRows> StoredRows(Database& db, const std::string& table,
                              const std::vector<std::string>& columns, const std::string& where,
                              const std::vector<int64_t>& params);
+class LineageStore;
+// The same rows, with the columns and key of `shape` (what replay compares with).
+Result<TableRows> StoredRows(LineageStore& store, const TableRows& shape, const std::string& where,
+                             const std::vector<int64_t>& params);
 
 }  // namespace forage::store

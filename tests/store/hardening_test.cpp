@@ -12,13 +12,17 @@
 #include "engine/evolve/experiment_config.h"
 #include "engine/genome/description.h"
 #include "engine/util/stop_request.h"
-#include "store/evolution_driver.h"
+#include "run/evolution_driver.h"
+#include "run/verify.h"
 #include "store/lineage_store.h"
+#include "store/store_access.h"
 #include "store/store_queries.h"
-#include "store/verify.h"
 
 namespace forage::store {
 namespace {
+
+// These tests drive the store through the run layer, as the commands do.
+using namespace forage::run;
 
 std::string TempPath(const std::string& name) {
   static int counter = 0;
@@ -124,7 +128,7 @@ TEST(ReadOnly, ReadingNeverWritesTheStore) {
   const std::string before = Contents(path);
   Result<std::unique_ptr<LineageStore>> s = LineageStore::Open(path, LineageStore::Mode::kRead);
   ASSERT_TRUE(s.ok()) << s.status().message();
-  EXPECT_FALSE((*s)->db().Execute("CREATE TABLE x (y)").ok()) << "a reader could write";
+  EXPECT_FALSE(StoreAccess::Db(**s).Execute("CREATE TABLE x (y)").ok()) << "a reader could write";
   Result<VerifyReport> report = Verify(**s, 1, 1, 1);
   ASSERT_TRUE(report.ok()) << report.status().message();
   EXPECT_TRUE(report->ok());

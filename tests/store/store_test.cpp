@@ -15,13 +15,16 @@
 #include "engine/genome/description.h"
 #include "engine/genome/genome_codec.h"
 #include "engine/util/number_format.h"
-#include "store/evolution_driver.h"
+#include "run/evolution_driver.h"
 #include "store/lineage_store.h"
 #include "store/migrations.h"
+#include "store/store_access.h"
 #include "store/store_queries.h"
 
 namespace forage::store {
 namespace {
+
+using run::Evolve;
 
 std::string TempPath(const std::string& name) {
   static int counter = 0;
@@ -80,7 +83,7 @@ std::string EvolveInto(const std::string& path, const ExperimentConfig& config, 
   Result<int64_t> e =
       Evolve(**s, config, std::string(default_description_text()), threads, nullptr);
   EXPECT_TRUE(e.ok()) << e.status().message();
-  return DumpAll((*s)->db());
+  return DumpAll(StoreAccess::Db(**s));
 }
 
 TEST(Schema, MigrationsProduceSchemaSql) {
@@ -107,7 +110,7 @@ TEST(Store, SmallEvolutionHasTheExpectedRowsAndEveryReferenceResolves) {
   EvolveInto(path, c, 2);
   Result<std::unique_ptr<LineageStore>> s = LineageStore::Open(path, LineageStore::Mode::kRead);
   ASSERT_TRUE(s.ok()) << s.status().message();
-  Database& db = (*s)->db();
+  Database& db = StoreAccess::Db(**s);
   auto count = [&](const std::string& sql) { return *db.QueryInt(sql); };
   const int64_t runs = c.repeats, gens = c.generations, pop = c.population, kept = c.survivors();
   EXPECT_EQ(count("SELECT COUNT(*) FROM runs"), runs);

@@ -1,13 +1,18 @@
-#include "store/divergence.h"
+#include "run/divergence.h"
 
 #include <gtest/gtest.h>
 
 #include <map>
 
-#include "store/replay.h"
+#include "run/replay.h"
 
-namespace forage::store {
+namespace forage::run {
 namespace {
+
+using store::Row;
+using store::SimulationRows;
+using store::TableRows;
+using store::Value;
 
 // One simulations row, every column as SimulationRows writes it.
 struct Sim {
@@ -200,4 +205,4 @@ TEST(Divergence, CompareRowsReportsTheWindowWhateverColumnDiffersFirst) {
 }
 
 }  // namespace
-}  // namespace forage::store
+}  // namespace forage::run

@@ -1,12 +1,17 @@
-#include "store/divergence.h"
+#include "run/divergence.h"
 
 #include <algorithm>
 #include <vector>
 
 #include "engine/sim/evaluation.h"
 
-namespace forage::store {
+namespace forage::run {
 namespace {
+
+using store::Row;
+using store::Show;
+using store::TableRows;
+using store::Value;
 
 const Value* Column(const TableRows& rows, const Row& row, const std::string& name) {
   for (size_t c = 0; c < rows.columns.size() && c < row.size(); ++c)
@@ -101,4 +106,4 @@ std::string ExplainSimulationDifference(const TableRows& rows, const Row& replay
          " but the trajectory hashes differ: the stored hash was altered";
 }
 
-}  // namespace forage::store
+}  // namespace forage::run

@@ -1,13 +1,29 @@
-#include "store/replay.h"
+#include "run/replay.h"
 
 #include "engine/genome/description.h"
 #include "engine/sim/worker_pool.h"
-#include "store/divergence.h"
+#include "run/divergence.h"
 #include "store/seals.h"
 #include "store/store_rows.h"
 
-namespace forage::store {
+namespace forage::run {
 namespace {
+
+// The rows replay rebuilds are the store's own builders' (store_rows.h), so that what is
+// written and what is compared cannot drift apart.
+using store::EvaluationRows;
+using store::GenerationRows;
+using store::LineageStore;
+using store::MutationRows;
+using store::OrganismRows;
+using store::PopulationRows;
+using store::Row;
+using store::RunInfo;
+using store::SelectionRows;
+using store::Show;
+using store::SimulationRows;
+using store::TableRows;
+using store::Value;
 
 // Everything a run's replay needs, loaded once.
 struct RunContext {
@@ -40,36 +56,21 @@ Result<RunContext> LoadRun(LineageStore& store, int64_t run_id, ReplayReport& re
   if (!d.ok()) return d.status();
   ctx.description = *d;
   ctx.identity = RunIdentity{ctx.run.seed, ctx.run.repeat};
-  Result<Statement> build = store.db().Prepare("SELECT build FROM experiments WHERE id = ?");
-  if (!build.ok()) return build.status();
-  build->Bind(1, ctx.run.experiment_id);
-  if (Result<bool> row = build->Step(); row.ok() && *row)
-    report.fingerprint_note = FingerprintNote(build->Text(0));
+  if (Result<std::string> build = store.ExperimentBuild(ctx.run.experiment_id); build.ok())
+    report.fingerprint_note = FingerprintNote(*build);
   return ctx;
 }
 
 Result<TableRows> Stored(LineageStore& store, const TableRows& shape, const std::string& where,
                          const std::vector<int64_t>& params) {
-  return StoredRows(store.db(), shape.table, shape.columns, where, params);
-}
-
-// The first organism id born into `generation` (where newborns were numbered from).
-Result<uint64_t> FirstBornId(LineageStore& store, int64_t run, int64_t generation) {
-  Result<Statement> s = store.db().Prepare(
-      "SELECT COALESCE(MIN(id), (SELECT COALESCE(MAX(id), 0) + 1 FROM organisms)) FROM organisms "
-      "WHERE run_id = ? AND birth_generation = ?");
-  if (!s.ok()) return s.status();
-  s->Bind(1, run).Bind(2, generation);
-  Result<bool> row = s->Step();
-  if (!row.ok()) return row.status();
-  return static_cast<uint64_t>(s->Int(0));
+  return store::StoredRows(store, shape, where, params);
 }
 
 // The run's seal chain, so that a deleted generation, end or seal cannot replay as identical.
 Status CheckSealed(LineageStore& store, const RunContext& ctx, ReplayReport& report) {
   std::vector<std::string> problems;
   const int64_t commits = ctx.run.last_generation + 1 + (ctx.run.ended ? 1 : 0);
-  if (Status s = CheckSealChain(store.db(), ctx.run.id, commits, problems); !s.ok()) return s;
+  if (Status s = store::CheckSealChain(store, ctx.run.id, commits, problems); !s.ok()) return s;
   for (const std::string& p : problems) report.Differs(p);
   if (problems.empty()) {
     report.lines.push_back("run " + std::to_string(ctx.run.id) + ": seal chain over " +
@@ -89,7 +90,7 @@ Status CheckGeneration(const RunContext& ctx, int64_t generation) {
 
 // Generation 0 as the seed makes it: births and population.
 Status ReplayInitial(LineageStore& store, const RunContext& ctx, ReplayReport& report) {
-  Result<uint64_t> first = FirstBornId(store, ctx.run.id, 0);
+  Result<uint64_t> first = store.FirstBornId(ctx.run.id, 0);
   if (!first.ok()) return first.status();
   std::optional<Genome> seed;
   if (ctx.run.seed_organism) {
@@ -126,7 +127,7 @@ Status ReplayStep(LineageStore& store, const RunContext& ctx, int64_t g, unsigne
                   bool with_offspring, ReplayReport& report) {
   Result<std::vector<Member>> population = store.Population(ctx.run.id, g);
   if (!population.ok()) return population.status();
-  Result<uint64_t> next = FirstBornId(store, ctx.run.id, g + 1);
+  Result<uint64_t> next = store.FirstBornId(ctx.run.id, g + 1);
   if (!next.ok()) return next.status();
   Result<GenerationOutcome> out =
       RunGeneration(ctx.config, ctx.description, ctx.identity, static_cast<uint32_t>(g),
@@ -220,35 +221,14 @@ Result<ReplayReport> ReplayOrganism(LineageStore& store, int64_t organism,
                                     std::optional<int64_t> generation, unsigned threads,
                                     bool check_seals) {
   ReplayReport report;
-  Result<Statement> s = store.db().Prepare(
-      "SELECT run_id, generation, food_seed FROM evaluations WHERE organism_id = ? AND (? IS NULL "
-      "OR generation = ?) "
-      "ORDER BY generation");
-  if (!s.ok()) return s.status();
-  s->Bind(1, organism);
-  if (generation) {
-    s->Bind(2, *generation).Bind(3, *generation);
-  } else {
-    s->BindNull(2).BindNull(3);
-  }
-  struct Item {
-    int64_t run, generation;
-    uint64_t food_seed;
-  };
-  std::vector<Item> items;
-  for (;;) {
-    Result<bool> row = s->Step();
-    if (!row.ok()) return row.status();
-    if (!*row) break;
-    items.push_back({s->Int(0), s->Int(1), static_cast<uint64_t>(s->Int(2))});
-  }
+  Result<std::vector<LineageStore::EvaluationKey>> keys =
+      store.EvaluationKeys(organism, generation);
+  if (!keys.ok()) return keys.status();
+  const std::vector<LineageStore::EvaluationKey>& items = *keys;
   if (items.empty()) {
-    Result<Statement> exists = store.db().Prepare("SELECT 1 FROM organisms WHERE id = ?");
+    Result<bool> exists = store.HasOrganism(organism);
     if (!exists.ok()) return exists.status();
-    exists->Bind(1, organism);
-    Result<bool> row = exists->Step();
-    if (!row.ok()) return row.status();
-    if (!*row)
+    if (!*exists)
       return Status::NotFound("no organism " + std::to_string(organism) + " in " + store.path());
     return Status::NotFound(
         "organism " + std::to_string(organism) + " has no stored evaluation" +
@@ -259,7 +239,7 @@ Result<ReplayReport> ReplayOrganism(LineageStore& store, int64_t organism,
   Result<RunContext> ctx = LoadRun(store, items[0].run, report);
   if (!ctx.ok()) return ctx.status();
   std::vector<EvaluationJob> jobs;
-  for (const Item& item : items) {
+  for (const LineageStore::EvaluationKey& item : items) {
     EvaluationSpec spec = ctx->config.evaluation;
     spec.food_seed = item.food_seed;
     jobs.push_back({&*genome, spec});
@@ -326,4 +306,4 @@ Result<ReplayReport> ReplayRun(LineageStore& store, int64_t run, unsigned thread
   return report;
 }
 
-}  // namespace forage::store
+}  // namespace forage::run

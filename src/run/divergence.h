@@ -10,12 +10,12 @@
 
 #include "store/store_rows.h"
 
-namespace forage::store {
+namespace forage::run {
 
 // `rows` gives the simulations table's columns; `replayed` and `stored` are one simulation's
 // rows; `settle_steps` is the activation sequence's length, which the stored step counts
 // exclude. Returns "" when nothing more can be said.
-std::string ExplainSimulationDifference(const TableRows& rows, const Row& replayed,
-                                        const Row& stored, uint32_t settle_steps);
+std::string ExplainSimulationDifference(const store::TableRows& rows, const store::Row& replayed,
+                                        const store::Row& stored, uint32_t settle_steps);
 
-}  // namespace forage::store
+}  // namespace forage::run

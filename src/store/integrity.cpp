@@ -1,15 +1,14 @@
-#include "store/verify.h"
+#include "store/integrity.h"
 
 #include <exception>
 #include <functional>
 #include <map>
 
 #include "engine/genome/genome_codec.h"
-#include "engine/rng/distributions.h"
 #include "engine/util/hex.h"
 #include "store/migrations.h"
-#include "store/replay.h"
 #include "store/seals.h"
+#include "store/store_access.h"
 #include "store/store_queries.h"
 
 namespace forage::store {
@@ -203,7 +202,7 @@ Status RecordSealCheck(Database& db, Problems& problems, size_t& count) {
 }
 
 Status RunInvariants(LineageStore& store, const RunInfo& run, Problems& problems) {
-  Database& db = store.db();
+  Database& db = StoreAccess::Db(store);
   const std::string name = "run " + std::to_string(run.id);
   Result<Table> gens = Collect(
       db, "SELECT generation FROM generations WHERE run_id = ? ORDER BY generation", {run.id});
@@ -269,107 +268,56 @@ Status RunInvariants(LineageStore& store, const RunInfo& run, Problems& problems
   return Status::Ok();
 }
 
-// K valid evaluations per generation, chosen by the seed; an invalid organism was never
-// simulated, so re-deriving its zero would prove nothing.
-Status ReplaySample(LineageStore& store, const RunInfo& run, uint32_t k, uint64_t seed,
-                    unsigned threads, Problems& problems, size_t& replayed) {
-  for (int64_t g = 0; g <= run.last_generation; ++g) {
-    Result<Table> evaluated = Collect(store.db(),
-                                      "SELECT organism_id FROM evaluations WHERE run_id = ? AND "
-                                      "generation = ? AND valid = 1 ORDER BY organism_id",
-                                      {run.id, g});
-    if (!evaluated.ok()) return evaluated.status();
-    std::vector<int64_t> ids;
-    for (const Row& row : evaluated->rows) ids.push_back(std::get<int64_t>(row[0]));
-    RandomStream pick(seed, Purpose::kValidation, static_cast<uint64_t>(run.id),
-                      static_cast<uint64_t>(g));
-    for (uint32_t i = 0; i < k && !ids.empty(); ++i) {
-      const auto at =
-          static_cast<size_t>(UniformInt(pick, 0, static_cast<int64_t>(ids.size()) - 1));
-      Result<ReplayReport> r = ReplayOrganism(store, ids[at], g, threads, false);
-      if (!r.ok()) {
-        problems.push_back("run " + std::to_string(run.id) + ", generation " + std::to_string(g) +
-                           ", organism " + std::to_string(ids[at]) + ": " + r.status().message());
-      } else {
-        for (const std::string& d : r->differences) problems.push_back(d);
-      }
-      ids.erase(ids.begin() + static_cast<long>(at));
-      ++replayed;
-    }
-  }
-  return Status::Ok();
-}
-
 }  // namespace
 
-size_t VerifyReport::problem_count() const {
-  size_t n = 0;
-  for (const VerifyCheck& c : checks) n += c.problems.size();
-  return n;
+StoreCheck RunCheck(const std::string& name,
+                    const std::function<Status(std::vector<std::string>&)>& check) {
+  StoreCheck c{name, {}};
+  try {
+    if (Status s = check(c.problems); !s.ok())
+      c.problems.push_back("the check could not run: " + s.message());
+  } catch (const std::exception& e) {
+    // A tampered column can hold a value of the wrong type (text in an integer column).
+    c.problems.push_back(std::string("the check could not run: a value of an unexpected type (") +
+                         e.what() + ")");
+  }
+  return c;
 }
 
-Result<VerifyReport> Verify(LineageStore& store, uint32_t replay_per_generation, uint64_t seed,
-                            unsigned threads) {
-  VerifyReport report;
-  Database& db = store.db();
-  // Runs one named check; a check that cannot run is a problem of that check.
-  auto run_check = [&](const std::string& name, const std::function<Status(Problems&)>& check) {
-    VerifyCheck c{name, {}};
-    try {
-      if (Status s = check(c.problems); !s.ok())
-        c.problems.push_back("the check could not run: " + s.message());
-    } catch (const std::exception& e) {
-      // A tampered column can hold a value of the wrong type (text in an integer column).
-      c.problems.push_back(std::string("the check could not run: a value of an unexpected type (") +
-                           e.what() + ")");
-    }
-    report.checks.push_back(std::move(c));
-  };
+std::vector<StoreCheck> CheckStore(LineageStore& store) {
+  Database& db = StoreAccess::Db(store);
+  std::vector<StoreCheck> checks;
   size_t genomes = 0, records = 0;
-  run_check("SQLite integrity check", [&](Problems& p) { return IntegrityCheck(db, p); });
-  run_check("schema is this forage's (tables, views, triggers)",
-            [&](Problems& p) { return SchemaCheck(db, p); });
-  run_check("every reference resolves", [&](Problems& p) { return ReferenceCheck(db, p); });
-  run_check("genomes match their hashes", [&](Problems& p) { return GenomeCheck(db, p, genomes); });
-  report.checks.back().name = std::to_string(genomes) + " genome(s) match their hashes";
-  run_check("experiments' config and description match their hashes",
-            [&](Problems& p) { return ExperimentTextCheck(db, p); });
-  run_check("records match their seals",
-            [&](Problems& p) { return RecordSealCheck(db, p, records); });
-  report.checks.back().name =
+  checks.push_back(
+      RunCheck("SQLite integrity check", [&](Problems& p) { return IntegrityCheck(db, p); }));
+  checks.push_back(RunCheck("schema is this forage's (tables, views, triggers)",
+                            [&](Problems& p) { return SchemaCheck(db, p); }));
+  checks.push_back(
+      RunCheck("every reference resolves", [&](Problems& p) { return ReferenceCheck(db, p); }));
+  checks.push_back(RunCheck("genomes match their hashes",
+                            [&](Problems& p) { return GenomeCheck(db, p, genomes); }));
+  checks.back().name = std::to_string(genomes) + " genome(s) match their hashes";
+  checks.push_back(RunCheck("experiments' config and description match their hashes",
+                            [&](Problems& p) { return ExperimentTextCheck(db, p); }));
+  checks.push_back(RunCheck("records match their seals",
+                            [&](Problems& p) { return RecordSealCheck(db, p, records); }));
+  checks.back().name =
       std::to_string(records) +
       " record(s) (experiments, runs, key organisms, maps, profiles) match their seals";
+  return checks;
+}
 
-  Result<std::vector<RunInfo>> runs = store.Runs();
-  if (!runs.ok()) {
-    report.checks.push_back({"runs", {"the runs could not be read: " + runs.status().message()}});
-    return report;
-  }
-  for (const RunInfo& run : *runs) {
-    const std::string name = "run " + std::to_string(run.id);
-    run_check(
-        name + ": contiguous generations, full populations, every organism born once in its slot",
-        [&](Problems& p) { return RunInvariants(store, run, p); });
-    const int64_t commits = run.last_generation + 1 + (run.ended ? 1 : 0);
-    run_check(name + ": seal chain over " + std::to_string(commits) + " commit(s)",
-              [&](Problems& p) { return CheckSealChain(db, run.id, commits, p); });
-    if (replay_per_generation == 0) continue;
-    size_t replayed = 0;
-    run_check(name + ": valid evaluations re-simulated bit for bit", [&](Problems& p) {
-      return ReplaySample(store, run, replay_per_generation, seed, threads, p, replayed);
-    });
-    report.checks.back().name =
-        name + ": " + std::to_string(replayed) + " valid evaluation(s) re-simulated bit for bit";
-  }
-  Result<Table> builds = Collect(db, "SELECT DISTINCT build FROM experiments ORDER BY 1", {});
-  if (builds.ok()) {
-    for (const Row& row : builds->rows) {
-      const std::string note = FingerprintNote(std::get<std::string>(row[0]));
-      if (note.empty()) continue;
-      report.fingerprint_note += (report.fingerprint_note.empty() ? "" : "\n") + note;
-    }
-  }
-  return report;
+std::vector<StoreCheck> CheckRun(LineageStore& store, const RunInfo& run) {
+  const std::string name = "run " + std::to_string(run.id);
+  std::vector<StoreCheck> checks;
+  checks.push_back(RunCheck(
+      name + ": contiguous generations, full populations, every organism born once in its slot",
+      [&](Problems& p) { return RunInvariants(store, run, p); }));
+  const int64_t commits = run.last_generation + 1 + (run.ended ? 1 : 0);
+  checks.push_back(
+      RunCheck(name + ": seal chain over " + std::to_string(commits) + " commit(s)",
+               [&](Problems& p) { return CheckSealChain(store, run.id, commits, p); }));
+  return checks;
 }
 
 }  // namespace forage::store

@@ -10,7 +10,7 @@
 #include "engine/evolve/experiment_config.h"
 #include "store/lineage_store.h"
 
-namespace forage::store {
+namespace forage::run {
 
 struct Progress {
   int64_t run_id = 0;
@@ -26,7 +26,7 @@ using ProgressSink = std::function<void(const Progress&)>;
 
 // Records the experiment (its canonical config and description text) and evolves every
 // repeat. Returns the experiment id.
-Result<int64_t> Evolve(LineageStore& store, const ExperimentConfig& config,
+Result<int64_t> Evolve(store::LineageStore& store, const ExperimentConfig& config,
                        const std::string& description_text, unsigned threads,
                        const ProgressSink& progress);
 
@@ -38,13 +38,14 @@ struct StageSpec {
   ExperimentConfig config;  // its name is the stage's name
   std::string description_text;
 };
-Result<std::vector<int64_t>> RunStages(LineageStore& store, const std::vector<StageSpec>& stages,
+Result<std::vector<int64_t>> RunStages(store::LineageStore& store,
+                                       const std::vector<StageSpec>& stages,
                                        uint64_t validation_seed, unsigned threads,
                                        const ProgressSink& progress,
                                        const std::function<void(const std::string&)>& say);
 
 // Continues every unfinished run of every experiment, and creates repeats not yet begun.
 // Returns how many runs it touched.
-Result<int> Resume(LineageStore& store, unsigned threads, const ProgressSink& progress);
+Result<int> Resume(store::LineageStore& store, unsigned threads, const ProgressSink& progress);
 
-}  // namespace forage::store
+}  // namespace forage::run

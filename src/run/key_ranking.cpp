@@ -1,29 +1,18 @@
-#include "store/key_organism.h"
-
-#include "store/seals.h"
+#include "run/key_ranking.h"
 
 #include <algorithm>
 
 #include "engine/genome/description.h"
 #include "engine/rng/philox_stream.h"
 #include "engine/sim/worker_pool.h"
-#include "store/store_rows.h"
+#include "store/key_store.h"
 
-namespace forage::store {
+namespace forage::run {
 
-Result<int64_t> FindStage(LineageStore& store, const std::string& stage) {
-  Result<Statement> s = store.db().Prepare(
-      "SELECT id FROM experiments WHERE CAST(id AS TEXT) = ?1 OR name = ?1 ORDER BY (CAST(id AS "
-      "TEXT) = ?1) DESC, id DESC LIMIT 1");
-  if (!s.ok()) return s.status();
-  s->Bind(1, stage);
-  Result<bool> row = s->Step();
-  if (!row.ok()) return row.status();
-  if (!*row)
-    return Status::NotFound("no stage (experiment) named or numbered '" + stage + "' in " +
-                            store.path());
-  return s->Int(0);
-}
+using store::KeyCandidate;
+using store::KeyChoice;
+using store::LineageStore;
+using store::RunInfo;
 
 EvaluationSpec ValidationSpec(const ExperimentConfig& stage, uint64_t validation_seed) {
   EvaluationSpec spec = stage.evaluation;
@@ -57,14 +46,10 @@ Result<KeyChoice> RankCandidates(LineageStore& store, int64_t experiment, uint64
                                   std::to_string(run.id) +
                                   " is unfinished; resume it before choosing a key organism");
     }
-    Result<Statement> s = store.db().Prepare(
-        "SELECT organism_id FROM evaluations WHERE run_id = ? AND generation = ? ORDER BY fitness "
-        "DESC, organism_id LIMIT 1");
-    if (!s.ok()) return s.status();
-    s->Bind(1, run.id).Bind(2, run.last_generation);
-    Result<bool> row = s->Step();
-    if (!row.ok()) return row.status();
-    if (*row) best.push_back({run.id, s->Int(0)});
+    Result<std::optional<int64_t>> organism =
+        store::BestOfGeneration(store, run.id, run.last_generation);
+    if (!organism.ok()) return organism.status();
+    if (*organism) best.push_back({run.id, **organism});
   }
   if (best.empty())
     return Status::NotFound("stage " + std::to_string(experiment) + " has no finished run");
@@ -118,20 +103,9 @@ Result<KeyChoice> RankCandidates(LineageStore& store, int64_t experiment, uint64
   return choice;
 }
 
-Result<std::optional<int64_t>> RecordedKey(LineageStore& store, int64_t experiment) {
-  Result<Statement> s =
-      store.db().Prepare("SELECT organism_id FROM key_organisms WHERE experiment_id = ?");
-  if (!s.ok()) return s.status();
-  s->Bind(1, experiment);
-  Result<bool> row = s->Step();
-  if (!row.ok()) return row.status();
-  if (!*row) return std::optional<int64_t>();
-  return std::optional<int64_t>(s->Int(0));
-}
-
 Result<KeyChoice> ChooseKey(LineageStore& store, int64_t experiment, uint64_t validation_seed,
                             std::optional<int64_t> by_hand, unsigned threads) {
-  Result<std::optional<int64_t>> existing = RecordedKey(store, experiment);
+  Result<std::optional<int64_t>> existing = store::RecordedKey(store, experiment);
   if (!existing.ok()) return existing.status();
   if (*existing) {
     return Status::InvalidInput("stage " + std::to_string(experiment) +
@@ -139,14 +113,9 @@ Result<KeyChoice> ChooseKey(LineageStore& store, int64_t experiment, uint64_t va
                                 " (the store is append-only)");
   }
   if (by_hand) {
-    Result<Statement> s = store.db().Prepare(
-        "SELECT 1 FROM organisms o JOIN runs r ON r.id = o.run_id WHERE o.id = ? AND "
-        "r.experiment_id = ?");
-    if (!s.ok()) return s.status();
-    s->Bind(1, *by_hand).Bind(2, experiment);
-    Result<bool> row = s->Step();
-    if (!row.ok()) return row.status();
-    if (!*row) {
+    Result<bool> belongs = store::IsOrganismOf(store, *by_hand, experiment);
+    if (!belongs.ok()) return belongs.status();
+    if (!*belongs) {
       return Status::InvalidInput("organism " + std::to_string(*by_hand) +
                                   " is not an organism of stage " + std::to_string(experiment));
     }
@@ -157,27 +126,8 @@ Result<KeyChoice> ChooseKey(LineageStore& store, int64_t experiment, uint64_t va
     choice->organism = *by_hand;
     choice->chosen_by = "hand";
   }
-  Result<Transaction> txn = Transaction::Begin(store.db());
-  if (!txn.ok()) return txn.status();
-  TableRows rows{"key_candidates",
-                 {"experiment_id", "validation_seed", "organism_id", "run_id", "foods_absorbed",
-                  "first_food_success", "approach_speed", "rank"},
-                 3,
-                 {}};
-  for (const KeyCandidate& c : choice->candidates) {
-    rows.rows.push_back({experiment, static_cast<int64_t>(validation_seed), c.organism, c.run,
-                         c.foods_absorbed, c.first_food_success, c.approach_speed,
-                         int64_t{c.rank}});
-  }
-  if (Status s = InsertRows(store.db(), rows); !s.ok()) return s;
-  TableRows key{
-      "key_organisms", {"experiment_id", "organism_id", "chosen_by", "validation_seed"}, 1, {}};
-  key.rows.push_back(
-      {experiment, choice->organism, choice->chosen_by, static_cast<int64_t>(validation_seed)});
-  if (Status s = InsertRows(store.db(), key); !s.ok()) return s;
-  if (Status s = SealRecord(store.db(), "key_organisms", experiment); !s.ok()) return s;
-  if (Status s = txn->Commit(); !s.ok()) return s;
+  if (Status st = store::SaveKeyChoice(store, *choice); !st.ok()) return st;
   return choice;
 }
 
-}  // namespace forage::store
+}  // namespace forage::run

@@ -11,7 +11,7 @@
 #include "store/lineage_store.h"
 #include "store/store_rows.h"
 
-namespace forage::store {
+namespace forage::run {
 
 // Replay also checks what re-simulation alone cannot see: that the run's seal chain holds
 // (no generation, end or seal deleted) and, for a whole run, that it is complete.
@@ -28,17 +28,17 @@ struct ReplayReport {
 
 // `check_seals`: also check the run's seal chain (verify, which checks every chain once
 // itself, replays many organisms without it).
-Result<ReplayReport> ReplayOrganism(LineageStore& store, int64_t organism,
+Result<ReplayReport> ReplayOrganism(store::LineageStore& store, int64_t organism,
                                     std::optional<int64_t> generation, unsigned threads,
                                     bool check_seals = true);
-Result<ReplayReport> ReplayGeneration(LineageStore& store, int64_t run, int64_t generation,
+Result<ReplayReport> ReplayGeneration(store::LineageStore& store, int64_t run, int64_t generation,
                                       unsigned threads);
-Result<ReplayReport> ReplayRun(LineageStore& store, int64_t run, unsigned threads);
+Result<ReplayReport> ReplayRun(store::LineageStore& store, int64_t run, unsigned threads);
 
 // Compares rebuilt rows with stored ones; appends "identical" or the first difference to
 // `report`, and for a simulation also where it first diverged (divergence.h), for which
 // `settle_steps` is the spec's activation sequence in steps. Used by replay and verify.
-void CompareRows(const TableRows& replayed, const TableRows& stored, const std::string& where,
-                 ReplayReport& report, uint32_t settle_steps = 0);
+void CompareRows(const store::TableRows& replayed, const store::TableRows& stored,
+                 const std::string& where, ReplayReport& report, uint32_t settle_steps = 0);
 
-}  // namespace forage::store
+}  // namespace forage::run

@@ -1,4 +1,4 @@
-#include "store/evolution_driver.h"
+#include "run/evolution_driver.h"
 
 #include <chrono>
 #include <map>
@@ -6,10 +6,14 @@
 #include "engine/genome/description.h"
 #include "engine/util/hex.h"
 #include "engine/util/stop_request.h"
-#include "store/key_organism.h"
+#include "run/key_ranking.h"
+#include "store/key_store.h"
 
-namespace forage::store {
+namespace forage::run {
 namespace {
+
+using store::LineageStore;
+using store::RunInfo;
 
 Status CompleteExperiment(LineageStore& store, int64_t experiment_id,
                           const ExperimentConfig& config, const Description& d, unsigned threads,
@@ -144,24 +148,20 @@ Result<std::vector<int64_t>> RunStages(LineageStore& store, const std::vector<St
     Result<Description> d = ParseStoredDescription(stages[i].description_text);
     if (!d.ok()) return d.status();
     const std::string canonical = CanonicalConfigText(config);
-    Result<Statement> find = store.db().Prepare(
-        "SELECT id, config_text, config_hash FROM experiments WHERE name = ? ORDER BY id LIMIT 1");
-    if (!find.ok()) return find.status();
-    find->Bind(1, config.name);
-    Result<bool> row = find->Step();
-    if (!row.ok()) return row.status();
-    if (*row && find->Text(1) != canonical) {
+    Result<std::optional<LineageStore::NamedExperiment>> found = store.ExperimentNamed(config.name);
+    if (!found.ok()) return found.status();
+    if (*found && (*found)->config_text != canonical) {
       // Running a changed stage into the same store would give two experiments one name,
       // and the plan's later stages would transfer from whichever was found first.
       return Status::InvalidInput(
           "stage '" + config.name + "': the store already holds experiment " +
-          std::to_string(find->Int(0)) + " of this name with config hash " + find->Text(2) +
+          std::to_string((*found)->id) + " of this name with config hash " + (*found)->config_hash +
           ", but the plan's config now hashes to " + Xxh128Hex(canonical) +
           "; restore the stage's config, rename the stage, or use another store");
     }
     int64_t experiment = 0;
-    if (*row) {
-      experiment = find->Int(0);
+    if (*found) {
+      experiment = (*found)->id;
       if (say)
         say("stage '" + config.name + "': experiment " + std::to_string(experiment) +
             " already in the store; continuing it");
@@ -178,12 +178,12 @@ Result<std::vector<int64_t>> RunStages(LineageStore& store, const std::vector<St
       if (!created.ok()) return created.status();
       experiment = *created;
     }
-    Result<std::optional<int64_t>> recorded = RecordedKey(store, experiment);
+    Result<std::optional<int64_t>> recorded = store::RecordedKey(store, experiment);
     if (!recorded.ok()) return recorded.status();
     if (*recorded) {
       key = static_cast<uint64_t>(**recorded);
     } else {
-      Result<KeyChoice> choice =
+      Result<store::KeyChoice> choice =
           ChooseKey(store, experiment, validation_seed, std::nullopt, threads);
       if (!choice.ok()) return choice.status();
       key = static_cast<uint64_t>(choice->organism);
@@ -195,17 +195,10 @@ Result<std::vector<int64_t>> RunStages(LineageStore& store, const std::vector<St
 }
 
 Result<int> Resume(LineageStore& store, unsigned threads, const ProgressSink& progress) {
-  Result<Statement> s = store.db().Prepare("SELECT id FROM experiments ORDER BY id");
-  if (!s.ok()) return s.status();
-  std::vector<int64_t> experiments;
-  for (;;) {
-    Result<bool> row = s->Step();
-    if (!row.ok()) return row.status();
-    if (!*row) break;
-    experiments.push_back(s->Int(0));
-  }
+  Result<std::vector<int64_t>> experiments = store.ExperimentIds();
+  if (!experiments.ok()) return experiments.status();
   int touched = 0;
-  for (int64_t experiment : experiments) {
+  for (int64_t experiment : *experiments) {
     Result<std::string> text = store.ExperimentConfigText(experiment);
     if (!text.ok()) return text.status();
     Result<ExperimentConfig> config =
@@ -222,4 +215,4 @@ Result<int> Resume(LineageStore& store, unsigned threads, const ProgressSink& pr
   return touched;
 }
 
-}  // namespace forage::store
+}  // namespace forage::run

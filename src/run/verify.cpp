@@ -1,0 +1,79 @@
+#include "run/verify.h"
+
+#include "engine/rng/distributions.h"
+#include "engine/sim/build_fingerprint.h"
+#include "run/replay.h"
+
+namespace forage::run {
+namespace {
+
+using store::LineageStore;
+using store::RunInfo;
+
+// K valid evaluations per generation, chosen by the seed; an invalid organism was never
+// simulated, so re-deriving its zero would prove nothing.
+Status ReplaySample(LineageStore& store, const RunInfo& run, uint32_t k, uint64_t seed,
+                    unsigned threads, std::vector<std::string>& problems, size_t& replayed) {
+  for (int64_t g = 0; g <= run.last_generation; ++g) {
+    Result<std::vector<int64_t>> evaluated = store.ValidlyEvaluated(run.id, g);
+    if (!evaluated.ok()) return evaluated.status();
+    std::vector<int64_t> ids = std::move(evaluated).value();
+    RandomStream pick(seed, Purpose::kValidation, static_cast<uint64_t>(run.id),
+                      static_cast<uint64_t>(g));
+    for (uint32_t i = 0; i < k && !ids.empty(); ++i) {
+      const auto at =
+          static_cast<size_t>(UniformInt(pick, 0, static_cast<int64_t>(ids.size()) - 1));
+      Result<ReplayReport> r = ReplayOrganism(store, ids[at], g, threads, false);
+      if (!r.ok()) {
+        problems.push_back("run " + std::to_string(run.id) + ", generation " + std::to_string(g) +
+                           ", organism " + std::to_string(ids[at]) + ": " + r.status().message());
+      } else {
+        for (const std::string& d : r->differences) problems.push_back(d);
+      }
+      ids.erase(ids.begin() + static_cast<long>(at));
+      ++replayed;
+    }
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+size_t VerifyReport::problem_count() const {
+  size_t n = 0;
+  for (const VerifyCheck& c : checks) n += c.problems.size();
+  return n;
+}
+
+Result<VerifyReport> Verify(LineageStore& store, uint32_t replay_per_generation, uint64_t seed,
+                            unsigned threads) {
+  VerifyReport report;
+  report.checks = store::CheckStore(store);
+  Result<std::vector<RunInfo>> runs = store.Runs();
+  if (!runs.ok()) {
+    report.checks.push_back({"runs", {"the runs could not be read: " + runs.status().message()}});
+    return report;
+  }
+  for (const RunInfo& run : *runs) {
+    for (VerifyCheck& c : store::CheckRun(store, run)) report.checks.push_back(std::move(c));
+    if (replay_per_generation == 0) continue;
+    const std::string name = "run " + std::to_string(run.id);
+    size_t replayed = 0;
+    report.checks.push_back(store::RunCheck(
+        name + ": valid evaluations re-simulated bit for bit", [&](std::vector<std::string>& p) {
+          return ReplaySample(store, run, replay_per_generation, seed, threads, p, replayed);
+        }));
+    report.checks.back().name =
+        name + ": " + std::to_string(replayed) + " valid evaluation(s) re-simulated bit for bit";
+  }
+  if (Result<std::vector<std::string>> builds = store.Builds(); builds.ok()) {
+    for (const std::string& build : *builds) {
+      const std::string note = FingerprintNote(build);
+      if (note.empty()) continue;
+      report.fingerprint_note += (report.fingerprint_note.empty() ? "" : "\n") + note;
+    }
+  }
+  return report;
+}
+
+}  // namespace forage::run

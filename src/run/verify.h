@@ -1,0 +1,25 @@
+// forage verify: the store's own checks (store/integrity.h) and, optionally, re-simulation of
+// K valid evaluations per generation of every run, chosen by a seed, compared bit for bit.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "store/integrity.h"
+#include "store/lineage_store.h"
+
+namespace forage::run {
+
+using VerifyCheck = store::StoreCheck;
+
+struct VerifyReport {
+  std::vector<VerifyCheck> checks;
+  std::string fingerprint_note;  // set when the store was written by another build
+  size_t problem_count() const;
+  bool ok() const { return problem_count() == 0; }
+};
+
+Result<VerifyReport> Verify(store::LineageStore& store, uint32_t replay_per_generation,
+                            uint64_t seed, unsigned threads);
+
+}  // namespace forage::run
