@@ -9,8 +9,8 @@
 #include "engine/rng/philox_stream.h"
 #include "engine/sim/creature.h"
 #include "engine/sim/evaluation.h"
+#include "engine/sim/evaluator.h"
 #include "engine/sim/ode_runtime.h"
-#include "engine/sim/worker_pool.h"
 
 namespace forage {
 namespace {
@@ -171,8 +171,8 @@ void BM_Pool(benchmark::State& state) {
   std::vector<EvaluationJob> jobs(16, EvaluationJob{&g, BenchSpec()});
   for (size_t i = 0; i < jobs.size(); ++i) jobs[i].spec.food_seed = i;
   for (auto _ : state) {
-    auto r =
-        EvaluateAll(jobs, PhysicsConfig{}, GrowthOptions{}, static_cast<unsigned>(state.range(0)));
+    auto r = LocalEvaluator(static_cast<unsigned>(state.range(0)))
+                 .EvaluateAll(jobs, PhysicsConfig{}, GrowthOptions{});
     benchmark::DoNotOptimize(r.ok());
   }
   state.counters["evaluations_per_s"] =

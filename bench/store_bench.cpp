@@ -10,6 +10,7 @@
 
 #include "engine/evolve/evolution.h"
 #include "engine/genome/description.h"
+#include "engine/sim/evaluator.h"
 #include "store/lineage_store.h"
 
 namespace forage {
@@ -52,7 +53,7 @@ void Evolve(benchmark::State& state, bool with_store) {
     for (const Birth& b : births) population.push_back({b.organism, b.genome});
     uint64_t next = births.size() + 1;
     for (uint32_t g = 0; g < config.generations; ++g) {
-      GenerationOutcome out = *RunGeneration(config, d, id, g, population, next, 0);
+      GenerationOutcome out = *RunGeneration(config, d, id, g, population, next, LocalEvaluator(0));
       if (with_store) {
         const bool last = g + 1 >= config.generations;
         if (!s->AppendGeneration(run, out, last, FoodSeed(id, g + 1), config.evaluation).ok()) {

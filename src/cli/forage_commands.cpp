@@ -195,10 +195,11 @@ int RunMap(const ForageOptions& o) {
     if (!found.ok()) return Fail(found.status());
     stored = std::move(found).value();
   }
-  Result<ForagingMap> map = stored ? Result<ForagingMap>(*stored)
-                                   : ComputeMap(target->genome, settings, target->physics,
-                                                GrowthOptions::FromDescription(target->description),
-                                                static_cast<unsigned>(*threads), Progress("map"));
+  Result<ForagingMap> map =
+      stored ? Result<ForagingMap>(*stored)
+             : ComputeMap(target->genome, settings, target->physics,
+                          GrowthOptions::FromDescription(target->description),
+                          LocalEvaluator(static_cast<unsigned>(*threads)), Progress("map"));
   if (!map.ok()) return Fail(map.status());
   if (target->store && !stored) {
     Result<std::optional<int64_t>> id = store::SaveMap(*target->store, *target->organism, *map);
@@ -319,7 +320,7 @@ int RunProfile(const ForageOptions& o) {
       stored ? Result<ForagingProfile>(*stored)
              : ComputeProfile(target->genome, settings, target->physics,
                               GrowthOptions::FromDescription(target->description),
-                              static_cast<unsigned>(*threads), Progress("profile"));
+                              LocalEvaluator(static_cast<unsigned>(*threads)), Progress("profile"));
   if (!p.ok()) return Fail(p.status());
   if (target->store && !stored) {
     Result<std::optional<int64_t>> id = store::SaveProfile(*target->store, *target->organism, *p);
@@ -388,7 +389,7 @@ int RunKnockout(const ForageOptions& o) {
       stored ? Result<KnockoutReport>(*stored)
              : ComputeKnockouts(target->genome, spec, target->physics,
                                 GrowthOptions::FromDescription(target->description),
-                                static_cast<unsigned>(*threads));
+                                LocalEvaluator(static_cast<unsigned>(*threads)));
   if (!report.ok()) return Fail(report.status());
   if (!report->valid) {
     return Fail(Status::InvalidInput(target->label + " is not simulated (" +

@@ -125,7 +125,8 @@ int RunEvolve(const StoreOptions& o) {
     config->seed_organism = static_cast<uint64_t>(**key);
     config->seed_key_of.clear();
   }
-  Result<int64_t> experiment = run::Evolve(**s, *config, description_text, *threads, ShowProgress);
+  Result<int64_t> experiment =
+      run::Evolve(**s, *config, description_text, LocalEvaluator(*threads), ShowProgress);
   if (!experiment.ok())
     return FailOrStopped(experiment.status(), "forage resume --db " + ShellWord(o.db));
   Result<store::Table> best = store::BestOfExperiment(**s, *experiment);
@@ -152,7 +153,7 @@ int RunResume(const StoreOptions& o) {
   Result<std::unique_ptr<store::LineageStore>> s =
       store::LineageStore::Open(o.db, store::LineageStore::Mode::kAppend);
   if (!s.ok()) return Fail(s.status());
-  Result<int> touched = run::Resume(**s, *threads, ShowProgress);
+  Result<int> touched = run::Resume(**s, LocalEvaluator(*threads), ShowProgress);
   if (!touched.ok())
     return FailOrStopped(touched.status(), "forage resume --db " + ShellWord(o.db));
   std::printf("%d run(s) resumed to completion in %s\n", *touched, o.db.c_str());
@@ -387,16 +388,17 @@ int RunReplay(const StoreOptions& o, const std::string& what) {
       if (!g.ok()) return Fail(g.status());
       generation = static_cast<int64_t>(*g);
     }
-    return PrintReplay(run::ReplayOrganism(**s, *id, generation, *threads));
+    return PrintReplay(run::ReplayOrganism(**s, *id, generation, LocalEvaluator(*threads)));
   }
   Result<int64_t> run = PositiveId("run", o.run);
   if (!run.ok()) return Fail(run.status());
   if (what == "generation") {
     Result<uint64_t> g = Integer("--gen", o.generation, 0, INT64_MAX);
     if (!g.ok()) return Fail(g.status());
-    return PrintReplay(run::ReplayGeneration(**s, *run, static_cast<int64_t>(*g), *threads));
+    return PrintReplay(
+        run::ReplayGeneration(**s, *run, static_cast<int64_t>(*g), LocalEvaluator(*threads)));
   }
-  return PrintReplay(run::ReplayRun(**s, *run, *threads));
+  return PrintReplay(run::ReplayRun(**s, *run, LocalEvaluator(*threads)));
 }
 
 int RunVerify(const StoreOptions& o) {
@@ -408,7 +410,8 @@ int RunVerify(const StoreOptions& o) {
   if (!seed.ok()) return Fail(seed.status());
   auto s = OpenForReading(o);
   if (!s.ok()) return Fail(s.status());
-  Result<run::VerifyReport> report = run::Verify(**s, static_cast<uint32_t>(*k), *seed, *threads);
+  Result<run::VerifyReport> report =
+      run::Verify(**s, static_cast<uint32_t>(*k), *seed, LocalEvaluator(*threads));
   if (!report.ok()) return Fail(report.status());
   if (!report->fingerprint_note.empty()) std::printf("%s\n", report->fingerprint_note.c_str());
   for (const run::VerifyCheck& check : report->checks) {
@@ -454,7 +457,8 @@ int RunKey(const StoreOptions& o) {
   if (!s.ok()) return Fail(s.status());
   Result<int64_t> experiment = store::FindStage(**s, o.stage);
   if (!experiment.ok()) return Fail(experiment.status());
-  Result<store::KeyChoice> choice = run::ChooseKey(**s, *experiment, *seed, by_hand, *threads);
+  Result<store::KeyChoice> choice =
+      run::ChooseKey(**s, *experiment, *seed, by_hand, LocalEvaluator(*threads));
   if (!choice.ok()) return FailOrStopped(choice.status(), "the same forage key command");
   store::Table t;
   t.columns = {"rank", "organism", "run", "foods_absorbed", "first_food_success", "approach_speed"};
@@ -507,7 +511,7 @@ int RunStagesCommand(const StoreOptions& o) {
       store::LineageStore::Open(o.db, store::LineageStore::Mode::kCreate);
   if (!s.ok()) return Fail(s.status());
   Result<std::vector<int64_t>> experiments =
-      run::RunStages(**s, stages, plan->validation_seed, *threads, ShowProgress,
+      run::RunStages(**s, stages, plan->validation_seed, LocalEvaluator(*threads), ShowProgress,
                      [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
   if (!experiments.ok())
     return FailOrStopped(

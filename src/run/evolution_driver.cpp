@@ -16,8 +16,8 @@ using store::LineageStore;
 using store::RunInfo;
 
 Status CompleteExperiment(LineageStore& store, int64_t experiment_id,
-                          const ExperimentConfig& config, const Description& d, unsigned threads,
-                          const ProgressSink& progress, int* touched) {
+                          const ExperimentConfig& config, const Description& d,
+                          const Evaluator& evaluator, const ProgressSink& progress, int* touched) {
   Result<std::vector<RunInfo>> runs = store.Runs();
   if (!runs.ok()) return runs.status();
   std::map<uint32_t, RunInfo> existing;
@@ -67,7 +67,7 @@ Status CompleteExperiment(LineageStore& store, int64_t experiment_id,
         return Status::Interrupted("stopped before generation " + std::to_string(g) + " of run " +
                                    std::to_string(run.id));
       }
-      Result<GenerationOutcome> outcome = RunGeneration(config, d, id, g, members, next, threads);
+      Result<GenerationOutcome> outcome = RunGeneration(config, d, id, g, members, next, evaluator);
       if (!outcome.ok()) return outcome.status();
       const bool last = g + 1 >= config.generations;
       if (Status s = store.AppendGeneration(run.id, *outcome, last, FoodSeed(id, g + 1),
@@ -112,7 +112,7 @@ Result<Description> ParseStoredDescription(const std::string& text) {
 }  // namespace
 
 Result<int64_t> Evolve(LineageStore& store, const ExperimentConfig& config,
-                       const std::string& description_text, unsigned threads,
+                       const std::string& description_text, const Evaluator& evaluator,
                        const ProgressSink& progress) {
   if (Status s = ValidateConfig(config); !s.ok()) return s;
   Result<Description> d = ParseStoredDescription(description_text);
@@ -125,14 +125,14 @@ Result<int64_t> Evolve(LineageStore& store, const ExperimentConfig& config,
       store.CreateExperiment(config.name, CanonicalConfigText(config), description_text);
   if (!experiment.ok()) return experiment.status();
   int touched = 0;
-  if (Status s = CompleteExperiment(store, *experiment, config, *d, threads, progress, &touched);
+  if (Status s = CompleteExperiment(store, *experiment, config, *d, evaluator, progress, &touched);
       !s.ok())
     return s;
   return *experiment;
 }
 
 Result<std::vector<int64_t>> RunStages(LineageStore& store, const std::vector<StageSpec>& stages,
-                                       uint64_t validation_seed, unsigned threads,
+                                       uint64_t validation_seed, const Evaluator& evaluator,
                                        const ProgressSink& progress,
                                        const std::function<void(const std::string&)>& say) {
   std::vector<int64_t> experiments;
@@ -166,7 +166,8 @@ Result<std::vector<int64_t>> RunStages(LineageStore& store, const std::vector<St
         say("stage '" + config.name + "': experiment " + std::to_string(experiment) +
             " already in the store; continuing it");
       int touched = 0;
-      if (Status s = CompleteExperiment(store, experiment, config, *d, threads, progress, &touched);
+      if (Status s =
+              CompleteExperiment(store, experiment, config, *d, evaluator, progress, &touched);
           !s.ok())
         return s;
     } else {
@@ -174,7 +175,7 @@ Result<std::vector<int64_t>> RunStages(LineageStore& store, const std::vector<St
         say("stage '" + config.name + "'" +
             (i > 0 ? ": seeded with clones of key organism " + std::to_string(key) : ""));
       Result<int64_t> created =
-          Evolve(store, config, stages[i].description_text, threads, progress);
+          Evolve(store, config, stages[i].description_text, evaluator, progress);
       if (!created.ok()) return created.status();
       experiment = *created;
     }
@@ -184,7 +185,7 @@ Result<std::vector<int64_t>> RunStages(LineageStore& store, const std::vector<St
       key = static_cast<uint64_t>(**recorded);
     } else {
       Result<store::KeyChoice> choice =
-          ChooseKey(store, experiment, validation_seed, std::nullopt, threads);
+          ChooseKey(store, experiment, validation_seed, std::nullopt, evaluator);
       if (!choice.ok()) return choice.status();
       key = static_cast<uint64_t>(choice->organism);
     }
@@ -194,7 +195,7 @@ Result<std::vector<int64_t>> RunStages(LineageStore& store, const std::vector<St
   return experiments;
 }
 
-Result<int> Resume(LineageStore& store, unsigned threads, const ProgressSink& progress) {
+Result<int> Resume(LineageStore& store, const Evaluator& evaluator, const ProgressSink& progress) {
   Result<std::vector<int64_t>> experiments = store.ExperimentIds();
   if (!experiments.ok()) return experiments.status();
   int touched = 0;
@@ -208,7 +209,8 @@ Result<int> Resume(LineageStore& store, unsigned threads, const ProgressSink& pr
     if (!description.ok()) return description.status();
     Result<Description> d = ParseStoredDescription(*description);
     if (!d.ok()) return d.status();
-    if (Status st = CompleteExperiment(store, experiment, *config, *d, threads, progress, &touched);
+    if (Status st =
+            CompleteExperiment(store, experiment, *config, *d, evaluator, progress, &touched);
         !st.ok())
       return st;
   }

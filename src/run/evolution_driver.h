@@ -8,6 +8,7 @@
 #include <string>
 
 #include "engine/evolve/experiment_config.h"
+#include "engine/sim/evaluator.h"
 #include "store/lineage_store.h"
 
 namespace forage::run {
@@ -27,7 +28,7 @@ using ProgressSink = std::function<void(const Progress&)>;
 // Records the experiment (its canonical config and description text) and evolves every
 // repeat. Returns the experiment id.
 Result<int64_t> Evolve(store::LineageStore& store, const ExperimentConfig& config,
-                       const std::string& description_text, unsigned threads,
+                       const std::string& description_text, const Evaluator& evaluator,
                        const ProgressSink& progress);
 
 // A staged experiment: stage after stage, each seeded with clones of the previous stage's key
@@ -40,12 +41,13 @@ struct StageSpec {
 };
 Result<std::vector<int64_t>> RunStages(store::LineageStore& store,
                                        const std::vector<StageSpec>& stages,
-                                       uint64_t validation_seed, unsigned threads,
+                                       uint64_t validation_seed, const Evaluator& evaluator,
                                        const ProgressSink& progress,
                                        const std::function<void(const std::string&)>& say);
 
 // Continues every unfinished run of every experiment, and creates repeats not yet begun.
 // Returns how many runs it touched.
-Result<int> Resume(store::LineageStore& store, unsigned threads, const ProgressSink& progress);
+Result<int> Resume(store::LineageStore& store, const Evaluator& evaluator,
+                   const ProgressSink& progress);
 
 }  // namespace forage::run

@@ -4,7 +4,7 @@
 
 #include "engine/genome/description.h"
 #include "engine/rng/philox_stream.h"
-#include "engine/sim/worker_pool.h"
+#include "engine/sim/evaluator.h"
 #include "store/key_store.h"
 
 namespace forage::run {
@@ -23,7 +23,7 @@ EvaluationSpec ValidationSpec(const ExperimentConfig& stage, uint64_t validation
 }
 
 Result<KeyChoice> RankCandidates(LineageStore& store, int64_t experiment, uint64_t validation_seed,
-                                 unsigned threads) {
+                                 const Evaluator& evaluator) {
   Result<std::string> text = store.ExperimentConfigText(experiment);
   if (!text.ok()) return text.status();
   Result<ExperimentConfig> config = ParseExperimentConfig(*text, "stored config");
@@ -64,7 +64,7 @@ Result<KeyChoice> RankCandidates(LineageStore& store, int64_t experiment, uint64
   std::vector<EvaluationJob> jobs;
   for (const Genome& g : genomes) jobs.push_back({&g, spec});
   Result<std::vector<EvaluationResult>> results =
-      EvaluateAll(jobs, config->physics, GrowthOptions::FromDescription(*d), threads);
+      evaluator.EvaluateAll(jobs, config->physics, GrowthOptions::FromDescription(*d));
   if (!results.ok()) return results.status();
   for (size_t i = 0; i < best.size(); ++i) {
     KeyCandidate c;
@@ -104,7 +104,7 @@ Result<KeyChoice> RankCandidates(LineageStore& store, int64_t experiment, uint64
 }
 
 Result<KeyChoice> ChooseKey(LineageStore& store, int64_t experiment, uint64_t validation_seed,
-                            std::optional<int64_t> by_hand, unsigned threads) {
+                            std::optional<int64_t> by_hand, const Evaluator& evaluator) {
   Result<std::optional<int64_t>> existing = store::RecordedKey(store, experiment);
   if (!existing.ok()) return existing.status();
   if (*existing) {
@@ -120,7 +120,7 @@ Result<KeyChoice> ChooseKey(LineageStore& store, int64_t experiment, uint64_t va
                                   " is not an organism of stage " + std::to_string(experiment));
     }
   }
-  Result<KeyChoice> choice = RankCandidates(store, experiment, validation_seed, threads);
+  Result<KeyChoice> choice = RankCandidates(store, experiment, validation_seed, evaluator);
   if (!choice.ok()) return choice.status();
   if (by_hand) {
     choice->organism = *by_hand;

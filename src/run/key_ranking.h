@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/sim/evaluator.h"
 #include "store/key_store.h"
 #include "store/lineage_store.h"
 
@@ -21,12 +22,12 @@ EvaluationSpec ValidationSpec(const ExperimentConfig& stage, uint64_t validation
 
 // Ranks the stage's candidates (all its runs must be finished).
 Result<store::KeyChoice> RankCandidates(store::LineageStore& store, int64_t experiment,
-                                        uint64_t validation_seed, unsigned threads);
+                                        uint64_t validation_seed, const Evaluator& evaluator);
 
 // Ranks, then records the candidates and the key organism (the best, or `by_hand`, which must
 // be an organism of the stage) in one transaction. Refuses if the stage has a key already.
 Result<store::KeyChoice> ChooseKey(store::LineageStore& store, int64_t experiment,
                                    uint64_t validation_seed, std::optional<int64_t> by_hand,
-                                   unsigned threads);
+                                   const Evaluator& evaluator);
 
 }  // namespace forage::run

@@ -1,7 +1,7 @@
 #include "run/replay.h"
 
 #include "engine/genome/description.h"
-#include "engine/sim/worker_pool.h"
+#include "engine/sim/evaluator.h"
 #include "run/divergence.h"
 #include "store/seals.h"
 #include "store/store_rows.h"
@@ -123,7 +123,7 @@ Status ReplayInitial(LineageStore& store, const RunContext& ctx, ReplayReport& r
 
 // Generation g from its stored population: its evaluations and, unless it is the last, its
 // selections and the births and population of generation g + 1.
-Status ReplayStep(LineageStore& store, const RunContext& ctx, int64_t g, unsigned threads,
+Status ReplayStep(LineageStore& store, const RunContext& ctx, int64_t g, const Evaluator& evaluator,
                   bool with_offspring, ReplayReport& report) {
   Result<std::vector<Member>> population = store.Population(ctx.run.id, g);
   if (!population.ok()) return population.status();
@@ -131,7 +131,7 @@ Status ReplayStep(LineageStore& store, const RunContext& ctx, int64_t g, unsigne
   if (!next.ok()) return next.status();
   Result<GenerationOutcome> out =
       RunGeneration(ctx.config, ctx.description, ctx.identity, static_cast<uint32_t>(g),
-                    *population, *next, threads);
+                    *population, *next, evaluator);
   if (!out.ok()) return out.status();
   const std::string where =
       "generation " + std::to_string(g) + " of run " + std::to_string(ctx.run.id);
@@ -218,7 +218,7 @@ void CompareRows(const TableRows& replayed, const TableRows& stored, const std::
 }
 
 Result<ReplayReport> ReplayOrganism(LineageStore& store, int64_t organism,
-                                    std::optional<int64_t> generation, unsigned threads,
+                                    std::optional<int64_t> generation, const Evaluator& evaluator,
                                     bool check_seals) {
   ReplayReport report;
   Result<std::vector<LineageStore::EvaluationKey>> keys =
@@ -244,8 +244,8 @@ Result<ReplayReport> ReplayOrganism(LineageStore& store, int64_t organism,
     spec.food_seed = item.food_seed;
     jobs.push_back({&*genome, spec});
   }
-  Result<std::vector<EvaluationResult>> results = EvaluateAll(
-      jobs, ctx->config.physics, GrowthOptions::FromDescription(ctx->description), threads);
+  Result<std::vector<EvaluationResult>> results = evaluator.EvaluateAll(
+      jobs, ctx->config.physics, GrowthOptions::FromDescription(ctx->description));
   if (!results.ok()) return results.status();
   for (size_t i = 0; i < items.size(); ++i) {
     GenerationOutcome out;
@@ -272,7 +272,7 @@ Result<ReplayReport> ReplayOrganism(LineageStore& store, int64_t organism,
 }
 
 Result<ReplayReport> ReplayGeneration(LineageStore& store, int64_t run, int64_t generation,
-                                      unsigned threads) {
+                                      const Evaluator& evaluator) {
   ReplayReport report;
   Result<RunContext> ctx = LoadRun(store, run, report);
   if (!ctx.ok()) return ctx.status();
@@ -280,21 +280,21 @@ Result<ReplayReport> ReplayGeneration(LineageStore& store, int64_t run, int64_t 
   if (generation == 0) {
     if (Status s = ReplayInitial(store, *ctx, report); !s.ok()) return s;
   } else {
-    if (Status s = ReplayStep(store, *ctx, generation - 1, threads, true, report); !s.ok())
+    if (Status s = ReplayStep(store, *ctx, generation - 1, evaluator, true, report); !s.ok())
       return s;
   }
-  if (Status s = ReplayStep(store, *ctx, generation, threads, false, report); !s.ok()) return s;
+  if (Status s = ReplayStep(store, *ctx, generation, evaluator, false, report); !s.ok()) return s;
   if (Status s = CheckSealed(store, *ctx, report); !s.ok()) return s;
   return report;
 }
 
-Result<ReplayReport> ReplayRun(LineageStore& store, int64_t run, unsigned threads) {
+Result<ReplayReport> ReplayRun(LineageStore& store, int64_t run, const Evaluator& evaluator) {
   ReplayReport report;
   Result<RunContext> ctx = LoadRun(store, run, report);
   if (!ctx.ok()) return ctx.status();
   if (Status s = ReplayInitial(store, *ctx, report); !s.ok()) return s;
   for (int64_t g = 0; g <= ctx->run.last_generation; ++g) {
-    if (Status s = ReplayStep(store, *ctx, g, threads, true, report); !s.ok()) return s;
+    if (Status s = ReplayStep(store, *ctx, g, evaluator, true, report); !s.ok()) return s;
   }
   if (Status s = CheckSealed(store, *ctx, report); !s.ok()) return s;
   if (!ctx->run.ended) {

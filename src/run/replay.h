@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/sim/evaluator.h"
 #include "store/lineage_store.h"
 #include "store/store_rows.h"
 
@@ -29,11 +30,11 @@ struct ReplayReport {
 // `check_seals`: also check the run's seal chain (verify, which checks every chain once
 // itself, replays many organisms without it).
 Result<ReplayReport> ReplayOrganism(store::LineageStore& store, int64_t organism,
-                                    std::optional<int64_t> generation, unsigned threads,
+                                    std::optional<int64_t> generation, const Evaluator& evaluator,
                                     bool check_seals = true);
 Result<ReplayReport> ReplayGeneration(store::LineageStore& store, int64_t run, int64_t generation,
-                                      unsigned threads);
-Result<ReplayReport> ReplayRun(store::LineageStore& store, int64_t run, unsigned threads);
+                                      const Evaluator& evaluator);
+Result<ReplayReport> ReplayRun(store::LineageStore& store, int64_t run, const Evaluator& evaluator);
 
 // Compares rebuilt rows with stored ones; appends "identical" or the first difference to
 // `report`, and for a simulation also where it first diverged (divergence.h), for which

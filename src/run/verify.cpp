@@ -13,7 +13,8 @@ using store::RunInfo;
 // K valid evaluations per generation, chosen by the seed; an invalid organism was never
 // simulated, so re-deriving its zero would prove nothing.
 Status ReplaySample(LineageStore& store, const RunInfo& run, uint32_t k, uint64_t seed,
-                    unsigned threads, std::vector<std::string>& problems, size_t& replayed) {
+                    const Evaluator& evaluator, std::vector<std::string>& problems,
+                    size_t& replayed) {
   for (int64_t g = 0; g <= run.last_generation; ++g) {
     Result<std::vector<int64_t>> evaluated = store.ValidlyEvaluated(run.id, g);
     if (!evaluated.ok()) return evaluated.status();
@@ -23,7 +24,7 @@ Status ReplaySample(LineageStore& store, const RunInfo& run, uint32_t k, uint64_
     for (uint32_t i = 0; i < k && !ids.empty(); ++i) {
       const auto at =
           static_cast<size_t>(UniformInt(pick, 0, static_cast<int64_t>(ids.size()) - 1));
-      Result<ReplayReport> r = ReplayOrganism(store, ids[at], g, threads, false);
+      Result<ReplayReport> r = ReplayOrganism(store, ids[at], g, evaluator, false);
       if (!r.ok()) {
         problems.push_back("run " + std::to_string(run.id) + ", generation " + std::to_string(g) +
                            ", organism " + std::to_string(ids[at]) + ": " + r.status().message());
@@ -46,7 +47,7 @@ size_t VerifyReport::problem_count() const {
 }
 
 Result<VerifyReport> Verify(LineageStore& store, uint32_t replay_per_generation, uint64_t seed,
-                            unsigned threads) {
+                            const Evaluator& evaluator) {
   VerifyReport report;
   report.checks = store::CheckStore(store);
   Result<std::vector<RunInfo>> runs = store.Runs();
@@ -61,7 +62,7 @@ Result<VerifyReport> Verify(LineageStore& store, uint32_t replay_per_generation,
     size_t replayed = 0;
     report.checks.push_back(store::RunCheck(
         name + ": valid evaluations re-simulated bit for bit", [&](std::vector<std::string>& p) {
-          return ReplaySample(store, run, replay_per_generation, seed, threads, p, replayed);
+          return ReplaySample(store, run, replay_per_generation, seed, evaluator, p, replayed);
         }));
     report.checks.back().name =
         name + ": " + std::to_string(replayed) + " valid evaluation(s) re-simulated bit for bit";

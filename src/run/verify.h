@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/sim/evaluator.h"
 #include "store/integrity.h"
 #include "store/lineage_store.h"
 
@@ -20,6 +21,6 @@ struct VerifyReport {
 };
 
 Result<VerifyReport> Verify(store::LineageStore& store, uint32_t replay_per_generation,
-                            uint64_t seed, unsigned threads);
+                            uint64_t seed, const Evaluator& evaluator);
 
 }  // namespace forage::run

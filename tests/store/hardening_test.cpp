@@ -44,7 +44,8 @@ ExperimentConfig Small(uint32_t generations = 3) {
 void EvolveInto(const std::string& path, const ExperimentConfig& config) {
   Result<std::unique_ptr<LineageStore>> s = LineageStore::Open(path, LineageStore::Mode::kCreate);
   ASSERT_TRUE(s.ok()) << s.status().message();
-  Result<int64_t> e = Evolve(**s, config, std::string(default_description_text()), 1, nullptr);
+  Result<int64_t> e =
+      Evolve(**s, config, std::string(default_description_text()), LocalEvaluator(1), nullptr);
   ASSERT_TRUE(e.ok()) << e.status().message();
 }
 
@@ -113,7 +114,9 @@ TEST(Checkpoint, TheMainFileHoldsEveryCommitWhileTheWriterIsStillOpen) {
   const std::string path = TempPath("checkpointed.db");
   Result<std::unique_ptr<LineageStore>> s = LineageStore::Open(path, LineageStore::Mode::kCreate);
   ASSERT_TRUE(s.ok()) << s.status().message();
-  ASSERT_TRUE(Evolve(**s, Small(3), std::string(default_description_text()), 1, nullptr).ok());
+  ASSERT_TRUE(
+      Evolve(**s, Small(3), std::string(default_description_text()), LocalEvaluator(1), nullptr)
+          .ok());
   // The store is still open, so its WAL is still there: copying the main file alone is what
   // a lost WAL leaves.
   const std::string copy = TempPath("main-file-only.db");
@@ -129,7 +132,7 @@ TEST(ReadOnly, ReadingNeverWritesTheStore) {
   Result<std::unique_ptr<LineageStore>> s = LineageStore::Open(path, LineageStore::Mode::kRead);
   ASSERT_TRUE(s.ok()) << s.status().message();
   EXPECT_FALSE(StoreAccess::Db(**s).Execute("CREATE TABLE x (y)").ok()) << "a reader could write";
-  Result<VerifyReport> report = Verify(**s, 1, 1, 1);
+  Result<VerifyReport> report = Verify(**s, 1, 1, LocalEvaluator(1));
   ASSERT_TRUE(report.ok()) << report.status().message();
   EXPECT_TRUE(report->ok());
   s->reset();
@@ -167,7 +170,7 @@ TEST(Verify, ACheckWhoseQueryFailsIsAProblem) {
   }
   Result<std::unique_ptr<LineageStore>> s = LineageStore::Open(path, LineageStore::Mode::kRead);
   ASSERT_TRUE(s.ok()) << s.status().message();
-  Result<VerifyReport> report = Verify(**s, 0, 1, 1);
+  Result<VerifyReport> report = Verify(**s, 0, 1, LocalEvaluator(1));
   ASSERT_TRUE(report.ok()) << report.status().message();
   EXPECT_FALSE(report->ok());
   bool could_not_run = false;
@@ -193,7 +196,7 @@ TEST(Verify, RecordSealsCatchAChangedExperimentOrRun) {
     }
     Result<std::unique_ptr<LineageStore>> s = LineageStore::Open(path, LineageStore::Mode::kRead);
     ASSERT_TRUE(s.ok());
-    Result<VerifyReport> report = Verify(**s, 0, 1, 1);
+    Result<VerifyReport> report = Verify(**s, 0, 1, LocalEvaluator(1));
     ASSERT_TRUE(report.ok());
     EXPECT_FALSE(report->ok()) << tamper;
   }
@@ -209,10 +212,10 @@ TEST(Stop, AStopRequestLeavesWholeGenerationsAndResumeGivesTheUninterruptedStore
         LineageStore::Open(stopped, LineageStore::Mode::kCreate);
     ASSERT_TRUE(s.ok());
     int generations_seen = 0;
-    Result<int64_t> e =
-        Evolve(**s, config, std::string(default_description_text()), 2, [&](const Progress&) {
-          if (++generations_seen == 2) RequestStop(2);
-        });
+    Result<int64_t> e = Evolve(**s, config, std::string(default_description_text()),
+                               LocalEvaluator(2), [&](const Progress&) {
+                                 if (++generations_seen == 2) RequestStop(2);
+                               });
     ClearStopRequest();
     ASSERT_FALSE(e.ok());
     EXPECT_EQ(e.status().code(), Status::Code::kInterrupted) << e.status().message();
@@ -222,7 +225,7 @@ TEST(Stop, AStopRequestLeavesWholeGenerationsAndResumeGivesTheUninterruptedStore
     Result<std::unique_ptr<LineageStore>> s =
         LineageStore::Open(stopped, LineageStore::Mode::kAppend);
     ASSERT_TRUE(s.ok());
-    ASSERT_TRUE(Resume(**s, 1, nullptr).ok());
+    ASSERT_TRUE(Resume(**s, LocalEvaluator(1), nullptr).ok());
   }
   for (const char* table : {"organisms", "evaluations", "simulations", "population", "seals",
                             "selections", "run_ends", "record_seals"}) {

@@ -80,8 +80,8 @@ std::string DumpAll(Database& db) {
 std::string EvolveInto(const std::string& path, const ExperimentConfig& config, unsigned threads) {
   Result<std::unique_ptr<LineageStore>> s = LineageStore::Open(path, LineageStore::Mode::kCreate);
   EXPECT_TRUE(s.ok()) << s.status().message();
-  Result<int64_t> e =
-      Evolve(**s, config, std::string(default_description_text()), threads, nullptr);
+  Result<int64_t> e = Evolve(**s, config, std::string(default_description_text()),
+                             LocalEvaluator(threads), nullptr);
   EXPECT_TRUE(e.ok()) << e.status().message();
   return DumpAll(StoreAccess::Db(**s));
 }

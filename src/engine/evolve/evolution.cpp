@@ -4,7 +4,7 @@
 
 #include "engine/genome/variation.h"
 #include "engine/rng/distributions.h"
-#include "engine/sim/worker_pool.h"
+#include "engine/sim/evaluator.h"
 
 namespace forage {
 
@@ -98,7 +98,7 @@ Birth Breed(const ExperimentConfig& config, const Description& d, const RunIdent
 Result<GenerationOutcome> RunGeneration(const ExperimentConfig& config, const Description& d,
                                         const RunIdentity& id, uint32_t generation,
                                         const std::vector<Member>& population, uint64_t next_id,
-                                        unsigned threads) {
+                                        const Evaluator& evaluator) {
   GenerationOutcome out;
   out.generation = generation;
   out.food_seed = FoodSeed(id, generation);
@@ -116,7 +116,7 @@ Result<GenerationOutcome> RunGeneration(const ExperimentConfig& config, const De
   }
   const GrowthOptions growth = GrowthOptions::FromDescription(d);
   Result<std::vector<EvaluationResult>> results =
-      EvaluateAll(jobs, config.physics, growth, threads);
+      evaluator.EvaluateAll(jobs, config.physics, growth);
   if (!results.ok()) return results.status();
   out.evaluations = std::move(results).value();
   if (generation + 1 >= config.generations) return out;

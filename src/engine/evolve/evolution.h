@@ -1,6 +1,6 @@
-// The steady-state genetic algorithm of docs/protocol.md section 6 as pure functions: a generation's
-// outcome (evaluations, survivors, the births of the next generation) is a function of its
-// population, the config, the run and the seed alone. The store layer persists outcomes; the
+// The steady-state genetic algorithm of docs/protocol.md section 6 as pure functions: a
+// generation's outcome (evaluations, survivors, the births of the next generation) is a function of
+// its population, the config, the run and the seed alone. The store layer persists outcomes; the
 // engine never touches it.
 #pragma once
 
@@ -16,6 +16,7 @@
 #include "engine/genome/mutation_event.h"
 #include "engine/rng/philox_stream.h"
 #include "engine/sim/evaluation.h"
+#include "engine/sim/evaluator.h"
 
 namespace forage {
 
@@ -67,10 +68,10 @@ std::vector<Birth> InitialPopulation(const ExperimentConfig& config, const Descr
                                      const Genome* seed_genome, uint64_t seed_organism);
 
 // Evaluates generation `generation` and, unless it is the run's last, selects survivors and
-// breeds the next generation, numbering newborns from `next_id`. threads = 0: every core.
+// breeds the next generation, numbering newborns from `next_id`, on `evaluator`.
 Result<GenerationOutcome> RunGeneration(const ExperimentConfig& config, const Description& d,
                                         const RunIdentity& id, uint32_t generation,
                                         const std::vector<Member>& population, uint64_t next_id,
-                                        unsigned threads);
+                                        const Evaluator& evaluator);
 
 }  // namespace forage

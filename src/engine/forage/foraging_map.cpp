@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "engine/rng/philox_stream.h"
-#include "engine/sim/worker_pool.h"
+#include "engine/sim/evaluator.h"
 
 namespace forage {
 
@@ -29,7 +29,8 @@ namespace {
 // Runs jobs in batches so that progress can be told; results are the same for any batch size.
 Result<std::vector<EvaluationResult>> RunBatched(const std::vector<EvaluationJob>& jobs,
                                                  const PhysicsConfig& physics,
-                                                 const GrowthOptions& growth, unsigned threads,
+                                                 const GrowthOptions& growth,
+                                                 const Evaluator& evaluator,
                                                  const ProgressCallback& progress) {
   std::vector<EvaluationResult> all;
   const size_t batch = 64;
@@ -37,7 +38,7 @@ Result<std::vector<EvaluationResult>> RunBatched(const std::vector<EvaluationJob
     const std::vector<EvaluationJob> part(
         jobs.begin() + static_cast<long>(start),
         jobs.begin() + static_cast<long>(std::min(jobs.size(), start + batch)));
-    Result<std::vector<EvaluationResult>> r = EvaluateAll(part, physics, growth, threads);
+    Result<std::vector<EvaluationResult>> r = evaluator.EvaluateAll(part, physics, growth);
     if (!r.ok()) return r.status();
     for (EvaluationResult& e : *r) all.push_back(std::move(e));
     if (progress) progress(all.size(), jobs.size());
@@ -49,7 +50,7 @@ Result<std::vector<EvaluationResult>> RunBatched(const std::vector<EvaluationJob
 
 Result<ForagingMap> ComputeMap(const Genome& genome, const MapSettings& settings,
                                const PhysicsConfig& physics, const GrowthOptions& growth,
-                               unsigned threads, const ProgressCallback& progress) {
+                               const Evaluator& evaluator, const ProgressCallback& progress) {
   if (settings.resolution < 2 || settings.resolution > 1001) {
     return Status::InvalidInput("--resolution " + std::to_string(settings.resolution) +
                                 " is outside [2, 1001]");
@@ -77,7 +78,7 @@ Result<ForagingMap> ComputeMap(const Genome& genome, const MapSettings& settings
     jobs.push_back({&genome, spec});
   }
   Result<std::vector<EvaluationResult>> results =
-      RunBatched(jobs, physics, growth, threads, progress);
+      RunBatched(jobs, physics, growth, evaluator, progress);
   if (!results.ok()) return results.status();
   for (size_t i = 0; i < cells.size(); ++i) {
     MapCell c;
@@ -128,7 +129,8 @@ void ComputeRates(ForagingProfile& p) {
 
 Result<ForagingProfile> ComputeProfile(const Genome& genome, const ProfileSettings& settings,
                                        const PhysicsConfig& physics, const GrowthOptions& growth,
-                                       unsigned threads, const ProgressCallback& progress) {
+                                       const Evaluator& evaluator,
+                                       const ProgressCallback& progress) {
   if (settings.foods < 1 || settings.foods > 100)
     return Status::InvalidInput("--foods must be in [1, 100]");
   if (settings.trials < 1 || settings.trials > 100000)
@@ -150,7 +152,7 @@ Result<ForagingProfile> ComputeProfile(const Genome& genome, const ProfileSettin
     jobs.push_back({&genome, spec});
   }
   Result<std::vector<EvaluationResult>> results =
-      RunBatched(jobs, physics, growth, threads, progress);
+      RunBatched(jobs, physics, growth, evaluator, progress);
   if (!results.ok()) return results.status();
   for (const EvaluationResult& r : *results) {
     profile.absorbed.push_back(r.valid && !r.simulations.empty() ? r.simulations[0].foods_absorbed

@@ -11,6 +11,7 @@
 #include "engine/genome/genome.h"
 #include "engine/genome/growth.h"
 #include "engine/sim/evaluation.h"
+#include "engine/sim/evaluator.h"
 #include "engine/sim/physics_config.h"
 
 namespace forage {
@@ -48,10 +49,10 @@ using ProgressCallback = std::function<void(size_t done, size_t total)>;
 
 Result<ForagingMap> ComputeMap(const Genome& genome, const MapSettings& settings,
                                const PhysicsConfig& physics, const GrowthOptions& growth,
-                               unsigned threads, const ProgressCallback& progress);
+                               const Evaluator& evaluator, const ProgressCallback& progress);
 
-// Colour of a cell (docs/protocol.md section 8): red toward, blue away, lighter = faster, dark = slow;
-// |speed| >= scale is full brightness.
+// Colour of a cell (docs/protocol.md section 8): red toward, blue away, lighter = faster, dark =
+// slow; |speed| >= scale is full brightness.
 struct Rgb {
   uint8_t r, g, b;
   bool operator==(const Rgb&) const = default;
@@ -80,6 +81,7 @@ void ComputeRates(ForagingProfile& profile);
 
 Result<ForagingProfile> ComputeProfile(const Genome& genome, const ProfileSettings& settings,
                                        const PhysicsConfig& physics, const GrowthOptions& growth,
-                                       unsigned threads, const ProgressCallback& progress);
+                                       const Evaluator& evaluator,
+                                       const ProgressCallback& progress);
 
 }  // namespace forage

@@ -13,14 +13,14 @@ uint32_t FoodsAbsorbed(const EvaluationResult& r) {
 
 Result<KnockoutReport> ComputeKnockouts(const Genome& genome, const EvaluationSpec& spec,
                                         const PhysicsConfig& physics, const GrowthOptions& growth,
-                                        unsigned threads) {
+                                        const Evaluator& evaluator) {
   const Brain brain = Brain::Build(genome, Grow(genome, growth));
   std::vector<Knockout> knockouts;
   for (uint32_t i = 0; i < brain.neuron_count(); ++i) knockouts.push_back({{i}, false});
   knockouts.push_back({{}, true});
   std::vector<EvaluationJob> jobs{{&genome, spec, nullptr}};
   for (const Knockout& k : knockouts) jobs.push_back({&genome, spec, &k});
-  Result<std::vector<EvaluationResult>> results = EvaluateAll(jobs, physics, growth, threads);
+  Result<std::vector<EvaluationResult>> results = evaluator.EvaluateAll(jobs, physics, growth);
   if (!results.ok()) return results.status();
   KnockoutReport report;
   const EvaluationResult& intact = (*results)[0];

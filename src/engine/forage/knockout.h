@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/sim/worker_pool.h"
+#include "engine/sim/evaluator.h"
 
 namespace forage {
 
@@ -32,6 +32,6 @@ struct KnockoutReport {
 
 Result<KnockoutReport> ComputeKnockouts(const Genome& genome, const EvaluationSpec& spec,
                                         const PhysicsConfig& physics, const GrowthOptions& growth,
-                                        unsigned threads);
+                                        const Evaluator& evaluator);
 
 }  // namespace forage

@@ -81,14 +81,16 @@ TEST(Profile, KnownOutcomes) {
   always.timer = 1.0;
   always.settle_time = 0.0;
   always.absorption_radius = 15.0;
-  Result<ForagingProfile> all = ComputeProfile(Reference(), always, PhysicsConfig{}, Growth(), 2, nullptr);
+  Result<ForagingProfile> all =
+      ComputeProfile(Reference(), always, PhysicsConfig{}, Growth(), LocalEvaluator(2), nullptr);
   ASSERT_TRUE(all.ok());
   EXPECT_EQ(all->success, (std::vector<double>(5, 1.0)));
   EXPECT_EQ(all->ratio, (std::vector<double>(5, 1.0)));
   ProfileSettings never = always;
   never.absorption_radius = 2.0;
   never.timer = 0.2;
-  Result<ForagingProfile> none = ComputeProfile(Reference(), never, PhysicsConfig{}, Growth(), 2, nullptr);
+  Result<ForagingProfile> none =
+      ComputeProfile(Reference(), never, PhysicsConfig{}, Growth(), LocalEvaluator(2), nullptr);
   ASSERT_TRUE(none.ok());
   EXPECT_EQ(none->success, (std::vector<double>(5, 0.0)));
 }
@@ -99,9 +101,10 @@ TEST(Map, SameBitsForAnyThreadCountAndOnRecomputation) {
   s.timer = 2.0;
   s.settle_time = 0.5;
   const Genome g = Reference();
-  Result<ForagingMap> one = ComputeMap(g, s, PhysicsConfig{}, Growth(), 1, nullptr);
-  Result<ForagingMap> two = ComputeMap(g, s, PhysicsConfig{}, Growth(), 2, nullptr);
-  Result<ForagingMap> again = ComputeMap(g, s, PhysicsConfig{}, Growth(), 2, nullptr);
+  Result<ForagingMap> one = ComputeMap(g, s, PhysicsConfig{}, Growth(), LocalEvaluator(1), nullptr);
+  Result<ForagingMap> two = ComputeMap(g, s, PhysicsConfig{}, Growth(), LocalEvaluator(2), nullptr);
+  Result<ForagingMap> again =
+      ComputeMap(g, s, PhysicsConfig{}, Growth(), LocalEvaluator(2), nullptr);
   ASSERT_TRUE(one.ok() && two.ok() && again.ok());
   ASSERT_EQ(one->cells.size(), two->cells.size());
   for (size_t i = 0; i < one->cells.size(); ++i) {
@@ -116,7 +119,8 @@ TEST(Map, ApproachSpeedIsStartMinusEndOverTime) {
   s.resolution = 3;  // cells at the corners and edge centres of the 20 m square
   s.timer = 1.0;
   s.settle_time = 0.0;
-  Result<ForagingMap> map = ComputeMap(Reference(), s, PhysicsConfig{}, Growth(), 2, nullptr);
+  Result<ForagingMap> map =
+      ComputeMap(Reference(), s, PhysicsConfig{}, Growth(), LocalEvaluator(2), nullptr);
   ASSERT_TRUE(map.ok());
   ASSERT_EQ(map->cells.size(), 8u);
   for (const MapCell& c : map->cells) {
@@ -132,7 +136,8 @@ TEST(ConditionalMap, MissedFirstFoodMarksEveryCell) {
   s.timer = 0.5;
   s.settle_time = 0.0;
   s.conditional = Vec2{9, 9};  // out of reach in 0.5 s
-  Result<ForagingMap> map = ComputeMap(Reference(), s, PhysicsConfig{}, Growth(), 2, nullptr);
+  Result<ForagingMap> map =
+      ComputeMap(Reference(), s, PhysicsConfig{}, Growth(), LocalEvaluator(2), nullptr);
   ASSERT_TRUE(map.ok());
   for (const MapCell& c : map->cells) EXPECT_TRUE(c.missed_first);
 }
@@ -143,7 +148,8 @@ TEST(ConditionalMap, ReachedFirstFoodMapsTheSecond) {
   s.timer = 1.0;
   s.settle_time = 0.0;
   s.conditional = Vec2{0.5, 0};  // inside the 2 m radius: reached at once
-  Result<ForagingMap> map = ComputeMap(Reference(), s, PhysicsConfig{}, Growth(), 2, nullptr);
+  Result<ForagingMap> map =
+      ComputeMap(Reference(), s, PhysicsConfig{}, Growth(), LocalEvaluator(2), nullptr);
   ASSERT_TRUE(map.ok());
   for (const MapCell& c : map->cells) {
     EXPECT_FALSE(c.missed_first);

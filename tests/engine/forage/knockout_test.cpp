@@ -29,7 +29,8 @@ TEST(Knockout, ThePacemakerMattersAndAnUnreadNeuronDoesNot) {
   unread.type = NeuronType::kConstant;
   unread.params = {0.5};
   g.nodes[0].neurons.push_back(unread);  // neuron 1: nothing reads it
-  Result<KnockoutReport> r = ComputeKnockouts(g, Spec(), PhysicsConfig{}, Growth(), 1);
+  Result<KnockoutReport> r =
+      ComputeKnockouts(g, Spec(), PhysicsConfig{}, Growth(), LocalEvaluator(1));
   ASSERT_TRUE(r.ok()) << r.status().message();
   ASSERT_TRUE(r->valid) << r->invalid_reason;
   ASSERT_EQ(r->knockouts.size(), 3u);  // two neurons, then the food sensors
@@ -47,15 +48,18 @@ TEST(Knockout, FoodSensorsThatNothingReadsAreNeutral) {
   Genome g = test::TwoBlocks();
   g.nodes[0].neurons[0].inputs[0].weight = 0.0;  // the Wave no longer hears the food distance
   g.nodes[0].neurons[0].inputs[0] = {SourceKind::kSensor, Scope::kSelf, 0, 0, 1.0};  // contact
-  Result<KnockoutReport> r = ComputeKnockouts(g, Spec(), PhysicsConfig{}, Growth(), 1);
+  Result<KnockoutReport> r =
+      ComputeKnockouts(g, Spec(), PhysicsConfig{}, Growth(), LocalEvaluator(1));
   ASSERT_TRUE(r.ok() && r->valid);
   EXPECT_EQ(r->knockouts.back().trajectory_hash, r->trajectory_hash);
 }
 
 TEST(Knockout, TheSameBitsOnAnyThreadCount) {
   const Genome g = test::TwoBlocks();
-  Result<KnockoutReport> one = ComputeKnockouts(g, Spec(), PhysicsConfig{}, Growth(), 1);
-  Result<KnockoutReport> two = ComputeKnockouts(g, Spec(), PhysicsConfig{}, Growth(), 2);
+  Result<KnockoutReport> one =
+      ComputeKnockouts(g, Spec(), PhysicsConfig{}, Growth(), LocalEvaluator(1));
+  Result<KnockoutReport> two =
+      ComputeKnockouts(g, Spec(), PhysicsConfig{}, Growth(), LocalEvaluator(2));
   ASSERT_TRUE(one.ok() && two.ok());
   ASSERT_EQ(one->knockouts.size(), two->knockouts.size());
   EXPECT_EQ(one->trajectory_hash, two->trajectory_hash);

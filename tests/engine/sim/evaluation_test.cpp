@@ -15,8 +15,8 @@
 #include "engine/genome/genome_codec.h"
 #include "engine/genome/test_genomes.h"
 #include "engine/genome/variation.h"
+#include "engine/sim/evaluator.h"
 #include "engine/sim/ode_runtime.h"
-#include "engine/sim/worker_pool.h"
 
 namespace forage {
 namespace {
@@ -285,7 +285,7 @@ TEST(Determinism, SameBitsTwiceAndOnManyThreads) {
   }
   for (unsigned threads : {2u, 4u}) {
     Result<std::vector<EvaluationResult>> parallel =
-        EvaluateAll(jobs, PhysicsConfig{}, Growth(), threads);
+        LocalEvaluator(threads).EvaluateAll(jobs, PhysicsConfig{}, Growth());
     ASSERT_TRUE(parallel.ok()) << parallel.status().message();
     for (size_t i = 0; i < jobs.size(); ++i) {
       EXPECT_EQ(Fingerprint((*parallel)[i]), serial[i]) << threads << " threads, genome " << i;

@@ -1,4 +1,4 @@
-#include "engine/sim/worker_pool.h"
+#include "engine/sim/evaluator.h"
 
 #include <atomic>
 #include <thread>
@@ -8,16 +8,23 @@
 
 namespace forage {
 
-Result<std::vector<EvaluationResult>> EvaluateAll(const std::vector<EvaluationJob>& jobs,
-                                                  const PhysicsConfig& physics,
-                                                  const GrowthOptions& growth, unsigned threads) {
+LocalEvaluator::LocalEvaluator(unsigned threads)
+    : threads_(threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : threads) {}
+
+std::string LocalEvaluator::Describe() const {
+  return std::to_string(threads_) + (threads_ == 1 ? " thread" : " threads");
+}
+
+Result<std::vector<EvaluationResult>> LocalEvaluator::EvaluateAll(
+    const std::vector<EvaluationJob>& jobs, const PhysicsConfig& physics,
+    const GrowthOptions& growth) const {
   if (const Status& s = OdeSelfCheck(); !s.ok()) return s;
   for (size_t i = 0; i < jobs.size(); ++i) {
     if (Status s = Validate(jobs[i].spec); !s.ok())
       return s.WithContext("job " + std::to_string(i));
   }
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = static_cast<unsigned>(std::min<size_t>(threads, std::max<size_t>(1, jobs.size())));
+  const auto threads =
+      static_cast<unsigned>(std::min<size_t>(threads_, std::max<size_t>(1, jobs.size())));
 
   std::vector<EvaluationResult> results(jobs.size());
   std::vector<Status> failures(jobs.size());
