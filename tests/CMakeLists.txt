@@ -23,6 +23,7 @@ add_executable(forage_tests
   engine/forage/foraging_map_test.cpp
   engine/forage/knockout_test.cpp
   engine/util/text_checks_test.cpp
+  engine/plugin/registry_test.cpp
   store/store_test.cpp
   store/hardening_test.cpp
   run/divergence_test.cpp

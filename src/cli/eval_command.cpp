@@ -9,12 +9,14 @@
 #include "cli/arguments.h"
 #include "cli/file_input.h"
 #include "cli/output_file.h"
+#include "engine/fitness/fitness_function.h"
 #include "engine/genome/description.h"
 #include "engine/genome/genome_codec.h"
 #include "engine/genome/limits.h"
 #include "engine/sim/evaluation.h"
 #include "engine/util/hex.h"
 #include "engine/util/number_format.h"
+#include "engine/util/text_checks.h"
 
 namespace forage::cli {
 namespace {
@@ -84,15 +86,11 @@ Result<EvaluationSpec> BuildSpec(const EvalOptions& o) {
   if (!settle.ok()) return settle.status();
   if (*settle < 0) return Status::InvalidInput("--settle: " + o.settle + " must be >= 0 seconds");
   spec.settle_time = *settle;
-  if (o.fitness == "a") {
-    spec.fitness = FitnessKind::kA;
-  } else if (o.fitness == "b") {
-    spec.fitness = FitnessKind::kB;
-  } else if (o.fitness == "c") {
-    spec.fitness = FitnessKind::kC;
-  } else {
-    return Status::InvalidInput("--fitness: unknown fitness '" + o.fitness +
-                                "' (expected a, b or c)");
+  spec.fitness = o.fitness;
+  if (FindFitnessFunction(spec.fitness) == nullptr) {
+    return Status::InvalidInput("--fitness: unknown fitness function '" + EscapeControl(o.fitness) +
+                                "' (expected " + FitnessFunctions().Names() +
+                                ", or a plugin's: forage plugins lists them)");
   }
   if (Status s = Validate(spec); !s.ok()) return s;
   return spec;
@@ -153,8 +151,7 @@ void PrintSummary(const EvaluationResult& r, const std::string& hash, const Eval
     std::printf("valid           no: %s (fitness 0, not simulated)\n", r.invalid_reason.c_str());
     return;
   }
-  std::printf("fitness (%s)     %s\n", std::string(Name(spec.fitness)).c_str(),
-              FormatDouble(r.fitness).c_str());
+  std::printf("fitness (%s)     %s\n", spec.fitness.c_str(), FormatDouble(r.fitness).c_str());
   std::printf("trajectory      %s (engine version %d)\n", Hex64(r.trajectory_hash).c_str(),
               r.engine_version);
   std::printf("sim  direction  absorbed  steps        W_l          W_r            W  outcome\n");

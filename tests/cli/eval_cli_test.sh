@@ -49,7 +49,7 @@ rows=$(($(wc -l < "$work/trace.csv") - 1))
 printf 'forage-genome 1\nnode 0 size 1' > "$work/broken.genome"
 expect_error missing-genome "missing.genome: cannot open" "$forage" eval "$work/missing.genome"
 expect_error malformed-genome "broken.genome:2" "$forage" eval "$work/broken.genome"
-expect_error unknown-fitness "--fitness: unknown fitness 'd' (expected a, b or c)" "$forage" eval "$reference" --fitness d
+expect_error unknown-fitness "--fitness: unknown fitness function 'd' (expected a, b or c, or a plugin's" "$forage" eval "$reference" --fitness d
 expect_error directions "directions 3 is not one of 1, 2, 4, 8" "$forage" eval "$reference" --directions 3
 expect_error directions-text "--directions: 'four' is not an integer" "$forage" eval "$reference" --directions four
 expect_error negative-noise "--noise: -0.5 is negative" "$forage" eval "$reference" --noise -0.5

@@ -1,4 +1,5 @@
 #include "engine/evolve/experiment_config.h"
+#include "engine/fitness/fitness_function.h"
 
 #include "engine/util/text_checks.h"
 
@@ -164,6 +165,26 @@ Key Enumerated(std::string name, std::string noun, std::vector<std::pair<std::st
           }};
 }
 
+// A string key naming a registered component (built-in or a loaded plugin's).
+template <typename T>
+Key Component(std::string name, std::string noun, const Registry<T>& registry,
+              std::function<std::string&(ExperimentConfig&)> at) {
+  return {
+      name,
+      [=, &registry](const toml::node& n, ExperimentConfig& c, const std::string& where) -> Status {
+        const auto v = n.value_exact<std::string>();
+        if (!v) return TypeError(where, "a string", n);
+        if (registry.Find(*v) == nullptr) {
+          return Status::InvalidInput(where + ": unknown " + noun + " '" + *v + "' (expected " +
+                                      registry.Names() +
+                                      ", or a plugin's: load it with --plugin or [plugins] "
+                                      "load, and forage plugins lists them)");
+        }
+        at(c) = *v;
+        return Status::Ok();
+      }};
+}
+
 Key SelectionSlots(std::string name, SelectionMethod method) {
   return {name, [=](const toml::node& n, ExperimentConfig& c, const std::string& where) -> Status {
             if (const auto share = n.value_exact<double>()) {
@@ -287,10 +308,8 @@ std::vector<Key> Schema() {
                       [](C& c) -> double& { return c.clone_probability; }));
   keys.push_back(Real("reproduction.graft_probability", 0, 1,
                       [](C& c) -> double& { return c.graft_probability; }));
-  keys.push_back(Enumerated<FitnessKind>(
-      "evaluation.fitness", "fitness",
-      {{"a", FitnessKind::kA}, {"b", FitnessKind::kB}, {"c", FitnessKind::kC}},
-      [](C& c) -> FitnessKind& { return c.evaluation.fitness; }));
+  keys.push_back(Component("evaluation.fitness", "fitness function", FitnessFunctions(),
+                           [](C& c) -> std::string& { return c.evaluation.fitness; }));
   keys.push_back(UnsignedAt("evaluation.directions", 1, 64,
                             [](C& c) -> uint32_t& { return c.evaluation.directions; }));
   keys.push_back(UnsignedAt("evaluation.foods", 1, 100,
@@ -552,7 +571,7 @@ std::string CanonicalConfigText(const ExperimentConfig& c) {
   t += "graft_probability = " + real(c.graft_probability) + "\n\n";
   const EvaluationSpec& e = c.evaluation;
   t += "[evaluation]\n";
-  t += "fitness = \"" + std::string(Name(e.fitness)) + "\"\n";
+  t += "fitness = \"" + e.fitness + "\"\n";
   t += "directions = " + std::to_string(e.directions) + "\n";
   t += "foods = " + std::to_string(e.foods_per_simulation) + "\n";
   t += std::string("placement = \"") +

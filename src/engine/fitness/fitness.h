@@ -46,10 +46,16 @@ struct SimulationScore {
 
 inline constexpr double kLocomotionScale = 100.0;  // C of W_l
 
-SimulationScore ScoreSimulation(const SimulationRecord& record, FitnessKind kind);
+class FitnessFunction;  // fitness_function.h
 
-// (a), (b): geometric mean of W over the simulations (0 if any is 0); (c): total absorbed.
+// The parts (W_l, W_s, W_r), then W under `fitness`.
+SimulationScore ScoreSimulation(const SimulationRecord& record, const FitnessFunction& fitness);
+// log W_r = log S + T log(1 + 10 S / T); -inf without an absorption.
+double LogWr(const SimulationRecord& record);
+
+// The organism's fitness under `fitness` ((a), (b): geometric mean of W over the simulations,
+// 0 if any is 0; (c): total absorbed).
 double CombineScores(const std::vector<SimulationScore>& scores,
-                     const std::vector<SimulationRecord>& records, FitnessKind kind);
+                     const std::vector<SimulationRecord>& records, const FitnessFunction& fitness);
 
 }  // namespace forage

@@ -67,7 +67,7 @@ Result<ForagingMap> ComputeMap(const Genome& genome, const MapSettings& settings
     spec.timer = settings.timer;
     spec.settle_time = settings.settle_time;
     spec.absorption_radius = settings.absorption_radius;
-    spec.fitness = FitnessKind::kC;
+    spec.fitness = "c";
     if (settings.conditional) {
       spec.foods_per_simulation = 2;
       spec.fixed_foods = {*settings.conditional, cell};
@@ -146,7 +146,7 @@ Result<ForagingProfile> ComputeProfile(const Genome& genome, const ProfileSettin
     spec.timer = settings.timer;
     spec.settle_time = settings.settle_time;
     spec.absorption_radius = settings.absorption_radius;
-    spec.fitness = FitnessKind::kC;
+    spec.fitness = "c";
     RandomStream stream(settings.seed, Purpose::kValidation, 1, trial);
     spec.food_seed = stream.NextU64() >> 1;
     jobs.push_back({&genome, spec});

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "engine/brain/brain.h"
+#include "engine/fitness/fitness_function.h"
 #include "engine/math/det_math.h"
 #include "engine/rng/philox_stream.h"
 #include "engine/sim/creature.h"
@@ -83,6 +84,7 @@ class Simulation {
         physics_(physics),
         index_(index),
         trace_(trace),
+        fitness_(*FindFitnessFunction(spec.fitness)),  // Evaluate validated the name
         world_(ShuffleSeed(spec, index)) {
     dWorldSetGravity(world_.world(), 0, 0, physics.gravity);
     dWorldSetERP(world_.world(), physics.erp);
@@ -190,7 +192,7 @@ class Simulation {
     record.first_position = r.first_position;
     record.last_position = r.last_position;
     r.log_w_s = record.log_w_s;
-    r.score = ScoreSimulation(record, spec_.fitness);
+    r.score = ScoreSimulation(record, fitness_);
     return Finish(r);
   }
 
@@ -273,7 +275,7 @@ class Simulation {
     if (r.outcome != Outcome::kCompleted) {
       SimulationRecord record;
       record.diverged = true;
-      r.score = ScoreSimulation(record, spec_.fitness);
+      r.score = ScoreSimulation(record, fitness_);
       r.last_position = r.first_position;
     }
     return r;
@@ -306,6 +308,7 @@ class Simulation {
   const PhysicsConfig& physics_;
   uint32_t index_;
   const TraceSink* trace_;
+  const FitnessFunction& fitness_;
   OdeWorld world_;
   dGeomID ground_ = nullptr;
   std::unique_ptr<Creature> creature_;
@@ -360,7 +363,7 @@ Result<EvaluationResult> Evaluate(const Genome& genome, const EvaluationSpec& sp
   std::vector<SimulationScore> scores;
   for (const SimulationResult& r : result.simulations) scores.push_back(r.score);
   result.valid = true;
-  result.fitness = CombineScores(scores, records, spec.fitness);
+  result.fitness = CombineScores(scores, records, *FindFitnessFunction(spec.fitness));
   return result;
 }
 

@@ -3,26 +3,19 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/fitness/fitness_function.h"
 #include "engine/math/det_math.h"
 #include "engine/rng/distributions.h"
 #include "engine/util/number_format.h"
 
 namespace forage {
 
-std::string_view Name(FitnessKind kind) {
-  switch (kind) {
-    case FitnessKind::kA:
-      return "a";
-    case FitnessKind::kB:
-      return "b";
-    case FitnessKind::kC:
-      return "c";
-  }
-  return "?";
-}
-
 Status Validate(const EvaluationSpec& s) {
   auto bad = [](const std::string& what) { return Status::InvalidInput(what); };
+  if (FindFitnessFunction(s.fitness) == nullptr) {
+    return bad("unknown fitness function '" + s.fitness + "' (expected " +
+               FitnessFunctions().Names() + ", or a plugin's: forage plugins lists them)");
+  }
   if (s.placement == Placement::kDirectional && s.directions != 1 && s.directions != 2 &&
       s.directions != 4 && s.directions != 8) {
     return bad("directions " + std::to_string(s.directions) + " is not one of 1, 2, 4, 8");

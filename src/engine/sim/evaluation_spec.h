@@ -1,5 +1,5 @@
-// What one evaluation of an organism consists of (docs/protocol.md sections 3-5): the food protocol,
-// the timers and the fitness function. Together with the genome bytes, the physics config
+// What one evaluation of an organism consists of (docs/protocol.md sections 3-5): the food
+// protocol, the timers and the fitness function. Together with the genome bytes, the physics config
 // and the seed it determines the result bit for bit.
 #pragma once
 
@@ -20,15 +20,13 @@ namespace forage {
 // pure-C code (1 ulp) instead of hand-written kernels and the CPU's libm variant.
 inline constexpr int kEngineVersion = 3;
 
-enum class FitnessKind : uint8_t { kA = 0, kB, kC };
 // kFixed: the foods at `fixed_foods`, each relative to where the organism is when it appears
 // (foraging maps and conditional maps).
 enum class Placement : uint8_t { kDirectional = 0, kRandom, kFixed };
 
-std::string_view Name(FitnessKind kind);
-
 struct EvaluationSpec {
-  FitnessKind fitness = FitnessKind::kA;
+  // A registered fitness function (fitness_function.h): "a", "b", "c" or a plugin's.
+  std::string fitness = "a";
   // K: directional placement runs one simulation per primary direction 2*pi*i/K; random
   // placement runs K simulations.
   uint32_t directions = 4;

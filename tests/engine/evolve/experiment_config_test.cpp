@@ -148,7 +148,7 @@ INSTANTIATE_TEST_SUITE_P(
             "unknown method 'lottery'"},
         Bad{"DuplicateKey", "[population]\nsize = 10\nsize = 20\n", "stage.toml:3"},
         Bad{"NotToml", "this is not toml", "stage.toml:1"},
-        Bad{"UnknownFitness", "[evaluation]\nfitness = \"d\"\n", "unknown fitness 'd'"}),
+        Bad{"UnknownFitness", "[evaluation]\nfitness = \"d\"\n", "unknown fitness function 'd' (expected a, b or c, or a plugin's"}),
     [](const ::testing::TestParamInfo<Bad>& param) { return param.param.name; });
 
 }  // namespace

@@ -54,13 +54,13 @@ TEST(ShippedConfigs, PaperStagesCarryThePapersParameters) {
   EXPECT_EQ(first->SurvivorSlots()[1].slots, 32u);
   Result<ExperimentConfig> fourth = ParseExperimentConfig(Read(dir + "stage4-7046.toml"), "stage4");
   ASSERT_TRUE(fourth.ok());
-  EXPECT_EQ(fourth->evaluation.fitness, FitnessKind::kB);
+  EXPECT_EQ(fourth->evaluation.fitness, "b");
   EXPECT_EQ(fourth->evaluation.placement, Placement::kRandom);
   EXPECT_EQ(fourth->SurvivorSlots()[2].slots, 32u);  // 8 elites, then tournaments of 5
   EXPECT_EQ(fourth->tournament_size, 5u);
   Result<ExperimentConfig> last = ParseExperimentConfig(Read(dir + "stage6-7513.toml"), "stage6");
   ASSERT_TRUE(last.ok());
-  EXPECT_EQ(last->evaluation.fitness, FitnessKind::kC);
+  EXPECT_EQ(last->evaluation.fitness, "c");
   EXPECT_EQ(last->evaluation.directions, 6u);  // six evaluations of 3 food sources
 }
 

@@ -1,5 +1,6 @@
 // Fitness (docs/protocol.md section 5) on trajectories computed by hand.
 #include "engine/fitness/fitness.h"
+#include "engine/fitness/fitness_function.h"
 
 #include <gtest/gtest.h>
 
@@ -39,7 +40,7 @@ SimulationRecord Record() {
 }
 
 TEST(Fitness, ComponentsOfOneSimulation) {
-  const SimulationScore s = ScoreSimulation(Record(), FitnessKind::kA);
+  const SimulationScore s = ScoreSimulation(Record(), *FindFitnessFunction("a"));
   EXPECT_NEAR(s.w_l, 50.0, 1e-12);  // C = 100 times 0.5 m
   ASSERT_EQ(s.w_s.size(), 2u);
   EXPECT_NEAR(s.w_s[0], 1.5625, 1e-14);
@@ -50,31 +51,31 @@ TEST(Fitness, ComponentsOfOneSimulation) {
 }
 
 TEST(Fitness, BSkipsTheFirstFoodSource) {
-  const SimulationScore s = ScoreSimulation(Record(), FitnessKind::kB);
+  const SimulationScore s = ScoreSimulation(Record(), *FindFitnessFunction("b"));
   EXPECT_NEAR(s.w, 50 * 1.25 + std::pow(1.1, 100), 1e-9);
 }
 
 TEST(Fitness, CCountsFoodSources) {
-  EXPECT_EQ(ScoreSimulation(Record(), FitnessKind::kC).w, 1.0);
+  EXPECT_EQ(ScoreSimulation(Record(), *FindFitnessFunction("c")).w, 1.0);
   SimulationRecord a = Record(), b = Record();
   b.absorbed = 3;
-  EXPECT_EQ(
-      CombineScores({ScoreSimulation(a, FitnessKind::kC), ScoreSimulation(b, FitnessKind::kC)},
-                    {a, b}, FitnessKind::kC),
-      4.0);
+  EXPECT_EQ(CombineScores({ScoreSimulation(a, *FindFitnessFunction("c")),
+                           ScoreSimulation(b, *FindFitnessFunction("c"))},
+                          {a, b}, *FindFitnessFunction("c")),
+            4.0);
 }
 
 TEST(Fitness, LocomotionIsCappedAtOneMetre) {
   SimulationRecord r = Record();
   r.last_position = {3, 4};
-  EXPECT_EQ(ScoreSimulation(r, FitnessKind::kA).w_l, 100.0);
+  EXPECT_EQ(ScoreSimulation(r, *FindFitnessFunction("a")).w_l, 100.0);
 }
 
 TEST(Fitness, NothingAbsorbedMeansNoFoodReward) {
   SimulationRecord r = Record();
   r.absorbed = 0;
   r.log_w_s = {std::log(2.0)};
-  const SimulationScore s = ScoreSimulation(r, FitnessKind::kA);
+  const SimulationScore s = ScoreSimulation(r, *FindFitnessFunction("a"));
   EXPECT_EQ(s.w_r, 0.0);
   EXPECT_NEAR(s.w, 100.0, 1e-12);
 }
@@ -84,7 +85,7 @@ TEST(Fitness, WrExactFormNotItsLimit) {
   r.absorbed = 3;
   r.active_steps = 53;
   const double exact = 3 * std::pow(1 + 30.0 / 53, 53);
-  EXPECT_NEAR(ScoreSimulation(r, FitnessKind::kA).w_r, exact, exact * 1e-13);
+  EXPECT_NEAR(ScoreSimulation(r, *FindFitnessFunction("a")).w_r, exact, exact * 1e-13);
   EXPECT_LT(exact, 3 * std::exp(30.0));  // (1 + x/T)^T stays below e^x
 }
 
@@ -97,15 +98,15 @@ TEST(Fitness, GeometricMeanOverSimulations) {
   zero.w = 0;
   zero.log_w = -INFINITY;
   const std::vector<SimulationRecord> records(2);
-  EXPECT_NEAR(CombineScores({four, nine}, records, FitnessKind::kA), 6.0, 1e-14);
-  EXPECT_EQ(CombineScores({four, zero}, records, FitnessKind::kA), 0.0);
+  EXPECT_NEAR(CombineScores({four, nine}, records, *FindFitnessFunction("a")), 6.0, 1e-14);
+  EXPECT_EQ(CombineScores({four, zero}, records, *FindFitnessFunction("a")), 0.0);
 }
 
 TEST(Fitness, HugeProductsAreFormedInLogSpace) {
   SimulationRecord r = Record();
   r.log_w_s = {700.0, 700.0};  // e^1400: a plain product would overflow
   r.absorbed = 0;
-  const SimulationScore big = ScoreSimulation(r, FitnessKind::kA);
+  const SimulationScore big = ScoreSimulation(r, *FindFitnessFunction("a"));
   EXPECT_NEAR(big.log_w, std::log(50.0) + 1400.0, 1e-9);
   EXPECT_TRUE(std::isinf(big.w));  // W itself does not fit a double...
   SimulationScore small;
@@ -113,15 +114,17 @@ TEST(Fitness, HugeProductsAreFormedInLogSpace) {
   small.log_w = -1390.0;
   // ...but their geometric mean does: exp((log 50 + 1400 - 1390) / 2).
   const double mean =
-      CombineScores({big, small}, std::vector<SimulationRecord>(2), FitnessKind::kA);
+      CombineScores({big, small}, std::vector<SimulationRecord>(2), *FindFitnessFunction("a"));
   EXPECT_NEAR(mean, std::exp((std::log(50.0) + 10.0) / 2), 1e-9);
 }
 
 TEST(Fitness, DivergedSimulationScoresZero) {
   SimulationRecord r = Record();
   r.diverged = true;
-  EXPECT_EQ(ScoreSimulation(r, FitnessKind::kA).w, 0.0);
-  EXPECT_EQ(CombineScores({ScoreSimulation(r, FitnessKind::kC)}, {r}, FitnessKind::kC), 0.0);
+  EXPECT_EQ(ScoreSimulation(r, *FindFitnessFunction("a")).w, 0.0);
+  EXPECT_EQ(CombineScores({ScoreSimulation(r, *FindFitnessFunction("c"))}, {r},
+                          *FindFitnessFunction("c")),
+            0.0);
 }
 
 }  // namespace
