@@ -123,6 +123,7 @@ forage_embed(migrations/0004_maps_and_profiles.sql migration_0004_text ${GENERAT
 forage_embed(migrations/0005_record_seals_and_map_contexts.sql migration_0005_text ${GENERATED}/migration_0005.cpp)
 forage_embed(migrations/0006_implausible_outcome.sql migration_0006_text ${GENERATED}/migration_0006.cpp)
 forage_embed(migrations/0007_knockouts.sql migration_0007_text ${GENERATED}/migration_0007.cpp)
+forage_embed(migrations/0008_experiment_plugins.sql migration_0008_text ${GENERATED}/migration_0008.cpp)
 add_library(forage_store STATIC
   src/store/sqlite.cpp
   src/store/migrations.cpp
@@ -135,6 +136,7 @@ add_library(forage_store STATIC
   ${GENERATED}/migration_0005.cpp
   ${GENERATED}/migration_0006.cpp
   ${GENERATED}/migration_0007.cpp
+  ${GENERATED}/migration_0008.cpp
   src/store/foraging_store.cpp
   src/store/key_store.cpp
   src/store/store_rows.cpp
@@ -152,12 +154,16 @@ add_library(forage_run STATIC
   src/run/key_ranking.cpp
   src/run/replay.cpp
   src/run/divergence.cpp
-  src/run/verify.cpp)
-target_link_libraries(forage_run PUBLIC forage_store forage_engine)
+  src/run/verify.cpp
+  src/run/plugin_loader.cpp)
+target_link_libraries(forage_run PUBLIC forage_store forage_engine ${CMAKE_DL_LIBS})
+# include/forage/: the plugin API, the one header a plugin includes.
+target_include_directories(forage_engine PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_compile_definitions(forage_store PRIVATE FORAGE_VERSION="${PROJECT_VERSION}")
 
 add_executable(forage
   src/cli/main.cpp
+  src/cli/plugin_commands.cpp
   src/cli/genome_commands.cpp
   src/cli/eval_command.cpp
   src/cli/store_commands.cpp
@@ -169,6 +175,16 @@ add_executable(forage
   src/cli/interrupts.cpp
   src/cli/arguments.cpp)
 target_link_libraries(forage PRIVATE forage_run forage_store forage_engine CLI11::CLI11)
+# Plugins call forage's own functions (det:: math, the fitness parts) from the executable.
+set_target_properties(forage PROPERTIES ENABLE_EXPORTS ON)
+
+# The example plugin (examples/plugins/displacement/), built by the default build.
+add_library(forage_displacement MODULE examples/plugins/displacement/displacement.cpp)
+target_include_directories(forage_displacement PRIVATE ${CMAKE_SOURCE_DIR}/include
+                           ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(forage_displacement SYSTEM PRIVATE ${EIGEN3_INCLUDE_DIR})
+set_target_properties(forage_displacement PROPERTIES PREFIX "" OUTPUT_NAME displacement
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples/plugins/displacement)
 
 if(FORAGE_BUILD_TESTS)
   enable_testing()

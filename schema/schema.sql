@@ -1,4 +1,4 @@
--- The full current schema of the lineage store (user_version 7), as SQLite holds it after
+-- The full current schema of the lineage store (user_version 8), as SQLite holds it after
 -- every file of migrations/ has been applied in order; a test proves the two agree. Regenerate
 -- it with: for f in migrations/*.sql; do sqlite3 new.db < $f; done;
 --   sqlite3 new.db "SELECT sql || ';' FROM sqlite_master WHERE sql IS NOT NULL ORDER BY rowid"
@@ -293,3 +293,13 @@ CREATE TRIGGER knockouts_append_only_update BEFORE UPDATE ON knockouts BEGIN SEL
 CREATE TRIGGER knockouts_append_only_delete BEFORE DELETE ON knockouts BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: knockouts'); END;
 CREATE TRIGGER knockout_results_append_only_update BEFORE UPDATE ON knockout_results BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: knockout_results'); END;
 CREATE TRIGGER knockout_results_append_only_delete BEFORE DELETE ON knockout_results BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: knockout_results'); END;
+CREATE TABLE experiment_plugins (
+  experiment_id INTEGER NOT NULL REFERENCES experiments (id),
+  name TEXT NOT NULL,
+  version TEXT NOT NULL,
+  file_hash TEXT NOT NULL,
+  components TEXT NOT NULL,
+  PRIMARY KEY (experiment_id, name)
+) WITHOUT ROWID;
+CREATE TRIGGER experiment_plugins_append_only_update BEFORE UPDATE ON experiment_plugins BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: experiment_plugins'); END;
+CREATE TRIGGER experiment_plugins_append_only_delete BEFORE DELETE ON experiment_plugins BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: experiment_plugins'); END;

@@ -56,6 +56,15 @@ add_test(NAME golden_pinned_libm
 set_tests_properties(golden_pinned_libm PROPERTIES
   ENVIRONMENT "GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA,-FMA4,-AVX")
 
+# Plugins end to end: the example plugin from the build tree, and two that must be refused.
+add_library(bad_abi_plugin MODULE run/bad_abi_plugin.cpp)
+target_include_directories(bad_abi_plugin PRIVATE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(bad_abi_plugin SYSTEM PRIVATE ${EIGEN3_INCLUDE_DIR})
+add_library(not_a_plugin MODULE run/not_a_plugin.cpp)
+add_test(NAME cli_plugins COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_cli_test.sh
+         $<TARGET_FILE:forage> $<TARGET_FILE:forage_displacement> $<TARGET_FILE:bad_abi_plugin>
+         $<TARGET_FILE:not_a_plugin>)
+
 # The command line, end to end: run the built binary on good and bad inputs.
 add_test(NAME cli_genome COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/genome_cli_test.sh
          $<TARGET_FILE:forage>)

@@ -16,6 +16,7 @@
 #include "engine/genome/genome_codec.h"
 #include "engine/genome/limits.h"
 #include "engine/util/number_format.h"
+#include "run/plugin_loader.h"
 #include "store/foraging_store.h"
 #include "store/lineage_store.h"
 
@@ -55,6 +56,9 @@ Result<TargetGenome> Target(const ForageOptions& o) {
     Result<std::unique_ptr<store::LineageStore>> s =
         store::LineageStore::Open(o.db, store::LineageStore::Mode::kAppend);
     if (!s.ok()) return s.status();
+    if (Result<int64_t> experiment = (*s)->ExperimentOf(*id); experiment.ok()) {
+      if (Status st = run::RequirePlugins(**s, *experiment); !st.ok()) return st;
+    }
     Result<store::OrganismContext> organism = (*s)->Organism(*id);
     if (!organism.ok()) return organism.status();
     t.genome = organism->genome;

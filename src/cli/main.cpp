@@ -9,6 +9,7 @@
 #include "cli/eval_command.h"
 #include "cli/forage_commands.h"
 #include "cli/genome_commands.h"
+#include "cli/plugin_commands.h"
 #include "cli/store_commands.h"
 
 int main(int argc, char** argv) {
@@ -16,6 +17,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "forage 0.1.0");
   app.require_subcommand(1);
   int exit_code = 0;
+  if (!forage::cli::LoadPluginsFromArguments(argc, argv)) return 1;
+  forage::cli::AddPluginCommands(app, &exit_code);
   forage::cli::AddGenomeCommands(app, &exit_code);
   forage::cli::AddEvalCommand(app, &exit_code);
   forage::cli::AddStoreCommands(app, &exit_code);

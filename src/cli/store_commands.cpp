@@ -21,12 +21,22 @@
 #include "engine/util/text_checks.h"
 #include "run/evolution_driver.h"
 #include "run/key_ranking.h"
+#include "run/plugin_loader.h"
 #include "run/replay.h"
 #include "run/verify.h"
+#include "store/file_identity.h"
 #include "store/store_queries.h"
 
 namespace forage::cli {
 namespace {
+
+// A config's [plugins] are loaded before it is parsed, since its keys may name their
+// components; files are found relative to the config's folder.
+Status LoadConfigPlugins(const std::string& text, const std::string& source) {
+  Result<PluginRequest> request = ParsePluginRequest(text, source);
+  if (!request.ok()) return request.status();
+  return run::LoadRequested(*request, store::FolderOf(source));
+}
 
 struct StoreOptions {
   std::string db = "lineage.db";
@@ -75,6 +85,7 @@ int RunEvolve(const StoreOptions& o) {
     if (!file.ok()) return Fail(file.status());
     text = *file;
     source = o.config_file;
+    if (Status st = LoadConfigPlugins(text, source); !st.ok()) return Fail(st);
   }
   Result<ExperimentConfig> config = ParseExperimentConfig(text, source);
   if (!config.ok()) return Fail(config.status());
@@ -496,6 +507,7 @@ int RunStagesCommand(const StoreOptions& o) {
     Result<std::string> stage_text = ReadInputFile(path, 1u << 20);
     if (!stage_text.ok())
       return Fail(stage_text.status().WithContext("stage '" + stage.name + "'"));
+    if (Status st = LoadConfigPlugins(*stage_text, path); !st.ok()) return Fail(st);
     Result<ExperimentConfig> config = ParseExperimentConfig(*stage_text, path);
     if (!config.ok()) return Fail(config.status());
     config->name = stage.name;

@@ -7,6 +7,7 @@
 #include "engine/util/hex.h"
 #include "engine/util/stop_request.h"
 #include "run/key_ranking.h"
+#include "run/plugin_loader.h"
 #include "store/key_store.h"
 
 namespace forage::run {
@@ -121,8 +122,8 @@ Result<int64_t> Evolve(LineageStore& store, const ExperimentConfig& config,
     Result<Genome> g = store.OrganismGenome(static_cast<int64_t>(config.seed_organism));
     if (!g.ok()) return g.status().WithContext("population.seed_organism");
   }
-  Result<int64_t> experiment =
-      store.CreateExperiment(config.name, CanonicalConfigText(config), description_text);
+  Result<int64_t> experiment = store.CreateExperiment(config.name, CanonicalConfigText(config),
+                                                      description_text, PluginsUsedBy(config));
   if (!experiment.ok()) return experiment.status();
   int touched = 0;
   if (Status s = CompleteExperiment(store, *experiment, config, *d, evaluator, progress, &touched);
@@ -200,6 +201,7 @@ Result<int> Resume(LineageStore& store, const Evaluator& evaluator, const Progre
   if (!experiments.ok()) return experiments.status();
   int touched = 0;
   for (int64_t experiment : *experiments) {
+    if (Status s = RequirePlugins(store, experiment); !s.ok()) return s;
     Result<std::string> text = store.ExperimentConfigText(experiment);
     if (!text.ok()) return text.status();
     Result<ExperimentConfig> config =

@@ -1,5 +1,7 @@
 #include "run/key_ranking.h"
 
+#include "run/plugin_loader.h"
+
 #include <algorithm>
 
 #include "engine/genome/description.h"
@@ -26,6 +28,7 @@ Result<KeyChoice> RankCandidates(LineageStore& store, int64_t experiment, uint64
                                  const Evaluator& evaluator) {
   Result<std::string> text = store.ExperimentConfigText(experiment);
   if (!text.ok()) return text.status();
+  if (Status s = RequirePlugins(store, experiment); !s.ok()) return s;
   Result<ExperimentConfig> config = ParseExperimentConfig(*text, "stored config");
   if (!config.ok()) return config.status();
   Result<std::string> description = store.ExperimentDescriptionText(experiment);

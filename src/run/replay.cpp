@@ -3,6 +3,7 @@
 #include "engine/genome/description.h"
 #include "engine/sim/evaluator.h"
 #include "run/divergence.h"
+#include "run/plugin_loader.h"
 #include "store/seals.h"
 #include "store/store_rows.h"
 
@@ -47,6 +48,7 @@ Result<RunContext> LoadRun(LineageStore& store, int64_t run_id, ReplayReport& re
   if (!found) return Status::NotFound("no run " + std::to_string(run_id) + " in " + store.path());
   Result<std::string> text = store.ExperimentConfigText(ctx.run.experiment_id);
   if (!text.ok()) return text.status();
+  if (Status s = RequirePlugins(store, ctx.run.experiment_id); !s.ok()) return s;
   Result<ExperimentConfig> config = ParseExperimentConfig(*text, "stored config");
   if (!config.ok()) return config.status();
   ctx.config = *config;

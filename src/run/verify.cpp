@@ -2,6 +2,7 @@
 
 #include "engine/rng/distributions.h"
 #include "engine/sim/build_fingerprint.h"
+#include "run/plugin_loader.h"
 #include "run/replay.h"
 
 namespace forage::run {
@@ -49,6 +50,12 @@ size_t VerifyReport::problem_count() const {
 Result<VerifyReport> Verify(LineageStore& store, uint32_t replay_per_generation, uint64_t seed,
                             const Evaluator& evaluator) {
   VerifyReport report;
+  // Re-simulation and the config checks need every component the store was evolved with.
+  Result<std::vector<int64_t>> experiments = store.ExperimentIds();
+  if (!experiments.ok()) return experiments.status();
+  for (int64_t e : *experiments) {
+    if (Status s = RequirePlugins(store, e); !s.ok()) return s;
+  }
   report.checks = store::CheckStore(store);
   Result<std::vector<RunInfo>> runs = store.Runs();
   if (!runs.ok()) {

@@ -214,7 +214,8 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
 
 Result<int64_t> LineageStore::CreateExperiment(const std::string& name,
                                                const std::string& config_text,
-                                               const std::string& description_text) {
+                                               const std::string& description_text,
+                                               const std::vector<PluginUse>& plugins) {
   Result<Transaction> txn = Transaction::Begin(db_);
   if (!txn.ok()) return txn.status();
   Result<Statement> s = db_.Prepare(
@@ -231,6 +232,14 @@ Result<int64_t> LineageStore::CreateExperiment(const std::string& name,
       .Bind(7, BuildFingerprint());
   if (Status st = s->Run(); !st.ok()) return st;
   const int64_t id = sqlite3_last_insert_rowid(db_.handle());
+  for (const PluginUse& p : plugins) {
+    Result<Statement> add = db_.Prepare(
+        "INSERT INTO experiment_plugins (experiment_id, name, version, file_hash, components) "
+        "VALUES (?, ?, ?, ?, ?)");
+    if (!add.ok()) return add.status();
+    add->Bind(1, id).Bind(2, p.name).Bind(3, p.version).Bind(4, p.file_hash).Bind(5, p.components);
+    if (Status st = add->Run(); !st.ok()) return st;
+  }
   if (Status st = SealRecord(db_, "experiments", id); !st.ok()) return st;
   if (Status st = txn->Commit(); !st.ok()) return st;
   return id;
@@ -401,17 +410,9 @@ Result<OrganismContext> LineageStore::Organism(int64_t organism_id) {
   Result<Genome> genome = OrganismGenome(organism_id);
   if (!genome.ok()) return genome.status();
   c.genome = std::move(genome).value();
-  Result<Statement> s = db_.Prepare(
-      "SELECT r.experiment_id FROM organisms o JOIN runs r ON r.id = o.run_id WHERE o.id = ?");
-  if (!s.ok()) return s.status();
-  s->Bind(1, organism_id);
-  Result<bool> row = s->Step();
-  if (!row.ok()) return row.status();
-  if (!*row) {
-    return Status::InvalidInput(path_ + ": organism " + std::to_string(organism_id) +
-                                " belongs to no stored run");
-  }
-  c.experiment_id = s->Int(0);
+  Result<int64_t> experiment = ExperimentOf(organism_id);
+  if (!experiment.ok()) return experiment.status();
+  c.experiment_id = *experiment;
   Result<std::string> config_text = ExperimentConfigText(c.experiment_id);
   if (!config_text.ok()) return config_text.status();
   Result<ExperimentConfig> config = ParseExperimentConfig(
@@ -559,8 +560,35 @@ Result<std::vector<int64_t>> LineageStore::ValidlyEvaluated(int64_t run_id, int6
               {run_id, generation});
 }
 
+Result<int64_t> LineageStore::ExperimentOf(int64_t organism_id) {
+  Result<std::vector<int64_t>> e = Ints(
+      db_, "SELECT r.experiment_id FROM organisms o JOIN runs r ON r.id = o.run_id WHERE o.id = ?",
+      {organism_id});
+  if (!e.ok()) return e.status();
+  if (e->empty()) {
+    return Status::InvalidInput(path_ + ": organism " + std::to_string(organism_id) +
+                                " belongs to no stored run");
+  }
+  return e->front();
+}
+
 Result<int64_t> LineageStore::SchemaVersion() {
   return db_.QueryInt("PRAGMA user_version");
+}
+
+Result<std::vector<PluginUse>> LineageStore::ExperimentPlugins(int64_t experiment_id) {
+  Result<Statement> s = db_.Prepare(
+      "SELECT name, version, file_hash, components FROM experiment_plugins WHERE experiment_id = "
+      "? ORDER BY name");
+  if (!s.ok()) return s.status();
+  s->Bind(1, experiment_id);
+  std::vector<PluginUse> uses;
+  for (;;) {
+    Result<bool> row = s->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) return uses;
+    uses.push_back({s->Text(0), s->Text(1), s->Text(2), s->Text(3)});
+  }
 }
 
 }  // namespace forage::store

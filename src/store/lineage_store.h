@@ -34,6 +34,12 @@ std::string ContextHash(const PhysicsConfig& physics, const std::string& descrip
 // The context of the built-in physics and description (a genome file's context).
 std::string DefaultContextHash();
 
+// A plugin whose components an experiment used (run/plugin_loader.h).
+struct PluginUse {
+  std::string name, version, file_hash;
+  std::string components;  // "fitness displacement", comma-separated
+};
+
 struct RunInfo {
   int64_t id = 0;
   int64_t experiment_id = 0;
@@ -59,8 +65,10 @@ class LineageStore {
 
   const std::string& path() const { return path_; }
 
+  // The experiment and the plugins it uses, sealed together.
   Result<int64_t> CreateExperiment(const std::string& name, const std::string& config_text,
-                                   const std::string& description_text);
+                                   const std::string& description_text,
+                                   const std::vector<PluginUse>& plugins = {});
   // The run row, generation 0 (its food seed and offsets) and its population, in one
   // transaction.
   Result<int64_t> CreateRun(int64_t experiment_id, uint32_t repeat, uint64_t seed,
@@ -106,6 +114,9 @@ class LineageStore {
   // The organisms of a run's generation whose evaluation was valid, by id.
   Result<std::vector<int64_t>> ValidlyEvaluated(int64_t run_id, int64_t generation);
   Result<int64_t> SchemaVersion();
+  // The experiment an organism was born in.
+  Result<int64_t> ExperimentOf(int64_t organism_id);
+  Result<std::vector<PluginUse>> ExperimentPlugins(int64_t experiment_id);
 
  private:
   friend class StoreAccess;  // store_access.h: the handle, for the store library only

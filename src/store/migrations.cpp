@@ -8,6 +8,7 @@ std::string_view migration_0004_text();
 std::string_view migration_0005_text();
 std::string_view migration_0006_text();
 std::string_view migration_0007_text();
+std::string_view migration_0008_text();
 }  // namespace forage
 
 namespace forage::store {
@@ -21,6 +22,7 @@ const std::vector<Migration>& Migrations() {
       {5, "0005_record_seals_and_map_contexts", migration_0005_text()},
       {6, "0006_implausible_outcome", migration_0006_text()},
       {7, "0007_knockouts", migration_0007_text()},
+      {8, "0008_experiment_plugins", migration_0008_text()},
   };
   return migrations;
 }

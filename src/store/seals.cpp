@@ -91,7 +91,7 @@ Status CheckSealChain(Database& db, int64_t run, int64_t commits,
 
 const std::vector<RecordKind>& RecordKinds() {
   static const std::vector<RecordKind> kinds = {
-      {"experiments", "id", {}},
+      {"experiments", "id", {{"experiment_plugins", "experiment_id", "name", true}}},
       {"runs", "id", {}},
       {"key_organisms",
        "experiment_id",
@@ -127,6 +127,7 @@ Result<std::string> RecordDigest(Database& db, const RecordKind& kind, int64_t k
         key);
     if (!r.ok()) return r.status();
     t.rows = std::move(r).value();
+    if (part.when_present && t.rows.empty()) continue;
     digests += DigestOf(t);
   }
   return Xxh128Hex(digests);

@@ -49,6 +49,9 @@ struct RecordKind {
   std::string key;  // the integer column that names one record
   struct Part {
     std::string table, column, order;  // rows of `table` whose `column` is the key
+    // A part added after records of its kind were first sealed: with no rows it adds
+    // nothing to the digest, so those older seals still hold.
+    bool when_present = false;
   };
   std::vector<Part> parts;
 };

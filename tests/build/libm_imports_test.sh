@@ -7,13 +7,7 @@
 set -uo pipefail
 source_dir=$1
 forage=$2
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); }
-fail() {
-  echo "FAIL: $*" >&2
-  failed=$((failed + 1))
-}
+source "$(dirname "${BASH_SOURCE[0]}")/../harness.sh"
 
 exact=" sqrt sqrtf sqrtl fabs fabsf fmax fmaxf fmin fminf frexp frexpf ldexp ldexpf scalbn
   nextafter nextafterf floor floorf ceil ceilf trunc truncf round roundf lround lrint rint
@@ -47,5 +41,4 @@ hits=$(grep -rn '' "$source_dir/src" --include='*.cpp' --include='*.h' | grep -v
 [ -z "$hits" ] && pass || fail "libm called directly instead of det:: :
 $hits"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

@@ -9,13 +9,7 @@ forage=$2
 golden_probe=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); }
-fail() {
-  echo "FAIL: $*" >&2
-  failed=$((failed + 1))
-}
+source "$(dirname "${BASH_SOURCE[0]}")/../harness.sh"
 
 genomes=()
 for s in $(seq 1 30); do
@@ -61,5 +55,4 @@ for flag in -ffast-math -Ofast -funsafe-math-optimizations -ffinite-math-only; d
   rm -rf "$work/fast"
 done
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

@@ -177,7 +177,7 @@ refuse stage-config-changed "already holds experiment 1 of this name with config
 # ---- migrate binds the backup path ----
 mkdir "it's here"
 cp s.db "it's here/o'ld.db"
-sqlite3 "it's here/o'ld.db" "DROP TABLE record_seals; ALTER TABLE maps DROP COLUMN context_hash; ALTER TABLE profiles DROP COLUMN context_hash; ALTER TABLE simulations DROP COLUMN end_reason; DROP TABLE knockout_results; DROP TABLE knockouts; PRAGMA user_version = 4;"
+sqlite3 "it's here/o'ld.db" "DROP TABLE experiment_plugins; DROP TABLE record_seals; ALTER TABLE maps DROP COLUMN context_hash; ALTER TABLE profiles DROP COLUMN context_hash; ALTER TABLE simulations DROP COLUMN end_reason; DROP TABLE knockout_results; DROP TABLE knockouts; PRAGMA user_version = 4;"
 if "$forage" migrate --db "it's here/o'ld.db" > "$work/out" 2>&1 && [ -s "it's here/o'ld.db.v4.bak" ]; then pass; else fail "migrate with an apostrophe: $(cat "$work/out")"; fi
 "$forage" verify --db "it's here/o'ld.db" > "$work/out" 2>&1 && pass || fail "verify after migrate: $(grep problem "$work/out" | head -3)"
 
@@ -191,8 +191,8 @@ tamper() {  # tamper NAME FRAGMENT SQL
 unlock() { echo "DROP TRIGGER $1_append_only_update; DROP TRIGGER $1_append_only_delete;"; }
 tamper config-text "experiments row id 1: config_text does not match" "$(unlock experiments) UPDATE experiments SET config_text = replace(config_text, 'seed = 3', 'seed = 4')"
 tamper description-text "description_text does not match" "$(unlock experiments) UPDATE experiments SET description_text = description_text || ' '"
-tamper build "experiments row id 1: the stored row differs from what was sealed" "$(unlock experiments) UPDATE experiments SET build = 'forged'"
-tamper name "experiments row id 1: the stored row differs" "$(unlock experiments) UPDATE experiments SET name = 'renamed'"
+tamper build "experiments row id 1: the stored rows differ from what was sealed" "$(unlock experiments) UPDATE experiments SET build = 'forged'"
+tamper name "experiments row id 1: the stored rows differ" "$(unlock experiments) UPDATE experiments SET name = 'renamed'"
 tamper run-seed "runs row id 1: the stored row differs" "$(unlock runs) UPDATE runs SET seed = 99"
 tamper trigger-dropped "schema: trigger organisms_append_only_delete is missing" "DROP TRIGGER organisms_append_only_delete"
 tamper seal-dropped "commit 1 (evaluation of generation 0, births of generation 1): no seal" "$(unlock seals) DELETE FROM seals WHERE commit_index = 1"

@@ -217,6 +217,22 @@ Key SelectionSlots(std::string name, SelectionMethod method) {
 std::vector<Key> Schema() {
   using C = ExperimentConfig;
   std::vector<Key> keys;
+  // [plugins] is read and acted on before the rest (run/plugin_loader.h), since other keys may
+  // name a plugin's components; here it is only checked. It is an instruction to load files,
+  // not part of the experiment: the canonical text leaves it out, and the store records the
+  // plugins an experiment used by name, version and file hash instead.
+  keys.push_back({"plugins.load", [](const toml::node& n, C&, const std::string& where) -> Status {
+                    const toml::array* files = n.as_array();
+                    if (files == nullptr) return TypeError(where, "an array of file names", n);
+                    for (const toml::node& f : *files) {
+                      if (!f.value_exact<std::string>()) return TypeError(where, "file names", f);
+                    }
+                    return Status::Ok();
+                  }});
+  keys.push_back({"plugins.first", [](const toml::node& n, C&, const std::string& where) -> Status {
+                    if (!n.value_exact<bool>()) return TypeError(where, "true or false", n);
+                    return Status::Ok();
+                  }});
   keys.push_back(
       {"experiment.name", [](const toml::node& n, C& c, const std::string& where) -> Status {
          const auto v = n.value_exact<std::string>();
@@ -421,7 +437,7 @@ Result<ExperimentConfig> ParseExperimentConfig(std::string_view text, std::strin
     if (sections.count(section) == 0) {
       return Status::InvalidInput(Where(source, section_node, section) +
                                   ": unknown section (expected experiment, population, selection, "
-                                  "reproduction, evaluation or physics)");
+                                  "reproduction, evaluation, physics or plugins)");
     }
     const toml::table* table = section_node.as_table();
     if (table == nullptr)
@@ -604,6 +620,41 @@ std::string CanonicalConfigText(const ExperimentConfig& c) {
   t += "max_ground_penetration = " + real(p.max_ground_penetration) + "\n";
   t += "max_settle_energy_gain = " + real(p.max_settle_energy_gain) + "\n";
   return t;
+}
+
+Result<PluginRequest> ParsePluginRequest(std::string_view text, std::string_view source) {
+  PluginRequest request;
+  toml::parse_result parsed = toml::parse(text, source);
+  if (!parsed) return request;  // the full parse reports the syntax error, with its line
+  const toml::node* plugins = parsed.table().get("plugins");
+  if (plugins == nullptr) return request;
+  const auto where = [&](const toml::node& n, const std::string& key) {
+    const auto line = n.source().begin.line;
+    return std::string(source) + (line > 0 ? ":" + std::to_string(line) : "") + ": key 'plugins." +
+           key + "'";
+  };
+  if (!plugins->is_table()) return Status::InvalidInput(where(*plugins, "") + ": expected a table");
+  for (const auto& [key, node] : *plugins->as_table()) {
+    const std::string k(key.str());
+    if (k == "load") {
+      const toml::array* files = node.as_array();
+      if (files == nullptr)
+        return Status::InvalidInput(where(node, k) + ": expected an array of file names");
+      for (const toml::node& f : *files) {
+        const auto file = f.value_exact<std::string>();
+        if (!file || file->empty())
+          return Status::InvalidInput(where(f, k) + ": expected a non-empty file name");
+        request.load.push_back(*file);
+      }
+    } else if (k == "first") {
+      const auto first = node.value_exact<bool>();
+      if (!first) return Status::InvalidInput(where(node, k) + ": expected true or false");
+      request.first = *first;
+    } else {
+      return Status::InvalidInput(where(node, k) + ": unknown key (plugins has load and first)");
+    }
+  }
+  return request;
 }
 
 }  // namespace forage

@@ -70,6 +70,16 @@ Status ValidateConfig(const ExperimentConfig& config);
 
 // A staged experiment (docs/config.md, "Staged experiments"): stages in order, each a stage
 // config file; every stage after the first is seeded with the previous stage's key organism.
+// A config's `[plugins]` table: the files to load (relative to the config's folder) and
+// whether plugins resolve before built-ins of the same name (run/plugin_loader.h).
+struct PluginRequest {
+  std::vector<std::string> load;
+  bool first = false;
+};
+// Reads only `[plugins]` of a config, before the rest is parsed (the rest may name a plugin's
+// components). A syntax error is left to ParseExperimentConfig, which reports its line.
+Result<PluginRequest> ParsePluginRequest(std::string_view text, std::string_view source);
+
 struct StagePlan {
   uint64_t validation_seed = 2012;
   struct Stage {

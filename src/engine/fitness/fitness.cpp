@@ -106,7 +106,7 @@ class AbsorbedFitness : public FitnessFunction {
 void RegisterBuiltins(Registry<FitnessFunction>& r) {
   const auto add = [&](const char* name, const char* description,
                        std::shared_ptr<const FitnessFunction> f) {
-    Status s = r.Register({name, description, std::string(kBuiltinOrigin), true, std::move(f)});
+    Status s = r.Register({name, description, std::string(kBuiltinOrigin), true, std::move(f), "", "", ""});
     (void)s;  // built-in names are distinct by construction
   };
   add("a", "W = W_l x prod W_s + W_r per simulation; geometric mean (docs/protocol.md 5)",

@@ -36,6 +36,8 @@ class Registry {
     std::string origin;  // kBuiltinOrigin, or "plugin NAME VERSION (FILE)"
     bool builtin = true;
     std::shared_ptr<const T> component;
+    // A plugin's component: the plugin that registered it (what a store records).
+    std::string plugin, plugin_version, plugin_file_hash;
   };
 
   // Refuses a name its own origin already registered, or an empty name.

@@ -10,13 +10,7 @@ forage=$1
 probe=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); }
-fail() {
-  echo "FAIL: $*" >&2
-  failed=$((failed + 1))
-}
+source "$(dirname "${BASH_SOURCE[0]}")/../../harness.sh"
 
 variants=(
   ""
@@ -92,5 +86,4 @@ out=$(GLIBC_TUNABLES=$pinned "$forage" verify --db "$work/store.0.db" --replay 2
 valid=$(grep -l '"valid": true' "$work"/eval.0.* | wc -l)
 [ "$valid" -ge 10 ] && pass || fail "only $valid of $genomes random genomes were valid: too few compared"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

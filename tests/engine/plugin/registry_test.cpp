@@ -13,7 +13,7 @@ struct Thing {
 
 Registry<Thing>::Entry Make(const std::string& name, const std::string& origin, int id) {
   const bool builtin = origin == kBuiltinOrigin;
-  return {name, "test", origin, builtin, std::make_shared<Thing>(Thing{id})};
+  return {name, "test", origin, builtin, std::make_shared<Thing>(Thing{id}), "", "", ""};
 }
 
 TEST(Registry, BuiltinsFirstThenPluginsInLoadOrder) {

@@ -1,0 +1,56 @@
+#include "cli/plugin_commands.h"
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "engine/fitness/fitness_function.h"
+#include "run/plugin_loader.h"
+
+namespace forage::cli {
+
+bool LoadPluginsFromArguments(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    std::string path;
+    if (arg == "--plugin") {
+      if (i + 1 >= argc) return true;  // CLI11 reports the missing value
+      path = argv[++i];
+    } else if (arg.rfind("--plugin=", 0) == 0) {
+      path = arg.substr(9);
+    } else if (!arg.empty() && arg[0] != '-') {
+      break;  // the command: what follows is its own
+    } else {
+      continue;
+    }
+    if (Result<run::LoadedPlugin> p = run::LoadPlugin(path); !p.ok()) {
+      std::fprintf(stderr, "forage: error: %s\n", p.status().message().c_str());
+      return false;
+    }
+  }
+  return true;
+}
+
+void AddPluginCommands(CLI::App& app, int* exit_code) {
+  static std::vector<std::string> files;  // loaded already, by LoadPluginsFromArguments
+  app.add_option("--plugin", files,
+                 "Load a plugin (a shared library, include/forage/plugin.h) before the command; "
+                 "repeatable")
+      ->type_name("FILE.so");
+  CLI::App* cmd = app.add_subcommand(
+      "plugins", "Every registered component (fitness functions) and where it comes from");
+  cmd->callback([exit_code] {
+    std::printf("%-8s  %-14s  %-44s  %s\n", "kind", "name", "origin", "description");
+    for (const Registry<FitnessFunction>::Entry* e : FitnessFunctions().All()) {
+      std::printf("%-8s  %-14s  %-44s  %s\n", "fitness", e->name.c_str(), e->origin.c_str(),
+                  e->description.c_str());
+    }
+    for (const run::LoadedPlugin& p : run::LoadedPlugins()) {
+      std::printf("plugin %s %s: %s (file hash %s)\n", p.name.c_str(), p.version.c_str(),
+                  p.path.c_str(), p.file_hash.c_str());
+    }
+    *exit_code = 0;
+  });
+}
+
+}  // namespace forage::cli

@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# Plugins end to end (docs/plugins.md): the example plugin loads from the build tree and its
+# fitness is recomputed from what `eval --json` reports; an experiment evolved with it records
+# the plugin, replays identically with it and is refused without it (replay, verify, resume,
+# map), naming the plugin; a plugin for another ABI, a library that is no plugin, and paths
+# that are no files are refused with messages naming them.
+# Usage: plugin_cli_test.sh FORAGE DISPLACEMENT_SO BAD_ABI_SO NOT_A_PLUGIN_SO
+set -u
+forage=$1
+plugin=$2
+bad_abi=$3
+not_plugin=$4
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/../harness.sh"
+reference=$(cd "$(dirname "$0")/../data" && pwd)/reference-walker.genome
+
+expect builtins 0 "built-in" "$forage" plugins
+expect listed 0 "fitness   displacement    plugin displacement 1.0" "$forage" --plugin "$plugin" plugins
+expect listed-file 0 "plugin displacement 1.0: " "$forage" --plugin="$plugin" plugins
+expect twice-is-once 0 "displacement" "$forage" --plugin "$plugin" --plugin "$plugin" plugins
+[ "$(grep -c '^plugin displacement' "$work/out")" = 1 ] && pass || fail "a plugin loaded twice is listed twice"
+
+# The plugin's fitness is the mean of the per-simulation displacements eval --json reports.
+"$forage" eval --json "$reference" >"$work/eval.json" || fail "eval --json"
+mean=$(grep -o '"displacement": [-0-9.e]*' "$work/eval.json" | awk '{s += $2; n++} END {printf "%.12f", s / n}')
+got=$("$forage" --plugin "$plugin" eval --json --fitness displacement "$reference" | grep -o '"fitness": [-0-9.e]*' | awk '{printf "%.12f", $2}')
+[ -n "$mean" ] && [ "$mean" = "$got" ] && pass || fail "displacement fitness $got is not the mean displacement $mean"
+expect unknown-without 1 "unknown fitness function 'displacement'" "$forage" eval --fitness displacement "$reference"
+
+# An experiment evolved with the plugin, loaded by its config.
+mkdir -p "$work/cfg"
+cp "$plugin" "$work/cfg/displacement.so"
+cat >"$work/cfg/walk.toml" <<'TOML'
+[experiment]
+seed = 3
+generations = 3
+[population]
+size = 12
+[evaluation]
+fitness = "displacement"
+directions = 1
+timer = 2.0
+settle_time = 0.5
+[plugins]
+load = ["displacement.so"]
+TOML
+expect evolve 0 "stored in" "$forage" evolve --config "$work/cfg/walk.toml" --db "$work/s.db" --threads 2
+hash=$("$forage" --plugin "$work/cfg/displacement.so" plugins | awk '/^plugin displacement/ {print $NF}' | tr -d ')')
+expect recorded 0 "displacement|1.0|$hash|fitness displacement" sqlite3 "$work/s.db" "SELECT name, version, file_hash, components FROM experiment_plugins"
+expect canonical-leaves-plugins-out 0 "0" sqlite3 "$work/s.db" "SELECT instr(config_text, 'plugins') FROM experiments"
+expect replay-with 0 "identical" "$forage" --plugin "$plugin" replay run 1 --db "$work/s.db"
+expect verify-with 0 "verified: no problem found" "$forage" --plugin "$plugin" verify --db "$work/s.db" --replay 1
+for cmd in "replay run 1" "verify" "resume" "map 5 --resolution 3 --out $work/map.png"; do
+  # shellcheck disable=SC2086
+  expect "refused-without: $cmd" 1 "was evolved with plugins this forage does not have:
+  plugin 'displacement' 1.0 (file hash $hash; fitness displacement) is not loaded: give its file with --plugin FILE.so" \
+    "$forage" $cmd --db "$work/s.db"
+done
+[ ! -e "$work/map.png" ] && pass || fail "map wrote an output without the plugin"
+# Another build of the plugin (other bytes) is refused too.
+cp "$plugin" "$work/other.so" && printf 'x' >>"$work/other.so"
+expect refused-other 1 "differs from the loaded one: version 1.0, file hash" "$forage" --plugin "$work/other.so" replay run 1 --db "$work/s.db"
+
+# What is not a usable plugin.
+expect bad-abi 1 "built for plugin ABI version 2, but this forage has ABI version 1" "$forage" --plugin "$bad_abi" plugins
+expect not-a-plugin 1 "not a forage plugin (it lacks forage_plugin_abi_version" "$forage" --plugin "$not_plugin" plugins
+expect missing 1 "plugin $work/none.so: cannot open it" "$forage" --plugin "$work/none.so" plugins
+expect device 1 "plugin /dev/null: a device, not a shared library file" "$forage" --plugin /dev/null plugins
+expect directory 1 "a directory, not a shared library file" "$forage" --plugin "$work" plugins
+printf 'not an ELF file' >"$work/text.so"
+expect garbage 1 "plugin $work/text.so: cannot load it" "$forage" --plugin "$work/text.so" plugins
+sed 's/displacement.so/absent.so/' "$work/cfg/walk.toml" >"$work/cfg/bad.toml"
+expect config-missing-plugin 1 "plugin $work/cfg/absent.so: cannot open it" \
+  "$forage" evolve --config "$work/cfg/bad.toml" --db "$work/t.db"
+[ ! -e "$work/t.db" ] && pass || fail "a refused plugin still created a store"
+
+finish
