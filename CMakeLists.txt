@@ -164,6 +164,7 @@ target_compile_definitions(forage_store PRIVATE FORAGE_VERSION="${PROJECT_VERSIO
 add_executable(forage
   src/cli/main.cpp
   src/cli/plugin_commands.cpp
+  src/cli/config_commands.cpp
   src/cli/genome_commands.cpp
   src/cli/eval_command.cpp
   src/cli/store_commands.cpp

@@ -65,6 +65,9 @@ add_test(NAME cli_plugins COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_cl
          $<TARGET_FILE:forage> $<TARGET_FILE:forage_displacement> $<TARGET_FILE:bad_abi_plugin>
          $<TARGET_FILE:not_a_plugin>)
 
+add_test(NAME config_keys_doc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/config_keys_doc_test.sh
+         $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
+
 # The command line, end to end: run the built binary on good and bad inputs.
 add_test(NAME cli_genome COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/genome_cli_test.sh
          $<TARGET_FILE:forage>)

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <iostream>
 
+#include "cli/config_commands.h"
 #include "cli/eval_command.h"
 #include "cli/forage_commands.h"
 #include "cli/genome_commands.h"
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   if (!forage::cli::LoadPluginsFromArguments(argc, argv)) return 1;
   forage::cli::AddPluginCommands(app, &exit_code);
   forage::cli::AddGenomeCommands(app, &exit_code);
+  forage::cli::AddConfigCommands(app, &exit_code);
   forage::cli::AddEvalCommand(app, &exit_code);
   forage::cli::AddStoreCommands(app, &exit_code);
   forage::cli::AddForagingCommands(app, &exit_code);

@@ -65,7 +65,45 @@ namespace {
 struct Key {
   std::string name;  // "section.key"
   std::function<Status(const toml::node&, ExperimentConfig&, const std::string& where)> read;
+  std::string type{};   // what a value is: "integer", "number", "string", ...
+  std::string range{};  // what values it may take
+  std::string doc{};    // one line: what it means
+  // The value's canonical TOML text, or nothing when the key is not written (absent, or not
+  // part of the experiment).
+  std::function<std::optional<std::string>(const ExperimentConfig&)> write{};
 };
+
+// A float as TOML reads it back as a float: a fraction or an exponent is always written.
+std::string RealText(double v) {
+  std::string s = FormatDouble(v);
+  if (s.find_first_of(".eE") == std::string::npos && s.find("inf") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string Quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    out += ch;
+  }
+  return out + "\"";
+}
+
+// A key whose reading is its own: with its type, range, meaning and writer.
+Key Custom(Key key, std::string type, std::string range, std::string doc,
+           std::function<std::optional<std::string>(const ExperimentConfig&)> write) {
+  key.type = std::move(type);
+  key.range = std::move(range);
+  key.doc = std::move(doc);
+  key.write = std::move(write);
+  return key;
+}
+
+// The key with its one-line meaning (every key of the schema has one).
+Key With(Key key, std::string doc) {
+  key.doc = std::move(doc);
+  return key;
+}
 
 std::string Where(std::string_view source, const toml::node& node, const std::string& key) {
   const auto line = node.source().begin.line;
@@ -101,7 +139,7 @@ Status TypeError(const std::string& where, const char* expected, const toml::nod
 
 template <typename T>
 Key Integer(std::string name, int64_t lo, int64_t hi, T ExperimentConfig::*field) {
-  return {name, [=](const toml::node& n, ExperimentConfig& c, const std::string& where) -> Status {
+  Key key{name, [=](const toml::node& n, ExperimentConfig& c, const std::string& where) -> Status {
             const auto v = n.value_exact<int64_t>();
             if (!v) return TypeError(where, "an integer", n);
             if (*v < lo || *v > hi) {
@@ -111,12 +149,18 @@ Key Integer(std::string name, int64_t lo, int64_t hi, T ExperimentConfig::*field
             c.*field = static_cast<T>(*v);
             return Status::Ok();
           }};
+  key.type = "integer";
+  key.range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  key.write = [field](const ExperimentConfig& c) -> std::optional<std::string> {
+    return std::to_string(c.*field);
+  };
+  return key;
 }
 
 // A real key read through an accessor, so nested structs (evaluation, physics) work too.
 Key Real(std::string name, double lo, double hi, std::function<double&(ExperimentConfig&)> at,
          bool positive = false) {
-  return {name, [=](const toml::node& n, ExperimentConfig& c, const std::string& where) -> Status {
+  Key key{name, [=](const toml::node& n, ExperimentConfig& c, const std::string& where) -> Status {
             std::optional<double> v;
             if (auto f = n.value_exact<double>()) v = *f;
             if (auto i = n.value_exact<int64_t>()) v = static_cast<double>(*i);
@@ -129,11 +173,17 @@ Key Real(std::string name, double lo, double hi, std::function<double&(Experimen
             at(c) = *v;
             return Status::Ok();
           }};
+  key.type = "number";
+  key.range = (positive ? "(" : "[") + FormatDouble(lo) + ", " + FormatDouble(hi) + "]";
+  key.write = [at](const ExperimentConfig& c) -> std::optional<std::string> {
+    return RealText(at(const_cast<ExperimentConfig&>(c)));  // `at` only reads here
+  };
+  return key;
 }
 
 Key UnsignedAt(std::string name, int64_t lo, int64_t hi,
                std::function<uint32_t&(ExperimentConfig&)> at) {
-  return {name, [=](const toml::node& n, ExperimentConfig& c, const std::string& where) -> Status {
+  Key key{name, [=](const toml::node& n, ExperimentConfig& c, const std::string& where) -> Status {
             const auto v = n.value_exact<int64_t>();
             if (!v) return TypeError(where, "an integer", n);
             if (*v < lo || *v > hi) {
@@ -143,13 +193,19 @@ Key UnsignedAt(std::string name, int64_t lo, int64_t hi,
             at(c) = static_cast<uint32_t>(*v);
             return Status::Ok();
           }};
+  key.type = "integer";
+  key.range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  key.write = [at](const ExperimentConfig& c) -> std::optional<std::string> {
+    return std::to_string(at(const_cast<ExperimentConfig&>(c)));
+  };
+  return key;
 }
 
 // A string key with a fixed set of values.
 template <typename E>
 Key Enumerated(std::string name, std::string noun, std::vector<std::pair<std::string, E>> values,
                std::function<E&(ExperimentConfig&)> at) {
-  return {name, [=](const toml::node& n, ExperimentConfig& c, const std::string& where) -> Status {
+  Key key{name, [=](const toml::node& n, ExperimentConfig& c, const std::string& where) -> Status {
             const auto v = n.value_exact<std::string>();
             if (!v) return TypeError(where, "a string", n);
             std::string expected;
@@ -163,13 +219,23 @@ Key Enumerated(std::string name, std::string noun, std::vector<std::pair<std::st
             return Status::InvalidInput(where + ": unknown " + noun + " '" + *v + "' (expected " +
                                         expected + ")");
           }};
+  key.type = "string";
+  for (size_t i = 0; i < values.size(); ++i)
+    key.range += (i == 0 ? "" : i + 1 == values.size() ? " or " : ", ") + Quoted(values[i].first);
+  key.write = [values, at](const ExperimentConfig& c) -> std::optional<std::string> {
+    const E value = at(const_cast<ExperimentConfig&>(c));
+    for (const auto& [text, v] : values)
+      if (v == value) return Quoted(text);
+    return std::nullopt;
+  };
+  return key;
 }
 
 // A string key naming a registered component (built-in or a loaded plugin's).
 template <typename T>
 Key Component(std::string name, std::string noun, const Registry<T>& registry,
               std::function<std::string&(ExperimentConfig&)> at) {
-  return {
+  Key key{
       name,
       [=, &registry](const toml::node& n, ExperimentConfig& c, const std::string& where) -> Status {
         const auto v = n.value_exact<std::string>();
@@ -183,10 +249,16 @@ Key Component(std::string name, std::string noun, const Registry<T>& registry,
         at(c) = *v;
         return Status::Ok();
       }};
+  key.type = "string";
+  key.range = "a registered " + noun + " (forage plugins lists them)";
+  key.write = [at](const ExperimentConfig& c) -> std::optional<std::string> {
+    return Quoted(at(const_cast<ExperimentConfig&>(c)));
+  };
+  return key;
 }
 
 Key SelectionSlots(std::string name, SelectionMethod method) {
-  return {name, [=](const toml::node& n, ExperimentConfig& c, const std::string& where) -> Status {
+  Key key{name, [=](const toml::node& n, ExperimentConfig& c, const std::string& where) -> Status {
             if (const auto share = n.value_exact<double>()) {
               if (!(*share >= 0.0 && *share <= 1.0)) {
                 return Status::InvalidInput(where + ": " + FormatDouble(*share) +
@@ -212,6 +284,18 @@ Key SelectionSlots(std::string name, SelectionMethod method) {
             }
             return Status::Ok();
           }};
+  key.type = "number or integer";
+  key.range = "a share [0, 1] (a float) or a count [0, 1000000] (an integer)";
+  // A share is written as a float, a count as an integer, so that the text parses back to
+  // the same kind; a method not in selection.order is not written.
+  key.write = [method](const ExperimentConfig& c) -> std::optional<std::string> {
+    for (const SelectionStep& step : c.selection) {
+      if (step.method == method)
+        return step.share ? RealText(*step.share) : std::to_string(step.slots);
+    }
+    return std::nullopt;
+  };
+  return key;
 }
 
 std::vector<Key> Schema() {
@@ -221,34 +305,51 @@ std::vector<Key> Schema() {
   // name a plugin's components; here it is only checked. It is an instruction to load files,
   // not part of the experiment: the canonical text leaves it out, and the store records the
   // plugins an experiment used by name, version and file hash instead.
-  keys.push_back({"plugins.load", [](const toml::node& n, C&, const std::string& where) -> Status {
-                    const toml::array* files = n.as_array();
-                    if (files == nullptr) return TypeError(where, "an array of file names", n);
-                    for (const toml::node& f : *files) {
-                      if (!f.value_exact<std::string>()) return TypeError(where, "file names", f);
-                    }
-                    return Status::Ok();
-                  }});
-  keys.push_back({"plugins.first", [](const toml::node& n, C&, const std::string& where) -> Status {
-                    if (!n.value_exact<bool>()) return TypeError(where, "true or false", n);
-                    return Status::Ok();
-                  }});
-  keys.push_back(
-      {"experiment.name", [](const toml::node& n, C& c, const std::string& where) -> Status {
-         const auto v = n.value_exact<std::string>();
-         if (!v) return TypeError(where, "a string", n);
-         if (v->empty() || v->size() > 200)
-           return Status::InvalidInput(where + ": must be 1 to 200 characters");
-         if (std::string problem = ControlCharacterProblem(*v, where); !problem.empty())
-           return Status::InvalidInput(problem);
-         c.name = *v;
+  keys.push_back(Custom(
+      {"plugins.load",
+       [](const toml::node& n, C&, const std::string& where) -> Status {
+         const toml::array* files = n.as_array();
+         if (files == nullptr) return TypeError(where, "an array of file names", n);
+         for (const toml::node& f : *files) {
+           if (!f.value_exact<std::string>()) return TypeError(where, "file names", f);
+         }
          return Status::Ok();
-       }});
-  keys.push_back(Integer("experiment.seed", 0, INT64_MAX, &C::seed));
-  keys.push_back(Integer("experiment.repeats", 1, 100000, &C::repeats));
-  keys.push_back(Integer("experiment.generations", 1, 1000000, &C::generations));
+       }},
+      "array of strings", "file names, relative to the config",
+      "plugin files to load before the rest is read (docs/plugins.md); not part of the experiment",
+      [](const C&) -> std::optional<std::string> { return std::nullopt; }));
+  keys.push_back(Custom({"plugins.first",
+                         [](const toml::node& n, C&, const std::string& where) -> Status {
+                           if (!n.value_exact<bool>()) return TypeError(where, "true or false", n);
+                           return Status::Ok();
+                         }},
+                        "boolean", "true or false",
+                        "plugins' components resolve before built-ins of the same name",
+                        [](const C&) -> std::optional<std::string> { return std::nullopt; }));
+  keys.push_back(Custom({"experiment.name",
+                         [](const toml::node& n, C& c, const std::string& where) -> Status {
+                           const auto v = n.value_exact<std::string>();
+                           if (!v) return TypeError(where, "a string", n);
+                           if (v->empty() || v->size() > 200)
+                             return Status::InvalidInput(where + ": must be 1 to 200 characters");
+                           if (std::string problem = ControlCharacterProblem(*v, where);
+                               !problem.empty())
+                             return Status::InvalidInput(problem);
+                           c.name = *v;
+                           return Status::Ok();
+                         }},
+                        "string", "1 to 200 characters, no control characters",
+                        "a label; in a stage plan, the stage's name",
+                        [](const C& c) -> std::optional<std::string> { return Quoted(c.name); }));
   keys.push_back(
-      {"experiment.description", [](const toml::node& n, C& c, const std::string& where) -> Status {
+      With(Integer("experiment.seed", 0, INT64_MAX, &C::seed), "root of every random stream"));
+  keys.push_back(With(Integer("experiment.repeats", 1, 100000, &C::repeats),
+                      "runs that differ only in their repeat index"));
+  keys.push_back(With(Integer("experiment.generations", 1, 1000000, &C::generations),
+                      "generations per run (the paper: 40 to 50)"));
+  keys.push_back(Custom(
+      {"experiment.description",
+       [](const toml::node& n, C& c, const std::string& where) -> Status {
          const auto v = n.value_exact<std::string>();
          if (!v) return TypeError(where, "a string (\"built-in\" or a file path)", n);
          if (v->empty()) return Status::InvalidInput(where + ": an empty path");
@@ -256,35 +357,45 @@ std::vector<Key> Schema() {
            return Status::InvalidInput(problem);
          c.description = *v;
          return Status::Ok();
-       }});
-  keys.push_back(Integer("population.size", 1, 1000000, &C::population));
-  keys.push_back({"population.seed_organism",
-                  [](const toml::node& n, C& c, const std::string& where) -> Status {
-                    if (const auto text = n.value_exact<std::string>()) {
-                      if (*text == "random") {
-                        c.seed_organism = 0;
-                        return Status::Ok();
-                      }
-                      if (text->rfind("key of ", 0) == 0 && text->size() > 7) {
-                        c.seed_key_of = text->substr(7);
-                        return Status::Ok();
-                      }
-                      return Status::InvalidInput(
-                          where +
-                          ": expected an organism id, \"random\" or \"key of STAGE\", found \"" +
-                          *text + "\"");
-                    }
-                    const auto v = n.value_exact<int64_t>();
-                    if (!v)
-                      return TypeError(where, "an organism id, \"random\" or \"key of STAGE\"", n);
-                    if (*v < 0)
-                      return Status::InvalidInput(where + ": " + std::to_string(*v) +
-                                                  " is not an organism id");
-                    c.seed_organism = static_cast<uint64_t>(*v);
-                    return Status::Ok();
-                  }});
+       }},
+      "string", "\"built-in\" or a file path", "genome description file (its text is stored)",
+      [](const C& c) -> std::optional<std::string> { return Quoted(c.description); }));
   keys.push_back(
-      {"selection.order", [](const toml::node& n, C& c, const std::string& where) -> Status {
+      With(Integer("population.size", 1, 1000000, &C::population), "organisms per generation"));
+  keys.push_back(Custom(
+      {"population.seed_organism",
+       [](const toml::node& n, C& c, const std::string& where) -> Status {
+         if (const auto text = n.value_exact<std::string>()) {
+           if (*text == "random") {
+             c.seed_organism = 0;
+             return Status::Ok();
+           }
+           if (text->rfind("key of ", 0) == 0 && text->size() > 7) {
+             c.seed_key_of = text->substr(7);
+             return Status::Ok();
+           }
+           return Status::InvalidInput(
+               where + ": expected an organism id, \"random\" or \"key of STAGE\", found \"" +
+               *text + "\"");
+         }
+         const auto v = n.value_exact<int64_t>();
+         if (!v) return TypeError(where, "an organism id, \"random\" or \"key of STAGE\"", n);
+         if (*v < 0)
+           return Status::InvalidInput(where + ": " + std::to_string(*v) +
+                                       " is not an organism id");
+         c.seed_organism = static_cast<uint64_t>(*v);
+         return Status::Ok();
+       }},
+      "integer or string", "0, \"random\", an organism id or \"key of STAGE\"",
+      "0 or \"random\": a random initial population; an id, or \"key of STAGE\" (that stage's key "
+      "organism): size exact clones of it",
+      [](const C& c) -> std::optional<std::string> {
+        return c.seed_key_of.empty() ? std::to_string(c.seed_organism)
+                                     : Quoted("key of " + c.seed_key_of);
+      }));
+  keys.push_back(Custom(
+      {"selection.order",
+       [](const toml::node& n, C& c, const std::string& where) -> Status {
          const toml::array* a = n.as_array();
          if (a == nullptr) return TypeError(where, "an array of method names", n);
          std::vector<SelectionStep> order;
@@ -315,75 +426,125 @@ std::vector<Key> Schema() {
                                        ": must name elite, roulette and tournament, each once");
          c.selection = order;
          return Status::Ok();
-       }});
-  keys.push_back(SelectionSlots("selection.elite", SelectionMethod::kElite));
-  keys.push_back(SelectionSlots("selection.roulette", SelectionMethod::kRoulette));
-  keys.push_back(SelectionSlots("selection.tournament", SelectionMethod::kTournament));
-  keys.push_back(Integer("selection.tournament_size", 1, 1000000, &C::tournament_size));
-  keys.push_back(Real("reproduction.clone_probability", 0, 1,
-                      [](C& c) -> double& { return c.clone_probability; }));
-  keys.push_back(Real("reproduction.graft_probability", 0, 1,
-                      [](C& c) -> double& { return c.graft_probability; }));
-  keys.push_back(Component("evaluation.fitness", "fitness function", FitnessFunctions(),
-                           [](C& c) -> std::string& { return c.evaluation.fitness; }));
-  keys.push_back(UnsignedAt("evaluation.directions", 1, 64,
-                            [](C& c) -> uint32_t& { return c.evaluation.directions; }));
-  keys.push_back(UnsignedAt("evaluation.foods", 1, 100,
-                            [](C& c) -> uint32_t& { return c.evaluation.foods_per_simulation; }));
-  keys.push_back(Enumerated<Placement>(
-      "evaluation.placement", "placement",
-      {{"directional", Placement::kDirectional}, {"random", Placement::kRandom}},
-      [](C& c) -> Placement& { return c.evaluation.placement; }));
+       }},
+      "array of strings", "elite, roulette and tournament, each once",
+      "the order the selection methods fill the survivor slots in",
+      [](const C& c) -> std::optional<std::string> {
+        std::string t = "[";
+        for (size_t i = 0; i < c.selection.size(); ++i)
+          t += std::string(i ? ", " : "") + Quoted(std::string(Name(c.selection[i].method)));
+        return t + "]";
+      }));
+  keys.push_back(With(SelectionSlots("selection.elite", SelectionMethod::kElite),
+                      "survivor slots filled by elite selection"));
+  keys.push_back(With(SelectionSlots("selection.roulette", SelectionMethod::kRoulette),
+                      "survivor slots filled by fitness-proportional draws"));
+  keys.push_back(With(SelectionSlots("selection.tournament", SelectionMethod::kTournament),
+                      "survivor slots filled by tournaments"));
+  keys.push_back(With(Integer("selection.tournament_size", 1, 1000000, &C::tournament_size),
+                      "k, the organisms drawn for each tournament"));
+  keys.push_back(With(Real("reproduction.clone_probability", 0, 1,
+                           [](C& c) -> double& { return c.clone_probability; }),
+                      "a vacant slot gets a clone of a survivor, else a recombination"));
+  keys.push_back(With(Real("reproduction.graft_probability", 0, 1,
+                           [](C& c) -> double& { return c.graft_probability; }),
+                      "share of recombinations that are grafts (the rest crossovers)"));
+  keys.push_back(With(Component("evaluation.fitness", "fitness function", FitnessFunctions(),
+                                [](C& c) -> std::string& { return c.evaluation.fitness; }),
+                      "the fitness function: a, b or c (docs/protocol.md section 5), or a plugin's "
+                      "(docs/plugins.md)"));
   keys.push_back(
-      Real("evaluation.noise", 0, 10, [](C& c) -> double& { return c.evaluation.noise; }));
-  keys.push_back(Real(
-      "evaluation.food_distance", 0, 1e4,
-      [](C& c) -> double& { return c.evaluation.food_distance; }, true));
-  keys.push_back(Real(
-      "evaluation.absorption_radius", 0, 1e4,
-      [](C& c) -> double& { return c.evaluation.absorption_radius; }, true));
-  keys.push_back(Real(
-      "evaluation.timer", 0, 3600, [](C& c) -> double& { return c.evaluation.timer; }, true));
-  keys.push_back(Real("evaluation.settle_time", 0, 600,
-                      [](C& c) -> double& { return c.evaluation.settle_time; }));
-  keys.push_back(Real(
-      "physics.dt", 0, 1, [](C& c) -> double& { return c.physics.dt; }, true));
+      With(UnsignedAt("evaluation.directions", 1, 64,
+                      [](C& c) -> uint32_t& { return c.evaluation.directions; }),
+           "K primary directions (1, 2, 4, 8); under random placement, the number of simulations"));
   keys.push_back(
-      Real("physics.gravity", -1000, 1000, [](C& c) -> double& { return c.physics.gravity; }));
-  keys.push_back(UnsignedAt("physics.solver_iterations", 1, 1000,
-                            [](C& c) -> uint32_t& { return c.physics.solver_iterations; }));
-  keys.push_back(Real("physics.erp", 0, 1, [](C& c) -> double& { return c.physics.erp; }));
-  keys.push_back(Real("physics.cfm", 0, 1, [](C& c) -> double& { return c.physics.cfm; }));
+      With(UnsignedAt("evaluation.foods", 1, 100,
+                      [](C& c) -> uint32_t& { return c.evaluation.foods_per_simulation; }),
+           "food sources in sequence per simulation"));
   keys.push_back(
-      Real("physics.friction", 0, 1e9, [](C& c) -> double& { return c.physics.friction; }));
+      With(Enumerated<Placement>(
+               "evaluation.placement", "placement",
+               {{"directional", Placement::kDirectional}, {"random", Placement::kRandom}},
+               [](C& c) -> Placement& { return c.evaluation.placement; }),
+           "directional: one simulation per primary direction; random: in a 20 x 20 m square"));
   keys.push_back(
-      Real("physics.contact_erp", 0, 1, [](C& c) -> double& { return c.physics.contact_erp; }));
+      With(Real("evaluation.noise", 0, 10, [](C& c) -> double& { return c.evaluation.noise; }),
+           "placement noise, a fraction of the food distance per axis"));
+  keys.push_back(With(Real(
+                          "evaluation.food_distance", 0, 1e4,
+                          [](C& c) -> double& { return c.evaluation.food_distance; }, true),
+                      "m from the organism to each food source"));
+  keys.push_back(With(Real(
+                          "evaluation.absorption_radius", 0, 1e4,
+                          [](C& c) -> double& { return c.evaluation.absorption_radius; }, true),
+                      "m, in the ground plane, from the root"));
+  keys.push_back(With(
+      Real(
+          "evaluation.timer", 0, 3600, [](C& c) -> double& { return c.evaluation.timer; }, true),
+      "s to reach each food source (10, 30 or 60 in the paper)"));
+  keys.push_back(With(Real("evaluation.settle_time", 0, 600,
+                           [](C& c) -> double& { return c.evaluation.settle_time; }),
+                      "s of the activation sequence (brain off, motors holding)"));
+  keys.push_back(With(Real(
+                          "physics.dt", 0, 1, [](C& c) -> double& { return c.physics.dt; }, true),
+                      "s, the fixed step"));
   keys.push_back(
-      Real("physics.contact_cfm", 0, 1, [](C& c) -> double& { return c.physics.contact_cfm; }));
-  keys.push_back(UnsignedAt("physics.max_contacts", 1, 16,
-                            [](C& c) -> uint32_t& { return c.physics.max_contacts; }));
-  keys.push_back(Real(
-      "physics.density", 0, 1e6, [](C& c) -> double& { return c.physics.density; }, true));
-  keys.push_back(Real("physics.motor_strength", 0, 1e12,
-                      [](C& c) -> double& { return c.physics.motor_strength; }));
-  keys.push_back(Real("physics.max_joint_speed", 0, 1e6,
-                      [](C& c) -> double& { return c.physics.max_joint_speed; }));
+      With(Real("physics.gravity", -1000, 1000, [](C& c) -> double& { return c.physics.gravity; }),
+           "m/s^2 along z"));
+  keys.push_back(With(UnsignedAt("physics.solver_iterations", 1, 1000,
+                                 [](C& c) -> uint32_t& { return c.physics.solver_iterations; }),
+                      "quickstep iterations per step"));
+  keys.push_back(With(Real("physics.erp", 0, 1, [](C& c) -> double& { return c.physics.erp; }),
+                      "world error reduction parameter"));
+  keys.push_back(With(Real("physics.cfm", 0, 1, [](C& c) -> double& { return c.physics.cfm; }),
+                      "world constraint force mixing"));
   keys.push_back(
-      Real("physics.spawn_gap", 0, 100, [](C& c) -> double& { return c.physics.spawn_gap; }));
-  keys.push_back(Real("physics.penetration_tolerance", 0, 100,
-                      [](C& c) -> double& { return c.physics.penetration_tolerance; }));
-  keys.push_back(UnsignedAt("physics.brain_updates_per_step", 1, 100,
-                            [](C& c) -> uint32_t& { return c.physics.brain_updates_per_step; }));
-  keys.push_back(Real("physics.contact_max_correcting_vel", 1e-6, 1e6,
-                      [](C& c) -> double& { return c.physics.contact_max_correcting_vel; }));
-  keys.push_back(Real("physics.max_motor_acceleration", 0, 1e9,
-                      [](C& c) -> double& { return c.physics.max_motor_acceleration; }));
-  keys.push_back(Real("physics.max_root_speed", 1e-6, 1e9,
-                      [](C& c) -> double& { return c.physics.max_root_speed; }));
-  keys.push_back(Real("physics.max_ground_penetration", 0, 1e9,
-                      [](C& c) -> double& { return c.physics.max_ground_penetration; }));
-  keys.push_back(Real("physics.max_settle_energy_gain", 0, 1e9,
-                      [](C& c) -> double& { return c.physics.max_settle_energy_gain; }));
+      With(Real("physics.friction", 0, 1e9, [](C& c) -> double& { return c.physics.friction; }),
+           "Coulomb friction coefficient of the ground contact"));
+  keys.push_back(
+      With(Real("physics.contact_erp", 0, 1, [](C& c) -> double& { return c.physics.contact_erp; }),
+           "error reduction of contacts"));
+  keys.push_back(
+      With(Real("physics.contact_cfm", 0, 1, [](C& c) -> double& { return c.physics.contact_cfm; }),
+           "constraint force mixing of contacts"));
+  keys.push_back(With(UnsignedAt("physics.max_contacts", 1, 16,
+                                 [](C& c) -> uint32_t& { return c.physics.max_contacts; }),
+                      "contact points per colliding pair"));
+  keys.push_back(
+      With(Real(
+               "physics.density", 0, 1e6, [](C& c) -> double& { return c.physics.density; }, true),
+           "kg/m^3 of every block"));
+  keys.push_back(With(Real("physics.motor_strength", 0, 1e12,
+                           [](C& c) -> double& { return c.physics.motor_strength; }),
+                      "motor torque scale (docs/simulation.md)"));
+  keys.push_back(With(Real("physics.max_joint_speed", 0, 1e6,
+                           [](C& c) -> double& { return c.physics.max_joint_speed; }),
+                      "rad/s a motor may ask for"));
+  keys.push_back(
+      With(Real("physics.spawn_gap", 0, 100, [](C& c) -> double& { return c.physics.spawn_gap; }),
+           "m between the lowest block and the ground at birth"));
+  keys.push_back(With(Real("physics.penetration_tolerance", 0, 100,
+                           [](C& c) -> double& { return c.physics.penetration_tolerance; }),
+                      "m two blocks may overlap at birth (more: invalid)"));
+  keys.push_back(
+      With(UnsignedAt("physics.brain_updates_per_step", 1, 100,
+                      [](C& c) -> uint32_t& { return c.physics.brain_updates_per_step; }),
+           "brain updates per physics step"));
+  keys.push_back(With(Real("physics.contact_max_correcting_vel", 1e-6, 1e6,
+                           [](C& c) -> double& { return c.physics.contact_max_correcting_vel; }),
+                      "m/s at most that a contact corrects penetration with"));
+  keys.push_back(With(Real("physics.max_motor_acceleration", 0, 1e9,
+                           [](C& c) -> double& { return c.physics.max_motor_acceleration; }),
+                      "rad/s^2 at most that a motor accelerates its joint"));
+  keys.push_back(With(Real("physics.max_root_speed", 1e-6, 1e9,
+                           [](C& c) -> double& { return c.physics.max_root_speed; }),
+                      "m/s: a faster root ends the simulation as implausible"));
+  keys.push_back(With(Real("physics.max_ground_penetration", 0, 1e9,
+                           [](C& c) -> double& { return c.physics.max_ground_penetration; }),
+                      "m: a block deeper in the ground ends it as implausible"));
+  keys.push_back(With(Real("physics.max_settle_energy_gain", 0, 1e9,
+                           [](C& c) -> double& { return c.physics.max_settle_energy_gain; }),
+                      "J/kg gained while the motors hold still ends it as implausible"));
   return keys;
 }
 
@@ -538,87 +699,43 @@ Result<StagePlan> ParseStagePlan(std::string_view text, std::string_view source)
 }
 
 std::string CanonicalConfigText(const ExperimentConfig& c) {
-  auto real = [](double v) {
-    std::string s = FormatDouble(v);
-    // TOML needs a fraction or an exponent to read a float back as a float.
-    if (s.find_first_of(".eE") == std::string::npos && s.find("inf") == std::string::npos)
-      s += ".0";
-    return s;
-  };
-  auto quoted = [](const std::string& s) {
-    std::string out = "\"";
-    for (char ch : s) {
-      if (ch == '"' || ch == '\\') out += '\\';
-      out += ch;
+  // Every key the experiment consists of, in schema order, a blank line between sections.
+  std::string t, section;
+  for (const Key& k : Schema()) {
+    const std::optional<std::string> value = k.write(c);
+    if (!value) continue;
+    const std::string s = k.name.substr(0, k.name.find('.'));
+    if (s != section) {
+      t += (t.empty() ? "[" : "\n[") + s + "]\n";
+      section = s;
     }
-    return out + "\"";
+    t += k.name.substr(k.name.find('.') + 1) + " = " + *value + "\n";
+  }
+  return t;
+}
+
+std::vector<ConfigKeyInfo> ConfigKeys() {
+  std::vector<ConfigKeyInfo> keys;
+  const ExperimentConfig defaults;
+  for (const Key& k : Schema()) {
+    const std::optional<std::string> value = k.write(defaults);
+    std::string shown = value ? *value : k.type == "boolean" ? "false" : "[]";
+    keys.push_back({k.name, k.type, shown, k.range, k.doc});
+  }
+  return keys;
+}
+
+std::string ConfigKeysMarkdown() {
+  std::string t = "| key | type | default | range | meaning |\n|---|---|---|---|---|\n";
+  const auto cell = [](const std::string& text) {
+    std::string out;
+    for (char ch : text) out += ch == '|' ? std::string("\\|") : std::string(1, ch);
+    return out;
   };
-  std::string t;
-  t += "[experiment]\n";
-  t += "name = " + quoted(c.name) + "\n";
-  t += "seed = " + std::to_string(c.seed) + "\n";
-  t += "repeats = " + std::to_string(c.repeats) + "\n";
-  t += "generations = " + std::to_string(c.generations) + "\n";
-  t += "description = " + quoted(c.description) + "\n\n";
-  t += "[population]\n";
-  t += "size = " + std::to_string(c.population) + "\n";
-  t += "seed_organism = " +
-       (c.seed_key_of.empty() ? std::to_string(c.seed_organism)
-                              : quoted("key of " + c.seed_key_of)) +
-       "\n\n";
-  t += "[selection]\norder = [";
-  for (size_t i = 0; i < c.selection.size(); ++i) {
-    t += std::string(i ? ", " : "") + "\"" + std::string(Name(c.selection[i].method)) + "\"";
+  for (const ConfigKeyInfo& k : ConfigKeys()) {
+    t += "| `" + k.name + "` | " + cell(k.type) + " | `" + cell(k.default_value) + "` | " +
+         cell(k.range) + " | " + cell(k.doc) + " |\n";
   }
-  t += "]\n";
-  for (SelectionMethod m :
-       {SelectionMethod::kElite, SelectionMethod::kRoulette, SelectionMethod::kTournament}) {
-    for (const SelectionStep& s : c.selection) {
-      if (s.method != m) continue;
-      // A share is written as a float, a count as an integer, so that the text parses back
-      // to the same kind.
-      t += std::string(Name(m)) + " = " + (s.share ? real(*s.share) : std::to_string(s.slots)) +
-           "\n";
-    }
-  }
-  t += "tournament_size = " + std::to_string(c.tournament_size) + "\n\n";
-  t += "[reproduction]\n";
-  t += "clone_probability = " + real(c.clone_probability) + "\n";
-  t += "graft_probability = " + real(c.graft_probability) + "\n\n";
-  const EvaluationSpec& e = c.evaluation;
-  t += "[evaluation]\n";
-  t += "fitness = \"" + e.fitness + "\"\n";
-  t += "directions = " + std::to_string(e.directions) + "\n";
-  t += "foods = " + std::to_string(e.foods_per_simulation) + "\n";
-  t += std::string("placement = \"") +
-       (e.placement == Placement::kRandom ? "random" : "directional") + "\"\n";
-  t += "noise = " + real(e.noise) + "\n";
-  t += "food_distance = " + real(e.food_distance) + "\n";
-  t += "absorption_radius = " + real(e.absorption_radius) + "\n";
-  t += "timer = " + real(e.timer) + "\n";
-  t += "settle_time = " + real(e.settle_time) + "\n\n";
-  const PhysicsConfig& p = c.physics;
-  t += "[physics]\n";
-  t += "dt = " + real(p.dt) + "\n";
-  t += "gravity = " + real(p.gravity) + "\n";
-  t += "solver_iterations = " + std::to_string(p.solver_iterations) + "\n";
-  t += "erp = " + real(p.erp) + "\n";
-  t += "cfm = " + real(p.cfm) + "\n";
-  t += "friction = " + real(p.friction) + "\n";
-  t += "contact_erp = " + real(p.contact_erp) + "\n";
-  t += "contact_cfm = " + real(p.contact_cfm) + "\n";
-  t += "max_contacts = " + std::to_string(p.max_contacts) + "\n";
-  t += "density = " + real(p.density) + "\n";
-  t += "motor_strength = " + real(p.motor_strength) + "\n";
-  t += "max_joint_speed = " + real(p.max_joint_speed) + "\n";
-  t += "spawn_gap = " + real(p.spawn_gap) + "\n";
-  t += "penetration_tolerance = " + real(p.penetration_tolerance) + "\n";
-  t += "brain_updates_per_step = " + std::to_string(p.brain_updates_per_step) + "\n";
-  t += "contact_max_correcting_vel = " + real(p.contact_max_correcting_vel) + "\n";
-  t += "max_motor_acceleration = " + real(p.max_motor_acceleration) + "\n";
-  t += "max_root_speed = " + real(p.max_root_speed) + "\n";
-  t += "max_ground_penetration = " + real(p.max_ground_penetration) + "\n";
-  t += "max_settle_energy_gain = " + real(p.max_settle_energy_gain) + "\n";
   return t;
 }
 

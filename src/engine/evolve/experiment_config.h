@@ -70,6 +70,15 @@ Status ValidateConfig(const ExperimentConfig& config);
 
 // A staged experiment (docs/config.md, "Staged experiments"): stages in order, each a stage
 // config file; every stage after the first is seeded with the previous stage's key organism.
+// The configuration keys, from the one table that parsing and the canonical text use too: in
+// schema order, each with its type, default (as canonical TOML), range and meaning.
+struct ConfigKeyInfo {
+  std::string name, type, default_value, range, doc;
+};
+std::vector<ConfigKeyInfo> ConfigKeys();
+// The same as a Markdown table (docs/config.md holds exactly this; a test compares them).
+std::string ConfigKeysMarkdown();
+
 // A config's `[plugins]` table: the files to load (relative to the config's folder) and
 // whether plugins resolve before built-ins of the same name (run/plugin_loader.h).
 struct PluginRequest {

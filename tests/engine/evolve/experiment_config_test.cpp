@@ -148,8 +148,35 @@ INSTANTIATE_TEST_SUITE_P(
             "unknown method 'lottery'"},
         Bad{"DuplicateKey", "[population]\nsize = 10\nsize = 20\n", "stage.toml:3"},
         Bad{"NotToml", "this is not toml", "stage.toml:1"},
-        Bad{"UnknownFitness", "[evaluation]\nfitness = \"d\"\n", "unknown fitness function 'd' (expected a, b or c, or a plugin's"}),
+        Bad{"UnknownFitness", "[evaluation]\nfitness = \"d\"\n",
+            "unknown fitness function 'd' (expected a, b or c, or a plugin's"}),
     [](const ::testing::TestParamInfo<Bad>& param) { return param.param.name; });
+
+}  // namespace
+}  // namespace forage
+
+namespace forage {
+namespace {
+
+// The key table is the parser's: a config that sets every listed key to its listed default
+// parses, and to the default config.
+TEST(ConfigKeys, EveryListedKeyParsesAtItsListedDefault) {
+  std::string text, section;
+  for (const ConfigKeyInfo& k : ConfigKeys()) {
+    const std::string s = k.name.substr(0, k.name.find('.'));
+    if (s != section) {
+      text += "[" + s + "]\n";
+      section = s;
+    }
+    text += k.name.substr(k.name.find('.') + 1) + " = " + k.default_value + "\n";
+    EXPECT_FALSE(k.type.empty()) << k.name;
+    EXPECT_FALSE(k.range.empty()) << k.name;
+    EXPECT_FALSE(k.doc.empty()) << k.name;
+  }
+  Result<ExperimentConfig> c = ParseExperimentConfig(text, "all-keys.toml");
+  ASSERT_TRUE(c.ok()) << c.status().message() << "\n" << text;
+  EXPECT_EQ(CanonicalConfigText(*c), CanonicalConfigText(ExperimentConfig{}));
+}
 
 }  // namespace
 }  // namespace forage
