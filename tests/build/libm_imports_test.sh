@@ -26,7 +26,7 @@ for name in $from_libm; do
   case "$exact" in *" $name "*) pass; continue ;; esac
   case "$interposed" in
     *" $name "*)
-      echo "$defined" | grep -qx "$name" && pass ||
+      grep -qx "$name" <<<"$defined" && pass ||
         fail "forage does not export its definition of $name, so libode would call libm's"
       ;;
     *) fail "libode imports $name from libm, which forage neither defines nor knows to be exact" ;;

@@ -72,14 +72,14 @@ for pair in "0:$pinned" "$last:"; do
   rc=$?
   [ "$rc" -eq 0 ] && [ "$(echo "$out" | tail -1)" = "identical" ] && pass ||
     fail "the store written under '${variants[$store]}' does not replay identically under '$v': $(echo "$out" | tail -3)"
-  echo "$out" | grep -q "differs in: glibc); comparing anyway. None of these may change results" &&
+  grep -q "differs in: glibc); comparing anyway. None of these may change results" <<<"$out" &&
     pass || fail "replay across libm variants does not say what differs: $(echo "$out" | head -2)"
 done
 
 # verify keeps the note, and re-simulates clean.
 out=$(GLIBC_TUNABLES=$pinned "$forage" verify --db "$work/store.0.db" --replay 2 2>&1)
-[ $? -eq 0 ] && echo "$out" | grep -q "differs in: glibc); comparing anyway" &&
-  echo "$out" | grep -q "verified: no problem found" && pass ||
+[ $? -eq 0 ] && grep -q "differs in: glibc); comparing anyway" <<<"$out" &&
+  grep -q "verified: no problem found" <<<"$out" && pass ||
   fail "verify under '$pinned' of a store written unpinned: $(echo "$out" | head -3)"
 
 # The evaluations were real (not 24 copies of an invalid genome's empty result).
