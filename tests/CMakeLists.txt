@@ -61,9 +61,12 @@ add_library(bad_abi_plugin MODULE run/bad_abi_plugin.cpp)
 target_include_directories(bad_abi_plugin PRIVATE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src)
 target_include_directories(bad_abi_plugin SYSTEM PRIVATE ${EIGEN3_INCLUDE_DIR})
 add_library(not_a_plugin MODULE run/not_a_plugin.cpp)
+add_library(ring_placement_plugin MODULE run/ring_placement_plugin.cpp)
+target_include_directories(ring_placement_plugin PRIVATE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(ring_placement_plugin SYSTEM PRIVATE ${EIGEN3_INCLUDE_DIR} ${RANDOM123_INCLUDE_DIR})
 add_test(NAME cli_plugins COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_cli_test.sh
          $<TARGET_FILE:forage> $<TARGET_FILE:forage_displacement> $<TARGET_FILE:bad_abi_plugin>
-         $<TARGET_FILE:not_a_plugin>)
+         $<TARGET_FILE:not_a_plugin> $<TARGET_FILE:ring_placement_plugin>)
 
 add_test(NAME config_keys_doc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/config_keys_doc_test.sh
          $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "engine/fitness/fitness_function.h"
+#include "engine/sim/food_placement.h"
 
 // Bumped whenever a component interface or this registrar changes.
 #define FORAGE_PLUGIN_ABI_VERSION 1
@@ -27,6 +28,9 @@ class PluginRegistrar {
   // say); `description`: one line for `forage plugins`.
   virtual void AddFitnessFunction(const std::string& name, const std::string& description,
                                   std::shared_ptr<const FitnessFunction> function) = 0;
+  // A food placement, for `[evaluation] placement = "NAME"`.
+  virtual void AddFoodPlacement(const std::string& name, const std::string& description,
+                                std::shared_ptr<const FoodPlacement> placement) = 0;
 };
 
 }  // namespace forage

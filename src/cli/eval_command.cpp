@@ -62,7 +62,7 @@ Result<EvaluationSpec> BuildSpec(const EvalOptions& o) {
   if (o.random_placement && !o.noise.empty()) {
     return Status::InvalidInput("--noise and --random-placement exclude each other");
   }
-  if (o.random_placement) spec.placement = Placement::kRandom;
+  if (o.random_placement) spec.placement = "random";
   if (!o.noise.empty()) {
     Result<double> noise = FiniteNumber("--noise", o.noise);
     if (!noise.ok()) return noise.status();

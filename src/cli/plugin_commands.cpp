@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "engine/fitness/fitness_function.h"
+#include "engine/sim/food_placement.h"
 #include "run/plugin_loader.h"
 
 namespace forage::cli {
@@ -38,11 +39,16 @@ void AddPluginCommands(CLI::App& app, int* exit_code) {
                  "repeatable")
       ->type_name("FILE.so");
   CLI::App* cmd = app.add_subcommand(
-      "plugins", "Every registered component (fitness functions) and where it comes from");
+      "plugins",
+      "Every registered component (fitness functions, food placements) and where it comes from");
   cmd->callback([exit_code] {
-    std::printf("%-8s  %-14s  %-44s  %s\n", "kind", "name", "origin", "description");
+    std::printf("%-9s  %-14s  %-44s  %s\n", "kind", "name", "origin", "description");
     for (const Registry<FitnessFunction>::Entry* e : FitnessFunctions().All()) {
-      std::printf("%-8s  %-14s  %-44s  %s\n", "fitness", e->name.c_str(), e->origin.c_str(),
+      std::printf("%-9s  %-14s  %-44s  %s\n", "fitness", e->name.c_str(), e->origin.c_str(),
+                  e->description.c_str());
+    }
+    for (const Registry<FoodPlacement>::Entry* e : FoodPlacements().All()) {
+      std::printf("%-9s  %-14s  %-44s  %s\n", "placement", e->name.c_str(), e->origin.c_str(),
                   e->description.c_str());
     }
     for (const run::LoadedPlugin& p : run::LoadedPlugins()) {

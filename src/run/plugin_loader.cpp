@@ -9,6 +9,7 @@
 #include <forage/plugin.h>
 
 #include "engine/fitness/fitness_function.h"
+#include "engine/sim/food_placement.h"
 #include "engine/util/hex.h"
 #include "engine/util/text_checks.h"
 #include "store/file_identity.h"
@@ -57,11 +58,20 @@ class Collecting : public PluginRegistrar {
     std::string name, description;
     std::shared_ptr<const FitnessFunction> function;
   };
+  struct Placement {
+    std::string name, description;
+    std::shared_ptr<const FoodPlacement> placement;
+  };
   void AddFitnessFunction(const std::string& name, const std::string& description,
                           std::shared_ptr<const FitnessFunction> function) override {
     fitness.push_back({name, description, std::move(function)});
   }
+  void AddFoodPlacement(const std::string& name, const std::string& description,
+                        std::shared_ptr<const FoodPlacement> placement) override {
+    placements.push_back({name, description, std::move(placement)});
+  }
   std::vector<Fitness> fitness;
+  std::vector<Placement> placements;
 };
 
 template <typename F>
@@ -132,6 +142,20 @@ Result<LoadedPlugin> LoadPlugin(const std::string& path) {
         !s.ok())
       return refuse(s.message());
   }
+  Registry<FoodPlacement> check_placements;
+  for (const Collecting::Placement& f : collected.placements) {
+    if (f.placement == nullptr) return refuse("food placement '" + f.name + "' is null");
+    if (Status s = check_placements.Register(
+            {f.name, f.description, origin, false, f.placement, "", "", ""});
+        !s.ok())
+      return refuse(s.message());
+  }
+  for (const Collecting::Placement& f : collected.placements) {
+    Registry<FoodPlacement>::Entry e{f.name,      f.description, origin,         false,
+                                     f.placement, plugin.name,   plugin.version, plugin.file_hash};
+    if (Status s = FoodPlacements().Register(std::move(e)); !s.ok()) return refuse(s.message());
+    plugin.components.push_back("placement " + f.name);
+  }
   for (const Collecting::Fitness& f : collected.fitness) {
     Registry<FitnessFunction>::Entry e{f.name,     f.description, origin,         false,
                                        f.function, plugin.name,   plugin.version, plugin.file_hash};
@@ -151,18 +175,35 @@ Status LoadRequested(const PluginRequest& request, const std::string& folder) {
     const std::string path = !file.empty() && file[0] == '/' ? file : folder + "/" + file;
     if (Result<LoadedPlugin> p = LoadPlugin(path); !p.ok()) return p.status();
   }
-  if (request.first) FitnessFunctions().PreferPlugins(true);
+  if (request.first) {
+    FitnessFunctions().PreferPlugins(true);
+    FoodPlacements().PreferPlugins(true);
+  }
   return Status::Ok();
 }
 
+namespace {
+
+// Adds the plugin behind a component (if it is one) to `uses`, one row per plugin.
+template <typename T>
+void AddUse(const typename Registry<T>::Entry* e, const std::string& kind,
+            std::vector<store::PluginUse>& uses) {
+  if (e == nullptr || e->builtin) return;
+  for (store::PluginUse& u : uses) {
+    if (u.name == e->plugin) {
+      u.components += ", " + kind + " " + e->name;
+      return;
+    }
+  }
+  uses.push_back({e->plugin, e->plugin_version, e->plugin_file_hash, kind + " " + e->name});
+}
+
+}  // namespace
+
 std::vector<store::PluginUse> PluginsUsedBy(const ExperimentConfig& config) {
   std::vector<store::PluginUse> uses;
-  const Registry<FitnessFunction>::Entry* fitness =
-      FitnessFunctions().Find(config.evaluation.fitness);
-  if (fitness != nullptr && !fitness->builtin) {
-    uses.push_back({fitness->plugin, fitness->plugin_version, fitness->plugin_file_hash,
-                    "fitness " + fitness->name});
-  }
+  AddUse<FitnessFunction>(FitnessFunctions().Find(config.evaluation.fitness), "fitness", uses);
+  AddUse<FoodPlacement>(FoodPlacements().Find(config.evaluation.placement), "placement", uses);
   return uses;
 }
 

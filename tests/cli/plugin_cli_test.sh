@@ -4,19 +4,21 @@
 # the plugin, replays identically with it and is refused without it (replay, verify, resume,
 # map), naming the plugin; a plugin for another ABI, a library that is no plugin, and paths
 # that are no files are refused with messages naming them.
-# Usage: plugin_cli_test.sh FORAGE DISPLACEMENT_SO BAD_ABI_SO NOT_A_PLUGIN_SO
+# A second test plugin registers a food placement; a store evolved with both records both.
+# Usage: plugin_cli_test.sh FORAGE DISPLACEMENT_SO BAD_ABI_SO NOT_A_PLUGIN_SO RING_SO
 set -u
 forage=$1
 plugin=$2
 bad_abi=$3
 not_plugin=$4
+ring=$5
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 source "$(dirname "${BASH_SOURCE[0]}")/../harness.sh"
 reference=$(cd "$(dirname "$0")/../data" && pwd)/reference-walker.genome
 
 expect builtins 0 "built-in" "$forage" plugins
-expect listed 0 "fitness   displacement    plugin displacement 1.0" "$forage" --plugin "$plugin" plugins
+expect listed 0 "fitness    displacement    plugin displacement 1.0" "$forage" --plugin "$plugin" plugins
 expect listed-file 0 "plugin displacement 1.0: " "$forage" --plugin="$plugin" plugins
 expect twice-is-once 0 "displacement" "$forage" --plugin "$plugin" --plugin "$plugin" plugins
 [ "$(grep -c '^plugin displacement' "$work/out")" = 1 ] && pass || fail "a plugin loaded twice is listed twice"
@@ -61,6 +63,19 @@ done
 # Another build of the plugin (other bytes) is refused too.
 cp "$plugin" "$work/other.so" && printf 'x' >>"$work/other.so"
 expect refused-other 1 "differs from the loaded one: version 1.0, file hash" "$forage" --plugin "$work/other.so" replay run 1 --db "$work/s.db"
+
+# A plugin's food placement, beside the other plugin's fitness: both are recorded.
+sed 's/^directions = 1$/directions = 2\nplacement = "ring"/' "$work/cfg/walk.toml" >"$work/cfg/ring.toml"
+expect evolve-ring 0 "stored in" "$forage" --plugin "$ring" evolve --config "$work/cfg/ring.toml" --db "$work/r.db" --threads 2
+expect recorded-two 0 "ring|0.1|" sqlite3 "$work/r.db" "SELECT name, version, file_hash, components FROM experiment_plugins ORDER BY name"
+grep -qF "displacement|1.0|" "$work/out" && grep -qF "|placement ring" "$work/out" && pass ||
+  fail "both plugins not recorded: $(cat "$work/out")"
+expect ring-replay 0 "identical" "$forage" --plugin "$ring" --plugin "$plugin" replay run 1 --db "$work/r.db"
+expect ring-refused 1 "plugin 'ring' 0.1" "$forage" --plugin "$plugin" replay run 1 --db "$work/r.db"
+expect ring-listed 0 "placement  ring" "$forage" --plugin "$ring" plugins
+# The simulations really used the ring: directional placement would put simulation 0's first
+# food on the x axis (|y| within the 1 cm noise), the ring at a drawn angle.
+expect ring-foods 0 "1" sqlite3 "$work/r.db" "SELECT abs(json_extract(foods, '\$[0][1]')) > 0.5 FROM simulations WHERE sim = 0 ORDER BY organism_id LIMIT 1"
 
 # What is not a usable plugin.
 expect bad-abi 1 "built for plugin ABI version 2, but this forage has ABI version 1" "$forage" --plugin "$bad_abi" plugins

@@ -1,5 +1,6 @@
 #include "engine/evolve/experiment_config.h"
 #include "engine/fitness/fitness_function.h"
+#include "engine/sim/food_placement.h"
 
 #include "engine/util/text_checks.h"
 
@@ -462,11 +463,10 @@ std::vector<Key> Schema() {
                       [](C& c) -> uint32_t& { return c.evaluation.foods_per_simulation; }),
            "food sources in sequence per simulation"));
   keys.push_back(
-      With(Enumerated<Placement>(
-               "evaluation.placement", "placement",
-               {{"directional", Placement::kDirectional}, {"random", Placement::kRandom}},
-               [](C& c) -> Placement& { return c.evaluation.placement; }),
-           "directional: one simulation per primary direction; random: in a 20 x 20 m square"));
+      With(Component("evaluation.placement", "food placement", FoodPlacements(),
+                     [](C& c) -> std::string& { return c.evaluation.placement; }),
+           "directional: one simulation per primary direction; random: in a 20 x 20 m square; "
+           "fixed: given offsets (maps)"));
   keys.push_back(
       With(Real("evaluation.noise", 0, 10, [](C& c) -> double& { return c.evaluation.noise; }),
            "placement noise, a fraction of the food distance per axis"));

@@ -63,7 +63,7 @@ Result<ForagingMap> ComputeMap(const Genome& genome, const MapSettings& settings
   for (const Vec2& cell : cells) {
     EvaluationSpec spec;
     spec.directions = 1;
-    spec.placement = Placement::kFixed;
+    spec.placement = "fixed";
     spec.timer = settings.timer;
     spec.settle_time = settings.settle_time;
     spec.absorption_radius = settings.absorption_radius;
@@ -141,7 +141,7 @@ Result<ForagingProfile> ComputeProfile(const Genome& genome, const ProfileSettin
   for (uint32_t trial = 0; trial < settings.trials; ++trial) {
     EvaluationSpec spec;
     spec.directions = 1;
-    spec.placement = Placement::kRandom;
+    spec.placement = "random";
     spec.foods_per_simulation = settings.foods;
     spec.timer = settings.timer;
     spec.settle_time = settings.settle_time;

@@ -109,8 +109,7 @@ class Simulation {
   SimulationResult Run() {
     SimulationResult r;
     r.index = index_;
-    r.direction = spec_.placement == Placement::kRandom ? std::numeric_limits<double>::quiet_NaN()
-                                                        : PrimaryDirection(spec_, index_);
+    r.direction = SimulationDirection(spec_, index_);
     Vec2 food = PlaceFood(spec_, index_, 0, creature_->RootGroundPosition());
     r.foods.push_back(food);
 

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "engine/fitness/fitness_function.h"
 #include "engine/math/det_math.h"
 #include "engine/rng/distributions.h"
+#include "engine/sim/food_placement.h"
 #include "engine/util/number_format.h"
 
 namespace forage {
@@ -16,16 +18,14 @@ Status Validate(const EvaluationSpec& s) {
     return bad("unknown fitness function '" + s.fitness + "' (expected " +
                FitnessFunctions().Names() + ", or a plugin's: forage plugins lists them)");
   }
-  if (s.placement == Placement::kDirectional && s.directions != 1 && s.directions != 2 &&
-      s.directions != 4 && s.directions != 8) {
-    return bad("directions " + std::to_string(s.directions) + " is not one of 1, 2, 4, 8");
+  const FoodPlacement* placement = FindFoodPlacement(s.placement);
+  if (placement == nullptr) {
+    return bad("unknown food placement '" + s.placement + "' (expected " +
+               FoodPlacements().Names() + ", or a plugin's: forage plugins lists them)");
   }
+  if (Status st = placement->Check(s); !st.ok()) return st;
   if (s.directions < 1 || s.directions > 64) {
     return bad("simulations " + std::to_string(s.directions) + " is outside [1, 64]");
-  }
-  if (s.placement == Placement::kFixed &&
-      (s.fixed_foods.size() != s.foods_per_simulation || s.directions != 1)) {
-    return bad("fixed placement needs one simulation and one position per food");
   }
   if (s.foods_per_simulation < 1 || s.foods_per_simulation > 100) {
     return bad("foods " + std::to_string(s.foods_per_simulation) + " is outside [1, 100]");
@@ -62,12 +62,47 @@ double PrimaryDirection(const EvaluationSpec& spec, uint32_t sim) {
 Vec2 PlaceFood(const EvaluationSpec& spec, uint32_t sim, uint32_t food, const Vec2& organism) {
   // The same draws for every organism of a generation: they depend on the food seed and the
   // food's place in the protocol only.
-  if (spec.placement == Placement::kFixed) {
-    const Vec2& offset = spec.fixed_foods[std::min<size_t>(food, spec.fixed_foods.size() - 1)];
-    return {organism[0] + offset[0], organism[1] + offset[1]};
-  }
   RandomStream stream(spec.food_seed, Purpose::kFoodPlacement, sim, food);
-  if (spec.placement == Placement::kRandom) {
+  return FindFoodPlacement(spec.placement)->Place(spec, sim, food, organism, stream);
+}
+
+double SimulationDirection(const EvaluationSpec& spec, uint32_t sim) {
+  return FindFoodPlacement(spec.placement)->Direction(spec, sim);
+}
+
+namespace {
+
+// The paper's protocol: food `food_distance` away in the simulation's primary direction,
+// with uniform noise of `noise` x the distance per axis.
+class DirectionalPlacement : public FoodPlacement {
+ public:
+  Vec2 Place(const EvaluationSpec& spec, uint32_t sim, uint32_t, const Vec2& organism,
+             RandomStream& stream) const override {
+    const double angle = PrimaryDirection(spec, sim);
+    const double spread = spec.noise * spec.food_distance;
+    const double dx = UniformReal(stream, -spread, spread);
+    const double dy = UniformReal(stream, -spread, spread);
+    return {organism[0] + spec.food_distance * det::Cos(angle) + dx,
+            organism[1] + spec.food_distance * det::Sin(angle) + dy};
+  }
+  double Direction(const EvaluationSpec& spec, uint32_t sim) const override {
+    return PrimaryDirection(spec, sim);
+  }
+  Status Check(const EvaluationSpec& s) const override {
+    if (s.directions != 1 && s.directions != 2 && s.directions != 4 && s.directions != 8) {
+      return Status::InvalidInput("directions " + std::to_string(s.directions) +
+                                  " is not one of 1, 2, 4, 8");
+    }
+    return Status::Ok();
+  }
+};
+
+// Uniformly in a square of half-width `random_half_width`, none closer than
+// `random_min_distance` (rejection sampling on the food's own stream).
+class RandomPlacement : public FoodPlacement {
+ public:
+  Vec2 Place(const EvaluationSpec& spec, uint32_t, uint32_t, const Vec2& organism,
+             RandomStream& stream) const override {
     const double h = spec.random_half_width;
     const double min2 = spec.random_min_distance * spec.random_min_distance;
     for (;;) {
@@ -76,12 +111,53 @@ Vec2 PlaceFood(const EvaluationSpec& spec, uint32_t sim, uint32_t food, const Ve
       if (x * x + y * y >= min2) return {organism[0] + x, organism[1] + y};
     }
   }
-  const double angle = PrimaryDirection(spec, sim);
-  const double spread = spec.noise * spec.food_distance;
-  const double dx = UniformReal(stream, -spread, spread);
-  const double dy = UniformReal(stream, -spread, spread);
-  return {organism[0] + spec.food_distance * det::Cos(angle) + dx,
-          organism[1] + spec.food_distance * det::Sin(angle) + dy};
+  double Direction(const EvaluationSpec&, uint32_t) const override {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  Status Check(const EvaluationSpec&) const override { return Status::Ok(); }
+};
+
+// The offsets in `fixed_foods`, one per food (the last repeats): foraging and conditional maps.
+class FixedPlacement : public FoodPlacement {
+ public:
+  Vec2 Place(const EvaluationSpec& spec, uint32_t, uint32_t food, const Vec2& organism,
+             RandomStream&) const override {
+    const Vec2& offset = spec.fixed_foods[std::min<size_t>(food, spec.fixed_foods.size() - 1)];
+    return {organism[0] + offset[0], organism[1] + offset[1]};
+  }
+  double Direction(const EvaluationSpec&, uint32_t) const override { return 0.0; }
+  Status Check(const EvaluationSpec& s) const override {
+    if (s.fixed_foods.size() != s.foods_per_simulation || s.directions != 1)
+      return Status::InvalidInput("fixed placement needs one simulation and one position per food");
+    return Status::Ok();
+  }
+};
+
+}  // namespace
+
+Registry<FoodPlacement>& FoodPlacements() {
+  static Registry<FoodPlacement>* registry = [] {
+    auto* r = new Registry<FoodPlacement>();  // never destroyed: plugins may outlive main
+    const auto add = [&](const char* name, const char* description,
+                         std::shared_ptr<const FoodPlacement> p) {
+      Status s = r->Register(
+          {name, description, std::string(kBuiltinOrigin), true, std::move(p), "", "", ""});
+      (void)s;  // built-in names are distinct by construction
+    };
+    add("directional", "one simulation per primary direction, food_distance away (the paper)",
+        std::make_shared<DirectionalPlacement>());
+    add("random", "uniformly in a square around the organism, none too close",
+        std::make_shared<RandomPlacement>());
+    add("fixed", "the given offsets, one per food (foraging maps)",
+        std::make_shared<FixedPlacement>());
+    return r;
+  }();
+  return *registry;
+}
+
+const FoodPlacement* FindFoodPlacement(std::string_view name) {
+  const Registry<FoodPlacement>::Entry* e = FoodPlacements().Find(name);
+  return e != nullptr ? e->component.get() : nullptr;
 }
 
 }  // namespace forage

@@ -20,10 +20,6 @@ namespace forage {
 // pure-C code (1 ulp) instead of hand-written kernels and the CPU's libm variant.
 inline constexpr int kEngineVersion = 3;
 
-// kFixed: the foods at `fixed_foods`, each relative to where the organism is when it appears
-// (foraging maps and conditional maps).
-enum class Placement : uint8_t { kDirectional = 0, kRandom, kFixed };
-
 struct EvaluationSpec {
   // A registered fitness function (fitness_function.h): "a", "b", "c" or a plugin's.
   std::string fitness = "a";
@@ -31,7 +27,10 @@ struct EvaluationSpec {
   // placement runs K simulations.
   uint32_t directions = 4;
   uint32_t foods_per_simulation = 3;
-  Placement placement = Placement::kDirectional;
+  // A registered food placement (food_placement.h): "directional", "random", "fixed" (the
+  // foods at `fixed_foods`, each relative to where the organism is when it appears: maps),
+  // or a plugin's.
+  std::string placement = "directional";
   double noise = 0.001;              // fraction of food_distance, per axis
   double food_distance = 10.0;       // m
   double absorption_radius = 2.0;    // m, in the ground plane
@@ -40,7 +39,7 @@ struct EvaluationSpec {
   double random_half_width = 10.0;   // random placement: half the side of the square
   double random_min_distance = 4.0;  // random placement: no food closer than this
   uint64_t food_seed = 0;            // the generation's food draw (noise and random placement)
-  std::vector<std::array<double, 2>> fixed_foods;  // kFixed only: one offset per food
+  std::vector<std::array<double, 2>> fixed_foods;  // "fixed" only: one offset per food
 
   uint32_t simulations() const { return directions; }
 };
@@ -56,5 +55,7 @@ Vec2 PlaceFood(const EvaluationSpec& spec, uint32_t sim, uint32_t food, const Ve
 
 // The primary direction of simulation `sim` under directional placement, radians.
 double PrimaryDirection(const EvaluationSpec& spec, uint32_t sim);
+// The direction the spec's placement gives simulation `sim` (NaN when it has none).
+double SimulationDirection(const EvaluationSpec& spec, uint32_t sim);
 
 }  // namespace forage

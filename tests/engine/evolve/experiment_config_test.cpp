@@ -69,7 +69,7 @@ TEST(ExperimentConfig, CanonicalTextRoundTrips) {
   ASSERT_TRUE(again.ok()) << again.status().message() << "\n" << canonical;
   EXPECT_EQ(CanonicalConfigText(*again), canonical);
   EXPECT_EQ(again->physics.dt, 0.01);
-  EXPECT_EQ(again->evaluation.placement, Placement::kRandom);
+  EXPECT_EQ(again->evaluation.placement, "random");
 }
 
 TEST(ExperimentConfig, SeedOrganismByIdRandomOrKeyOfAStage) {

@@ -55,7 +55,7 @@ TEST(ShippedConfigs, PaperStagesCarryThePapersParameters) {
   Result<ExperimentConfig> fourth = ParseExperimentConfig(Read(dir + "stage4-7046.toml"), "stage4");
   ASSERT_TRUE(fourth.ok());
   EXPECT_EQ(fourth->evaluation.fitness, "b");
-  EXPECT_EQ(fourth->evaluation.placement, Placement::kRandom);
+  EXPECT_EQ(fourth->evaluation.placement, "random");
   EXPECT_EQ(fourth->SurvivorSlots()[2].slots, 32u);  // 8 elites, then tournaments of 5
   EXPECT_EQ(fourth->tournament_size, 5u);
   Result<ExperimentConfig> last = ParseExperimentConfig(Read(dir + "stage6-7513.toml"), "stage6");

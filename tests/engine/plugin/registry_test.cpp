@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/fitness/fitness_function.h"
+#include "engine/sim/food_placement.h"
 
 namespace forage {
 namespace {
@@ -54,6 +55,30 @@ TEST(Registry, TheBuiltinFitnessFunctionsAreRegisteredLikeAnyOther) {
     EXPECT_EQ(FindFitnessFunction(name), e->component.get());
   }
   EXPECT_EQ(FindFitnessFunction("displacement"), nullptr);  // a plugin's, not loaded here
+}
+
+}  // namespace
+}  // namespace forage
+
+namespace forage {
+namespace {
+
+TEST(Registry, TheBuiltinFoodPlacementsAreRegisteredLikeAnyOther) {
+  for (const char* name : {"directional", "random", "fixed"}) {
+    const Registry<FoodPlacement>::Entry* e = FoodPlacements().Find(name);
+    ASSERT_NE(e, nullptr) << name;
+    EXPECT_EQ(e->origin, kBuiltinOrigin);
+    EXPECT_EQ(FindFoodPlacement(name), e->component.get());
+  }
+  EXPECT_EQ(FindFoodPlacement("ring"), nullptr);
+  EvaluationSpec spec;
+  spec.placement = "ring";
+  const Status s = Validate(spec);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("unknown food placement 'ring' (expected directional, random or "
+                             "fixed, or a plugin's"),
+            std::string::npos)
+      << s.message();
 }
 
 }  // namespace

@@ -50,7 +50,7 @@ TEST(FoodPlacement, NoiseStaysWithinPTimesTheDistance) {
 
 TEST(FoodPlacement, RandomPlacementInTheSquareButNotTooClose) {
   EvaluationSpec spec;
-  spec.placement = Placement::kRandom;
+  spec.placement = "random";
   double nearest = 1e9, farthest = 0;
   for (uint64_t seed = 0; seed < 3000; ++seed) {
     spec.food_seed = seed;
