@@ -42,15 +42,17 @@ void AddPluginCommands(CLI::App& app, int* exit_code) {
       "plugins",
       "Every registered component (fitness functions, food placements) and where it comes from");
   cmd->callback([exit_code] {
-    std::printf("%-9s  %-14s  %-44s  %s\n", "kind", "name", "origin", "description");
-    for (const Registry<FitnessFunction>::Entry* e : FitnessFunctions().All()) {
-      std::printf("%-9s  %-14s  %-44s  %s\n", "fitness", e->name.c_str(), e->origin.c_str(),
-                  e->description.c_str());
-    }
-    for (const Registry<FoodPlacement>::Entry* e : FoodPlacements().All()) {
-      std::printf("%-9s  %-14s  %-44s  %s\n", "placement", e->name.c_str(), e->origin.c_str(),
-                  e->description.c_str());
-    }
+    const auto row = [](const char* kind, const std::string& name, const std::string& origin,
+                        const std::string& description) {
+      std::printf("%-9s  %-14s  %-44s  %s\n", kind, name.c_str(), origin.c_str(),
+                  description.c_str());
+    };
+    const auto rows = [&](const char* kind, const auto& registry) {
+      for (const auto* e : registry.All()) row(kind, e->name, e->origin, e->description);
+    };
+    row("kind", "name", "origin", "description");
+    rows("fitness", FitnessFunctions());
+    rows("placement", FoodPlacements());
     for (const run::LoadedPlugin& p : run::LoadedPlugins()) {
       std::printf("plugin %s %s: %s (file hash %s)\n", p.name.c_str(), p.version.c_str(),
                   p.path.c_str(), p.file_hash.c_str());

@@ -51,17 +51,16 @@ Result<std::string> HashOfFile(const std::string& path) {
   return Hex64(h.high64) + Hex64(h.low64);
 }
 
+// A component as a plugin offered it, not yet registered.
+template <typename T>
+struct Offered {
+  std::string name, description;
+  std::shared_ptr<const T> component;
+};
+
 // Collects a plugin's components, so that all of them are checked before any is registered.
 class Collecting : public PluginRegistrar {
  public:
-  struct Fitness {
-    std::string name, description;
-    std::shared_ptr<const FitnessFunction> function;
-  };
-  struct Placement {
-    std::string name, description;
-    std::shared_ptr<const FoodPlacement> placement;
-  };
   void AddFitnessFunction(const std::string& name, const std::string& description,
                           std::shared_ptr<const FitnessFunction> function) override {
     fitness.push_back({name, description, std::move(function)});
@@ -70,9 +69,37 @@ class Collecting : public PluginRegistrar {
                         std::shared_ptr<const FoodPlacement> placement) override {
     placements.push_back({name, description, std::move(placement)});
   }
-  std::vector<Fitness> fitness;
-  std::vector<Placement> placements;
+  std::vector<Offered<FitnessFunction>> fitness;
+  std::vector<Offered<FoodPlacement>> placements;
 };
+
+// The registry's own rules, on a scratch registry: "" or why the components are refused.
+template <typename T>
+std::string Refusal(const std::vector<Offered<T>>& offered, const std::string& kind,
+                    const std::string& origin) {
+  Registry<T> scratch;
+  for (const Offered<T>& o : offered) {
+    if (o.component == nullptr) return kind + " '" + o.name + "' is null";
+    if (Status s =
+            scratch.Register({o.name, o.description, origin, false, o.component, "", "", ""});
+        !s.ok())
+      return s.message();
+  }
+  return "";
+}
+
+// Registers components that passed Refusal; the plugin's name is unique among those loaded,
+// so its origin is new to the registry and nothing can be refused here.
+template <typename T>
+void RegisterOffered(Registry<T>& registry, const std::vector<Offered<T>>& offered,
+                     const std::string& kind, const std::string& origin, LoadedPlugin& plugin) {
+  for (const Offered<T>& o : offered) {
+    Status s = registry.Register({o.name, o.description, origin, false, o.component, plugin.name,
+                                  plugin.version, plugin.file_hash});
+    (void)s;
+    plugin.components.push_back(kind + " " + o.name);
+  }
+}
 
 template <typename F>
 F Symbol(void* handle, const char* name) {
@@ -135,33 +162,12 @@ Result<LoadedPlugin> LoadPlugin(const std::string& path) {
   Collecting collected;
   add(&collected);
   const std::string origin = "plugin " + plugin.name + " " + plugin.version + " (" + resolved + ")";
-  Registry<FitnessFunction> check;  // the same rules, before anything reaches the real registry
-  for (const Collecting::Fitness& f : collected.fitness) {
-    if (f.function == nullptr) return refuse("fitness function '" + f.name + "' is null");
-    if (Status s = check.Register({f.name, f.description, origin, false, f.function, "", "", ""});
-        !s.ok())
-      return refuse(s.message());
+  for (const std::string& why : {Refusal(collected.fitness, "fitness function", origin),
+                                 Refusal(collected.placements, "food placement", origin)}) {
+    if (!why.empty()) return refuse(why);
   }
-  Registry<FoodPlacement> check_placements;
-  for (const Collecting::Placement& f : collected.placements) {
-    if (f.placement == nullptr) return refuse("food placement '" + f.name + "' is null");
-    if (Status s = check_placements.Register(
-            {f.name, f.description, origin, false, f.placement, "", "", ""});
-        !s.ok())
-      return refuse(s.message());
-  }
-  for (const Collecting::Placement& f : collected.placements) {
-    Registry<FoodPlacement>::Entry e{f.name,      f.description, origin,         false,
-                                     f.placement, plugin.name,   plugin.version, plugin.file_hash};
-    if (Status s = FoodPlacements().Register(std::move(e)); !s.ok()) return refuse(s.message());
-    plugin.components.push_back("placement " + f.name);
-  }
-  for (const Collecting::Fitness& f : collected.fitness) {
-    Registry<FitnessFunction>::Entry e{f.name,     f.description, origin,         false,
-                                       f.function, plugin.name,   plugin.version, plugin.file_hash};
-    if (Status s = FitnessFunctions().Register(std::move(e)); !s.ok()) return refuse(s.message());
-    plugin.components.push_back("fitness " + f.name);
-  }
+  RegisterOffered(FitnessFunctions(), collected.fitness, "fitness", origin, plugin);
+  RegisterOffered(FoodPlacements(), collected.placements, "placement", origin, plugin);
   Loaded().push_back(plugin);  // the handle stays open: its code is registered
   return plugin;
 }

@@ -746,9 +746,7 @@ Result<PluginRequest> ParsePluginRequest(std::string_view text, std::string_view
   const toml::node* plugins = parsed.table().get("plugins");
   if (plugins == nullptr) return request;
   const auto where = [&](const toml::node& n, const std::string& key) {
-    const auto line = n.source().begin.line;
-    return std::string(source) + (line > 0 ? ":" + std::to_string(line) : "") + ": key 'plugins." +
-           key + "'";
+    return Where(source, n, "plugins." + key);
   };
   if (!plugins->is_table()) return Status::InvalidInput(where(*plugins, "") + ": expected a table");
   for (const auto& [key, node] : *plugins->as_table()) {

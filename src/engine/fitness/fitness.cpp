@@ -103,32 +103,25 @@ class AbsorbedFitness : public FitnessFunction {
   }
 };
 
-void RegisterBuiltins(Registry<FitnessFunction>& r) {
-  const auto add = [&](const char* name, const char* description,
-                       std::shared_ptr<const FitnessFunction> f) {
-    Status s = r.Register({name, description, std::string(kBuiltinOrigin), true, std::move(f), "", "", ""});
-    (void)s;  // built-in names are distinct by construction
-  };
-  add("a", "W = W_l x prod W_s + W_r per simulation; geometric mean (docs/protocol.md 5)",
-      std::make_shared<ApproachFitness>(0));
-  add("b", "as (a) without the first food's W_s", std::make_shared<ApproachFitness>(1));
-  add("c", "W = S per simulation; total foods absorbed", std::make_shared<AbsorbedFitness>());
-}
-
 }  // namespace
 
 Registry<FitnessFunction>& FitnessFunctions() {
   static Registry<FitnessFunction>* registry = [] {
     auto* r = new Registry<FitnessFunction>();  // never destroyed: plugins may outlive main
-    RegisterBuiltins(*r);
+    r->RegisterBuiltin(
+        "a", "W = W_l x prod W_s + W_r per simulation; geometric mean (docs/protocol.md 5)",
+        std::make_shared<ApproachFitness>(0));
+    r->RegisterBuiltin("b", "as (a) without the first food's W_s",
+                       std::make_shared<ApproachFitness>(1));
+    r->RegisterBuiltin("c", "W = S per simulation; total foods absorbed",
+                       std::make_shared<AbsorbedFitness>());
     return r;
   }();
   return *registry;
 }
 
 const FitnessFunction* FindFitnessFunction(std::string_view name) {
-  const Registry<FitnessFunction>::Entry* e = FitnessFunctions().Find(name);
-  return e != nullptr ? e->component.get() : nullptr;
+  return FitnessFunctions().FindComponent(name);
 }
 
 double CombineScores(const std::vector<SimulationScore>& scores,

@@ -56,6 +56,20 @@ class Registry {
     return Status::Ok();
   }
 
+  // A built-in, whose name is distinct by construction (so nothing can be refused).
+  void RegisterBuiltin(std::string name, std::string description,
+                       std::shared_ptr<const T> component) {
+    Status s = Register({std::move(name), std::move(description), std::string(kBuiltinOrigin), true,
+                         std::move(component), "", "", ""});
+    (void)s;
+  }
+
+  // The component the chain resolves `name` to, or nullptr.
+  const T* FindComponent(std::string_view name) const {
+    const Entry* e = Find(name);
+    return e != nullptr ? e->component.get() : nullptr;
+  }
+
   // The entry the chain resolves `name` to, or nullptr.
   const Entry* Find(std::string_view name) const {
     std::lock_guard<std::mutex> lock(mutex_);

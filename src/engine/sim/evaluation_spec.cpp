@@ -138,26 +138,20 @@ class FixedPlacement : public FoodPlacement {
 Registry<FoodPlacement>& FoodPlacements() {
   static Registry<FoodPlacement>* registry = [] {
     auto* r = new Registry<FoodPlacement>();  // never destroyed: plugins may outlive main
-    const auto add = [&](const char* name, const char* description,
-                         std::shared_ptr<const FoodPlacement> p) {
-      Status s = r->Register(
-          {name, description, std::string(kBuiltinOrigin), true, std::move(p), "", "", ""});
-      (void)s;  // built-in names are distinct by construction
-    };
-    add("directional", "one simulation per primary direction, food_distance away (the paper)",
-        std::make_shared<DirectionalPlacement>());
-    add("random", "uniformly in a square around the organism, none too close",
-        std::make_shared<RandomPlacement>());
-    add("fixed", "the given offsets, one per food (foraging maps)",
-        std::make_shared<FixedPlacement>());
+    r->RegisterBuiltin("directional",
+                       "one simulation per primary direction, food_distance away (the paper)",
+                       std::make_shared<DirectionalPlacement>());
+    r->RegisterBuiltin("random", "uniformly in a square around the organism, none too close",
+                       std::make_shared<RandomPlacement>());
+    r->RegisterBuiltin("fixed", "the given offsets, one per food (foraging maps)",
+                       std::make_shared<FixedPlacement>());
     return r;
   }();
   return *registry;
 }
 
 const FoodPlacement* FindFoodPlacement(std::string_view name) {
-  const Registry<FoodPlacement>::Entry* e = FoodPlacements().Find(name);
-  return e != nullptr ? e->component.get() : nullptr;
+  return FoodPlacements().FindComponent(name);
 }
 
 }  // namespace forage
