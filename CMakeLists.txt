@@ -89,9 +89,13 @@ add_library(forage_engine STATIC
   src/engine/genome/growth.cpp
   src/engine/genome/genome_summary.cpp
   src/engine/brain/neuron_eval.cpp
-  src/engine/brain/brain.cpp
+  src/engine/brain/wiring.cpp
+  src/engine/brain/sims_controller.cpp
+  src/engine/brain/ctrnn_controller.cpp
+  src/engine/brain/controllers.cpp
   src/engine/fitness/fitness.cpp
   src/engine/sim/evaluation_spec.cpp
+  src/engine/sim/paper_sensors.cpp
   src/engine/sim/ode_runtime.cpp
   src/engine/sim/creature.cpp
   src/engine/sim/evaluation.cpp

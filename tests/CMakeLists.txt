@@ -13,7 +13,8 @@ add_executable(forage_tests
   engine/genome/growth_test.cpp
   engine/genome/test_genomes.cpp
   engine/brain/neuron_eval_test.cpp
-  engine/brain/brain_test.cpp
+  engine/brain/sims_controller_test.cpp
+  engine/brain/ctrnn_controller_test.cpp
   engine/fitness/fitness_test.cpp
   engine/sim/evaluation_spec_test.cpp
   engine/sim/evaluation_test.cpp

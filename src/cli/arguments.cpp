@@ -28,6 +28,14 @@ Result<double> FiniteNumber(const std::string& flag, const std::string& text) {
   return *v;
 }
 
+Result<std::unique_ptr<Evaluator>> EvaluatorFor(const std::string& threads_text) {
+  Result<uint64_t> threads = Integer("--threads", threads_text, 0, 1024);
+  if (!threads.ok()) return threads.status();
+  EvaluatorOptions options;
+  options.threads = static_cast<unsigned>(*threads);
+  return MakeEvaluator("local", options);
+}
+
 Result<uint64_t> Integer(const std::string& flag, const std::string& text, uint64_t lo,
                          uint64_t hi) {
   std::optional<uint64_t> v = ParseUint64(text);

@@ -4,8 +4,10 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
+#include "engine/sim/evaluator.h"
 #include "engine/util/status.h"
 
 namespace forage::cli {
@@ -14,6 +16,9 @@ namespace forage::cli {
 int Fail(const Status& status);
 
 Result<double> FiniteNumber(const std::string& flag, const std::string& text);
+// The evaluator a command runs on, from its --threads text (0: every core).
+Result<std::unique_ptr<Evaluator>> EvaluatorFor(const std::string& threads_text);
+
 Result<uint64_t> Integer(const std::string& flag, const std::string& text, uint64_t lo,
                          uint64_t hi);
 // Refuses an empty file name at parse time (`--out ''` must not mean "no output").

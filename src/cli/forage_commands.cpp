@@ -187,8 +187,8 @@ int RunMap(const ForageOptions& o) {
           Status::InvalidInput("--conditional: '" + o.conditional + "' is not X,Y in metres"));
     settings.conditional = Vec2{*x, *y};
   }
-  Result<uint64_t> threads = Integer("--threads", o.threads, 0, 1024);
-  if (!threads.ok()) return Fail(threads.status());
+  Result<std::unique_ptr<Evaluator>> evaluator = EvaluatorFor(o.threads);
+  if (!evaluator.ok()) return Fail(evaluator.status());
   if (Status s = CheckOut(o); !s.ok()) return Fail(s);
   auto target = Target(o);
   if (!target.ok()) return Fail(target.status());
@@ -203,7 +203,7 @@ int RunMap(const ForageOptions& o) {
       stored ? Result<ForagingMap>(*stored)
              : ComputeMap(target->genome, settings, target->physics,
                           GrowthOptions::FromDescription(target->description),
-                          LocalEvaluator(static_cast<unsigned>(*threads)), Progress("map"));
+                          **evaluator, Progress("map"));
   if (!map.ok()) return Fail(map.status());
   if (target->store && !stored) {
     Result<std::optional<int64_t>> id = store::SaveMap(*target->store, *target->organism, *map);
@@ -308,8 +308,8 @@ int RunProfile(const ForageOptions& o) {
   Result<uint64_t> seed = Integer("--seed", o.seed, 0, UINT64_MAX);
   if (!seed.ok()) return Fail(seed.status());
   settings.seed = *seed;
-  Result<uint64_t> threads = Integer("--threads", o.threads, 0, 1024);
-  if (!threads.ok()) return Fail(threads.status());
+  Result<std::unique_ptr<Evaluator>> evaluator = EvaluatorFor(o.threads);
+  if (!evaluator.ok()) return Fail(evaluator.status());
   if (Status s = CheckOut(o); !s.ok()) return Fail(s);
   auto target = Target(o);
   if (!target.ok()) return Fail(target.status());
@@ -324,7 +324,7 @@ int RunProfile(const ForageOptions& o) {
       stored ? Result<ForagingProfile>(*stored)
              : ComputeProfile(target->genome, settings, target->physics,
                               GrowthOptions::FromDescription(target->description),
-                              LocalEvaluator(static_cast<unsigned>(*threads)), Progress("profile"));
+                              **evaluator, Progress("profile"));
   if (!p.ok()) return Fail(p.status());
   if (target->store && !stored) {
     Result<std::optional<int64_t>> id = store::SaveProfile(*target->store, *target->organism, *p);
@@ -367,8 +367,8 @@ std::string KnockoutName(const KnockoutEntry& e) {
 int RunKnockout(const ForageOptions& o) {
   Result<uint64_t> seed = Integer("--seed", o.seed, 0, UINT64_MAX);
   if (!seed.ok()) return Fail(seed.status());
-  Result<uint64_t> threads = Integer("--threads", o.threads, 0, 1024);
-  if (!threads.ok()) return Fail(threads.status());
+  Result<std::unique_ptr<Evaluator>> evaluator = EvaluatorFor(o.threads);
+  if (!evaluator.ok()) return Fail(evaluator.status());
   auto target = Target(o);
   if (!target.ok()) return Fail(target.status());
   // A stored organism is knocked out under its experiment's own protocol; a genome file
@@ -393,7 +393,7 @@ int RunKnockout(const ForageOptions& o) {
       stored ? Result<KnockoutReport>(*stored)
              : ComputeKnockouts(target->genome, spec, target->physics,
                                 GrowthOptions::FromDescription(target->description),
-                                LocalEvaluator(static_cast<unsigned>(*threads)));
+                                **evaluator);
   if (!report.ok()) return Fail(report.status());
   if (!report->valid) {
     return Fail(Status::InvalidInput(target->label + " is not simulated (" +

@@ -70,12 +70,6 @@ void ShowProgress(const run::Progress& p) {
                p.mean, p.evaluations_per_second, p.seconds_left);
 }
 
-Result<unsigned> Threads(const StoreOptions& o) {
-  Result<uint64_t> t = Integer("--threads", o.threads, 0, 1024);
-  if (!t.ok()) return t.status();
-  return static_cast<unsigned>(*t);
-}
-
 int RunEvolve(const StoreOptions& o) {
   StopSafelyOnSignals();
   std::string text(default_config_text());
@@ -111,8 +105,8 @@ int RunEvolve(const StoreOptions& o) {
   }
   if (Status s = ValidateConfig(*config); !s.ok())
     return Fail(s.WithContext("after the command-line overrides"));
-  Result<unsigned> threads = Threads(o);
-  if (!threads.ok()) return Fail(threads.status());
+  Result<std::unique_ptr<Evaluator>> evaluator = EvaluatorFor(o.threads);
+  if (!evaluator.ok()) return Fail(evaluator.status());
   std::string description_text(default_description_text());
   if (config->description != "built-in") {
     Result<std::string> d = ReadInputFile(config->description, limits::kMaxDescriptionBytes);
@@ -137,7 +131,7 @@ int RunEvolve(const StoreOptions& o) {
     config->seed_key_of.clear();
   }
   Result<int64_t> experiment =
-      run::Evolve(**s, *config, description_text, LocalEvaluator(*threads), ShowProgress);
+      run::Evolve(**s, *config, description_text, **evaluator, ShowProgress);
   if (!experiment.ok())
     return FailOrStopped(experiment.status(), "forage resume --db " + ShellWord(o.db));
   Result<store::Table> best = store::BestOfExperiment(**s, *experiment);
@@ -159,12 +153,12 @@ int RunEvolve(const StoreOptions& o) {
 
 int RunResume(const StoreOptions& o) {
   StopSafelyOnSignals();
-  Result<unsigned> threads = Threads(o);
-  if (!threads.ok()) return Fail(threads.status());
+  Result<std::unique_ptr<Evaluator>> evaluator = EvaluatorFor(o.threads);
+  if (!evaluator.ok()) return Fail(evaluator.status());
   Result<std::unique_ptr<store::LineageStore>> s =
       store::LineageStore::Open(o.db, store::LineageStore::Mode::kAppend);
   if (!s.ok()) return Fail(s.status());
-  Result<int> touched = run::Resume(**s, LocalEvaluator(*threads), ShowProgress);
+  Result<int> touched = run::Resume(**s, **evaluator, ShowProgress);
   if (!touched.ok())
     return FailOrStopped(touched.status(), "forage resume --db " + ShellWord(o.db));
   std::printf("%d run(s) resumed to completion in %s\n", *touched, o.db.c_str());
@@ -386,8 +380,8 @@ int PrintReplay(const Result<run::ReplayReport>& report) {
 }
 
 int RunReplay(const StoreOptions& o, const std::string& what) {
-  Result<unsigned> threads = Threads(o);
-  if (!threads.ok()) return Fail(threads.status());
+  Result<std::unique_ptr<Evaluator>> evaluator = EvaluatorFor(o.threads);
+  if (!evaluator.ok()) return Fail(evaluator.status());
   auto s = OpenForReading(o);
   if (!s.ok()) return Fail(s.status());
   if (what == "organism") {
@@ -399,7 +393,7 @@ int RunReplay(const StoreOptions& o, const std::string& what) {
       if (!g.ok()) return Fail(g.status());
       generation = static_cast<int64_t>(*g);
     }
-    return PrintReplay(run::ReplayOrganism(**s, *id, generation, LocalEvaluator(*threads)));
+    return PrintReplay(run::ReplayOrganism(**s, *id, generation, **evaluator));
   }
   Result<int64_t> run = PositiveId("run", o.run);
   if (!run.ok()) return Fail(run.status());
@@ -407,14 +401,14 @@ int RunReplay(const StoreOptions& o, const std::string& what) {
     Result<uint64_t> g = Integer("--gen", o.generation, 0, INT64_MAX);
     if (!g.ok()) return Fail(g.status());
     return PrintReplay(
-        run::ReplayGeneration(**s, *run, static_cast<int64_t>(*g), LocalEvaluator(*threads)));
+        run::ReplayGeneration(**s, *run, static_cast<int64_t>(*g), **evaluator));
   }
-  return PrintReplay(run::ReplayRun(**s, *run, LocalEvaluator(*threads)));
+  return PrintReplay(run::ReplayRun(**s, *run, **evaluator));
 }
 
 int RunVerify(const StoreOptions& o) {
-  Result<unsigned> threads = Threads(o);
-  if (!threads.ok()) return Fail(threads.status());
+  Result<std::unique_ptr<Evaluator>> evaluator = EvaluatorFor(o.threads);
+  if (!evaluator.ok()) return Fail(evaluator.status());
   Result<uint64_t> k = Integer("--replay", o.replay_count, 0, 1000000);
   if (!k.ok()) return Fail(k.status());
   Result<uint64_t> seed = Integer("--seed", o.verify_seed, 0, UINT64_MAX);
@@ -422,7 +416,7 @@ int RunVerify(const StoreOptions& o) {
   auto s = OpenForReading(o);
   if (!s.ok()) return Fail(s.status());
   Result<run::VerifyReport> report =
-      run::Verify(**s, static_cast<uint32_t>(*k), *seed, LocalEvaluator(*threads));
+      run::Verify(**s, static_cast<uint32_t>(*k), *seed, **evaluator);
   if (!report.ok()) return Fail(report.status());
   if (!report->fingerprint_note.empty()) std::printf("%s\n", report->fingerprint_note.c_str());
   for (const run::VerifyCheck& check : report->checks) {
@@ -453,8 +447,8 @@ int RunMigrate(const StoreOptions& o) {
 
 int RunKey(const StoreOptions& o) {
   StopSafelyOnSignals();
-  Result<unsigned> threads = Threads(o);
-  if (!threads.ok()) return Fail(threads.status());
+  Result<std::unique_ptr<Evaluator>> evaluator = EvaluatorFor(o.threads);
+  if (!evaluator.ok()) return Fail(evaluator.status());
   Result<uint64_t> seed = Integer("--validation-seed", o.validation_seed, 0, INT64_MAX);
   if (!seed.ok()) return Fail(seed.status());
   std::optional<int64_t> by_hand;
@@ -469,7 +463,7 @@ int RunKey(const StoreOptions& o) {
   Result<int64_t> experiment = store::FindStage(**s, o.stage);
   if (!experiment.ok()) return Fail(experiment.status());
   Result<store::KeyChoice> choice =
-      run::ChooseKey(**s, *experiment, *seed, by_hand, LocalEvaluator(*threads));
+      run::ChooseKey(**s, *experiment, *seed, by_hand, **evaluator);
   if (!choice.ok()) return FailOrStopped(choice.status(), "the same forage key command");
   store::Table t;
   t.columns = {"rank", "organism", "run", "foods_absorbed", "first_food_success", "approach_speed"};
@@ -491,8 +485,8 @@ int RunKey(const StoreOptions& o) {
 
 int RunStagesCommand(const StoreOptions& o) {
   StopSafelyOnSignals();
-  Result<unsigned> threads = Threads(o);
-  if (!threads.ok()) return Fail(threads.status());
+  Result<std::unique_ptr<Evaluator>> evaluator = EvaluatorFor(o.threads);
+  if (!evaluator.ok()) return Fail(evaluator.status());
   Result<std::string> text = ReadInputFile(o.config_file, 1u << 20);
   if (!text.ok()) return Fail(text.status());
   Result<StagePlan> plan = ParseStagePlan(*text, o.config_file);
@@ -523,7 +517,7 @@ int RunStagesCommand(const StoreOptions& o) {
       store::LineageStore::Open(o.db, store::LineageStore::Mode::kCreate);
   if (!s.ok()) return Fail(s.status());
   Result<std::vector<int64_t>> experiments =
-      run::RunStages(**s, stages, plan->validation_seed, LocalEvaluator(*threads), ShowProgress,
+      run::RunStages(**s, stages, plan->validation_seed, **evaluator, ShowProgress,
                      [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
   if (!experiments.ok())
     return FailOrStopped(

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/brain/ctrnn_math.h"
 #include "engine/math/det_math.h"
 
 namespace forage {
@@ -131,6 +132,15 @@ double EvaluateNeuron(NeuronType type, std::span<const double> params,
     case NeuronType::kConstant:
       out = params[0];
       break;
+    case NeuronType::kCtrnn: {
+      // The CTRNN controller integrates its own networks; this is the same neuron alone, so
+      // that every type has one formula here (state.value holds y).
+      double input = 0.0;
+      for (double x : inputs) input += x;
+      state.value = Sanitize(ctrnn::EulerStep(state.value, params[0], input, clock.dt));
+      out = ctrnn::Output(state.value, params[1], params[2]);
+      break;
+    }
   }
   return Sanitize(out);
 }

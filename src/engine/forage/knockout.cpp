@@ -14,9 +14,10 @@ uint32_t FoodsAbsorbed(const EvaluationResult& r) {
 Result<KnockoutReport> ComputeKnockouts(const Genome& genome, const EvaluationSpec& spec,
                                         const PhysicsConfig& physics, const GrowthOptions& growth,
                                         const Evaluator& evaluator) {
-  const Brain brain = Brain::Build(genome, Grow(genome, growth));
+  const Phenotype phenotype = Grow(genome, growth);
+  const Wiring wiring = Wiring::Build(genome, phenotype, SensorLayout{}, {}, {});
   std::vector<Knockout> knockouts;
-  for (uint32_t i = 0; i < brain.neuron_count(); ++i) knockouts.push_back({{i}, false});
+  for (uint32_t i = 0; i < wiring.neurons.size(); ++i) knockouts.push_back({{i}, false});
   knockouts.push_back({{}, true});
   std::vector<EvaluationJob> jobs{{&genome, spec, nullptr}};
   for (const Knockout& k : knockouts) jobs.push_back({&genome, spec, &k});
@@ -36,8 +37,8 @@ Result<KnockoutReport> ComputeKnockouts(const Genome& genome, const EvaluationSp
     e.food_sensors = knockouts[k].food_sensors;
     if (!e.food_sensors) {
       e.neuron = knockouts[k].neurons[0];
-      e.block = brain.neuron_block(e.neuron);
-      e.type = brain.neuron_type(e.neuron);
+      e.block = wiring.neurons[e.neuron].block;
+      e.type = wiring.neurons[e.neuron].type;
     }
     e.fitness = r.fitness;
     e.foods_absorbed = FoodsAbsorbed(r);

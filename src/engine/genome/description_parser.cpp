@@ -37,11 +37,14 @@ class Parser {
         s = ParsePart(description, declared_parts);
       } else if (IsWord(keyword, "neuron")) {
         s = ParseNeuronType(description);
+      } else if (IsWord(keyword, "controller")) {
+        s = ParseController(description);
       } else if (IsWord(keyword, "description")) {
         s = ErrorAt(keyword, "a file holds one description; 'description' appears again");
       } else {
         s = ErrorAt(keyword,
-                    "expected 'rate', 'limit', 'part' or 'neuron', found " + Quote(keyword));
+                    "expected 'rate', 'limit', 'part', 'neuron' or 'controller', found " +
+                        Quote(keyword));
       }
       if (!s.ok()) return s;
       if (Status end = ExpectEndOfLine(); !end.ok()) return end;
@@ -545,6 +548,31 @@ class Parser {
     return Status::Ok();
   }
 
+  Status ParseController(Description& description) {
+    const Token& keyword = Next();
+    if (controller_line_ != 0) {
+      return ErrorAt(keyword, "'controller' appears again (first at line " +
+                                  std::to_string(controller_line_) + ")");
+    }
+    if (!description.neuron_types.empty()) {
+      return ErrorAt(keyword, "'controller' comes before the 'neuron' lines it governs");
+    }
+    const Token& name_token = Peek();
+    Result<std::string> name = ExpectWord("a controller name");
+    if (!name.ok()) return name.status();
+    if (!IsControllerName(*name)) {
+      std::string expected;
+      for (std::string_view known : ControllerNames()) {
+        expected += (expected.empty() ? "" : ", ") + std::string(known);
+      }
+      return ErrorAt(name_token,
+                     "unknown controller '" + *name + "' (expected one of: " + expected + ")");
+    }
+    description.controller = *name;
+    controller_line_ = keyword.line;
+    return Status::Ok();
+  }
+
   Status ParseNeuronType(Description& description) {
     Next();
     const Token& name_token = Peek();
@@ -561,6 +589,16 @@ class Parser {
     }
     if (description.TypeSpec(*type) != nullptr) {
       return ErrorAt(name_token, "neuron type '" + *name + "' is declared twice");
+    }
+    if (Info(*type).controller != description.controller) {
+      return ErrorAt(name_token, "neuron type '" + *name + "' belongs to the " +
+                                     std::string(Info(*type).controller) +
+                                     " controller, but this description's controller is " +
+                                     description.controller +
+                                     (controller_line_ == 0 ? " (the default; say 'controller " +
+                                                                  std::string(Info(*type).controller) +
+                                                                  "' first)"
+                                                            : ""));
     }
     const Token& weight_token = Peek();
     Result<double> weight = ExpectNumber("the type's weight");
@@ -651,6 +689,7 @@ class Parser {
   std::vector<Token> tokens_;
   std::string_view source_;
   size_t pos_ = 0;
+  int controller_line_ = 0;  // where 'controller' was said (0: not said, the default)
 };
 
 }  // namespace

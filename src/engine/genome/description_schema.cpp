@@ -139,7 +139,7 @@ Status CheckCrossFieldRules(const Description& d) {
   }
   for (const NeuronTypeSpec& spec : d.neuron_types) {
     for (const FieldSpec& param : spec.params) {
-      const bool positive_only = param.name == "period";
+      const bool positive_only = param.name == "period" || param.name == "tau";
       const bool unit_only = param.name == "rate";
       if ((positive_only && param.lo <= 0) || (unit_only && (param.lo < 0 || param.hi > 1))) {
         return Status::InvalidInput(std::to_string(param.line) + ": parameter '" + param.name +

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -83,6 +84,9 @@ struct BlockNode {
 struct Genome {
   std::vector<BlockNode> nodes;  // node 0 is the root
   std::vector<Neuron> global_neurons;
+  // Which controller builds the brain from the neurons: "sims" (the paper's) or "ctrnn". The
+  // body genome is the same for both; only the neuron types and their meaning differ.
+  std::string controller{kSimsController};
 
   bool operator==(const Genome&) const = default;
 };

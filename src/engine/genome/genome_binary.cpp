@@ -132,10 +132,19 @@ class Reader {
 
 }  // namespace
 
+int FormatVersionOf(const Genome& genome) {
+  return genome.controller == kSimsController ? 1 : 2;
+}
+
 std::vector<uint8_t> EncodeBinary(const Genome& genome) {
   Writer w;
   for (char c : kGenomeBinaryMagic) w.U8(static_cast<uint8_t>(c));
-  w.U8(kGenomeFormatVersion);
+  const int version = FormatVersionOf(genome);
+  w.U8(static_cast<uint8_t>(version));
+  if (version >= 2) {
+    w.U8(static_cast<uint8_t>(genome.controller.size()));
+    for (char c : genome.controller) w.U8(static_cast<uint8_t>(c));
+  }
   w.U32(static_cast<uint32_t>(genome.nodes.size()));
   for (const BlockNode& node : genome.nodes) {
     for (double s : node.size) w.F64(s);
@@ -182,6 +191,21 @@ Result<Genome> DecodeBinary(std::string_view bytes, std::string_view source_name
   if (version == 0) return Status::InvalidInput(std::string(source_name) + ": format version 0");
 
   Genome g;
+  if (version >= 2) {
+    const size_t at = r.offset();
+    const uint8_t length = r.U8("controller name length");
+    if (!r.failed() && (length == 0 || length > kMaxControllerNameBytes)) {
+      r.Fail(at, "controller name length " + std::to_string(length) + " is outside 1.." +
+                     std::to_string(kMaxControllerNameBytes));
+    }
+    g.controller.clear();
+    for (uint8_t i = 0; i < length && !r.failed(); ++i) {
+      g.controller.push_back(static_cast<char>(r.U8("controller name")));
+    }
+    if (!r.failed() && g.controller == kSimsController) {
+      r.Fail(at, "a sims genome is written as format version 1, not 2 (its bytes must be unique)");
+    }
+  }
   g.nodes.resize(r.Count("node count", limits::kMaxNodes));
   for (BlockNode& node : g.nodes) {
     if (r.failed()) break;

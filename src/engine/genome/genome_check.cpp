@@ -26,11 +26,18 @@ Status CheckInput(const Input& input, const ReferenceContext& context, const std
   return Status::Ok();
 }
 
-Status CheckNeuron(const Neuron& neuron, const ReferenceContext& context, const std::string& path) {
+Status CheckNeuron(const Neuron& neuron, const ReferenceContext& context,
+                   std::string_view controller, const std::string& path) {
   if (!IsValidNeuronType(static_cast<uint8_t>(neuron.type))) {
     return Status::InvalidInput(At(path, "unknown neuron type"));
   }
   const NeuronTypeInfo& info = Info(neuron.type);
+  if (info.controller != controller) {
+    return Status::InvalidInput(At(path, std::string(info.name) + " is a neuron of the " +
+                                             std::string(info.controller) +
+                                             " controller, but the genome's controller is " +
+                                             std::string(controller)));
+  }
   if (neuron.params.size() != info.params.size()) {
     return Status::InvalidInput(
         At(path, std::string(info.name) + " takes " + std::to_string(info.params.size()) +
@@ -41,8 +48,8 @@ Status CheckNeuron(const Neuron& neuron, const ReferenceContext& context, const 
       return Status::InvalidInput(
           At(path + "." + std::string(info.params[p]), "value is not finite or beyond 1e6"));
     }
-    if (info.params[p] == "period" && !(neuron.params[p] > 0)) {
-      return Status::InvalidInput(At(path + ".period", "must be positive"));
+    if ((info.params[p] == "period" || info.params[p] == "tau") && !(neuron.params[p] > 0)) {
+      return Status::InvalidInput(At(path + "." + std::string(info.params[p]), "must be positive"));
     }
   }
   const size_t max_inputs =
@@ -105,6 +112,12 @@ bool IsValidReference(const Input& input, const ReferenceContext& context, std::
 }
 
 Status CheckGenome(const Genome& genome) {
+  if (!IsControllerName(genome.controller)) {
+    std::string known;
+    for (std::string_view name : ControllerNames()) known += (known.empty() ? "" : ", ") + std::string(name);
+    return Status::InvalidInput("unknown controller '" + genome.controller + "' (expected one of: " +
+                                known + ")");
+  }
   if (genome.nodes.empty()) return Status::InvalidInput("genome has no nodes (node 0 is the root)");
   if (genome.nodes.size() > limits::kMaxNodes) {
     return Status::LimitExceeded(std::to_string(genome.nodes.size()) +
@@ -182,7 +195,7 @@ Status CheckGenome(const Genome& genome) {
     }
     const ReferenceContext context{&node, global_count};
     for (size_t k = 0; k < node.neurons.size(); ++k) {
-      Status s = CheckNeuron(node.neurons[k], context, path + ".neuron[" + std::to_string(k) + "]");
+      Status s = CheckNeuron(node.neurons[k], context, genome.controller, path + ".neuron[" + std::to_string(k) + "]");
       if (!s.ok()) return s;
     }
     for (size_t d = 0; d < 2; ++d) {
@@ -194,7 +207,8 @@ Status CheckGenome(const Genome& genome) {
   const ReferenceContext root_context{&genome.nodes[0], global_count};
   for (size_t g = 0; g < genome.global_neurons.size(); ++g) {
     Status s =
-        CheckNeuron(genome.global_neurons[g], root_context, "global[" + std::to_string(g) + "]");
+        CheckNeuron(genome.global_neurons[g], root_context, genome.controller,
+                    "global[" + std::to_string(g) + "]");
     if (!s.ok()) return s;
   }
   return Status::Ok();
@@ -244,6 +258,10 @@ Status CheckNeuronAgainst(const Neuron& neuron, const Description& d, const std:
 
 Status CheckGenomeAgainst(const Genome& genome, const Description& d) {
   if (Status s = CheckGenome(genome); !s.ok()) return s;
+  if (genome.controller != d.controller) {
+    return Status::InvalidInput("the genome's controller is " + genome.controller +
+                                ", but description \"" + d.name + "\" evolves " + d.controller);
+  }
   if (Status s = CheckCount(genome.nodes.size(), d.node, "genome"); !s.ok()) return s;
   if (Status s = CheckCount(genome.global_neurons.size(), d.global, "genome"); !s.ok()) return s;
   for (size_t n = 0; n < genome.nodes.size(); ++n) {

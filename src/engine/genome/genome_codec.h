@@ -15,7 +15,12 @@
 
 namespace forage {
 
-inline constexpr int kGenomeFormatVersion = 1;
+// Version 1 holds Sims-controller genomes; version 2 adds the controller's name after the
+// version. A Sims genome is always written as version 1, so its bytes and hash never changed.
+inline constexpr int kGenomeFormatVersion = 2;
+int FormatVersionOf(const Genome& genome);
+// The longest controller name a genome may carry.
+inline constexpr size_t kMaxControllerNameBytes = 32;
 inline constexpr std::string_view kGenomeBinaryMagic = "FGNM";
 inline constexpr std::string_view kGenomeTextMagic = "forage-genome";
 

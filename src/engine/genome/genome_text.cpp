@@ -61,7 +61,8 @@ void AppendNeuron(std::string& out, const Neuron& n, size_t index, const char* i
 
 std::string EncodeText(const Genome& genome) {
   std::string out =
-      std::string(kGenomeTextMagic) + " " + std::to_string(kGenomeFormatVersion) + "\n";
+      std::string(kGenomeTextMagic) + " " + std::to_string(FormatVersionOf(genome)) + "\n";
+  if (FormatVersionOf(genome) >= 2) out += "controller " + genome.controller + "\n";
   for (size_t n = 0; n < genome.nodes.size(); ++n) {
     const BlockNode& node = genome.nodes[n];
     out += FormatNodeLine(node, n) + "\n";
@@ -378,10 +379,44 @@ class TextParser {
         return;
       }
       seen_header_ = true;
+      version_ = static_cast<int>(*version);
       return;
     }
     if (declared_hash_) {
       Fail(line, words[0].column, "nothing may follow the hash line");
+      return;
+    }
+    if (keyword == "controller") {
+      if (version_ < 2) {
+        Fail(line, words[0].column,
+             "a 'controller' line needs format version 2 (version 1 genomes are sims genomes)");
+        return;
+      }
+      if (seen_controller_ || !genome_.nodes.empty()) {
+        Fail(line, words[0].column, "one 'controller' line, right after the header");
+        return;
+      }
+      if (words.size() != 2) {
+        Fail(line, words[0].column, "expected 'controller NAME'");
+        return;
+      }
+      if (words[1].text == kSimsController) {
+        Fail(line, words[1].column, "a sims genome is written as format version 1, without a 'controller' line");
+        return;
+      }
+      if (!IsControllerName(words[1].text)) {
+        std::string known;
+        for (std::string_view name : ControllerNames()) known += (known.empty() ? "" : ", ") + std::string(name);
+        Fail(line, words[1].column,
+             "unknown controller '" + std::string(words[1].text) + "' (expected one of: " + known + ")");
+        return;
+      }
+      genome_.controller = std::string(words[1].text);
+      seen_controller_ = true;
+      return;
+    }
+    if (version_ >= 2 && !seen_controller_) {
+      Fail(line, words[0].column, "format version 2 genomes name their controller first: 'controller NAME'");
       return;
     }
     if (keyword == "node") {
@@ -589,6 +624,8 @@ class TextParser {
   Status status_;
   Genome genome_;
   bool seen_header_ = false;
+  int version_ = 0;
+  bool seen_controller_ = false;
   bool in_global_ = false;
   size_t effectors_seen_ = 0;
   int line_ = 0;

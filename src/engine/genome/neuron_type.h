@@ -1,4 +1,4 @@
-// The neuron types of docs/protocol.md section 2, with how many inputs each takes and the names of
+// The neuron types of docs/protocol.md section 2 (and the CTRNN's one, docs/neurons.md), with how many inputs each takes and the names of
 // its evolvable parameters. The formulas themselves belong to the brain (docs/neurons.md);
 // the genome only needs the shape of each type.
 #pragma once
@@ -36,9 +36,18 @@ enum class NeuronType : uint8_t {
   kWave,
   kSaw,
   kConstant,
+  kCtrnn,
 };
 
-inline constexpr int kNeuronTypeCount = 24;
+inline constexpr int kNeuronTypeCount = 25;
+
+// The controllers a genome may name (Genome::controller). Each neuron type belongs to exactly
+// one: the Sims brain's 24 types to "sims", the leaky integrator of Beer's continuous-time
+// recurrent network to "ctrnn". A genome's neurons are all of its controller's types.
+inline constexpr std::string_view kSimsController = "sims";
+inline constexpr std::string_view kCtrnnController = "ctrnn";
+std::span<const std::string_view> ControllerNames();
+bool IsControllerName(std::string_view name);
 
 struct NeuronTypeInfo {
   NeuronType type;
@@ -47,6 +56,7 @@ struct NeuronTypeInfo {
   // -1: variadic, bounded by the description's input limit.
   int max_inputs;
   std::span<const std::string_view> params;
+  std::string_view controller;  // the controller whose networks this type builds
 };
 
 const NeuronTypeInfo& Info(NeuronType type);

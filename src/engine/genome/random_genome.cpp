@@ -7,6 +7,7 @@ namespace forage {
 
 Genome RandomGenome(const Description& d, RandomStream& stream) {
   Genome g;
+  g.controller = d.controller;
   const auto node_count =
       static_cast<uint32_t>(UniformInt(stream, d.node.count_lo, d.node.count_hi));
   // Shapes first (fields, connections, neuron types), so that every reference drawn later

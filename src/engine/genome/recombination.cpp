@@ -17,6 +17,7 @@ std::vector<T> Splice(const std::vector<T>& first, const std::vector<T>& second,
 
 void Finish(Genome& child, const Description& d, RandomStream& stream,
             std::vector<MutationEvent>* events) {
+  child.controller = d.controller;  // both parents satisfy the description, so evolve it
   RepairTargets(child, stream, events);
   EnforceNodeLimit(child, d, events);
   RepairReferences(child, d, stream, events);

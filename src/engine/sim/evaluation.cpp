@@ -7,12 +7,13 @@
 #include <limits>
 #include <memory>
 
-#include "engine/brain/brain.h"
+#include "engine/brain/controller.h"
 #include "engine/fitness/fitness_function.h"
 #include "engine/math/det_math.h"
 #include "engine/rng/philox_stream.h"
 #include "engine/sim/creature.h"
 #include "engine/sim/ode_runtime.h"
+#include "engine/sim/sensor_set.h"
 #include "engine/util/number_format.h"
 
 namespace forage {
@@ -35,12 +36,15 @@ struct CollisionContext {
   dWorldID world;
   dJointGroupID contacts;
   const PhysicsConfig* physics;
+  const SensorSet* sensor_set;
+  const SensorLayout* layout;
   std::vector<double>* sensors;  // contact slots are set here
 };
 
 void MarkContact(dGeomID g, CollisionContext* ctx) {
   const auto block = reinterpret_cast<intptr_t>(dGeomGetData(g));
-  if (block >= 0) (*ctx->sensors)[Brain::ContactSlot(static_cast<uint32_t>(block))] = 1.0;
+  if (block >= 0)
+    ctx->sensor_set->MarkContact(*ctx->layout, static_cast<uint32_t>(block), *ctx->sensors);
 }
 
 void NearCallback(void* data, dGeomID a, dGeomID b) {
@@ -76,10 +80,12 @@ uint32_t ShuffleSeed(const EvaluationSpec& spec, uint32_t sim) {
 
 class Simulation {
  public:
-  Simulation(const Phenotype& phenotype, const Brain& brain, const EvaluationSpec& spec,
-             const PhysicsConfig& physics, uint32_t index, const TraceSink* trace)
-      : phenotype_(phenotype),
-        brain_(brain),
+  Simulation(const Phenotype& phenotype, const ControllerModel& brain, const SensorSet& sensor_set,
+             const EvaluationSpec& spec, const PhysicsConfig& physics, uint32_t index,
+             const TraceSink* trace)
+      : brain_(brain),
+        brain_state_(brain.NewState()),
+        sensor_set_(sensor_set),
         spec_(spec),
         physics_(physics),
         index_(index),
@@ -94,7 +100,7 @@ class Simulation {
     ground_ = dCreatePlane(world_.space(), 0, 0, 1, 0);
     dGeomSetData(ground_, reinterpret_cast<void*>(intptr_t{-1}));
     creature_ = std::make_unique<Creature>(world_, phenotype, physics);
-    sensors_.assign(brain_.sensor_count(), 0.0);
+    sensors_.assign(brain_.sensors().size(), 0.0);
     hash_ = XXH3_createState();
     XXH3_64bits_reset(hash_);
   }
@@ -141,10 +147,10 @@ class Simulation {
       Sense(food);
       for (uint32_t u = 0; u < updates; ++u) {
         clock.time = static_cast<double>(active * updates + u) * clock.dt;
-        brain_.Update(sensors_, clock);
+        brain_.Update(*brain_state_, sensors_, clock);
       }
       for (size_t e = 0; e < brain_.effector_count(); ++e) {
-        const double out = std::clamp(brain_.Effector(e, sensors_), -1.0, 1.0);
+        const double out = std::clamp(brain_.Effector(*brain_state_, e, sensors_), -1.0, 1.0);
         creature_->SetMotor(brain_.EffectorBlock(e), brain_.EffectorDof(e),
                             out * physics_.max_joint_speed);
       }
@@ -197,31 +203,13 @@ class Simulation {
 
  private:
   void Collide() {
-    for (uint32_t b = 0; b < phenotype_.blocks.size(); ++b) sensors_[Brain::ContactSlot(b)] = 0.0;
-    CollisionContext ctx{world_.world(), world_.contacts(), &physics_, &sensors_};
+    sensor_set_.ClearContacts(brain_.sensors(), sensors_);
+    CollisionContext ctx{world_.world(), world_.contacts(), &physics_,
+                         &sensor_set_,   &brain_.sensors(), &sensors_};
     dSpaceCollide(world_.space(), &ctx, &NearCallback);
   }
 
-  void Sense(const Vec2& food) {
-    for (uint32_t b = 1; b < phenotype_.blocks.size(); ++b) {
-      for (uint32_t dof = 0; dof < 2; ++dof) {
-        const uint32_t slot = Brain::AngleSlot(b, dof);
-        if (brain_.ReadsSensor(slot)) sensors_[slot] = creature_->JointAngle(b, dof);
-      }
-    }
-    const bool angle = brain_.ReadsSensor(brain_.FoodAngleSlot());
-    const bool distance = brain_.ReadsSensor(brain_.FoodDistanceSlot());
-    if (!angle && !distance) return;
-    const Vec2 root = creature_->RootGroundPosition();
-    const Vec2 forward = creature_->RootForward();
-    const double tx = food[0] - root[0], ty = food[1] - root[1];
-    // Signed angle from forward to the food, counter-clockwise positive (food on the left).
-    if (angle) {
-      sensors_[brain_.FoodAngleSlot()] =
-          det::Atan2(forward[0] * ty - forward[1] * tx, forward[0] * tx + forward[1] * ty);
-    }
-    if (distance) sensors_[brain_.FoodDistanceSlot()] = std::sqrt(tx * tx + ty * ty);
-  }
+  void Sense(const Vec2& food) { sensor_set_.Measure(*creature_, food, brain_, sensors_); }
 
   // Steps the world, hashes the state; false when the simulation diverged or became
   // implausible (then its outcome, step and reason say so).
@@ -301,8 +289,9 @@ class Simulation {
     (*trace_)(row);
   }
 
-  const Phenotype& phenotype_;
-  Brain brain_;  // a fresh copy per simulation: no state carries over between simulations
+  const ControllerModel& brain_;
+  std::unique_ptr<ControllerState> brain_state_;  // this simulation's own: nothing carries over
+  const SensorSet& sensor_set_;
   const EvaluationSpec& spec_;
   const PhysicsConfig& physics_;
   uint32_t index_;
@@ -331,17 +320,22 @@ Result<EvaluationResult> Evaluate(const Genome& genome, const EvaluationSpec& sp
     result.invalid_reason = "one block: nothing can move";
     return result;
   }
-  Brain brain = Brain::Build(genome, phenotype);
+  const SensorSet& sensor_set = *FindSensorSet(spec.sensors);  // Validate checked the name
+  const SensorLayout layout = sensor_set.Layout(static_cast<uint32_t>(phenotype.blocks.size()));
+  Result<std::unique_ptr<const ControllerModel>> built =
+      BuildController(genome, phenotype, layout, knockout != nullptr ? *knockout : Knockout{},
+                      sensor_set.FoodSlots(layout));
+  if (!built.ok()) return built.status();
+  const ControllerModel& brain = **built;
   if (!brain.HasSensorToEffectorPath()) {
     result.invalid_reason = "no path in the network connects a sensor to an effector";
     return result;
   }
-  if (knockout != nullptr) brain.Apply(*knockout);
   XXH3_state_t* hash = XXH3_createState();
   XXH3_64bits_reset(hash);
   std::vector<SimulationRecord> records;
   for (uint32_t i = 0; i < spec.simulations(); ++i) {
-    Simulation sim(phenotype, brain, spec, physics, i, trace);
+    Simulation sim(phenotype, brain, sensor_set, spec, physics, i, trace);
     if (i == 0) {
       if (auto overlap = sim.creature().FindInterpenetration(physics.penetration_tolerance)) {
         XXH3_freeState(hash);

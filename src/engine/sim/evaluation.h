@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/brain/brain.h"
+#include "engine/brain/wiring.h"
 #include "engine/fitness/fitness.h"
 #include "engine/genome/genome.h"
 #include "engine/genome/growth.h"

@@ -8,6 +8,7 @@
 #include "engine/math/det_math.h"
 #include "engine/rng/distributions.h"
 #include "engine/sim/food_placement.h"
+#include "engine/sim/sensor_set.h"
 #include "engine/util/number_format.h"
 
 namespace forage {
@@ -24,6 +25,9 @@ Status Validate(const EvaluationSpec& s) {
                FoodPlacements().Names() + ", or a plugin's: forage plugins lists them)");
   }
   if (Status st = placement->Check(s); !st.ok()) return st;
+  if (FindSensorSet(s.sensors) == nullptr) {
+    return bad("unknown sensor set '" + s.sensors + "' (expected " + SensorSets().Names() + ")");
+  }
   if (s.directions < 1 || s.directions > 64) {
     return bad("simulations " + std::to_string(s.directions) + " is outside [1, 64]");
   }

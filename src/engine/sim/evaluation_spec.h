@@ -31,6 +31,8 @@ struct EvaluationSpec {
   // foods at `fixed_foods`, each relative to where the organism is when it appears: maps),
   // or a plugin's.
   std::string placement = "directional";
+  // A registered sensor set (sensor_set.h): "paper", the paper's sensors.
+  std::string sensors = "paper";
   double noise = 0.001;              // fraction of food_distance, per axis
   double food_distance = 10.0;       // m
   double absorption_radius = 2.0;    // m, in the ground plane

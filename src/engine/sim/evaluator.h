@@ -4,9 +4,12 @@
 // serial evaluation (docs/determinism.md), so nothing above this seam depends on which one ran.
 #pragma once
 
+#include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "engine/plugin/registry.h"
 #include "engine/sim/evaluation.h"
 
 namespace forage {
@@ -42,5 +45,21 @@ class LocalEvaluator : public Evaluator {
  private:
   unsigned threads_;
 };
+
+// How a command asks for an evaluator; each evaluator reads what it needs.
+struct EvaluatorOptions {
+  unsigned threads = 0;  // per process; 0: every core
+};
+
+class EvaluatorFactory {
+ public:
+  virtual ~EvaluatorFactory() = default;
+  virtual Result<std::unique_ptr<Evaluator>> Make(const EvaluatorOptions& options) const = 0;
+};
+
+// The process's evaluators by name, "local" (this process's threads) built in.
+Registry<EvaluatorFactory>& Evaluators();
+Result<std::unique_ptr<Evaluator>> MakeEvaluator(std::string_view name,
+                                                 const EvaluatorOptions& options);
 
 }  // namespace forage

@@ -57,4 +57,35 @@ Result<std::vector<EvaluationResult>> LocalEvaluator::EvaluateAll(
   return results;
 }
 
+namespace {
+
+class LocalEvaluatorFactory : public EvaluatorFactory {
+ public:
+  Result<std::unique_ptr<Evaluator>> Make(const EvaluatorOptions& options) const override {
+    return std::unique_ptr<Evaluator>(std::make_unique<LocalEvaluator>(options.threads));
+  }
+};
+
+}  // namespace
+
+Registry<EvaluatorFactory>& Evaluators() {
+  static Registry<EvaluatorFactory>* registry = [] {
+    auto* r = new Registry<EvaluatorFactory>();  // never destroyed: plugins may outlive main
+    r->RegisterBuiltin("local", "this process's threads, work handed out one job at a time",
+                       std::make_shared<LocalEvaluatorFactory>());
+    return r;
+  }();
+  return *registry;
+}
+
+Result<std::unique_ptr<Evaluator>> MakeEvaluator(std::string_view name,
+                                                 const EvaluatorOptions& options) {
+  const EvaluatorFactory* factory = Evaluators().FindComponent(name);
+  if (factory == nullptr) {
+    return Status::InvalidInput("unknown evaluator '" + std::string(name) + "' (expected " +
+                                Evaluators().Names() + ")");
+  }
+  return factory->Make(options);
+}
+
 }  // namespace forage

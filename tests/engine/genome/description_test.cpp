@@ -40,8 +40,11 @@ TEST(DefaultDescription, ParsesWithTheDocumentedValues) {
   EXPECT_EQ(d.connection.field("reflect").weights, (std::vector<double>{3, 1}));
   EXPECT_EQ(d.input.field("weight").init, InitKind::kNormal);
   EXPECT_EQ(d.input.field("weight").init_b, 1.0);
-  // Every neuron type of docs/protocol.md section 2 is available to evolution.
-  EXPECT_EQ(d.neuron_types.size(), static_cast<size_t>(kNeuronTypeCount));
+  // Every neuron type of docs/protocol.md section 2 is available to evolution: all 24 of the
+  // sims controller's, and not the CTRNN's.
+  EXPECT_EQ(d.controller, "sims");
+  EXPECT_EQ(d.neuron_types.size(), 24u);
+  EXPECT_EQ(d.TypeSpec(NeuronType::kCtrnn), nullptr);
   const NeuronTypeSpec* wave = d.TypeSpec(NeuronType::kWave);
   ASSERT_NE(wave, nullptr);
   EXPECT_EQ(wave->weight, 2.0);

@@ -1,0 +1,57 @@
+// A grown organism's network, resolved: every neuron instance (local neurons replicated per
+// block, then the global group) with each input turned into a sensor slot, a neuron
+// instance, the constant 1 or nothing, and one effector per joint degree of freedom. The
+// wiring is what any controller starts from; what a neuron computes is the controller's.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/brain/sensor_layout.h"
+#include "engine/genome/genome.h"
+#include "engine/genome/growth.h"
+
+namespace forage {
+
+struct ResolvedInput {
+  enum class Kind : uint8_t { kNothing, kConstant, kSensor, kNeuron };
+  Kind kind = Kind::kNothing;
+  uint32_t slot = 0;  // sensor slot or neuron instance
+  double weight = 0.0;
+};
+
+struct NeuronInstance {
+  NeuronType type = NeuronType::kSum;
+  std::vector<double> params;
+  std::vector<ResolvedInput> inputs;
+  int32_t block = -1;  // the block it lives in, or -1 for a global neuron
+};
+
+// The paper's knockout analysis: neurons whose output is held at 0, and the food sensors
+// (the sensor set's food slots: angle and distance to the food) read as 0.
+struct Knockout {
+  std::vector<uint32_t> neurons;  // neuron instances, as Wiring numbers them
+  bool food_sensors = false;
+};
+
+struct Wiring {
+  SensorLayout sensors;
+  std::vector<NeuronInstance> neurons;
+  std::vector<ResolvedInput> effectors;  // in joint order: block 1's DOFs, block 2's, ...
+  std::vector<uint32_t> effector_block, effector_dof;
+  std::vector<bool> silenced;      // knocked out: output held at 0
+  std::vector<bool> reads_sensor;  // per slot: some neuron or effector reads it
+
+  // `food_slots` are the slots a food-sensor knockout silences.
+  static Wiring Build(const Genome& genome, const Phenotype& phenotype, const SensorLayout& layout,
+                      const Knockout& knockout, const std::vector<uint32_t>& food_slots);
+
+  // docs/protocol.md section 2: some effector is reached from some sensor through the intact
+  // network (measured before any knockout: knocking a neuron out never invalidates an organism).
+  bool sensor_to_effector_path = false;
+
+ private:
+  bool FindSensorToEffectorPath() const;
+};
+
+}  // namespace forage
