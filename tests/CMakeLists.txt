@@ -7,6 +7,7 @@ add_executable(forage_tests
   engine/math/det_math_test.cpp
   engine/genome/description_test.cpp
   engine/genome/description_errors_test.cpp
+  engine/genome/ctrnn_genome_test.cpp
   engine/genome/genome_codec_test.cpp
   engine/genome/genome_decode_errors_test.cpp
   engine/genome/variation_test.cpp
@@ -68,6 +69,9 @@ target_include_directories(ring_placement_plugin SYSTEM PRIVATE ${EIGEN3_INCLUDE
 add_test(NAME cli_plugins COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_cli_test.sh
          $<TARGET_FILE:forage> $<TARGET_FILE:forage_displacement> $<TARGET_FILE:bad_abi_plugin>
          $<TARGET_FILE:not_a_plugin> $<TARGET_FILE:ring_placement_plugin>)
+
+add_test(NAME cli_ctrnn COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/ctrnn_cli_test.sh
+         $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
 
 add_test(NAME config_keys_doc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/config_keys_doc_test.sh
          $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})

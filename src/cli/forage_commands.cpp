@@ -199,11 +199,10 @@ int RunMap(const ForageOptions& o) {
     if (!found.ok()) return Fail(found.status());
     stored = std::move(found).value();
   }
-  Result<ForagingMap> map =
-      stored ? Result<ForagingMap>(*stored)
-             : ComputeMap(target->genome, settings, target->physics,
-                          GrowthOptions::FromDescription(target->description),
-                          **evaluator, Progress("map"));
+  Result<ForagingMap> map = stored ? Result<ForagingMap>(*stored)
+                                   : ComputeMap(target->genome, settings, target->physics,
+                                                GrowthOptions::FromDescription(target->description),
+                                                **evaluator, Progress("map"));
   if (!map.ok()) return Fail(map.status());
   if (target->store && !stored) {
     Result<std::optional<int64_t>> id = store::SaveMap(*target->store, *target->organism, *map);
@@ -323,8 +322,8 @@ int RunProfile(const ForageOptions& o) {
   Result<ForagingProfile> p =
       stored ? Result<ForagingProfile>(*stored)
              : ComputeProfile(target->genome, settings, target->physics,
-                              GrowthOptions::FromDescription(target->description),
-                              **evaluator, Progress("profile"));
+                              GrowthOptions::FromDescription(target->description), **evaluator,
+                              Progress("profile"));
   if (!p.ok()) return Fail(p.status());
   if (target->store && !stored) {
     Result<std::optional<int64_t>> id = store::SaveProfile(*target->store, *target->organism, *p);
@@ -392,8 +391,7 @@ int RunKnockout(const ForageOptions& o) {
   Result<KnockoutReport> report =
       stored ? Result<KnockoutReport>(*stored)
              : ComputeKnockouts(target->genome, spec, target->physics,
-                                GrowthOptions::FromDescription(target->description),
-                                **evaluator);
+                                GrowthOptions::FromDescription(target->description), **evaluator);
   if (!report.ok()) return Fail(report.status());
   if (!report->valid) {
     return Fail(Status::InvalidInput(target->label + " is not simulated (" +

@@ -127,6 +127,7 @@ int RunShow(const Options& o) {
   const Status fits = CheckGenomeAgainst(*genome, *d);
 
   std::printf("genome      %s\n", s.hash.c_str());
+  std::printf("controller  %s\n", genome->controller.c_str());
   std::printf("graph       %u node(s), %u connection(s), %u global neuron(s)\n", s.nodes,
               s.connections, s.global_neurons);
   std::printf(
@@ -189,8 +190,8 @@ int RunDescriptionShow(const Options& o) {
   Result<Description> d = LoadDescription(o.description_file);
   if (!d.ok()) return Fail(d.status());
   std::printf("description \"%s\" (%s): valid\n", d->name.c_str(), d->source.c_str());
-  std::printf("  rate %s, block cap %u, %zu neuron type(s)\n", FormatDouble(d->rate).c_str(),
-              d->block_cap, d->neuron_types.size());
+  std::printf("  controller %s, rate %s, block cap %u, %zu neuron type(s)\n", d->controller.c_str(),
+              FormatDouble(d->rate).c_str(), d->block_cap, d->neuron_types.size());
   return 0;
 }
 

@@ -188,7 +188,7 @@ int RunShow(const StoreOptions& o) {
     return 0;
   }
   if (o.json) {
-    std::printf("{\"birth\": ");
+    std::printf("{\"controller\": \"%s\", \"birth\": ", genome.controller.c_str());
     PrintTable(*birth, true);
     std::printf(", \"mutations\": ");
     PrintTable(*mutations, true);
@@ -202,9 +202,10 @@ int RunShow(const StoreOptions& o) {
   std::printf("organism %lld\n\nbirth\n", static_cast<long long>(*id));
   PrintTable(*birth, false);
   std::printf(
-      "\ngenome %s: %u node(s), %u block(s) grown, %u joint DOF(s), %u neuron(s), %u sensor(s)\n",
-      summary.hash.c_str(), summary.nodes, summary.blocks, summary.dofs, summary.neurons(),
-      summary.sensors());
+      "\ngenome %s: %s controller, %u node(s), %u block(s) grown, %u joint DOF(s), %u neuron(s), "
+      "%u sensor(s)\n",
+      summary.hash.c_str(), genome.controller.c_str(), summary.nodes, summary.blocks, summary.dofs,
+      summary.neurons(), summary.sensors());
   std::printf("\nmutations (%zu)\n", mutations->rows.size());
   PrintTable(*mutations, false);
   std::printf("\nevaluations (%zu)\n", evaluations->rows.size());
@@ -400,8 +401,7 @@ int RunReplay(const StoreOptions& o, const std::string& what) {
   if (what == "generation") {
     Result<uint64_t> g = Integer("--gen", o.generation, 0, INT64_MAX);
     if (!g.ok()) return Fail(g.status());
-    return PrintReplay(
-        run::ReplayGeneration(**s, *run, static_cast<int64_t>(*g), **evaluator));
+    return PrintReplay(run::ReplayGeneration(**s, *run, static_cast<int64_t>(*g), **evaluator));
   }
   return PrintReplay(run::ReplayRun(**s, *run, **evaluator));
 }
@@ -462,8 +462,7 @@ int RunKey(const StoreOptions& o) {
   if (!s.ok()) return Fail(s.status());
   Result<int64_t> experiment = store::FindStage(**s, o.stage);
   if (!experiment.ok()) return Fail(experiment.status());
-  Result<store::KeyChoice> choice =
-      run::ChooseKey(**s, *experiment, *seed, by_hand, **evaluator);
+  Result<store::KeyChoice> choice = run::ChooseKey(**s, *experiment, *seed, by_hand, **evaluator);
   if (!choice.ok()) return FailOrStopped(choice.status(), "the same forage key command");
   store::Table t;
   t.columns = {"rank", "organism", "run", "foods_absorbed", "first_food_success", "approach_speed"};

@@ -1,9 +1,12 @@
 #include "run/evolution_driver.h"
 
+#include "engine/genome/genome_check.h"
+
 #include <chrono>
 #include <map>
 
 #include "engine/genome/description.h"
+#include "engine/genome/genome_check.h"
 #include "engine/util/hex.h"
 #include "engine/util/stop_request.h"
 #include "run/key_ranking.h"
@@ -12,6 +15,19 @@
 
 namespace forage::run {
 namespace {
+
+// The seed organism's genome, which must be one this experiment's description could have
+// produced: variation keeps genomes valid only from valid ones (a Sims brain seeding a CTRNN
+// experiment would breed networks of both kinds).
+Result<Genome> SeedGenome(store::LineageStore& store, uint64_t organism, const Description& d) {
+  Result<Genome> g = store.OrganismGenome(static_cast<int64_t>(organism));
+  if (!g.ok()) return g.status().WithContext("population.seed_organism");
+  if (Status s = CheckGenomeAgainst(*g, d); !s.ok()) {
+    return s.WithContext("population.seed_organism: organism " + std::to_string(organism) +
+                         " does not fit description \"" + d.name + "\"");
+  }
+  return g;
+}
 
 using store::LineageStore;
 using store::RunInfo;
@@ -38,8 +54,8 @@ Status CompleteExperiment(LineageStore& store, int64_t experiment_id,
       std::optional<Genome> seed_genome;
       std::optional<int64_t> seed_organism;
       if (config.seed_organism != 0) {
-        Result<Genome> g = store.OrganismGenome(static_cast<int64_t>(config.seed_organism));
-        if (!g.ok()) return g.status().WithContext("population.seed_organism");
+        Result<Genome> g = SeedGenome(store, config.seed_organism, d);
+        if (!g.ok()) return g.status();
         seed_genome = std::move(g).value();
         seed_organism = static_cast<int64_t>(config.seed_organism);
       }
@@ -119,8 +135,8 @@ Result<int64_t> Evolve(LineageStore& store, const ExperimentConfig& config,
   Result<Description> d = ParseStoredDescription(description_text);
   if (!d.ok()) return d.status();
   if (config.seed_organism != 0) {  // refuse before anything is written
-    Result<Genome> g = store.OrganismGenome(static_cast<int64_t>(config.seed_organism));
-    if (!g.ok()) return g.status().WithContext("population.seed_organism");
+    Result<Genome> g = SeedGenome(store, config.seed_organism, *d);
+    if (!g.ok()) return g.status();
   }
   Result<int64_t> experiment = store.CreateExperiment(config.name, CanonicalConfigText(config),
                                                       description_text, PluginsUsedBy(config));

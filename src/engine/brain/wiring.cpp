@@ -85,8 +85,8 @@ Wiring Wiring::Build(const Genome& genome, const Phenotype& phenotype, const Sen
     const GrownBlock& block = phenotype.blocks[b];
     const BlockNode& node = genome.nodes[block.node];
     for (uint32_t dof = 0; dof < DofCount(block.joint); ++dof) {
-      w.effectors.push_back(Resolve(node.effectors[dof], static_cast<int32_t>(b), genome,
-                                    phenotype, w.sensors, at));
+      w.effectors.push_back(
+          Resolve(node.effectors[dof], static_cast<int32_t>(b), genome, phenotype, w.sensors, at));
       w.effector_block.push_back(static_cast<uint32_t>(b));
       w.effector_dof.push_back(dof);
     }

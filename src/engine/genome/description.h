@@ -64,7 +64,7 @@ struct NeuronTypeSpec {
 
 struct Description {
   std::string name;
-  std::string source;  // file name, or "<built-in>"
+  std::string source;                       // file name, or "<built-in>"
   std::string controller{kSimsController};  // the brain its genomes build ('controller' line)
   double rate = 0.01;  // per-site mutation rate unless a part or field says otherwise
   uint32_t block_cap = 32;

@@ -42,9 +42,8 @@ class Parser {
       } else if (IsWord(keyword, "description")) {
         s = ErrorAt(keyword, "a file holds one description; 'description' appears again");
       } else {
-        s = ErrorAt(keyword,
-                    "expected 'rate', 'limit', 'part', 'neuron' or 'controller', found " +
-                        Quote(keyword));
+        s = ErrorAt(keyword, "expected 'rate', 'limit', 'part', 'neuron' or 'controller', found " +
+                                 Quote(keyword));
       }
       if (!s.ok()) return s;
       if (Status end = ExpectEndOfLine(); !end.ok()) return end;
@@ -591,14 +590,13 @@ class Parser {
       return ErrorAt(name_token, "neuron type '" + *name + "' is declared twice");
     }
     if (Info(*type).controller != description.controller) {
-      return ErrorAt(name_token, "neuron type '" + *name + "' belongs to the " +
-                                     std::string(Info(*type).controller) +
-                                     " controller, but this description's controller is " +
-                                     description.controller +
-                                     (controller_line_ == 0 ? " (the default; say 'controller " +
-                                                                  std::string(Info(*type).controller) +
-                                                                  "' first)"
-                                                            : ""));
+      return ErrorAt(
+          name_token,
+          "neuron type '" + *name + "' belongs to the " + std::string(Info(*type).controller) +
+              " controller, but this description's controller is " + description.controller +
+              (controller_line_ == 0 ? " (the default; say 'controller " +
+                                           std::string(Info(*type).controller) + "' first)"
+                                     : ""));
     }
     const Token& weight_token = Peek();
     Result<double> weight = ExpectNumber("the type's weight");

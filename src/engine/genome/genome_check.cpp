@@ -33,10 +33,9 @@ Status CheckNeuron(const Neuron& neuron, const ReferenceContext& context,
   }
   const NeuronTypeInfo& info = Info(neuron.type);
   if (info.controller != controller) {
-    return Status::InvalidInput(At(path, std::string(info.name) + " is a neuron of the " +
-                                             std::string(info.controller) +
-                                             " controller, but the genome's controller is " +
-                                             std::string(controller)));
+    return Status::InvalidInput(
+        At(path, std::string(info.name) + " is a neuron of the " + std::string(info.controller) +
+                     " controller, but the genome's controller is " + std::string(controller)));
   }
   if (neuron.params.size() != info.params.size()) {
     return Status::InvalidInput(
@@ -114,9 +113,10 @@ bool IsValidReference(const Input& input, const ReferenceContext& context, std::
 Status CheckGenome(const Genome& genome) {
   if (!IsControllerName(genome.controller)) {
     std::string known;
-    for (std::string_view name : ControllerNames()) known += (known.empty() ? "" : ", ") + std::string(name);
-    return Status::InvalidInput("unknown controller '" + genome.controller + "' (expected one of: " +
-                                known + ")");
+    for (std::string_view name : ControllerNames())
+      known += (known.empty() ? "" : ", ") + std::string(name);
+    return Status::InvalidInput("unknown controller '" + genome.controller +
+                                "' (expected one of: " + known + ")");
   }
   if (genome.nodes.empty()) return Status::InvalidInput("genome has no nodes (node 0 is the root)");
   if (genome.nodes.size() > limits::kMaxNodes) {
@@ -195,7 +195,8 @@ Status CheckGenome(const Genome& genome) {
     }
     const ReferenceContext context{&node, global_count};
     for (size_t k = 0; k < node.neurons.size(); ++k) {
-      Status s = CheckNeuron(node.neurons[k], context, genome.controller, path + ".neuron[" + std::to_string(k) + "]");
+      Status s = CheckNeuron(node.neurons[k], context, genome.controller,
+                             path + ".neuron[" + std::to_string(k) + "]");
       if (!s.ok()) return s;
     }
     for (size_t d = 0; d < 2; ++d) {
@@ -206,9 +207,8 @@ Status CheckGenome(const Genome& genome) {
   }
   const ReferenceContext root_context{&genome.nodes[0], global_count};
   for (size_t g = 0; g < genome.global_neurons.size(); ++g) {
-    Status s =
-        CheckNeuron(genome.global_neurons[g], root_context, genome.controller,
-                    "global[" + std::to_string(g) + "]");
+    Status s = CheckNeuron(genome.global_neurons[g], root_context, genome.controller,
+                           "global[" + std::to_string(g) + "]");
     if (!s.ok()) return s;
   }
   return Status::Ok();

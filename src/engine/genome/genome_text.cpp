@@ -401,14 +401,17 @@ class TextParser {
         return;
       }
       if (words[1].text == kSimsController) {
-        Fail(line, words[1].column, "a sims genome is written as format version 1, without a 'controller' line");
+        Fail(line, words[1].column,
+             "a sims genome is written as format version 1, without a 'controller' line");
         return;
       }
       if (!IsControllerName(words[1].text)) {
         std::string known;
-        for (std::string_view name : ControllerNames()) known += (known.empty() ? "" : ", ") + std::string(name);
+        for (std::string_view name : ControllerNames())
+          known += (known.empty() ? "" : ", ") + std::string(name);
         Fail(line, words[1].column,
-             "unknown controller '" + std::string(words[1].text) + "' (expected one of: " + known + ")");
+             "unknown controller '" + std::string(words[1].text) + "' (expected one of: " + known +
+                 ")");
         return;
       }
       genome_.controller = std::string(words[1].text);
@@ -416,7 +419,8 @@ class TextParser {
       return;
     }
     if (version_ >= 2 && !seen_controller_) {
-      Fail(line, words[0].column, "format version 2 genomes name their controller first: 'controller NAME'");
+      Fail(line, words[0].column,
+           "format version 2 genomes name their controller first: 'controller NAME'");
       return;
     }
     if (keyword == "node") {

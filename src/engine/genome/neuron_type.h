@@ -1,6 +1,6 @@
-// The neuron types of docs/protocol.md section 2 (and the CTRNN's one, docs/neurons.md), with how many inputs each takes and the names of
-// its evolvable parameters. The formulas themselves belong to the brain (docs/neurons.md);
-// the genome only needs the shape of each type.
+// The neuron types of docs/protocol.md section 2 (and the CTRNN's one, docs/neurons.md), with how
+// many inputs each takes and the names of its evolvable parameters. The formulas themselves belong
+// to the brain (docs/neurons.md); the genome only needs the shape of each type.
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
-// One evaluation (docs/protocol.md sections 2-5): the validity test, then one simulation per primary
-// direction (or per random trial), then fitness. A pure function of (genome, spec, physics,
+// One evaluation (docs/protocol.md sections 2-5): the validity test, then one simulation per
+// primary direction (or per random trial), then fitness. A pure function of (genome, spec, physics,
 // growth options): the same inputs give the same bits on any thread, in any order.
 #pragma once
 

@@ -7,7 +7,7 @@
 namespace forage {
 namespace {
 
-constexpr uint32_t kContact = 0, kFirstAngle = 1;   // local slots
+constexpr uint32_t kContact = 0, kFirstAngle = 1;      // local slots
 constexpr uint32_t kFoodAngle = 0, kFoodDistance = 1;  // global slots
 
 class PaperSensors : public SensorSet {

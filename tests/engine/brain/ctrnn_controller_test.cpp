@@ -18,8 +18,8 @@ double Sigma(double x) {
 
 TEST(CtrnnMath, OutputIsTheLogisticOfGainTimesStatePlusBias) {
   EXPECT_EQ(ctrnn::Output(0.0, 0.0, 1.0), 0.5);
-  EXPECT_NEAR(ctrnn::Output(0.0, 0.5, 2.0), 0.7310585786300049, 1e-16);  // sigma(1)
-  EXPECT_NEAR(ctrnn::Output(1.0, 1.0, 2.0), 0.9820137900379085, 1e-16);  // sigma(4)
+  EXPECT_NEAR(ctrnn::Output(0.0, 0.5, 2.0), 0.7310585786300049, 1e-16);   // sigma(1)
+  EXPECT_NEAR(ctrnn::Output(1.0, 1.0, 2.0), 0.9820137900379085, 1e-16);   // sigma(4)
   EXPECT_NEAR(ctrnn::Output(0.0, -1.0, 1.0), 0.2689414213699951, 1e-16);  // sigma(-1)
   EXPECT_EQ(ctrnn::Output(-1e6, 0.0, 5.0), 0.0);  // saturates without overflow or NaN
   EXPECT_EQ(ctrnn::Output(1e6, 0.0, 5.0), 1.0);

@@ -293,6 +293,34 @@ TEST(Determinism, SameBitsTwiceAndOnManyThreads) {
   }
 }
 
+// The CTRNN controller under the same contract: the same bits twice and on several threads.
+TEST(Determinism, CtrnnSameBitsTwiceAndOnManyThreads) {
+  const std::string path = std::string(FORAGE_SOURCE_DIR) + "/descriptions/ctrnn-walker.desc";
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  Result<Description> d = ParseDescription(text.str(), path);
+  ASSERT_TRUE(d.ok()) << d.status().message();
+  std::vector<Genome> genomes;
+  for (uint64_t seed = 0; genomes.size() < 12 && seed < 1000; ++seed) {
+    RandomStream stream(seed, Purpose::kRandomGenome);
+    Genome g = RandomGenome(*d, stream);
+    if (EvaluateOk(g, ShortSpec()).valid) genomes.push_back(std::move(g));
+  }
+  ASSERT_EQ(genomes.size(), 12u);
+  std::vector<EvaluationJob> jobs;
+  for (const Genome& g : genomes) jobs.push_back({&g, ShortSpec()});
+  std::vector<std::string> serial;
+  for (const Genome& g : genomes) serial.push_back(Fingerprint(EvaluateOk(g, ShortSpec())));
+  for (size_t i = 0; i < genomes.size(); ++i)
+    EXPECT_EQ(Fingerprint(EvaluateOk(genomes[i], ShortSpec())), serial[i]) << "twice, " << i;
+  Result<std::vector<EvaluationResult>> parallel =
+      LocalEvaluator(2).EvaluateAll(jobs, PhysicsConfig{}, Growth());
+  ASSERT_TRUE(parallel.ok()) << parallel.status().message();
+  for (size_t i = 0; i < jobs.size(); ++i)
+    EXPECT_EQ(Fingerprint((*parallel)[i]), serial[i]) << "2 threads, genome " << i;
+}
+
 TEST(Determinism, SameBitsBesideOtherSimulations) {
   const Genome reference = Reference();
   const std::string alone = Fingerprint(EvaluateOk(reference, ShortSpec()));
