@@ -10,12 +10,19 @@
 # Usage: scripts/results-conditional.sh [STORE]   (a few minutes on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-forage=build/forage
+forage=${FORAGE:-build/forage}
+# FORAGE_DESCRIPTION=FILE evolves genomes of that description (for example
+# descriptions/ctrnn-walker.desc, the CTRNN brain) under the same protocol, seeds and budget.
 db=${1:-results-conditional.db}
 rm -f "$db" "$db-wal" "$db-shm"
-$forage evolve --config experiments/demo/stage1.toml --repeats 10 --db "$db" > /dev/null 2>&1
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+config=experiments/demo/stage1.toml
+if [ -n "${FORAGE_DESCRIPTION:-}" ]; then
+  sed "s#^\[experiment\]\$#[experiment]\ndescription = \"$FORAGE_DESCRIPTION\"#" "$config" > "$tmp/config.toml"
+  config=$tmp/config.toml
+fi
+$forage evolve --config "$config" --repeats 10 --db "$db" > /dev/null 2>&1
 # The directions (0..3) in which the genome ends >= 1 m closer, as a string like "0 2".
 approaches() {
   $forage eval "$tmp/g" --directions 4 --foods 1 --timer 10 --seed 99 --json "$@" \

@@ -7,12 +7,19 @@
 # Usage: scripts/results-locomotion.sh [STORE]   (about two minutes on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-forage=build/forage
+forage=${FORAGE:-build/forage}
+# FORAGE_DESCRIPTION=FILE evolves genomes of that description (for example
+# descriptions/ctrnn-walker.desc, the CTRNN brain) under the same protocol, seeds and budget.
 db=${1:-results-locomotion.db}
 rm -f "$db" "$db-wal" "$db-shm"
-$forage evolve --config experiments/demo/locomotion.toml --db "$db" > /dev/null 2>&1
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+config=experiments/demo/locomotion.toml
+if [ -n "${FORAGE_DESCRIPTION:-}" ]; then
+  sed "s#^\[experiment\]\$#[experiment]\ndescription = \"$FORAGE_DESCRIPTION\"#" "$config" > "$tmp/config.toml"
+  config=$tmp/config.toml
+fi
+$forage evolve --config "$config" --db "$db" > /dev/null 2>&1
 moved=0
 runs=$($forage sql "SELECT id FROM runs ORDER BY id" --db "$db" | tail -n +2)
 printf 'run  gen0_toward_m  gen10_toward_m  gen20_toward_m  gen20_m_per_s\n'

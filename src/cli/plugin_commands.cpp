@@ -4,8 +4,11 @@
 #include <string>
 #include <vector>
 
+#include "engine/brain/controller.h"
 #include "engine/fitness/fitness_function.h"
+#include "engine/sim/evaluator.h"
 #include "engine/sim/food_placement.h"
+#include "engine/sim/sensor_set.h"
 #include "run/plugin_loader.h"
 
 namespace forage::cli {
@@ -40,19 +43,23 @@ void AddPluginCommands(CLI::App& app, int* exit_code) {
       ->type_name("FILE.so");
   CLI::App* cmd = app.add_subcommand(
       "plugins",
-      "Every registered component (fitness functions, food placements) and where it comes from");
+      "Every registered component (controllers, sensor sets, fitness functions, food "
+      "placements, evaluators) and where it comes from");
   cmd->callback([exit_code] {
     const auto row = [](const char* kind, const std::string& name, const std::string& origin,
                         const std::string& description) {
-      std::printf("%-9s  %-14s  %-44s  %s\n", kind, name.c_str(), origin.c_str(),
+      std::printf("%-10s  %-14s  %-44s  %s\n", kind, name.c_str(), origin.c_str(),
                   description.c_str());
     };
     const auto rows = [&](const char* kind, const auto& registry) {
       for (const auto* e : registry.All()) row(kind, e->name, e->origin, e->description);
     };
     row("kind", "name", "origin", "description");
+    rows("controller", Controllers());
+    rows("sensors", SensorSets());
     rows("fitness", FitnessFunctions());
     rows("placement", FoodPlacements());
+    rows("evaluator", Evaluators());
     for (const run::LoadedPlugin& p : run::LoadedPlugins()) {
       std::printf("plugin %s %s: %s (file hash %s)\n", p.name.c_str(), p.version.c_str(),
                   p.path.c_str(), p.file_hash.c_str());

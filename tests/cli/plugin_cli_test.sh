@@ -18,7 +18,11 @@ source "$(dirname "${BASH_SOURCE[0]}")/../harness.sh"
 reference=$(cd "$(dirname "$0")/../data" && pwd)/reference-walker.genome
 
 expect builtins 0 "built-in" "$forage" plugins
-expect listed 0 "fitness    displacement    plugin displacement 1.0" "$forage" --plugin "$plugin" plugins
+for row in "controller  sims " "controller  ctrnn " "sensors     paper " "fitness     a " \
+  "placement   directional " "evaluator   local "; do
+  grep -qF -- "$row" "$work/out" && pass || fail "forage plugins lacks the built-in row '$row'"
+done
+expect listed 0 "fitness     displacement    plugin displacement 1.0" "$forage" --plugin "$plugin" plugins
 expect listed-file 0 "plugin displacement 1.0: " "$forage" --plugin="$plugin" plugins
 expect twice-is-once 0 "displacement" "$forage" --plugin "$plugin" --plugin "$plugin" plugins
 [ "$(grep -c '^plugin displacement' "$work/out")" = 1 ] && pass || fail "a plugin loaded twice is listed twice"
@@ -72,7 +76,7 @@ grep -qF "displacement|1.0|" "$work/out" && grep -qF "|placement ring" "$work/ou
   fail "both plugins not recorded: $(cat "$work/out")"
 expect ring-replay 0 "identical" "$forage" --plugin "$ring" --plugin "$plugin" replay run 1 --db "$work/r.db"
 expect ring-refused 1 "plugin 'ring' 0.1" "$forage" --plugin "$plugin" replay run 1 --db "$work/r.db"
-expect ring-listed 0 "placement  ring" "$forage" --plugin "$ring" plugins
+expect ring-listed 0 "placement   ring" "$forage" --plugin "$ring" plugins
 # The simulations really used the ring: directional placement would put simulation 0's first
 # food on the x axis (|y| within the 1 cm noise), the ring at a drawn angle.
 expect ring-foods 0 "1" sqlite3 "$work/r.db" "SELECT abs(json_extract(foods, '\$[0][1]')) > 0.5 FROM simulations WHERE sim = 0 ORDER BY organism_id LIMIT 1"

@@ -1,6 +1,7 @@
 #include "engine/evolve/experiment_config.h"
 #include "engine/fitness/fitness_function.h"
 #include "engine/sim/food_placement.h"
+#include "engine/sim/sensor_set.h"
 
 #include "engine/util/text_checks.h"
 
@@ -72,6 +73,8 @@ struct Key {
   // The value's canonical TOML text, or nothing when the key is not written (absent, or not
   // part of the experiment).
   std::function<std::optional<std::string>(const ExperimentConfig&)> write{};
+  // The default as docs/config.md shows it, for keys not written at their default.
+  std::string shown_default{};
 };
 
 // A float as TOML reads it back as a float: a fraction or an exponent is always written.
@@ -235,17 +238,18 @@ Key Enumerated(std::string name, std::string noun, std::vector<std::pair<std::st
 // A string key naming a registered component (built-in or a loaded plugin's).
 template <typename T>
 Key Component(std::string name, std::string noun, const Registry<T>& registry,
-              std::function<std::string&(ExperimentConfig&)> at) {
+              std::function<std::string&(ExperimentConfig&)> at, bool plugins_add = true) {
   Key key{
       name,
       [=, &registry](const toml::node& n, ExperimentConfig& c, const std::string& where) -> Status {
         const auto v = n.value_exact<std::string>();
         if (!v) return TypeError(where, "a string", n);
         if (registry.Find(*v) == nullptr) {
-          return Status::InvalidInput(where + ": unknown " + noun + " '" + *v + "' (expected " +
-                                      registry.Names() +
-                                      ", or a plugin's: load it with --plugin or [plugins] "
-                                      "load, and forage plugins lists them)");
+          return Status::InvalidInput(
+              where + ": unknown " + noun + " '" + *v + "' (expected " + registry.Names() +
+              (plugins_add ? ", or a plugin's: load it with --plugin or [plugins] load, and "
+                             "forage plugins lists them)"
+                           : ")"));
         }
         at(c) = *v;
         return Status::Ok();
@@ -255,6 +259,20 @@ Key Component(std::string name, std::string noun, const Registry<T>& registry,
   key.write = [at](const ExperimentConfig& c) -> std::optional<std::string> {
     return Quoted(at(const_cast<ExperimentConfig&>(c)));
   };
+  return key;
+}
+
+// A key added after stores existed: written into the canonical config text only when it differs
+// from its default, so that every earlier experiment's canonical text (and hash) stays as it was.
+Key ComponentUnlessDefault(Key key) {
+  const auto write = key.write;
+  const ExperimentConfig defaults;
+  const std::optional<std::string> default_text = write(defaults);
+  key.write = [write, default_text](const ExperimentConfig& c) -> std::optional<std::string> {
+    std::optional<std::string> text = write(c);
+    return text == default_text ? std::nullopt : text;
+  };
+  key.shown_default = default_text.value_or("");
   return key;
 }
 
@@ -467,6 +485,12 @@ std::vector<Key> Schema() {
                      [](C& c) -> std::string& { return c.evaluation.placement; }),
            "directional: one simulation per primary direction; random: in a 20 x 20 m square; "
            "fixed: given offsets (maps)"));
+  keys.push_back(With(ComponentUnlessDefault(Component(
+                          "evaluation.sensors", "sensor set", SensorSets(),
+                          [](C& c) -> std::string& { return c.evaluation.sensors; },
+                          /*plugins_add=*/false)),
+                      "what a creature senses: paper (per block contact and joint angles; food "
+                      "angle and distance)"));
   keys.push_back(
       With(Real("evaluation.noise", 0, 10, [](C& c) -> double& { return c.evaluation.noise; }),
            "placement noise, a fraction of the food distance per axis"));
@@ -719,7 +743,10 @@ std::vector<ConfigKeyInfo> ConfigKeys() {
   const ExperimentConfig defaults;
   for (const Key& k : Schema()) {
     const std::optional<std::string> value = k.write(defaults);
-    std::string shown = value ? *value : k.type == "boolean" ? "false" : "[]";
+    std::string shown = value                      ? *value
+                        : !k.shown_default.empty() ? k.shown_default
+                        : k.type == "boolean"      ? "false"
+                                                   : "[]";
     keys.push_back({k.name, k.type, shown, k.range, k.doc});
   }
   return keys;

@@ -149,7 +149,9 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"DuplicateKey", "[population]\nsize = 10\nsize = 20\n", "stage.toml:3"},
         Bad{"NotToml", "this is not toml", "stage.toml:1"},
         Bad{"UnknownFitness", "[evaluation]\nfitness = \"d\"\n",
-            "unknown fitness function 'd' (expected a, b or c, or a plugin's"}),
+            "unknown fitness function 'd' (expected a, b or c, or a plugin's"},
+        Bad{"UnknownSensorSet", "[evaluation]\nsensors = \"eyes\"\n",
+            "stage.toml:2: key 'evaluation.sensors': unknown sensor set 'eyes' (expected paper)"}),
     [](const ::testing::TestParamInfo<Bad>& param) { return param.param.name; });
 
 }  // namespace
@@ -176,6 +178,24 @@ TEST(ConfigKeys, EveryListedKeyParsesAtItsListedDefault) {
   Result<ExperimentConfig> c = ParseExperimentConfig(text, "all-keys.toml");
   ASSERT_TRUE(c.ok()) << c.status().message() << "\n" << text;
   EXPECT_EQ(CanonicalConfigText(*c), CanonicalConfigText(ExperimentConfig{}));
+}
+
+}  // namespace
+}  // namespace forage
+
+namespace forage {
+namespace {
+
+// evaluation.sensors came after stores existed: at its default it is not part of the canonical
+// text, so every earlier experiment's text and hash stay as they were.
+TEST(ExperimentConfig, TheSensorSetIsWrittenOnlyWhenNotTheDefault) {
+  Result<ExperimentConfig> plain = ParseExperimentConfig("[evaluation]\nfoods = 2\n", "a.toml");
+  Result<ExperimentConfig> explicit_default =
+      ParseExperimentConfig("[evaluation]\nfoods = 2\nsensors = \"paper\"\n", "b.toml");
+  ASSERT_TRUE(plain.ok() && explicit_default.ok());
+  EXPECT_EQ(CanonicalConfigText(*plain), CanonicalConfigText(*explicit_default));
+  EXPECT_EQ(CanonicalConfigText(*plain).find("sensors"), std::string::npos);
+  EXPECT_EQ(plain->evaluation.sensors, "paper");
 }
 
 }  // namespace
