@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/brain/controller.h"
 #include "engine/fitness/fitness_function.h"
+#include "engine/sim/evaluator.h"
 #include "engine/sim/food_placement.h"
+#include "engine/sim/sensor_set.h"
 
 namespace forage {
 namespace {
@@ -79,6 +82,38 @@ TEST(Registry, TheBuiltinFoodPlacementsAreRegisteredLikeAnyOther) {
                              "fixed, or a plugin's"),
             std::string::npos)
       << s.message();
+}
+
+}  // namespace
+}  // namespace forage
+
+namespace forage {
+namespace {
+
+// Every controller a genome may name has a registered built-in, and the other kinds of
+// component resolve through Registry in the same way.
+TEST(Registry, ControllersSensorSetsAndEvaluatorsAreRegisteredLikeAnyOther) {
+  for (std::string_view name : ControllerNames()) {
+    const Registry<ControllerFactory>::Entry* e = Controllers().Find(name);
+    ASSERT_NE(e, nullptr) << name;
+    EXPECT_EQ(e->origin, kBuiltinOrigin);
+  }
+  EXPECT_EQ(Controllers().Names(), "sims or ctrnn");
+  ASSERT_NE(FindSensorSet("paper"), nullptr);
+  EXPECT_EQ(SensorSets().Find("paper")->origin, kBuiltinOrigin);
+  EvaluationSpec spec;
+  spec.sensors = "eyes";
+  EXPECT_NE(Validate(spec).message().find("unknown sensor set 'eyes' (expected paper)"),
+            std::string::npos)
+      << Validate(spec).message();
+
+  Result<std::unique_ptr<Evaluator>> local = MakeEvaluator("local", EvaluatorOptions{3});
+  ASSERT_TRUE(local.ok());
+  EXPECT_EQ((*local)->Describe(), "3 threads");
+  Result<std::unique_ptr<Evaluator>> missing = MakeEvaluator("mpi", EvaluatorOptions{});
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.status().message().find("unknown evaluator 'mpi' (expected local)"),
+            std::string::npos);
 }
 
 }  // namespace
