@@ -138,8 +138,24 @@ void BM_BareOde(benchmark::State& state) {
 }
 BENCHMARK(BM_BareOde)->Arg(4)->Arg(12)->Unit(benchmark::kMillisecond);
 
+// The same network with every neuron a CTRNN neuron (the same inputs and effectors): with a
+// still walker the bodies move identically, so the difference is the controllers' alone.
+Genome AsCtrnn(Genome g) {
+  g.controller = "ctrnn";
+  const auto convert = [](std::vector<Neuron>& neurons) {
+    for (Neuron& n : neurons) {
+      n.type = NeuronType::kCtrnn;
+      n.params = {0.2, 0.0, 1.0};
+    }
+  };
+  for (BlockNode& node : g.nodes) convert(node.neurons);
+  convert(g.global_neurons);
+  return g;
+}
+
 void BM_Evaluate(benchmark::State& state) {
-  const Genome g = ForBlocks(static_cast<int>(state.range(0)), state.range(1) == 0);
+  Genome g = ForBlocks(static_cast<int>(state.range(0)), state.range(1) == 0);
+  if (state.range(2) == 1) g = AsCtrnn(g);
   GrowthOptions growth;
   const Phenotype p = Grow(g, growth);
   if (p.blocks.size() != static_cast<size_t>(state.range(0))) {
@@ -158,12 +174,15 @@ void BM_Evaluate(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()) * 600 * 1e-6,
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-// Second argument: 0 still (like for like with BM_BareOde), 1 walking.
+// Second argument: 0 still (like for like with BM_BareOde), 1 walking. Third: 0 the Sims
+// brain, 1 the same network as a CTRNN.
 BENCHMARK(BM_Evaluate)
-    ->Args({4, 0})
-    ->Args({12, 0})
-    ->Args({4, 1})
-    ->Args({12, 1})
+    ->Args({4, 0, 0})
+    ->Args({12, 0, 0})
+    ->Args({4, 1, 0})
+    ->Args({12, 1, 0})
+    ->Args({4, 0, 1})
+    ->Args({12, 0, 1})
     ->Unit(benchmark::kMillisecond);
 
 void BM_Pool(benchmark::State& state) {

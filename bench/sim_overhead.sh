@@ -22,12 +22,16 @@ instructions() {
   echo $((total / iterations))
 }
 
-printf '%-9s %14s %14s %14s %8s\n' creature "bare ODE" "forage still" "forage walks" ratio
+printf '%-9s %14s %14s %14s %8s %14s %8s\n' creature "bare ODE" "forage still" "forage walks" \
+  ratio "ctrnn still" ratio
 for blocks in 4 12; do
   bare=$(instructions "BM_BareOde/$blocks" BM_BareOde)
-  still=$(instructions "BM_Evaluate/$blocks/0" BM_Evaluate)
-  walks=$(instructions "BM_Evaluate/$blocks/1" BM_Evaluate)
-  printf '%-9s %14s %14s %14s %8s\n' "$blocks blocks" "$bare" "$still" "$walks" \
-    "$(awk -v a="$still" -v b="$bare" 'BEGIN {printf "%.3f", a / b}')"
+  still=$(instructions "BM_Evaluate/$blocks/0/0" BM_Evaluate)
+  walks=$(instructions "BM_Evaluate/$blocks/1/0" BM_Evaluate)
+  ctrnn=$(instructions "BM_Evaluate/$blocks/0/1" BM_Evaluate)
+  printf '%-9s %14s %14s %14s %8s %14s %8s\n' "$blocks blocks" "$bare" "$still" "$walks" \
+    "$(awk -v a="$still" -v b="$bare" 'BEGIN {printf "%.3f", a / b}')" "$ctrnn" \
+    "$(awk -v a="$ctrnn" -v b="$bare" 'BEGIN {printf "%.3f", a / b}')"
 done
-echo "(instructions per 600-step simulation; ratio = forage still / bare ODE, like for like)"
+echo "(instructions per 600-step simulation; ratio = forage still / bare ODE, like for like;"
+echo " ctrnn still: the same network as a CTRNN, same bodies and motions)"
