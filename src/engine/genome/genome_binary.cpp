@@ -200,7 +200,13 @@ Result<Genome> DecodeBinary(std::string_view bytes, std::string_view source_name
     }
     g.controller.clear();
     for (uint8_t i = 0; i < length && !r.failed(); ++i) {
-      g.controller.push_back(static_cast<char>(r.U8("controller name")));
+      const size_t byte_at = r.offset();
+      const auto c = static_cast<char>(r.U8("controller name"));
+      if (!r.failed() &&
+          !((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-')) {
+        r.Fail(byte_at, "a controller name holds only a-z, 0-9, '_' and '-'");
+      }
+      g.controller.push_back(c);
     }
     if (!r.failed() && g.controller == kSimsController) {
       r.Fail(at, "a sims genome is written as format version 1, not 2 (its bytes must be unique)");

@@ -140,6 +140,21 @@ TEST(CtrnnGenome, MalformedControllerNamesAreRefused) {
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.status().message().find("g.bin: byte 5: controller name length 0"), std::string::npos)
       << r.status().message();
+  bytes = EncodeBinary(g);
+  bytes[6] = '\n';  // a control character in the name is refused, never echoed
+  r = DecodeBinary(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
+                   "g.bin");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("g.bin: byte 6: a controller name holds only"),
+            std::string::npos)
+      << r.status().message();
+  bytes = EncodeBinary(g);
+  bytes[6] = 'x';  // "xtrnn": well formed, but no such controller
+  r = DecodeBinary(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
+                   "g.bin");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("unknown controller 'xtrnn'"), std::string::npos)
+      << r.status().message();
   // A ctrnn genome checked against the Sims description names both controllers.
   const Status s = CheckGenomeAgainst(g, DefaultDescription());
   EXPECT_NE(s.message().find("the genome's controller is ctrnn, but description \"sims-walker\" "
