@@ -100,6 +100,7 @@ add_library(forage_engine STATIC
   src/engine/sim/creature.cpp
   src/engine/sim/evaluation.cpp
   src/engine/sim/local_evaluator.cpp
+  src/engine/sim/evaluation_queue.cpp
   src/engine/evolve/experiment_config.cpp
   src/engine/evolve/selection.cpp
   src/engine/evolve/evolution.cpp

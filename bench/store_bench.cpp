@@ -45,8 +45,8 @@ void Evolve(benchmark::State& state, bool with_store) {
       s = std::move(store::LineageStore::Open(path, store::LineageStore::Mode::kCreate)).value();
       const int64_t experiment = *s->CreateExperiment("bench", CanonicalConfigText(config),
                                                       std::string(default_description_text()));
-      run = *s->CreateRun(experiment, 0, config.seed, std::nullopt, config.generations, births,
-                          FoodSeed(id, 0), config.evaluation);
+      run = *s->CreateRun(*s->NextRunId(), experiment, 0, config.seed, std::nullopt,
+                          config.generations, births, FoodSeed(id, 0), config.evaluation);
     }
     state.ResumeTiming();
     std::vector<Member> population;

@@ -63,11 +63,14 @@ std::string ShellWord(const std::string& path) {
 }
 
 void ShowProgress(const run::Progress& p) {
+  std::string flight;
+  if (p.in_flight > 1) flight = "  " + std::to_string(p.in_flight) + " repeats in flight";
   std::fprintf(stderr,
-               "run %lld (repeat %u)  generation %u/%u  best %.6g  mean %.6g  %.1f evaluations/s  "
-               "%.0f s left\n",
-               static_cast<long long>(p.run_id), p.repeat, p.generation + 1, p.generations, p.best,
-               p.mean, p.evaluations_per_second, p.seconds_left);
+               "run %lld (repeat %u of %u)  generation %u/%u  best %.6g  mean %.6g  %s  "
+               "%.1f evaluations/s%s  %.0f s left\n",
+               static_cast<long long>(p.run_id), p.repeat + 1, p.repeats, p.generation + 1,
+               p.generations, p.best, p.mean, p.evaluator.c_str(), p.evaluations_per_second,
+               flight.c_str(), p.seconds_left);
 }
 
 int RunEvolve(const StoreOptions& o) {

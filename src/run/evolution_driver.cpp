@@ -2,6 +2,7 @@
 
 #include "engine/genome/genome_check.h"
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 
@@ -32,25 +33,88 @@ Result<Genome> SeedGenome(store::LineageStore& store, uint64_t organism, const D
 using store::LineageStore;
 using store::RunInfo;
 
+// Where an experiment's runs and organisms are numbered from (evolution.h): run r is
+// `first_run + r`, its organisms the block from `first_organism + r * OrganismsPerRun`. Read
+// back from any run already stored, so that a resumed or sharded experiment numbers exactly as
+// one uninterrupted process does.
+struct Bases {
+  int64_t first_run = 0;
+  uint64_t first_organism = 0;
+};
+
+Result<Bases> ExperimentBases(LineageStore& store, const std::map<uint32_t, RunInfo>& existing,
+                              const ExperimentConfig& config) {
+  if (!existing.empty()) {
+    const RunInfo& r = existing.begin()->second;
+    Result<uint64_t> first = store.FirstBornId(r.id, 0);
+    if (!first.ok()) return first.status();
+    return Bases{r.id - int64_t{r.repeat}, *first - uint64_t{r.repeat} * OrganismsPerRun(config)};
+  }
+  Result<int64_t> run = store.NextRunId();
+  if (!run.ok()) return run.status();
+  Result<uint64_t> organism = store.NextOrganismId();
+  if (!organism.ok()) return organism.status();
+  return Bases{*run, *organism};
+}
+
+// One run in flight: its population and the generation being evaluated.
+struct ActiveRun {
+  RunInfo info;
+  RunIdentity id;
+  uint64_t first_organism = 0;
+  std::vector<Member> members;
+  GenerationJobs jobs;
+};
+
 Status CompleteExperiment(LineageStore& store, int64_t experiment_id,
                           const ExperimentConfig& config, const Description& d,
-                          const Evaluator& evaluator, const ProgressSink& progress, int* touched) {
+                          const Evaluator& evaluator, const ProgressSink& progress, int* touched,
+                          const Shard& shard) {
   Result<std::vector<RunInfo>> runs = store.Runs();
   if (!runs.ok()) return runs.status();
   std::map<uint32_t, RunInfo> existing;
   for (const RunInfo& r : *runs) {
     if (r.experiment_id == experiment_id) existing[r.repeat] = r;
   }
+  Result<Bases> bases = ExperimentBases(store, existing, config);
+  if (!bases.ok()) return bases.status();
+  const uint64_t per_run = OrganismsPerRun(config);
+  const uint32_t births = BirthsPerGeneration(config);
+  std::vector<uint32_t> todo;  // this shard's unfinished repeats, in repeat order
+  uint64_t evaluations_left = 0;
   for (uint32_t repeat = 0; repeat < config.repeats; ++repeat) {
-    const RunIdentity id{config.seed, repeat};
-    RunInfo run;
+    if (repeat % shard.count != shard.index) continue;
+    auto found = existing.find(repeat);
+    if (found != existing.end() && found->second.ended) continue;
+    todo.push_back(repeat);
+    const int64_t from = found != existing.end() ? found->second.last_generation : 0;
+    evaluations_left +=
+        uint64_t{config.population} * static_cast<uint64_t>(config.generations - from);
+  }
+  const GrowthOptions growth = GrowthOptions::FromDescription(d);
+  // Enough runs in flight that every evaluator slot has work while a generation ends, but no
+  // more: each holds its population in memory. Which runs are in flight changes no row.
+  const size_t window = std::clamp<size_t>(
+      (2 * size_t{evaluator.Capacity()} + config.population - 1) / std::max(1u, config.population),
+      1, std::max<size_t>(1, todo.size()));
+
+  std::unique_ptr<EvaluationQueue> queue = evaluator.OpenQueue();
+  std::map<uint32_t, ActiveRun> active;
+  size_t next_todo = 0;
+  const auto start = std::chrono::steady_clock::now();
+  uint64_t evaluated = 0;
+
+  const auto activate = [&](uint32_t repeat) -> Status {
+    ActiveRun a;
+    a.id = RunIdentity{config.seed, repeat};
+    a.first_organism = bases->first_organism + uint64_t{repeat} * per_run;
     auto found = existing.find(repeat);
     if (found != existing.end()) {
-      run = found->second;
-      if (run.ended) continue;
-    } else {
-      Result<uint64_t> first = store.NextOrganismId();
+      a.info = found->second;
+      Result<uint64_t> first = store.FirstBornId(a.info.id, 0);
       if (!first.ok()) return first.status();
+      a.first_organism = *first;
+    } else {
       std::optional<Genome> seed_genome;
       std::optional<int64_t> seed_organism;
       if (config.seed_organism != 0) {
@@ -59,65 +123,91 @@ Status CompleteExperiment(LineageStore& store, int64_t experiment_id,
         seed_genome = std::move(g).value();
         seed_organism = static_cast<int64_t>(config.seed_organism);
       }
-      const std::vector<Birth> births = InitialPopulation(
-          config, d, id, *first, seed_genome ? &*seed_genome : nullptr, config.seed_organism);
-      Result<int64_t> run_id =
-          store.CreateRun(experiment_id, repeat, config.seed, seed_organism, config.generations,
-                          births, FoodSeed(id, 0), config.evaluation);
+      const std::vector<Birth> born =
+          InitialPopulation(config, d, a.id, a.first_organism,
+                            seed_genome ? &*seed_genome : nullptr, config.seed_organism);
+      Result<int64_t> run_id = store.CreateRun(
+          bases->first_run + int64_t{repeat}, experiment_id, repeat, config.seed, seed_organism,
+          config.generations, born, FoodSeed(a.id, 0), config.evaluation);
       if (!run_id.ok()) return run_id.status();
-      run.id = *run_id;
-      run.repeat = repeat;
-      run.generations = config.generations;
-      run.last_generation = 0;
+      a.info.id = *run_id;
+      a.info.repeat = repeat;
+      a.info.generations = config.generations;
+      a.info.last_generation = 0;
     }
     ++*touched;
-    Result<std::vector<Member>> population = store.Population(run.id, run.last_generation);
+    Result<std::vector<Member>> population = store.Population(a.info.id, a.info.last_generation);
     if (!population.ok()) return population.status();
-    Result<uint64_t> next_id = store.NextOrganismId();
-    if (!next_id.ok()) return next_id.status();
-    std::vector<Member> members = std::move(population).value();
-    uint64_t next = *next_id;
-    const auto start = std::chrono::steady_clock::now();
-    size_t evaluated = 0;
-    for (auto g = static_cast<uint32_t>(run.last_generation); g < config.generations; ++g) {
-      if (StopRequested() != 0) {
-        return Status::Interrupted("stopped before generation " + std::to_string(g) + " of run " +
-                                   std::to_string(run.id));
-      }
-      Result<GenerationOutcome> outcome = RunGeneration(config, d, id, g, members, next, evaluator);
-      if (!outcome.ok()) return outcome.status();
-      const bool last = g + 1 >= config.generations;
-      if (Status s = store.AppendGeneration(run.id, *outcome, last, FoodSeed(id, g + 1),
-                                            config.evaluation);
-          !s.ok()) {
-        return s;
-      }
-      next += outcome->births.size();
-      members = std::move(outcome->next_population);
-      evaluated += outcome->evaluated.size();
-      if (progress) {
-        Progress p;
-        p.run_id = run.id;
-        p.repeat = repeat;
-        p.generation = g;
-        p.generations = config.generations;
-        double sum = 0;
-        p.best = 0;
-        for (const EvaluationResult& r : outcome->evaluations) {
-          p.best = std::max(p.best, r.fitness);
-          sum += r.fitness;
-        }
-        p.mean = outcome->evaluations.empty()
-                     ? 0
-                     : sum / static_cast<double>(outcome->evaluations.size());
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        const uint32_t done = g + 1 - static_cast<uint32_t>(run.last_generation);
-        p.evaluations_per_second = seconds > 0 ? static_cast<double>(evaluated) / seconds : 0;
-        p.seconds_left = seconds / done * static_cast<double>(config.generations - g - 1);
-        progress(p);
-      }
+    a.members = std::move(population).value();
+    a.jobs =
+        PrepareGeneration(config, a.id, static_cast<uint32_t>(a.info.last_generation), a.members);
+    if (Status s = queue->Submit(repeat, a.jobs.jobs, config.physics, growth); !s.ok()) return s;
+    active.emplace(repeat, std::move(a));
+    return Status::Ok();
+  };
+
+  while (!active.empty() || next_todo < todo.size()) {
+    while (active.size() < window && next_todo < todo.size() && StopRequested() == 0) {
+      if (Status s = activate(todo[next_todo++]); !s.ok()) return s;
     }
+    if (StopRequested() != 0) {
+      const uint32_t repeat = !active.empty() ? active.begin()->first : todo[next_todo];
+      return Status::Interrupted("stopped with repeat " + std::to_string(repeat) + " unfinished");
+    }
+    Result<EvaluationQueue::Done> done = queue->Next();
+    if (!done.ok()) return done.status();
+    ActiveRun& a = active.at(static_cast<uint32_t>(done->tag));
+    const uint32_t g = a.jobs.generation;
+    const size_t count = a.jobs.jobs.size();
+    Result<GenerationOutcome> outcome =
+        FinishGeneration(config, d, a.id, a.members, std::move(a.jobs), std::move(done->results),
+                         FirstIdBornInto(config, a.first_organism, g + 1));
+    if (!outcome.ok()) return outcome.status();
+    const bool last = g + 1 >= config.generations;
+    if (!last && outcome->births.size() != births) {
+      return Status::Internal(
+          "generation " + std::to_string(g) + " of run " + std::to_string(a.info.id) + " bred " +
+          std::to_string(outcome->births.size()) + " organisms, not " + std::to_string(births));
+    }
+    if (Status s = store.AppendGeneration(a.info.id, *outcome, last, FoodSeed(a.id, g + 1),
+                                          config.evaluation);
+        !s.ok()) {
+      return s;
+    }
+    evaluated += count;
+    evaluations_left -= std::min<uint64_t>(evaluations_left, config.population);
+    if (progress) {
+      Progress p;
+      p.run_id = a.info.id;
+      p.repeat = a.info.repeat;
+      p.repeats = config.repeats;
+      p.in_flight = active.size();
+      p.generation = g;
+      p.generations = config.generations;
+      double sum = 0;
+      p.best = 0;
+      for (const EvaluationResult& r : outcome->evaluations) {
+        p.best = std::max(p.best, r.fitness);
+        sum += r.fitness;
+      }
+      p.mean =
+          outcome->evaluations.empty() ? 0 : sum / static_cast<double>(outcome->evaluations.size());
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      p.evaluations_per_second = seconds > 0 ? static_cast<double>(evaluated) / seconds : 0;
+      p.seconds_left = p.evaluations_per_second > 0
+                           ? static_cast<double>(evaluations_left) / p.evaluations_per_second
+                           : 0;
+      p.evaluator = evaluator.Describe();
+      progress(p);
+    }
+    if (last) {
+      active.erase(static_cast<uint32_t>(done->tag));
+      continue;
+    }
+    a.members = std::move(outcome->next_population);
+    a.jobs = PrepareGeneration(config, a.id, g + 1, a.members);
+    if (Status s = queue->Submit(done->tag, a.jobs.jobs, config.physics, growth); !s.ok()) return s;
   }
   return Status::Ok();
 }
@@ -130,7 +220,7 @@ Result<Description> ParseStoredDescription(const std::string& text) {
 
 Result<int64_t> Evolve(LineageStore& store, const ExperimentConfig& config,
                        const std::string& description_text, const Evaluator& evaluator,
-                       const ProgressSink& progress) {
+                       const ProgressSink& progress, const Shard& shard) {
   if (Status s = ValidateConfig(config); !s.ok()) return s;
   Result<Description> d = ParseStoredDescription(description_text);
   if (!d.ok()) return d.status();
@@ -142,7 +232,8 @@ Result<int64_t> Evolve(LineageStore& store, const ExperimentConfig& config,
                                                       description_text, PluginsUsedBy(config));
   if (!experiment.ok()) return experiment.status();
   int touched = 0;
-  if (Status s = CompleteExperiment(store, *experiment, config, *d, evaluator, progress, &touched);
+  if (Status s =
+          CompleteExperiment(store, *experiment, config, *d, evaluator, progress, &touched, shard);
       !s.ok())
     return s;
   return *experiment;
@@ -183,8 +274,8 @@ Result<std::vector<int64_t>> RunStages(LineageStore& store, const std::vector<St
         say("stage '" + config.name + "': experiment " + std::to_string(experiment) +
             " already in the store; continuing it");
       int touched = 0;
-      if (Status s =
-              CompleteExperiment(store, experiment, config, *d, evaluator, progress, &touched);
+      if (Status s = CompleteExperiment(store, experiment, config, *d, evaluator, progress,
+                                        &touched, Shard{});
           !s.ok())
         return s;
     } else {
@@ -212,7 +303,8 @@ Result<std::vector<int64_t>> RunStages(LineageStore& store, const std::vector<St
   return experiments;
 }
 
-Result<int> Resume(LineageStore& store, const Evaluator& evaluator, const ProgressSink& progress) {
+Result<int> Resume(LineageStore& store, const Evaluator& evaluator, const ProgressSink& progress,
+                   const Shard& shard) {
   Result<std::vector<int64_t>> experiments = store.ExperimentIds();
   if (!experiments.ok()) return experiments.status();
   int touched = 0;
@@ -227,8 +319,8 @@ Result<int> Resume(LineageStore& store, const Evaluator& evaluator, const Progre
     if (!description.ok()) return description.status();
     Result<Description> d = ParseStoredDescription(*description);
     if (!d.ok()) return d.status();
-    if (Status st =
-            CompleteExperiment(store, experiment, *config, *d, evaluator, progress, &touched);
+    if (Status st = CompleteExperiment(store, experiment, *config, *d, evaluator, progress,
+                                       &touched, shard);
         !st.ok())
       return st;
   }

@@ -16,12 +16,21 @@ namespace forage::run {
 struct Progress {
   int64_t run_id = 0;
   uint32_t repeat = 0;
+  uint32_t repeats = 0;
+  size_t in_flight = 0;   // runs being evolved at once
+  std::string evaluator;  // "2 threads", "3 ranks x 2 threads"
   uint32_t generation = 0;
   uint32_t generations = 0;
   double best = 0;
   double mean = 0;
   double evaluations_per_second = 0;
-  double seconds_left = 0;
+  double seconds_left = 0;  // the whole experiment's (this invocation's share of it)
+};
+
+// The repeats a process evolves: those r with r mod count == index (a job-array shard).
+struct Shard {
+  uint32_t index = 0;
+  uint32_t count = 1;
 };
 using ProgressSink = std::function<void(const Progress&)>;
 
@@ -29,7 +38,7 @@ using ProgressSink = std::function<void(const Progress&)>;
 // repeat. Returns the experiment id.
 Result<int64_t> Evolve(store::LineageStore& store, const ExperimentConfig& config,
                        const std::string& description_text, const Evaluator& evaluator,
-                       const ProgressSink& progress);
+                       const ProgressSink& progress, const Shard& shard = {});
 
 // A staged experiment: stage after stage, each seeded with clones of the previous stage's key
 // organism (ranked on the validation set, unless one was recorded by hand). Stages already in
@@ -48,6 +57,6 @@ Result<std::vector<int64_t>> RunStages(store::LineageStore& store,
 // Continues every unfinished run of every experiment, and creates repeats not yet begun.
 // Returns how many runs it touched.
 Result<int> Resume(store::LineageStore& store, const Evaluator& evaluator,
-                   const ProgressSink& progress);
+                   const ProgressSink& progress, const Shard& shard = {});
 
 }  // namespace forage::run

@@ -260,23 +260,23 @@ Status LineageStore::InsertGeneration(int64_t run_id, uint32_t generation, uint6
   return InsertRows(db_, PopulationRows(run_id, generation, population));
 }
 
-Result<int64_t> LineageStore::CreateRun(int64_t experiment_id, uint32_t repeat, uint64_t seed,
-                                        std::optional<int64_t> seed_organism, uint32_t generations,
-                                        const std::vector<Birth>& births, uint64_t food_seed,
-                                        const EvaluationSpec& spec) {
+Result<int64_t> LineageStore::CreateRun(int64_t run_id, int64_t experiment_id, uint32_t repeat,
+                                        uint64_t seed, std::optional<int64_t> seed_organism,
+                                        uint32_t generations, const std::vector<Birth>& births,
+                                        uint64_t food_seed, const EvaluationSpec& spec) {
   Result<Transaction> txn = Transaction::Begin(db_);
   if (!txn.ok()) return txn.status();
   Result<Statement> s = db_.Prepare(
-      "INSERT INTO runs (experiment_id, repeat, seed, seed_organism, generations) VALUES "
-      "(?,?,?,?,?)");
+      "INSERT INTO runs (id, experiment_id, repeat, seed, seed_organism, generations) VALUES "
+      "(?,?,?,?,?,?)");
   if (!s.ok()) return s.status();
-  s->Bind(1, experiment_id)
-      .Bind(2, int64_t{repeat})
-      .Bind(3, static_cast<int64_t>(seed))
-      .BindOptional(4, seed_organism)
-      .Bind(5, int64_t{generations});
+  s->Bind(1, run_id)
+      .Bind(2, experiment_id)
+      .Bind(3, int64_t{repeat})
+      .Bind(4, static_cast<int64_t>(seed))
+      .BindOptional(5, seed_organism)
+      .Bind(6, int64_t{generations});
   if (Status st = s->Run(); !st.ok()) return st;
-  const int64_t run_id = sqlite3_last_insert_rowid(db_.handle());
   if (Status st = SealRecord(db_, "runs", run_id); !st.ok()) return st;
   if (Status st = InsertBirths(run_id, 0, births); !st.ok()) return st;
   std::vector<Member> population;
@@ -314,6 +314,12 @@ Result<uint64_t> LineageStore::NextOrganismId() {
   Result<int64_t> max = db_.QueryInt("SELECT COALESCE(MAX(id), 0) FROM organisms");
   if (!max.ok()) return max.status();
   return static_cast<uint64_t>(*max) + 1;
+}
+
+Result<int64_t> LineageStore::NextRunId() {
+  Result<int64_t> max = db_.QueryInt("SELECT COALESCE(MAX(id), 0) FROM runs");
+  if (!max.ok()) return max.status();
+  return *max + 1;
 }
 
 Result<std::vector<RunInfo>> LineageStore::Runs() {

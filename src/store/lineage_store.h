@@ -69,9 +69,9 @@ class LineageStore {
   Result<int64_t> CreateExperiment(const std::string& name, const std::string& config_text,
                                    const std::string& description_text,
                                    const std::vector<PluginUse>& plugins = {});
-  // The run row, generation 0 (its food seed and offsets) and its population, in one
-  // transaction.
-  Result<int64_t> CreateRun(int64_t experiment_id, uint32_t repeat, uint64_t seed,
+  // The run row (numbered `run_id`, which must be free), generation 0 (its food seed and
+  // offsets) and its population, in one transaction.
+  Result<int64_t> CreateRun(int64_t run_id, int64_t experiment_id, uint32_t repeat, uint64_t seed,
                             std::optional<int64_t> seed_organism, uint32_t generations,
                             const std::vector<Birth>& births, uint64_t food_seed,
                             const EvaluationSpec& spec);
@@ -81,6 +81,7 @@ class LineageStore {
                           uint64_t next_food_seed, const EvaluationSpec& spec);
 
   Result<uint64_t> NextOrganismId();
+  Result<int64_t> NextRunId();
   Result<std::vector<RunInfo>> Runs();
   Result<std::string> ExperimentConfigText(int64_t experiment_id);
   Result<std::string> ExperimentDescriptionText(int64_t experiment_id);

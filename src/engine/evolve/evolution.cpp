@@ -1,6 +1,7 @@
 #include "engine/evolve/evolution.h"
 
-#include <map>
+#include <algorithm>
+#include <set>
 
 #include "engine/genome/variation.h"
 #include "engine/rng/distributions.h"
@@ -95,30 +96,70 @@ Birth Breed(const ExperimentConfig& config, const Description& d, const RunIdent
 
 }  // namespace
 
+uint32_t BirthsPerGeneration(const ExperimentConfig& config) {
+  uint32_t survivors = 0;
+  for (const SelectionStep& step : config.SurvivorSlots()) survivors += step.slots;
+  return config.population - std::min(survivors, config.population);
+}
+
+uint64_t OrganismsPerRun(const ExperimentConfig& config) {
+  return config.population +
+         uint64_t{BirthsPerGeneration(config)} * (std::max<uint32_t>(config.generations, 1) - 1);
+}
+
+uint64_t FirstIdBornInto(const ExperimentConfig& config, uint64_t run_first, uint32_t generation) {
+  if (generation == 0) return run_first;
+  return run_first + config.population + uint64_t{BirthsPerGeneration(config)} * (generation - 1);
+}
+
+GenerationJobs PrepareGeneration(const ExperimentConfig& config, const RunIdentity& id,
+                                 uint32_t generation, const std::vector<Member>& population) {
+  GenerationJobs g;
+  g.generation = generation;
+  g.food_seed = FoodSeed(id, generation);
+  // Each distinct organism is evaluated once; a survivor picked twice fills two slots.
+  std::set<uint64_t> seen;
+  EvaluationSpec spec = config.evaluation;
+  spec.food_seed = g.food_seed;
+  for (const Member& m : population) {
+    if (seen.insert(m.organism).second) {
+      g.evaluated.push_back(m.organism);
+      g.jobs.push_back({m.genome.get(), spec});
+    }
+  }
+  return g;
+}
+
 Result<GenerationOutcome> RunGeneration(const ExperimentConfig& config, const Description& d,
                                         const RunIdentity& id, uint32_t generation,
                                         const std::vector<Member>& population, uint64_t next_id,
                                         const Evaluator& evaluator) {
-  GenerationOutcome out;
-  out.generation = generation;
-  out.food_seed = FoodSeed(id, generation);
-
-  // Each distinct organism is evaluated once; a survivor picked twice fills two slots.
-  std::map<uint64_t, size_t> index_of;
-  std::vector<EvaluationJob> jobs;
-  EvaluationSpec spec = config.evaluation;
-  spec.food_seed = out.food_seed;
-  for (const Member& m : population) {
-    if (index_of.emplace(m.organism, out.evaluated.size()).second) {
-      out.evaluated.push_back(m.organism);
-      jobs.push_back({m.genome.get(), spec});
-    }
-  }
+  GenerationJobs jobs = PrepareGeneration(config, id, generation, population);
   const GrowthOptions growth = GrowthOptions::FromDescription(d);
   Result<std::vector<EvaluationResult>> results =
-      evaluator.EvaluateAll(jobs, config.physics, growth);
+      evaluator.EvaluateAll(jobs.jobs, config.physics, growth);
   if (!results.ok()) return results.status();
-  out.evaluations = std::move(results).value();
+  return FinishGeneration(config, d, id, population, std::move(jobs), std::move(results).value(),
+                          next_id);
+}
+
+Result<GenerationOutcome> FinishGeneration(const ExperimentConfig& config, const Description& d,
+                                           const RunIdentity& id,
+                                           const std::vector<Member>& population,
+                                           GenerationJobs jobs,
+                                           std::vector<EvaluationResult> results,
+                                           uint64_t next_id) {
+  if (results.size() != jobs.jobs.size()) {
+    return Status::Internal("generation " + std::to_string(jobs.generation) + ": " +
+                            std::to_string(results.size()) + " results for " +
+                            std::to_string(jobs.jobs.size()) + " jobs");
+  }
+  const uint32_t generation = jobs.generation;
+  GenerationOutcome out;
+  out.generation = generation;
+  out.food_seed = jobs.food_seed;
+  out.evaluated = std::move(jobs.evaluated);
+  out.evaluations = std::move(results);
   if (generation + 1 >= config.generations) return out;
 
   std::vector<Candidate> candidates;

@@ -67,6 +67,33 @@ std::vector<Birth> InitialPopulation(const ExperimentConfig& config, const Descr
                                      const RunIdentity& id, uint64_t first_id,
                                      const Genome* seed_genome, uint64_t seed_organism);
 
+// Organism ids: a run's organisms are one contiguous block, generation 0's population in slot
+// order, then each later generation's births in slot order; run r's block follows run r-1's.
+// So an id depends only on (experiment, repeat, generation, slot), never on which run's
+// generation was evaluated or committed first (docs/scale-out.md).
+uint32_t BirthsPerGeneration(const ExperimentConfig& config);
+uint64_t OrganismsPerRun(const ExperimentConfig& config);
+// The first id born into `generation` of the run whose block starts at `run_first`.
+uint64_t FirstIdBornInto(const ExperimentConfig& config, uint64_t run_first, uint32_t generation);
+
+// A generation's evaluations, before they run: each distinct organism once, in population
+// order, on the generation's food seed.
+struct GenerationJobs {
+  uint32_t generation = 0;
+  uint64_t food_seed = 0;
+  std::vector<uint64_t> evaluated;
+  std::vector<EvaluationJob> jobs;  // point into the population's genomes
+};
+GenerationJobs PrepareGeneration(const ExperimentConfig& config, const RunIdentity& id,
+                                 uint32_t generation, const std::vector<Member>& population);
+// The rest of a generation once its jobs are evaluated: unless it is the run's last,
+// survivors and the next generation's births, numbered from `next_id`.
+Result<GenerationOutcome> FinishGeneration(const ExperimentConfig& config, const Description& d,
+                                           const RunIdentity& id,
+                                           const std::vector<Member>& population,
+                                           GenerationJobs jobs,
+                                           std::vector<EvaluationResult> results, uint64_t next_id);
+
 // Evaluates generation `generation` and, unless it is the run's last, selects survivors and
 // breeds the next generation, numbering newborns from `next_id`, on `evaluator`.
 Result<GenerationOutcome> RunGeneration(const ExperimentConfig& config, const Description& d,

@@ -20,6 +20,26 @@ struct EvaluationJob {
   const Knockout* knockout = nullptr;
 };
 
+// Several batches in flight at once (the generations of several runs): batches are submitted
+// and collected in any order, and a worker that finishes one batch's last job takes the next
+// batch's first, so no core waits at one generation's end while another generation has work.
+// Each batch's results are the same bits whatever else is in flight.
+class EvaluationQueue {
+ public:
+  virtual ~EvaluationQueue() = default;
+  // The jobs' genomes must stay alive until the batch is collected. Fails (before anything is
+  // queued) on an invalid spec.
+  virtual Status Submit(uint64_t tag, std::vector<EvaluationJob> jobs, const PhysicsConfig& physics,
+                        const GrowthOptions& growth) = 0;
+  struct Done {
+    uint64_t tag = 0;
+    std::vector<EvaluationResult> results;  // in job order
+  };
+  // Blocks until some submitted batch is complete (kInterrupted when a stop was requested).
+  virtual Result<Done> Next() = 0;
+  virtual size_t in_flight() const = 0;
+};
+
 class Evaluator {
  public:
   virtual ~Evaluator() = default;
@@ -30,6 +50,11 @@ class Evaluator {
                                                             const GrowthOptions& growth) const = 0;
   // "2 threads" and the like, for progress lines.
   virtual std::string Describe() const = 0;
+  // How many evaluations run at once (threads, or ranks x threads).
+  virtual unsigned Capacity() const = 0;
+  // A queue on this evaluator. The default evaluates each batch whole, in submission order,
+  // when it is collected.
+  virtual std::unique_ptr<EvaluationQueue> OpenQueue() const;
 };
 
 // This process's threads. threads = 0 means every core.
@@ -40,6 +65,8 @@ class LocalEvaluator : public Evaluator {
                                                     const PhysicsConfig& physics,
                                                     const GrowthOptions& growth) const override;
   std::string Describe() const override;
+  unsigned Capacity() const override { return threads_; }
+  std::unique_ptr<EvaluationQueue> OpenQueue() const override;
   unsigned threads() const { return threads_; }
 
  private:
