@@ -101,6 +101,7 @@ add_library(forage_engine STATIC
   src/engine/sim/evaluation.cpp
   src/engine/sim/local_evaluator.cpp
   src/engine/sim/evaluation_queue.cpp
+  src/engine/sim/evaluation_codec.cpp
   src/engine/evolve/experiment_config.cpp
   src/engine/evolve/selection.cpp
   src/engine/evolve/evolution.cpp
@@ -160,8 +161,16 @@ add_library(forage_run STATIC
   src/run/replay.cpp
   src/run/divergence.cpp
   src/run/verify.cpp
-  src/run/plugin_loader.cpp)
+  src/run/plugin_loader.cpp
+  src/run/mpi_evaluator.cpp)
 target_link_libraries(forage_run PUBLIC forage_store forage_engine ${CMAKE_DL_LIBS})
+# MPI (OpenMPI from scripts/install-deps.sh) is optional: without it `mpirun forage` is refused
+# and everything else works alike. Only src/run/mpi_evaluator.cpp includes mpi.h.
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  target_link_libraries(forage_run PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(forage_run PRIVATE FORAGE_WITH_MPI)
+endif()
 # include/forage/: the plugin API, the one header a plugin includes.
 target_include_directories(forage_engine PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_compile_definitions(forage_store PRIVATE FORAGE_VERSION="${PROJECT_VERSION}")

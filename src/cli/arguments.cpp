@@ -4,6 +4,7 @@
 
 #include "engine/util/number_format.h"
 #include "engine/util/text_checks.h"
+#include "run/mpi_evaluator.h"
 
 namespace forage::cli {
 
@@ -33,7 +34,7 @@ Result<std::unique_ptr<Evaluator>> EvaluatorFor(const std::string& threads_text)
   if (!threads.ok()) return threads.status();
   EvaluatorOptions options;
   options.threads = static_cast<unsigned>(*threads);
-  return MakeEvaluator("local", options);
+  return MakeEvaluator(run::Mpi().active ? "mpi" : "local", options);
 }
 
 Result<uint64_t> Integer(const std::string& flag, const std::string& text, uint64_t lo,

@@ -12,13 +12,26 @@
 #include "cli/genome_commands.h"
 #include "cli/plugin_commands.h"
 #include "cli/store_commands.h"
+#include "run/mpi_evaluator.h"
+
+namespace {
+
+// Rank 0 of an MPI job tells the other ranks to stop however the command ends.
+struct MpiScope {
+  ~MpiScope() { forage::run::StopMpi(); }
+};
+
+}  // namespace
 
 int main(int argc, char** argv) {
+  const forage::run::MpiWorld& mpi = forage::run::StartMpi(&argc, &argv);
   CLI::App app{"forage: evolve block creatures that forage, and keep every step of it"};
   app.set_version_flag("--version", "forage 0.1.0");
   app.require_subcommand(1);
   int exit_code = 0;
   if (!forage::cli::LoadPluginsFromArguments(argc, argv)) return 1;
+  if (mpi.active && mpi.rank != 0) return forage::run::RunMpiWorker();
+  MpiScope mpi_scope;
   forage::cli::AddPluginCommands(app, &exit_code);
   forage::cli::AddGenomeCommands(app, &exit_code);
   forage::cli::AddConfigCommands(app, &exit_code);

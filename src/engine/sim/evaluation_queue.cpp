@@ -1,13 +1,10 @@
 // The queues of evaluator.h: the default one (each batch evaluated whole when collected) and
 // the local thread pool's, whose threads take jobs from every batch in flight in submission
 // order, one job at a time.
-#include <condition_variable>
-#include <deque>
-#include <mutex>
-#include <thread>
+#include <algorithm>
 
-#include "engine/sim/evaluator.h"
 #include "engine/sim/ode_runtime.h"
+#include "engine/sim/thread_queue.h"
 #include "engine/util/stop_request.h"
 
 namespace forage {
@@ -55,125 +52,120 @@ class SerialQueue : public EvaluationQueue {
   std::deque<Batch> batches_;
 };
 
-class ThreadQueue : public EvaluationQueue {
- public:
-  explicit ThreadQueue(unsigned threads) {
-    for (unsigned t = 0; t < threads; ++t) pool_.emplace_back([this] { Work(); });
-  }
-  ~ThreadQueue() override {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      closing_ = true;
-    }
-    wake_.notify_all();
-    for (std::thread& t : pool_) t.join();
-  }
+}  // namespace
 
-  Status Submit(uint64_t tag, std::vector<EvaluationJob> jobs, const PhysicsConfig& physics,
-                const GrowthOptions& growth) override {
-    if (const Status& s = OdeSelfCheck(); !s.ok()) return s;
-    if (Status s = ValidateBatch(jobs); !s.ok()) return s;
-    auto entry = std::make_shared<Entry>();
-    entry->batch = {tag, std::move(jobs), physics, growth};
-    entry->results.resize(entry->batch.jobs.size());
-    entry->failures.resize(entry->batch.jobs.size());
-    entry->left = entry->batch.jobs.size();
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      entries_.push_back(entry);
-      if (entry->left == 0) done_.push_back(entry);
-      for (size_t i = 0; i < entry->batch.jobs.size(); ++i) work_.push_back({entry, i});
-    }
-    wake_.notify_all();
-    finished_.notify_all();
-    return Status::Ok();
-  }
-
-  Result<Done> Next() override {
-    std::unique_lock<std::mutex> lock(mutex_);
-    if (entries_.empty()) return Status::Internal("no batch in flight");
-    finished_.wait(lock, [this] { return !done_.empty(); });
-    std::shared_ptr<Entry> entry = done_.front();
-    done_.pop_front();
-    for (auto it = entries_.begin(); it != entries_.end(); ++it) {
-      if (*it == entry) {
-        entries_.erase(it);
-        break;
-      }
-    }
-    lock.unlock();
-    for (const Status& f : entry->failures) {
-      if (f.code() == Status::Code::kInterrupted) return f;
-    }
-    for (size_t i = 0; i < entry->failures.size(); ++i) {
-      if (!entry->failures[i].ok())
-        return entry->failures[i].WithContext("job " + std::to_string(i));
-    }
-    return Done{entry->batch.tag, std::move(entry->results)};
-  }
-
-  size_t in_flight() const override {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return entries_.size();
-  }
-
- private:
-  struct Entry {
-    Batch batch;
-    std::vector<EvaluationResult> results;
-    std::vector<Status> failures;
-    size_t left = 0;
-  };
-  struct Item {
-    std::shared_ptr<Entry> entry;
-    size_t index = 0;
-  };
-
-  void Work() {
-    OdeThread ode;
-    for (;;) {
-      Item item;
-      {
-        std::unique_lock<std::mutex> lock(mutex_);
-        wake_.wait(lock, [this] { return closing_ || !work_.empty(); });
-        if (closing_) return;
-        item = std::move(work_.front());
-        work_.pop_front();
-      }
-      Entry& e = *item.entry;
-      const EvaluationJob& job = e.batch.jobs[item.index];
-      Status failure;
-      EvaluationResult result;
-      if (StopRequested() != 0) {
-        failure = Status::Interrupted("stopped on request before evaluating everything");
-      } else {
-        Result<EvaluationResult> r =
-            Evaluate(*job.genome, job.spec, e.batch.physics, e.batch.growth, nullptr, job.knockout);
-        if (r.ok()) {
-          result = std::move(r).value();
-        } else {
-          failure = r.status();
-        }
-      }
-      std::lock_guard<std::mutex> lock(mutex_);
-      e.results[item.index] = std::move(result);
-      e.failures[item.index] = std::move(failure);
-      if (--e.left == 0) {
-        done_.push_back(item.entry);
-        finished_.notify_all();
-      }
-    }
-  }
-
-  mutable std::mutex mutex_;
-  std::condition_variable wake_, finished_;
-  std::deque<Item> work_;
-  std::deque<std::shared_ptr<Entry>> entries_, done_;
-  bool closing_ = false;
-  std::vector<std::thread> pool_;
+struct ThreadQueue::Entry {
+  Batch batch;
+  std::vector<EvaluationResult> results;
+  std::vector<Status> failures;
+  size_t left = 0;
 };
 
-}  // namespace
+ThreadQueue::ThreadQueue(unsigned threads) {
+  for (unsigned t = 0; t < std::max(1u, threads); ++t) pool_.emplace_back([this] { Work(); });
+}
+
+ThreadQueue::~ThreadQueue() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closing_ = true;
+  }
+  wake_.notify_all();
+  for (std::thread& t : pool_) t.join();
+}
+
+Status ThreadQueue::Submit(uint64_t tag, std::vector<EvaluationJob> jobs,
+                           const PhysicsConfig& physics, const GrowthOptions& growth) {
+  if (const Status& s = OdeSelfCheck(); !s.ok()) return s;
+  if (Status s = ValidateBatch(jobs); !s.ok()) return s;
+  auto entry = std::make_shared<Entry>();
+  entry->batch = {tag, std::move(jobs), physics, growth};
+  entry->results.resize(entry->batch.jobs.size());
+  entry->failures.resize(entry->batch.jobs.size());
+  entry->left = entry->batch.jobs.size();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    entries_.push_back(entry);
+    if (entry->left == 0) done_.push_back(entry);
+    for (size_t i = 0; i < entry->batch.jobs.size(); ++i) work_.push_back({entry, i});
+  }
+  wake_.notify_all();
+  finished_.notify_all();
+  return Status::Ok();
+}
+
+Result<EvaluationQueue::Done> ThreadQueue::Collect(std::unique_lock<std::mutex>& lock) {
+  std::shared_ptr<Entry> entry = done_.front();
+  done_.pop_front();
+  for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+    if (*it == entry) {
+      entries_.erase(it);
+      break;
+    }
+  }
+  lock.unlock();
+  for (const Status& f : entry->failures) {
+    if (f.code() == Status::Code::kInterrupted) return f;
+  }
+  for (size_t i = 0; i < entry->failures.size(); ++i) {
+    if (!entry->failures[i].ok()) return entry->failures[i].WithContext("job " + std::to_string(i));
+  }
+  return Done{entry->batch.tag, std::move(entry->results)};
+}
+
+Result<EvaluationQueue::Done> ThreadQueue::Next() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (entries_.empty()) return Status::Internal("no batch in flight");
+  finished_.wait(lock, [this] { return !done_.empty(); });
+  return Collect(lock);
+}
+
+std::optional<Result<EvaluationQueue::Done>> ThreadQueue::TryNext() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (done_.empty()) return std::nullopt;
+  return Collect(lock);
+}
+
+size_t ThreadQueue::in_flight() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return entries_.size();
+}
+
+void ThreadQueue::Work() {
+  OdeThread ode;
+  for (;;) {
+    Item item;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [this] { return closing_ || !work_.empty(); });
+      if (closing_) return;
+      item = std::move(work_.front());
+      work_.pop_front();
+    }
+    Entry& e = *item.entry;
+    const EvaluationJob& job = e.batch.jobs[item.index];
+    Status failure;
+    EvaluationResult result;
+    if (StopRequested() != 0) {
+      failure = Status::Interrupted("stopped on request before evaluating everything");
+    } else {
+      Result<EvaluationResult> r =
+          Evaluate(*job.genome, job.spec, e.batch.physics, e.batch.growth, nullptr, job.knockout);
+      if (r.ok()) {
+        result = std::move(r).value();
+      } else {
+        failure = r.status();
+      }
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    e.results[item.index] = std::move(result);
+    e.failures[item.index] = std::move(failure);
+    if (--e.left == 0) {
+      done_.push_back(item.entry);
+      finished_.notify_all();
+    }
+  }
+}
 
 std::unique_ptr<EvaluationQueue> Evaluator::OpenQueue() const {
   return std::make_unique<SerialQueue>(*this);
