@@ -130,6 +130,7 @@ forage_embed(migrations/0005_record_seals_and_map_contexts.sql migration_0005_te
 forage_embed(migrations/0006_implausible_outcome.sql migration_0006_text ${GENERATED}/migration_0006.cpp)
 forage_embed(migrations/0007_knockouts.sql migration_0007_text ${GENERATED}/migration_0007.cpp)
 forage_embed(migrations/0008_experiment_plugins.sql migration_0008_text ${GENERATED}/migration_0008.cpp)
+forage_embed(migrations/0009_executions.sql migration_0009_text ${GENERATED}/migration_0009.cpp)
 add_library(forage_store STATIC
   src/store/sqlite.cpp
   src/store/migrations.cpp
@@ -143,6 +144,8 @@ add_library(forage_store STATIC
   ${GENERATED}/migration_0006.cpp
   ${GENERATED}/migration_0007.cpp
   ${GENERATED}/migration_0008.cpp
+  ${GENERATED}/migration_0009.cpp
+  src/store/executions.cpp
   src/store/foraging_store.cpp
   src/store/key_store.cpp
   src/store/store_rows.cpp

@@ -1,4 +1,4 @@
--- The full current schema of the lineage store (user_version 8), as SQLite holds it after
+-- The full current schema of the lineage store (user_version 9), as SQLite holds it after
 -- every file of migrations/ has been applied in order; a test proves the two agree. Regenerate
 -- it with: for f in migrations/*.sql; do sqlite3 new.db < $f; done;
 --   sqlite3 new.db "SELECT sql || ';' FROM sqlite_master WHERE sql IS NOT NULL ORDER BY rowid"
@@ -303,3 +303,23 @@ CREATE TABLE experiment_plugins (
 ) WITHOUT ROWID;
 CREATE TRIGGER experiment_plugins_append_only_update BEFORE UPDATE ON experiment_plugins BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: experiment_plugins'); END;
 CREATE TRIGGER experiment_plugins_append_only_delete BEFORE DELETE ON experiment_plugins BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: experiment_plugins'); END;
+CREATE TABLE executions (
+  id INTEGER PRIMARY KEY,
+  execution INTEGER NOT NULL,  -- the id of the execution's start row
+  event TEXT NOT NULL CHECK (event IN ('start', 'end')),
+  command TEXT NOT NULL,       -- evolve, resume, stages, merge
+  experiment_id INTEGER REFERENCES experiments (id),
+  shard_index INTEGER,         -- evolve --shard I/N: this store holds repeats r = I mod N
+  shard_count INTEGER,
+  evaluator TEXT NOT NULL,     -- local, mpi
+  ranks INTEGER NOT NULL,
+  threads INTEGER NOT NULL,    -- per rank
+  hosts TEXT NOT NULL,         -- JSON array of host names, rank 0 first
+  machine TEXT NOT NULL,       -- rank 0's CPU and C library
+  at TEXT NOT NULL,            -- UTC, ISO 8601
+  evaluations INTEGER,         -- end rows: evaluations this execution computed
+  wall_seconds REAL,           -- end rows
+  outcome TEXT                 -- end rows: completed, stopped, failed
+);
+CREATE TRIGGER executions_append_only_update BEFORE UPDATE ON executions BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: executions'); END;
+CREATE TRIGGER executions_append_only_delete BEFORE DELETE ON executions BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: executions'); END;

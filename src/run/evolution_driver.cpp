@@ -12,6 +12,7 @@
 #include "engine/util/stop_request.h"
 #include "run/key_ranking.h"
 #include "run/plugin_loader.h"
+#include "store/executions.h"
 #include "store/key_store.h"
 
 namespace forage::run {
@@ -57,6 +58,44 @@ Result<Bases> ExperimentBases(LineageStore& store, const std::map<uint32_t, RunI
   return Bases{*run, *organism};
 }
 
+// What an invocation did, for its messages and its executions row.
+struct Tally {
+  int touched = 0;  // runs continued or begun
+  uint64_t evaluated = 0;
+};
+
+// Ends an execution's row however the work ended.
+class ExecutionRecord {
+ public:
+  ExecutionRecord(LineageStore& store, int64_t execution)
+      : store_(store), execution_(execution), start_(std::chrono::steady_clock::now()) {}
+  Status End(const Status& outcome, const Tally& tally) {
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const char* what = outcome.ok()                                   ? "completed"
+                       : outcome.code() == Status::Code::kInterrupted ? "stopped"
+                                                                      : "failed";
+    Status ended = store::EndExecution(store_, execution_, tally.evaluated, seconds, what);
+    return outcome.ok() ? ended : outcome;
+  }
+
+ private:
+  LineageStore& store_;
+  int64_t execution_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+store::ExecutionStart StartOf(const char* command, const Evaluator& evaluator, const Shard& shard) {
+  store::ExecutionStart start;
+  start.command = command;
+  start.evaluator = evaluator.Facts();
+  if (shard.count > 1) {
+    start.shard_index = shard.index;
+    start.shard_count = shard.count;
+  }
+  return start;
+}
+
 // One run in flight: its population and the generation being evaluated.
 struct ActiveRun {
   RunInfo info;
@@ -68,7 +107,7 @@ struct ActiveRun {
 
 Status CompleteExperiment(LineageStore& store, int64_t experiment_id,
                           const ExperimentConfig& config, const Description& d,
-                          const Evaluator& evaluator, const ProgressSink& progress, int* touched,
+                          const Evaluator& evaluator, const ProgressSink& progress, Tally* tally,
                           const Shard& shard) {
   Result<std::vector<RunInfo>> runs = store.Runs();
   if (!runs.ok()) return runs.status();
@@ -135,7 +174,7 @@ Status CompleteExperiment(LineageStore& store, int64_t experiment_id,
       a.info.generations = config.generations;
       a.info.last_generation = 0;
     }
-    ++*touched;
+    ++tally->touched;
     Result<std::vector<Member>> population = store.Population(a.info.id, a.info.last_generation);
     if (!population.ok()) return population.status();
     a.members = std::move(population).value();
@@ -175,6 +214,7 @@ Status CompleteExperiment(LineageStore& store, int64_t experiment_id,
       return s;
     }
     evaluated += count;
+    tally->evaluated += count;
     evaluations_left -= std::min<uint64_t>(evaluations_left, config.population);
     if (progress) {
       Progress p;
@@ -228,14 +268,17 @@ Result<int64_t> Evolve(LineageStore& store, const ExperimentConfig& config,
     Result<Genome> g = SeedGenome(store, config.seed_organism, *d);
     if (!g.ok()) return g.status();
   }
-  Result<int64_t> experiment = store.CreateExperiment(config.name, CanonicalConfigText(config),
-                                                      description_text, PluginsUsedBy(config));
+  const store::ExecutionStart start = StartOf("evolve", evaluator, shard);
+  int64_t execution = 0;
+  Result<int64_t> experiment =
+      store.CreateExperiment(config.name, CanonicalConfigText(config), description_text,
+                             PluginsUsedBy(config), &start, &execution);
   if (!experiment.ok()) return experiment.status();
-  int touched = 0;
-  if (Status s =
-          CompleteExperiment(store, *experiment, config, *d, evaluator, progress, &touched, shard);
-      !s.ok())
-    return s;
+  ExecutionRecord record(store, execution);
+  Tally tally;
+  const Status s =
+      CompleteExperiment(store, *experiment, config, *d, evaluator, progress, &tally, shard);
+  if (Status ended = record.End(s, tally); !ended.ok()) return ended;
   return *experiment;
 }
 
@@ -273,9 +316,9 @@ Result<std::vector<int64_t>> RunStages(LineageStore& store, const std::vector<St
       if (say)
         say("stage '" + config.name + "': experiment " + std::to_string(experiment) +
             " already in the store; continuing it");
-      int touched = 0;
-      if (Status s = CompleteExperiment(store, experiment, config, *d, evaluator, progress,
-                                        &touched, Shard{});
+      Tally tally;
+      if (Status s = CompleteExperiment(store, experiment, config, *d, evaluator, progress, &tally,
+                                        Shard{});
           !s.ok())
         return s;
     } else {
@@ -303,28 +346,38 @@ Result<std::vector<int64_t>> RunStages(LineageStore& store, const std::vector<St
   return experiments;
 }
 
-Result<int> Resume(LineageStore& store, const Evaluator& evaluator, const ProgressSink& progress,
-                   const Shard& shard) {
+Result<int> Resume(LineageStore& store, const Evaluator& evaluator, const ProgressSink& progress) {
   Result<std::vector<int64_t>> experiments = store.ExperimentIds();
   if (!experiments.ok()) return experiments.status();
-  int touched = 0;
-  for (int64_t experiment : *experiments) {
-    if (Status s = RequirePlugins(store, experiment); !s.ok()) return s;
-    Result<std::string> text = store.ExperimentConfigText(experiment);
-    if (!text.ok()) return text.status();
-    Result<ExperimentConfig> config =
-        ParseExperimentConfig(*text, "stored config of experiment " + std::to_string(experiment));
-    if (!config.ok()) return config.status();
-    Result<std::string> description = store.ExperimentDescriptionText(experiment);
-    if (!description.ok()) return description.status();
-    Result<Description> d = ParseStoredDescription(*description);
-    if (!d.ok()) return d.status();
-    if (Status st = CompleteExperiment(store, experiment, *config, *d, evaluator, progress,
-                                       &touched, shard);
-        !st.ok())
-      return st;
-  }
-  return touched;
+  Result<int64_t> execution = store::StartExecution(store, StartOf("resume", evaluator, Shard{}));
+  if (!execution.ok()) return execution.status();
+  ExecutionRecord record(store, *execution);
+  Tally tally;
+  const auto resume = [&]() -> Status {
+    for (int64_t experiment : *experiments) {
+      if (Status s = RequirePlugins(store, experiment); !s.ok()) return s;
+      Result<std::string> text = store.ExperimentConfigText(experiment);
+      if (!text.ok()) return text.status();
+      Result<ExperimentConfig> config =
+          ParseExperimentConfig(*text, "stored config of experiment " + std::to_string(experiment));
+      if (!config.ok()) return config.status();
+      Result<std::string> description = store.ExperimentDescriptionText(experiment);
+      if (!description.ok()) return description.status();
+      Result<Description> d = ParseStoredDescription(*description);
+      if (!d.ok()) return d.status();
+      // A job-array shard holds only its own repeats, and resumes only those.
+      Result<std::optional<store::ShardOf>> shard = store::ExperimentShard(store, experiment);
+      if (!shard.ok()) return shard.status();
+      const Shard own = *shard ? Shard{(*shard)->index, (*shard)->count} : Shard{};
+      if (Status st =
+              CompleteExperiment(store, experiment, *config, *d, evaluator, progress, &tally, own);
+          !st.ok())
+        return st;
+    }
+    return Status::Ok();
+  };
+  if (Status s = record.End(resume(), tally); !s.ok()) return s;
+  return tally.touched;
 }
 
 }  // namespace forage::run

@@ -54,9 +54,9 @@ Result<std::vector<int64_t>> RunStages(store::LineageStore& store,
                                        const ProgressSink& progress,
                                        const std::function<void(const std::string&)>& say);
 
-// Continues every unfinished run of every experiment, and creates repeats not yet begun.
-// Returns how many runs it touched.
+// Continues every unfinished run of every experiment, and creates repeats not yet begun (of
+// a job-array shard, only its own). Returns how many runs it touched.
 Result<int> Resume(store::LineageStore& store, const Evaluator& evaluator,
-                   const ProgressSink& progress, const Shard& shard = {});
+                   const ProgressSink& progress);
 
 }  // namespace forage::run

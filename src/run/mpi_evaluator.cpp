@@ -347,6 +347,11 @@ class MpiEvaluator : public Evaluator {
     return std::to_string(world.size) + " ranks x " + std::to_string(workers[0].threads) +
            (workers[0].threads == 1 ? " thread" : " threads");
   }
+  EvaluatorFacts Facts() const override {
+    EvaluatorFacts f{"mpi", world.size, workers[0].threads, {}};
+    for (const Worker& w : workers) f.hosts.push_back(w.host);
+    return f;
+  }
   unsigned Capacity() const override {
     unsigned total = 0;
     for (const Worker& w : workers) total += w.threads;

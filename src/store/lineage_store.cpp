@@ -1,5 +1,7 @@
 #include "store/lineage_store.h"
 
+#include "store/executions.h"
+
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
@@ -215,7 +217,8 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
 Result<int64_t> LineageStore::CreateExperiment(const std::string& name,
                                                const std::string& config_text,
                                                const std::string& description_text,
-                                               const std::vector<PluginUse>& plugins) {
+                                               const std::vector<PluginUse>& plugins,
+                                               const ExecutionStart* start, int64_t* execution) {
   Result<Transaction> txn = Transaction::Begin(db_);
   if (!txn.ok()) return txn.status();
   Result<Statement> s = db_.Prepare(
@@ -241,6 +244,13 @@ Result<int64_t> LineageStore::CreateExperiment(const std::string& name,
     if (Status st = add->Run(); !st.ok()) return st;
   }
   if (Status st = SealRecord(db_, "experiments", id); !st.ok()) return st;
+  if (start != nullptr) {
+    ExecutionStart with_experiment = *start;
+    with_experiment.experiment_id = id;
+    Result<int64_t> e = InsertExecutionStart(db_, with_experiment);
+    if (!e.ok()) return e.status();
+    if (execution != nullptr) *execution = *e;
+  }
   if (Status st = txn->Commit(); !st.ok()) return st;
   return id;
 }

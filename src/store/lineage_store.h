@@ -40,6 +40,8 @@ struct PluginUse {
   std::string components;  // "fitness displacement", comma-separated
 };
 
+struct ExecutionStart;  // executions.h
+
 struct RunInfo {
   int64_t id = 0;
   int64_t experiment_id = 0;
@@ -65,10 +67,13 @@ class LineageStore {
 
   const std::string& path() const { return path_; }
 
-  // The experiment and the plugins it uses, sealed together.
+  // The experiment and the plugins it uses, sealed together; with `start`, the execution that
+  // creates it too (executions.h), in the same transaction, its id in `execution`.
   Result<int64_t> CreateExperiment(const std::string& name, const std::string& config_text,
                                    const std::string& description_text,
-                                   const std::vector<PluginUse>& plugins = {});
+                                   const std::vector<PluginUse>& plugins = {},
+                                   const ExecutionStart* start = nullptr,
+                                   int64_t* execution = nullptr);
   // The run row (numbered `run_id`, which must be free), generation 0 (its food seed and
   // offsets) and its population, in one transaction.
   Result<int64_t> CreateRun(int64_t run_id, int64_t experiment_id, uint32_t repeat, uint64_t seed,

@@ -9,6 +9,7 @@ std::string_view migration_0005_text();
 std::string_view migration_0006_text();
 std::string_view migration_0007_text();
 std::string_view migration_0008_text();
+std::string_view migration_0009_text();
 }  // namespace forage
 
 namespace forage::store {
@@ -23,6 +24,7 @@ const std::vector<Migration>& Migrations() {
       {6, "0006_implausible_outcome", migration_0006_text()},
       {7, "0007_knockouts", migration_0007_text()},
       {8, "0008_experiment_plugins", migration_0008_text()},
+      {9, "0009_executions", migration_0009_text()},
   };
   return migrations;
 }

@@ -177,7 +177,7 @@ refuse stage-config-changed "already holds experiment 1 of this name with config
 # ---- migrate binds the backup path ----
 mkdir "it's here"
 cp s.db "it's here/o'ld.db"
-sqlite3 "it's here/o'ld.db" "DROP TABLE experiment_plugins; DROP TABLE record_seals; ALTER TABLE maps DROP COLUMN context_hash; ALTER TABLE profiles DROP COLUMN context_hash; ALTER TABLE simulations DROP COLUMN end_reason; DROP TABLE knockout_results; DROP TABLE knockouts; PRAGMA user_version = 4;"
+sqlite3 "it's here/o'ld.db" "DROP TABLE executions; DROP TABLE experiment_plugins; DROP TABLE record_seals; ALTER TABLE maps DROP COLUMN context_hash; ALTER TABLE profiles DROP COLUMN context_hash; ALTER TABLE simulations DROP COLUMN end_reason; DROP TABLE knockout_results; DROP TABLE knockouts; PRAGMA user_version = 4;"
 if "$forage" migrate --db "it's here/o'ld.db" > "$work/out" 2>&1 && [ -s "it's here/o'ld.db.v4.bak" ]; then pass; else fail "migrate with an apostrophe: $(cat "$work/out")"; fi
 "$forage" verify --db "it's here/o'ld.db" > "$work/out" 2>&1 && pass || fail "verify after migrate: $(grep problem "$work/out" | head -3)"
 

@@ -110,11 +110,11 @@ expect deleted-verify 1 "run 1: generation 2 is missing" "$forage" verify --db d
 cp s.db newer.db; sqlite3 newer.db "PRAGMA user_version = 99"
 expect newer 1 "schema version 99 is newer than this forage supports" "$forage" verify --db newer.db
 cp s.db old.db
-sqlite3 old.db "DROP TABLE experiment_plugins; DROP TABLE seals; DROP TABLE record_seals; DROP TABLE knockout_results; DROP TABLE knockouts; ALTER TABLE maps DROP COLUMN context_hash; ALTER TABLE profiles DROP COLUMN context_hash; DROP TABLE key_candidates; DROP TABLE key_organisms; DROP TABLE map_cells; DROP TABLE maps; DROP TABLE profile_trials; DROP TABLE profile_rates; DROP TABLE profiles; ALTER TABLE simulations DROP COLUMN end_reason; ALTER TABLE simulations DROP COLUMN checkpoints; PRAGMA user_version = 1;"
+sqlite3 old.db "DROP TABLE executions; DROP TABLE experiment_plugins; DROP TABLE seals; DROP TABLE record_seals; DROP TABLE knockout_results; DROP TABLE knockouts; ALTER TABLE maps DROP COLUMN context_hash; ALTER TABLE profiles DROP COLUMN context_hash; DROP TABLE key_candidates; DROP TABLE key_organisms; DROP TABLE map_cells; DROP TABLE maps; DROP TABLE profile_trials; DROP TABLE profile_rates; DROP TABLE profiles; ALTER TABLE simulations DROP COLUMN end_reason; ALTER TABLE simulations DROP COLUMN checkpoints; PRAGMA user_version = 1;"
 before=$(sha256sum old.db)
-expect older-refused 1 "store schema version 1 is older than this forage's (8); run 'forage migrate --db old.db'" "$forage" verify --db old.db
+expect older-refused 1 "store schema version 1 is older than this forage's (9); run 'forage migrate --db old.db'" "$forage" verify --db old.db
 [ "$(sha256sum old.db)" = "$before" ] && pass || fail "refusing an older store changed it"
-expect migrate 0 "old.db: schema version 8" "$forage" migrate --db old.db
+expect migrate 0 "old.db: schema version 9" "$forage" migrate --db old.db
 [ -s old.db.v1.bak ] && [ "$(sqlite3 old.db.v1.bak 'PRAGMA user_version')" = 1 ] && pass || fail "migrate: no backup of version 1"
 expect migrated-verify 0 "verified: no problem found" "$forage" verify --db old.db --replay 1
 expect migrated-replay 0 "identical" "$forage" replay run 1 --db old.db

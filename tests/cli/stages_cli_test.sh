@@ -55,7 +55,7 @@ for attempt in 1 2 3; do
   [ "$(sqlite3 killed.db 'SELECT COUNT(*) FROM experiments' 2>/dev/null || echo 0)" = "0" ] && rm -f killed.db*
 done
 "$forage" stages --config plan.toml --db killed.db > killed.out 2>&1 && pass || fail "stages after kills: $(tail -3 killed.out)"
-[ "$(sqlite3 whole.db .dump)" = "$(sqlite3 killed.db .dump)" ] && pass || fail "killed and re-run staged experiment differs from the uninterrupted one"
+[ "$(sqlite3 whole.db .dump | grep -v "^INSERT INTO executions ")" = "$(sqlite3 killed.db .dump | grep -v "^INSERT INTO executions ")" ] && pass || fail "killed and re-run staged experiment differs from the uninterrupted one"
 "$forage" stages --config plan.toml --db killed.db 2>&1 | grep -q "already in the store; continuing it" && pass || fail "a finished staged experiment was run again"
 [ "$(sqlite3 killed.db 'SELECT COUNT(*) FROM experiments')" = "2" ] && pass || fail "re-running created experiments"
 

@@ -30,7 +30,7 @@ timer = 3.0
 settle_time = 1.0
 TOML
 
-dump() { sqlite3 "$1" .dump; }
+dump() { sqlite3 "$1" .dump | grep -v "^INSERT INTO executions "; }
 
 # ---- uninterrupted reference ----
 "$forage" evolve --config stage.toml --db whole.db --threads 1 > whole.out 2> whole.err && pass || fail "evolve: $(tail -3 whole.err)"

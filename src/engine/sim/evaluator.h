@@ -40,6 +40,14 @@ class EvaluationQueue {
   virtual size_t in_flight() const = 0;
 };
 
+// How an evaluator runs, for the store's executions table (never for a result).
+struct EvaluatorFacts {
+  std::string name;  // "local", "mpi"
+  int ranks = 1;
+  unsigned threads = 1;            // per rank
+  std::vector<std::string> hosts;  // rank 0 first
+};
+
 class Evaluator {
  public:
   virtual ~Evaluator() = default;
@@ -52,6 +60,7 @@ class Evaluator {
   virtual std::string Describe() const = 0;
   // How many evaluations run at once (threads, or ranks x threads).
   virtual unsigned Capacity() const = 0;
+  virtual EvaluatorFacts Facts() const = 0;
   // A queue on this evaluator. The default evaluates each batch whole, in submission order,
   // when it is collected.
   virtual std::unique_ptr<EvaluationQueue> OpenQueue() const;
@@ -66,6 +75,7 @@ class LocalEvaluator : public Evaluator {
                                                     const GrowthOptions& growth) const override;
   std::string Describe() const override;
   unsigned Capacity() const override { return threads_; }
+  EvaluatorFacts Facts() const override;
   std::unique_ptr<EvaluationQueue> OpenQueue() const override;
   unsigned threads() const { return threads_; }
 

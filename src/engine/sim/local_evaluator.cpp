@@ -3,6 +3,8 @@
 #include <atomic>
 #include <thread>
 
+#include <unistd.h>
+
 #include "engine/sim/ode_runtime.h"
 #include "engine/util/stop_request.h"
 
@@ -10,6 +12,12 @@ namespace forage {
 
 LocalEvaluator::LocalEvaluator(unsigned threads)
     : threads_(threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : threads) {}
+
+EvaluatorFacts LocalEvaluator::Facts() const {
+  char host[256] = {};
+  gethostname(host, sizeof host - 1);
+  return {"local", 1, threads_, {host}};
+}
 
 std::string LocalEvaluator::Describe() const {
   return std::to_string(threads_) + (threads_ == 1 ? " thread" : " threads");
