@@ -146,6 +146,7 @@ add_library(forage_store STATIC
   ${GENERATED}/migration_0008.cpp
   ${GENERATED}/migration_0009.cpp
   src/store/executions.cpp
+  src/store/merge.cpp
   src/store/foraging_store.cpp
   src/store/key_store.cpp
   src/store/store_rows.cpp

@@ -24,7 +24,9 @@
 #include "run/plugin_loader.h"
 #include "run/replay.h"
 #include "run/verify.h"
+#include "store/executions.h"
 #include "store/file_identity.h"
+#include "store/merge.h"
 #include "store/store_queries.h"
 
 namespace forage::cli {
@@ -45,6 +47,8 @@ struct StoreOptions {
   std::string seed, repeats, generations, population, threads = "0";
   std::string id, run, sql, generation, replay_count = "0", verify_seed = "1";
   std::string stage, validation_seed = "2012", plot;
+  std::string shard;                // evolve --shard I/N
+  std::vector<std::string> shards;  // merge SHARD...
   bool genome_text = false;
   double time_limit = 10.0;
 };
@@ -73,8 +77,12 @@ void ShowProgress(const run::Progress& p) {
                flight.c_str(), p.seconds_left);
 }
 
+Result<run::Shard> ParseShard(const std::string& text);
+
 int RunEvolve(const StoreOptions& o) {
   StopSafelyOnSignals();
+  Result<run::Shard> shard = ParseShard(o.shard);
+  if (!shard.ok()) return Fail(shard.status());
   std::string text(default_config_text());
   std::string source = "<built-in config>";
   if (!o.config_file.empty()) {
@@ -134,7 +142,7 @@ int RunEvolve(const StoreOptions& o) {
     config->seed_key_of.clear();
   }
   Result<int64_t> experiment =
-      run::Evolve(**s, *config, description_text, **evaluator, ShowProgress);
+      run::Evolve(**s, *config, description_text, **evaluator, ShowProgress, *shard);
   if (!experiment.ok())
     return FailOrStopped(experiment.status(), "forage resume --db " + ShellWord(o.db));
   Result<store::Table> best = store::BestOfExperiment(**s, *experiment);
@@ -438,6 +446,49 @@ int RunVerify(const StoreOptions& o) {
   return report->ok() ? 0 : 1;
 }
 
+// "I/N": the repeats r with r mod N == I.
+Result<run::Shard> ParseShard(const std::string& text) {
+  if (text.empty()) return run::Shard{};
+  const size_t slash = text.find('/');
+  const auto bad = [&] {
+    return Status::InvalidInput("--shard: '" + text +
+                                "' is not I/N with 0 <= I < N (for example 0/4 ... 3/4)");
+  };
+  if (slash == std::string::npos) return bad();
+  Result<uint64_t> index = Integer("--shard", text.substr(0, slash), 0, 1000000);
+  Result<uint64_t> count = Integer("--shard", text.substr(slash + 1), 1, 1000000);
+  if (!index.ok() || !count.ok() || *index >= *count) return bad();
+  return run::Shard{static_cast<uint32_t>(*index), static_cast<uint32_t>(*count)};
+}
+
+int RunMerge(const StoreOptions& o) {
+  const bool existed = store::IdentityOf(o.db).has_value();
+  for (const std::string& shard : o.shards) {
+    if (store::ResolvedPath(shard) == store::ResolvedPath(o.db)) {
+      return Fail(
+          Status::InvalidInput(shard + ": is the output store itself; merge into another file"));
+    }
+  }
+  Result<std::unique_ptr<store::LineageStore>> s =
+      store::LineageStore::Open(o.db, store::LineageStore::Mode::kCreate);
+  if (!s.ok()) return Fail(s.status());
+  store::ExecutionStart start;
+  start.command = "merge";
+  start.evaluator = LocalEvaluator(1).Facts();
+  Result<store::MergeReport> merged = store::MergeShards(**s, o.shards, start);
+  if (!merged.ok()) {
+    s->reset();
+    if (!existed) {  // a refused merge leaves no new file behind
+      for (const char* suffix : {"", "-wal", "-shm", ".lock"}) std::remove((o.db + suffix).c_str());
+    }
+    return Fail(merged.status());
+  }
+  std::printf("merged %u shard(s) of experiment %lld into %s: %u run(s), %llu organism(s)\n",
+              merged->shards, static_cast<long long>(merged->experiment_id), o.db.c_str(),
+              merged->runs, static_cast<unsigned long long>(merged->organisms));
+  return 0;
+}
+
 int RunMigrate(const StoreOptions& o) {
   Result<std::unique_ptr<store::LineageStore>> s =
       store::LineageStore::Open(o.db, store::LineageStore::Mode::kMigrate);
@@ -555,6 +606,11 @@ void AddStoreCommands(CLI::App& app, int* exit_code) {
   evolve->add_option("--population", o->population, "Override population.size");
   evolve->add_option("--threads", o->threads, "Evaluation threads (0: every core)")
       ->capture_default_str();
+  evolve
+      ->add_option("--shard", o->shard,
+                   "Only the repeats r with r mod N == I, into their own store (job arrays; "
+                   "forage merge joins them)")
+      ->type_name("I/N");
   evolve->callback([o, exit_code] { *exit_code = RunEvolve(*o); });
 
   CLI::App* resume = app.add_subcommand("resume", "Continue every unfinished run of a store");
@@ -641,6 +697,14 @@ void AddStoreCommands(CLI::App& app, int* exit_code) {
   verify->add_option("--threads", o->threads, "Evaluation threads (0: every core)")
       ->capture_default_str();
   verify->callback([o, exit_code] { *exit_code = RunVerify(*o); });
+
+  CLI::App* merge = app.add_subcommand(
+      "merge", "Append the finished shards of a job array (evolve --shard) into one store");
+  AddDb(merge, *o);
+  merge->add_option("shards", o->shards, "Shard stores, in any order")
+      ->required()
+      ->check(NonEmptyPath());
+  merge->callback([o, exit_code] { *exit_code = RunMerge(*o); });
 
   CLI::App* migrate = app.add_subcommand(
       "migrate", "Bring an older store to this forage's schema (keeps a backup)");
