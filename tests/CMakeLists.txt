@@ -73,6 +73,13 @@ add_test(NAME cli_plugins COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_cl
 add_test(NAME cli_ctrnn COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/ctrnn_cli_test.sh
          $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
 
+find_program(MPIRUN mpirun)
+if(MPIRUN AND MPI_CXX_FOUND)
+  add_test(NAME scale_out COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scale/scale_out_test.sh
+           $<TARGET_FILE:forage>)
+  set_tests_properties(scale_out PROPERTIES RUN_SERIAL TRUE)
+endif()
+
 add_test(NAME config_keys_doc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/config_keys_doc_test.sh
          $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
 

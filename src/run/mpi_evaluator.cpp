@@ -441,6 +441,8 @@ int RunMpiWorker() {
     }
     Send(0, kHello, hello.Take());
   }
+  const char* fault = std::getenv("FORAGE_FAULT_WRONG_GENOME");
+  const bool wrong_genome = fault != nullptr && std::atoi(fault) == world.rank;
   {
     ThreadQueue queue(threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : threads);
     std::map<uint64_t, WorkerJob> jobs;
@@ -490,7 +492,10 @@ int RunMpiWorker() {
         if (!done->ok()) continue;  // only a stop request fails a whole batch here
         auto found = jobs.find((*done)->tag);
         if (found == jobs.end()) continue;
-        SendResult(found->first, true, found->second.genome_hash, found->second.spec_hash,
+        // Fault injection for the tests: FORAGE_FAULT_WRONG_GENOME=RANK makes that rank
+        // answer as if it had evaluated another genome, which rank 0 must refuse.
+        const uint64_t reported = found->second.genome_hash ^ (wrong_genome ? 1 : 0);
+        SendResult(found->first, true, reported, found->second.spec_hash,
                    EncodeResult((*done)->results[0]));
         jobs.erase(found);
       }

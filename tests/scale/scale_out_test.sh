@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# Scale-out end to end (docs/scale-out.md): one experiment evolved by one process, by 2 and by
+# 3 MPI ranks, and as 3 job-array shards merged in shuffled order, gives the same store row
+# for row; kill -9 of mpirun, and of one worker rank, then an MPI resume, gives it too; a rank
+# that answers for another genome is refused with nothing of it stored; merge refusals.
+# Usage: scale_out_test.sh FORAGE
+set -u
+forage=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/../harness.sh"
+rows="$(dirname "${BASH_SOURCE[0]}")/store_rows.sh"
+cd "$work" || exit 1
+# OpenMPI refuses root unless told twice; CI runs as root. Oversubscribe: 3 ranks on 2 cores.
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+export OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_MCA_mpi_yield_when_idle=1
+mpirun=(mpirun --oversubscribe)
+experiment=(--repeats 3 --population 16 --generations 6 --seed 5)
+same() {  # same NAME A.db B.db
+  "$rows" "$forage" "$2" >"$2.rows" 2>&1
+  "$rows" "$forage" "$3" >"$3.rows" 2>&1
+  if [ "$(wc -l <"$2.rows")" -gt 100 ] && cmp -s "$2.rows" "$3.rows"; then
+    pass
+  else
+    fail "$1: $2 and $3 differ: $(diff "$2.rows" "$3.rows" | head -4)"
+  fi
+}
+
+expect one 0 "stored in" "$forage" evolve "${experiment[@]}" --db one.db --threads 2
+expect ranks-2 0 "stored in" "${mpirun[@]}" -np 2 "$forage" evolve "${experiment[@]}" --db two.db --threads 1
+grep -q "2 ranks x 1 thread" "$work/out" && pass || fail "progress does not name the ranks: $(grep -m1 generation "$work/out")"
+same ranks-2 one.db two.db
+expect ranks-3 0 "stored in" "${mpirun[@]}" -np 3 "$forage" evolve "${experiment[@]}" --db three.db --threads 2
+same ranks-3 one.db three.db
+expect ranks-verify 0 "verified: no problem found" "${mpirun[@]}" -np 2 "$forage" verify --db three.db --replay 2 --threads 1
+expect ranks-replay 0 "identical" "${mpirun[@]}" -np 3 "$forage" replay run 2 --db three.db --threads 1
+expect executions 0 '"mpi"' "$forage" sql "SELECT json_quote(evaluator), ranks FROM executions WHERE event = 'start'" --db three.db
+
+# Shards, merged in shuffled order.
+for i in 0 1 2; do
+  "$forage" evolve "${experiment[@]}" --shard "$i/3" --db "shard-$i.db" --threads 1 >/dev/null 2>&1 || fail "shard $i"
+done
+expect merge 0 "merged 3 shard(s) of experiment 1" "$forage" merge --db merged.db shard-2.db shard-0.db shard-1.db
+same merged one.db merged.db
+expect merged-verify 0 "verified: no problem found" "$forage" verify --db merged.db
+expect merge-twice 1 "shard-0.db: is given twice (also as shard-0.db)" "$forage" merge --db m2.db shard-0.db shard-1.db "$(pwd)/shard-0.db" shard-2.db
+expect merge-missing 1 "shard 1/3 is missing" "$forage" merge --db m2.db shard-0.db shard-2.db
+[ ! -e m2.db ] && pass || fail "a refused merge left m2.db behind"
+expect merge-not-shard 1 "one.db: is not a shard" "$forage" merge --db m2.db one.db
+expect merge-into-full 1 "its next experiment would be 2" "$forage" merge --db one.db shard-0.db shard-1.db shard-2.db
+"$forage" evolve --repeats 3 --population 16 --generations 5 --seed 5 --shard 1/3 --db other-1.db --threads 1 >/dev/null 2>&1
+expect merge-other-config 1 "other-1.db: config hash" "$forage" merge --db m2.db shard-0.db other-1.db shard-2.db
+expect merge-bad-shard 1 "--shard: '3/3' is not I/N" "$forage" evolve "${experiment[@]}" --shard 3/3 --db x.db
+
+# An unfinished shard is refused, then resumed to its own repeats only, then merges.
+"$forage" evolve "${experiment[@]}" --shard 1/3 --db part-1.db --threads 1 >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 200); do
+  n=$("$forage" sql "SELECT count(*) FROM generations" --db part-1.db 2>/dev/null | tail -1)
+  [ "${n:-0}" -ge 3 ] && break
+  sleep 0.05
+done
+kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
+expect merge-unfinished 1 "part-1.db: shard 1/3 is unfinished" "$forage" merge --db m3.db shard-0.db part-1.db shard-2.db
+expect shard-resume 0 "resumed to completion" "$forage" resume --db part-1.db --threads 2
+[ "$("$forage" sql "SELECT group_concat(repeat) FROM runs" --db part-1.db | tail -1)" = 1 ] && pass || fail "a shard's resume began other repeats"
+expect merge-resumed 0 "merged 3 shard(s)" "$forage" merge --db m3.db shard-0.db part-1.db shard-2.db
+same merge-resumed one.db m3.db
+
+# kill -9 of mpirun, then of one worker rank: whole generations only, and an MPI resume
+# finishes to the same store.
+for victim in mpirun worker; do
+  db="killed-$victim.db"
+  "${mpirun[@]}" -np 3 "$forage" evolve "${experiment[@]}" --db "$db" --threads 1 >/dev/null 2>"$db.err" &
+  pid=$!
+  for _ in $(seq 1 300); do
+    n=$("$forage" sql "SELECT count(*) FROM generations" --db "$db" 2>/dev/null | tail -1)
+    [ "${n:-0}" -ge 4 ] && break
+    sleep 0.05
+  done
+  if [ "$victim" = mpirun ]; then
+    kill -9 $pid
+  else  # a rank other than 0, found by the rank OpenMPI gives it
+    for p in $(pgrep -f "forage evolve.*$db"); do
+      if tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=2"; then kill -9 "$p"; fi
+    done
+  fi
+  wait $pid 2>/dev/null
+  sleep 0.5
+  expect "resume-after-$victim" 0 "resumed to completion" "${mpirun[@]}" -np 2 "$forage" resume --db "$db" --threads 1
+  same "killed-$victim" one.db "$db"
+done
+
+# A rank answering for another genome: refused before anything of that generation is stored.
+FORAGE_FAULT_WRONG_GENOME=1 expect wrong-genome 1 "returned a result for genome hash" \
+  "${mpirun[@]}" -np 2 -x FORAGE_FAULT_WRONG_GENOME "$forage" evolve "${experiment[@]}" --db wrong.db --threads 1
+n=$("$forage" sql "SELECT count(*) FROM evaluations" --db wrong.db 2>/dev/null | tail -1)
+[ "${n:-0}" = 0 ] && pass || fail "a refused result left $n evaluation(s) in the store"
+finish
