@@ -26,22 +26,24 @@ std::vector<Vec2> MapCells(const MapSettings& s) {
 
 namespace {
 
-// Runs jobs in batches so that progress can be told; results are the same for any batch size.
-Result<std::vector<EvaluationResult>> RunBatched(const std::vector<EvaluationJob>& jobs,
-                                                 const PhysicsConfig& physics,
-                                                 const GrowthOptions& growth,
-                                                 const Evaluator& evaluator,
-                                                 const ProgressCallback& progress) {
-  std::vector<EvaluationResult> all;
-  const size_t batch = 64;
-  for (size_t start = 0; start < jobs.size(); start += batch) {
-    const std::vector<EvaluationJob> part(
-        jobs.begin() + static_cast<long>(start),
-        jobs.begin() + static_cast<long>(std::min(jobs.size(), start + batch)));
-    Result<std::vector<EvaluationResult>> r = evaluator.EvaluateAll(part, physics, growth);
-    if (!r.ok()) return r.status();
-    for (EvaluationResult& e : *r) all.push_back(std::move(e));
-    if (progress) progress(all.size(), jobs.size());
+// Every cell in flight at once, one job a batch, so that no thread waits at a batch's end
+// while cells are left; results land by index, so they are the same in any completion order.
+Result<std::vector<EvaluationResult>> RunAll(const std::vector<EvaluationJob>& jobs,
+                                             const PhysicsConfig& physics,
+                                             const GrowthOptions& growth,
+                                             const Evaluator& evaluator,
+                                             const ProgressCallback& progress) {
+  std::vector<EvaluationResult> all(jobs.size());
+  std::unique_ptr<EvaluationQueue> queue = evaluator.OpenQueue();
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    if (Status s = queue->Submit(i, {jobs[i]}, physics, growth); !s.ok()) return s;
+  }
+  for (size_t done = 0; done < jobs.size();) {
+    Result<EvaluationQueue::Done> d = queue->Next();
+    if (!d.ok()) return d.status();
+    all[d->tag] = std::move(d->results[0]);
+    ++done;
+    if (progress && (done % 16 == 0 || done == jobs.size())) progress(done, jobs.size());
   }
   return all;
 }
@@ -78,7 +80,7 @@ Result<ForagingMap> ComputeMap(const Genome& genome, const MapSettings& settings
     jobs.push_back({&genome, spec});
   }
   Result<std::vector<EvaluationResult>> results =
-      RunBatched(jobs, physics, growth, evaluator, progress);
+      RunAll(jobs, physics, growth, evaluator, progress);
   if (!results.ok()) return results.status();
   for (size_t i = 0; i < cells.size(); ++i) {
     MapCell c;
@@ -152,7 +154,7 @@ Result<ForagingProfile> ComputeProfile(const Genome& genome, const ProfileSettin
     jobs.push_back({&genome, spec});
   }
   Result<std::vector<EvaluationResult>> results =
-      RunBatched(jobs, physics, growth, evaluator, progress);
+      RunAll(jobs, physics, growth, evaluator, progress);
   if (!results.ok()) return results.status();
   for (const EvaluationResult& r : *results) {
     profile.absorbed.push_back(r.valid && !r.simulations.empty() ? r.simulations[0].foods_absorbed
