@@ -131,12 +131,14 @@ Status CompleteExperiment(LineageStore& store, int64_t experiment_id,
         uint64_t{config.population} * static_cast<uint64_t>(config.generations - from);
   }
   const GrowthOptions growth = GrowthOptions::FromDescription(d);
-  // Enough runs in flight that every evaluator slot has work while a generation ends, but no
-  // more: each holds its population in memory. Which runs are in flight changes no row.
+  // Enough runs in flight that every evaluator slot has work while a generation ends (a
+  // generation's selection waits for its slowest evaluation, and a second run's jobs fill that
+  // wait), but no more: each holds its population in memory. Which runs are in flight changes
+  // no row.
   const size_t window = std::clamp<size_t>(
-      (2 * size_t{evaluator.Capacity()} + config.population - 1) / std::max(1u, config.population),
+      std::max<size_t>(2, (4 * size_t{evaluator.Capacity()} + config.population - 1) /
+                              std::max(1u, config.population)),
       1, std::max<size_t>(1, todo.size()));
-
   std::unique_ptr<EvaluationQueue> queue = evaluator.OpenQueue();
   std::map<uint32_t, ActiveRun> active;
   size_t next_todo = 0;
