@@ -610,7 +610,13 @@ void AddStoreCommands(CLI::App& app, int* exit_code) {
       ->add_option("--shard", o->shard,
                    "Only the repeats r with r mod N == I, into their own store (job arrays; "
                    "forage merge joins them)")
-      ->type_name("I/N");
+      ->type_name("I/N")
+      ->check(CLI::Validator(
+          [](const std::string& v) {
+            return v.empty() ? std::string("--shard '' is not I/N (for example 0/4 ... 3/4)")
+                             : std::string();
+          },
+          "", "I/N"));
   evolve->callback([o, exit_code] { *exit_code = RunEvolve(*o); });
 
   CLI::App* resume = app.add_subcommand("resume", "Continue every unfinished run of a store");
