@@ -19,6 +19,7 @@ add_executable(forage_tests
   engine/fitness/fitness_test.cpp
   engine/sim/evaluation_spec_test.cpp
   engine/sim/evaluation_test.cpp
+  engine/sim/evaluation_codec_test.cpp
   engine/evolve/experiment_config_test.cpp
   engine/evolve/selection_test.cpp
   engine/evolve/shipped_configs_test.cpp
