@@ -1,12 +1,11 @@
 #include "engine/sim/evaluator.h"
 
-#include <atomic>
+#include <algorithm>
 #include <thread>
 
 #include <unistd.h>
 
-#include "engine/sim/ode_runtime.h"
-#include "engine/util/stop_request.h"
+#include "engine/sim/thread_queue.h"
 
 namespace forage {
 
@@ -23,46 +22,16 @@ std::string LocalEvaluator::Describe() const {
   return std::to_string(threads_) + (threads_ == 1 ? " thread" : " threads");
 }
 
+// One batch on the queue's threads: the same pool, work handed out one job at a time.
 Result<std::vector<EvaluationResult>> LocalEvaluator::EvaluateAll(
     const std::vector<EvaluationJob>& jobs, const PhysicsConfig& physics,
     const GrowthOptions& growth) const {
-  if (const Status& s = OdeSelfCheck(); !s.ok()) return s;
-  for (size_t i = 0; i < jobs.size(); ++i) {
-    if (Status s = Validate(jobs[i].spec); !s.ok())
-      return s.WithContext("job " + std::to_string(i));
-  }
-  const auto threads =
-      static_cast<unsigned>(std::min<size_t>(threads_, std::max<size_t>(1, jobs.size())));
-
-  std::vector<EvaluationResult> results(jobs.size());
-  std::vector<Status> failures(jobs.size());
-  std::atomic<size_t> next{0};
-  auto work = [&] {
-    for (size_t i = next.fetch_add(1); i < jobs.size(); i = next.fetch_add(1)) {
-      if (StopRequested() != 0) {
-        failures[i] = Status::Interrupted("stopped on request before evaluating everything");
-        continue;
-      }
-      Result<EvaluationResult> r =
-          Evaluate(*jobs[i].genome, jobs[i].spec, physics, growth, nullptr, jobs[i].knockout);
-      if (r.ok()) {
-        results[i] = std::move(r).value();
-      } else {
-        failures[i] = r.status();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  for (size_t i = 0; i < jobs.size(); ++i) {
-    if (failures[i].code() == Status::Code::kInterrupted) return failures[i];
-  }
-  for (size_t i = 0; i < jobs.size(); ++i) {
-    if (!failures[i].ok()) return failures[i].WithContext("job " + std::to_string(i));
-  }
-  return results;
+  ThreadQueue queue(
+      static_cast<unsigned>(std::min<size_t>(threads_, std::max<size_t>(1, jobs.size()))));
+  if (Status s = queue.Submit(0, jobs, physics, growth); !s.ok()) return s;
+  Result<EvaluationQueue::Done> done = queue.Next();
+  if (!done.ok()) return done.status();
+  return std::move(done->results);
 }
 
 namespace {
