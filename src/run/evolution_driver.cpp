@@ -145,6 +145,7 @@ Status CompleteExperiment(LineageStore& store, int64_t experiment_id,
   const auto start = std::chrono::steady_clock::now();
   uint64_t evaluated = 0;
 
+  std::optional<Genome> seed_genome;
   const auto activate = [&](uint32_t repeat) -> Status {
     ActiveRun a;
     a.id = RunIdentity{config.seed, repeat};
@@ -156,12 +157,13 @@ Status CompleteExperiment(LineageStore& store, int64_t experiment_id,
       if (!first.ok()) return first.status();
       a.first_organism = *first;
     } else {
-      std::optional<Genome> seed_genome;
       std::optional<int64_t> seed_organism;
       if (config.seed_organism != 0) {
-        Result<Genome> g = SeedGenome(store, config.seed_organism, d);
-        if (!g.ok()) return g.status();
-        seed_genome = std::move(g).value();
+        if (!seed_genome) {  // read once, for every repeat it seeds
+          Result<Genome> g = SeedGenome(store, config.seed_organism, d);
+          if (!g.ok()) return g.status();
+          seed_genome = std::move(g).value();
+        }
         seed_organism = static_cast<int64_t>(config.seed_organism);
       }
       const std::vector<Birth> born =
