@@ -264,8 +264,10 @@ class MpiQueue : public EvaluationQueue {
         pending_.pop_front();
         const uint64_t id = next_item++;
         const EvaluationJob& job = item.entry->jobs[item.index];
-        encoded.push_back(EncodeJob(id, job, item.entry->physics, item.entry->growth));
-        remote_.emplace(id, Remote{item, r, GenomeHash64(*job.genome),
+        uint64_t genome_hash = 0;
+        encoded.push_back(
+            EncodeJob(id, job, item.entry->physics, item.entry->growth, &genome_hash));
+        remote_.emplace(id, Remote{item, r, genome_hash,
                                    SpecHash64(job.spec, item.entry->physics, item.entry->growth)});
       }
       message.U32(static_cast<uint32_t>(encoded.size()));
@@ -473,7 +475,7 @@ int RunMpiWorker() {
           }
           WorkerJob& w = jobs[job->id];
           w.job = std::move(job).value();
-          w.genome_hash = GenomeHash64(w.job.genome);
+          w.genome_hash = w.job.genome_hash;
           w.spec_hash = SpecHash64(w.job.spec, w.job.physics, w.job.growth);
           if (!loaded.ok()) {
             SendResult(w.job.id, false, w.genome_hash, w.spec_hash, loaded.message());

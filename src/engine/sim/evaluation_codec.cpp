@@ -86,11 +86,12 @@ Status Truncated(const char* what, const ByteReader& r) {
 }  // namespace
 
 std::string EncodeJob(uint64_t id, const EvaluationJob& job, const PhysicsConfig& physics,
-                      const GrowthOptions& growth) {
+                      const GrowthOptions& growth, uint64_t* genome_hash) {
   ByteWriter w;
   w.U32(kWireVersion);
   w.U64(id);
   const std::vector<uint8_t> genome = EncodeBinary(*job.genome);
+  if (genome_hash != nullptr) *genome_hash = XXH3_64bits(genome.data(), genome.size());
   w.Text(std::string_view(reinterpret_cast<const char*>(genome.data()), genome.size()));
   PutSpec(w, job.spec);
   w.U8(job.knockout != nullptr ? 1 : 0);
@@ -113,6 +114,7 @@ Result<OwnedJob> DecodeJob(std::string_view bytes) {
   Result<Genome> g = DecodeBinary(genome, "job genome");
   if (!g.ok()) return g.status();
   job.genome = std::move(g).value();
+  job.genome_hash = XXH3_64bits(genome.data(), genome.size());
   GetSpec(r, job.spec);
   if (r.U8() == 1) {
     Knockout k;

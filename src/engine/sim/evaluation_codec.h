@@ -17,14 +17,16 @@ namespace forage {
 struct OwnedJob {
   uint64_t id = 0;
   Genome genome;
+  uint64_t genome_hash = 0;  // GenomeHash64 of the bytes it arrived as
   EvaluationSpec spec;
   std::optional<Knockout> knockout;
   PhysicsConfig physics;
   GrowthOptions growth;
 };
 
+// `genome_hash`, when given, receives the GenomeHash64 of the bytes encoded.
 std::string EncodeJob(uint64_t id, const EvaluationJob& job, const PhysicsConfig& physics,
-                      const GrowthOptions& growth);
+                      const GrowthOptions& growth, uint64_t* genome_hash = nullptr);
 Result<OwnedJob> DecodeJob(std::string_view bytes);
 
 std::string EncodeResult(const EvaluationResult& result);

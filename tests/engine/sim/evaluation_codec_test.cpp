@@ -74,7 +74,8 @@ TEST(EvaluationCodec, JobsCarryEverythingTheyPointTo) {
   physics.friction = 0.7;
   GrowthOptions growth;
   growth.block_cap = 9;
-  const std::string bytes = EncodeJob(42, EvaluationJob{&g, spec, &k}, physics, growth);
+  uint64_t sent_hash = 0;
+  const std::string bytes = EncodeJob(42, EvaluationJob{&g, spec, &k}, physics, growth, &sent_hash);
   Result<OwnedJob> job = DecodeJob(bytes);
   ASSERT_TRUE(job.ok()) << job.status().message();
   EXPECT_EQ(job->id, 42u);
@@ -88,6 +89,8 @@ TEST(EvaluationCodec, JobsCarryEverythingTheyPointTo) {
   EXPECT_EQ(job->growth.block_cap, 9u);
   EXPECT_EQ(SpecHash64(job->spec, job->physics, job->growth), SpecHash64(spec, physics, growth));
   EXPECT_EQ(GenomeHash64(job->genome), GenomeHash64(g));
+  EXPECT_EQ(job->genome_hash, GenomeHash64(g));
+  EXPECT_EQ(sent_hash, GenomeHash64(g));
   // Any change of spec, physics or growth changes the spec hash.
   EvaluationSpec other = spec;
   other.food_seed ^= 1;
