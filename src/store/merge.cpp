@@ -124,10 +124,11 @@ Status CheckFinished(const Shard& s) {
   return Status::Ok();
 }
 
-// Copies the rows `select` (with `key` bound to its ?) finds in `from` into the same table of
-// `to`, column for column. OR IGNORE for tables whose rows shards share (genomes).
+// Copies the rows `where` (with `key` bound to its ?) finds in `from` into the same table of
+// `to`, column for column. OR IGNORE for tables whose rows shards share (genomes); `shift`
+// is added to the integer columns 0 .. shifted-1 (renumbered ids).
 Status CopyRows(Database& from, Database& to, const std::string& table, const std::string& where,
-                int64_t key, bool or_ignore = false) {
+                int64_t key, bool or_ignore = false, int shifted = 0, int64_t shift = 0) {
   Result<Statement> read = from.Prepare("SELECT * FROM \"" + table + "\" WHERE " + where);
   if (!read.ok()) return read.status();
   read->Bind(1, key);
@@ -147,6 +148,7 @@ Status CopyRows(Database& from, Database& to, const std::string& table, const st
     for (int c = 0; c < read->ColumnCount(); ++c) {
       sqlite3_bind_value(write->handle(), c + 1, sqlite3_column_value(read->handle(), c));
     }
+    for (int c = 0; c < shifted; ++c) write->Bind(c + 1, read->Int(c) + shift);
     if (Status s = write->Run(); !s.ok()) return s.WithContext("copying " + table);
   }
 }
@@ -313,22 +315,10 @@ Result<MergeReport> MergeShards(LineageStore& out, const std::vector<std::string
     // How each shard was made stays on record, renumbered after the output's own rows.
     Result<int64_t> offset = to.QueryInt("SELECT COALESCE(MAX(id), 0) FROM executions");
     if (!offset.ok()) return offset.status();
-    Result<Statement> read = from.Prepare("SELECT * FROM executions ORDER BY id");
-    if (!read.ok()) return read.status();
-    for (;;) {
-      Result<bool> row = read->Step();
-      if (!row.ok()) return row.status();
-      if (!*row) break;
-      std::string marks;
-      for (int c = 0; c < read->ColumnCount(); ++c) marks += c == 0 ? "?" : ", ?";
-      Result<Statement> w = to.Prepare("INSERT INTO executions VALUES (" + marks + ")");
-      if (!w.ok()) return w.status();
-      for (int c = 0; c < read->ColumnCount(); ++c) {
-        sqlite3_bind_value(w->handle(), c + 1, sqlite3_column_value(read->handle(), c));
-      }
-      w->Bind(1, read->Int(0) + *offset).Bind(2, read->Int(1) + *offset);
-      if (Status st = w->Run(); !st.ok()) return st;
-    }
+    // id and execution, the start row's id, both move past the output's own rows.
+    if (Status st = CopyRows(from, to, "executions", "id >= ? ORDER BY id", 0, false, 2, *offset);
+        !st.ok())
+      return st;
   }
   ExecutionStart merge = execution;
   merge.experiment_id = first.experiment;
