@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/genome/test_genomes.h"
+
 #include <fstream>
 #include <sstream>
 
@@ -10,13 +12,6 @@
 
 namespace forage {
 namespace {
-
-Genome Reference() {
-  std::ifstream in(std::string(FORAGE_SOURCE_DIR) + "/tests/data/reference-walker.genome");
-  std::stringstream text;
-  text << in.rdbuf();
-  return *DecodeText(text.str(), "reference");
-}
 
 GrowthOptions Growth() {
   return GrowthOptions::FromDescription(DefaultDescription());
@@ -81,16 +76,16 @@ TEST(Profile, KnownOutcomes) {
   always.timer = 1.0;
   always.settle_time = 0.0;
   always.absorption_radius = 15.0;
-  Result<ForagingProfile> all =
-      ComputeProfile(Reference(), always, PhysicsConfig{}, Growth(), LocalEvaluator(2), nullptr);
+  Result<ForagingProfile> all = ComputeProfile(test::ReferenceWalker(), always, PhysicsConfig{},
+                                               Growth(), LocalEvaluator(2), nullptr);
   ASSERT_TRUE(all.ok());
   EXPECT_EQ(all->success, (std::vector<double>(5, 1.0)));
   EXPECT_EQ(all->ratio, (std::vector<double>(5, 1.0)));
   ProfileSettings never = always;
   never.absorption_radius = 2.0;
   never.timer = 0.2;
-  Result<ForagingProfile> none =
-      ComputeProfile(Reference(), never, PhysicsConfig{}, Growth(), LocalEvaluator(2), nullptr);
+  Result<ForagingProfile> none = ComputeProfile(test::ReferenceWalker(), never, PhysicsConfig{},
+                                                Growth(), LocalEvaluator(2), nullptr);
   ASSERT_TRUE(none.ok());
   EXPECT_EQ(none->success, (std::vector<double>(5, 0.0)));
 }
@@ -100,7 +95,7 @@ TEST(Map, SameBitsForAnyThreadCountAndOnRecomputation) {
   s.resolution = 7;
   s.timer = 2.0;
   s.settle_time = 0.5;
-  const Genome g = Reference();
+  const Genome g = test::ReferenceWalker();
   Result<ForagingMap> one = ComputeMap(g, s, PhysicsConfig{}, Growth(), LocalEvaluator(1), nullptr);
   Result<ForagingMap> two = ComputeMap(g, s, PhysicsConfig{}, Growth(), LocalEvaluator(2), nullptr);
   Result<ForagingMap> again =
@@ -120,7 +115,7 @@ TEST(Map, ApproachSpeedIsStartMinusEndOverTime) {
   s.timer = 1.0;
   s.settle_time = 0.0;
   Result<ForagingMap> map =
-      ComputeMap(Reference(), s, PhysicsConfig{}, Growth(), LocalEvaluator(2), nullptr);
+      ComputeMap(test::ReferenceWalker(), s, PhysicsConfig{}, Growth(), LocalEvaluator(2), nullptr);
   ASSERT_TRUE(map.ok());
   ASSERT_EQ(map->cells.size(), 8u);
   for (const MapCell& c : map->cells) {
@@ -137,7 +132,7 @@ TEST(ConditionalMap, MissedFirstFoodMarksEveryCell) {
   s.settle_time = 0.0;
   s.conditional = Vec2{9, 9};  // out of reach in 0.5 s
   Result<ForagingMap> map =
-      ComputeMap(Reference(), s, PhysicsConfig{}, Growth(), LocalEvaluator(2), nullptr);
+      ComputeMap(test::ReferenceWalker(), s, PhysicsConfig{}, Growth(), LocalEvaluator(2), nullptr);
   ASSERT_TRUE(map.ok());
   for (const MapCell& c : map->cells) EXPECT_TRUE(c.missed_first);
 }
@@ -149,7 +144,7 @@ TEST(ConditionalMap, ReachedFirstFoodMapsTheSecond) {
   s.settle_time = 0.0;
   s.conditional = Vec2{0.5, 0};  // inside the 2 m radius: reached at once
   Result<ForagingMap> map =
-      ComputeMap(Reference(), s, PhysicsConfig{}, Growth(), LocalEvaluator(2), nullptr);
+      ComputeMap(test::ReferenceWalker(), s, PhysicsConfig{}, Growth(), LocalEvaluator(2), nullptr);
   ASSERT_TRUE(map.ok());
   for (const MapCell& c : map->cells) {
     EXPECT_FALSE(c.missed_first);

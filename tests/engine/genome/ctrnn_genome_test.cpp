@@ -8,28 +8,16 @@
 #include "engine/genome/description.h"
 #include "engine/genome/genome_check.h"
 #include "engine/genome/genome_codec.h"
+#include "engine/genome/test_genomes.h"
 #include "engine/genome/variation.h"
 #include "engine/rng/philox_stream.h"
 
 namespace forage {
 namespace {
 
-const Description& Ctrnn() {
-  static const Description d = [] {
-    const std::string path = std::string(FORAGE_SOURCE_DIR) + "/descriptions/ctrnn-walker.desc";
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    Result<Description> parsed = ParseDescription(text.str(), path);
-    EXPECT_TRUE(parsed.ok()) << parsed.status().message();
-    return parsed.ok() ? *parsed : Description{};
-  }();
-  return d;
-}
-
 Genome Random(uint64_t seed) {
   RandomStream s(seed, Purpose::kRandomGenome);
-  return RandomGenome(Ctrnn(), s);
+  return RandomGenome(test::ShippedDescription("ctrnn-walker.desc"), s);
 }
 
 void ExpectOnlyCtrnnNeurons(const Genome& g) {
@@ -39,7 +27,7 @@ void ExpectOnlyCtrnnNeurons(const Genome& g) {
 }
 
 TEST(CtrnnGenome, TheShippedDescriptionDeclaresTheCtrnnController) {
-  const Description& d = Ctrnn();
+  const Description& d = test::ShippedDescription("ctrnn-walker.desc");
   EXPECT_EQ(d.name, "ctrnn-walker");
   EXPECT_EQ(d.controller, "ctrnn");
   ASSERT_EQ(d.neuron_types.size(), 1u);
@@ -69,16 +57,20 @@ TEST(CtrnnGenome, RandomGenomesAndTheirOffspringStayCtrnnGenomes) {
     Genome g = Random(seed);
     EXPECT_EQ(g.controller, "ctrnn");
     ExpectOnlyCtrnnNeurons(g);
-    ASSERT_TRUE(CheckGenomeAgainst(g, Ctrnn()).ok()) << CheckGenomeAgainst(g, Ctrnn()).message();
-    for (int k = 0; k < 5; ++k) (void)Mutate(g, Ctrnn(), stream);
-    ASSERT_TRUE(CheckGenomeAgainst(g, Ctrnn()).ok()) << CheckGenomeAgainst(g, Ctrnn()).message();
+    ASSERT_TRUE(CheckGenomeAgainst(g, test::ShippedDescription("ctrnn-walker.desc")).ok())
+        << CheckGenomeAgainst(g, test::ShippedDescription("ctrnn-walker.desc")).message();
+    for (int k = 0; k < 5; ++k)
+      (void)Mutate(g, test::ShippedDescription("ctrnn-walker.desc"), stream);
+    ASSERT_TRUE(CheckGenomeAgainst(g, test::ShippedDescription("ctrnn-walker.desc")).ok())
+        << CheckGenomeAgainst(g, test::ShippedDescription("ctrnn-walker.desc")).message();
     const Genome other = Random(seed + 1000);
     for (const RecombinationResult& r :
-         {Crossover(g, other, Ctrnn(), stream), Graft(g, other, Ctrnn(), stream)}) {
+         {Crossover(g, other, test::ShippedDescription("ctrnn-walker.desc"), stream),
+          Graft(g, other, test::ShippedDescription("ctrnn-walker.desc"), stream)}) {
       EXPECT_EQ(r.child.controller, "ctrnn");
       ExpectOnlyCtrnnNeurons(r.child);
-      EXPECT_TRUE(CheckGenomeAgainst(r.child, Ctrnn()).ok())
-          << CheckGenomeAgainst(r.child, Ctrnn()).message();
+      EXPECT_TRUE(CheckGenomeAgainst(r.child, test::ShippedDescription("ctrnn-walker.desc")).ok())
+          << CheckGenomeAgainst(r.child, test::ShippedDescription("ctrnn-walker.desc")).message();
     }
   }
 }

@@ -1,5 +1,13 @@
 #include "engine/genome/test_genomes.h"
 
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "engine/genome/genome_codec.h"
+
 namespace forage::test {
 
 Connection Attach(uint32_t to, Face face) {
@@ -52,6 +60,35 @@ node 1 size 1 0.5 0.5 joint hinge dof0 -1 1 dof1 -0.25 0.25 recursion 1
   effector 1 kind sensor scope self branch 0 index 0 weight 0.125
 global
 )";
+}
+
+namespace {
+
+std::string SourceFile(const std::string& path) {
+  std::ifstream in(std::string(FORAGE_SOURCE_DIR) + "/" + path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+Genome ReferenceWalker() {
+  Result<Genome> g =
+      DecodeText(SourceFile("tests/data/reference-walker.genome"), "reference-walker.genome");
+  EXPECT_TRUE(g.ok()) << g.status().message();
+  return g.ok() ? *g : Genome{};
+}
+
+const Description& ShippedDescription(const std::string& file) {
+  static std::map<std::string, Description> parsed;
+  auto found = parsed.find(file);
+  if (found == parsed.end()) {
+    Result<Description> d = ParseDescription(SourceFile("descriptions/" + file), file);
+    EXPECT_TRUE(d.ok()) << d.status().message();
+    found = parsed.emplace(file, d.ok() ? *d : Description{}).first;
+  }
+  return found->second;
 }
 
 }  // namespace forage::test

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "engine/genome/description.h"
 #include "engine/genome/genome.h"
 
 namespace forage::test {
@@ -13,6 +14,12 @@ Genome TwoBlocks();
 
 // TwoBlocks written in the text form, with comments and without a hash line.
 std::string TwoBlocksText();
+
+// tests/data/reference-walker.genome, the walker every golden value is measured on.
+Genome ReferenceWalker();
+
+// A description file shipped in descriptions/, parsed once ("ctrnn-walker.desc").
+const Description& ShippedDescription(const std::string& file);
 
 // A connection from `from` to `to` at the centre of `face`, unscaled, unreflected.
 Connection Attach(uint32_t to, Face face);

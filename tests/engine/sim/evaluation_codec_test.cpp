@@ -9,18 +9,12 @@
 
 #include "engine/genome/description.h"
 #include "engine/genome/genome_codec.h"
+#include "engine/genome/test_genomes.h"
 #include "engine/genome/variation.h"
 #include "engine/rng/philox_stream.h"
 
 namespace forage {
 namespace {
-
-Genome Reference() {
-  std::ifstream in(std::string(FORAGE_SOURCE_DIR) + "/tests/data/reference-walker.genome");
-  std::stringstream text;
-  text << in.rdbuf();
-  return *DecodeText(text.str(), "reference-walker.genome");
-}
 
 EvaluationSpec Spec() {
   EvaluationSpec spec;
@@ -36,7 +30,8 @@ EvaluationSpec Spec() {
 TEST(EvaluationCodec, ResultsSurviveTheWireBitForBit) {
   for (uint64_t seed : {0u, 1u, 2u, 3u}) {
     RandomStream stream(seed, Purpose::kRandomGenome);
-    const Genome g = seed == 0 ? Reference() : RandomGenome(DefaultDescription(), stream);
+    const Genome g =
+        seed == 0 ? test::ReferenceWalker() : RandomGenome(DefaultDescription(), stream);
     Result<EvaluationResult> r = Evaluate(g, Spec(), PhysicsConfig{}, GrowthOptions{});
     ASSERT_TRUE(r.ok());
     const std::string bytes = EncodeResult(*r);
@@ -63,7 +58,7 @@ TEST(EvaluationCodec, ResultsSurviveTheWireBitForBit) {
 }
 
 TEST(EvaluationCodec, JobsCarryEverythingTheyPointTo) {
-  const Genome g = Reference();
+  const Genome g = test::ReferenceWalker();
   Knockout k{{0, 2}, true};
   EvaluationSpec spec = Spec();
   spec.placement = "fixed";
@@ -101,7 +96,7 @@ TEST(EvaluationCodec, JobsCarryEverythingTheyPointTo) {
 }
 
 TEST(EvaluationCodec, TruncatedOrPaddedBytesAreRefused) {
-  const Genome g = Reference();
+  const Genome g = test::ReferenceWalker();
   const std::string job =
       EncodeJob(1, EvaluationJob{&g, Spec(), nullptr}, PhysicsConfig{}, GrowthOptions{});
   Result<EvaluationResult> r = Evaluate(g, Spec(), PhysicsConfig{}, GrowthOptions{});

@@ -56,15 +56,6 @@ Genome Random(uint64_t seed) {
   return RandomGenome(DefaultDescription(), s);
 }
 
-Genome Reference() {
-  std::ifstream in(std::string(FORAGE_SOURCE_DIR) + "/tests/data/reference-walker.genome");
-  std::stringstream text;
-  text << in.rdbuf();
-  Result<Genome> g = DecodeText(text.str(), "reference-walker.genome");
-  EXPECT_TRUE(g.ok()) << g.status().message();
-  return *g;
-}
-
 TEST(OdeRuntime, ShuffleOverrideIsLive) {
   EXPECT_TRUE(OdeSelfCheck().ok()) << OdeSelfCheck().message();
   EXPECT_NE(OdeConfiguration().find("ODE_double_precision"), std::string::npos);
@@ -146,7 +137,7 @@ TEST(Episode, AbsorptionBringsTheNextFoodAndResetsTheTimer) {
 }
 
 TEST(Episode, EveryComponentIsKept) {
-  const EvaluationResult r = EvaluateOk(Reference(), EvaluationSpec{});
+  const EvaluationResult r = EvaluateOk(test::ReferenceWalker(), EvaluationSpec{});
   ASSERT_TRUE(r.valid) << r.invalid_reason;
   ASSERT_EQ(r.simulations.size(), 4u);
   for (const SimulationResult& s : r.simulations) {
@@ -184,8 +175,8 @@ TEST(Plausibility, ALimitBrokenEndsTheSimulationAsImplausible) {
     c.limit(physics);
     EvaluationSpec spec;
     spec.directions = 1;
-    Result<EvaluationResult> a = Evaluate(Reference(), spec, physics, Growth());
-    Result<EvaluationResult> b = Evaluate(Reference(), spec, physics, Growth());
+    Result<EvaluationResult> a = Evaluate(test::ReferenceWalker(), spec, physics, Growth());
+    Result<EvaluationResult> b = Evaluate(test::ReferenceWalker(), spec, physics, Growth());
     ASSERT_TRUE(a.ok() && b.ok()) << c.name;
     ASSERT_TRUE(a->valid) << c.name;
     ASSERT_EQ(a->simulations.size(), 1u);
@@ -198,7 +189,7 @@ TEST(Plausibility, ALimitBrokenEndsTheSimulationAsImplausible) {
     EXPECT_EQ(a->trajectory_hash, b->trajectory_hash) << c.name;
   }
   // Under the defaults the reference walker is a normal run.
-  const EvaluationResult normal = EvaluateOk(Reference(), EvaluationSpec{});
+  const EvaluationResult normal = EvaluateOk(test::ReferenceWalker(), EvaluationSpec{});
   for (const SimulationResult& s : normal.simulations) EXPECT_EQ(s.outcome, Outcome::kCompleted);
 }
 
@@ -209,9 +200,9 @@ TEST(Plausibility, MotorTorqueIsBoundedByTheDrivenInertia) {
   weak.max_motor_acceleration = 1.0;
   EvaluationSpec spec;
   spec.directions = 1;
-  Result<EvaluationResult> bounded = Evaluate(Reference(), spec, weak, Growth());
+  Result<EvaluationResult> bounded = Evaluate(test::ReferenceWalker(), spec, weak, Growth());
   ASSERT_TRUE(bounded.ok());
-  const EvaluationResult free = EvaluateOk(Reference(), spec);
+  const EvaluationResult free = EvaluateOk(test::ReferenceWalker(), spec);
   EXPECT_NE(bounded->trajectory_hash, free.trajectory_hash);
 }
 
@@ -295,16 +286,11 @@ TEST(Determinism, SameBitsTwiceAndOnManyThreads) {
 
 // The CTRNN controller under the same contract: the same bits twice and on several threads.
 TEST(Determinism, CtrnnSameBitsTwiceAndOnManyThreads) {
-  const std::string path = std::string(FORAGE_SOURCE_DIR) + "/descriptions/ctrnn-walker.desc";
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  Result<Description> d = ParseDescription(text.str(), path);
-  ASSERT_TRUE(d.ok()) << d.status().message();
+  const Description& d = test::ShippedDescription("ctrnn-walker.desc");
   std::vector<Genome> genomes;
   for (uint64_t seed = 0; genomes.size() < 12 && seed < 1000; ++seed) {
     RandomStream stream(seed, Purpose::kRandomGenome);
-    Genome g = RandomGenome(*d, stream);
+    Genome g = RandomGenome(d, stream);
     if (EvaluateOk(g, ShortSpec()).valid) genomes.push_back(std::move(g));
   }
   ASSERT_EQ(genomes.size(), 12u);
@@ -322,7 +308,7 @@ TEST(Determinism, CtrnnSameBitsTwiceAndOnManyThreads) {
 }
 
 TEST(Determinism, SameBitsBesideOtherSimulations) {
-  const Genome reference = Reference();
+  const Genome reference = test::ReferenceWalker();
   const std::string alone = Fingerprint(EvaluateOk(reference, ShortSpec()));
   // Other simulations step on other threads while the reference runs, several times over.
   std::atomic<bool> stop{false};
@@ -341,7 +327,7 @@ TEST(Determinism, SameBitsBesideOtherSimulations) {
 }
 
 TEST(Determinism, SeedAndSpecChangeTheTrajectory) {
-  const Genome reference = Reference();
+  const Genome reference = test::ReferenceWalker();
   EvaluationSpec a = ShortSpec(), b = ShortSpec();
   b.food_seed = 12;
   EXPECT_NE(EvaluateOk(reference, a).trajectory_hash, EvaluateOk(reference, b).trajectory_hash);
@@ -350,7 +336,7 @@ TEST(Determinism, SeedAndSpecChangeTheTrajectory) {
 // The golden trajectory: any change to growth, bodies, brain, physics or fitness changes these
 // bits. Update them only in a commit that says why, and bump kEngineVersion with it.
 TEST(Golden, ReferenceGenomeTrajectoryAndFitness) {
-  const Genome g = Reference();
+  const Genome g = test::ReferenceWalker();
   EXPECT_EQ(ContentHash(g), "a9bff89858a6054185d71520a44bc950");
   const EvaluationResult r = EvaluateOk(g, EvaluationSpec{});
   ASSERT_TRUE(r.valid) << r.invalid_reason;
