@@ -43,7 +43,33 @@ struct Bases {
   uint64_t first_organism = 0;
 };
 
+// The ids every experiment with runs has reserved: past the end of its last repeat's block,
+// whether or not those runs exist yet (a killed experiment resumes into them).
+Result<Bases> ReservedEnd(LineageStore& store, const std::vector<RunInfo>& runs) {
+  Result<int64_t> run = store.NextRunId();
+  if (!run.ok()) return run.status();
+  Result<uint64_t> organism = store.NextOrganismId();
+  if (!organism.ok()) return organism.status();
+  Bases end{*run, *organism};
+  std::map<int64_t, const RunInfo*> one_run;  // per experiment, any of its runs
+  for (const RunInfo& r : runs) one_run.emplace(r.experiment_id, &r);
+  for (const auto& [experiment, r] : one_run) {
+    Result<std::string> text = store.ExperimentConfigText(experiment);
+    if (!text.ok()) return text.status();
+    Result<ExperimentConfig> config = ParseExperimentConfig(*text, "stored config");
+    if (!config.ok()) return config.status();
+    Result<uint64_t> first = store.FirstBornId(r->id, 0);
+    if (!first.ok()) return first.status();
+    const uint64_t per_run = OrganismsPerRun(*config);
+    end.first_run = std::max(end.first_run, r->id - int64_t{r->repeat} + config->repeats);
+    end.first_organism =
+        std::max(end.first_organism, *first + (uint64_t{config->repeats} - r->repeat) * per_run);
+  }
+  return end;
+}
+
 Result<Bases> ExperimentBases(LineageStore& store, const std::map<uint32_t, RunInfo>& existing,
+                              const std::vector<RunInfo>& all_runs,
                               const ExperimentConfig& config) {
   if (!existing.empty()) {
     const RunInfo& r = existing.begin()->second;
@@ -51,11 +77,7 @@ Result<Bases> ExperimentBases(LineageStore& store, const std::map<uint32_t, RunI
     if (!first.ok()) return first.status();
     return Bases{r.id - int64_t{r.repeat}, *first - uint64_t{r.repeat} * OrganismsPerRun(config)};
   }
-  Result<int64_t> run = store.NextRunId();
-  if (!run.ok()) return run.status();
-  Result<uint64_t> organism = store.NextOrganismId();
-  if (!organism.ok()) return organism.status();
-  return Bases{*run, *organism};
+  return ReservedEnd(store, all_runs);
 }
 
 // What an invocation did, for its messages and its executions row.
@@ -101,6 +123,7 @@ struct ActiveRun {
   RunInfo info;
   RunIdentity id;
   uint64_t first_organism = 0;
+  uint64_t next_id = 0;  // the first id of the next generation's births
   std::vector<Member> members;
   GenerationJobs jobs;
 };
@@ -115,7 +138,7 @@ Status CompleteExperiment(LineageStore& store, int64_t experiment_id,
   for (const RunInfo& r : *runs) {
     if (r.experiment_id == experiment_id) existing[r.repeat] = r;
   }
-  Result<Bases> bases = ExperimentBases(store, existing, config);
+  Result<Bases> bases = ExperimentBases(store, existing, *runs, config);
   if (!bases.ok()) return bases.status();
   const uint64_t per_run = OrganismsPerRun(config);
   const uint32_t births = BirthsPerGeneration(config);
@@ -146,6 +169,18 @@ Status CompleteExperiment(LineageStore& store, int64_t experiment_id,
   uint64_t evaluated = 0;
 
   std::optional<Genome> seed_genome;
+  // Numbers no experiment has reserved and no run of this invocation has taken yet.
+  Bases taken_until{0, 0};
+  const auto Fresh = [&](uint64_t organisms) -> Result<Bases> {
+    Result<std::vector<RunInfo>> now = store.Runs();
+    if (!now.ok()) return now.status();
+    Result<Bases> end = ReservedEnd(store, *now);
+    if (!end.ok()) return end.status();
+    Bases fresh{std::max(end->first_run, taken_until.first_run),
+                std::max(end->first_organism, taken_until.first_organism)};
+    taken_until = {fresh.first_run + 1, fresh.first_organism + organisms};
+    return fresh;
+  };
   const auto activate = [&](uint32_t repeat) -> Status {
     ActiveRun a;
     a.id = RunIdentity{config.seed, repeat};
@@ -156,6 +191,19 @@ Status CompleteExperiment(LineageStore& store, int64_t experiment_id,
       Result<uint64_t> first = store.FirstBornId(a.info.id, 0);
       if (!first.ok()) return first.status();
       a.first_organism = *first;
+      const auto g = static_cast<uint32_t>(a.info.last_generation);
+      a.next_id = FirstIdBornInto(config, a.first_organism, g + 1);
+      const uint64_t left =
+          uint64_t{births} * (config.generations - 1 - std::min(g, config.generations - 1));
+      if (left > 0) {
+        Result<bool> free = store.RunNumbersFree(0, a.next_id, left);
+        if (!free.ok()) return free.status();
+        if (!*free) {
+          Result<Bases> fresh = Fresh(left);
+          if (!fresh.ok()) return fresh.status();
+          a.next_id = fresh->first_organism;
+        }
+      }
     } else {
       std::optional<int64_t> seed_organism;
       if (config.seed_organism != 0) {
@@ -166,12 +214,24 @@ Status CompleteExperiment(LineageStore& store, int64_t experiment_id,
         }
         seed_organism = static_cast<int64_t>(config.seed_organism);
       }
+      int64_t run_number = bases->first_run + int64_t{repeat};
+      // A store written before ids were fixed may have given these numbers to another
+      // experiment (one begun before this one was resumed): then take the next free ones.
+      Result<bool> free = store.RunNumbersFree(run_number, a.first_organism, per_run);
+      if (!free.ok()) return free.status();
+      if (!*free) {
+        Result<Bases> fresh = Fresh(per_run);
+        if (!fresh.ok()) return fresh.status();
+        run_number = fresh->first_run;
+        a.first_organism = fresh->first_organism;
+      }
+      a.next_id = a.first_organism + config.population;
       const std::vector<Birth> born =
           InitialPopulation(config, d, a.id, a.first_organism,
                             seed_genome ? &*seed_genome : nullptr, config.seed_organism);
-      Result<int64_t> run_id = store.CreateRun(
-          bases->first_run + int64_t{repeat}, experiment_id, repeat, config.seed, seed_organism,
-          config.generations, born, FoodSeed(a.id, 0), config.evaluation);
+      Result<int64_t> run_id =
+          store.CreateRun(run_number, experiment_id, repeat, config.seed, seed_organism,
+                          config.generations, born, FoodSeed(a.id, 0), config.evaluation);
       if (!run_id.ok()) return run_id.status();
       a.info.id = *run_id;
       a.info.repeat = repeat;
@@ -202,9 +262,8 @@ Status CompleteExperiment(LineageStore& store, int64_t experiment_id,
     ActiveRun& a = active.at(static_cast<uint32_t>(done->tag));
     const uint32_t g = a.jobs.generation;
     const size_t count = a.jobs.jobs.size();
-    Result<GenerationOutcome> outcome =
-        FinishGeneration(config, d, a.id, a.members, std::move(a.jobs), std::move(done->results),
-                         FirstIdBornInto(config, a.first_organism, g + 1));
+    Result<GenerationOutcome> outcome = FinishGeneration(
+        config, d, a.id, a.members, std::move(a.jobs), std::move(done->results), a.next_id);
     if (!outcome.ok()) return outcome.status();
     const bool last = g + 1 >= config.generations;
     if (!last && outcome->births.size() != births) {
@@ -249,6 +308,7 @@ Status CompleteExperiment(LineageStore& store, int64_t experiment_id,
       active.erase(static_cast<uint32_t>(done->tag));
       continue;
     }
+    a.next_id += outcome->births.size();
     a.members = std::move(outcome->next_population);
     a.jobs = PrepareGeneration(config, a.id, g + 1, a.members);
     if (Status s = queue->Submit(done->tag, a.jobs.jobs, config.physics, growth); !s.ok()) return s;

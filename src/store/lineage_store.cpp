@@ -326,6 +326,19 @@ Result<uint64_t> LineageStore::NextOrganismId() {
   return static_cast<uint64_t>(*max) + 1;
 }
 
+Result<bool> LineageStore::RunNumbersFree(int64_t run_id, uint64_t first, uint64_t count) {
+  Result<Statement> s = db_.Prepare(
+      "SELECT (SELECT COUNT(*) FROM runs WHERE id = ?) + "
+      "(SELECT COUNT(*) FROM organisms WHERE id BETWEEN ? AND ?)");
+  if (!s.ok()) return s.status();
+  s->Bind(1, run_id)
+      .Bind(2, static_cast<int64_t>(first))
+      .Bind(3, static_cast<int64_t>(first + count - 1));
+  Result<bool> row = s->Step();
+  if (!row.ok()) return row.status();
+  return s->Int(0) == 0;
+}
+
 Result<int64_t> LineageStore::NextRunId() {
   Result<int64_t> max = db_.QueryInt("SELECT COALESCE(MAX(id), 0) FROM runs");
   if (!max.ok()) return max.status();

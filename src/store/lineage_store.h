@@ -110,6 +110,8 @@ class LineageStore {
   // the next free id when it has none yet.
   Result<uint64_t> FirstBornId(int64_t run_id, int64_t generation);
   Result<bool> HasOrganism(int64_t organism_id);
+  // Whether run `run_id` and the organism ids [first, first + count) are all unused.
+  Result<bool> RunNumbersFree(int64_t run_id, uint64_t first, uint64_t count);
   struct EvaluationKey {
     int64_t run = 0, generation = 0;
     uint64_t food_seed = 0;

@@ -122,5 +122,21 @@ rc=$?
 kill -9 $writer 2>/dev/null; wait $writer 2>/dev/null
 [ $rc -ne 0 ] && grep -q "another forage process (pid $writer) is writing this store" second.out && pass || fail "second writer: rc $rc, $(head -c 300 second.out)"
 
+# ---- a killed experiment, another evolved into the same store, then the first resumed ----
+# The second must take numbers past everything the first has reserved, so that the first's
+# remaining repeats and generations still find theirs free.
+"$forage" evolve --config stage.toml --db two.db --threads 1 > /dev/null 2>&1 &
+first=$!
+for _ in $(seq 1 300); do
+  n=$("$forage" sql "SELECT count(*) FROM generations" --db two.db 2>/dev/null | tail -1)
+  [ "${n:-0}" -ge 3 ] && break
+  sleep 0.05
+done
+kill -9 $first 2>/dev/null; wait $first 2>/dev/null
+"$forage" evolve --seed 4 --generations 3 --population 8 --db two.db --threads 2 > /dev/null 2>&1 && pass || fail "a second experiment beside a killed one"
+"$forage" resume --db two.db --threads 2 > resume2.out 2>&1 && pass || fail "resume beside a later experiment: $(tail -2 resume2.out)"
+"$forage" verify --db two.db > verify2.out 2>&1 && pass || fail "verify after resume beside a later experiment: $(tail -3 verify2.out)"
+[ "$(dump whole.db | grep -c '^INSERT INTO evaluations ')" = "$(sqlite3 two.db "SELECT count(*) FROM evaluations e JOIN runs r ON r.id = e.run_id WHERE r.experiment_id = 1")" ] && pass || fail "the resumed experiment has not every evaluation"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
