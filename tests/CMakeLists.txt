@@ -29,6 +29,7 @@ add_executable(forage_tests
   engine/plugin/registry_test.cpp
   store/store_test.cpp
   store/hardening_test.cpp
+  store/scratch_folder.cpp
   run/divergence_test.cpp
   engine/sim/build_fingerprint_test.cpp)
 target_include_directories(forage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,6 +4,8 @@
 // resumes to the store an uninterrupted run writes.
 #include <gtest/gtest.h>
 
+#include "store/scratch_folder.h"
+
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -25,9 +27,7 @@ namespace {
 using namespace forage::run;
 
 std::string TempPath(const std::string& name) {
-  static int counter = 0;
-  return ::testing::TempDir() + "/forage_hardening_" + std::to_string(::getpid()) + "_" +
-         std::to_string(counter++) + "_" + name;
+  return test::ScratchPath("hardening", name);
 }
 
 ExperimentConfig Small(uint32_t generations = 3) {

@@ -2,6 +2,8 @@
 // references, thread-count independence, and refusal of foreign, corrupt, newer and locked stores.
 #include <gtest/gtest.h>
 
+#include "store/scratch_folder.h"
+
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -27,10 +29,7 @@ namespace {
 using run::Evolve;
 
 std::string TempPath(const std::string& name) {
-  static int counter = 0;
-  const std::string dir = ::testing::TempDir();
-  return dir + "/forage_store_test_" + std::to_string(::getpid()) + "_" +
-         std::to_string(counter++) + "_" + name;
+  return test::ScratchPath("store_test", name);
 }
 
 std::string FormatDoubleForDump(double d) {
