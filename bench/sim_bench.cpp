@@ -199,6 +199,40 @@ void BM_Pool(benchmark::State& state) {
 }
 BENCHMARK(BM_Pool)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The queue as evolution uses it: two batches (generations of two repeats) always in flight,
+// of uneven cost (still 4-block and walking 12-block creatures, about 1:4), so that a thread
+// which finishes its batch's last job takes the other batch's next one. 1 and 2 threads; the
+// ratio of their evaluations_per_s is the pool's speedup.
+void BM_PoolQueue(benchmark::State& state) {
+  const Genome small = ForBlocks(4, true), large = ForBlocks(12, false);
+  std::vector<EvaluationJob> jobs;
+  for (int i = 0; i < 16; ++i) {
+    jobs.push_back({i % 4 == 0 ? &large : &small, BenchSpec()});
+    jobs.back().spec.food_seed = static_cast<uint64_t>(i);
+  }
+  const LocalEvaluator evaluator(static_cast<unsigned>(state.range(0)));
+  std::unique_ptr<EvaluationQueue> queue = evaluator.OpenQueue();
+  uint64_t tag = 0;
+  for (int k = 0; k < 2; ++k) {
+    if (!queue->Submit(tag++, jobs, PhysicsConfig{}, GrowthOptions{}).ok()) {
+      state.SkipWithError("submit failed");
+      return;
+    }
+  }
+  for (auto _ : state) {
+    Result<EvaluationQueue::Done> done = queue->Next();
+    if (!done.ok() || !queue->Submit(tag++, jobs, PhysicsConfig{}, GrowthOptions{}).ok()) {
+      state.SkipWithError("queue failed");
+      return;
+    }
+    benchmark::DoNotOptimize(done->results.data());
+  }
+  while (queue->in_flight() > 0) (void)queue->Next();
+  state.counters["evaluations_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 16, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PoolQueue)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 }  // namespace
 }  // namespace forage
 

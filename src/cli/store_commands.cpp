@@ -386,6 +386,7 @@ int RunSql(const StoreOptions& o) {
 int PrintReplay(const Result<run::ReplayReport>& report) {
   if (!report.ok()) return Fail(report.status());
   if (!report->fingerprint_note.empty()) std::printf("%s\n", report->fingerprint_note.c_str());
+  if (!report->engine_note.empty()) std::printf("%s\n", report->engine_note.c_str());
   for (const std::string& line : report->lines) std::printf("%s\n", EscapeControl(line).c_str());
   std::printf("%s\n", report->identical() ? "identical" : "differs");
   return report->identical() ? 0 : 1;

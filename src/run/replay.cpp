@@ -200,6 +200,14 @@ void CompareRows(const TableRows& replayed, const TableRows& stored, const std::
       if (a[c] == b[c]) continue;
       // Stores migrated from schema version 1 never recorded checkpoints.
       if (replayed.columns[c] == "checkpoints" && b[c] == Value(std::string("[]"))) continue;
+      if (replayed.columns[c] == "engine_version") {
+        if (report.engine_note.empty()) {
+          report.engine_note = "stored by engine version " + Show(b[c]) +
+                               ", replayed by engine version " + Show(a[c]) +
+                               ": every other column compared bit for bit";
+        }
+        continue;
+      }
       std::string line = head + "differs at (" + KeyOf(replayed, a) + "): " + replayed.columns[c] +
                          " stored " + Show(b[c]) + ", replayed " + Show(a[c]);
       if (replayed.table == "simulations")

@@ -21,6 +21,9 @@ struct ReplayReport {
   std::vector<std::string> differences;  // only the differences and problems
   bool identical() const { return differences.empty(); }
   std::string fingerprint_note;  // set when the store was written by another build
+  // Set when rows were stored by another engine version: that column is then not compared as a
+  // result (a later engine may reproduce an earlier one's results exactly), and this says so.
+  std::string engine_note;
   void Differs(const std::string& line) {
     lines.push_back(line);
     differences.push_back(line);

@@ -31,7 +31,7 @@ grep -q "^trajectory      130926cca7f24252" "$work/summary" && pass || fail "eva
 
 "$forage" eval "$reference" --json > "$work/a.json" && "$forage" eval "$reference" --json > "$work/b.json" \
   && cmp -s "$work/a.json" "$work/b.json" && pass || fail "eval --json: two runs differ"
-for key in '"valid": true' '"invalid_reason": null' '"fitness": ' '"trajectory_hash": "' '"engine_version": 3' \
+for key in '"valid": true' '"invalid_reason": null' '"fitness": ' '"trajectory_hash": "' '"engine_version": 4' \
            '"simulations": [' '"direction": ' '"foods": [[' '"foods_absorbed": ' '"steps": ' '"W_l": ' \
            '"W_s": [' '"W_r": ' '"W": '; do
   grep -qF -- "$key" "$work/a.json" && pass || fail "eval --json lacks $key"

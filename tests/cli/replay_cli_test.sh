@@ -2,10 +2,12 @@
 # Replay and verify end to end: a fresh store replays identical (organisms, a generation, a
 # whole run) and verifies clean; a store altered behind forage's back (a fitness bit, a genome
 # byte, a mutation row, a deleted generation, made with sqlite3 after dropping the triggers)
-# is caught, with a message naming the altered row; unknown ids are clear errors.
+# is caught, with a message naming the altered row; unknown ids are clear errors; a store of
+# engine version 3 replays identical.
 # Usage: replay_cli_test.sh FORAGE_BINARY
 set -u
 forage=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+data=$(cd "$(dirname "${BASH_SOURCE[0]}")/../data" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 passed=0
@@ -118,5 +120,12 @@ expect migrate 0 "old.db: schema version 9" "$forage" migrate --db old.db
 [ -s old.db.v1.bak ] && [ "$(sqlite3 old.db.v1.bak 'PRAGMA user_version')" = 1 ] && pass || fail "migrate: no backup of version 1"
 expect migrated-verify 0 "verified: no problem found" "$forage" verify --db old.db --replay 1
 expect migrated-replay 0 "identical" "$forage" replay run 1 --db old.db
+
+# A store written by engine version 3: engine 4 changed only how maps end, so it replays as
+# identical, with the version difference said once, not counted as a difference.
+sqlite3 engine3.db < "$data/engine3-store.sql"
+expect engine3-replay 0 "stored by engine version 3, replayed by engine version 4: every other column compared bit for bit" "$forage" replay run 1 --db engine3.db
+grep -q "^identical$" out && pass || fail "engine3-replay: not identical: $(tail -3 out)"
+expect engine3-verify 0 "verified: no problem found" "$forage" verify --db engine3.db --replay 2
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -2,7 +2,8 @@
 # Scale-out end to end (docs/scale-out.md): one experiment evolved by one process, by 2 and by
 # 3 MPI ranks, and as 3 job-array shards merged in shuffled order, gives the same store row
 # for row; kill -9 of mpirun, and of one worker rank, then an MPI resume, gives it too; a rank
-# that answers for another genome is refused with nothing of it stored; merge refusals.
+# that answers for another genome is refused with nothing of it stored; merge refusals; maps
+# and profiles over 3 ranks give the same cells as one process.
 # Usage: scale_out_test.sh FORAGE
 set -u
 forage=$1
@@ -10,6 +11,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 source "$(dirname "${BASH_SOURCE[0]}")/../harness.sh"
 rows="$(dirname "${BASH_SOURCE[0]}")/store_rows.sh"
+walker=$(cd "$(dirname "${BASH_SOURCE[0]}")/../data" && pwd)/reference-walker.genome
 cd "$work" || exit 1
 # OpenMPI refuses root unless told twice; CI runs as root. Oversubscribe: 3 ranks on 2 cores.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -75,6 +77,16 @@ expect shard-resume 0 "resumed to completion" "$forage" resume --db part-1.db --
 [ "$("$forage" sql "SELECT group_concat(repeat) FROM runs" --db part-1.db | tail -1)" = 1 ] && pass || fail "a shard's resume began other repeats"
 expect merge-resumed 0 "merged 3 shard(s)" "$forage" merge --db m3.db shard-0.db part-1.db shard-2.db
 same merge-resumed one.db m3.db
+
+# Maps and profiles spread over ranks give the same cells as one process (a conditional map:
+# its first food is absorbed at once, so every cell also ends when decided).
+for what in "map --resolution 5 --timer 2" "map --resolution 5 --timer 2 --conditional 1,0" "profile --trials 6 --foods 2 --timer 2"; do
+  # shellcheck disable=SC2086
+  "$forage" $what "$walker" --json --threads 2 >local.json 2>/dev/null
+  # shellcheck disable=SC2086
+  "${mpirun[@]}" -np 3 "$forage" $what "$walker" --json --threads 1 >ranks.json 2>/dev/null
+  [ -s local.json ] && cmp -s local.json ranks.json && pass || fail "$what: 3 ranks differ from one process"
+done
 
 # kill -9 of mpirun, then of one worker rank: whole generations only, and an MPI resume
 # finishes to the same store.

@@ -70,6 +70,7 @@ Result<ForagingMap> ComputeMap(const Genome& genome, const MapSettings& settings
     spec.settle_time = settings.settle_time;
     spec.absorption_radius = settings.absorption_radius;
     spec.fitness = "c";
+    spec.end_when_decided = true;
     if (settings.conditional) {
       spec.foods_per_simulation = 2;
       spec.fixed_foods = {*settings.conditional, cell};
@@ -149,6 +150,7 @@ Result<ForagingProfile> ComputeProfile(const Genome& genome, const ProfileSettin
     spec.settle_time = settings.settle_time;
     spec.absorption_radius = settings.absorption_radius;
     spec.fitness = "c";
+    spec.end_when_decided = true;
     RandomStream stream(settings.seed, Purpose::kValidation, 1, trial);
     spec.food_seed = stream.NextU64() >> 1;
     jobs.push_back({&genome, spec});

@@ -187,6 +187,7 @@ class Simulation {
       }
       Trace(step, true, static_cast<uint32_t>(r.foods.size() - 1), food, absorbed_now,
             r.foods_absorbed);
+      if (all_absorbed && spec_.end_when_decided) break;
       if (!absorbed_now && --timer_left == 0) break;
     }
     if (!all_absorbed && record.log_w_s.size() < r.foods.size())

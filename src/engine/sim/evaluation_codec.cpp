@@ -9,7 +9,7 @@ namespace forage {
 namespace {
 
 // Bumped with any change of the layout below: both ends must agree on it.
-constexpr uint32_t kWireVersion = 1;
+constexpr uint32_t kWireVersion = 2;
 
 void PutSpec(ByteWriter& w, const EvaluationSpec& s) {
   w.Text(s.fitness);
@@ -27,6 +27,7 @@ void PutSpec(ByteWriter& w, const EvaluationSpec& s) {
     w.F64(f[0]);
     w.F64(f[1]);
   }
+  w.U8(s.end_when_decided ? 1 : 0);
 }
 
 void GetSpec(ByteReader& r, EvaluationSpec& s) {
@@ -45,6 +46,7 @@ void GetSpec(ByteReader& r, EvaluationSpec& s) {
     f[0] = r.F64();
     f[1] = r.F64();
   }
+  s.end_when_decided = r.U8() == 1;
 }
 
 void PutContext(ByteWriter& w, const PhysicsConfig& p, const GrowthOptions& g) {

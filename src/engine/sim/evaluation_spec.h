@@ -18,7 +18,10 @@ namespace forage {
 // updates per step); Smooth's rate is per 0.01 s of brain time.
 // 3: every elementary function, forage's and ODE's libm imports, is SLEEF's CPU-independent
 // pure-C code (1 ulp) instead of hand-written kernels and the CPU's libm variant.
-inline constexpr int kEngineVersion = 3;
+// 4: map cells and profile trials end once their last food is absorbed (end_when_decided):
+// their values are unchanged bit for bit, their trajectory hashes cover fewer steps. Evolution's
+// evaluations are unchanged from 3.
+inline constexpr int kEngineVersion = 4;
 
 struct EvaluationSpec {
   // A registered fitness function (fitness_function.h): "a", "b", "c" or a plugin's.
@@ -42,6 +45,10 @@ struct EvaluationSpec {
   double random_min_distance = 4.0;  // random placement: no food closer than this
   uint64_t food_seed = 0;            // the generation's food draw (noise and random placement)
   std::vector<std::array<double, 2>> fixed_foods;  // "fixed" only: one offset per food
+  // Maps and profiles: a simulation ends at the step its last food is absorbed, since no later
+  // step can change an episode or the count absorbed. Never set by an experiment: fitness
+  // functions read the last position, which the remaining steps still move.
+  bool end_when_decided = false;
 
   uint32_t simulations() const { return directions; }
 };

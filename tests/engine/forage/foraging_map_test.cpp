@@ -4,11 +4,13 @@
 
 #include "engine/genome/test_genomes.h"
 
+#include <bit>
 #include <fstream>
 #include <sstream>
 
 #include "engine/genome/description.h"
 #include "engine/genome/genome_codec.h"
+#include "engine/rng/philox_stream.h"
 
 namespace forage {
 namespace {
@@ -107,6 +109,86 @@ TEST(Map, SameBitsForAnyThreadCountAndOnRecomputation) {
     EXPECT_EQ(one->cells[i].speed, two->cells[i].speed);
     EXPECT_EQ(two->cells[i].speed, again->cells[i].speed);
   }
+}
+
+// A cell ends when its food is absorbed (engine version 4); its value must be exactly the one
+// the full timer gives. Cells within reach of a wide radius are absorbed, the far ones are not.
+TEST(Map, EndingACellWhenDecidedChangesNoValue) {
+  MapSettings s;
+  s.resolution = 5;
+  s.half_width = 6.0;
+  s.min_distance = 0.0;
+  s.timer = 3.0;
+  s.settle_time = 0.5;
+  s.absorption_radius = 4.5;
+  const Genome g = test::ReferenceWalker();
+  Result<ForagingMap> map = ComputeMap(g, s, PhysicsConfig{}, Growth(), LocalEvaluator(2), nullptr);
+  ASSERT_TRUE(map.ok());
+  size_t absorbed = 0, missed = 0;
+  for (const MapCell& c : map->cells) {
+    EvaluationSpec full;
+    full.directions = 1;
+    full.placement = "fixed";
+    full.foods_per_simulation = 1;
+    full.fixed_foods = {c.position};
+    full.timer = s.timer;
+    full.settle_time = s.settle_time;
+    full.absorption_radius = s.absorption_radius;
+    full.fitness = "c";
+    Result<EvaluationResult> r = Evaluate(g, full, PhysicsConfig{}, Growth());
+    ASSERT_TRUE(r.ok() && r->valid);
+    const SimulationResult::FoodEpisode& e = r->simulations[0].episodes[0];
+    const double speed = e.seconds > 0 ? (e.start_distance - e.end_distance) / e.seconds : 0.0;
+    EXPECT_EQ(c.absorbed, e.absorbed);
+    EXPECT_EQ(std::bit_cast<uint64_t>(c.seconds), std::bit_cast<uint64_t>(e.seconds));
+    EXPECT_EQ(std::bit_cast<uint64_t>(c.speed), std::bit_cast<uint64_t>(speed));
+    if (c.absorbed) {
+      ++absorbed;
+      EXPECT_LT(c.seconds, s.timer);
+      EXPECT_NE(c.trajectory_hash, r->simulations[0].trajectory_hash);  // fewer steps
+    } else {
+      ++missed;
+      EXPECT_EQ(c.trajectory_hash, r->simulations[0].trajectory_hash);  // the whole timer
+    }
+  }
+  EXPECT_GT(absorbed, 0u);
+  EXPECT_GT(missed, 0u);
+}
+
+// Profiles end a trial when its last food is absorbed; the counts are those of full trials.
+TEST(Profile, EndingATrialWhenDecidedChangesNoCount) {
+  ProfileSettings p;
+  p.foods = 2;
+  p.trials = 8;
+  p.timer = 2.0;
+  p.settle_time = 0.5;
+  p.absorption_radius = 9.0;
+  const Genome g = test::ReferenceWalker();
+  Result<ForagingProfile> profile =
+      ComputeProfile(g, p, PhysicsConfig{}, Growth(), LocalEvaluator(2), nullptr);
+  ASSERT_TRUE(profile.ok());
+  Result<ForagingProfile> again =
+      ComputeProfile(g, p, PhysicsConfig{}, Growth(), LocalEvaluator(1), nullptr);
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(profile->absorbed, again->absorbed);
+  uint32_t total = 0;
+  for (uint32_t trial = 0; trial < p.trials; ++trial) {
+    EvaluationSpec full;
+    full.directions = 1;
+    full.placement = "random";
+    full.foods_per_simulation = p.foods;
+    full.timer = p.timer;
+    full.settle_time = p.settle_time;
+    full.absorption_radius = p.absorption_radius;
+    full.fitness = "c";
+    RandomStream stream(p.seed, Purpose::kValidation, 1, trial);
+    full.food_seed = stream.NextU64() >> 1;
+    Result<EvaluationResult> r = Evaluate(g, full, PhysicsConfig{}, Growth());
+    ASSERT_TRUE(r.ok() && r->valid);
+    EXPECT_EQ(profile->absorbed[trial], r->simulations[0].foods_absorbed) << trial;
+    total += profile->absorbed[trial];
+  }
+  EXPECT_GT(total, 0u);
 }
 
 TEST(Map, ApproachSpeedIsStartMinusEndOverTime) {

@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <string>
 
+#include "engine/sim/evaluation_spec.h"
+
 namespace forage {
 namespace {
 
@@ -15,7 +17,7 @@ std::string Field(const std::string& name) {
 }
 
 TEST(BuildFingerprint, RecordsWhatReallyBuiltAndRunsThis) {
-  EXPECT_EQ(Field("engine"), "3");
+  EXPECT_EQ(Field("engine"), std::to_string(kEngineVersion));
   EXPECT_EQ(Field("math"), "SLEEF 3.5.1 purec u10");
   EXPECT_NE(Field("ode").find("ODE_double_precision"), std::string::npos);
 #if defined(__clang__)

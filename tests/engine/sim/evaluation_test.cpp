@@ -136,6 +136,42 @@ TEST(Episode, AbsorptionBringsTheNextFoodAndResetsTheTimer) {
   EXPECT_EQ(rows.back().foods_absorbed, 3u);
 }
 
+// Maps and profiles end a simulation at the step its last food is absorbed: three absorbing
+// steps and no 50-step timer after them; every episode is what the full simulation records.
+TEST(Episode, EndWhenDecidedStopsAtTheLastAbsorption) {
+  EvaluationSpec spec;
+  spec.directions = 1;
+  spec.food_distance = 1.0;
+  spec.noise = 0;
+  spec.timer = 1.0;
+  spec.foods_per_simulation = 3;
+  const EvaluationResult full = EvaluateOk(test::TwoBlocks(), spec);
+  spec.end_when_decided = true;
+  const EvaluationResult decided = EvaluateOk(test::TwoBlocks(), spec);
+  const SimulationResult& f = full.simulations[0];
+  const SimulationResult& d = decided.simulations[0];
+  EXPECT_EQ(f.steps, 53u);
+  EXPECT_EQ(d.steps, 3u);
+  EXPECT_EQ(d.foods_absorbed, 3u);
+  EXPECT_EQ(d.foods, f.foods);
+  ASSERT_EQ(d.episodes.size(), f.episodes.size());
+  for (size_t k = 0; k < f.episodes.size(); ++k) {
+    EXPECT_EQ(Bits(d.episodes[k].start_distance), Bits(f.episodes[k].start_distance)) << k;
+    EXPECT_EQ(Bits(d.episodes[k].end_distance), Bits(f.episodes[k].end_distance)) << k;
+    EXPECT_EQ(Bits(d.episodes[k].seconds), Bits(f.episodes[k].seconds)) << k;
+    EXPECT_TRUE(d.episodes[k].absorbed) << k;
+  }
+  EXPECT_NE(d.trajectory_hash, f.trajectory_hash);  // it covers 103 steps, not 153
+  // A food never reached: nothing is decided before the timer, so nothing changes.
+  spec.food_distance = 10.0;
+  spec.end_when_decided = false;
+  const EvaluationResult missed_full = EvaluateOk(test::TwoBlocks(), spec);
+  spec.end_when_decided = true;
+  const EvaluationResult missed = EvaluateOk(test::TwoBlocks(), spec);
+  EXPECT_EQ(missed.simulations[0].steps, 50u);
+  EXPECT_EQ(missed.trajectory_hash, missed_full.trajectory_hash);
+}
+
 TEST(Episode, EveryComponentIsKept) {
   const EvaluationResult r = EvaluateOk(test::ReferenceWalker(), EvaluationSpec{});
   ASSERT_TRUE(r.valid) << r.invalid_reason;
@@ -343,7 +379,8 @@ TEST(Golden, ReferenceGenomeTrajectoryAndFitness) {
   // 2: Differentiate and Smooth; the walker has neither. 3: SLEEF's CPU-independent math,
   // in forage and behind ODE's libm imports; the walker's open-loop brain moves exactly as
   // before (the same fitness bits), but the joint angles its state records changed.
-  EXPECT_EQ(r.engine_version, 3);
+  // 4: map cells end when decided; evolution's evaluations, this one included, are unchanged.
+  EXPECT_EQ(r.engine_version, 4);
   EXPECT_EQ(r.trajectory_hash, 0x130926cca7f24252ULL);
   EXPECT_EQ(Bits(r.fitness), 0x4057d82a15e8efd6ULL);  // 95.377568700291...
 }
