@@ -5,6 +5,8 @@
 // The ratio Evaluate/BareOde per creature size is the overhead docs/performance.md reports.
 #include <benchmark/benchmark.h>
 
+#include <thread>
+
 #include "engine/genome/description.h"
 #include "engine/rng/philox_stream.h"
 #include "engine/sim/creature.h"
@@ -232,6 +234,34 @@ void BM_PoolQueue(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()) * 16, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_PoolQueue)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The machine's own limit for BM_PoolQueue's work: the same 16 jobs split by hand into halves
+// of equal cost (2 large and 6 small each) on two plain threads, no queue, no handing out. The
+// pool's efficiency is BM_PoolQueue/2 over this, measured in the same run.
+void BM_PoolIdealSplit(benchmark::State& state) {
+  const Genome small = ForBlocks(4, true), large = ForBlocks(12, false);
+  // Jobs 0, 4, 8 and 12 are the large ones: each half takes two of them and six small ones.
+  auto half = [&](int first) {
+    for (int i = first * 8; i < first * 8 + 8; ++i) {
+      EvaluationSpec spec = BenchSpec();
+      spec.food_seed = static_cast<uint64_t>(i);
+      Result<EvaluationResult> r =
+          Evaluate(i % 4 == 0 ? large : small, spec, PhysicsConfig{}, GrowthOptions{});
+      benchmark::DoNotOptimize(r.ok());
+    }
+  };
+  for (auto _ : state) {
+    std::thread other([&] {
+      OdeThread ode;
+      half(1);
+    });
+    half(0);
+    other.join();
+  }
+  state.counters["evaluations_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 16, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PoolIdealSplit)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace forage
