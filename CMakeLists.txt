@@ -181,6 +181,7 @@ target_compile_definitions(forage_store PRIVATE FORAGE_VERSION="${PROJECT_VERSIO
 
 add_executable(forage
   src/cli/main.cpp
+  src/cli/command_help.cpp
   src/cli/plugin_commands.cpp
   src/cli/config_commands.cpp
   src/cli/genome_commands.cpp

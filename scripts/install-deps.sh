@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libtomlplusplus-dev librandom123-dev libxxhash-dev libstb-dev libsleef-dev
   libopenmpi-dev openmpi-bin
+  libjs-three chromium python3-pandas
 )
 
 missing=()

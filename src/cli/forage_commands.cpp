@@ -1,5 +1,7 @@
 #include "cli/forage_commands.h"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -90,15 +92,28 @@ Status CheckOut(const ForageOptions& o) {
   return guard.Check("--out", o.out);
 }
 
+// On a terminal one line redrawn in place; in a log (not a terminal) a plain line at each tenth
+// of the work, so that logs hold no carriage returns and stay short.
 ProgressCallback Progress(const char* what) {
   auto start = std::chrono::steady_clock::now();
-  return [what, start](size_t done, size_t total) {
+  const bool terminal = isatty(fileno(stderr)) == 1;
+  auto last_tenth = std::make_shared<size_t>(0);
+  return [what, start, terminal, last_tenth](size_t done, size_t total) {
     const double s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::fprintf(
-        stderr, "\r%s: %zu/%zu simulations, %.1f s, %.0f s left   ", what, done, total, s,
-        done > 0 ? s / static_cast<double>(done) * static_cast<double>(total - done) : 0.0);
-    if (done == total) std::fprintf(stderr, "\n");
+    const double left =
+        done > 0 ? s / static_cast<double>(done) * static_cast<double>(total - done) : 0.0;
+    if (terminal) {
+      std::fprintf(stderr, "\r%s: %zu/%zu simulations, %.1f s, %.0f s left   ", what, done, total,
+                   s, left);
+      if (done == total) std::fprintf(stderr, "\n");
+      return;
+    }
+    const size_t tenth = total > 0 ? done * 10 / total : 10;
+    if (tenth == *last_tenth && done != total) return;
+    *last_tenth = tenth;
+    std::fprintf(stderr, "%s: %zu/%zu simulations, %.1f s, %.0f s left\n", what, done, total, s,
+                 left);
   };
 }
 

@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <optional>
 
+#include "cli/command_help.h"
 #include "cli/config_commands.h"
 #include "cli/eval_command.h"
 #include "cli/forage_commands.h"
@@ -38,6 +40,8 @@ int main(int argc, char** argv) {
   forage::cli::AddEvalCommand(app, &exit_code);
   forage::cli::AddStoreCommands(app, &exit_code);
   forage::cli::AddForagingCommands(app, &exit_code);
+  forage::cli::NameValueTypes(app);
+  if (std::optional<int> done = forage::cli::HelpOrUnknownCommand(app, argc, argv)) return *done;
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version
