@@ -49,11 +49,16 @@ pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 # Defaults compiled into the binary so that `forage` works from any directory; the files in
 # the source tree stay the ones to read and edit.
 function(forage_embed input function output)
+  if(IS_ABSOLUTE ${input})
+    set(path ${input})
+  else()
+    set(path ${CMAKE_SOURCE_DIR}/${input})
+  endif()
   add_custom_command(
     OUTPUT ${output}
-    COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_SOURCE_DIR}/${input} -DOUTPUT=${output}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${path} -DOUTPUT=${output}
             -DFUNCTION=${function} -DSOURCE_NAME=${input} -P ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
-    DEPENDS ${CMAKE_SOURCE_DIR}/${input} ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+    DEPENDS ${path} ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
     COMMENT "Embedding ${input}")
 endfunction()
 set(GENERATED ${CMAKE_BINARY_DIR}/generated)
@@ -163,6 +168,7 @@ add_library(forage_run STATIC
   src/run/evolution_driver.cpp
   src/run/key_ranking.cpp
   src/run/replay.cpp
+  src/run/stored_evaluation.cpp
   src/run/divergence.cpp
   src/run/verify.cpp
   src/run/plugin_loader.cpp
@@ -179,13 +185,28 @@ endif()
 target_include_directories(forage_engine PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_compile_definitions(forage_store PRIVATE FORAGE_VERSION="${PROJECT_VERSION}")
 
+# forage watch inlines Debian's three.js (libjs-three) into every page it writes, so that the
+# page needs no network; the files are read at build time, never fetched.
+find_file(THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH REQUIRED)
+find_file(THREE_ORBIT_JS OrbitControls.js PATHS /usr/share/javascript/three/examples/js/controls
+          NO_DEFAULT_PATH REQUIRED)
+forage_embed(${THREE_JS} three_js_text ${GENERATED}/three_js.cpp)
+forage_embed(${THREE_ORBIT_JS} three_orbit_controls_text ${GENERATED}/three_orbit_controls.cpp)
+forage_embed(src/cli/watch_page.html watch_page_text ${GENERATED}/watch_page.cpp)
+
 add_executable(forage
+  ${GENERATED}/three_js.cpp
+  ${GENERATED}/three_orbit_controls.cpp
+  ${GENERATED}/watch_page.cpp
+  src/cli/watch_command.cpp
+  src/cli/watch_page.cpp
   src/cli/main.cpp
   src/cli/command_help.cpp
   src/cli/plugin_commands.cpp
   src/cli/config_commands.cpp
   src/cli/genome_commands.cpp
   src/cli/eval_command.cpp
+  src/cli/eval_spec_options.cpp
   src/cli/store_commands.cpp
   src/cli/table_output.cpp
   src/cli/forage_commands.cpp

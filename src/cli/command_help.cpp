@@ -44,7 +44,8 @@ const std::map<std::string, std::string>& ValueTypes() {
                                                            {"--config", "FILE"},
                                                            {"--plot", "FILE"},
                                                            {"--trace", "FILE"},
-                                                           {"--description", "FILE"}};
+                                                           {"--description", "FILE"},
+                                                           {"--sim", "INT"}};
   return types;
 }
 

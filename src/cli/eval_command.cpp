@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "cli/arguments.h"
+#include "cli/eval_spec_options.h"
 #include "cli/file_input.h"
 #include "cli/output_file.h"
 #include "engine/fitness/fitness_function.h"
@@ -23,78 +24,11 @@ namespace {
 
 struct EvalOptions {
   std::string genome_file;
-  std::string seed = "0";
-  std::string directions = "4";
-  std::string foods = "3";
-  std::string noise;
-  bool random_placement = false;
-  std::string food_distance = "10";
-  std::string timer = "10";
-  std::string radius = "2";
-  std::string settle = "2";
-  std::string fitness = "a";
-  std::string description_file;
+  SpecOptions spec;
   bool json = false;
   bool no_food_sensors = false;
   std::string trace_file;
 };
-
-Result<uint64_t> Unsigned(const std::string& flag, const std::string& text, uint64_t max) {
-  std::optional<uint64_t> v = ParseUint64(text);
-  if (!v || *v > max) {
-    return Status::InvalidInput(flag + ": '" + text + "' is not an integer in [0, " +
-                                std::to_string(max) + "]");
-  }
-  return *v;
-}
-
-Result<EvaluationSpec> BuildSpec(const EvalOptions& o) {
-  EvaluationSpec spec;
-  Result<uint64_t> seed = Unsigned("--seed", o.seed, UINT64_MAX);
-  if (!seed.ok()) return seed.status();
-  spec.food_seed = *seed;
-  Result<uint64_t> k = Unsigned("--directions", o.directions, 64);
-  if (!k.ok()) return k.status();
-  spec.directions = static_cast<uint32_t>(*k);
-  Result<uint64_t> foods = Unsigned("--foods", o.foods, 100);
-  if (!foods.ok()) return foods.status();
-  spec.foods_per_simulation = static_cast<uint32_t>(*foods);
-  if (o.random_placement && !o.noise.empty()) {
-    return Status::InvalidInput("--noise and --random-placement exclude each other");
-  }
-  if (o.random_placement) spec.placement = "random";
-  if (!o.noise.empty()) {
-    Result<double> noise = FiniteNumber("--noise", o.noise);
-    if (!noise.ok()) return noise.status();
-    if (*noise < 0)
-      return Status::InvalidInput("--noise: " + o.noise +
-                                  " is negative (expected a fraction >= 0, e.g. 0.05 for 5 %)");
-    spec.noise = *noise;
-  }
-  Result<double> distance = FiniteNumber("--food-distance", o.food_distance);
-  if (!distance.ok()) return distance.status();
-  spec.food_distance = *distance;
-  Result<double> timer = FiniteNumber("--timer", o.timer);
-  if (!timer.ok()) return timer.status();
-  if (!(*timer > 0)) return Status::InvalidInput("--timer: " + o.timer + " must be > 0 seconds");
-  spec.timer = *timer;
-  Result<double> radius = FiniteNumber("--radius", o.radius);
-  if (!radius.ok()) return radius.status();
-  if (!(*radius > 0)) return Status::InvalidInput("--radius: " + o.radius + " must be > 0 metres");
-  spec.absorption_radius = *radius;
-  Result<double> settle = FiniteNumber("--settle", o.settle);
-  if (!settle.ok()) return settle.status();
-  if (*settle < 0) return Status::InvalidInput("--settle: " + o.settle + " must be >= 0 seconds");
-  spec.settle_time = *settle;
-  spec.fitness = o.fitness;
-  if (FindFitnessFunction(spec.fitness) == nullptr) {
-    return Status::InvalidInput("--fitness: unknown fitness function '" + EscapeControl(o.fitness) +
-                                "' (expected " + FitnessFunctions().Names() +
-                                ", or a plugin's: forage plugins lists them)");
-  }
-  if (Status s = Validate(spec); !s.ok()) return s;
-  return spec;
-}
 
 // A JSON string; the texts here (reasons forage writes) hold no quote or control character,
 // but escape them anyway.
@@ -169,24 +103,18 @@ void PrintSummary(const EvaluationResult& r, const std::string& hash, const Eval
 }
 
 int Run(const EvalOptions& o) {
-  Result<EvaluationSpec> spec = BuildSpec(o);
+  Result<EvaluationSpec> spec = BuildSpec(o.spec);
   if (!spec.ok()) return Fail(spec.status());
   Result<std::string> bytes = ReadInputFile(o.genome_file, limits::kMaxGenomeFileBytes);
   if (!bytes.ok()) return Fail(bytes.status());
   Result<Genome> genome = DecodeAny(*bytes, o.genome_file);
   if (!genome.ok()) return Fail(genome.status());
-  Description description = DefaultDescription();
-  if (!o.description_file.empty()) {
-    Result<std::string> text = ReadInputFile(o.description_file, limits::kMaxDescriptionBytes);
-    if (!text.ok()) return Fail(text.status());
-    Result<Description> parsed = ParseDescription(*text, o.description_file);
-    if (!parsed.ok()) return Fail(parsed.status());
-    description = *parsed;
-  }
+  Result<Description> description = LoadDescription(o.spec);
+  if (!description.ok()) return Fail(description.status());
   if (!o.trace_file.empty()) {
     OutputGuard guard;
     guard.ProtectInput(o.genome_file);
-    guard.ProtectInput(o.description_file);
+    guard.ProtectInput(o.spec.description_file);
     if (Status s = guard.Check("--trace", o.trace_file); !s.ok()) return Fail(s);
   }
   // The trace is kept in memory and written whole once the evaluation succeeded, so a
@@ -212,7 +140,7 @@ int Run(const EvalOptions& o) {
   const PhysicsConfig physics;
   const Knockout food_blind{{}, true};  // the control of a foraging claim
   Result<EvaluationResult> result =
-      Evaluate(*genome, *spec, physics, GrowthOptions::FromDescription(description), trace,
+      Evaluate(*genome, *spec, physics, GrowthOptions::FromDescription(*description), trace,
                o.no_food_sensors ? &food_blind : nullptr);
   if (result.ok() && trace != nullptr) {
     if (Status s = WriteOutputFile(o.trace_file, trace_text); !s.ok()) return Fail(s);
@@ -235,32 +163,7 @@ void AddEvalCommand(CLI::App& app, int* exit_code) {
   eval->add_option("GENOME_FILE", o->genome_file, "Genome (text or binary; - for stdin)")
       ->check(NonEmptyPath())
       ->required();
-  eval->add_option("--seed", o->seed, "Evaluation seed: food noise and placement, solver shuffle")
-      ->capture_default_str();
-  eval->add_option("--directions", o->directions,
-                   "K primary directions (1, 2, 4, 8); simulations under random placement")
-      ->capture_default_str();
-  eval->add_option("--foods", o->foods, "Food sources in sequence per simulation")
-      ->capture_default_str();
-  eval->add_option("--noise", o->noise,
-                   "Placement noise as a fraction of the food distance (default 0.001)");
-  eval->add_flag("--random-placement", o->random_placement,
-                 "Foods uniformly in a 20 x 20 m square, none within 4 m");
-  eval->add_option("--food-distance", o->food_distance,
-                   "Metres from the organism to each food source")
-      ->capture_default_str();
-  eval->add_option("--timer", o->timer, "Seconds to reach each food source")->capture_default_str();
-  eval->add_option("--radius", o->radius, "Absorption radius in metres (ground plane)")
-      ->capture_default_str();
-  eval->add_option("--settle", o->settle,
-                   "Seconds of the activation sequence (brain off, motors holding)")
-      ->capture_default_str();
-  eval->add_option("--fitness", o->fitness,
-                   "Fitness function a, b or c (docs/protocol.md section 5)")
-      ->capture_default_str();
-  eval->add_option("--description", o->description_file,
-                   "Genome description (block cap, size bounds)")
-      ->check(NonEmptyPath());
+  AddSpecOptions(eval, o->spec);
   eval->add_flag("--json", o->json, "Print the result as one JSON object");
   eval->add_flag("--no-food-sensors", o->no_food_sensors,
                  "Knock out the food sensors (angle and distance read 0): the food-blind control");

@@ -14,6 +14,7 @@
 #include "cli/genome_commands.h"
 #include "cli/plugin_commands.h"
 #include "cli/store_commands.h"
+#include "cli/watch_command.h"
 #include "run/mpi_evaluator.h"
 
 namespace {
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
   forage::cli::AddEvalCommand(app, &exit_code);
   forage::cli::AddStoreCommands(app, &exit_code);
   forage::cli::AddForagingCommands(app, &exit_code);
+  forage::cli::AddWatchCommand(app, &exit_code);
   forage::cli::NameValueTypes(app);
   if (std::optional<int> done = forage::cli::HelpOrUnknownCommand(app, argc, argv)) return *done;
   try {

@@ -263,4 +263,16 @@ void Creature::AppendState(std::vector<double>& out) const {
   }
 }
 
+std::array<double, 7> Creature::Pose(size_t block) const {
+  const dReal* p = dBodyGetPosition(bodies_[block]);
+  const dReal* q = dBodyGetQuaternion(bodies_[block]);
+  return {p[0], p[1], p[2], q[0], q[1], q[2], q[3]};
+}
+
+std::array<double, 3> Creature::BlockSize(size_t block) const {
+  dVector3 lengths;
+  dGeomBoxGetLengths(geoms_[block], lengths);
+  return {lengths[0], lengths[1], lengths[2]};
+}
+
 }  // namespace forage

@@ -3,6 +3,7 @@
 // gap above the ground. Several creatures may share a world.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,6 +45,11 @@ class Creature {
   double TotalMass() const;
   // Appends every body's position, quaternion, linear and angular velocity.
   void AppendState(std::vector<double>& out) const;
+
+  // Block b's centre and orientation quaternion (w, x, y, z), and its box's edge lengths (m):
+  // what a viewer draws.
+  std::array<double, 7> Pose(size_t block) const;
+  std::array<double, 3> BlockSize(size_t block) const;
 
   size_t block_count() const { return bodies_.size(); }
   dGeomID geom(size_t block) const { return geoms_[block]; }

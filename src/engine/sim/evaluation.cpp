@@ -287,6 +287,7 @@ class Simulation {
     row.distance = Distance({p[0], p[1]}, food);
     row.absorbed = absorbed;
     row.foods_absorbed = foods_absorbed;
+    row.creature = creature_.get();
     (*trace_)(row);
   }
 

@@ -18,6 +18,8 @@
 
 namespace forage {
 
+class Creature;
+
 // kImplausible: the plausibility monitor ended the simulation (PhysicsConfig: root speed,
 // ground penetration, energy gained while motors hold still); it scores 0 like a divergence.
 enum class Outcome : uint8_t { kCompleted = 0, kDiverged, kImplausible };
@@ -78,6 +80,9 @@ struct TraceRow {
   double distance = 0;
   bool absorbed = false;  // the current food was absorbed at this step
   uint32_t foods_absorbed = 0;
+  // The creature after this step, for sinks that record every block (forage watch); valid
+  // only during the call.
+  const Creature* creature = nullptr;
 };
 using TraceSink = std::function<void(const TraceRow&)>;
 

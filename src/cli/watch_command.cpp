@@ -1,0 +1,206 @@
+#include "cli/watch_command.h"
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "cli/arguments.h"
+#include "cli/eval_spec_options.h"
+#include "cli/file_input.h"
+#include "cli/output_file.h"
+#include "cli/watch_page.h"
+#include "engine/genome/genome_codec.h"
+#include "engine/genome/limits.h"
+#include "engine/sim/creature.h"
+#include "engine/sim/evaluation.h"
+#include "engine/util/hex.h"
+#include "engine/util/number_format.h"
+#include "run/stored_evaluation.h"
+
+namespace forage::cli {
+namespace {
+
+struct WatchOptions {
+  std::string target;
+  std::string db = "lineage.db";
+  std::string generation;
+  std::string sim = "0";
+  std::string out;
+  SpecOptions spec;
+};
+
+// What is simulated, and what the store says of it when the target is a stored organism.
+struct WatchTarget {
+  Genome genome;
+  EvaluationSpec spec;
+  PhysicsConfig physics;
+  GrowthOptions growth;
+  std::string title;
+  std::optional<run::StoredEvaluation> stored;
+};
+
+const char* const kSpecFlags[] = {
+    "--seed",  "--directions", "--foods",  "--noise",   "--random-placement", "--food-distance",
+    "--timer", "--radius",     "--settle", "--fitness", "--description"};
+
+Result<WatchTarget> Load(const WatchOptions& o, const CLI::App& command) {
+  WatchTarget t;
+  if (std::optional<int64_t> id = ParseInt64(o.target); id && *id > 0) {
+    for (const char* flag : kSpecFlags) {
+      if (command.count(flag) > 0) {
+        return Status::InvalidInput(std::string(flag) + " applies to a genome file; organism " +
+                                    o.target +
+                                    " is watched as its experiment evaluated it (--generation "
+                                    "chooses which evaluation)");
+      }
+    }
+    std::optional<int64_t> generation;
+    if (!o.generation.empty()) {
+      Result<uint64_t> g = Integer("--generation", o.generation, 0, INT64_MAX);
+      if (!g.ok()) return g.status();
+      generation = static_cast<int64_t>(*g);
+    }
+    Result<std::unique_ptr<store::LineageStore>> store =
+        store::LineageStore::Open(o.db, store::LineageStore::Mode::kRead);
+    if (!store.ok()) return store.status();
+    Result<run::StoredEvaluation> e = run::LoadStoredEvaluation(**store, *id, generation);
+    if (!e.ok()) return e.status();
+    t.genome = e->genome;
+    t.spec = e->spec;
+    t.physics = e->physics;
+    t.growth = e->growth;
+    t.title = "organism " + o.target + ", generation " + std::to_string(e->generation) +
+              " of run " + std::to_string(e->run);
+    t.stored = std::move(e).value();
+    return t;
+  }
+  if (!o.generation.empty())
+    return Status::InvalidInput("--generation applies to a stored organism, not a genome file");
+  Result<EvaluationSpec> spec = BuildSpec(o.spec);
+  if (!spec.ok()) return spec.status();
+  Result<Description> description = LoadDescription(o.spec);
+  if (!description.ok()) return description.status();
+  Result<std::string> bytes = ReadInputFile(o.target, limits::kMaxGenomeFileBytes);
+  if (!bytes.ok()) return bytes.status();
+  Result<Genome> genome = DecodeAny(*bytes, o.target);
+  if (!genome.ok()) return genome.status();
+  t.genome = std::move(genome).value();
+  t.spec = *spec;
+  t.growth = GrowthOptions::FromDescription(*description);
+  t.title = "genome " + ContentHash(t.genome).substr(0, 12) + ", seed " + o.spec.seed;
+  return t;
+}
+
+std::string SimulationLabel(const SimulationResult& s) {
+  std::string label = "sim " + std::to_string(s.index);
+  if (std::isfinite(s.direction)) {
+    label += ": " + FormatDouble(std::round(s.direction * 180 / M_PI * 10) / 10) + "\u00b0";
+  }
+  return label + ", " + std::to_string(s.foods_absorbed) + " absorbed";
+}
+
+int Run(const WatchOptions& o, const CLI::App& command) {
+  if (o.out.empty()) return Fail(Status::InvalidInput("--out FILE.html is required"));
+  Result<WatchTarget> target = Load(o, command);
+  if (!target.ok()) return Fail(target.status());
+  OutputGuard guard;
+  if (target->stored) {
+    guard.ProtectStore(o.db);
+  } else {
+    guard.ProtectInput(o.target);
+    guard.ProtectInput(o.spec.description_file);
+  }
+  if (Status s = guard.Check("--out", o.out); !s.ok()) return Fail(s);
+  Result<uint64_t> chosen = Integer("--sim", o.sim, 0, 1u << 20);
+  if (!chosen.ok()) return Fail(chosen.status());
+  if (*chosen >= target->spec.simulations()) {
+    return Fail(Status::InvalidInput("--sim " + o.sim + ": the evaluation has simulations 0.." +
+                                     std::to_string(target->spec.simulations() - 1)));
+  }
+
+  WatchRecording recording;
+  recording.title = target->title;
+  recording.dt = target->physics.dt;
+  recording.absorption_radius = target->spec.absorption_radius;
+  recording.initial_simulation = static_cast<uint32_t>(*chosen);
+  std::vector<WatchSimulation> sims(target->spec.simulations());
+  std::vector<std::vector<uint32_t>> absorbed_at(sims.size());
+  const TraceSink sink = [&](const TraceRow& row) {
+    WatchSimulation& s = sims[row.sim];
+    const Creature& c = *row.creature;
+    if (s.blocks == 0) {
+      s.blocks = c.block_count();
+      if (recording.block_sizes.empty()) {
+        for (size_t b = 0; b < c.block_count(); ++b)
+          recording.block_sizes.push_back(c.BlockSize(b));
+      }
+    }
+    for (size_t b = 0; b < c.block_count(); ++b) {
+      for (double v : c.Pose(b)) s.poses.push_back(static_cast<float>(v));
+    }
+    if (!row.active) s.settle_steps = row.step;
+    if (row.absorbed) absorbed_at[row.sim].push_back(row.step);
+  };
+  Result<EvaluationResult> result =
+      Evaluate(target->genome, target->spec, target->physics, target->growth, &sink);
+  if (!result.ok()) return Fail(result.status());
+  if (!result->valid) {
+    return Fail(Status::InvalidInput("the organism is invalid and was never simulated: " +
+                                     result->invalid_reason));
+  }
+  recording.fitness = result->fitness;
+  for (size_t k = 0; k < sims.size(); ++k) {
+    const SimulationResult& r = result->simulations[k];
+    WatchSimulation& s = sims[k];
+    s.label = SimulationLabel(r);
+    s.score = r.score.w;
+    for (size_t f = 0; f < r.foods.size(); ++f) {
+      WatchFood food;
+      food.x = r.foods[f][0];
+      food.y = r.foods[f][1];
+      food.appear_step = f == 0 ? 1 : absorbed_at[k][f - 1];
+      if (f < absorbed_at[k].size()) food.absorbed_at = absorbed_at[k][f];
+      s.foods.push_back(food);
+    }
+  }
+  recording.simulations = std::move(sims);
+  if (Status s = WriteOutputFile(o.out, WatchPage(recording)); !s.ok()) return Fail(s);
+  uint32_t frames = 0;
+  for (const WatchSimulation& s : recording.simulations) frames += s.frames();
+  std::printf("wrote %s: %zu simulation(s), %u frames, fitness %s\n", o.out.c_str(),
+              recording.simulations.size(), frames, FormatDouble(result->fitness).c_str());
+  if (target->stored) {
+    const std::string simulated = Hex64(result->trajectory_hash);
+    if (simulated != target->stored->trajectory_hash) {
+      std::fprintf(stderr,
+                   "forage: error: the trajectory differs from the store (stored %s, simulated "
+                   "%s); 'forage replay organism %s' says where\n",
+                   target->stored->trajectory_hash.c_str(), simulated.c_str(), o.target.c_str());
+      return 1;
+    }
+    std::printf("trajectory %s matches the store (generation %lld of run %lld)\n",
+                simulated.c_str(), static_cast<long long>(target->stored->generation),
+                static_cast<long long>(target->stored->run));
+  }
+  return 0;
+}
+
+}  // namespace
+
+void AddWatchCommand(CLI::App& app, int* exit_code) {
+  auto o = std::make_shared<WatchOptions>();
+  CLI::App* watch = app.add_subcommand(
+      "watch", "Re-simulate an evaluation and write it as a self-contained web page");
+  watch->add_option("TARGET", o->target, "Organism id in --db, or a genome file")
+      ->check(NonEmptyPath())
+      ->required();
+  watch->add_option("--db", o->db, "Lineage store")->capture_default_str();
+  watch->add_option("--generation", o->generation,
+                    "A stored organism's evaluation in this generation (default: its latest)");
+  watch->add_option("--sim", o->sim, "The simulation the page shows first")->capture_default_str();
+  AddSpecOptions(watch, o->spec);
+  watch->add_option("--out", o->out, "HTML file to write")->check(NonEmptyPath())->required();
+  watch->callback([o, watch, exit_code] { *exit_code = Run(*o, *watch); });
+}
+
+}  // namespace forage::cli

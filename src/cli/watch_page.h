@@ -1,0 +1,40 @@
+// The page `forage watch` writes: every block's pose at every step of each simulation, the
+// food sources, and three.js, in one self-contained HTML file (docs/watch.md).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace forage::cli {
+
+struct WatchFood {
+  double x = 0, y = 0;
+  uint32_t appear_step = 1;             // the step it appeared at (steps count from 1)
+  std::optional<uint32_t> absorbed_at;  // the step it was absorbed at
+};
+
+struct WatchSimulation {
+  std::string label;  // "0: 90°"
+  uint32_t settle_steps = 0;
+  std::vector<float> poses;  // per step, per block: x, y, z, qw, qx, qy, qz
+  std::vector<WatchFood> foods;
+  double score = 0;  // W
+  uint32_t frames() const;
+  size_t blocks = 0;
+};
+
+struct WatchRecording {
+  std::string title;
+  double fitness = 0;
+  double dt = 0;
+  double absorption_radius = 0;
+  std::vector<std::array<double, 3>> block_sizes;
+  std::vector<WatchSimulation> simulations;
+  uint32_t initial_simulation = 0;
+};
+
+std::string WatchPage(const WatchRecording& recording);
+
+}  // namespace forage::cli
