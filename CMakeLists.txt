@@ -152,6 +152,7 @@ add_library(forage_store STATIC
   ${GENERATED}/migration_0009.cpp
   src/store/executions.cpp
   src/store/merge.cpp
+  src/store/exports.cpp
   src/store/foraging_store.cpp
   src/store/key_store.cpp
   src/store/store_rows.cpp
@@ -199,6 +200,7 @@ add_executable(forage
   ${GENERATED}/three_orbit_controls.cpp
   ${GENERATED}/watch_page.cpp
   src/cli/watch_command.cpp
+  src/cli/export_command.cpp
   src/cli/watch_page.cpp
   src/cli/main.cpp
   src/cli/command_help.cpp

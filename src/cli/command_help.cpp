@@ -45,7 +45,8 @@ const std::map<std::string, std::string>& ValueTypes() {
                                                            {"--plot", "FILE"},
                                                            {"--trace", "FILE"},
                                                            {"--description", "FILE"},
-                                                           {"--sim", "INT"}};
+                                                           {"--sim", "INT"},
+                                                           {"--format", "NAME"}};
   return types;
 }
 

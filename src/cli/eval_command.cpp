@@ -88,12 +88,12 @@ void PrintSummary(const EvaluationResult& r, const std::string& hash, const Eval
   std::printf("fitness (%s)     %s\n", spec.fitness.c_str(), FormatDouble(r.fitness).c_str());
   std::printf("trajectory      %s (engine version %d)\n", Hex64(r.trajectory_hash).c_str(),
               r.engine_version);
-  std::printf("sim  direction  absorbed  steps        W_l          W_r            W  outcome\n");
+  // Directions in radians, as the store and the JSON hold them: one unit per quantity.
+  std::printf("sim  dir (rad)  absorbed  steps        W_l          W_r            W  outcome\n");
   for (const SimulationResult& s : r.simulations) {
-    const double degrees = s.direction * 180.0 / 3.14159265358979323846;
-    std::printf("%3u  %9s  %4u/%-3zu  %5u  %9.4g  %11.4g  %11.4g  %s\n", s.index,
-                std::isfinite(degrees) ? (FormatDouble(std::round(degrees * 10) / 10) + "°").c_str()
-                                       : "random",
+    char direction[32] = "random";
+    if (std::isfinite(s.direction)) std::snprintf(direction, sizeof direction, "%.4f", s.direction);
+    std::printf("%3u  %9s  %4u/%-3zu  %5u  %9.4g  %11.4g  %11.4g  %s\n", s.index, direction,
                 s.foods_absorbed, s.foods.size(), s.steps, s.score.w_l, s.score.w_r, s.score.w,
                 std::string(Name(s.outcome)).c_str());
     if (!s.end_reason.empty()) {

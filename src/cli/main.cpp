@@ -10,6 +10,7 @@
 #include "cli/command_help.h"
 #include "cli/config_commands.h"
 #include "cli/eval_command.h"
+#include "cli/export_command.h"
 #include "cli/forage_commands.h"
 #include "cli/genome_commands.h"
 #include "cli/plugin_commands.h"
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
   forage::cli::AddStoreCommands(app, &exit_code);
   forage::cli::AddForagingCommands(app, &exit_code);
   forage::cli::AddWatchCommand(app, &exit_code);
+  forage::cli::AddExportCommand(app, &exit_code);
   forage::cli::NameValueTypes(app);
   if (std::optional<int> done = forage::cli::HelpOrUnknownCommand(app, argc, argv)) return *done;
   try {

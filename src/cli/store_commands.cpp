@@ -43,6 +43,7 @@ Status LoadConfigPlugins(const std::string& text, const std::string& source) {
 struct StoreOptions {
   std::string db = "lineage.db";
   bool json = false;
+  bool csv = false;
   std::string config_file;
   std::string seed, repeats, generations, population, threads = "0";
   std::string id, run, sql, generation, replay_count = "0", verify_seed = "1";
@@ -377,9 +378,16 @@ int RunSql(const StoreOptions& o) {
   if (!(o.time_limit > 0) || o.time_limit > 3600) {
     return Fail(Status::InvalidInput("--time-limit: must be in (0, 3600] seconds"));
   }
-  Result<store::Table> t = store::ReadOnlySql(o.db, o.sql, o.time_limit);
+  if (o.json && o.csv) return Fail(Status::InvalidInput("--json and --csv exclude each other"));
+  Result<store::Table> t = store::ReadOnlySql(
+      o.db, o.sql, o.time_limit, o.csv ? store::BlobForm::kHex : store::BlobForm::kSize);
   if (!t.ok()) return Fail(t.status());
-  PrintTable(*t, o.json);
+  if (o.csv) {
+    const std::string csv = CsvText(*t);
+    std::fwrite(csv.data(), 1, csv.size(), stdout);
+  } else {
+    PrintTable(*t, o.json);
+  }
   return 0;
 }
 
@@ -722,6 +730,7 @@ void AddStoreCommands(CLI::App& app, int* exit_code) {
   sql->add_option("QUERY", o->sql, "A single SELECT (or WITH ...) statement")->required();
   AddDb(sql, *o);
   sql->add_flag("--json", o->json, "JSON output");
+  sql->add_flag("--csv", o->csv, "RFC 4180 CSV: a header, NULL empty, blobs as hex");
   sql->add_option("--time-limit", o->time_limit, "Seconds before the query is interrupted")
       ->capture_default_str();
   sql->callback([o, exit_code] { *exit_code = RunSql(*o); });

@@ -46,7 +46,33 @@ std::string Json(const store::Value& v) {
   return JsonString(std::get<std::string>(v));
 }
 
+std::string CsvField(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string Csv(const store::Value& v) {
+  if (std::holds_alternative<std::monostate>(v)) return "";
+  if (const auto* i = std::get_if<int64_t>(&v)) return std::to_string(*i);
+  if (const auto* d = std::get_if<double>(&v)) return FormatDouble(*d);
+  return CsvField(std::get<std::string>(v));
+}
+
 }  // namespace
+
+std::string CsvText(const store::Table& table) {
+  std::string out;
+  for (size_t c = 0; c < table.columns.size(); ++c)
+    out += (c ? "," : "") + CsvField(table.columns[c]);
+  out += "\r\n";
+  for (const auto& row : table.rows) {
+    for (size_t c = 0; c < row.size(); ++c) out += (c ? "," : "") + Csv(row[c]);
+    out += "\r\n";
+  }
+  return out;
+}
 
 void PrintTable(const store::Table& table, bool json) {
   if (json) {

@@ -94,7 +94,9 @@ Result<WatchTarget> Load(const WatchOptions& o, const CLI::App& command) {
 std::string SimulationLabel(const SimulationResult& s) {
   std::string label = "sim " + std::to_string(s.index);
   if (std::isfinite(s.direction)) {
-    label += ": " + FormatDouble(std::round(s.direction * 180 / M_PI * 10) / 10) + "\u00b0";
+    char direction[32];
+    std::snprintf(direction, sizeof direction, ": %.4f rad", s.direction);
+    label += direction;
   }
   return label + ", " + std::to_string(s.foods_absorbed) + " absorbed";
 }

@@ -2,6 +2,7 @@
 
 #include "store/store_access.h"
 
+#include "engine/util/hex.h"
 #include "store/bounded_printf.h"
 
 #include <algorithm>
@@ -12,8 +13,9 @@ namespace forage::store {
 
 namespace {
 
-// Every row of a prepared statement, values typed as SQLite stored them.
-Result<Table> ReadRows(Statement& s) {
+// Every row of a prepared statement, values typed as SQLite stored them; a blob as its size
+// ("<12 bytes>") for people, or as hex digits for files other tools read.
+Result<Table> ReadRows(Statement& s, BlobForm blobs = BlobForm::kSize) {
   Table t;
   for (int c = 0; c < s.ColumnCount(); ++c) t.columns.push_back(s.ColumnName(c));
   for (;;) {
@@ -33,7 +35,9 @@ Result<Table> ReadRows(Statement& s) {
           values.emplace_back(std::monostate{});
           break;
         case SQLITE_BLOB:
-          values.emplace_back("<" + std::to_string(s.Blob(c).size()) + " bytes>");
+          values.emplace_back(blobs == BlobForm::kHex
+                                  ? HexBytes(s.Blob(c))
+                                  : "<" + std::to_string(s.Blob(c).size()) + " bytes>");
           break;
         default:
           values.emplace_back(s.Text(c));
@@ -194,7 +198,8 @@ int Progress(void* data) {
 constexpr int kMaxSqlValueBytes = 64 << 20;
 constexpr int64_t kMaxSqlHeapBytes = int64_t{1} << 30;
 
-Result<Table> ReadOnlySql(const std::string& path, const std::string& sql, double seconds) {
+Result<Table> ReadOnlySql(const std::string& path, const std::string& sql, double seconds,
+                          BlobForm blobs) {
   Result<std::unique_ptr<LineageStore>> store = LineageStore::Open(path, LineageStore::Mode::kRead);
   if (!store.ok()) return store.status();
   Database& db = StoreAccess::Db(**store);
@@ -236,7 +241,7 @@ Result<Table> ReadOnlySql(const std::string& path, const std::string& sql, doubl
   }
   if (!sqlite3_stmt_readonly(s->handle()))
     return Status::InvalidInput("sql: refused: the statement would write");
-  Result<Table> t = ReadRows(*s);
+  Result<Table> t = ReadRows(*s, blobs);
   if (!t.ok()) {
     if (guard.timed_out) {
       return Status::LimitExceeded("sql: interrupted after the time limit of " +

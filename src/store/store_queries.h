@@ -31,6 +31,9 @@ Result<std::vector<int64_t>> RunIdsOf(LineageStore& store, int64_t experiment);
 // One read-only statement on a store opened read-only: refuses writes, ATTACH, PRAGMAs that
 // set anything, extension loading and more than one statement, and interrupts a query running
 // longer than `seconds`.
-Result<Table> ReadOnlySql(const std::string& path, const std::string& sql, double seconds);
+// How a blob column is returned: its size ("<12 bytes>"), or its bytes as hex digits.
+enum class BlobForm { kSize, kHex };
+Result<Table> ReadOnlySql(const std::string& path, const std::string& sql, double seconds,
+                          BlobForm blobs = BlobForm::kSize);
 
 }  // namespace forage::store

@@ -1,0 +1,95 @@
+#include "cli/export_command.h"
+
+#include <cstdio>
+#include <memory>
+
+#include "cli/arguments.h"
+#include "cli/output_file.h"
+#include "cli/table_output.h"
+#include "store/exports.h"
+#include "store/key_store.h"
+#include "store/lineage_store.h"
+
+namespace forage::cli {
+namespace {
+
+struct ExportOptions {
+  std::string what;  // phylogeny, organisms, evaluations, history
+  std::string db = "lineage.db";
+  std::string run;
+  std::string stage;
+  std::string format;
+  bool csv = false;
+  std::string out;
+};
+
+int Run(const ExportOptions& o) {
+  const bool phylogeny = o.what == "phylogeny";
+  if (phylogeny && !o.format.empty() && o.format != "alife") {
+    return Fail(Status::InvalidInput("--format '" + o.format +
+                                     "': the phylogeny is written in the ALife data standard "
+                                     "only (--format alife)"));
+  }
+  if (!phylogeny && !o.format.empty()) {
+    return Fail(Status::InvalidInput("--format applies to the phylogeny; " + o.what +
+                                     " are written as CSV (--csv)"));
+  }
+  if (!o.run.empty() && !o.stage.empty())
+    return Fail(Status::InvalidInput("--run and --stage exclude each other"));
+  if (!o.out.empty()) {
+    OutputGuard guard;
+    guard.ProtectStore(o.db);
+    if (Status s = guard.Check("--out", o.out); !s.ok()) return Fail(s);
+  }
+  Result<std::unique_ptr<store::LineageStore>> s =
+      store::LineageStore::Open(o.db, store::LineageStore::Mode::kRead);
+  if (!s.ok()) return Fail(s.status());
+  store::ExportScope scope;
+  if (!o.run.empty()) {
+    Result<int64_t> run = PositiveId("--run", o.run);
+    if (!run.ok()) return Fail(run.status());
+    Result<store::Table> exists = store::HistoryOf(**s, *run);  // "no run R in FILE"
+    if (!exists.ok()) return Fail(exists.status());
+    scope.run = *run;
+  }
+  if (!o.stage.empty()) {
+    Result<int64_t> stage = store::FindStage(**s, o.stage);
+    if (!stage.ok()) return Fail(stage.status());
+    scope.experiment = *stage;
+  }
+  Result<store::Table> table = phylogeny                 ? store::PhylogenyRows(**s, scope)
+                               : o.what == "organisms"   ? store::OrganismRows(**s, scope)
+                               : o.what == "evaluations" ? store::EvaluationExportRows(**s, scope)
+                                                         : store::HistoryRows(**s, scope);
+  if (!table.ok()) return Fail(table.status());
+  const std::string csv = CsvText(*table);
+  if (o.out.empty()) {
+    std::fwrite(csv.data(), 1, csv.size(), stdout);
+    return 0;
+  }
+  if (Status st = WriteOutputFile(o.out, csv); !st.ok()) return Fail(st);
+  std::printf("wrote %s: %zu row(s)\n", o.out.c_str(), table->rows.size());
+  return 0;
+}
+
+}  // namespace
+
+void AddExportCommand(CLI::App& app, int* exit_code) {
+  auto o = std::make_shared<ExportOptions>();
+  CLI::App* command = app.add_subcommand(
+      "export",
+      "Write a store's phylogeny (ALife standard), organisms, evaluations or history as CSV");
+  command->add_option("WHAT", o->what, "phylogeny, organisms, evaluations or history")
+      ->required()
+      ->check(CLI::IsMember({"phylogeny", "organisms", "evaluations", "history"}));
+  command->add_option("--db", o->db, "Lineage store")->capture_default_str();
+  command->add_option("--run", o->run, "Only this run");
+  command->add_option("--stage", o->stage, "Only this stage (experiment id or name)");
+  command->add_option("--format", o->format, "The phylogeny's format: alife (the default)");
+  command->add_flag("--csv", o->csv, "CSV (RFC 4180), the format of every export but phylogeny");
+  command->add_option("--out", o->out, "File to write (default: standard output)")
+      ->check(NonEmptyPath());
+  command->callback([o, exit_code] { *exit_code = Run(*o); });
+}
+
+}  // namespace forage::cli
