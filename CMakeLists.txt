@@ -229,6 +229,16 @@ target_include_directories(forage_displacement SYSTEM PRIVATE ${EIGEN3_INCLUDE_D
 set_target_properties(forage_displacement PROPERTIES PREFIX "" OUTPUT_NAME displacement
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples/plugins/displacement)
 
+# cmake --install BUILD --prefix P: the program, the shipped configs and descriptions, the man
+# page and bash completion, in the places Debian's tools look for them.
+include(GNUInstallDirs)
+install(TARGETS forage RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY descriptions experiments DESTINATION ${CMAKE_INSTALL_DATADIR}/forage)
+install(FILES man/forage.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES completions/forage.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME forage)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
 if(FORAGE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# cmake --install puts forage where a user's tools find it: bin/forage (which runs from there),
+# the shipped experiments and descriptions, a man page that renders and names every command,
+# and a bash completion that completes commands, subcommands and options.
+# Usage: install_test.sh BUILD_DIR
+set -u
+build=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/../harness.sh"
+prefix=$work/prefix
+cmake --install "$build" --prefix "$prefix" >"$work/install.log" 2>&1 && pass || fail "cmake --install failed: $(tail -3 "$work/install.log")"
+for f in bin/forage share/man/man1/forage.1 share/bash-completion/completions/forage \
+  share/forage/experiments/demo/default.toml share/forage/experiments/paper/stages.toml \
+  share/forage/descriptions/sims-walker.desc share/doc/forage/README.md; do
+  [ -e "$prefix/$f" ] && pass || fail "not installed: $f"
+done
+expect installed-runs 0 "forage 0.1.0" "$prefix/bin/forage" --version
+cd "$work" || exit 1
+expect installed-config 0 "stored in" "$prefix/bin/forage" evolve --config "$prefix/share/forage/experiments/demo/default.toml" --population 6 --generations 1 --db s.db
+
+# The man page renders, and names every command forage lists.
+man -l "$prefix/share/man/man1/forage.1" >man.txt 2>man.err </dev/null && [ -s man.txt ] && pass || fail "the man page does not render: $(head -3 man.err)"
+for command in $("$prefix/bin/forage" help | awk '/^Commands:/ {on = 1; next} on && /^  [a-z]/ {print $1}'); do
+  grep -q "^       $command\$\|^       $command " man.txt && pass || fail "the man page does not describe '$command'"
+done
+
+# Completion, as bash calls it.
+complete_words() {  # complete_words WORD...: the completions of the last word
+  PATH="$prefix/bin:$PATH" bash -c '
+    source "$1"; shift
+    COMP_WORDS=(forage "$@"); COMP_CWORD=$#
+    _forage; printf "%s\n" "${COMPREPLY[@]}"' _ "$prefix/share/bash-completion/completions/forage" "$@"
+}
+complete_words ev | grep -qx evolve && pass || fail "no completion of 'ev': $(complete_words ev | head -3)"
+complete_words genome r | grep -qx random && pass || fail "no completion of 'genome r'"
+complete_words map --res | grep -qx -- --resolution && pass || fail "no completion of 'map --res'"
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
