@@ -46,7 +46,8 @@ const std::map<std::string, std::string>& ValueTypes() {
                                                            {"--trace", "FILE"},
                                                            {"--description", "FILE"},
                                                            {"--sim", "INT"},
-                                                           {"--format", "NAME"}};
+                                                           {"--format", "NAME"},
+                                                           {"--data", "FILE"}};
   return types;
 }
 

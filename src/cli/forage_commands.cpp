@@ -11,12 +11,14 @@
 #include "cli/file_input.h"
 #include "cli/output_file.h"
 #include "cli/png_canvas.h"
+#include "cli/table_output.h"
 #include "engine/evolve/experiment_config.h"
 #include "engine/forage/foraging_map.h"
 #include "engine/forage/knockout.h"
 #include "engine/genome/description.h"
 #include "engine/genome/genome_codec.h"
 #include "engine/genome/limits.h"
+#include "engine/math/det_math.h"
 #include "engine/util/number_format.h"
 #include "run/plugin_loader.h"
 #include "store/foraging_store.h"
@@ -34,6 +36,7 @@ struct ForageOptions {
   std::string out;
   std::string conditional;
   std::string scale;
+  std::string data;  // CSV of the plotted numbers
   std::string foods = "10";
   std::string trials = "100";
   std::string seed = "1";
@@ -50,6 +53,13 @@ struct TargetGenome {
   std::string label;
   std::optional<store::OrganismContext> organism;
   std::unique_ptr<store::LineageStore> store;
+};
+
+// The colour scale of a map: speeds toward the food up to `toward` m/s are red, away up to
+// `away` m/s blue (both > 0); --scale MIN,MAX sets them to MAX and -MIN.
+struct ColourScale {
+  double away = 1, toward = 1;
+  Rgb Of(double speed) const { return SpeedColour(speed, speed > 0 ? toward : away); }
 };
 
 Result<TargetGenome> Target(const ForageOptions& o) {
@@ -80,16 +90,40 @@ Result<TargetGenome> Target(const ForageOptions& o) {
   return t;
 }
 
-// --out must not reach the store or the genome file the target was read from.
+// --out and --data must not reach the store or the genome file the target was read from.
 Status CheckOut(const ForageOptions& o) {
-  if (o.out.empty()) return Status::Ok();
+  if (o.out.empty() && o.data.empty()) return Status::Ok();
   OutputGuard guard;
   if (std::optional<int64_t> id = ParseInt64(o.target); id && *id > 0) {
     guard.ProtectStore(o.db);
   } else {
     guard.ProtectInput(o.target);
   }
-  return guard.Check("--out", o.out);
+  if (!o.out.empty()) {
+    if (Status s = guard.Check("--out", o.out); !s.ok()) return s;
+  }
+  if (o.data.empty()) return Status::Ok();
+  if (!o.out.empty()) guard.ProtectInput(o.out);  // the two outputs must differ too
+  return guard.Check("--data", o.data);
+}
+
+// --scale V (the same both ways) or MIN,MAX (MIN < 0 < MAX), in m/s.
+Result<std::optional<ColourScale>> ParseScale(const std::string& text) {
+  if (text.empty()) return std::optional<ColourScale>();
+  const size_t comma = text.find(',');
+  if (comma == std::string::npos) {
+    std::optional<double> v = ParseFiniteDouble(text);
+    if (!v || !(*v > 0))
+      return Status::InvalidInput("--scale: '" + text + "' is not a speed > 0 in m/s, nor MIN,MAX");
+    return std::optional<ColourScale>(ColourScale{*v, *v});
+  }
+  std::optional<double> lo = ParseFiniteDouble(text.substr(0, comma));
+  std::optional<double> hi = ParseFiniteDouble(text.substr(comma + 1));
+  if (!lo || !hi || !(*lo < 0) || !(*hi > 0)) {
+    return Status::InvalidInput(
+        "--scale: '" + text + "' is not MIN,MAX in m/s with MIN < 0 < MAX (for example -0.5,0.5)");
+  }
+  return std::optional<ColourScale>(ColourScale{-*lo, *hi});
 }
 
 // On a terminal one line redrawn in place; in a log (not a terminal) a plain line at each tenth
@@ -123,61 +157,98 @@ std::string Fixed(double v, int digits) {
   return buffer;
 }
 
-Status DrawMap(const ForagingMap& map, const std::string& label, double scale,
+Status DrawMap(const ForagingMap& map, const std::string& label, const ColourScale& scale,
                const std::string& path) {
   const uint32_t n = map.settings.resolution;
   const int cell = std::max(2, 600 / static_cast<int>(n));
   const int side = cell * static_cast<int>(n);
-  const int margin = 20, title = 56, legend = 70;
-  Canvas c(side + 2 * margin, title + side + legend, Rgb{245, 245, 245});
+  const int left = 60, right = 30, title = 56, axis = 44, legend = 70;
+  Canvas c(left + side + right, title + side + axis + legend, Rgb{245, 245, 245});
   const Rgb ink{20, 20, 20};
   std::string heading = label + " - " +
                         (map.settings.conditional ? "conditional foraging map" : "foraging map") +
                         " " + std::to_string(n) + " x " + std::to_string(n) + ", timer " +
                         FormatDouble(map.settings.timer) + " s";
-  c.Text(margin, 10, heading, Canvas::TextWidth(heading, 2) <= c.width() - 2 * margin ? 2 : 1, ink);
+  c.Text(left, 10, heading, Canvas::TextWidth(heading, 2) <= c.width() - left - 10 ? 2 : 1, ink);
   std::string sub = std::to_string(map.cells.size()) +
-                    " cells over 20 x 20 m, none within 4 m; colour: mean approach speed";
+                    " cells, none within 4 m; colour: mean approach speed; dot: food reached";
   if (map.settings.conditional) {
-    sub = "first food at (" + FormatDouble((*map.settings.conditional)[0]) + ", " +
+    sub = "first food (ring) at (" + FormatDouble((*map.settings.conditional)[0]) + ", " +
           FormatDouble((*map.settings.conditional)[1]) +
-          "); cells: the second food, from where the first was reached";
+          ") m; cells: the second food, from where the first was reached";
   }
-  c.Text(margin, 34, sub, 1, ink);
+  c.Text(left, 34, sub, 1, ink);
   const double w = map.settings.half_width;
   const double spacing = 2 * w / static_cast<double>(n - 1);
-  c.Fill(margin, title, side, side, Rgb{200, 200, 200});
+  // Cell centres sit at -w + spacing * index, so metre x maps to the pixel below.
+  auto px = [&](double x) {
+    return left + static_cast<int>(std::lround((x + w) / spacing * cell + cell / 2.0));
+  };
+  auto py = [&](double y) {
+    return title + side - static_cast<int>(std::lround((y + w) / spacing * cell + cell / 2.0));
+  };
+  c.Fill(left, title, side, side, Rgb{200, 200, 200});
   for (const MapCell& m : map.cells) {
     const int col = static_cast<int>(std::lround((m.position[0] + w) / spacing));
     const int row =
         static_cast<int>(n) - 1 - static_cast<int>(std::lround((m.position[1] + w) / spacing));
-    const Rgb colour = m.missed_first ? kMissedColour : SpeedColour(m.speed, scale);
-    c.Fill(margin + col * cell, title + row * cell, cell, cell, colour);
+    const Rgb colour = m.missed_first ? kMissedColour : scale.Of(m.speed);
+    c.Fill(left + col * cell, title + row * cell, cell, cell, colour);
     if (m.missed_first && cell >= 6)
-      c.Line(margin + col * cell, title + row * cell, margin + (col + 1) * cell - 1,
+      c.Line(left + col * cell, title + row * cell, left + (col + 1) * cell - 1,
              title + (row + 1) * cell - 1, Rgb{200, 230, 200});
+    if (m.absorbed) {
+      const int d = std::max(1, cell / 4);
+      c.Fill(left + col * cell + cell / 2 - d / 2, title + row * cell + cell / 2 - d / 2, d, d,
+             Rgb{255, 255, 255});
+    }
   }
-  // The organism's start at the centre, heading +x (right).
-  const int cx = margin + side / 2, cy = title + side / 2;
+  // Axes in metres, the organism's start at the origin.
+  c.Line(left, title + side, left + side, title + side, ink);
+  c.Line(left - 1, title, left - 1, title + side, ink);
+  const double step = w >= 8 ? 5 : w >= 4 ? 2 : 1;
+  for (double v = -std::floor(w / step) * step; v <= w + 1e-9; v += step) {
+    const std::string t = FormatDouble(v);
+    c.Line(px(v), title + side, px(v), title + side + 5, ink);
+    c.Text(px(v) - Canvas::TextWidth(t, 1) / 2, title + side + 8, t, 1, ink);
+    c.Line(left - 6, py(v), left - 1, py(v), ink);
+    c.Text(left - 10 - Canvas::TextWidth(t, 1), py(v) - 4, t, 1, ink);
+  }
+  c.Text(left + side / 2 - 14, title + side + 22, "x (m)", 1, ink);
+  c.Text(6, title - 14, "y (m)", 1, ink);
+  // The organism at the origin, heading +x (right).
+  const int cx = px(0), cy = py(0);
   c.Fill(cx - 4, cy - 4, 9, 9, Rgb{255, 255, 255});
   for (int t = -1; t <= 1; ++t)
     c.Line(cx, cy + t, cx + std::max(24, cell * 2), cy + t, Rgb{255, 255, 255});
   c.Text(cx + std::max(26, cell * 2 + 2), cy - 6, "heading", 1, Rgb{255, 255, 255});
-  // Legend: away (blue) .. slow (dark) .. toward (red).
-  const int ly = title + side + 14, lw = side / 2;
-  for (int i = 0; i < lw; ++i) {
-    const double s = scale * (2.0 * i / (lw - 1) - 1.0);
-    c.Fill(margin + i, ly, 1, 16, SpeedColour(s, scale));
-  }
-  c.Text(margin, ly + 22, "-" + Fixed(scale, 2) + " m/s away", 1, ink);
-  c.Text(margin + lw / 2 - 4, ly + 22, "0", 1, ink);
-  const std::string toward = "+" + Fixed(scale, 2) + " m/s toward";
-  c.Text(margin + lw - Canvas::TextWidth(toward, 1), ly + 22, toward, 1, ink);
   if (map.settings.conditional) {
-    c.Fill(margin + lw + 30, ly, 16, 16, kMissedColour);
-    c.Text(margin + lw + 52, ly + 4, "first food missed", 1, ink);
+    const Vec2& f = *map.settings.conditional;
+    const int fx = std::clamp(px(f[0]), left, left + side - 1);
+    const int fy = std::clamp(py(f[1]), title, title + side - 1);
+    for (int a = 0; a < 64; ++a) {  // a ring 8 px across, in black and white
+      const double t = 2 * M_PI * a / 64;
+      c.Fill(fx + static_cast<int>(std::lround(8 * det::Cos(t))),
+             fy + static_cast<int>(std::lround(8 * det::Sin(t))), 2, 2, Rgb{0, 0, 0});
+    }
+    c.Text(fx + 11, fy - 4, "first food", 1, Rgb{0, 0, 0});
   }
-  return c.WritePng(path);
+  // Legend: away (blue) .. slow (dark) .. toward (red).
+  const int ly = title + side + axis, lw = side / 2;
+  for (int i = 0; i < lw; ++i) {
+    const double u = 2.0 * i / (lw - 1) - 1.0;
+    c.Fill(left + i, ly, 1, 16, scale.Of(u < 0 ? u * scale.away : u * scale.toward));
+  }
+  c.Text(left, ly + 22, "-" + Fixed(scale.away, 2) + " m/s (away)", 1, ink);
+  c.Text(left + lw / 2 - 4, ly + 22, "0", 1, ink);
+  const std::string toward = "+" + Fixed(scale.toward, 2) + " m/s (toward)";
+  c.Text(left + lw - Canvas::TextWidth(toward, 1), ly + 22, toward, 1, ink);
+  c.Text(left, ly + 38, "mean approach speed to the cell's food", 1, ink);
+  if (map.settings.conditional) {
+    c.Fill(left + lw + 30, ly, 16, 16, kMissedColour);
+    c.Text(left + lw + 52, ly + 4, "first food missed", 1, ink);
+  }
+  return c.Write(path);
 }
 
 int RunMap(const ForageOptions& o) {
@@ -202,6 +273,8 @@ int RunMap(const ForageOptions& o) {
           Status::InvalidInput("--conditional: '" + o.conditional + "' is not X,Y in metres"));
     settings.conditional = Vec2{*x, *y};
   }
+  Result<std::optional<ColourScale>> fixed_scale = ParseScale(o.scale);
+  if (!fixed_scale.ok()) return Fail(fixed_scale.status());
   Result<std::unique_ptr<Evaluator>> evaluator = EvaluatorFor(o.threads);
   if (!evaluator.ok()) return Fail(evaluator.status());
   if (Status s = CheckOut(o); !s.ok()) return Fail(s);
@@ -237,12 +310,8 @@ int RunMap(const ForageOptions& o) {
     reached += c.absorbed ? 1 : 0;
     missed += c.missed_first ? 1 : 0;
   }
-  if (!o.scale.empty()) {
-    Result<double> s = FiniteNumber("--scale", o.scale);
-    if (!s.ok()) return Fail(s.status());
-    scale = *s;
-  }
   if (!(scale > 0)) scale = 1.0;
+  const ColourScale colours = fixed_scale->value_or(ColourScale{scale, scale});
   if (o.json) {
     std::printf("[");
     for (size_t i = 0; i < map->cells.size(); ++i) {
@@ -264,18 +333,34 @@ int RunMap(const ForageOptions& o) {
         mean / static_cast<double>(map->cells.size()));
   }
   if (!o.out.empty()) {
-    if (Status s = DrawMap(*map, target->label, scale, o.out); !s.ok()) return Fail(s);
+    if (Status s = DrawMap(*map, target->label, colours, o.out); !s.ok()) return Fail(s);
     if (!o.json)
-      std::printf("map written to %s (colour scale +-%s m/s)\n", o.out.c_str(),
-                  Fixed(scale, 3).c_str());
+      std::printf("map written to %s (colour scale -%s to +%s m/s)\n", o.out.c_str(),
+                  Fixed(colours.away, 3).c_str(), Fixed(colours.toward, 3).c_str());
+  }
+  if (!o.data.empty()) {
+    store::Table t;
+    t.columns = {"cell", "x_m", "y_m", "speed_m_per_s", "absorbed", "missed_first", "seconds"};
+    for (size_t i = 0; i < map->cells.size(); ++i) {
+      const MapCell& m = map->cells[i];
+      t.rows.push_back({static_cast<int64_t>(i), m.position[0], m.position[1], m.speed,
+                        int64_t{m.absorbed ? 1 : 0}, int64_t{m.missed_first ? 1 : 0}, m.seconds});
+    }
+    if (Status s = WriteOutputFile(o.data, CsvText(t)); !s.ok()) return Fail(s);
   }
   return 0;
 }
 
+// ratio(k) = success(k) / success(k-1) says nothing when no trial reached k-1 foods: such a
+// ratio is shown as absent (JSON null, "-", no number on the chart), not as 0.
+bool RatioDefined(const ForagingProfile& p, size_t k) {
+  return k == 0 || p.success[k - 1] > 0;
+}
+
 Status DrawProfile(const ForagingProfile& p, const std::string& label, const std::string& path) {
   const int bars = static_cast<int>(p.settings.foods);
-  const int bw = 48, gap = 16, left = 60, top = 60, height = 300;
-  Canvas c(left + bars * (bw + gap) + 40, top + height + 70, Rgb{245, 245, 245});
+  const int bw = 48, gap = 16, left = 70, top = 76, height = 300;
+  Canvas c(std::max(left + bars * (bw + gap) + 40, 760), top + height + 86, Rgb{245, 245, 245});
   const Rgb ink{20, 20, 20};
   const std::string heading = label + " - foraging profile, " + std::to_string(p.settings.trials) +
                               " trials of " + std::to_string(p.settings.foods) +
@@ -291,19 +376,27 @@ Status DrawProfile(const ForagingProfile& p, const std::string& label, const std
   for (int tick = 0; tick <= 4; ++tick) {
     const int y = top + height - tick * height / 4;
     c.Line(left - 8, y, left - 4, y, ink);
-    c.Text(14, y - 4, std::to_string(tick * 25) + "%", 1, ink);
+    const std::string t = std::to_string(tick * 25) + " %";
+    c.Text(left - 12 - Canvas::TextWidth(t, 1), y - 4, t, 1, ink);
   }
+  c.Text(8, top - 18, "success (% of trials)", 1, ink);
   for (int k = 0; k < bars; ++k) {
     const int x = left + k * (bw + gap);
     const int h = static_cast<int>(std::lround(p.success[static_cast<size_t>(k)] * height));
     c.Fill(x, top + height - h, bw, h, Rgb{200, 60, 50});
     c.Text(x + 8, top + height - h - 12, Fixed(100 * p.success[static_cast<size_t>(k)], 1), 1, ink);
     c.Text(x + bw / 2 - 4, top + height + 8, std::to_string(k + 1), 1, ink);
-    c.Text(x + 6, top + height + 24, Fixed(p.ratio[static_cast<size_t>(k)], 2), 1, Rgb{90, 90, 90});
+    if (RatioDefined(p, static_cast<size_t>(k)))
+      c.Text(x + 6, top + height + 28, Fixed(p.ratio[static_cast<size_t>(k)], 2), 1,
+             Rgb{90, 90, 90});
   }
-  c.Text(left, top + height + 44, "k (food sources reached); grey: success(k) / success(k-1)", 1,
-         ink);
-  return c.WritePng(path);
+  c.Text(8, top + height + 8, "k", 1, ink);
+  c.Text(8, top + height + 28, "ratio", 1, Rgb{90, 90, 90});
+  c.Text(left, top + height + 48,
+         "k: food sources reached; ratio: success(k) / success(k-1), absent where no trial "
+         "reached k-1",
+         1, ink);
+  return c.Write(path);
 }
 
 int RunProfile(const ForageOptions& o) {
@@ -355,19 +448,30 @@ int RunProfile(const ForageOptions& o) {
     std::printf("[");
     for (size_t k = 0; k < p->success.size(); ++k) {
       std::printf("%s{\"k\": %zu, \"success\": %s, \"ratio\": %s}", k ? ", " : "", k + 1,
-                  FormatDouble(p->success[k]).c_str(), FormatDouble(p->ratio[k]).c_str());
+                  FormatDouble(p->success[k]).c_str(),
+                  RatioDefined(*p, k) ? FormatDouble(p->ratio[k]).c_str() : "null");
     }
     std::printf("]\n");
   } else {
     std::printf("%s: %u trials of up to %u food sources\nk   success  ratio\n",
                 target->label.c_str(), settings.trials, settings.foods);
     for (size_t k = 0; k < p->success.size(); ++k) {
-      std::printf("%-3zu %6.1f %%  %.3f\n", k + 1, 100 * p->success[k], p->ratio[k]);
+      std::printf("%-3zu %6.1f %%  %s\n", k + 1, 100 * p->success[k],
+                  RatioDefined(*p, k) ? Fixed(p->ratio[k], 3).c_str() : "-");
     }
   }
   if (!o.out.empty()) {
     if (Status s = DrawProfile(*p, target->label, o.out); !s.ok()) return Fail(s);
     if (!o.json) std::printf("profile written to %s\n", o.out.c_str());
+  }
+  if (!o.data.empty()) {
+    store::Table t;
+    t.columns = {"k", "success", "ratio"};
+    for (size_t k = 0; k < p->success.size(); ++k) {
+      t.rows.push_back({static_cast<int64_t>(k + 1), p->success[k],
+                        RatioDefined(*p, k) ? store::Value(p->ratio[k]) : store::Value()});
+    }
+    if (Status s = WriteOutputFile(o.data, CsvText(t)); !s.ok()) return Fail(s);
   }
   return 0;
 }
@@ -470,9 +574,12 @@ void AddForagingCommands(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   map->add_option("--timer", o->timer, "Seconds to reach each food source")->capture_default_str();
   map->add_option("--conditional", o->conditional, "X,Y of the first food: map the second one");
-  map->add_option("--scale", o->scale, "Colour scale in m/s (default: the fastest cell)");
+  map->add_option("--scale", o->scale,
+                  "Colour scale in m/s, V or MIN,MAX, so maps compare (default: the fastest cell)");
+  map->add_option("--data", o->data, "CSV file of every cell drawn")->check(NonEmptyPath());
   map->add_option("--threads", o->threads, "Threads (0: every core)")->capture_default_str();
-  map->add_option("--out", o->out, "PNG file to draw")->check(NonEmptyPath());
+  map->add_option("--out", o->out, "PNG file to draw (SVG if it ends in .svg)")
+      ->check(NonEmptyPath());
   map->add_flag("--json", o->json, "Every cell as JSON");
   map->callback([o, exit_code] { *exit_code = RunMap(*o); });
 
@@ -488,7 +595,9 @@ void AddForagingCommands(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   profile->add_option("--seed", o->seed, "Seed of the trials' food")->capture_default_str();
   profile->add_option("--threads", o->threads, "Threads (0: every core)")->capture_default_str();
-  profile->add_option("--out", o->out, "PNG file to draw")->check(NonEmptyPath());
+  profile->add_option("--out", o->out, "PNG file to draw (SVG if it ends in .svg)")
+      ->check(NonEmptyPath());
+  profile->add_option("--data", o->data, "CSV file of the rates drawn")->check(NonEmptyPath());
   profile->add_flag("--json", o->json, "Rates as JSON");
   profile->callback([o, exit_code] { *exit_code = RunProfile(*o); });
 

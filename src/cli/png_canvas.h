@@ -1,5 +1,6 @@
-// A small RGB canvas for the charts forage draws (maps, profiles): rectangles, lines and text
-// (stb_easy_font), written as PNG (stb_image_write). Drawing only; no science here.
+// A small RGB canvas for the charts forage draws (maps, profiles, histories): rectangles, lines
+// and text (stb_easy_font), written as PNG (stb_image_write) or, for a file named *.svg, as
+// SVG made of the same shapes. Drawing only; no science here.
 #pragma once
 
 #include <cstdint>
@@ -19,13 +20,18 @@ class Canvas {
   // Text with its top-left corner at (x, y); `scale` multiplies stb_easy_font's 7 px glyphs.
   void Text(int x, int y, const std::string& text, int scale, Rgb colour);
   static int TextWidth(const std::string& text, int scale);
+  // SVG when `path` ends in .svg (any case), PNG otherwise.
+  Status Write(const std::string& path) const;
   Status WritePng(const std::string& path) const;
+  Status WriteSvg(const std::string& path) const;
   int width() const { return width_; }
   int height() const { return height_; }
 
  private:
+  void Raster(int x, int y, int w, int h, Rgb colour);
   int width_, height_;
   std::vector<uint8_t> pixels_;
+  std::string svg_;  // the same shapes as SVG elements, in drawing order
 };
 
 }  // namespace forage::cli

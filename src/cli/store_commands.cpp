@@ -44,6 +44,7 @@ struct StoreOptions {
   std::string db = "lineage.db";
   bool json = false;
   bool csv = false;
+  std::string data;  // CSV of what a plot draws
   std::string config_file;
   std::string seed, repeats, generations, population, threads = "0";
   std::string id, run, sql, generation, replay_count = "0", verify_seed = "1";
@@ -245,10 +246,11 @@ struct Series {
 // Fitness per generation on a log scale, one line per series.
 Status PlotSeries(const std::vector<Series>& series, const std::string& title,
                   const std::string& path) {
-  const int left = 70, top = 50, w = 640, h = 320;
+  const int left = 70, top = 62, w = 640, h = 320;
   Canvas c(left + w + 30, top + h + 60, Rgb{245, 245, 245});
   const Rgb ink{20, 20, 20};
   c.Text(20, 12, title, 2, ink);
+  c.Text(8, top - 20, "fitness (log scale)", 1, ink);
   double lo = 1e300, hi = 0;
   int64_t last = 1;
   for (const Series& s : series) {
@@ -276,7 +278,9 @@ Status PlotSeries(const std::vector<Series>& series, const std::string& title,
   for (double e = l0; e <= l1; e += 1) {
     const int y = y_of(det::Exp10(e));
     c.Line(left - 5, y, left, y, ink);
-    c.Text(8, y - 4, "1e" + std::to_string(static_cast<int>(e)), 1, ink);
+    const std::string t = std::fabs(e) <= 4 ? FormatDouble(det::Exp10(e))
+                                            : "1e" + std::to_string(static_cast<int>(e));
+    c.Text(left - 8 - Canvas::TextWidth(t, 1), y - 4, t, 1, ink);
   }
   for (int64_t g = 0; g <= last; g += std::max<int64_t>(1, last / 10)) {
     c.Text(x_of(g) - 4, top + h + 8, std::to_string(g), 1, ink);
@@ -294,7 +298,7 @@ Status PlotSeries(const std::vector<Series>& series, const std::string& title,
       legend_x += 24 + Canvas::TextWidth(s.label, 1);
     }
   }
-  return c.WritePng(path);
+  return c.Write(path);
 }
 
 Rgb Palette(size_t i) {
@@ -304,10 +308,14 @@ Rgb Palette(size_t i) {
 }
 
 Status CheckPlot(const StoreOptions& o) {
-  if (o.plot.empty()) return Status::Ok();
   OutputGuard guard;
   guard.ProtectStore(o.db);
-  return guard.Check("--plot", o.plot);
+  if (!o.plot.empty()) {
+    if (Status st = guard.Check("--plot", o.plot); !st.ok()) return st;
+    guard.ProtectInput(o.plot);
+  }
+  if (!o.data.empty()) return guard.Check("--data", o.data);
+  return Status::Ok();
 }
 
 int RunStageHistory(const StoreOptions& o) {
@@ -335,9 +343,12 @@ int RunStageHistory(const StoreOptions& o) {
     series.push_back(line);
   }
   PrintTable(all, o.json);
+  if (!o.data.empty()) {
+    if (Status st = WriteOutputFile(o.data, CsvText(all)); !st.ok()) return Fail(st);
+  }
   if (!o.plot.empty()) {
-    if (Status st = PlotSeries(
-            series, "stage " + o.stage + " - best fitness of each repeat (log scale)", o.plot);
+    if (Status st =
+            PlotSeries(series, "stage " + o.stage + " - best fitness of each repeat", o.plot);
         !st.ok()) {
       return Fail(st);
     }
@@ -357,15 +368,19 @@ int RunHistory(const StoreOptions& o) {
   Result<store::Table> t = store::HistoryOf(**s, *run);
   if (!t.ok()) return Fail(t.status());
   PrintTable(*t, o.json);
+  if (!o.data.empty()) {
+    if (Status st = WriteOutputFile(o.data, CsvText(*t)); !st.ok()) return Fail(st);
+  }
   if (!o.plot.empty()) {
-    Series best{"best", Rgb{200, 50, 40}, {}}, mean{"mean", Rgb{110, 110, 110}, {}};
+    Series best{"best", Rgb{200, 50, 40}, {}}, mean{"mean", Rgb{110, 110, 110}, {}},
+        median{"median", Rgb{40, 90, 200}, {}};
     for (const store::Row& row : t->rows) {
       best.points.push_back({std::get<int64_t>(row[0]), std::get<double>(row[1])});
       mean.points.push_back({std::get<int64_t>(row[0]), std::get<double>(row[2])});
+      median.points.push_back({std::get<int64_t>(row[0]), std::get<double>(row[3])});
     }
-    if (Status st = PlotSeries(
-            {best, mean}, "run " + std::to_string(*run) + " - fitness per generation (log scale)",
-            o.plot);
+    if (Status st = PlotSeries({best, median, mean},
+                               "run " + std::to_string(*run) + " - fitness per generation", o.plot);
         !st.ok()) {
       return Fail(st);
     }
@@ -652,8 +667,11 @@ void AddStoreCommands(CLI::App& app, int* exit_code) {
   history->add_option("--stage", o->stage, "Every repeat of a stage (experiment id or name)");
   AddDb(history, *o);
   history->add_flag("--json", o->json, "JSON output");
-  history->add_option("--plot", o->plot, "Draw best and mean fitness (log scale) to this PNG")
+  history
+      ->add_option("--plot", o->plot,
+                   "Draw best, median and mean fitness (log scale) to this PNG (SVG if *.svg)")
       ->check(NonEmptyPath());
+  history->add_option("--data", o->data, "CSV file of the numbers drawn")->check(NonEmptyPath());
   history->callback([o, exit_code] { *exit_code = RunHistory(*o); });
 
   CLI::App* key = app.add_subcommand(
