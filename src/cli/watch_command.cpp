@@ -1,5 +1,6 @@
 #include "cli/watch_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -10,6 +11,7 @@
 #include "cli/output_file.h"
 #include "cli/watch_page.h"
 #include "engine/genome/genome_codec.h"
+#include "engine/genome/growth.h"
 #include "engine/genome/limits.h"
 #include "engine/sim/creature.h"
 #include "engine/sim/evaluation.h"
@@ -19,6 +21,10 @@
 
 namespace forage::cli {
 namespace {
+
+// 16 M floats: 64 MB of poses, an 85 MB page; the paper's longest protocol (6 simulations of
+// 3 foods, 60 s timers) of a 20-block creature needs 7.6 M.
+constexpr uint64_t kMaxPageFloats = 16'000'000;
 
 struct WatchOptions {
   std::string target;
@@ -118,6 +124,22 @@ int Run(const WatchOptions& o, const CLI::App& command) {
   if (*chosen >= target->spec.simulations()) {
     return Fail(Status::InvalidInput("--sim " + o.sim + ": the evaluation has simulations 0.." +
                                      std::to_string(target->spec.simulations() - 1)));
+  }
+
+  // Every frame is kept in memory and in the page: refuse, before simulating, an evaluation
+  // whose longest possible run would make a page no browser opens.
+  const uint64_t longest = uint64_t{target->spec.simulations()} *
+                           (SettleSteps(target->spec, target->physics) +
+                            uint64_t{target->spec.foods_per_simulation} *
+                                static_cast<uint64_t>(std::max(
+                                    1.0, std::round(target->spec.timer / target->physics.dt))));
+  const uint64_t blocks = Grow(target->genome, target->growth).blocks.size();
+  if (longest * blocks * 7 > kMaxPageFloats) {
+    return Fail(Status::LimitExceeded(
+        "the page could hold up to " + std::to_string(longest) + " frames of " +
+        std::to_string(blocks) + " blocks, more than a page can carry (" +
+        std::to_string(kMaxPageFloats / 7) +
+        " block-frames); choose fewer --directions or --foods, or a shorter --timer"));
   }
 
   WatchRecording recording;

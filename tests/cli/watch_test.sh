@@ -63,6 +63,7 @@ expect generation-on-file 1 "--generation applies to a stored organism" "$forage
 expect no-organism 1 "no organism 99999 in s.db" "$forage" watch 99999 --db s.db --out x.html
 printf 'not a genome\n' >bad.genome
 expect bad-genome 1 "bad.genome:1:1" "$forage" watch bad.genome --out x.html
+expect huge 1 "more than a page can carry" "$forage" watch "$walker" --directions 8 --foods 100 --timer 600 --out x.html
 expect no-out 1 "--out is required" "$forage" watch "$walker"
 expect empty-out 1 "--out" "$forage" watch "$walker" --out ''
 [ ! -e x.html ] && pass || fail "a refused watch wrote x.html"
