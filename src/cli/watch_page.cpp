@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <utility>
 
+#include "cli/table_output.h"
 #include "engine/util/number_format.h"
 
 namespace forage {
@@ -30,25 +31,6 @@ std::string Base64(const void* data, size_t size) {
     out += i + 2 < size ? kDigits[triple & 63] : '=';
   }
   return out;
-}
-
-// The strings here are forage's own (labels, a title of an id or a file name); escape what
-// JSON needs, and '<' so that no text can close the script element that holds the data.
-std::string JsonString(const std::string& text) {
-  std::string out = "\"";
-  for (unsigned char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += static_cast<char>(c);
-    } else if (c < 0x20 || c == '<') {
-      char buffer[8];
-      std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-      out += buffer;
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  return out + "\"";
 }
 
 std::string Number(double v) {

@@ -4,6 +4,7 @@
 #include "engine/sim/evaluator.h"
 #include "run/divergence.h"
 #include "run/plugin_loader.h"
+#include "run/stored_evaluation.h"
 #include "store/seals.h"
 #include "store/store_rows.h"
 
@@ -232,18 +233,9 @@ Result<ReplayReport> ReplayOrganism(LineageStore& store, int64_t organism,
                                     bool check_seals) {
   ReplayReport report;
   Result<std::vector<LineageStore::EvaluationKey>> keys =
-      store.EvaluationKeys(organism, generation);
+      StoredEvaluationKeys(store, organism, generation);
   if (!keys.ok()) return keys.status();
   const std::vector<LineageStore::EvaluationKey>& items = *keys;
-  if (items.empty()) {
-    Result<bool> exists = store.HasOrganism(organism);
-    if (!exists.ok()) return exists.status();
-    if (!*exists)
-      return Status::NotFound("no organism " + std::to_string(organism) + " in " + store.path());
-    return Status::NotFound(
-        "organism " + std::to_string(organism) + " has no stored evaluation" +
-        (generation ? " in generation " + std::to_string(*generation) : std::string()));
-  }
   Result<Genome> genome = store.OrganismGenome(organism);
   if (!genome.ok()) return genome.status();
   Result<RunContext> ctx = LoadRun(store, items[0].run, report);

@@ -7,20 +7,25 @@
 
 namespace forage::run {
 
+Result<std::vector<store::LineageStore::EvaluationKey>> StoredEvaluationKeys(
+    store::LineageStore& store, int64_t organism, std::optional<int64_t> generation) {
+  Result<std::vector<store::LineageStore::EvaluationKey>> keys =
+      store.EvaluationKeys(organism, generation);
+  if (!keys.ok() || !keys->empty()) return keys;
+  Result<bool> exists = store.HasOrganism(organism);
+  if (!exists.ok()) return exists.status();
+  if (!*exists)
+    return Status::NotFound("no organism " + std::to_string(organism) + " in " + store.path());
+  return Status::NotFound(
+      "organism " + std::to_string(organism) + " has no stored evaluation" +
+      (generation ? " in generation " + std::to_string(*generation) : std::string()));
+}
+
 Result<StoredEvaluation> LoadStoredEvaluation(store::LineageStore& store, int64_t organism,
                                               std::optional<int64_t> generation) {
   Result<std::vector<store::LineageStore::EvaluationKey>> keys =
-      store.EvaluationKeys(organism, generation);
+      StoredEvaluationKeys(store, organism, generation);
   if (!keys.ok()) return keys.status();
-  if (keys->empty()) {
-    Result<bool> exists = store.HasOrganism(organism);
-    if (!exists.ok()) return exists.status();
-    if (!*exists)
-      return Status::NotFound("no organism " + std::to_string(organism) + " in " + store.path());
-    return Status::NotFound(
-        "organism " + std::to_string(organism) + " has no stored evaluation" +
-        (generation ? " in generation " + std::to_string(*generation) : std::string()));
-  }
   const store::LineageStore::EvaluationKey key = keys->back();
   StoredEvaluation e;
   e.run = key.run;

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/genome/genome.h"
 #include "engine/genome/growth.h"
@@ -23,6 +24,11 @@ struct StoredEvaluation {
   std::string trajectory_hash;  // the evaluation's (16 hex digits), over its simulations'
   double fitness = 0;
 };
+
+// The organism's stored evaluations (only `generation`'s when given), at least one: an organism
+// that is not in the store, or has no such evaluation, is NotFound with a message saying which.
+Result<std::vector<store::LineageStore::EvaluationKey>> StoredEvaluationKeys(
+    store::LineageStore& store, int64_t organism, std::optional<int64_t> generation);
 
 // The organism's evaluation in `generation`, or its latest when none is given.
 Result<StoredEvaluation> LoadStoredEvaluation(store::LineageStore& store, int64_t organism,
