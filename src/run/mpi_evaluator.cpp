@@ -333,8 +333,7 @@ class MpiQueue : public EvaluationQueue {
 
 class MpiEvaluator : public Evaluator {
  public:
-  explicit MpiEvaluator(unsigned threads) : threads_(threads) {}
-
+  // Every rank's threads are settled by SetUp before this is made; rank 0's are workers[0]'s.
   Result<std::vector<EvaluationResult> > EvaluateAll(const std::vector<EvaluationJob>& jobs,
                                                      const PhysicsConfig& physics,
                                                      const GrowthOptions& growth) const override {
@@ -362,9 +361,6 @@ class MpiEvaluator : public Evaluator {
   std::unique_ptr<EvaluationQueue> OpenQueue() const override {
     return std::make_unique<MpiQueue>(workers[0].threads);
   }
-
- private:
-  unsigned threads_;
 };
 
 class MpiEvaluatorFactory : public EvaluatorFactory {
@@ -372,7 +368,7 @@ class MpiEvaluatorFactory : public EvaluatorFactory {
   Result<std::unique_ptr<Evaluator> > Make(const EvaluatorOptions& options) const override {
     if (!world.active) return Status::InvalidInput("the mpi evaluator runs only under mpirun");
     if (Status s = SetUp(options.threads); !s.ok()) return s;
-    return std::unique_ptr<Evaluator>(std::make_unique<MpiEvaluator>(options.threads));
+    return std::unique_ptr<Evaluator>(std::make_unique<MpiEvaluator>());
   }
 };
 
