@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/rng/philox_stream.h"
+#include "engine/sim/creature.h"
 #include "engine/sim/evaluator.h"
 
 namespace forage {
@@ -48,6 +49,89 @@ Result<std::vector<EvaluationResult>> RunAll(const std::vector<EvaluationJob>& j
   return all;
 }
 
+// One cell's simulation: its food (the second, after the conditional first) at `cell`, ended
+// when the food is reached.
+EvaluationSpec CellSpec(const MapSettings& settings, const Vec2& cell) {
+  EvaluationSpec spec;
+  spec.directions = 1;
+  spec.placement = "fixed";
+  spec.timer = settings.timer;
+  spec.settle_time = settings.settle_time;
+  spec.absorption_radius = settings.absorption_radius;
+  spec.fitness = "c";
+  spec.end_when_decided = true;
+  if (settings.conditional) {
+    spec.foods_per_simulation = 2;
+    spec.fixed_foods = {*settings.conditional, cell};
+  } else {
+    spec.foods_per_simulation = 1;
+    spec.fixed_foods = {cell};
+  }
+  return spec;
+}
+
+// An organism whose brain reads no food sensor moves the same in every cell: nothing else in a
+// simulation depends on where the food is (the seed and timers are the cells' own). So one
+// simulation, toward a food too far to reach, recorded step by step, gives every cell's
+// episode and trajectory hash exactly as the cell's own simulation would (tested), at the cost
+// of one cell instead of all of them.
+Result<ForagingMap> BlindMap(const Genome& genome, const MapSettings& settings,
+                             const std::vector<Vec2>& cells, const PhysicsConfig& physics,
+                             const GrowthOptions& growth) {
+  // Its food sits where the organism starts (a cell's food is placed from there, before the
+  // activation sequence), so that spot is read back exactly from the result; it runs past the
+  // food to at least the cells' timer.
+  EvaluationSpec shared = CellSpec(settings, Vec2{0, 0});
+  shared.end_when_decided = false;
+  const auto timer_steps =
+      static_cast<size_t>(std::max(1L, std::lround(settings.timer / physics.dt)));
+  std::vector<Vec2> positions;  // the root after each active step
+  std::vector<uint64_t> digests;
+  const TraceSink sink = [&](const TraceRow& row) {
+    if (!row.active) return;
+    positions.push_back(row.creature->RootGroundPosition());
+    digests.push_back(row.trajectory_digest);
+  };
+  Result<EvaluationResult> r = Evaluate(genome, shared, physics, growth, &sink);
+  if (!r.ok()) return r.status();
+  ForagingMap map;
+  map.settings = settings;
+  for (const Vec2& cell : cells) {
+    MapCell c;
+    c.position = cell;
+    if (!r->valid || r->simulations.empty()) {
+      map.cells.push_back(c);
+      continue;
+    }
+    const SimulationResult& s = r->simulations[0];
+    c.trajectory_hash = s.trajectory_hash;
+    if (s.episodes.empty()) {  // it ended while settling: no food ever appeared
+      c.missed_first = true;
+      map.cells.push_back(c);
+      continue;
+    }
+    const EvaluationSpec spec = CellSpec(settings, cell);
+    const Vec2 food = PlaceFood(spec, 0, 0, s.foods[0]);
+    const double start = GroundDistance(s.first_position, food);
+    double end = start;
+    // A cell whose food is never reached runs its timer, or to where the shared run ended.
+    const size_t steps = std::min(positions.size(), timer_steps);
+    if (positions.size() >= timer_steps) c.trajectory_hash = digests[timer_steps - 1];
+    for (size_t k = 0; k < steps; ++k) {
+      end = GroundDistance(positions[k], food);
+      c.seconds = static_cast<double>(static_cast<uint32_t>(k + 1)) * physics.dt;
+      if (end <= spec.absorption_radius) {
+        c.absorbed = true;
+        c.trajectory_hash = digests[k];
+        break;
+      }
+    }
+    c.speed = c.seconds > 0 ? (start - end) / c.seconds : 0.0;
+    map.cells.push_back(c);
+  }
+  return map;
+}
+
 }  // namespace
 
 Result<ForagingMap> ComputeMap(const Genome& genome, const MapSettings& settings,
@@ -61,25 +145,15 @@ Result<ForagingMap> ComputeMap(const Genome& genome, const MapSettings& settings
   ForagingMap map;
   map.settings = settings;
   const std::vector<Vec2> cells = MapCells(settings);
-  std::vector<EvaluationJob> jobs;
-  for (const Vec2& cell : cells) {
-    EvaluationSpec spec;
-    spec.directions = 1;
-    spec.placement = "fixed";
-    spec.timer = settings.timer;
-    spec.settle_time = settings.settle_time;
-    spec.absorption_radius = settings.absorption_radius;
-    spec.fitness = "c";
-    spec.end_when_decided = true;
-    if (settings.conditional) {
-      spec.foods_per_simulation = 2;
-      spec.fixed_foods = {*settings.conditional, cell};
-    } else {
-      spec.foods_per_simulation = 1;
-      spec.fixed_foods = {cell};
-    }
-    jobs.push_back({&genome, spec});
+  if (!settings.conditional &&
+      ReadsFoodSensors(genome, CellSpec(settings, cells.empty() ? Vec2{0, 0} : cells[0]), growth) ==
+          false) {
+    Result<ForagingMap> blind = BlindMap(genome, settings, cells, physics, growth);
+    if (blind.ok() && progress) progress(cells.size(), cells.size());
+    return blind;
   }
+  std::vector<EvaluationJob> jobs;
+  for (const Vec2& cell : cells) jobs.push_back({&genome, CellSpec(settings, cell)});
   Result<std::vector<EvaluationResult>> results =
       RunAll(jobs, physics, growth, evaluator, progress);
   if (!results.ok()) return results.status();

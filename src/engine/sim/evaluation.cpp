@@ -69,8 +69,7 @@ void NearCallback(void* data, dGeomID a, dGeomID b) {
 }
 
 double Distance(const Vec2& a, const Vec2& b) {
-  const double dx = b[0] - a[0], dy = b[1] - a[1];
-  return std::sqrt(dx * dx + dy * dy);
+  return GroundDistance(a, b);
 }
 
 uint32_t ShuffleSeed(const EvaluationSpec& spec, uint32_t sim) {
@@ -288,6 +287,7 @@ class Simulation {
     row.absorbed = absorbed;
     row.foods_absorbed = foods_absorbed;
     row.creature = creature_.get();
+    row.trajectory_digest = XXH3_64bits_digest(hash_);
     (*trace_)(row);
   }
 
@@ -360,6 +360,29 @@ Result<EvaluationResult> Evaluate(const Genome& genome, const EvaluationSpec& sp
   result.valid = true;
   result.fitness = CombineScores(scores, records, *FindFitnessFunction(spec.fitness));
   return result;
+}
+
+double GroundDistance(const Vec2& a, const Vec2& b) {
+  const double dx = b[0] - a[0], dy = b[1] - a[1];
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+std::optional<bool> ReadsFoodSensors(const Genome& genome, const EvaluationSpec& spec,
+                                     const GrowthOptions& growth) {
+  // A plugin's sensor set may measure more of the food than the slots it names as food slots.
+  if (spec.sensors != "paper") return std::nullopt;
+  const Phenotype phenotype = Grow(genome, growth);
+  if (phenotype.blocks.size() < 2) return std::nullopt;
+  const SensorSet& sensor_set = *FindSensorSet(spec.sensors);
+  const SensorLayout layout = sensor_set.Layout(static_cast<uint32_t>(phenotype.blocks.size()));
+  const std::vector<uint32_t> food = sensor_set.FoodSlots(layout);
+  Result<std::unique_ptr<const ControllerModel>> built =
+      BuildController(genome, phenotype, layout, Knockout{}, food);
+  if (!built.ok()) return std::nullopt;
+  for (uint32_t slot : food) {
+    if ((*built)->ReadsSensor(slot)) return true;
+  }
+  return false;
 }
 
 uint32_t SettleSteps(const EvaluationSpec& spec, const PhysicsConfig& physics) {

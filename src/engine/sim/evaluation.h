@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -83,8 +84,21 @@ struct TraceRow {
   // The creature after this step, for sinks that record every block (forage watch); valid
   // only during the call.
   const Creature* creature = nullptr;
+  // The running trajectory hash after this step: what the simulation's trajectory_hash would
+  // be, had it ended here.
+  uint64_t trajectory_digest = 0;
 };
 using TraceSink = std::function<void(const TraceRow&)>;
+
+// The distance in the ground plane that absorption and every food episode measure.
+double GroundDistance(const Vec2& a, const Vec2& b);
+
+// Whether anything the genome's brain computes reads a food sensor (under the spec's sensor
+// set): when nothing does, the organism moves the same whatever food it is shown, so every
+// simulation with the same seed and timers follows one trajectory (foraging maps use this).
+// Unknown (nullopt) for an invalid organism or a sensor set other than the built-in one.
+std::optional<bool> ReadsFoodSensors(const Genome& genome, const EvaluationSpec& spec,
+                                     const GrowthOptions& growth);
 
 // Evaluates `genome`. Fails (without a result) only if ODE's shuffle override is not active,
 // since the result would then not be reproducible.

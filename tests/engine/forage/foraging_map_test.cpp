@@ -113,7 +113,20 @@ TEST(Map, SameBitsForAnyThreadCountAndOnRecomputation) {
 
 // A cell ends when its food is absorbed (engine version 4); its value must be exactly the one
 // the full timer gives. Cells within reach of a wide radius are absorbed, the far ones are not.
-TEST(Map, EndingACellWhenDecidedChangesNoValue) {
+// The reference walker is blind to food, so its map is read off one shared simulation; the
+// demo forager is not, so each of its cells is simulated: both must give the same bits as the
+// cells' own full simulations.
+class MapCellsEqualTheirOwnSimulations : public ::testing::TestWithParam<bool> {};
+
+TEST_P(MapCellsEqualTheirOwnSimulations, EndingWhenDecidedChangesNoValue) {
+  const bool blind = GetParam();
+  const Genome g = blind ? test::ReferenceWalker() : test::DemoForager();
+  EvaluationSpec probe;
+  probe.directions = 1;
+  probe.placement = "fixed";
+  probe.foods_per_simulation = 1;
+  probe.fixed_foods = {{5, 0}};
+  ASSERT_EQ(ReadsFoodSensors(g, probe, Growth()), std::optional<bool>(!blind));
   MapSettings s;
   s.resolution = 5;
   s.half_width = 6.0;
@@ -121,7 +134,6 @@ TEST(Map, EndingACellWhenDecidedChangesNoValue) {
   s.timer = 3.0;
   s.settle_time = 0.5;
   s.absorption_radius = 4.5;
-  const Genome g = test::ReferenceWalker();
   Result<ForagingMap> map = ComputeMap(g, s, PhysicsConfig{}, Growth(), LocalEvaluator(2), nullptr);
   ASSERT_TRUE(map.ok());
   size_t absorbed = 0, missed = 0;
@@ -154,6 +166,7 @@ TEST(Map, EndingACellWhenDecidedChangesNoValue) {
   EXPECT_GT(absorbed, 0u);
   EXPECT_GT(missed, 0u);
 }
+INSTANTIATE_TEST_SUITE_P(BlindAndSighted, MapCellsEqualTheirOwnSimulations, ::testing::Bool());
 
 // Profiles end a trial when its last food is absorbed; the counts are those of full trials.
 TEST(Profile, EndingATrialWhenDecidedChangesNoCount) {

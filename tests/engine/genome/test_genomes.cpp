@@ -80,6 +80,13 @@ Genome ReferenceWalker() {
   return g.ok() ? *g : Genome{};
 }
 
+Genome DemoForager() {
+  Result<Genome> g =
+      DecodeText(SourceFile("tests/data/demo-forager.genome"), "demo-forager.genome");
+  EXPECT_TRUE(g.ok()) << g.status().message();
+  return g.ok() ? *g : Genome{};
+}
+
 const Description& ShippedDescription(const std::string& file) {
   static std::map<std::string, Description> parsed;
   auto found = parsed.find(file);

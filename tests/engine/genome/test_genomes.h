@@ -17,6 +17,9 @@ std::string TwoBlocksText();
 
 // tests/data/reference-walker.genome, the walker every golden value is measured on.
 Genome ReferenceWalker();
+// tests/data/demo-forager.genome: a built-in demo organism evolved further to reach food; its
+// brain reads the food sensors.
+Genome DemoForager();
 
 // A description file shipped in descriptions/, parsed once ("ctrnn-walker.desc").
 const Description& ShippedDescription(const std::string& file);
