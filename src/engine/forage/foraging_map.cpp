@@ -49,17 +49,26 @@ Result<std::vector<EvaluationResult>> RunAll(const std::vector<EvaluationJob>& j
   return all;
 }
 
+// What maps and profiles measure with: one simulation under `placement`, the instrument's
+// timers and radius, ended once its value is decided.
+EvaluationSpec MeasurementSpec(const char* placement, double timer, double settle_time,
+                               double absorption_radius) {
+  EvaluationSpec spec;
+  spec.directions = 1;
+  spec.placement = placement;
+  spec.timer = timer;
+  spec.settle_time = settle_time;
+  spec.absorption_radius = absorption_radius;
+  spec.fitness = "c";
+  spec.end_when_decided = true;
+  return spec;
+}
+
 // One cell's simulation: its food (the second, after the conditional first) at `cell`, ended
 // when the food is reached.
 EvaluationSpec CellSpec(const MapSettings& settings, const Vec2& cell) {
-  EvaluationSpec spec;
-  spec.directions = 1;
-  spec.placement = "fixed";
-  spec.timer = settings.timer;
-  spec.settle_time = settings.settle_time;
-  spec.absorption_radius = settings.absorption_radius;
-  spec.fitness = "c";
-  spec.end_when_decided = true;
+  EvaluationSpec spec =
+      MeasurementSpec("fixed", settings.timer, settings.settle_time, settings.absorption_radius);
   if (settings.conditional) {
     spec.foods_per_simulation = 2;
     spec.fixed_foods = {*settings.conditional, cell};
@@ -216,15 +225,9 @@ Result<ForagingProfile> ComputeProfile(const Genome& genome, const ProfileSettin
   profile.settings = settings;
   std::vector<EvaluationJob> jobs;
   for (uint32_t trial = 0; trial < settings.trials; ++trial) {
-    EvaluationSpec spec;
-    spec.directions = 1;
-    spec.placement = "random";
+    EvaluationSpec spec =
+        MeasurementSpec("random", settings.timer, settings.settle_time, settings.absorption_radius);
     spec.foods_per_simulation = settings.foods;
-    spec.timer = settings.timer;
-    spec.settle_time = settings.settle_time;
-    spec.absorption_radius = settings.absorption_radius;
-    spec.fitness = "c";
-    spec.end_when_decided = true;
     RandomStream stream(settings.seed, Purpose::kValidation, 1, trial);
     spec.food_seed = stream.NextU64() >> 1;
     jobs.push_back({&genome, spec});
