@@ -1,5 +1,6 @@
 #include "cli/export_command.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -48,8 +49,12 @@ int Run(const ExportOptions& o) {
   if (!o.run.empty()) {
     Result<int64_t> run = PositiveId("--run", o.run);
     if (!run.ok()) return Fail(run.status());
-    Result<store::Table> exists = store::HistoryOf(**s, *run);  // "no run R in FILE"
-    if (!exists.ok()) return Fail(exists.status());
+    Result<std::vector<store::RunInfo>> runs = (*s)->Runs();
+    if (!runs.ok()) return Fail(runs.status());
+    if (std::none_of(runs->begin(), runs->end(),
+                     [&](const store::RunInfo& r) { return r.id == *run; })) {
+      return Fail(Status::NotFound("no run " + std::to_string(*run) + " in " + o.db));
+    }
     scope.run = *run;
   }
   if (!o.stage.empty()) {
