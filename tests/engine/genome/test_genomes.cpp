@@ -71,20 +71,20 @@ std::string SourceFile(const std::string& path) {
   return text.str();
 }
 
-}  // namespace
-
-Genome ReferenceWalker() {
-  Result<Genome> g =
-      DecodeText(SourceFile("tests/data/reference-walker.genome"), "reference-walker.genome");
+Genome DataGenome(const std::string& file) {
+  Result<Genome> g = DecodeText(SourceFile("tests/data/" + file), file);
   EXPECT_TRUE(g.ok()) << g.status().message();
   return g.ok() ? *g : Genome{};
 }
 
+}  // namespace
+
+Genome ReferenceWalker() {
+  return DataGenome("reference-walker.genome");
+}
+
 Genome DemoForager() {
-  Result<Genome> g =
-      DecodeText(SourceFile("tests/data/demo-forager.genome"), "demo-forager.genome");
-  EXPECT_TRUE(g.ok()) << g.status().message();
-  return g.ok() ? *g : Genome{};
+  return DataGenome("demo-forager.genome");
 }
 
 const Description& ShippedDescription(const std::string& file) {
