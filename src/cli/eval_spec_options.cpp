@@ -76,7 +76,19 @@ Result<Description> LoadDescription(const SpecOptions& o) {
   return ParseDescription(*text, o.description_file);
 }
 
+namespace {
+constexpr const char* kGroup = "Evaluation";
+}  // namespace
+
+std::optional<std::string> SpecOptionGiven(const CLI::App& command) {
+  for (const CLI::Option* option : command.get_options()) {
+    if (option->get_group() == kGroup && option->count() > 0) return option->get_name();
+  }
+  return std::nullopt;
+}
+
 void AddSpecOptions(CLI::App* command, SpecOptions& o) {
+  const size_t before = command->get_options().size();
   command->add_option("--seed", o.seed, "Evaluation seed: food noise and placement, solver shuffle")
       ->capture_default_str();
   command
@@ -109,6 +121,8 @@ void AddSpecOptions(CLI::App* command, SpecOptions& o) {
       ->add_option("--description", o.description_file,
                    "Genome description (block cap, size bounds)")
       ->check(NonEmptyPath());
+  std::vector<CLI::Option*> options = command->get_options();
+  for (size_t k = before; k < options.size(); ++k) options[k]->group(kGroup);
 }
 
 }  // namespace forage::cli

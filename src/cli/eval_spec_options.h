@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <optional>
 #include <string>
 
 #include "engine/genome/description.h"
@@ -26,7 +27,10 @@ struct SpecOptions {
   std::string description_file;
 };
 
+// Adds the options, in the help group "Evaluation".
 void AddSpecOptions(CLI::App* command, SpecOptions& o);
+// The first of those options the command line gave, if any ("--timer").
+std::optional<std::string> SpecOptionGiven(const CLI::App& command);
 Result<EvaluationSpec> BuildSpec(const SpecOptions& o);
 // The description given, or the built-in one.
 Result<Description> LoadDescription(const SpecOptions& o);

@@ -45,20 +45,13 @@ struct WatchTarget {
   std::optional<run::StoredEvaluation> stored;
 };
 
-const char* const kSpecFlags[] = {
-    "--seed",  "--directions", "--foods",  "--noise",   "--random-placement", "--food-distance",
-    "--timer", "--radius",     "--settle", "--fitness", "--description"};
-
 Result<WatchTarget> Load(const WatchOptions& o, const CLI::App& command) {
   WatchTarget t;
   if (std::optional<int64_t> id = ParseInt64(o.target); id && *id > 0) {
-    for (const char* flag : kSpecFlags) {
-      if (command.count(flag) > 0) {
-        return Status::InvalidInput(std::string(flag) + " applies to a genome file; organism " +
-                                    o.target +
-                                    " is watched as its experiment evaluated it (--generation "
-                                    "chooses which evaluation)");
-      }
+    if (std::optional<std::string> flag = SpecOptionGiven(command)) {
+      return Status::InvalidInput(*flag + " applies to a genome file; organism " + o.target +
+                                  " is watched as its experiment evaluated it (--generation "
+                                  "chooses which evaluation)");
     }
     std::optional<int64_t> generation;
     if (!o.generation.empty()) {
