@@ -136,6 +136,7 @@ forage_embed(migrations/0006_implausible_outcome.sql migration_0006_text ${GENER
 forage_embed(migrations/0007_knockouts.sql migration_0007_text ${GENERATED}/migration_0007.cpp)
 forage_embed(migrations/0008_experiment_plugins.sql migration_0008_text ${GENERATED}/migration_0008.cpp)
 forage_embed(migrations/0009_executions.sql migration_0009_text ${GENERATED}/migration_0009.cpp)
+forage_embed(migrations/0010_compact_layout.sql migration_0010_text ${GENERATED}/migration_0010.cpp)
 add_library(forage_store STATIC
   src/store/sqlite.cpp
   src/store/migrations.cpp
@@ -150,6 +151,9 @@ add_library(forage_store STATIC
   ${GENERATED}/migration_0007.cpp
   ${GENERATED}/migration_0008.cpp
   ${GENERATED}/migration_0009.cpp
+  ${GENERATED}/migration_0010.cpp
+  src/store/genome_rows.cpp
+  src/store/layout_functions.cpp
   src/store/executions.cpp
   src/store/merge.cpp
   src/store/exports.cpp
@@ -161,7 +165,8 @@ add_library(forage_store STATIC
   src/store/writer_lock.cpp
   src/store/bounded_printf.cpp
   src/store/integrity.cpp)
-target_link_libraries(forage_store PUBLIC forage_engine PkgConfig::SQLITE3)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+target_link_libraries(forage_store PUBLIC forage_engine PkgConfig::SQLITE3 PkgConfig::ZSTD)
 
 # Orchestration between the engine and the commands: evolution runs and stages, key
 # ranking, replay and verify. It reaches the store only through the store's functions.

@@ -6,7 +6,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git
-  libode-dev libeigen3-dev libsqlite3-dev sqlite3 libfmt-dev
+  libode-dev libeigen3-dev libsqlite3-dev sqlite3 libfmt-dev libzstd-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libtomlplusplus-dev librandom123-dev libxxhash-dev libstb-dev libsleef-dev
   libopenmpi-dev openmpi-bin

@@ -28,6 +28,7 @@ add_executable(forage_tests
   engine/util/text_checks_test.cpp
   engine/plugin/registry_test.cpp
   store/store_test.cpp
+  store/genome_rows_test.cpp
   store/hardening_test.cpp
   store/scratch_folder.cpp
   run/divergence_test.cpp

@@ -6,6 +6,7 @@
 
 #include "engine/genome/genome_codec.h"
 #include "engine/util/hex.h"
+#include "store/genome_rows.h"
 #include "store/migrations.h"
 #include "store/seals.h"
 #include "store/store_access.h"
@@ -46,7 +47,9 @@ Result<std::map<std::string, std::string>> SchemaOf(Database& db) {
 Status SchemaCheck(Database& db, Problems& problems) {
   Result<Database> fresh = Database::Open(":memory:", Database::Access::kReadWriteCreate);
   if (!fresh.ok()) return fresh.status();
-  if (Status s = Migrate(*fresh); !s.ok()) return s;
+  Result<int64_t> version = db.QueryInt("PRAGMA user_version");
+  if (!version.ok()) return version.status();
+  if (Status s = Migrate(*fresh, static_cast<int>(*version)); !s.ok()) return s;
   Result<std::map<std::string, std::string>> expected = SchemaOf(*fresh);
   if (!expected.ok()) return expected.status();
   Result<std::map<std::string, std::string>> actual = SchemaOf(db);
@@ -123,6 +126,30 @@ Status ReferenceCheck(Database& db, Problems& problems) {
 }
 
 Status GenomeCheck(Database& db, Problems& problems, size_t& count) {
+  Result<int64_t> version = db.QueryInt("PRAGMA user_version");
+  if (!version.ok()) return version.status();
+  if (*version >= kCompactLayoutVersion) {
+    // Every frame unpacked against its references, every result checked against its hash.
+    GenomeRows rows(db);
+    Result<Statement> ids = db.Prepare("SELECT id, lower(hex(hash)) FROM genome_rows ORDER BY id");
+    if (!ids.ok()) return ids.status();
+    for (;;) {
+      Result<bool> row = ids->Step();
+      if (!row.ok()) return row.status();
+      if (!*row) break;
+      ++count;
+      const std::string name =
+          "genome " + std::to_string(ids->Int(0)) + " (hash " + ids->Text(1) + ")";
+      Result<std::string> bytes = rows.Bytes(ids->Int(0));
+      if (!bytes.ok()) {
+        problems.push_back(name + ": " + bytes.status().message());
+        continue;
+      }
+      Result<Genome> g = DecodeBinary(*bytes, name);
+      if (!g.ok()) problems.push_back(name + ": the bytes do not decode: " + g.status().message());
+    }
+    return Status::Ok();
+  }
   Result<Statement> genomes = db.Prepare("SELECT hash, bytes FROM genomes ORDER BY hash");
   if (!genomes.ok()) return genomes.status();
   for (;;) {

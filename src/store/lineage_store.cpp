@@ -17,6 +17,8 @@
 #include "engine/sim/ode_runtime.h"
 #include "engine/util/number_format.h"
 #include "store/file_identity.h"
+#include "store/genome_rows.h"
+#include "store/layout_functions.h"
 #include "store/migrations.h"
 #include "store/seals.h"
 #include "store/store_rows.h"
@@ -171,7 +173,10 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
                                 std::to_string(CurrentSchemaVersion()) + "); use a newer forage");
   }
   const bool older = !empty && *version < CurrentSchemaVersion();
-  if (older && mode != Mode::kMigrate) {
+  // The previous layout is still read as it is: its tables have the columns the compact
+  // layout's views show.
+  const bool readable_as_is = mode == Mode::kRead && *version == kPreviousLayoutVersion;
+  if (older && mode != Mode::kMigrate && !readable_as_is) {
     return Status::InvalidInput(path + ": store schema version " + std::to_string(*version) +
                                 " is older than this forage's (" +
                                 std::to_string(CurrentSchemaVersion()) +
@@ -180,7 +185,7 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
   if (writing && !empty) {
     if (Status s = QuickCheck(*db, path); !s.ok()) return s;
   }
-  if (older) {
+  if (older && mode == Mode::kMigrate) {
     // A consistent copy taken through SQLite, so that a WAL is included; the path is bound,
     // never spliced into the SQL.
     const std::string backup = path + ".v" + std::to_string(*version) + ".bak";
@@ -198,6 +203,7 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
                                "PRAGMA foreign_keys = ON", "PRAGMA busy_timeout = 0"}) {
       if (Status s = db->Execute(pragma); !s.ok()) return s;
     }
+    if (Status s = RegisterLayoutFunctions(*db); !s.ok()) return s;
     if (empty || older) {
       if (Status s = Migrate(*db); !s.ok()) return s;
     }
@@ -210,8 +216,9 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
     }
     db->CheckpointAfterCommit(true);
   }
+  const bool compact = *version >= kCompactLayoutVersion || (writing && (empty || older));
   return std::unique_ptr<LineageStore>(
-      new LineageStore(std::move(lock), std::move(db).value(), path));
+      new LineageStore(std::move(lock), std::move(db).value(), path, compact));
 }
 
 Result<int64_t> LineageStore::CreateExperiment(const std::string& name,
@@ -257,7 +264,24 @@ Result<int64_t> LineageStore::CreateExperiment(const std::string& name,
 
 Status LineageStore::InsertBirths(int64_t run_id, uint32_t generation,
                                   const std::vector<Birth>& births) {
-  if (Status s = InsertGenomes(db_, births); !s.ok()) return s;
+  GenomeRows& genomes = Genomes();
+  std::vector<BornGenome> born;
+  for (const Birth& b : births) {
+    BornGenome g;
+    g.organism = static_cast<int64_t>(b.organism);
+    for (int p = 0; p < 2; ++p) {
+      const uint64_t parent = p == 0 ? b.parent1 : b.parent2;
+      if (parent == 0) continue;
+      Result<std::optional<int64_t>> id = genomes.OfOrganism(static_cast<int64_t>(parent));
+      if (!id.ok()) return id.status();
+      (p == 0 ? g.parent1 : g.parent2) = id->value_or(0);
+    }
+    const std::vector<uint8_t> bytes = EncodeBinary(*b.genome);
+    g.bytes.assign(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    born.push_back(std::move(g));
+  }
+  if (Result<std::vector<int64_t>> ids = AddBirthGenomes(genomes, born); !ids.ok())
+    return ids.status();
   if (Status s = InsertRows(db_, OrganismRows(run_id, generation, births)); !s.ok()) return s;
   return InsertRows(db_, MutationRows(births));
 }
@@ -395,24 +419,25 @@ Result<std::string> LineageStore::ExperimentDescriptionText(int64_t experiment_i
 }
 
 Result<Genome> LineageStore::OrganismGenome(int64_t organism_id) {
-  Result<Statement> s = db_.Prepare(
-      "SELECT g.bytes, g.hash FROM organisms o JOIN genomes g ON g.hash = o.genome_hash WHERE o.id "
-      "= ?");
-  if (!s.ok()) return s.status();
-  s->Bind(1, organism_id);
-  Result<bool> row = s->Step();
-  if (!row.ok()) return row.status();
-  if (!*row) return Status::NotFound("no organism " + std::to_string(organism_id) + " in " + path_);
-  const std::string bytes = s->Blob(0);
-  Result<Genome> g =
-      DecodeBinary(bytes, path_ + ": genome of organism " + std::to_string(organism_id));
-  if (!g.ok()) return g.status();
-  if (ContentHash(*g) != s->Text(1)) {
-    return Status::InvalidInput(path_ + ": the genome bytes of organism " +
-                                std::to_string(organism_id) + " do not match their hash " +
-                                s->Text(1));
+  Result<std::string> bytes = OrganismGenomeBytes(db_, Genomes(), organism_id, compact_);
+  if (!bytes.ok()) {
+    if (bytes.status().code() == Status::Code::kNotFound) {
+      return Status::NotFound("no organism " + std::to_string(organism_id) + " in " + path_);
+    }
+    return bytes.status().WithContext(path_);
   }
-  return g;
+  return DecodeBinary(*bytes, path_ + ": genome of organism " + std::to_string(organism_id));
+}
+
+LineageStore::LineageStore(std::optional<WriterLock> lock, Database db, std::string path,
+                           bool compact)
+    : lock_(std::move(lock)), db_(std::move(db)), path_(std::move(path)), compact_(compact) {}
+
+LineageStore::~LineageStore() = default;
+
+GenomeRows& LineageStore::Genomes() {
+  if (!genomes_) genomes_ = std::make_unique<GenomeRows>(db_);
+  return *genomes_;
 }
 
 std::string ContextHash(const PhysicsConfig& p, const std::string& description_text) {

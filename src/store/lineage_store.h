@@ -41,6 +41,7 @@ struct PluginUse {
 };
 
 struct ExecutionStart;  // executions.h
+class GenomeRows;       // genome_rows.h
 
 struct RunInfo {
   int64_t id = 0;
@@ -64,6 +65,7 @@ class LineageStore {
   enum class Mode { kRead, kCreate, kAppend, kMigrate };
 
   static Result<std::unique_ptr<LineageStore>> Open(const std::string& path, Mode mode);
+  ~LineageStore();
 
   const std::string& path() const { return path_; }
 
@@ -122,14 +124,16 @@ class LineageStore {
   // The organisms of a run's generation whose evaluation was valid, by id.
   Result<std::vector<int64_t>> ValidlyEvaluated(int64_t run_id, int64_t generation);
   Result<int64_t> SchemaVersion();
+  // Whether the store has the compact layout (version 10 on), else the previous one (read only).
+  bool compact() const { return compact_; }
   // The experiment an organism was born in.
   Result<int64_t> ExperimentOf(int64_t organism_id);
   Result<std::vector<PluginUse>> ExperimentPlugins(int64_t experiment_id);
 
  private:
   friend class StoreAccess;  // store_access.h: the handle, for the store library only
-  LineageStore(std::optional<WriterLock> lock, Database db, std::string path)
-      : lock_(std::move(lock)), db_(std::move(db)), path_(std::move(path)) {}
+  LineageStore(std::optional<WriterLock> lock, Database db, std::string path, bool compact);
+  GenomeRows& Genomes();
   Status InsertBirths(int64_t run_id, uint32_t generation, const std::vector<Birth>& births);
   Status InsertGeneration(int64_t run_id, uint32_t generation, uint64_t food_seed,
                           const EvaluationSpec& spec, const std::vector<Member>& population);
@@ -137,6 +141,8 @@ class LineageStore {
   std::optional<WriterLock> lock_;  // declared first: released after db_ closes
   Database db_;
   std::string path_;
+  bool compact_;  // schema version 10 or later (genome_rows.h), else the previous layout
+  std::unique_ptr<GenomeRows> genomes_;
 };
 
 }  // namespace forage::store

@@ -4,10 +4,12 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <unordered_map>
 
 #include "engine/evolve/experiment_config.h"
 #include "engine/sim/build_fingerprint.h"
 #include "store/file_identity.h"
+#include "store/genome_rows.h"
 #include "store/store_access.h"
 
 namespace forage::store {
@@ -151,6 +153,54 @@ Status CopyRows(Database& from, Database& to, const std::string& table, const st
     for (int c = 0; c < shifted; ++c) write->Bind(c + 1, read->Int(c) + shift);
     if (Status s = write->Run(); !s.ok()) return s.WithContext("copying " + table);
   }
+}
+
+// The genomes of run `run`'s organisms, unpacked from `from` (either layout) and stored in
+// `to` generation by generation, as the writer stores them.
+Status CopyGenomes(Database& from, bool from_compact, Database& to, int64_t run) {
+  GenomeRows source(from), target(to);
+  Result<Statement> s = from.Prepare(
+      "SELECT id, parent1, parent2, birth_generation FROM organisms WHERE run_id = ? ORDER BY id");
+  if (!s.ok()) return s.status();
+  s->Bind(1, run);
+  std::unordered_map<int64_t, int64_t> genome_of;
+  std::vector<BornGenome> batch;
+  int64_t batch_generation = -1;
+  const auto flush = [&]() -> Status {
+    Result<std::vector<int64_t>> ids = AddBirthGenomes(target, batch);
+    if (!ids.ok()) return ids.status().WithContext("copying genomes");
+    for (size_t i = 0; i < batch.size(); ++i) genome_of[batch[i].organism] = (*ids)[i];
+    batch.clear();
+    return Status::Ok();
+  };
+  for (;;) {
+    Result<bool> row = s->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) break;
+    if (s->Int(3) != batch_generation) {
+      if (Status st = flush(); !st.ok()) return st;
+      batch_generation = s->Int(3);
+    }
+    BornGenome g;
+    g.organism = s->Int(0);
+    for (int p = 0; p < 2; ++p) {
+      if (s->IsNull(1 + p)) continue;
+      const int64_t parent = s->Int(1 + p);
+      int64_t& id = p == 0 ? g.parent1 : g.parent2;
+      if (auto found = genome_of.find(parent); found != genome_of.end()) {
+        id = found->second;
+        continue;
+      }
+      Result<std::optional<int64_t>> there = target.OfOrganism(parent);
+      if (!there.ok()) return there.status();
+      id = there->value_or(0);
+    }
+    Result<std::string> bytes = OrganismGenomeBytes(from, source, g.organism, from_compact);
+    if (!bytes.ok()) return bytes.status().WithContext("copying genomes");
+    g.bytes = std::move(bytes).value();
+    batch.push_back(std::move(g));
+  }
+  return flush();
 }
 
 }  // namespace
@@ -298,11 +348,7 @@ Result<MergeReport> MergeShards(LineageStore& out, const std::vector<std::string
           {"run_ends", "run_id = ?"},
           {"seals", "run_id = ?"},
       };
-      if (Status st =
-              CopyRows(from, to, "genomes",
-                       "hash IN (SELECT genome_hash FROM organisms WHERE run_id = ?)", r, true);
-          !st.ok())
-        return st;
+      if (Status st = CopyGenomes(from, s.store->compact(), to, r); !st.ok()) return st;
       for (const auto& [table, where] : tables) {
         if (Status st = CopyRows(from, to, table, where, r); !st.ok()) return st;
       }

@@ -1,5 +1,7 @@
 #include "store/migrations.h"
 
+#include "store/layout_functions.h"
+
 namespace forage {
 std::string_view migration_0001_text();
 std::string_view migration_0002_text();
@@ -10,6 +12,7 @@ std::string_view migration_0006_text();
 std::string_view migration_0007_text();
 std::string_view migration_0008_text();
 std::string_view migration_0009_text();
+std::string_view migration_0010_text();
 }  // namespace forage
 
 namespace forage::store {
@@ -25,15 +28,36 @@ const std::vector<Migration>& Migrations() {
       {7, "0007_knockouts", migration_0007_text()},
       {8, "0008_experiment_plugins", migration_0008_text()},
       {9, "0009_executions", migration_0009_text()},
+      {10, "0010_compact_layout", migration_0010_text()},
   };
   return migrations;
 }
 
-Status Migrate(Database& db) {
+namespace {
+
+// Every violated foreign key, as one message (empty: none).
+Result<std::string> ForeignKeyViolations(Database& db) {
+  Result<Statement> s = db.Prepare("PRAGMA foreign_key_check");
+  if (!s.ok()) return s.status();
+  std::string found;
+  int shown = 0;
+  for (;;) {
+    Result<bool> row = s->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) break;
+    if (++shown <= 5) {
+      found +=
+          (found.empty() ? "" : "; ") + s->Text(0) + " row " + s->Text(1) + " -> " + s->Text(2);
+    }
+  }
+  return found;
+}
+
+Status ApplyMigrations(Database& db, int up_to) {
   Result<int64_t> version = db.QueryInt("PRAGMA user_version");
   if (!version.ok()) return version.status();
   for (const Migration& m : Migrations()) {
-    if (m.version <= *version) continue;
+    if (m.version <= *version || m.version > up_to) continue;
     Result<Transaction> txn = Transaction::Begin(db);
     if (!txn.ok()) return txn.status();
     if (Status s = db.Execute(m.sql); !s.ok())
@@ -45,6 +69,13 @@ Status Migrate(Database& db) {
       if (Status s = db.Execute("PRAGMA schema_version = " + std::to_string(*cookie + 1)); !s.ok())
         return s.WithContext("migration " + std::string(m.name));
     }
+    // Tables are rebuilt with foreign keys off (SQLite's procedure); none may dangle after.
+    Result<std::string> dangling = ForeignKeyViolations(db);
+    if (!dangling.ok()) return dangling.status();
+    if (!dangling->empty()) {
+      return Status::InvalidInput("migration " + std::string(m.name) +
+                                  ": references that lead nowhere: " + *dangling);
+    }
     if (Status s = db.Execute("PRAGMA application_id = " + std::to_string(kApplicationId)); !s.ok())
       return s;
     if (Status s = db.Execute("PRAGMA user_version = " + std::to_string(m.version)); !s.ok())
@@ -52,6 +83,22 @@ Status Migrate(Database& db) {
     if (Status s = txn->Commit(); !s.ok()) return s;
   }
   return Status::Ok();
+}
+
+}  // namespace
+
+Status Migrate(Database& db, int up_to) {
+  Result<int64_t> enforced = db.QueryInt("PRAGMA foreign_keys");
+  if (!enforced.ok()) return enforced.status();
+  if (Status s = RegisterLayoutFunctions(db); !s.ok()) return s;
+  if (Status s = RegisterMigrationFunctions(db); !s.ok()) return s;
+  if (Status s = db.Execute("PRAGMA foreign_keys = OFF"); !s.ok()) return s;
+  Status applied = ApplyMigrations(db, up_to);
+  UnregisterMigrationFunctions(db);
+  if (Status s = db.Execute(*enforced ? "PRAGMA foreign_keys = ON" : "PRAGMA foreign_keys = OFF");
+      !s.ok() && applied.ok())
+    return s;
+  return applied;
 }
 
 }  // namespace forage::store

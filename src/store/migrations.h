@@ -23,7 +23,13 @@ inline int CurrentSchemaVersion() {
   return static_cast<int>(Migrations().size());
 }
 
-// Brings an empty or older store to the current version.
-Status Migrate(Database& db);
+// The last version of the layout before the compact one (10): its stores can still be read,
+// and are written again once 'forage migrate' converted them.
+inline constexpr int kPreviousLayoutVersion = 9;
+inline constexpr int kCompactLayoutVersion = 10;
+
+// Brings an empty or older store to version `up_to` (the current one unless older is asked
+// for, as verify does to check a store of the previous layout against its own schema).
+Status Migrate(Database& db, int up_to = CurrentSchemaVersion());
 
 }  // namespace forage::store

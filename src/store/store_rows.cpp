@@ -205,17 +205,6 @@ Status InsertRows(Database& db, const TableRows& rows) {
   return Status::Ok();
 }
 
-Status InsertGenomes(Database& db, const std::vector<Birth>& births) {
-  Result<Statement> s = db.Prepare("INSERT OR IGNORE INTO genomes (hash, bytes) VALUES (?, ?)");
-  if (!s.ok()) return s.status();
-  for (const Birth& b : births) {
-    const std::vector<uint8_t> bytes = EncodeBinary(*b.genome);
-    s->Bind(1, ContentHash(*b.genome)).BindBlob(2, bytes.data(), bytes.size());
-    if (Status st = s->Run(); !st.ok()) return st;
-  }
-  return Status::Ok();
-}
-
 Result<TableRows> StoredRows(Database& db, const std::string& table,
                              const std::vector<std::string>& columns, const std::string& where,
                              const std::vector<int64_t>& params) {

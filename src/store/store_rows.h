@@ -32,8 +32,6 @@ TableRows GenerationRows(int64_t run, uint32_t generation, uint64_t food_seed,
 Status InsertRows(Database& db, const TableRows& rows);
 // The current row of a statement as values (a blob as x'<hex>', so that digests see it).
 Row RowValues(const Statement& s);
-// The genomes of the births, each once.
-Status InsertGenomes(Database& db, const std::vector<Birth>& births);
 
 // The stored rows of `table` that `where` selects (with integer parameters), in key order,
 // in the same column order as the builders above.

@@ -176,7 +176,7 @@ refuse stage-config-changed "already holds experiment 1 of this name with config
 
 # ---- migrate binds the backup path ----
 mkdir "it's here"
-cp s.db "it's here/o'ld.db"
+sqlite3 "it's here/o'ld.db" < "$(dirname "${BASH_SOURCE[0]}")/../data/engine3-store.sql"
 sqlite3 "it's here/o'ld.db" "DROP TABLE executions; DROP TABLE experiment_plugins; DROP TABLE record_seals; ALTER TABLE maps DROP COLUMN context_hash; ALTER TABLE profiles DROP COLUMN context_hash; ALTER TABLE simulations DROP COLUMN end_reason; DROP TABLE knockout_results; DROP TABLE knockouts; PRAGMA user_version = 4;"
 if "$forage" migrate --db "it's here/o'ld.db" > "$work/out" 2>&1 && [ -s "it's here/o'ld.db.v4.bak" ]; then pass; else fail "migrate with an apostrophe: $(cat "$work/out")"; fi
 "$forage" verify --db "it's here/o'ld.db" > "$work/out" 2>&1 && pass || fail "verify after migrate: $(grep problem "$work/out" | head -3)"
@@ -197,7 +197,7 @@ tamper run-seed "runs row id 1: the stored row differs" "$(unlock runs) UPDATE r
 tamper trigger-dropped "schema: trigger organisms_append_only_delete is missing" "DROP TRIGGER organisms_append_only_delete"
 tamper seal-dropped "commit 1 (evaluation of generation 0, births of generation 1): no seal" "$(unlock seals) DELETE FROM seals WHERE commit_index = 1"
 tamper table-dropped "the check could not run" "$(unlock selections) DROP TABLE selections"
-tamper orphan "population row (run_id 1, generation 0, slot 0): organism_id 9999 refers to no row of organisms" "$(unlock population) UPDATE population SET organism_id = 9999 WHERE generation = 0 AND slot = 0"
+tamper orphan "population row (run_id 1, generation 0, slot 0): organism_id 9999 refers to no row of organism_rows" "$(unlock population) UPDATE population SET organism_id = 9999 WHERE generation = 0 AND slot = 0"
 
 # ---- replay cannot say identical for a truncated run ----
 replay_refuses() {  # NAME FRAGMENT SQL

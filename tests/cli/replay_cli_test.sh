@@ -60,23 +60,23 @@ untrigger() { for t in $(sqlite3 "$1" "SELECT name FROM sqlite_master WHERE type
 
 # A fitness bit.
 cp s.db fit.db; untrigger fit.db
-sqlite3 fit.db "UPDATE evaluations SET fitness_bits = fitness_bits + 1 WHERE organism_id = $organism AND generation = 2"
+sqlite3 fit.db "UPDATE evaluation_rows SET fitness_bits = fitness_bits + 1 WHERE organism_id = $organism AND generation = 2"
 expect fitness-replay 1 "differs at (run_id 1, generation 2, organism_id $organism): fitness_bits stored" "$forage" replay organism "$organism" --db fit.db
 expect fitness-verify 1 "run 1, commit 3 (evaluation of generation 2, births of generation 3): the stored rows of evaluations differ" "$forage" verify --db fit.db
 
 # A simulation's trajectory: located between checkpoints.
 cp s.db traj.db; untrigger traj.db
-sqlite3 traj.db "UPDATE simulations SET trajectory_hash = '0000000000000000', checkpoints = json_set(checkpoints, '\$[1]', '0000000000000000') WHERE organism_id = $organism AND generation = 2 AND sim = 1"
+sqlite3 traj.db "UPDATE simulation_rows SET trajectory_hash = zeroblob(8), checkpoints = CAST(substr(checkpoints, 1, 8) || zeroblob(8) || substr(checkpoints, 17) AS BLOB) WHERE organism_id = $organism AND generation = 2 AND sim = 1"
 expect trajectory-replay 1 "simulation 1 diverged between steps 50 and 100" "$forage" replay organism "$organism" --generation 2 --db traj.db
 # The same when the first column to differ is another (W_l comes before the hash).
 cp s.db wl.db; untrigger wl.db
-sqlite3 wl.db "UPDATE simulations SET w_l = w_l + 1, trajectory_hash = '0000000000000000', checkpoints = json_set(checkpoints, '\$[0]', '0000000000000000') WHERE organism_id = $organism AND generation = 2 AND sim = 0"
+sqlite3 wl.db "UPDATE simulation_rows SET w_l = w_l + 1, trajectory_hash = zeroblob(8), checkpoints = CAST(zeroblob(8) || substr(checkpoints, 9) AS BLOB) WHERE organism_id = $organism AND generation = 2 AND sim = 0"
 expect wl-replay 1 "w_l stored" "$forage" replay organism "$organism" --generation 2 --db wl.db
 grep -qF "simulation 0 diverged between steps 0 and 50" out && pass || fail "wl-replay: no window: $(cat out)"
 # Only the last, partial window differs: it ends where the simulation did (settle_time 0.5 s
 # is 25 steps of 0.02 s before the counted ones), not at the next multiple of 50.
 cp s.db tail.db; untrigger tail.db
-sqlite3 tail.db "UPDATE simulations SET trajectory_hash = '0000000000000000' WHERE organism_id = $organism AND generation = 2 AND sim = 0"
+sqlite3 tail.db "UPDATE simulation_rows SET trajectory_hash = zeroblob(8) WHERE organism_id = $organism AND generation = 2 AND sim = 0"
 last=$(sqlite3 tail.db "SELECT 50 * json_array_length(checkpoints) FROM simulations WHERE organism_id = $organism AND generation = 2 AND sim = 0")
 end=$(sqlite3 tail.db "SELECT CASE outcome WHEN 'completed' THEN 25 + steps ELSE diverged_at_step END FROM simulations WHERE organism_id = $organism AND generation = 2 AND sim = 0")
 if [ "$end" -gt "$last" ]; then
@@ -86,37 +86,43 @@ else
 fi
 # A food source moved: reported as an input, not as a diverged trajectory.
 cp s.db food.db; untrigger food.db
-sqlite3 food.db "UPDATE simulations SET foods = json_set(foods, '\$[0][0]', 1.5) WHERE organism_id = $organism AND generation = 2 AND sim = 1"
+sqlite3 food.db "UPDATE simulation_rows SET foods = json_set(foods, '\$[0][0]', 1.5) WHERE organism_id = $organism AND generation = 2 AND sim = 1"
 expect food-replay 1 "the inputs of simulation 1 differ: food source 0 is at (1.5," "$forage" replay organism "$organism" --generation 2 --db food.db
 
-# A genome byte.
+# A byte of a packed genome: the frame no longer unpacks to the bytes its hash names.
 cp s.db genome.db; untrigger genome.db
-hash=$(sqlite3 genome.db "SELECT genome_hash FROM organisms WHERE id = $organism")
-sqlite3 genome.db "UPDATE genomes SET bytes = substr(bytes, 1, 20) || x'3f' || substr(bytes, 22) WHERE hash = '$hash'"
-expect genome-verify 1 "genomes row hash $hash: the bytes" "$forage" verify --db genome.db
+read -r gid hash < <(sqlite3 -separator ' ' genome.db "SELECT g.id, g.hash FROM organism_rows o JOIN genomes g ON g.id = o.genome_id WHERE o.id = $organism")
+sqlite3 genome.db "UPDATE genome_rows SET data = CAST(substr(data, 1, length(data) - 3) || x'3f' || substr(data, length(data) - 1) AS BLOB) WHERE id = $gid"
+expect genome-verify 1 "genome $gid (hash $hash): genome $gid: " "$forage" verify --db genome.db
 expect genome-replay 1 "organism $organism" "$forage" replay organism "$organism" --db genome.db
+# A reference pointed at another genome: unpacked against the wrong bytes, caught by the hash.
+cp s.db reference.db; untrigger reference.db
+read -r rid rref < <(sqlite3 -separator ' ' reference.db "SELECT id, reference1 FROM genome_rows WHERE reference1 IS NOT NULL ORDER BY id DESC LIMIT 1")
+other=$(sqlite3 reference.db "SELECT id FROM genome_rows WHERE id < $rid AND id <> $rref ORDER BY id LIMIT 1")
+sqlite3 reference.db "UPDATE genome_rows SET reference1 = $other WHERE id = $rid"
+expect reference-verify 1 "genome $rid (hash" "$forage" verify --db reference.db
 
 # A mutation row.
 cp s.db mutation.db; untrigger mutation.db
 read -r m_org m_ord < <(sqlite3 -separator ' ' mutation.db "SELECT organism_id, ordinal FROM mutations m JOIN organisms o ON o.id = m.organism_id WHERE o.birth_generation = 3 AND m.phase = 'mutation' ORDER BY organism_id, ordinal LIMIT 1")
-sqlite3 mutation.db "UPDATE mutations SET new_value = 'tampered' WHERE organism_id = $m_org AND ordinal = $m_ord"
+sqlite3 mutation.db "UPDATE mutation_rows SET new_value = 'tampered' WHERE organism_id = $m_org AND ordinal = $m_ord"
 expect mutation-replay 1 "mutations: differs at (organism_id $m_org, ordinal $m_ord): new_value stored 'tampered'" "$forage" replay generation --run 1 --gen 3 --db mutation.db
 expect mutation-verify 1 "the stored rows of mutations differ from what was sealed" "$forage" verify --db mutation.db
 
 # A deleted generation.
 cp s.db deleted.db; untrigger deleted.db
-sqlite3 deleted.db "PRAGMA foreign_keys = OFF; DELETE FROM simulations WHERE generation = 2; DELETE FROM evaluations WHERE generation = 2; DELETE FROM selections WHERE generation = 2; DELETE FROM population WHERE generation = 2; DELETE FROM generations WHERE generation = 2;"
+sqlite3 deleted.db "PRAGMA foreign_keys = OFF; DELETE FROM simulation_rows WHERE generation = 2; DELETE FROM evaluation_rows WHERE generation = 2; DELETE FROM selections WHERE generation = 2; DELETE FROM population WHERE generation = 2; DELETE FROM generations WHERE generation = 2;"
 expect deleted-verify 1 "run 1: generation 2 is missing" "$forage" verify --db deleted.db
 
 # A newer forage's store; an older store is migrated on request only, after a backup.
 cp s.db newer.db; sqlite3 newer.db "PRAGMA user_version = 99"
 expect newer 1 "schema version 99 is newer than this forage supports" "$forage" verify --db newer.db
-cp s.db old.db
+sqlite3 old.db < "$data/engine3-store.sql"
 sqlite3 old.db "DROP TABLE executions; DROP TABLE experiment_plugins; DROP TABLE seals; DROP TABLE record_seals; DROP TABLE knockout_results; DROP TABLE knockouts; ALTER TABLE maps DROP COLUMN context_hash; ALTER TABLE profiles DROP COLUMN context_hash; DROP TABLE key_candidates; DROP TABLE key_organisms; DROP TABLE map_cells; DROP TABLE maps; DROP TABLE profile_trials; DROP TABLE profile_rates; DROP TABLE profiles; ALTER TABLE simulations DROP COLUMN end_reason; ALTER TABLE simulations DROP COLUMN checkpoints; PRAGMA user_version = 1;"
 before=$(sha256sum old.db)
-expect older-refused 1 "store schema version 1 is older than this forage's (9); run 'forage migrate --db old.db'" "$forage" verify --db old.db
+expect older-refused 1 "store schema version 1 is older than this forage's (10); run 'forage migrate --db old.db'" "$forage" verify --db old.db
 [ "$(sha256sum old.db)" = "$before" ] && pass || fail "refusing an older store changed it"
-expect migrate 0 "old.db: schema version 9" "$forage" migrate --db old.db
+expect migrate 0 "old.db: schema version 10" "$forage" migrate --db old.db
 [ -s old.db.v1.bak ] && [ "$(sqlite3 old.db.v1.bak 'PRAGMA user_version')" = 1 ] && pass || fail "migrate: no backup of version 1"
 expect migrated-verify 0 "verified: no problem found" "$forage" verify --db old.db --replay 1
 expect migrated-replay 0 "identical" "$forage" replay run 1 --db old.db
@@ -127,5 +133,13 @@ sqlite3 engine3.db < "$data/engine3-store.sql"
 expect engine3-replay 0 "stored by engine version 3, replayed by engine version 4: every other column compared bit for bit" "$forage" replay run 1 --db engine3.db
 grep -q "^identical$" out && pass || fail "engine3-replay: not identical: $(tail -3 out)"
 expect engine3-verify 0 "verified: no problem found" "$forage" verify --db engine3.db --replay 2
+# The previous layout is read as it is, and written again only once migrated.
+before=$(sha256sum engine3.db)
+expect engine3-resume 1 "store schema version 9 is older than this forage's (10); run 'forage migrate --db engine3.db'" "$forage" resume --db engine3.db
+[ "$(sha256sum engine3.db)" = "$before" ] && pass || fail "refusing to write the previous layout changed it"
+expect engine3-migrate 0 "engine3.db: schema version 10" "$forage" migrate --db engine3.db
+[ "$(sqlite3 engine3.db.v9.bak 'PRAGMA user_version')" = 9 ] && pass || fail "migrate: no backup of version 9"
+expect engine3-migrated-verify 0 "verified: no problem found" "$forage" verify --db engine3.db --replay 2
+expect engine3-migrated-replay 0 "identical" "$forage" replay run 1 --db engine3.db
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

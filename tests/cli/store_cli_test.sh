@@ -136,7 +136,7 @@ kill -9 $first 2>/dev/null; wait $first 2>/dev/null
 "$forage" evolve --seed 4 --generations 3 --population 8 --db two.db --threads 2 > /dev/null 2>&1 && pass || fail "a second experiment beside a killed one"
 "$forage" resume --db two.db --threads 2 > resume2.out 2>&1 && pass || fail "resume beside a later experiment: $(tail -2 resume2.out)"
 "$forage" verify --db two.db > verify2.out 2>&1 && pass || fail "verify after resume beside a later experiment: $(tail -3 verify2.out)"
-[ "$(dump whole.db | grep -c '^INSERT INTO evaluations ')" = "$(sqlite3 two.db "SELECT count(*) FROM evaluations e JOIN runs r ON r.id = e.run_id WHERE r.experiment_id = 1")" ] && pass || fail "the resumed experiment has not every evaluation"
+[ "$(dump whole.db | grep -c '^INSERT INTO evaluation_rows ')" = "$(sqlite3 two.db "SELECT count(*) FROM evaluations e JOIN runs r ON r.id = e.run_id WHERE r.experiment_id = 1")" ] && pass || fail "the resumed experiment has not every evaluation"
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

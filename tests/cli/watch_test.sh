@@ -49,7 +49,7 @@ first=$("$forage" sql "SELECT min(generation) FROM evaluations WHERE organism_id
 expect watch-generation 0 "matches the store (generation $first of run 1)" "$forage" watch "$organism" --db s.db --generation "$first" --out o0.html
 cp s.db t.db
 for t in $(sqlite3 t.db "SELECT name FROM sqlite_master WHERE type = 'trigger'"); do sqlite3 t.db "DROP TRIGGER $t"; done
-sqlite3 t.db "UPDATE evaluations SET trajectory_hash = '0000000000000000' WHERE organism_id = $organism"
+sqlite3 t.db "UPDATE evaluation_rows SET trajectory_hash = zeroblob(8) WHERE organism_id = $organism"
 expect watch-tampered 1 "the trajectory differs from the store (stored 0000000000000000" "$forage" watch "$organism" --db t.db --out t.html
 
 # Refusals, with nothing written.

@@ -18,6 +18,7 @@
 #include "engine/genome/genome_codec.h"
 #include "engine/util/number_format.h"
 #include "run/evolution_driver.h"
+#include "store/genome_rows.h"
 #include "store/lineage_store.h"
 #include "store/migrations.h"
 #include "store/store_access.h"
@@ -143,13 +144,20 @@ TEST(Store, SmallEvolutionHasTheExpectedRowsAndEveryReferenceResolves) {
   EXPECT_EQ(
       count("SELECT COUNT(*) FROM organisms WHERE operator = 'random' AND birth_generation <> 0"),
       0);
-  Result<Statement> st = db.Prepare("SELECT hash, bytes FROM genomes");
+  // Every genome unpacks to bytes that hash to what the genomes view shows.
+  Result<Statement> st = db.Prepare("SELECT id, hash FROM genomes");
   ASSERT_TRUE(st.ok());
+  GenomeRows genomes(db);
+  int64_t unpacked = 0;
   while (*st->Step()) {
-    Result<Genome> g = DecodeBinary(st->Blob(1), "store");
+    Result<std::string> bytes = genomes.Bytes(st->Int(0));
+    ASSERT_TRUE(bytes.ok()) << bytes.status().message();
+    Result<Genome> g = DecodeBinary(*bytes, "store");
     ASSERT_TRUE(g.ok()) << g.status().message();
-    EXPECT_EQ(ContentHash(*g), st->Text(0));
+    EXPECT_EQ(ContentHash(*g), st->Text(1));
+    ++unpacked;
   }
+  EXPECT_EQ(unpacked, count("SELECT COUNT(DISTINCT genome_hash) FROM organisms"));
   // forage history computes what the fitness_history view does.
   for (int64_t run = 1; run <= runs; ++run) {
     Result<Table> history = HistoryOf(**s, run);
@@ -209,10 +217,25 @@ TEST(Store, LogTablesAreAppendOnly) {
   Result<Database> db = Database::Open(path, Database::Access::kReadWrite);
   ASSERT_TRUE(db.ok());
   const std::pair<const char*, const char*> columns[] = {
-      {"experiments", "name"},       {"runs", "seed"},           {"genomes", "bytes"},
-      {"organisms", "operator"},     {"mutations", "site"},      {"generations", "food_seed"},
-      {"population", "organism_id"}, {"evaluations", "fitness"}, {"simulations", "w"},
-      {"selections", "method"},      {"run_ends", "generations"}};
+      {"experiments", "name"},
+      {"runs", "seed"},
+      {"genomes", "hash"},
+      {"organisms", "operator"},
+      {"mutations", "site"},
+      {"generations", "food_seed"},
+      {"population", "organism_id"},
+      {"evaluations", "fitness"},
+      {"simulations", "w"},
+      {"selections", "method"},
+      {"run_ends", "generations"},
+      // The compact layout's own tables behind the views.
+      {"genome_rows", "data"},
+      {"organism_rows", "genome_id"},
+      {"mutation_rows", "site_id"},
+      {"mutation_sites", "site"},
+      {"mutation_values", "value"},
+      {"evaluation_rows", "fitness"},
+      {"simulation_rows", "checkpoints"}};
   for (const auto& [table, column] : columns) {
     for (const std::string& sql :
          {std::string("UPDATE ") + table + " SET " + column + " = " + column,
@@ -263,7 +286,7 @@ TEST(Store, RefusesWhatIsNotAForageStoreAndLeavesItAlone) {
          (void)Migrate(*db);
          (void)db->Execute("PRAGMA user_version = 99");
        },
-       LineageStore::Mode::kCreate, "schema version 99 is newer than this forage supports (9)"},
+       LineageStore::Mode::kCreate, "schema version 99 is newer than this forage supports (10)"},
   };
   for (const Case& c : cases) {
     const std::string path = TempPath("bad.db");
@@ -309,7 +332,8 @@ TEST(Sql, ReadOnlyAndOneStatement) {
   EXPECT_EQ(std::get<int64_t>(ok->rows[0][0]), 12 + 8);
   const std::pair<const char*, const char*> refused[] = {
       {"DELETE FROM organisms", "refused"},
-      {"INSERT INTO genomes VALUES ('x', x'00')", "refused"},
+      {"INSERT INTO genomes (hash) VALUES ('x')", "refused"},
+      {"INSERT INTO genome_rows (hash) VALUES (x'00')", "refused"},
       {"UPDATE runs SET seed = 0", "refused"},
       {"DROP TABLE runs", "refused"},
       {"ATTACH DATABASE 'other.db' AS other", "refused"},

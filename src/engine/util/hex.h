@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -13,5 +14,8 @@ std::string Hex64(uint64_t value);
 std::string Xxh128Hex(std::string_view text);
 // Every byte as two hex digits.
 std::string HexBytes(std::string_view bytes);
+// The bytes that lowercase hex digits (an even number of them) spell, or nothing: the inverse
+// of HexBytes.
+std::optional<std::string> BytesOfHex(std::string_view hex);
 
 }  // namespace forage

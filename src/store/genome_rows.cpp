@@ -1,0 +1,286 @@
+#include "store/genome_rows.h"
+
+#include <zstd.h>
+
+#include <algorithm>
+#include <iterator>
+#include <memory>
+
+#include "engine/util/hex.h"
+
+namespace forage::store {
+namespace {
+
+// Level 9 packs a child against its parents about as well as 19 does, at a small part of its
+// cost (bench/store_bytes.sh, docs/performance.md).
+constexpr int kPackLevel = 9;
+// The cache holds a few generations of a large population; it is emptied when full.
+constexpr size_t kCacheLimit = 8192;
+
+struct CompressorDeleter {
+  void operator()(ZSTD_CCtx* c) const { ZSTD_freeCCtx(c); }
+};
+struct DecompressorDeleter {
+  void operator()(ZSTD_DCtx* d) const { ZSTD_freeDCtx(d); }
+};
+
+ZSTD_CCtx* Compressor() {
+  thread_local std::unique_ptr<ZSTD_CCtx, CompressorDeleter> c(ZSTD_createCCtx());
+  return c.get();
+}
+
+ZSTD_DCtx* Decompressor() {
+  thread_local std::unique_ptr<ZSTD_DCtx, DecompressorDeleter> d(ZSTD_createDCtx());
+  return d.get();
+}
+
+}  // namespace
+
+std::string PackGenomeBytes(std::string_view bytes, std::string_view prefix) {
+  ZSTD_CCtx* c = Compressor();
+  ZSTD_CCtx_reset(c, ZSTD_reset_session_and_parameters);
+  ZSTD_CCtx_setParameter(c, ZSTD_c_compressionLevel, kPackLevel);
+  ZSTD_CCtx_setParameter(c, ZSTD_c_contentSizeFlag, 0);
+  ZSTD_CCtx_setParameter(c, ZSTD_c_checksumFlag, 0);
+  ZSTD_CCtx_setParameter(c, ZSTD_c_dictIDFlag, 0);
+  if (!prefix.empty()) ZSTD_CCtx_refPrefix(c, prefix.data(), prefix.size());
+  std::string frame(ZSTD_compressBound(bytes.size()), '\0');
+  const size_t n = ZSTD_compress2(c, frame.data(), frame.size(), bytes.data(), bytes.size());
+  // Only a too-small buffer makes zstd fail here, and compressBound rules that out.
+  frame.resize(ZSTD_isError(n) ? 0 : n);
+  return frame;
+}
+
+Result<std::string> UnpackGenomeBytes(std::string_view frame, size_t size,
+                                      std::string_view prefix) {
+  ZSTD_DCtx* d = Decompressor();
+  ZSTD_DCtx_reset(d, ZSTD_reset_session_and_parameters);
+  if (!prefix.empty()) ZSTD_DCtx_refPrefix(d, prefix.data(), prefix.size());
+  // One byte of room more than expected, so that a frame longer than its row says is seen.
+  std::string bytes(size + 1, '\0');
+  const size_t n = ZSTD_decompressDCtx(d, bytes.data(), bytes.size(), frame.data(), frame.size());
+  if (ZSTD_isError(n)) {
+    return Status::InvalidInput(std::string("the stored frame does not unpack (zstd: ") +
+                                ZSTD_getErrorName(n) + ")");
+  }
+  if (n != size) {
+    return Status::InvalidInput("the stored frame unpacks to " + std::to_string(n) +
+                                " bytes, its row says " + std::to_string(size));
+  }
+  bytes.resize(n);
+  return bytes;
+}
+
+Result<std::string> HashBytes(std::string_view hex) {
+  std::optional<std::string> bytes = BytesOfHex(hex);
+  if (hex.size() != 32 || !bytes) {
+    return Status::InvalidInput("'" + std::string(hex.substr(0, 40)) +
+                                "': a genome hash is 32 lowercase hex digits");
+  }
+  return *bytes;
+}
+
+namespace {
+
+std::vector<int64_t> Union(const std::vector<int64_t>& a, const std::vector<int64_t>& b) {
+  std::vector<int64_t> out;
+  out.reserve(a.size() + b.size());
+  std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+  return out;
+}
+
+}  // namespace
+
+void GenomeRows::Remember(int64_t id, Unpacked u) {
+  if (cache_.size() >= kCacheLimit) cache_.clear();
+  cache_[id] = std::move(u);
+}
+
+Result<const GenomeRows::Unpacked*> GenomeRows::Load(int64_t id, int depth) {
+  if (auto found = cache_.find(id); found != cache_.end()) return &found->second;
+  const std::string name = "genome " + std::to_string(id);
+  if (depth > kMaxUnpackReads) {
+    return Status::InvalidInput(name + ": its references go deeper than " +
+                                std::to_string(kMaxUnpackReads) + " genomes");
+  }
+  Result<Statement> s = db_.Prepare(
+      "SELECT hash, size, reference1, reference2, reads, data FROM genome_rows WHERE id = ?");
+  if (!s.ok()) return s.status();
+  s->Bind(1, id);
+  Result<bool> row = s->Step();
+  if (!row.ok()) return row.status();
+  if (!*row) return Status::NotFound("no " + name + " in the store");
+  const std::string hash = s->Blob(0);
+  const int64_t size = s->Int(1);
+  const int64_t refs[2] = {s->IsNull(2) ? 0 : s->Int(2), s->IsNull(3) ? 0 : s->Int(3)};
+  const std::string frame = s->Blob(5);
+  std::string prefix;
+  std::vector<int64_t> closure = {id};
+  for (int r : {1, 0}) {  // the frame's prefix: reference2's bytes, then reference1's
+    if (refs[r] == 0) continue;
+    if (refs[r] >= id || refs[r] < 0) {
+      return Status::InvalidInput(name + ": its reference " + std::to_string(refs[r]) +
+                                  " is not an earlier genome");
+    }
+    Result<const Unpacked*> ref = Load(refs[r], depth + 1);
+    if (!ref.ok()) return ref.status().WithContext(name);
+    prefix += (*ref)->bytes;
+    closure = Union(closure, (*ref)->closure);
+  }
+  if (size < 0 || size > (1 << 26)) {
+    return Status::InvalidInput(name + ": an impossible size " + std::to_string(size));
+  }
+  Result<std::string> bytes = UnpackGenomeBytes(frame, static_cast<size_t>(size), prefix);
+  if (!bytes.ok()) return bytes.status().WithContext(name);
+  if (hash.size() != 16 || Xxh128Hex(*bytes) != HexBytes(hash)) {
+    return Status::InvalidInput(name + ": its bytes hash to " + Xxh128Hex(*bytes) +
+                                ", its row says " + HexBytes(hash));
+  }
+  if (static_cast<size_t>(s->Int(4)) != closure.size()) {
+    return Status::InvalidInput(name + ": its row says unpacking it reads " +
+                                std::to_string(s->Int(4)) + " genome(s), it reads " +
+                                std::to_string(closure.size()));
+  }
+  Remember(id, {std::move(bytes).value(), std::move(closure)});
+  return &cache_.at(id);
+}
+
+Result<std::string> GenomeRows::Bytes(int64_t id) {
+  Result<const Unpacked*> u = Load(id, 1);
+  if (!u.ok()) return u.status();
+  return (*u)->bytes;
+}
+
+Result<std::optional<int64_t>> GenomeRows::Find(std::string_view hash_hex) {
+  Result<std::string> hash = HashBytes(hash_hex);
+  if (!hash.ok()) return hash.status();
+  Result<Statement> s = db_.Prepare("SELECT id FROM genome_rows WHERE hash = ?");
+  if (!s.ok()) return s.status();
+  s->BindBlob(1, hash->data(), hash->size());
+  Result<bool> row = s->Step();
+  if (!row.ok()) return row.status();
+  if (!*row) return std::optional<int64_t>();
+  return std::optional<int64_t>(s->Int(0));
+}
+
+Result<std::optional<int64_t>> GenomeRows::OfOrganism(int64_t organism) {
+  Result<Statement> s = db_.Prepare("SELECT genome_id FROM organism_rows WHERE id = ?");
+  if (!s.ok()) return s.status();
+  s->Bind(1, organism);
+  Result<bool> row = s->Step();
+  if (!row.ok()) return row.status();
+  if (!*row) return std::optional<int64_t>();
+  return std::optional<int64_t>(s->Int(0));
+}
+
+Status GenomeRows::Insert(int64_t id, const std::string& hash, size_t size, int64_t reference1,
+                          int64_t reference2, size_t reads, const std::string& frame) {
+  Result<Statement> s = db_.Prepare(
+      "INSERT INTO genome_rows (id, hash, size, reference1, reference2, reads, data) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?)");
+  if (!s.ok()) return s.status();
+  s->Bind(1, id).BindBlob(2, hash.data(), hash.size()).Bind(3, static_cast<int64_t>(size));
+  s->BindOptional(4, reference1 ? std::optional<int64_t>(reference1) : std::nullopt);
+  s->BindOptional(5, reference2 ? std::optional<int64_t>(reference2) : std::nullopt);
+  s->Bind(6, static_cast<int64_t>(reads)).BindBlob(7, frame.data(), frame.size());
+  return s->Run();
+}
+
+Result<int64_t> GenomeRows::Add(std::string_view bytes, int64_t id, int64_t parent1,
+                                int64_t parent2) {
+  const std::string hex = Xxh128Hex(bytes);
+  Result<std::optional<int64_t>> found = Find(hex);
+  if (!found.ok()) return found.status();
+  if (*found) return **found;
+  if (parent2 == parent1) parent2 = 0;
+  if ((parent1 != 0 && parent1 >= id) || (parent2 != 0 && parent2 >= id)) {
+    return Status::Internal("genome " + std::to_string(id) +
+                            " would be packed against a later one");
+  }
+  // The richest prefix whose unpacking stays within kMaxUnpackReads: both parents, else the
+  // first, else the second, else none. Copies, as loading one may empty the cache.
+  std::optional<Unpacked> p[2];
+  const int64_t ids[2] = {parent1, parent2};
+  for (int i = 0; i < 2; ++i) {
+    if (ids[i] == 0) continue;
+    Result<const Unpacked*> u = Load(ids[i], 1);
+    if (!u.ok()) return u.status();
+    p[i] = **u;
+  }
+  const auto with = [](std::vector<int64_t> closure, int64_t next) {
+    closure.insert(std::upper_bound(closure.begin(), closure.end(), next), next);
+    return closure;
+  };
+  const int64_t next = id;  // larger than every id of its closure
+  int64_t ref1 = 0, ref2 = 0;
+  std::vector<int64_t> closure = {next};
+  std::string prefix;
+  if (p[0] && p[1]) {
+    std::vector<int64_t> both = with(Union(p[0]->closure, p[1]->closure), next);
+    if (both.size() <= kMaxUnpackReads) {
+      ref1 = parent1, ref2 = parent2, closure = std::move(both);
+      prefix = p[1]->bytes + p[0]->bytes;
+    }
+  }
+  for (int i = 0; i < 2 && ref1 == 0; ++i) {
+    if (p[i] && p[i]->closure.size() + 1 <= kMaxUnpackReads) {
+      ref1 = ids[i], closure = with(p[i]->closure, next);
+      prefix = p[i]->bytes;
+    }
+  }
+  const std::string frame = PackGenomeBytes(bytes, prefix);
+  if (frame.empty()) return Status::Internal("zstd could not pack a genome");
+  Result<std::string> hash = HashBytes(hex);
+  if (!hash.ok()) return hash.status();
+  if (Status s = Insert(id, *hash, bytes.size(), ref1, ref2, closure.size(), frame); !s.ok())
+    return s;
+  Remember(id, {std::string(bytes), std::move(closure)});
+  return id;
+}
+
+Result<std::vector<int64_t>> AddBirthGenomes(GenomeRows& rows,
+                                             const std::vector<BornGenome>& births) {
+  std::vector<int64_t> ids;
+  int64_t first_random = 0;
+  for (const BornGenome& b : births) {
+    const bool random = b.parent1 == 0 && b.parent2 == 0;
+    Result<int64_t> id =
+        rows.Add(b.bytes, b.organism, random ? first_random : b.parent1, b.parent2);
+    if (!id.ok()) return id.status();
+    if (random && first_random == 0) first_random = *id;
+    ids.push_back(*id);
+  }
+  return ids;
+}
+
+Result<std::string> OrganismGenomeBytes(Database& db, GenomeRows& rows, int64_t organism,
+                                        bool compact) {
+  if (compact) {
+    Result<std::optional<int64_t>> id = rows.OfOrganism(organism);
+    if (!id.ok()) return id.status();
+    if (!*id) return Status::NotFound("no organism " + std::to_string(organism));
+    Result<std::string> bytes = rows.Bytes(**id);
+    if (!bytes.ok()) return bytes.status().WithContext("organism " + std::to_string(organism));
+    return bytes;
+  }
+  Result<Statement> s = db.Prepare(
+      "SELECT g.bytes, o.genome_hash FROM organisms o LEFT JOIN genomes g ON g.hash = "
+      "o.genome_hash WHERE o.id = ?");
+  if (!s.ok()) return s.status();
+  s->Bind(1, organism);
+  Result<bool> row = s->Step();
+  if (!row.ok()) return row.status();
+  if (!*row) return Status::NotFound("no organism " + std::to_string(organism));
+  if (s->IsNull(0)) {
+    return Status::InvalidInput("organism " + std::to_string(organism) + ": its genome " +
+                                s->Text(1) + " is not stored");
+  }
+  const std::string bytes = s->Blob(0);
+  if (Xxh128Hex(bytes) != s->Text(1)) {
+    return Status::InvalidInput("organism " + std::to_string(organism) +
+                                ": the genome bytes do not match their hash " + s->Text(1));
+  }
+  return bytes;
+}
+
+}  // namespace forage::store
