@@ -3,7 +3,7 @@
 # clean exit), and where they go (sqlite3's dbstat, bytes per organism by table), for the
 # built-in demo (--seed 4 --generations 10 --population 100, a few seconds) and, with --paper,
 # the paper's stage 1 config with 2 repeats (experiments/paper/stage1-3069.toml, several
-# minutes on 2 cores). The baseline for the compact store's targets.
+# minutes on 2 cores). docs/performance.md has the figures of both layouts.
 # Usage: bench/store_bytes.sh [BUILD_DIR] [--paper]
 set -euo pipefail
 build=${1:-build}
