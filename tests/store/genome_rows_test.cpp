@@ -109,11 +109,33 @@ TEST(GenomeRows, ThousandsOfGenomesComeBackBitForBitFromAColdReader) {
     ASSERT_TRUE(found.ok() && *found);
     EXPECT_EQ(**found, id);
   }
+  // Random genomes, a generation's worth at a time, as the writer stores them.
+  RandomStream stream(17, Purpose::kTest);
+  std::map<int64_t, std::string> random;
+  for (int64_t generation = 0; generation < 20; ++generation) {
+    std::vector<BornGenome> batch;
+    for (int64_t i = 0; i < 100; ++i) {
+      const int64_t organism = 10000 + generation * 100 + i;
+      batch.push_back({organism, Bytes(RandomGenome(DefaultDescription(), stream)), 0, 0});
+    }
+    Result<std::vector<int64_t>> ids = AddBirthGenomes(writer, batch);
+    ASSERT_TRUE(ids.ok()) << ids.status().message();
+    for (size_t i = 0; i < batch.size(); ++i) random[(*ids)[i]] = batch[i].bytes;
+  }
+  GenomeRows again(db);
+  for (const auto& [id, bytes] : random) {
+    Result<std::string> back = again.Bytes(id);
+    ASSERT_TRUE(back.ok()) << back.status().message();
+    ASSERT_EQ(*back, bytes) << "genome " << id;
+  }
+  EXPECT_EQ(*db.QueryInt("SELECT COUNT(*) FROM genome_rows WHERE id >= 10000"), 2000);
   // Bounded unpacking, and the point of it all: children cost a small part of their bytes.
   EXPECT_EQ(*db.QueryInt("SELECT COUNT(*) FROM genome_rows WHERE reads > 64 OR reads < 1"), 0);
   EXPECT_EQ(*db.QueryInt("SELECT MAX(reads) FROM genome_rows"), 64);
-  const int64_t packed = *db.QueryInt("SELECT SUM(length(data)) FROM genome_rows WHERE id > 100");
-  const int64_t whole = *db.QueryInt("SELECT SUM(size) FROM genome_rows WHERE id > 100");
+  const int64_t packed =
+      *db.QueryInt("SELECT SUM(length(data)) FROM genome_rows WHERE id BETWEEN 101 AND 9999");
+  const int64_t whole =
+      *db.QueryInt("SELECT SUM(size) FROM genome_rows WHERE id BETWEEN 101 AND 9999");
   EXPECT_LT(packed * 5, whole) << packed << " bytes packed for " << whole;
 }
 

@@ -74,6 +74,15 @@ std::string DumpAll(Database& db) {
   for (const char* table : kTables)
     all += std::string(table) + "\n" +
            Dump(db, std::string("SELECT * FROM ") + table + " ORDER BY 1, 2");
+  // What the views stand on, packed genomes included, bit for bit.
+  for (const char* sql :
+       {"SELECT id, hex(hash), size, reference1, reference2, reads, hex(data) FROM genome_rows "
+        "ORDER BY id",
+        "SELECT * FROM organism_rows ORDER BY id", "SELECT * FROM mutation_rows ORDER BY 1, 2",
+        "SELECT * FROM mutation_sites ORDER BY 1, 2", "SELECT * FROM mutation_values ORDER BY 1, 2",
+        "SELECT run_id, generation, organism_id, sim, hex(trajectory_hash), hex(checkpoints) "
+        "FROM simulation_rows ORDER BY 1, 2, 3, 4"})
+    all += std::string(sql) + "\n" + Dump(db, sql);
   return all;
 }
 
