@@ -22,7 +22,8 @@ genome, g = us("BM_ReadGenomeByOrganism")
 stream, s = us("BM_StreamGeneration")
 per = stream / s["genomes"]
 print(f"organism row (baseline):      {row:8.1f} us")
-print(f"one genome, nothing cached:   {genome:8.1f} us  ({genome / row:.1f}x the row)")
+print(f"one genome, nothing cached:   {genome:8.1f} us  ({genome / row:.1f}x the row; "
+      f"genomes read {g['mean_reads']:.1f} on average over the store)")
 print(f"a generation's genomes:       {stream / 1000:8.2f} ms for {s['genomes']:.0f}, "
       f"{per:.1f} us each ({per / row:.1f}x the row)")
 PY

@@ -1,6 +1,7 @@
 // Reading a compact store of a million organisms: one genome by organism id (unpacked through
-// its references by a reader that has nothing cached), and every genome of a generation (one
-// reader, so relatives unpack once), against the baseline of reading the organism's row alone.
+// its references by a new reader, which has nothing cached or prepared, as a command that reads
+// one organism), and every genome of a generation (one reader, so relatives unpack once),
+// against the baseline of reading the organism's row alone (one prepared statement).
 // The store is made once by real breeding (the paper's stage 1 population: 200, 160 births a
 // generation, 40 generations a run) with one evaluation copied to every organism, and kept:
 //   FORAGE_BENCH_STORE (default /tmp/forage_bench_million.db)
@@ -118,10 +119,11 @@ int64_t Organisms() {
 void BM_ReadOrganismRow(benchmark::State& state) {
   store::Database& db = store::StoreAccess::Db(Store());
   RandomStream pick(1, Purpose::kTest);
+  Result<store::Statement> s = db.Prepare("SELECT * FROM organisms WHERE id = ?");
   for (auto _ : state) {
-    Result<store::Statement> s = db.Prepare("SELECT * FROM organisms WHERE id = ?");
     s->Bind(1, static_cast<int64_t>(1 + pick.NextU64() % Organisms()));
     benchmark::DoNotOptimize(*s->Step());
+    s->Reset();
   }
 }
 
@@ -141,6 +143,8 @@ void BM_ReadGenomeByOrganism(benchmark::State& state) {
   }
   state.counters["genome_bytes"] =
       benchmark::Counter(static_cast<double>(bytes), benchmark::Counter::kAvgIterations);
+  state.counters["mean_reads"] = static_cast<double>(
+      *db.QueryInt("SELECT CAST(AVG(reads) * 1000 AS INTEGER) FROM genome_rows")) / 1000.0;
 }
 
 void BM_StreamGeneration(benchmark::State& state) {

@@ -80,20 +80,21 @@ CREATE TABLE mutation_sites (
   UNIQUE (run_id, phase, site, kind)
 ) WITHOUT ROWID;
 -- A replaced value of 32 characters or more is a whole removed or collected part, and the same
--- part is often removed from many descendants: it is stored once per run.
+-- part is often removed from many descendants: it is stored once per run, found through the
+-- index on its first 24 characters. (The lookups compare +v.value, since SQLite would otherwise
+-- substitute the searched value for the column and no longer see the indexed expression.)
 CREATE TABLE mutation_values (
+  id INTEGER PRIMARY KEY,  -- run_id * 2^32 + n: the run's n-th value
   run_id INTEGER NOT NULL REFERENCES runs (id),
-  id INTEGER NOT NULL,
-  value TEXT NOT NULL,
-  PRIMARY KEY (run_id, id)
-) WITHOUT ROWID;
+  value TEXT NOT NULL
+);
 CREATE INDEX mutation_values_by_start ON mutation_values (run_id, substr(value, 1, 24));
 CREATE TABLE mutation_rows (
   organism_id INTEGER NOT NULL REFERENCES organism_rows (id),
   ordinal INTEGER NOT NULL,
   site_id INTEGER NOT NULL,      -- in mutation_sites of the organism's run
-  old_value TEXT,                -- NULL: old_value_id, in mutation_values of the organism's run
-  old_value_id INTEGER,
+  old_value TEXT,                -- NULL: the value is mutation_values' row old_value_id
+  old_value_id INTEGER REFERENCES mutation_values (id),
   new_value TEXT NOT NULL,
   PRIMARY KEY (organism_id, ordinal),
   CHECK ((old_value IS NULL) <> (old_value_id IS NULL))
@@ -178,8 +179,8 @@ SELECT o.id, o.run_id, o.birth_generation, o.birth_slot, lower(hex(g.hash)) AS g
 FROM organism_rows o LEFT JOIN genome_rows g ON g.id = o.genome_id;
 CREATE VIEW mutations AS
 SELECT m.organism_id, m.ordinal, s.phase, s.site, s.kind,
-       COALESCE(m.old_value, (SELECT v.value FROM mutation_values v
-                              WHERE v.run_id = o.run_id AND v.id = m.old_value_id)) AS old_value,
+       COALESCE(m.old_value, (SELECT v.value FROM mutation_values v WHERE v.id = m.old_value_id))
+         AS old_value,
        m.new_value
 FROM mutation_rows m JOIN organism_rows o ON o.id = m.organism_id
 JOIN mutation_sites s ON s.run_id = o.run_id AND s.id = m.site_id;
@@ -231,15 +232,16 @@ CREATE TRIGGER mutations_insert INSTEAD OF INSERT ON mutations BEGIN
   WHERE o.id = NEW.organism_id AND NOT EXISTS (
     SELECT 1 FROM mutation_sites s WHERE s.run_id = o.run_id AND s.phase = NEW.phase
                                      AND s.site = NEW.site AND s.kind = NEW.kind);
-  INSERT INTO mutation_values (run_id, id, value)
-  SELECT o.run_id,
-         1 + COALESCE((SELECT MAX(id) FROM mutation_values WHERE run_id = o.run_id), 0),
-         NEW.old_value
+  INSERT INTO mutation_values (id, run_id, value)
+  SELECT 1 + COALESCE((SELECT MAX(id) FROM mutation_values
+                       WHERE id > o.run_id * 4294967296 AND id < (o.run_id + 1) * 4294967296),
+                      o.run_id * 4294967296),
+         o.run_id, NEW.old_value
   FROM organism_rows o
   WHERE o.id = NEW.organism_id AND length(NEW.old_value) >= 32 AND NOT EXISTS (
     SELECT 1 FROM mutation_values v
     WHERE v.run_id = o.run_id AND substr(v.value, 1, 24) = substr(NEW.old_value, 1, 24)
-      AND v.value = NEW.old_value);
+      AND +v.value = NEW.old_value);
   INSERT INTO mutation_rows
   SELECT NEW.organism_id, NEW.ordinal,
          (SELECT s.id FROM mutation_sites s WHERE s.run_id = o.run_id AND s.phase = NEW.phase
@@ -247,7 +249,7 @@ CREATE TRIGGER mutations_insert INSTEAD OF INSERT ON mutations BEGIN
          CASE WHEN length(NEW.old_value) >= 32 THEN NULL ELSE NEW.old_value END,
          (SELECT v.id FROM mutation_values v
           WHERE length(NEW.old_value) >= 32 AND v.run_id = o.run_id
-            AND substr(v.value, 1, 24) = substr(NEW.old_value, 1, 24) AND v.value = NEW.old_value),
+            AND substr(v.value, 1, 24) = substr(NEW.old_value, 1, 24) AND +v.value = NEW.old_value),
          NEW.new_value
   FROM organism_rows o WHERE o.id = NEW.organism_id;
 END;

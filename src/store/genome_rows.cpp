@@ -11,9 +11,9 @@
 namespace forage::store {
 namespace {
 
-// Level 9 packs a child against its parents about as well as 19 does, at a small part of its
-// cost (bench/store_bytes.sh, docs/performance.md).
-constexpr int kPackLevel = 9;
+// Measured on the demo store's crossover children against both parents (bytes, time): level 3
+// 56.6 B in 2.9 us, 6 52.2 B in 7 us, 9 52.1 B in 53 us, 19 52.6 B in 213 us.
+constexpr int kPackLevel = 6;
 // The cache holds a few generations of a large population; it is emptied when full.
 constexpr size_t kCacheLimit = 8192;
 
@@ -91,6 +91,25 @@ std::vector<int64_t> Union(const std::vector<int64_t>& a, const std::vector<int6
 
 }  // namespace
 
+Result<Statement*> GenomeRows::Prepared(Query which, const char* sql) {
+  std::optional<Statement>& slot = statements_[which];
+  if (!slot) {
+    Result<Statement> s = db_.Prepare(sql);
+    if (!s.ok()) return s.status();
+    slot.emplace(std::move(s).value());
+  }
+  return &*slot;
+}
+
+Result<std::optional<int64_t>> GenomeRows::OneInteger(Statement& s) {
+  Result<bool> row = s.Step();
+  std::optional<int64_t> value;
+  if (row.ok() && *row) value = s.Int(0);
+  s.Reset();
+  if (!row.ok()) return row.status();
+  return value;
+}
+
 void GenomeRows::Remember(int64_t id, Unpacked u) {
   if (cache_.size() >= kCacheLimit) cache_.clear();
   cache_[id] = std::move(u);
@@ -103,17 +122,20 @@ Result<const GenomeRows::Unpacked*> GenomeRows::Load(int64_t id, int depth) {
     return Status::InvalidInput(name + ": its references go deeper than " +
                                 std::to_string(kMaxUnpackReads) + " genomes");
   }
-  Result<Statement> s = db_.Prepare(
+  Result<Statement*> s = Prepared(
+      kSelect,
       "SELECT hash, size, reference1, reference2, reads, data FROM genome_rows WHERE id = ?");
   if (!s.ok()) return s.status();
-  s->Bind(1, id);
-  Result<bool> row = s->Step();
+  (*s)->Bind(1, id);
+  Result<bool> row = (*s)->Step();
   if (!row.ok()) return row.status();
   if (!*row) return Status::NotFound("no " + name + " in the store");
-  const std::string hash = s->Blob(0);
-  const int64_t size = s->Int(1);
-  const int64_t refs[2] = {s->IsNull(2) ? 0 : s->Int(2), s->IsNull(3) ? 0 : s->Int(3)};
-  const std::string frame = s->Blob(5);
+  const std::string hash = (*s)->Blob(0);
+  const int64_t size = (*s)->Int(1);
+  const int64_t refs[2] = {(*s)->IsNull(2) ? 0 : (*s)->Int(2), (*s)->IsNull(3) ? 0 : (*s)->Int(3)};
+  const int64_t reads = (*s)->Int(4);
+  const std::string frame = (*s)->Blob(5);
+  (*s)->Reset();  // before the references are loaded through the same statement
   std::string prefix;
   std::vector<int64_t> closure = {id};
   for (int r : {1, 0}) {  // the frame's prefix: reference2's bytes, then reference1's
@@ -136,9 +158,9 @@ Result<const GenomeRows::Unpacked*> GenomeRows::Load(int64_t id, int depth) {
     return Status::InvalidInput(name + ": its bytes hash to " + Xxh128Hex(*bytes) +
                                 ", its row says " + HexBytes(hash));
   }
-  if (static_cast<size_t>(s->Int(4)) != closure.size()) {
+  if (static_cast<size_t>(reads) != closure.size()) {
     return Status::InvalidInput(name + ": its row says unpacking it reads " +
-                                std::to_string(s->Int(4)) + " genome(s), it reads " +
+                                std::to_string(reads) + " genome(s), it reads " +
                                 std::to_string(closure.size()));
   }
   Remember(id, {std::move(bytes).value(), std::move(closure)});
@@ -154,36 +176,32 @@ Result<std::string> GenomeRows::Bytes(int64_t id) {
 Result<std::optional<int64_t>> GenomeRows::Find(std::string_view hash_hex) {
   Result<std::string> hash = HashBytes(hash_hex);
   if (!hash.ok()) return hash.status();
-  Result<Statement> s = db_.Prepare("SELECT id FROM genome_rows WHERE hash = ?");
+  Result<Statement*> s = Prepared(kFind, "SELECT id FROM genome_rows WHERE hash = ?");
   if (!s.ok()) return s.status();
-  s->BindBlob(1, hash->data(), hash->size());
-  Result<bool> row = s->Step();
-  if (!row.ok()) return row.status();
-  if (!*row) return std::optional<int64_t>();
-  return std::optional<int64_t>(s->Int(0));
+  (*s)->BindBlob(1, hash->data(), hash->size());
+  return OneInteger(**s);
 }
 
 Result<std::optional<int64_t>> GenomeRows::OfOrganism(int64_t organism) {
-  Result<Statement> s = db_.Prepare("SELECT genome_id FROM organism_rows WHERE id = ?");
+  Result<Statement*> s = Prepared(kOfOrganism, "SELECT genome_id FROM organism_rows WHERE id = ?");
   if (!s.ok()) return s.status();
-  s->Bind(1, organism);
-  Result<bool> row = s->Step();
-  if (!row.ok()) return row.status();
-  if (!*row) return std::optional<int64_t>();
-  return std::optional<int64_t>(s->Int(0));
+  (*s)->Bind(1, organism);
+  return OneInteger(**s);
 }
 
 Status GenomeRows::Insert(int64_t id, const std::string& hash, size_t size, int64_t reference1,
                           int64_t reference2, size_t reads, const std::string& frame) {
-  Result<Statement> s = db_.Prepare(
-      "INSERT INTO genome_rows (id, hash, size, reference1, reference2, reads, data) "
-      "VALUES (?, ?, ?, ?, ?, ?, ?)");
+  Result<Statement*> s =
+      Prepared(kInsert,
+               "INSERT INTO genome_rows (id, hash, size, reference1, reference2, reads, data) "
+               "VALUES (?, ?, ?, ?, ?, ?, ?)");
   if (!s.ok()) return s.status();
-  s->Bind(1, id).BindBlob(2, hash.data(), hash.size()).Bind(3, static_cast<int64_t>(size));
-  s->BindOptional(4, reference1 ? std::optional<int64_t>(reference1) : std::nullopt);
-  s->BindOptional(5, reference2 ? std::optional<int64_t>(reference2) : std::nullopt);
-  s->Bind(6, static_cast<int64_t>(reads)).BindBlob(7, frame.data(), frame.size());
-  return s->Run();
+  Statement& insert = **s;
+  insert.Bind(1, id).BindBlob(2, hash.data(), hash.size()).Bind(3, static_cast<int64_t>(size));
+  insert.BindOptional(4, reference1 ? std::optional<int64_t>(reference1) : std::nullopt);
+  insert.BindOptional(5, reference2 ? std::optional<int64_t>(reference2) : std::nullopt);
+  insert.Bind(6, static_cast<int64_t>(reads)).BindBlob(7, frame.data(), frame.size());
+  return insert.Run();
 }
 
 Result<int64_t> GenomeRows::Add(std::string_view bytes, int64_t id, int64_t parent1,

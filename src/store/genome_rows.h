@@ -57,12 +57,17 @@ class GenomeRows {
     std::string bytes;
     std::vector<int64_t> closure;  // the genomes unpacking it reads, itself included; sorted
   };
+  // Statements prepared once per GenomeRows: a cold read runs up to kMaxUnpackReads lookups.
+  enum Query { kSelect, kFind, kOfOrganism, kInsert, kQueries };
+  Result<Statement*> Prepared(Query which, const char* sql);
+  static Result<std::optional<int64_t>> OneInteger(Statement& s);
   Result<const Unpacked*> Load(int64_t id, int depth);
   Status Insert(int64_t id, const std::string& hash, size_t size, int64_t reference1,
                 int64_t reference2, size_t reads, const std::string& frame);
   void Remember(int64_t id, Unpacked u);
 
   Database& db_;
+  std::optional<Statement> statements_[kQueries];
   std::unordered_map<int64_t, Unpacked> cache_;
 };
 
