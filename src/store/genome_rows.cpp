@@ -271,6 +271,38 @@ Result<std::vector<int64_t>> AddBirthGenomes(GenomeRows& rows,
   return ids;
 }
 
+Result<int64_t> BirthGenomeBatcher::GenomeOf(int64_t organism) {
+  if (organism == 0) return int64_t{0};
+  if (auto found = genome_of_.find(organism); found != genome_of_.end()) return found->second;
+  if (!parents_in_store_) return int64_t{0};
+  Result<std::optional<int64_t>> stored = rows_.OfOrganism(organism);
+  if (!stored.ok()) return stored.status();
+  return stored->value_or(0);
+}
+
+Status BirthGenomeBatcher::Add(int64_t run, int64_t generation, int64_t organism, int64_t parent1,
+                               int64_t parent2, std::string bytes) {
+  if (std::make_pair(run, generation) != batch_of_) {
+    if (Status s = Finish(); !s.ok()) return s;
+    batch_of_ = {run, generation};
+  }
+  // Parents are born in earlier generations, so their genomes are stored already.
+  Result<int64_t> p1 = GenomeOf(parent1);
+  if (!p1.ok()) return p1.status();
+  Result<int64_t> p2 = GenomeOf(parent2);
+  if (!p2.ok()) return p2.status();
+  batch_.push_back({organism, std::move(bytes), *p1, *p2});
+  return Status::Ok();
+}
+
+Status BirthGenomeBatcher::Finish() {
+  Result<std::vector<int64_t>> ids = AddBirthGenomes(rows_, batch_);
+  if (!ids.ok()) return ids.status();
+  for (size_t i = 0; i < batch_.size(); ++i) genome_of_[batch_[i].organism] = (*ids)[i];
+  batch_.clear();
+  return Status::Ok();
+}
+
 Result<std::string> OrganismGenomeBytes(Database& db, GenomeRows& rows, int64_t organism,
                                         bool compact) {
   if (compact) {

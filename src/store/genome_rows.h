@@ -17,6 +17,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "store/sqlite.h"
@@ -84,6 +85,30 @@ struct BornGenome {
 // each birth's genome id.
 Result<std::vector<int64_t>> AddBirthGenomes(GenomeRows& rows,
                                              const std::vector<BornGenome>& births);
+
+// Stores organisms' genomes handed over one by one in organism id order, a generation's births
+// at a time (AddBirthGenomes), which is how the writer, merge and migration all store them.
+// A parent's genome is the one stored for it through this batcher, else (when `parents_in_store`)
+// the one organism_rows names, else none.
+class BirthGenomeBatcher {
+ public:
+  BirthGenomeBatcher(GenomeRows& rows, bool parents_in_store)
+      : rows_(rows), parents_in_store_(parents_in_store) {}
+  // parent1, parent2: organism ids, 0 for none.
+  Status Add(int64_t run, int64_t generation, int64_t organism, int64_t parent1, int64_t parent2,
+             std::string bytes);
+  // Stores the last generation's births.
+  Status Finish();
+
+ private:
+  Result<int64_t> GenomeOf(int64_t organism);
+
+  GenomeRows& rows_;
+  bool parents_in_store_;
+  std::pair<int64_t, int64_t> batch_of_ = {-1, -1};  // (run, generation)
+  std::vector<BornGenome> batch_;
+  std::unordered_map<int64_t, int64_t> genome_of_;  // organism -> genome id
+};
 
 // The canonical bytes of the genome `organism` carries, checked against its hash, from a store
 // of the compact layout (through `rows`) or of the previous one (its genomes table).

@@ -33,21 +33,8 @@ Status PackGenomes(Database& db) {
       "SELECT o.id, o.parent1, o.parent2, o.genome_hash, g.bytes, o.run_id, o.birth_generation "
       "FROM organisms o LEFT JOIN genomes g ON g.hash = o.genome_hash ORDER BY o.id");
   if (!s.ok()) return s.status();
-  std::unordered_map<int64_t, int64_t> genome_of;  // organism -> genome_rows id
-  std::vector<BornGenome> batch;  // one generation's births, stored as the writer stores them
-  std::pair<int64_t, int64_t> batch_of = {-1, -1};
-  const auto flush = [&]() -> Status {
-    Result<std::vector<int64_t>> ids = AddBirthGenomes(rows, batch);
-    if (!ids.ok()) return ids.status();
-    for (size_t i = 0; i < batch.size(); ++i) genome_of[batch[i].organism] = (*ids)[i];
-    batch.clear();
-    return Status::Ok();
-  };
-  const auto parent = [&](int column) -> int64_t {
-    if (s->IsNull(column)) return 0;
-    auto found = genome_of.find(s->Int(column));
-    return found == genome_of.end() ? 0 : found->second;
-  };
+  // Every parent comes before its children here; organism_rows does not exist yet.
+  BirthGenomeBatcher genomes(rows, false);
   for (;;) {
     Result<bool> row = s->Step();
     if (!row.ok()) return row.status();
@@ -62,14 +49,12 @@ Status PackGenomes(Database& db) {
       return Status::InvalidInput("genome " + hash + ": its bytes hash to " + Xxh128Hex(bytes) +
                                   " (the store is damaged; 'forage verify' shows more)");
     }
-    if (std::make_pair(s->Int(5), s->Int(6)) != batch_of) {
-      if (Status st = flush(); !st.ok()) return st;
-      batch_of = {s->Int(5), s->Int(6)};
-    }
-    // A parent born in the same generation cannot be: parents are always of earlier ones.
-    batch.push_back({s->Int(0), bytes, parent(1), parent(2)});
+    if (Status st = genomes.Add(s->Int(5), s->Int(6), s->Int(0), s->IsNull(1) ? 0 : s->Int(1),
+                                s->IsNull(2) ? 0 : s->Int(2), bytes);
+        !st.ok())
+      return st;
   }
-  if (Status st = flush(); !st.ok()) return st;
+  if (Status st = genomes.Finish(); !st.ok()) return st;
   // Genomes no organism carries are kept too, numbered -1, -2, ... so that no organism's id is
   // taken from it.
   Result<Statement> rest = db.Prepare(

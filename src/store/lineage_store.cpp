@@ -264,24 +264,17 @@ Result<int64_t> LineageStore::CreateExperiment(const std::string& name,
 
 Status LineageStore::InsertBirths(int64_t run_id, uint32_t generation,
                                   const std::vector<Birth>& births) {
-  GenomeRows& genomes = Genomes();
-  std::vector<BornGenome> born;
+  BirthGenomeBatcher genomes(Genomes(), true);
   for (const Birth& b : births) {
-    BornGenome g;
-    g.organism = static_cast<int64_t>(b.organism);
-    for (int p = 0; p < 2; ++p) {
-      const uint64_t parent = p == 0 ? b.parent1 : b.parent2;
-      if (parent == 0) continue;
-      Result<std::optional<int64_t>> id = genomes.OfOrganism(static_cast<int64_t>(parent));
-      if (!id.ok()) return id.status();
-      (p == 0 ? g.parent1 : g.parent2) = id->value_or(0);
-    }
     const std::vector<uint8_t> bytes = EncodeBinary(*b.genome);
-    g.bytes.assign(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-    born.push_back(std::move(g));
+    if (Status s =
+            genomes.Add(run_id, generation, static_cast<int64_t>(b.organism),
+                        static_cast<int64_t>(b.parent1), static_cast<int64_t>(b.parent2),
+                        std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+        !s.ok())
+      return s;
   }
-  if (Result<std::vector<int64_t>> ids = AddBirthGenomes(genomes, born); !ids.ok())
-    return ids.status();
+  if (Status s = genomes.Finish(); !s.ok()) return s;
   if (Status s = InsertRows(db_, OrganismRows(run_id, generation, births)); !s.ok()) return s;
   return InsertRows(db_, MutationRows(births));
 }

@@ -4,7 +4,6 @@
 #include <map>
 #include <memory>
 #include <optional>
-#include <unordered_map>
 
 #include "engine/evolve/experiment_config.h"
 #include "engine/sim/build_fingerprint.h"
@@ -159,48 +158,24 @@ Status CopyRows(Database& from, Database& to, const std::string& table, const st
 // `to` generation by generation, as the writer stores them.
 Status CopyGenomes(Database& from, bool from_compact, Database& to, int64_t run) {
   GenomeRows source(from), target(to);
+  BirthGenomeBatcher genomes(target, true);
   Result<Statement> s = from.Prepare(
       "SELECT id, parent1, parent2, birth_generation FROM organisms WHERE run_id = ? ORDER BY id");
   if (!s.ok()) return s.status();
   s->Bind(1, run);
-  std::unordered_map<int64_t, int64_t> genome_of;
-  std::vector<BornGenome> batch;
-  int64_t batch_generation = -1;
-  const auto flush = [&]() -> Status {
-    Result<std::vector<int64_t>> ids = AddBirthGenomes(target, batch);
-    if (!ids.ok()) return ids.status().WithContext("copying genomes");
-    for (size_t i = 0; i < batch.size(); ++i) genome_of[batch[i].organism] = (*ids)[i];
-    batch.clear();
-    return Status::Ok();
-  };
   for (;;) {
     Result<bool> row = s->Step();
     if (!row.ok()) return row.status();
     if (!*row) break;
-    if (s->Int(3) != batch_generation) {
-      if (Status st = flush(); !st.ok()) return st;
-      batch_generation = s->Int(3);
-    }
-    BornGenome g;
-    g.organism = s->Int(0);
-    for (int p = 0; p < 2; ++p) {
-      if (s->IsNull(1 + p)) continue;
-      const int64_t parent = s->Int(1 + p);
-      int64_t& id = p == 0 ? g.parent1 : g.parent2;
-      if (auto found = genome_of.find(parent); found != genome_of.end()) {
-        id = found->second;
-        continue;
-      }
-      Result<std::optional<int64_t>> there = target.OfOrganism(parent);
-      if (!there.ok()) return there.status();
-      id = there->value_or(0);
-    }
-    Result<std::string> bytes = OrganismGenomeBytes(from, source, g.organism, from_compact);
+    const int64_t organism = s->Int(0);
+    Result<std::string> bytes = OrganismGenomeBytes(from, source, organism, from_compact);
     if (!bytes.ok()) return bytes.status().WithContext("copying genomes");
-    g.bytes = std::move(bytes).value();
-    batch.push_back(std::move(g));
+    if (Status st = genomes.Add(run, s->Int(3), organism, s->IsNull(1) ? 0 : s->Int(1),
+                                s->IsNull(2) ? 0 : s->Int(2), std::move(bytes).value());
+        !st.ok())
+      return st.WithContext("copying genomes");
   }
-  return flush();
+  return genomes.Finish().WithContext("copying genomes");
 }
 
 }  // namespace
