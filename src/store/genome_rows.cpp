@@ -225,27 +225,24 @@ Result<int64_t> GenomeRows::Add(std::string_view bytes, int64_t id, int64_t pare
     if (!u.ok()) return u.status();
     p[i] = **u;
   }
-  const auto with = [](std::vector<int64_t> closure, int64_t next) {
-    closure.insert(std::upper_bound(closure.begin(), closure.end(), next), next);
-    return closure;
-  };
-  const int64_t next = id;  // larger than every id of its closure
+  // A closure stays sorted with the new id at its end: references are always earlier genomes.
   int64_t ref1 = 0, ref2 = 0;
-  std::vector<int64_t> closure = {next};
+  std::vector<int64_t> closure;
   std::string prefix;
   if (p[0] && p[1]) {
-    std::vector<int64_t> both = with(Union(p[0]->closure, p[1]->closure), next);
-    if (both.size() <= kMaxUnpackReads) {
+    std::vector<int64_t> both = Union(p[0]->closure, p[1]->closure);
+    if (both.size() + 1 <= kMaxUnpackReads) {
       ref1 = parent1, ref2 = parent2, closure = std::move(both);
       prefix = p[1]->bytes + p[0]->bytes;
     }
   }
   for (int i = 0; i < 2 && ref1 == 0; ++i) {
     if (p[i] && p[i]->closure.size() + 1 <= kMaxUnpackReads) {
-      ref1 = ids[i], closure = with(p[i]->closure, next);
+      ref1 = ids[i], closure = p[i]->closure;
       prefix = p[i]->bytes;
     }
   }
+  closure.push_back(id);
   const std::string frame = PackGenomeBytes(bytes, prefix);
   if (frame.empty()) return Status::Internal("zstd could not pack a genome");
   Result<std::string> hash = HashBytes(hex);
