@@ -64,6 +64,7 @@ endfunction()
 set(GENERATED ${CMAKE_BINARY_DIR}/generated)
 forage_embed(descriptions/sims-walker.desc default_description_text ${GENERATED}/default_description.cpp)
 forage_embed(experiments/demo/default.toml default_config_text ${GENERATED}/default_config.cpp)
+forage_embed(experiments/world/default.toml DefaultWorldTextEmbedded ${GENERATED}/default_world.cpp)
 
 add_library(forage_engine STATIC
   src/engine/util/status.cpp
@@ -112,8 +113,12 @@ add_library(forage_engine STATIC
   src/engine/evolve/evolution.cpp
   src/engine/forage/foraging_map.cpp
   src/engine/forage/knockout.cpp
+  src/engine/world/world_config.cpp
+  src/engine/world/world_state.cpp
+  src/engine/world/world.cpp
   ${GENERATED}/default_description.cpp
-  ${GENERATED}/default_config.cpp)
+  ${GENERATED}/default_config.cpp
+  ${GENERATED}/default_world.cpp)
 target_include_directories(forage_engine PUBLIC ${CMAKE_SOURCE_DIR}/src ${RANDOM123_INCLUDE_DIR})
 target_link_libraries(forage_engine PUBLIC PkgConfig::XXHASH PkgConfig::ODE PkgConfig::SLEEF
                       Eigen3::Eigen Threads::Threads ${CMAKE_DL_LIBS})

@@ -11,6 +11,7 @@
 #include <memory>
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include "engine/brain/neuron_eval.h"
 #include "engine/brain/wiring.h"
@@ -38,6 +39,10 @@ class ControllerModel {
   // Effector e's command from the current state (the caller clamps it to [-1, 1]).
   virtual double Effector(const ControllerState& state, size_t e,
                           std::span<const double> sensors) const = 0;
+  // The state as numbers, bit for bit, and back: what a world's epoch keeps of a brain.
+  // LoadState fails, naming what, when the numbers do not fit this model's state.
+  virtual void SaveState(const ControllerState& state, std::vector<double>& out) const = 0;
+  virtual Status LoadState(ControllerState& state, std::span<const double> in) const = 0;
 
   const Wiring& wiring() const { return wiring_; }
   size_t effector_count() const { return wiring_.effectors.size(); }

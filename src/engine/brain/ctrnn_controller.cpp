@@ -57,4 +57,21 @@ double CtrnnModel::Effector(const ControllerState& base, size_t e,
   return Sanitize(in.weight * (2.0 * state.outputs[in.slot] - 1.0));
 }
 
+void CtrnnModel::SaveState(const ControllerState& base, std::vector<double>& out) const {
+  const auto& state = static_cast<const CtrnnState&>(base);
+  out.insert(out.end(), state.y.begin(), state.y.end());
+}
+
+// The outputs are a function of y, recomputed as Update computes them.
+Status CtrnnModel::LoadState(ControllerState& base, std::span<const double> in) const {
+  auto& state = static_cast<CtrnnState&>(base);
+  if (in.size() != state.y.size()) {
+    return Status::InvalidInput("the brain state has " + std::to_string(in.size()) +
+                           " numbers for " + std::to_string(state.y.size()) + " neurons");
+  }
+  state.y.assign(in.begin(), in.end());
+  RefreshOutputs(state);
+  return Status::Ok();
+}
+
 }  // namespace forage

@@ -31,6 +31,8 @@ class CtrnnModel : public ControllerModel {
               const BrainClock& clock) const override;
   double Effector(const ControllerState& state, size_t e,
                   std::span<const double> sensors) const override;
+  void SaveState(const ControllerState& state, std::vector<double>& out) const override;
+  Status LoadState(ControllerState& state, std::span<const double> in) const override;
 
  private:
   void RefreshOutputs(CtrnnState& state) const;

@@ -25,6 +25,8 @@ class SimsModel : public ControllerModel {
               const BrainClock& clock) const override;
   double Effector(const ControllerState& state, size_t e,
                   std::span<const double> sensors) const override;
+  void SaveState(const ControllerState& state, std::vector<double>& out) const override;
+  Status LoadState(ControllerState& state, std::span<const double> in) const override;
 
  private:
   static double Read(const ResolvedInput& in, std::span<const double> sensors,

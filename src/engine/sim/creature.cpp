@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/math/det_math.h"
 #include "engine/util/number_format.h"
 
 namespace forage {
@@ -62,7 +63,27 @@ double InertiaAbout(const GrownBlock& b, double density, const Eigen::Vector3d& 
 
 }  // namespace
 
-Creature::Creature(OdeWorld& world, const Phenotype& phenotype, const PhysicsConfig& physics) {
+Creature::Creature(OdeWorld& world, const Phenotype& phenotype, const PhysicsConfig& physics,
+                   const Placement* placement) {
+  // A placement turns and moves the whole grown body before it is built, so that its joints
+  // are attached in place; without one nothing is transformed (the evaluation's bits).
+  Eigen::Matrix3d turn = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+  if (placement != nullptr) {
+    double sine = 0, cosine = 1;
+    det::SinCos(placement->heading, &sine, &cosine);
+    turn << cosine, -sine, 0, sine, cosine, 0, 0, 0, 1;
+    shift = Eigen::Vector3d(placement->x, placement->y, 0);
+  }
+  auto place = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
+    return placement != nullptr ? Eigen::Vector3d(turn * p + shift) : p;
+  };
+  auto orient = [&](const Eigen::Matrix3d& r) -> Eigen::Matrix3d {
+    return placement != nullptr ? Eigen::Matrix3d(turn * r) : r;
+  };
+  auto direct = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d {
+    return placement != nullptr ? Eigen::Vector3d(turn * v) : v;
+  };
   // Lowest corner of any box, so that the creature can be lifted to `spawn_gap` above ground.
   double lowest = std::numeric_limits<double>::infinity();
   for (const GrownBlock& b : phenotype.blocks) {
@@ -81,9 +102,9 @@ Creature::Creature(OdeWorld& world, const Phenotype& phenotype, const PhysicsCon
     dMass mass;
     dMassSetBox(&mass, physics.density, b.size.x(), b.size.y(), b.size.z());
     dBodySetMass(body, &mass);
-    const Eigen::Vector3d p = b.position + lift;
+    const Eigen::Vector3d p = place(b.position + lift);
     dBodySetPosition(body, p.x(), p.y(), p.z());
-    SetRotation(body, b.rotation);
+    SetRotation(body, orient(b.rotation));
     dGeomID geom = dCreateBox(world.space(), b.size.x(), b.size.y(), b.size.z());
     dGeomSetBody(geom, body);
     dGeomSetData(geom, reinterpret_cast<void*>(static_cast<intptr_t>(i)));
@@ -95,7 +116,8 @@ Creature::Creature(OdeWorld& world, const Phenotype& phenotype, const PhysicsCon
   joints_.assign(phenotype.blocks.size(), nullptr);
   for (size_t i = 1; i < phenotype.blocks.size(); ++i) {
     const GrownBlock& b = phenotype.blocks[i];
-    const Eigen::Vector3d anchor = b.anchor + lift;
+    const Eigen::Vector3d anchor = place(b.anchor + lift);
+    const Eigen::Vector3d axis0 = direct(b.axes[0]), axis1 = direct(b.axes[1]);
     // Motor strength scales with the cross-section of the child's attached face, and is
     // bounded by the angular acceleration it may give the lighter of the two bodies.
     const double strength = physics.motor_strength * b.size.y() * b.size.z();
@@ -112,7 +134,7 @@ Creature::Creature(OdeWorld& world, const Phenotype& phenotype, const PhysicsCon
       j = dJointCreateHinge(world.world(), nullptr);
       dJointAttach(j, bodies_[b.parent], bodies_[i]);
       dJointSetHingeAnchor(j, anchor.x(), anchor.y(), anchor.z());
-      dJointSetHingeAxis(j, b.axes[0].x(), b.axes[0].y(), b.axes[0].z());
+      dJointSetHingeAxis(j, axis0.x(), axis0.y(), axis0.z());
       dJointSetHingeParam(j, dParamLoStop, b.dof_min[0]);
       dJointSetHingeParam(j, dParamHiStop, b.dof_max[0]);
       dJointSetHingeParam(j, dParamFMax, fmax);
@@ -121,7 +143,7 @@ Creature::Creature(OdeWorld& world, const Phenotype& phenotype, const PhysicsCon
       j = dJointCreateUniversal(world.world(), nullptr);
       dJointAttach(j, bodies_[b.parent], bodies_[i]);
       dJointSetUniversalAnchor(j, anchor.x(), anchor.y(), anchor.z());
-      SetUniversalAxes(j, b.axes[0], b.axes[1]);
+      SetUniversalAxes(j, axis0, axis1);
       dJointSetUniversalParam(j, dParamLoStop, b.dof_min[0]);
       dJointSetUniversalParam(j, dParamHiStop, b.dof_max[0]);
       dJointSetUniversalParam(j, dParamLoStop2, b.dof_min[1]);
@@ -250,6 +272,46 @@ bool Creature::StateIsFinite() const {
     }
   }
   return true;
+}
+
+void Creature::SetState(std::span<const double> state) {
+  for (size_t i = 0; i < bodies_.size(); ++i) {
+    const double* s = state.data() + i * kStatePerBody;
+    dBodySetPosition(bodies_[i], s[0], s[1], s[2]);
+    dBodySetQuaternion(bodies_[i], s + 3);
+    dBodySetLinearVel(bodies_[i], s[7], s[8], s[9]);
+    dBodySetAngularVel(bodies_[i], s[10], s[11], s[12]);
+  }
+}
+
+void Creature::EnableJointFeedback() {
+  feedback_ = std::make_unique<dJointFeedback[]>(joints_.size());
+  for (size_t i = 0; i < joints_.size(); ++i) {
+    if (joints_[i] != nullptr) dJointSetFeedback(joints_[i], &feedback_[i]);
+  }
+}
+
+double Creature::MotorPower() const {
+  if (feedback_ == nullptr) return 0;
+  double power = 0;
+  auto about = [](const dJointFeedback& f, const dVector3 axis) {
+    return f.t1[0] * axis[0] + f.t1[1] * axis[1] + f.t1[2] * axis[2];
+  };
+  for (size_t i = 0; i < joints_.size(); ++i) {
+    dJointID j = joints_[i];
+    if (j == nullptr) continue;
+    dVector3 axis;
+    if (joint_types_[i] == JointType::kHinge) {
+      dJointGetHingeAxis(j, axis);
+      power += std::fabs(about(feedback_[i], axis) * dJointGetHingeAngleRate(j));
+    } else {
+      dJointGetUniversalAxis1(j, axis);
+      power += std::fabs(about(feedback_[i], axis) * dJointGetUniversalAngle1Rate(j));
+      dJointGetUniversalAxis2(j, axis);
+      power += std::fabs(about(feedback_[i], axis) * dJointGetUniversalAngle2Rate(j));
+    }
+  }
+  return power;
 }
 
 void Creature::AppendState(std::vector<double>& out) const {

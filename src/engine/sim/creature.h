@@ -4,7 +4,9 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -15,9 +17,18 @@
 
 namespace forage {
 
+// Where a creature is born in a shared world: its grown body turned by `heading` (radians,
+// counter-clockwise about +z) and moved by (x, y). Without one, a creature stands at the
+// origin facing +x, exactly as every evaluation builds it.
+struct Placement {
+  double x = 0, y = 0, heading = 0;
+  bool operator==(const Placement&) const = default;
+};
+
 class Creature {
  public:
-  Creature(OdeWorld& world, const Phenotype& phenotype, const PhysicsConfig& physics);
+  Creature(OdeWorld& world, const Phenotype& phenotype, const PhysicsConfig& physics,
+           const Placement* placement = nullptr);
   Creature(const Creature&) = delete;
   Creature& operator=(const Creature&) = delete;
 
@@ -45,6 +56,17 @@ class Creature {
   double TotalMass() const;
   // Appends every body's position, quaternion, linear and angular velocity.
   void AppendState(std::vector<double>& out) const;
+  static constexpr size_t kStatePerBody = 13;
+  // Sets every body's state from AppendState's layout (kStatePerBody values per block).
+  // Positions and velocities are taken bit for bit; ODE renormalises each quaternion.
+  void SetState(std::span<const double> state);
+
+  // Has ODE report every joint's forces after each step, for MotorPower.
+  void EnableJointFeedback();
+  // The power the joints spend about their own axes after the last step (W): the torque
+  // each applies about each degree of freedom's axis (its motor and its limits) times that
+  // axis's rate, summed as magnitudes. 0 until EnableJointFeedback.
+  double MotorPower() const;
 
   // Block b's centre and orientation quaternion (w, x, y, z), and its box's edge lengths (m):
   // what a viewer draws.
@@ -63,6 +85,7 @@ class Creature {
   std::vector<dJointID> joints_;  // joints_[b] joins block b to its parent; null for the root
   std::vector<JointType> joint_types_;
   std::vector<int32_t> parents_;
+  std::unique_ptr<dJointFeedback[]> feedback_;  // one per block, with EnableJointFeedback
 };
 
 }  // namespace forage

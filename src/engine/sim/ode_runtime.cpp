@@ -43,10 +43,15 @@ OdeThread::OdeThread() {
   dAllocateODEDataForThread(dAllocateMaskAll);
 }
 
-OdeWorld::OdeWorld(uint32_t shuffle_seed) {
+OdeWorld::OdeWorld(uint32_t shuffle_seed, Space space) {
   InitOde();
   world_ = dWorldCreate();
-  space_ = dSimpleSpaceCreate(nullptr);
+  if (space == Space::kHash) {
+    space_ = dHashSpaceCreate(nullptr);
+    dHashSpaceSetLevels(space_, -2, 4);  // cells from 0.25 m (a block) to 16 m
+  } else {
+    space_ = dSimpleSpaceCreate(nullptr);
+  }
   contacts_ = dJointGroupCreate(0);
   threading_ = dThreadingAllocateSelfThreadedImplementation();
   dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_),

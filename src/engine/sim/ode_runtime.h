@@ -38,7 +38,10 @@ class OdeThread {
 // destroyed together.
 class OdeWorld {
  public:
-  explicit OdeWorld(uint32_t shuffle_seed);
+  // kSimple tests every pair of geoms (cheapest for one creature); kHash sorts them into a
+  // multi-resolution grid, so that a world of many creatures collides in about linear time.
+  enum class Space { kSimple, kHash };
+  explicit OdeWorld(uint32_t shuffle_seed, Space space = Space::kSimple);
   ~OdeWorld();
   OdeWorld(const OdeWorld&) = delete;
   OdeWorld& operator=(const OdeWorld&) = delete;
@@ -49,6 +52,9 @@ class OdeWorld {
 
   // One quickstep with this world's shuffle state; false when ODE reports failure.
   bool Step(double dt);
+
+  // The shuffle generator's state now: a world rebuilt with it draws what this one would.
+  uint32_t shuffle_state() const { return random_.seed; }
 
   // How many times the override drew for this world (SelfCheck reads it).
   uint64_t shuffle_draws() const { return draws_; }

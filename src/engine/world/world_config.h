@@ -1,0 +1,83 @@
+// An open world, as configured in TOML (docs/world.md): the ground, its food, the energy
+// budget of every organism and the population it starts from. Parsing refuses unknown keys,
+// wrong types and meaningless values, naming the key and its line, as stage configs do.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/sim/physics_config.h"
+#include "engine/util/status.h"
+
+namespace forage {
+
+struct WorldConfig {
+  // [world]
+  std::string name = "world";
+  uint64_t seed = 1;      // root of the world's streams (food, founders, births)
+  double seconds = 300;   // simulated; a whole number of epochs
+  double size = 30;       // m: the side of the square ground, walled on its four sides
+  bool collisions = true;  // organisms collide with each other (always with ground and walls)
+  double epoch = 30;      // s between epochs (the world's state is stored, then rebuilt)
+  double census = 10;     // s between censuses; an epoch is a whole number of censuses
+
+  // [food]
+  double food_rate = 0.5;  // items appearing per second while fewer than food_max lie about
+  uint32_t food_max = 30;
+  double food_energy = 40;        // energy an item gives
+  double absorption_radius = 2;   // m from the root, in the ground plane
+  double food_margin = 1;         // m: items appear at least this far inside the walls
+
+  // [energy]
+  double initial_energy = 100;  // a founder's
+  double basal_cost = 1;        // per second alive
+  double motor_cost = 0.001;    // per joule of work the joints do (Creature::MotorPower)
+  double reproduce_at = 200;    // an organism at or above this energy gives birth
+  double child_share = 0.5;     // of the parent's energy, given to the child
+  double max_age = 600;         // s: an organism this old dies
+
+  // [population]
+  // Who the founders are clones of: "best" (the best evaluated organism of the store), an
+  // organism id ("7513"), "key of STAGE" (that stage's key organism), or, with `genome`, a
+  // genome file (then `seed` must be empty).
+  std::string seed_organism = "best";
+  std::string genome;         // a genome file, relative to the config file
+  uint32_t founders = 10;
+  uint32_t cap = 100;          // births wait while this many organisms live
+  double birth_distance = 2;   // m from the parent's root to the child's
+  double settle = 1;           // s a newborn's motors hold still before its brain starts
+
+  // [physics]: the seed organism's experiment's, with any key given here overriding it.
+  PhysicsConfig physics;
+  std::vector<std::string> physics_keys;  // the physics keys the file set (as written)
+  std::string physics_text;               // the file's [physics] table as TOML, or ""
+
+  // Derived step counts (ValidateWorldConfig checks that they are whole).
+  uint64_t steps() const;
+  uint64_t epoch_steps() const;
+  uint64_t census_steps() const;
+  uint64_t food_period_steps() const;  // steps between two appearances
+  uint64_t settle_steps() const;
+  uint64_t max_age_steps() const;
+};
+
+// Parses TOML text; `source` names it in messages ("world.toml:12: key 'food.rate' ...").
+// The [physics] table is kept as text (physics_text) for ResolveWorldPhysics.
+Result<WorldConfig> ParseWorldConfig(std::string_view text, std::string_view source);
+
+// The world's physics: `base` (the seed's) with the config's [physics] keys applied.
+Status ResolveWorldPhysics(WorldConfig& config, const PhysicsConfig& base, std::string_view source);
+
+// Semantic checks shared by the parser and command-line overrides (--seconds, --seed).
+Status ValidateWorldConfig(const WorldConfig& config);
+
+// Every key with its resolved value (physics included), in a fixed order: stored with the
+// world and hashed, and itself a config that parses back to the same values.
+std::string CanonicalWorldText(const WorldConfig& config);
+
+// The built-in default world (experiments/world/default.toml).
+std::string_view DefaultWorldText();
+
+}  // namespace forage
