@@ -142,6 +142,7 @@ forage_embed(migrations/0007_knockouts.sql migration_0007_text ${GENERATED}/migr
 forage_embed(migrations/0008_experiment_plugins.sql migration_0008_text ${GENERATED}/migration_0008.cpp)
 forage_embed(migrations/0009_executions.sql migration_0009_text ${GENERATED}/migration_0009.cpp)
 forage_embed(migrations/0010_compact_layout.sql migration_0010_text ${GENERATED}/migration_0010.cpp)
+forage_embed(migrations/0011_open_world.sql migration_0011_text ${GENERATED}/migration_0011.cpp)
 add_library(forage_store STATIC
   src/store/sqlite.cpp
   src/store/migrations.cpp
@@ -157,6 +158,7 @@ add_library(forage_store STATIC
   ${GENERATED}/migration_0008.cpp
   ${GENERATED}/migration_0009.cpp
   ${GENERATED}/migration_0010.cpp
+  ${GENERATED}/migration_0011.cpp
   src/store/genome_rows.cpp
   src/store/layout_functions.cpp
   src/store/executions.cpp
@@ -169,7 +171,8 @@ add_library(forage_store STATIC
   src/store/file_identity.cpp
   src/store/writer_lock.cpp
   src/store/bounded_printf.cpp
-  src/store/integrity.cpp)
+  src/store/integrity.cpp
+  src/store/world_store.cpp)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 target_link_libraries(forage_store PUBLIC forage_engine PkgConfig::SQLITE3 PkgConfig::ZSTD)
 
@@ -181,6 +184,7 @@ add_library(forage_run STATIC
   src/run/replay.cpp
   src/run/stored_evaluation.cpp
   src/run/divergence.cpp
+  src/run/world_driver.cpp
   src/run/verify.cpp
   src/run/plugin_loader.cpp
   src/run/mpi_evaluator.cpp)
@@ -210,6 +214,7 @@ add_executable(forage
   ${GENERATED}/three_orbit_controls.cpp
   ${GENERATED}/watch_page.cpp
   src/cli/watch_command.cpp
+  src/cli/world_commands.cpp
   src/cli/export_command.cpp
   src/cli/watch_page.cpp
   src/cli/main.cpp

@@ -15,6 +15,7 @@
 #include "cli/genome_commands.h"
 #include "cli/plugin_commands.h"
 #include "cli/store_commands.h"
+#include "cli/world_commands.h"
 #include "cli/watch_command.h"
 #include "run/mpi_evaluator.h"
 
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
   forage::cli::AddConfigCommands(app, &exit_code);
   forage::cli::AddEvalCommand(app, &exit_code);
   forage::cli::AddStoreCommands(app, &exit_code);
+  forage::cli::AddWorldCommands(app, &exit_code);
   forage::cli::AddForagingCommands(app, &exit_code);
   forage::cli::AddWatchCommand(app, &exit_code);
   forage::cli::AddExportCommand(app, &exit_code);

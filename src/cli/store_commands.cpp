@@ -11,6 +11,7 @@
 #include "cli/output_file.h"
 #include "cli/png_canvas.h"
 #include "cli/table_output.h"
+#include "cli/world_commands.h"
 #include "engine/evolve/experiment_config.h"
 #include "engine/genome/description.h"
 #include "engine/genome/genome_codec.h"
@@ -53,6 +54,8 @@ struct StoreOptions {
   std::vector<std::string> shards;  // merge SHARD...
   bool genome_text = false;
   double time_limit = 10.0;
+  bool world = false;        // history --world
+  std::string world_seconds;  // resume --seconds: extends worlds
 };
 
 // A path as one shell word, for the commands forage suggests.
@@ -174,7 +177,13 @@ int RunResume(const StoreOptions& o) {
   Result<int> touched = run::Resume(**s, **evaluator, ShowProgress);
   if (!touched.ok())
     return FailOrStopped(touched.status(), "forage resume --db " + ShellWord(o.db));
-  std::printf("%d run(s) resumed to completion in %s\n", *touched, o.db.c_str());
+  Result<int> worlds = ResumeStoredWorlds(**s, o.world_seconds);
+  if (!worlds.ok())
+    return FailOrStopped(worlds.status(),
+                         "forage resume --db " + ShellWord(o.db) +
+                             (o.world_seconds.empty() ? "" : " --seconds " + o.world_seconds));
+  std::printf("%d run(s) and %d world(s) resumed to completion in %s\n", *touched, *worlds,
+              o.db.c_str());
   return 0;
 }
 
@@ -358,6 +367,7 @@ int RunStageHistory(const StoreOptions& o) {
 }
 
 int RunHistory(const StoreOptions& o) {
+  if (o.world) return RunWorldHistory(o.db, o.run, o.plot, o.data, o.json);
   if (!o.stage.empty()) return RunStageHistory(o);
   if (o.run.empty()) return Fail(Status::InvalidInput("history: give --run R or --stage S"));
   Result<int64_t> run = PositiveId("--run", o.run);
@@ -647,6 +657,10 @@ void AddStoreCommands(CLI::App& app, int* exit_code) {
   AddDb(resume, *o);
   resume->add_option("--threads", o->threads, "Evaluation threads (0: every core)")
       ->capture_default_str();
+  resume
+      ->add_option("--seconds", o->world_seconds,
+                   "Worlds: run to this many simulated seconds (extends a finished world)")
+      ->type_name("SECONDS");
   resume->callback([o, exit_code] { *exit_code = RunResume(*o); });
 
   CLI::App* show = app.add_subcommand("show", "An organism: birth, genome, mutations, evaluations");
@@ -665,6 +679,8 @@ void AddStoreCommands(CLI::App& app, int* exit_code) {
   CLI::App* history = app.add_subcommand("history", "A run's fitness history per generation");
   history->add_option("--run", o->run, "Run id");
   history->add_option("--stage", o->stage, "Every repeat of a stage (experiment id or name)");
+  history->add_flag("--world", o->world,
+                    "A world's census (--run: its run id; default the newest world)");
   AddDb(history, *o);
   history->add_flag("--json", o->json, "JSON output");
   history

@@ -1,5 +1,7 @@
 #include "store/lineage_store.h"
 
+#include "engine/world/world_config.h"
+
 #include "store/executions.h"
 
 #include <fcntl.h>
@@ -175,7 +177,7 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
   const bool older = !empty && *version < CurrentSchemaVersion();
   // The previous layout is still read as it is: its tables have the columns the compact
   // layout's views show.
-  const bool readable_as_is = mode == Mode::kRead && *version == kPreviousLayoutVersion;
+  const bool readable_as_is = mode == Mode::kRead && *version >= kPreviousLayoutVersion;
   if (older && mode != Mode::kMigrate && !readable_as_is) {
     return Status::InvalidInput(path + ": store schema version " + std::to_string(*version) +
                                 " is older than this forage's (" +
@@ -217,8 +219,10 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
     db->CheckpointAfterCommit(true);
   }
   const bool compact = *version >= kCompactLayoutVersion || (writing && (empty || older));
-  return std::unique_ptr<LineageStore>(
+  auto store = std::unique_ptr<LineageStore>(
       new LineageStore(std::move(lock), std::move(db).value(), path, compact));
+  store->has_worlds_ = *version >= kOpenWorldVersion || (writing && (empty || older));
+  return store;
 }
 
 Result<int64_t> LineageStore::CreateExperiment(const std::string& name,
@@ -369,7 +373,9 @@ Result<std::vector<RunInfo>> LineageStore::Runs() {
       "(SELECT MAX(generation) FROM generations g WHERE g.run_id = r.id), "
       "EXISTS (SELECT 1 FROM evaluations v WHERE v.run_id = r.id AND v.generation = "
       "  (SELECT MAX(generation) FROM generations g WHERE g.run_id = r.id)) "
-      "FROM runs r ORDER BY r.id");
+      "FROM runs r" +
+      std::string(has_worlds_ ? " WHERE r.id NOT IN (SELECT run_id FROM worlds)" : "") +
+      " ORDER BY r.id");
   if (!s.ok()) return s.status();
   std::vector<RunInfo> runs;
   for (;;) {
@@ -462,16 +468,27 @@ Result<OrganismContext> LineageStore::Organism(int64_t organism_id) {
   c.experiment_id = *experiment;
   Result<std::string> config_text = ExperimentConfigText(c.experiment_id);
   if (!config_text.ok()) return config_text.status();
-  Result<ExperimentConfig> config = ParseExperimentConfig(
-      *config_text, path_ + ": stored config of experiment " + std::to_string(c.experiment_id));
-  if (!config.ok()) return config.status();
+  const std::string source = path_ + ": stored config of experiment " + std::to_string(c.experiment_id);
+  // A world's organisms live under the world's physics, kept in its own config.
+  Result<int64_t> world = has_worlds_ ? db_.QueryInt("SELECT count(*) FROM worlds w JOIN runs r ON r.id = w.run_id WHERE r.experiment_id = " + std::to_string(c.experiment_id)) : Result<int64_t>(int64_t{0});
+  if (!world.ok()) return world.status();
+  PhysicsConfig physics;
+  if (*world > 0) {
+    Result<WorldConfig> config = ParseWorldConfig(*config_text, source);
+    if (!config.ok()) return config.status();
+    physics = config->physics;
+  } else {
+    Result<ExperimentConfig> config = ParseExperimentConfig(*config_text, source);
+    if (!config.ok()) return config.status();
+    physics = config->physics;
+  }
   Result<std::string> description_text = ExperimentDescriptionText(c.experiment_id);
   if (!description_text.ok()) return description_text.status();
   Result<Description> description =
       ParseDescription(*description_text, path_ + ": stored description of experiment " +
                                               std::to_string(c.experiment_id));
   if (!description.ok()) return description.status();
-  c.physics = config->physics;
+  c.physics = physics;
   c.description = std::move(description).value();
   c.context_hash = ContextHash(c.physics, *description_text);
   return c;

@@ -124,6 +124,13 @@ class LineageStore {
   // The organisms of a run's generation whose evaluation was valid, by id.
   Result<std::vector<int64_t>> ValidlyEvaluated(int64_t run_id, int64_t generation);
   Result<int64_t> SchemaVersion();
+  // Births and their genomes and mutations, born into commit `commit` of run `run_id`,
+  // inside the caller's transaction (the world writer's; generations use their own).
+  Status AppendBirths(int64_t run_id, uint32_t commit, const std::vector<Birth>& births) {
+    return InsertBirths(run_id, commit, births);
+  }
+  // Whether the store has open worlds' tables (schema version 11 on).
+  bool has_worlds() const { return has_worlds_; }
   // Whether the store has the compact layout (version 10 on), else the previous one (read only).
   bool compact() const { return compact_; }
   // The experiment an organism was born in.
@@ -142,6 +149,7 @@ class LineageStore {
   Database db_;
   std::string path_;
   bool compact_;  // schema version 10 or later (genome_rows.h), else the previous layout
+  bool has_worlds_ = false;
   std::unique_ptr<GenomeRows> genomes_;
 };
 

@@ -13,6 +13,7 @@ std::string_view migration_0007_text();
 std::string_view migration_0008_text();
 std::string_view migration_0009_text();
 std::string_view migration_0010_text();
+std::string_view migration_0011_text();
 }  // namespace forage
 
 namespace forage::store {
@@ -29,6 +30,7 @@ const std::vector<Migration>& Migrations() {
       {8, "0008_experiment_plugins", migration_0008_text()},
       {9, "0009_executions", migration_0009_text()},
       {10, "0010_compact_layout", migration_0010_text()},
+      {11, "0011_open_world", migration_0011_text()},
   };
   return migrations;
 }

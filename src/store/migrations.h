@@ -27,6 +27,8 @@ inline int CurrentSchemaVersion() {
 // and are written again once 'forage migrate' converted them.
 inline constexpr int kPreviousLayoutVersion = 9;
 inline constexpr int kCompactLayoutVersion = 10;
+// Open worlds' tables (migration 11); older stores are read without them.
+inline constexpr int kOpenWorldVersion = 11;
 
 // Brings an empty or older store to version `up_to` (the current one unless older is asked
 // for, as verify does to check a store of the previous layout against its own schema).

@@ -44,12 +44,15 @@ Status CheckSealChain(Database& db, int64_t run, int64_t commits,
     stored[q->Int(0)] = {q->Text(1), q->Text(2)};
   }
   const std::string name = "run " + std::to_string(run);
+  Result<int64_t> world = WorldEpochSteps(db, run);
+  if (!world.ok()) return world.status();
   std::string chain;
   for (int64_t c = 0; c < commits; ++c) {
     Result<Seal> seal = ComputeSeal(db, run, c, chain);
     if (!seal.ok()) return seal.status();
     const std::string commit = name + ", commit " + std::to_string(c) + " (" +
-                               (c == 0 ? std::string("creation of generation 0")
+                               (*world > 0   ? "epoch " + std::to_string(c)
+                                : c == 0 ? std::string("creation of generation 0")
                                        : "evaluation of generation " + std::to_string(c - 1) +
                                              ", births of generation " + std::to_string(c)) +
                                ")";
@@ -187,6 +190,34 @@ std::string DigestOf(const TableRows& rows) {
   return Xxh128Hex(text);
 }
 
+Result<int64_t> WorldEpochSteps(Database& db, int64_t run) {
+  Result<int64_t> has = db.QueryInt(
+      "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'worlds'");
+  if (!has.ok()) return has.status();
+  if (*has == 0) return int64_t{0};
+  Result<Statement> q = db.Prepare("SELECT epoch_steps FROM worlds WHERE run_id = ?");
+  if (!q.ok()) return q.status();
+  q->Bind(1, run);
+  Result<bool> row = q->Step();
+  if (!row.ok()) return row.status();
+  return *row ? q->Int(0) : int64_t{0};
+}
+
+const std::vector<TableRows>& WorldEventShapes() {
+  static const std::vector<TableRows> shapes = {
+      {"world_births", {"organism_id", "run_id", "step", "x", "y", "heading", "energy"}, 1, {}},
+      {"world_deaths", {"organism_id", "run_id", "step", "cause", "energy", "age_steps"}, 1, {}},
+      {"world_items", {"run_id", "item", "step", "x", "y"}, 2, {}},
+      {"world_absorptions", {"run_id", "item", "organism_id", "step", "energy_after"}, 2, {}},
+      {"world_census",
+       {"run_id", "step", "seconds", "population", "energy", "births", "deaths", "absorptions",
+        "items"},
+       2,
+       {}},
+  };
+  return shapes;
+}
+
 Result<std::vector<TableRows>> StoredCommit(Database& db, int64_t run, int64_t commit) {
   const GenerationOutcome none;
   std::vector<TableRows> tables;
@@ -219,6 +250,21 @@ Result<std::vector<TableRows>> StoredCommit(Database& db, int64_t run, int64_t c
       "generations", {"run_id", "generation", "food_seed", "food_offsets"}, 2, {}};
   if (Status s = add(generations, "run_id = ? AND generation = ?", {run, commit}); !s.ok())
     return s;
+  // A world's commit also holds its events of the epoch's steps and the epoch's state.
+  Result<int64_t> epoch_steps = WorldEpochSteps(db, run);
+  if (!epoch_steps.ok()) return epoch_steps.status();
+  if (*epoch_steps > 0) {
+    const int64_t last = commit * *epoch_steps, first = commit == 0 ? 0 : last - *epoch_steps + 1;
+    const std::string steps = "run_id = ? AND step BETWEEN ? AND ?";
+    for (const TableRows& shape : WorldEventShapes()) {
+      if (Status s = add(shape, steps, {run, first, last}); !s.ok()) return s;
+    }
+    TableRows epochs{"world_epochs",
+                     {"run_id", "epoch", "step", "population", "state", "state_hash"}, 2, {}};
+    if (Status s = add(epochs, "run_id = ? AND epoch = ?", {run, commit}); !s.ok()) return s;
+    TableRows ends{"world_ends", {"run_id", "epoch", "outcome"}, 2, {}};
+    if (Status s = add(ends, "run_id = ? AND epoch = ?", {run, commit}); !s.ok()) return s;
+  }
   return tables;
 }
 

@@ -10,6 +10,7 @@
 #include "engine/sim/ode_runtime.h"
 #include "engine/sim/sensor_set.h"
 #include "engine/util/number_format.h"
+#include "engine/util/stop_request.h"
 
 namespace forage {
 namespace {
@@ -460,7 +461,6 @@ Result<std::unique_ptr<World>> World::Build(const WorldSetup& setup, const World
 }
 
 Status World::Step(WorldEvents& events) {
-  OdeThread thread_data;
   return runtime_->Step(events);
 }
 
@@ -495,11 +495,14 @@ std::vector<WorldItem> World::Items() const {
 
 Result<WorldState> RunEpoch(const WorldSetup& setup, const WorldState& start, WorldEvents& events,
                             const std::function<void(const World&)>* observer, uint64_t stop_at) {
+  OdeThread thread_data;
   Result<std::unique_ptr<World>> world = World::Build(setup, start);
   if (!world.ok()) return world.status();
   const uint64_t epoch = setup.config.epoch_steps();
   const uint64_t end = std::min(stop_at, (start.step / epoch + 1) * epoch);
   while ((*world)->step() < end) {
+    // A stop request abandons the epoch: nothing of it is kept, and a resume recomputes it.
+    if (StopRequested()) return Status::Interrupted("stopped within an epoch");
     if (Status s = (*world)->Step(events); !s.ok()) return s;
     if (observer != nullptr) (*observer)(**world);
   }

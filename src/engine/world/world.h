@@ -83,7 +83,7 @@ class World {
   ~World();
 
   // One physics step with everything that follows it: energy, absorption, deaths, births,
-  // food, the census.
+  // food, the census. On the thread that built the world (ODE's data is per thread).
   Status Step(WorldEvents& events);
   WorldState Capture() const;
   uint64_t step() const;

@@ -1,0 +1,349 @@
+#include "cli/world_commands.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "cli/arguments.h"
+#include "cli/file_input.h"
+#include "cli/interrupts.h"
+#include "cli/output_file.h"
+#include "cli/png_canvas.h"
+#include "cli/table_output.h"
+#include "engine/genome/description.h"
+#include "engine/genome/genome_check.h"
+#include "engine/genome/genome_codec.h"
+#include "engine/genome/limits.h"
+#include "engine/util/number_format.h"
+#include "run/world_driver.h"
+#include "store/file_identity.h"
+#include "store/key_store.h"
+#include "store/world_store.h"
+
+namespace forage::cli {
+namespace {
+
+struct WorldOptions {
+  std::string db = "lineage.db";
+  std::string config_file;
+  std::string seconds, seed, epoch, run;
+};
+
+std::string Quote(const std::string& path) {
+  bool plain = !path.empty();
+  for (char c : path) {
+    plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || c == '/' || c == '.' ||
+                      c == '_' || c == '-' || c == '+' || c == ',');
+  }
+  if (plain) return path;
+  std::string quoted = "'";
+  for (char c : path) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+void ShowWorldProgress(const run::WorldProgress& p) {
+  std::fprintf(stderr,
+               "world %lld  epoch %lld/%lld  %.0f s simulated  %llu organisms  %llu food items  "
+               "%.1f s for the epoch\n",
+               static_cast<long long>(p.run_id), static_cast<long long>(p.epoch),
+               static_cast<long long>(p.epochs), p.seconds,
+               static_cast<unsigned long long>(p.population),
+               static_cast<unsigned long long>(p.items), p.wall_seconds);
+}
+
+Result<std::optional<double>> Seconds(const std::string& text) {
+  if (text.empty()) return std::optional<double>();
+  Result<double> v = FiniteNumber("--seconds", text);
+  if (!v.ok()) return v.status();
+  if (!(*v > 0)) return Status::InvalidInput("--seconds " + text + ": expected a positive number");
+  return std::optional<double>(*v);
+}
+
+// Who the founders clone: the genome, what it lives under, and the organism it came from.
+struct Seed {
+  std::shared_ptr<const Genome> genome;
+  std::optional<int64_t> organism;
+  PhysicsConfig physics;
+  Description description;
+  std::string description_text;
+};
+
+Result<Seed> ResolveSeed(store::LineageStore& store, const WorldConfig& c,
+                         const std::string& source) {
+  Seed seed;
+  if (!c.genome.empty()) {
+    // Relative to the config file, as every path a config names.
+    const std::string path = c.genome[0] == '/' || source.front() == '<'
+                                 ? c.genome
+                                 : store::FolderOf(source) + "/" + c.genome;
+    Result<std::string> bytes = ReadInputFile(path, limits::kMaxGenomeFileBytes);
+    if (!bytes.ok()) return bytes.status().WithContext("population.genome");
+    Result<Genome> genome = DecodeAny(*bytes, path);
+    if (!genome.ok()) return genome.status().WithContext("population.genome");
+    seed.description = DefaultDescription();
+    if (Status s = CheckGenomeAgainst(*genome, seed.description); !s.ok())
+      return s.WithContext("population.genome " + path);
+    seed.genome = std::make_shared<const Genome>(std::move(genome).value());
+    seed.description_text = std::string(default_description_text());
+    return seed;
+  }
+  const std::string& name = c.seed_organism;
+  int64_t id = 0;
+  if (name == "best") {
+    Result<std::optional<int64_t>> best = store::BestEvaluatedOrganism(store);
+    if (!best.ok()) return best.status();
+    if (!*best) {
+      return Status::InvalidInput(
+          "population.seed = \"best\": " + store.path() +
+          " holds no validly evaluated organism; evolve first (forage evolve --db " +
+          Quote(store.path()) + "), or name an organism or a genome file");
+    }
+    id = **best;
+  } else if (name.rfind("key of ", 0) == 0) {
+    Result<int64_t> stage = store::FindStage(store, name.substr(7));
+    if (!stage.ok()) return stage.status().WithContext("population.seed");
+    Result<std::optional<int64_t>> key = store::RecordedKey(store, *stage);
+    if (!key.ok()) return key.status();
+    if (!*key) {
+      return Status::InvalidInput("population.seed: stage '" + name.substr(7) +
+                                  "' has no key organism yet (forage key --stage ...)");
+    }
+    id = **key;
+  } else {
+    Result<int64_t> parsed = PositiveId("population.seed", name);
+    if (!parsed.ok()) {
+      return Status::InvalidInput("population.seed = \"" + name +
+                                  "\": expected \"best\", an organism id or \"key of STAGE\"");
+    }
+    id = *parsed;
+  }
+  Result<store::OrganismContext> organism = store.Organism(id);
+  if (!organism.ok()) return organism.status().WithContext("population.seed");
+  Result<std::string> text = store.ExperimentDescriptionText(organism->experiment_id);
+  if (!text.ok()) return text.status();
+  seed.genome = std::make_shared<const Genome>(organism->genome);
+  seed.organism = id;
+  seed.physics = organism->physics;
+  seed.description = organism->description;
+  seed.description_text = *text;
+  return seed;
+}
+
+int RunWorld(const WorldOptions& o) {
+  StopSafelyOnSignals();
+  std::string text(DefaultWorldText());
+  std::string source = "<built-in world>";
+  if (!o.config_file.empty()) {
+    Result<std::string> file = ReadInputFile(o.config_file, 1u << 20);
+    if (!file.ok()) return Fail(file.status());
+    text = *file;
+    source = o.config_file;
+  }
+  Result<WorldConfig> config = ParseWorldConfig(text, source);
+  if (!config.ok()) return Fail(config.status());
+  if (!o.seed.empty()) {
+    Result<uint64_t> v = Integer("--seed", o.seed, 0, INT64_MAX);
+    if (!v.ok()) return Fail(v.status());
+    config->seed = *v;
+  }
+  Result<std::optional<double>> seconds = Seconds(o.seconds);
+  if (!seconds.ok()) return Fail(seconds.status());
+  if (*seconds) config->seconds = **seconds;
+  if (Status s = ValidateWorldConfig(*config); !s.ok())
+    return Fail(s.WithContext("after the command-line overrides"));
+  Result<std::unique_ptr<store::LineageStore>> s =
+      store::LineageStore::Open(o.db, store::LineageStore::Mode::kCreate);
+  if (!s.ok()) return Fail(s.status());
+  Result<Seed> seed = ResolveSeed(**s, *config, source);
+  if (!seed.ok()) return Fail(seed.status());
+  if (Status st = ResolveWorldPhysics(*config, seed->physics, source); !st.ok()) return Fail(st);
+  if (Status st = ValidateWorldConfig(*config); !st.ok()) return Fail(st.WithContext(source));
+  WorldSetup setup;
+  setup.config = *config;
+  setup.description = seed->description;
+  setup.growth = GrowthOptions::FromDescription(setup.description);
+  Result<int64_t> run =
+      run::FoundStoredWorld(**s, setup, seed->description_text, seed->genome, seed->organism);
+  if (!run.ok()) return Fail(run.status());
+  Result<store::WorldRecord> world = store::FindWorld(**s, *run);
+  if (!world.ok()) return Fail(world.status());
+  std::fprintf(stderr, "world %lld: %u clones of %s on %s m x %s m, %s s\n",
+               static_cast<long long>(*run), config->founders,
+               seed->organism ? ("organism " + std::to_string(*seed->organism)).c_str()
+                              : config->genome.c_str(),
+               FormatDouble(config->size).c_str(), FormatDouble(config->size).c_str(),
+               FormatDouble(config->seconds).c_str());
+  const auto epochs = static_cast<int64_t>(config->steps() / config->epoch_steps());
+  if (Status st = run::ContinueWorld(**s, *world, epochs, ShowWorldProgress); !st.ok())
+    return FailOrStopped(st, "forage resume --db " + Quote(o.db));
+  Result<store::WorldRecord> done = store::FindWorld(**s, *run);
+  if (!done.ok()) return Fail(done.status());
+  std::printf("world %lld %s after %s s: %llu organisms alive in %s\n", static_cast<long long>(*run),
+              done->outcome.empty() ? "stopped" : done->outcome.c_str(),
+              FormatDouble(static_cast<double>(done->last_step) * config->physics.dt).c_str(),
+              static_cast<unsigned long long>(done->last_population), o.db.c_str());
+  std::printf("forage history --world --run %lld --db %s shows its census\n",
+              static_cast<long long>(*run), Quote(o.db).c_str());
+  return 0;
+}
+
+// The world a command names (--run), or the store's only or newest world.
+Result<store::WorldRecord> ChosenWorld(store::LineageStore& store, const std::string& run) {
+  if (!run.empty()) {
+    Result<int64_t> id = PositiveId("--run", run);
+    if (!id.ok()) return id.status();
+    return store::FindWorld(store, *id);
+  }
+  Result<std::vector<store::WorldRecord>> worlds = store::Worlds(store);
+  if (!worlds.ok()) return worlds.status();
+  if (worlds->empty())
+    return Status::NotFound(store.path() + ": the store holds no world (forage world makes one)");
+  return worlds->back();
+}
+
+int RunReplayWorld(const WorldOptions& o) {
+  Result<uint64_t> epoch = Integer("--epoch", o.epoch, 0, INT64_MAX);
+  if (!epoch.ok()) return Fail(epoch.status());
+  Result<std::unique_ptr<store::LineageStore>> s =
+      store::LineageStore::Open(o.db, store::LineageStore::Mode::kRead);
+  if (!s.ok()) return Fail(s.status());
+  Result<store::WorldRecord> world = ChosenWorld(**s, o.run);
+  if (!world.ok()) return Fail(world.status());
+  Result<run::WorldReplayReport> r =
+      run::ReplayWorldEpoch(**s, world->run_id, static_cast<int64_t>(*epoch));
+  if (!r.ok()) return Fail(r.status());
+  std::printf("world %lld, epoch %llu: %llu steps re-simulated (%llu births, %llu deaths, %llu "
+              "absorptions, %llu food items)\n",
+              static_cast<long long>(world->run_id), static_cast<unsigned long long>(*epoch),
+              static_cast<unsigned long long>(r->steps), static_cast<unsigned long long>(r->births),
+              static_cast<unsigned long long>(r->deaths),
+              static_cast<unsigned long long>(r->absorptions),
+              static_cast<unsigned long long>(r->appearances));
+  if (r->identical) {
+    std::printf("identical: every event and epoch %llu's state, bit for bit\n",
+                static_cast<unsigned long long>(*epoch + 1));
+    return 0;
+  }
+  std::printf("DIFFERENT: %s\n", r->difference.c_str());
+  return 2;
+}
+
+// Population and births and deaths per census over simulated time, on linear axes.
+Status PlotCensus(const std::vector<store::CensusRow>& rows, const std::string& title,
+                  const std::string& path) {
+  const int left = 70, top = 62, w = 640, h = 320;
+  Canvas c(left + w + 30, top + h + 60, Rgb{245, 245, 245});
+  const Rgb ink{20, 20, 20};
+  c.Text(20, 12, title, 2, ink);
+  c.Text(8, top - 20, "organisms; births and deaths per census", 1, ink);
+  double x_max = 1, y_max = 1;
+  for (const store::CensusRow& r : rows) {
+    x_max = std::max(x_max, r.seconds);
+    y_max = std::max({y_max, static_cast<double>(r.population), static_cast<double>(r.births),
+                      static_cast<double>(r.deaths)});
+  }
+  auto x_of = [&](double s) { return left + static_cast<int>(std::lround(s / x_max * w)); };
+  auto y_of = [&](double v) { return top + h - static_cast<int>(std::lround(v / y_max * h)); };
+  c.Line(left, top, left, top + h, ink);
+  c.Line(left, top + h, left + w, top + h, ink);
+  for (int k = 0; k <= 5; ++k) {
+    const double v = y_max * k / 5;
+    const std::string t = FormatDouble(std::round(v * 10) / 10);
+    c.Line(left - 5, y_of(v), left, y_of(v), ink);
+    c.Text(left - 8 - Canvas::TextWidth(t, 1), y_of(v) - 4, t, 1, ink);
+    const double s = x_max * k / 5;
+    const std::string ts = FormatDouble(std::round(s));
+    c.Text(x_of(s) - Canvas::TextWidth(ts, 1) / 2, top + h + 8, ts, 1, ink);
+  }
+  c.Text(left + w / 2 - 50, top + h + 24, "simulated seconds", 1, ink);
+  const std::pair<std::string, Rgb> series[] = {
+      {"population", Rgb{40, 90, 200}}, {"births", Rgb{30, 150, 70}}, {"deaths", Rgb{200, 50, 40}}};
+  int legend_x = left + 10;
+  for (size_t k = 0; k < 3; ++k) {
+    auto value = [&](const store::CensusRow& r) {
+      return static_cast<double>(k == 0 ? r.population : k == 1 ? r.births : r.deaths);
+    };
+    for (size_t i = 1; i < rows.size(); ++i) {
+      c.Line(x_of(rows[i - 1].seconds), y_of(value(rows[i - 1])), x_of(rows[i].seconds),
+             y_of(value(rows[i])), series[k].second);
+    }
+    c.Fill(legend_x, top + 8, 12, 4, series[k].second);
+    c.Text(legend_x + 16, top + 4, series[k].first, 1, ink);
+    legend_x += 24 + Canvas::TextWidth(series[k].first, 1);
+  }
+  return c.Write(path);
+}
+
+}  // namespace
+
+int RunWorldHistory(const std::string& db, const std::string& run, const std::string& plot,
+                    const std::string& data, bool json) {
+  OutputGuard guard;
+  guard.ProtectStore(db);
+  if (!plot.empty()) {
+    if (Status st = guard.Check("--plot", plot); !st.ok()) return Fail(st);
+    guard.ProtectInput(plot);
+  }
+  if (!data.empty()) {
+    if (Status st = guard.Check("--data", data); !st.ok()) return Fail(st);
+  }
+  Result<std::unique_ptr<store::LineageStore>> s =
+      store::LineageStore::Open(db, store::LineageStore::Mode::kRead);
+  if (!s.ok()) return Fail(s.status());
+  Result<store::WorldRecord> world = ChosenWorld(**s, run);
+  if (!world.ok()) return Fail(world.status());
+  Result<std::vector<store::CensusRow>> rows = store::WorldCensusRows(**s, world->run_id);
+  if (!rows.ok()) return Fail(rows.status());
+  store::Table t;
+  t.columns = {"seconds", "population", "energy", "births", "deaths", "absorptions", "items"};
+  for (const store::CensusRow& r : *rows) {
+    t.rows.push_back({r.seconds, static_cast<int64_t>(r.population), r.energy,
+                      static_cast<int64_t>(r.births), static_cast<int64_t>(r.deaths),
+                      static_cast<int64_t>(r.absorptions), static_cast<int64_t>(r.items)});
+  }
+  PrintTable(t, json);
+  if (!data.empty()) {
+    if (Status st = WriteOutputFile(data, CsvText(t)); !st.ok()) return Fail(st);
+  }
+  if (!plot.empty()) {
+    if (Status st = PlotCensus(*rows, "world " + std::to_string(world->run_id) + " - census", plot);
+        !st.ok())
+      return Fail(st);
+    if (!json) std::printf("plot written to %s\n", plot.c_str());
+  }
+  return 0;
+}
+
+Result<int> ResumeStoredWorlds(store::LineageStore& store, const std::string& seconds_text) {
+  Result<std::optional<double>> seconds = Seconds(seconds_text);
+  if (!seconds.ok()) return seconds.status();
+  return run::ResumeWorlds(store, *seconds, ShowWorldProgress);
+}
+
+void AddWorldCommands(CLI::App& app, int* exit_code) {
+  auto o = std::make_shared<WorldOptions>();
+  CLI::App* world = app.add_subcommand(
+      "world", "Run an open world: clones of a forager that feed, reproduce and die");
+  world->add_option("--config", o->config_file, "World config (TOML; default: the built-in world)")
+      ->check(NonEmptyPath());
+  world->add_option("--db", o->db, "Lineage store file")->check(NonEmptyPath())->capture_default_str();
+  world->add_option("--seconds", o->seconds, "Override world.seconds (simulated)")
+      ->type_name("SECONDS");
+  world->add_option("--seed", o->seed, "Override world.seed")->type_name("INT");
+  world->callback([o, exit_code] { *exit_code = RunWorld(*o); });
+
+  if (CLI::App* replay = app.get_subcommand("replay")) {
+    CLI::App* r_world = replay->add_subcommand(
+        "world", "An epoch of a world, rebuilt from its stored state, against the next epoch's");
+    r_world->add_option("--epoch", o->epoch, "Epoch (0: from the founders)")
+        ->required()
+        ->type_name("INT");
+    r_world->add_option("--run", o->run, "World run id (default: the newest world)")
+        ->type_name("INT");
+    r_world->add_option("--db", o->db, "Lineage store file")
+        ->check(NonEmptyPath())
+        ->capture_default_str();
+    r_world->callback([o, exit_code] { *exit_code = RunReplayWorld(*o); });
+  }
+}
+
+}  // namespace forage::cli

@@ -1,0 +1,24 @@
+// The open world's commands: world (run one into a store), replay world (an epoch against
+// the next epoch's stored state), and what resume and history --world call.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+#include "store/lineage_store.h"
+
+namespace forage::cli {
+
+// After AddStoreCommands: `replay world` joins the replay command.
+void AddWorldCommands(CLI::App& app, int* exit_code);
+
+// `forage history --world`: the census of a world (--run, else the newest) as a table, CSV
+// and plot.
+int RunWorldHistory(const std::string& db, const std::string& run, const std::string& plot,
+                    const std::string& data, bool json);
+
+// `forage resume`: every unfinished world, to its config's seconds or `seconds_text`.
+Result<int> ResumeStoredWorlds(store::LineageStore& store, const std::string& seconds_text);
+
+}  // namespace forage::cli

@@ -1,0 +1,57 @@
+// Open worlds from start to end (docs/world.md): a world is founded into the store, then
+// advanced epoch by epoch, each epoch run from the stored state before it and committed with
+// its events, so that a stop, a kill -9 or a crash loses at most the epoch in flight and a
+// resume continues the same run, bit for bit.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "engine/world/world.h"
+#include "store/world_store.h"
+
+namespace forage::run {
+
+struct WorldProgress {
+  int64_t run_id = 0;
+  int64_t epoch = 0, epochs = 0;  // the epoch just stored, of how many
+  double seconds = 0;             // simulated
+  uint64_t population = 0, items = 0;
+  double wall_seconds = 0;  // for this epoch
+};
+using WorldProgressSink = std::function<void(const WorldProgress&)>;
+
+// Founds a world of `setup` (its physics resolved) from `seed` into the store: its
+// experiment, run and epoch 0. `config_text` is the canonical world config. Returns the run.
+Result<int64_t> FoundStoredWorld(store::LineageStore& store, const WorldSetup& setup,
+                                 const std::string& description_text,
+                                 std::shared_ptr<const Genome> seed,
+                                 std::optional<int64_t> seed_organism);
+
+// Advances a stored world from its last epoch to `target_epochs` (or its extinction).
+// Stopped on request between steps: the epoch in flight is dropped (Status::Interrupted).
+Status ContinueWorld(store::LineageStore& store, const store::WorldRecord& world,
+                     int64_t target_epochs, const WorldProgressSink& progress);
+
+// The epochs a world runs to: its config's seconds, or `seconds` when given (which may
+// extend a finished world). Fails naming the value when it is not a whole number of epochs.
+Result<int64_t> TargetEpochs(const store::WorldRecord& world, const WorldSetup& setup,
+                             std::optional<double> seconds);
+
+// Continues every world of the store that has not reached its target; the count touched.
+Result<int> ResumeWorlds(store::LineageStore& store, std::optional<double> seconds,
+                         const WorldProgressSink& progress);
+
+// Re-simulates epoch `epoch` of a world from its stored state and compares what it reaches
+// with epoch + 1's stored state, and what happened with the stored events.
+struct WorldReplayReport {
+  bool identical = false;
+  std::string difference;  // the first difference, when not identical
+  uint64_t steps = 0;
+  uint64_t births = 0, deaths = 0, absorptions = 0, appearances = 0;
+};
+Result<WorldReplayReport> ReplayWorldEpoch(store::LineageStore& store, int64_t run_id,
+                                           int64_t epoch);
+
+}  // namespace forage::run

@@ -1,0 +1,374 @@
+#include "store/world_store.h"
+
+#define XXH_INLINE_ALL
+#include <xxhash.h>
+
+#include <map>
+
+#include "engine/genome/description.h"
+#include "store/seals.h"
+#include "store/store_access.h"
+#include "store/store_rows.h"
+
+namespace forage::store {
+namespace {
+
+std::string StateHash(const std::string& bytes) {
+  const XXH128_hash_t h = XXH3_128bits(bytes.data(), bytes.size());
+  std::string out(16, '\0');
+  for (int i = 0; i < 8; ++i) {
+    out[i] = static_cast<char>(h.high64 >> (56 - 8 * i));
+    out[8 + i] = static_cast<char>(h.low64 >> (56 - 8 * i));
+  }
+  return out;
+}
+
+// The births as the lineage's: founders are seeded (from the seed organism, when there is
+// one), children clones of their parent with the mutations they drew.
+std::vector<Birth> LineageBirths(const std::vector<WorldBirth>& births,
+                                 std::optional<int64_t> seed_organism, uint64_t founders) {
+  std::vector<Birth> out;
+  for (const WorldBirth& w : births) {
+    Birth b;
+    b.organism = w.organism;
+    b.genome = w.genome;
+    b.key = w.key;
+    if (w.parent == 0) {
+      b.op = Operator::kSeeded;
+      b.parent1 = seed_organism ? static_cast<uint64_t>(*seed_organism) : 0;
+      b.slot = static_cast<uint32_t>(w.key.id0);
+    } else {
+      b.op = Operator::kClone;
+      b.parent1 = w.parent;
+      b.slot = static_cast<uint32_t>(founders + w.key.id0);
+      b.mutation_events = w.mutations;
+    }
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+Status InsertEvents(Database& db, int64_t run, const WorldEvents& e, double dt) {
+  std::vector<TableRows> tables = WorldEventShapes();
+  for (const WorldBirth& b : e.births) {
+    tables[0].rows.push_back({static_cast<int64_t>(b.organism), run, static_cast<int64_t>(b.step),
+                              b.place.x, b.place.y, b.place.heading, b.energy});
+  }
+  for (const WorldDeath& d : e.deaths) {
+    tables[1].rows.push_back({static_cast<int64_t>(d.organism), run, static_cast<int64_t>(d.step),
+                              d.cause, d.energy, static_cast<int64_t>(d.age_steps)});
+  }
+  for (const WorldItem& i : e.appearances) {
+    tables[2].rows.push_back({run, static_cast<int64_t>(i.id),
+                              static_cast<int64_t>(i.appeared_step), i.x, i.y});
+  }
+  for (const WorldAbsorption& a : e.absorptions) {
+    tables[3].rows.push_back({run, static_cast<int64_t>(a.item), static_cast<int64_t>(a.organism),
+                              static_cast<int64_t>(a.step), a.energy_after});
+  }
+  for (const WorldCensus& c : e.censuses) {
+    tables[4].rows.push_back(
+        {run, static_cast<int64_t>(c.step), static_cast<double>(c.step) * dt,
+         static_cast<int64_t>(c.population), c.energy, static_cast<int64_t>(c.counts.births),
+         static_cast<int64_t>(c.counts.deaths), static_cast<int64_t>(c.counts.absorptions),
+         static_cast<int64_t>(c.items)});
+  }
+  for (const TableRows& t : tables) {
+    if (Status s = InsertRows(db, t); !s.ok()) return s;
+  }
+  return Status::Ok();
+}
+
+Status InsertEpoch(Database& db, int64_t run, int64_t epoch, const WorldState& state) {
+  const std::string bytes = EncodeWorldState(state);
+  const std::string hash = StateHash(bytes);
+  Result<Statement> s = db.Prepare(
+      "INSERT INTO world_epochs (run_id, epoch, step, population, state, state_hash) VALUES "
+      "(?, ?, ?, ?, ?, ?)");
+  if (!s.ok()) return s.status();
+  s->Bind(1, run)
+      .Bind(2, epoch)
+      .Bind(3, static_cast<int64_t>(state.step))
+      .Bind(4, static_cast<int64_t>(state.organisms.size()))
+      .BindBlob(5, bytes.data(), bytes.size())
+      .BindBlob(6, hash.data(), hash.size());
+  return s->Run();
+}
+
+Result<double> WorldDt(Database& db, int64_t run) {
+  Result<Statement> s = db.Prepare("SELECT dt FROM worlds WHERE run_id = ?");
+  if (!s.ok()) return s.status();
+  s->Bind(1, run);
+  Result<bool> row = s->Step();
+  if (!row.ok()) return row.status();
+  if (!*row) return Status::NotFound("no world run " + std::to_string(run));
+  return s->Real(0);
+}
+
+Result<uint64_t> FounderCount(Database& db, int64_t run) {
+  Result<Statement> s =
+      db.Prepare("SELECT count(*) FROM world_births WHERE run_id = ? AND step = 0");
+  if (!s.ok()) return s.status();
+  s->Bind(1, run);
+  Result<bool> row = s->Step();
+  if (!row.ok()) return row.status();
+  return static_cast<uint64_t>(s->Int(0));
+}
+
+}  // namespace
+
+Status CreateWorldRun(LineageStore& store, int64_t run_id, int64_t experiment_id, uint64_t seed,
+                      std::optional<int64_t> seed_organism, uint64_t epoch_steps, double dt,
+                      uint32_t planned_epochs, const WorldEvents& founders,
+                      const WorldState& state) {
+  Database& db = StoreAccess::Db(store);
+  Result<Transaction> txn = Transaction::Begin(db);
+  if (!txn.ok()) return txn.status();
+  Result<Statement> s = db.Prepare(
+      "INSERT INTO runs (id, experiment_id, repeat, seed, seed_organism, generations) VALUES "
+      "(?, ?, 0, ?, ?, ?)");
+  if (!s.ok()) return s.status();
+  s->Bind(1, run_id)
+      .Bind(2, experiment_id)
+      .Bind(3, static_cast<int64_t>(seed))
+      .BindOptional(4, seed_organism)
+      .Bind(5, int64_t{planned_epochs});
+  if (Status st = s->Run(); !st.ok()) return st;
+  Result<Statement> w = db.Prepare("INSERT INTO worlds (run_id, epoch_steps, dt) VALUES (?, ?, ?)");
+  if (!w.ok()) return w.status();
+  w->Bind(1, run_id).Bind(2, static_cast<int64_t>(epoch_steps)).Bind(3, dt);
+  if (Status st = w->Run(); !st.ok()) return st;
+  if (Status st = SealRecord(db, "runs", run_id); !st.ok()) return st;
+  if (Status st = store.AppendBirths(
+          run_id, 0, LineageBirths(founders.births, seed_organism, founders.births.size()));
+      !st.ok())
+    return st;
+  if (Status st = InsertEvents(db, run_id, founders, dt); !st.ok()) return st;
+  if (Status st = InsertEpoch(db, run_id, 0, state); !st.ok()) return st;
+  if (Status st = WriteSeal(db, run_id, 0); !st.ok()) return st;
+  return txn->Commit();
+}
+
+Status AppendWorldEpoch(LineageStore& store, int64_t run_id, int64_t epoch,
+                        const WorldEvents& events, const WorldState& state,
+                        const std::string& end_outcome) {
+  Database& db = StoreAccess::Db(store);
+  Result<double> dt = WorldDt(db, run_id);
+  if (!dt.ok()) return dt.status();
+  Result<uint64_t> founders = FounderCount(db, run_id);
+  if (!founders.ok()) return founders.status();
+  Result<Statement> seed = db.Prepare("SELECT seed_organism FROM runs WHERE id = ?");
+  if (!seed.ok()) return seed.status();
+  seed->Bind(1, run_id);
+  Result<bool> row = seed->Step();
+  if (!row.ok()) return row.status();
+  const std::optional<int64_t> seed_organism =
+      *row && !seed->IsNull(0) ? std::optional<int64_t>(seed->Int(0)) : std::nullopt;
+
+  Result<Transaction> txn = Transaction::Begin(db);
+  if (!txn.ok()) return txn.status();
+  if (Status st = store.AppendBirths(run_id, static_cast<uint32_t>(epoch),
+                                     LineageBirths(events.births, seed_organism, *founders));
+      !st.ok())
+    return st;
+  if (Status st = InsertEvents(db, run_id, events, *dt); !st.ok()) return st;
+  if (Status st = InsertEpoch(db, run_id, epoch, state); !st.ok()) return st;
+  if (!end_outcome.empty()) {
+    Result<Statement> end =
+        db.Prepare("INSERT INTO world_ends (run_id, epoch, outcome) VALUES (?, ?, ?)");
+    if (!end.ok()) return end.status();
+    end->Bind(1, run_id).Bind(2, epoch).Bind(3, end_outcome);
+    if (Status st = end->Run(); !st.ok()) return st;
+  }
+  if (Status st = WriteSeal(db, run_id, epoch); !st.ok()) return st;
+  return txn->Commit();
+}
+
+Result<std::vector<WorldRecord>> Worlds(LineageStore& store) {
+  std::vector<WorldRecord> out;
+  if (!store.has_worlds()) return out;
+  Database& db = StoreAccess::Db(store);
+  Result<Statement> s = db.Prepare(
+      "SELECT w.run_id, r.experiment_id, e.config_text, e.description_text, r.seed_organism, "
+      "r.seed, w.epoch_steps, "
+      "(SELECT max(epoch) FROM world_epochs p WHERE p.run_id = w.run_id), "
+      "(SELECT step FROM world_epochs p WHERE p.run_id = w.run_id ORDER BY epoch DESC LIMIT 1), "
+      "(SELECT population FROM world_epochs p WHERE p.run_id = w.run_id ORDER BY epoch DESC "
+      "LIMIT 1), "
+      "(SELECT max(epoch) FROM world_ends d WHERE d.run_id = w.run_id), "
+      "(SELECT outcome FROM world_ends d WHERE d.run_id = w.run_id ORDER BY epoch DESC LIMIT 1) "
+      "FROM worlds w JOIN runs r ON r.id = w.run_id JOIN experiments e ON e.id = r.experiment_id "
+      "ORDER BY w.run_id");
+  if (!s.ok()) return s.status();
+  for (;;) {
+    Result<bool> row = s->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) break;
+    WorldRecord w;
+    w.run_id = s->Int(0);
+    w.experiment_id = s->Int(1);
+    w.config_text = s->Text(2);
+    w.description_text = s->Text(3);
+    if (!s->IsNull(4)) w.seed_organism = s->Int(4);
+    w.seed = static_cast<uint64_t>(s->Int(5));
+    w.epoch_steps = static_cast<uint64_t>(s->Int(6));
+    w.last_epoch = s->IsNull(7) ? -1 : s->Int(7);
+    w.last_step = s->IsNull(8) ? 0 : static_cast<uint64_t>(s->Int(8));
+    w.last_population = s->IsNull(9) ? 0 : static_cast<uint64_t>(s->Int(9));
+    w.ended_epoch = s->IsNull(10) ? -1 : s->Int(10);
+    w.outcome = s->IsNull(11) ? "" : s->Text(11);
+    out.push_back(std::move(w));
+  }
+  return out;
+}
+
+Result<WorldRecord> FindWorld(LineageStore& store, int64_t run_id) {
+  Result<std::vector<WorldRecord>> worlds = Worlds(store);
+  if (!worlds.ok()) return worlds.status();
+  for (WorldRecord& w : *worlds) {
+    if (w.run_id == run_id) return std::move(w);
+  }
+  std::string known;
+  for (const WorldRecord& w : *worlds) known += (known.empty() ? "" : ", ") + std::to_string(w.run_id);
+  return Status::NotFound(store.path() + ": no world run " + std::to_string(run_id) +
+                          (known.empty() ? " (the store holds no world)" : " (its worlds: " + known + ")"));
+}
+
+Result<WorldState> StoredWorldState(LineageStore& store, int64_t run_id, int64_t epoch) {
+  Database& db = StoreAccess::Db(store);
+  Result<Statement> s =
+      db.Prepare("SELECT state, state_hash FROM world_epochs WHERE run_id = ? AND epoch = ?");
+  if (!s.ok()) return s.status();
+  s->Bind(1, run_id).Bind(2, epoch);
+  Result<bool> row = s->Step();
+  if (!row.ok()) return row.status();
+  const std::string where =
+      store.path() + ": world " + std::to_string(run_id) + ", epoch " + std::to_string(epoch);
+  if (!*row) return Status::NotFound(where + ": not stored");
+  const std::string bytes = s->Blob(0);
+  if (StateHash(bytes) != s->Blob(1))
+    return Status::InvalidInput(where + ": the stored state does not match its hash (damaged)");
+  Result<WorldState> state = DecodeWorldState(bytes);
+  if (!state.ok()) return state.status().WithContext(where);
+  std::map<uint64_t, std::shared_ptr<const Genome>> cache;
+  for (WorldOrganism& o : state->organisms) {
+    Result<Genome> genome = store.OrganismGenome(static_cast<int64_t>(o.id));
+    if (!genome.ok()) return genome.status().WithContext(where);
+    o.genome = std::make_shared<const Genome>(std::move(genome).value());
+  }
+  return state;
+}
+
+Result<WorldSetup> StoredWorldSetup(const WorldRecord& world, const std::string& store_path) {
+  const std::string where =
+      store_path + ": stored config of world " + std::to_string(world.run_id);
+  Result<WorldConfig> config = ParseWorldConfig(world.config_text, where);
+  if (!config.ok()) return config.status();
+  WorldSetup setup;
+  setup.config = std::move(config).value();
+  Result<Description> description = ParseDescription(
+      world.description_text,
+      store_path + ": stored description of world " + std::to_string(world.run_id));
+  if (!description.ok()) return description.status();
+  setup.description = std::move(description).value();
+  setup.growth = GrowthOptions::FromDescription(setup.description);
+  return setup;
+}
+
+Result<std::vector<CensusRow>> WorldCensusRows(LineageStore& store, int64_t run_id) {
+  Database& db = StoreAccess::Db(store);
+  Result<Statement> s = db.Prepare(
+      "SELECT step, seconds, population, energy, births, deaths, absorptions, items FROM "
+      "world_census WHERE run_id = ? ORDER BY step");
+  if (!s.ok()) return s.status();
+  s->Bind(1, run_id);
+  std::vector<CensusRow> out;
+  for (;;) {
+    Result<bool> row = s->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) break;
+    CensusRow c;
+    c.step = static_cast<uint64_t>(s->Int(0));
+    c.seconds = s->Real(1);
+    c.population = static_cast<uint64_t>(s->Int(2));
+    c.energy = s->Real(3);
+    c.births = static_cast<uint64_t>(s->Int(4));
+    c.deaths = static_cast<uint64_t>(s->Int(5));
+    c.absorptions = static_cast<uint64_t>(s->Int(6));
+    c.items = static_cast<uint64_t>(s->Int(7));
+    out.push_back(c);
+  }
+  return out;
+}
+
+Result<WorldEvents> StoredWorldEvents(LineageStore& store, int64_t run_id, uint64_t from,
+                                      uint64_t to) {
+  Database& db = StoreAccess::Db(store);
+  WorldEvents e;
+  auto query = [&](const std::string& sql, auto&& take) -> Status {
+    Result<Statement> s = db.Prepare(sql);
+    if (!s.ok()) return s.status();
+    s->Bind(1, run_id).Bind(2, static_cast<int64_t>(from)).Bind(3, static_cast<int64_t>(to));
+    for (;;) {
+      Result<bool> row = s->Step();
+      if (!row.ok()) return row.status();
+      if (!*row) return Status::Ok();
+      take(*s);
+    }
+  };
+  if (Status st = query(
+          "SELECT organism_id, step, cause, energy, age_steps FROM world_deaths WHERE run_id = ? "
+          "AND step BETWEEN ? AND ? ORDER BY step, organism_id",
+          [&](Statement& s) {
+            e.deaths.push_back({static_cast<uint64_t>(s.Int(0)), static_cast<uint64_t>(s.Int(1)),
+                                s.Text(2), s.Real(3), static_cast<uint64_t>(s.Int(4))});
+          });
+      !st.ok())
+    return st;
+  if (Status st = query(
+          "SELECT item, organism_id, step, energy_after FROM world_absorptions WHERE run_id = ? "
+          "AND step BETWEEN ? AND ? ORDER BY step, item",
+          [&](Statement& s) {
+            e.absorptions.push_back({static_cast<uint64_t>(s.Int(0)),
+                                     static_cast<uint64_t>(s.Int(1)),
+                                     static_cast<uint64_t>(s.Int(2)), s.Real(3)});
+          });
+      !st.ok())
+    return st;
+  if (Status st = query(
+          "SELECT organism_id, step, x, y, heading, energy FROM world_births WHERE run_id = ? "
+          "AND step BETWEEN ? AND ? ORDER BY step, organism_id",
+          [&](Statement& s) {
+            WorldBirth b;
+            b.organism = static_cast<uint64_t>(s.Int(0));
+            b.step = static_cast<uint64_t>(s.Int(1));
+            b.place = {s.Real(2), s.Real(3), s.Real(4)};
+            b.energy = s.Real(5);
+            e.births.push_back(std::move(b));
+          });
+      !st.ok())
+    return st;
+  if (Status st = query(
+          "SELECT item, step, x, y FROM world_items WHERE run_id = ? AND step BETWEEN ? AND ? "
+          "ORDER BY item",
+          [&](Statement& s) {
+            e.appearances.push_back({static_cast<uint64_t>(s.Int(0)), s.Real(2), s.Real(3),
+                                     static_cast<uint64_t>(s.Int(1))});
+          });
+      !st.ok())
+    return st;
+  return e;
+}
+
+Result<std::optional<int64_t>> BestEvaluatedOrganism(LineageStore& store) {
+  Result<Statement> s = StoreAccess::Db(store).Prepare(
+      "SELECT organism_id FROM evaluation_rows WHERE valid = 1 ORDER BY fitness DESC, "
+      "organism_id LIMIT 1");
+  if (!s.ok()) return s.status();
+  Result<bool> row = s->Step();
+  if (!row.ok()) return row.status();
+  if (!*row) return std::optional<int64_t>();
+  return std::optional<int64_t>(s->Int(0));
+}
+
+}  // namespace forage::store

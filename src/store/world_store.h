@@ -1,0 +1,72 @@
+// Open worlds in the lineage store (docs/world.md): a world is a run whose experiment holds
+// a world config. Commit 0 stores its founders and epoch 0's state; commit c >= 1 stores the
+// events of steps ((c-1) P, c P] with epoch c's state, in one transaction, sealed like a
+// generation, so that a killed world loses at most the epoch it was in.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/world/world.h"
+#include "store/lineage_store.h"
+
+namespace forage::store {
+
+struct WorldRecord {
+  int64_t run_id = 0;
+  int64_t experiment_id = 0;
+  std::string config_text;  // the canonical world config (physics included)
+  std::string description_text;
+  std::optional<int64_t> seed_organism;
+  uint64_t seed = 0;
+  uint64_t epoch_steps = 0;
+  int64_t last_epoch = -1;  // the last epoch whose state is stored
+  uint64_t last_step = 0;   // its step
+  uint64_t last_population = 0;
+  int64_t ended_epoch = -1;  // the last epoch an end names (-1: never ended)
+  std::string outcome;       // that end's: completed or extinct
+};
+
+// The world's run (numbered `run_id`, which must be free) with its commit 0: the founders'
+// births and genomes, and epoch 0's state. `experiment_id` is CreateExperiment's.
+Status CreateWorldRun(LineageStore& store, int64_t run_id, int64_t experiment_id, uint64_t seed,
+                      std::optional<int64_t> seed_organism, uint64_t epoch_steps, double dt,
+                      uint32_t planned_epochs, const WorldEvents& founders,
+                      const WorldState& state);
+
+// Commit `epoch`: the events that led from epoch - 1's state to `state`, the state, and with
+// a non-empty `end_outcome` (completed, extinct) the world's end at this epoch.
+Status AppendWorldEpoch(LineageStore& store, int64_t run_id, int64_t epoch,
+                        const WorldEvents& events, const WorldState& state,
+                        const std::string& end_outcome);
+
+// Every world of the store, by run id (none in stores older than version 11).
+Result<std::vector<WorldRecord>> Worlds(LineageStore& store);
+Result<WorldRecord> FindWorld(LineageStore& store, int64_t run_id);
+
+// Epoch `epoch`'s stored state, decoded and checked against its hash, its organisms' genomes
+// read from the store.
+Result<WorldState> StoredWorldState(LineageStore& store, int64_t run_id, int64_t epoch);
+
+// The world's setup as stored: its config (physics resolved) and description.
+Result<WorldSetup> StoredWorldSetup(const WorldRecord& world, const std::string& store_path);
+
+struct CensusRow {
+  uint64_t step = 0;
+  double seconds = 0;
+  uint64_t population = 0;
+  double energy = 0;
+  uint64_t births = 0, deaths = 0, absorptions = 0, items = 0;
+};
+Result<std::vector<CensusRow>> WorldCensusRows(LineageStore& store, int64_t run_id);
+
+// The stored events of steps [from, to] of a world, in step order: what a viewer shows.
+Result<WorldEvents> StoredWorldEvents(LineageStore& store, int64_t run_id, uint64_t from,
+                                      uint64_t to);
+
+// The organism with the best valid evaluation of the store (the lowest id among equals), or
+// nothing when no organism was validly evaluated: what a world's `seed = "best"` clones.
+Result<std::optional<int64_t>> BestEvaluatedOrganism(LineageStore& store);
+
+}  // namespace forage::store
