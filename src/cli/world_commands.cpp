@@ -1,5 +1,7 @@
 #include "cli/world_commands.h"
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <cstdio>
 
@@ -150,6 +152,14 @@ int RunWorld(const WorldOptions& o) {
   if (*seconds) config->seconds = **seconds;
   if (Status s = ValidateWorldConfig(*config); !s.ok())
     return Fail(s.WithContext("after the command-line overrides"));
+  // A seed organism is looked up in the store: never make a new, empty store to look in.
+  struct stat existing {};
+  if (config->genome.empty() && ::lstat(o.db.c_str(), &existing) != 0) {
+    return Fail(Status::InvalidInput(
+        "population.seed = \"" + config->seed_organism + "\": there is no store at " + o.db +
+        " to find it in; evolve into it first (forage evolve --db " + Quote(o.db) +
+        "), or seed the world from a genome file (population.genome)"));
+  }
   Result<std::unique_ptr<store::LineageStore>> s =
       store::LineageStore::Open(o.db, store::LineageStore::Mode::kCreate);
   if (!s.ok()) return Fail(s.status());

@@ -1,5 +1,7 @@
 #include "run/verify.h"
 
+#include "store/world_store.h"
+
 #include "engine/rng/distributions.h"
 #include "engine/sim/build_fingerprint.h"
 #include "run/plugin_loader.h"
@@ -73,6 +75,15 @@ Result<VerifyReport> Verify(LineageStore& store, uint32_t replay_per_generation,
         }));
     report.checks.back().name =
         name + ": " + std::to_string(replayed) + " valid evaluation(s) re-simulated bit for bit";
+  }
+  Result<std::vector<store::WorldRecord>> worlds = store::Worlds(store);
+  if (!worlds.ok()) {
+    report.checks.push_back(
+        {"worlds", {"the worlds could not be read: " + worlds.status().message()}});
+  } else {
+    for (const store::WorldRecord& w : *worlds) {
+      for (VerifyCheck& c : store::CheckWorld(store, w)) report.checks.push_back(std::move(c));
+    }
   }
   if (Result<std::vector<std::string>> builds = store.Builds(); builds.ok()) {
     for (const std::string& build : *builds) {

@@ -1,5 +1,8 @@
 #include "store/integrity.h"
 
+#include "engine/world/world_config.h"
+#include "store/world_store.h"
+
 #include <exception>
 #include <functional>
 #include <map>
@@ -184,9 +187,13 @@ Status ExperimentTextCheck(Database& db, Problems& problems) {
     if (Xxh128Hex(s->Text(3)) != s->Text(4))
       problems.push_back(where + ": description_text does not match its description_hash " +
                          s->Text(4));
-    Result<ExperimentConfig> config = ParseExperimentConfig(s->Text(1), where + " config_text");
-    if (!config.ok())
-      problems.push_back(where + ": its config does not parse: " + config.status().message());
+    // A world's experiment holds a world config (its first section is [world]).
+    const std::string text = s->Text(1);
+    const bool world = text.rfind("[world]", 0) == 0;
+    const Status parsed = world ? ParseWorldConfig(text, where + " config_text").status()
+                                : ParseExperimentConfig(text, where + " config_text").status();
+    if (!parsed.ok())
+      problems.push_back(where + ": its config does not parse: " + parsed.message());
   }
   return Status::Ok();
 }
@@ -331,6 +338,54 @@ std::vector<StoreCheck> CheckStore(LineageStore& store) {
   checks.back().name =
       std::to_string(records) +
       " record(s) (experiments, runs, key organisms, maps, profiles) match their seals";
+  return checks;
+}
+
+Status WorldInvariants(LineageStore& store, const WorldRecord& world, Problems& problems) {
+  const std::string name = "world " + std::to_string(world.run_id);
+  Database& db = StoreAccess::Db(store);
+  Result<Table> epochs = Collect(
+      db, "SELECT epoch, step FROM world_epochs WHERE run_id = ? ORDER BY epoch", {world.run_id});
+  if (!epochs.ok()) return epochs.status();
+  for (size_t i = 0; i < epochs->rows.size(); ++i) {
+    const int64_t epoch = std::get<int64_t>(epochs->rows[i][0]);
+    const int64_t step = std::get<int64_t>(epochs->rows[i][1]);
+    if (epoch != static_cast<int64_t>(i)) {
+      problems.push_back(name + ": epoch " + std::to_string(i) + " is missing");
+      break;
+    }
+    if (step != epoch * static_cast<int64_t>(world.epoch_steps))
+      problems.push_back(name + ": epoch " + std::to_string(epoch) + " is at step " +
+                         std::to_string(step) + ", not " +
+                         std::to_string(epoch * static_cast<int64_t>(world.epoch_steps)));
+    Result<WorldState> state = StoredWorldState(store, world.run_id, epoch);
+    if (!state.ok()) {
+      problems.push_back(state.status().message());
+    } else if (state->step != static_cast<uint64_t>(step)) {
+      problems.push_back(name + ": epoch " + std::to_string(epoch) + "'s state is at step " +
+                         std::to_string(state->step) + ", its row says " + std::to_string(step));
+    }
+  }
+  Result<Table> unborn = Collect(db,
+                                 "SELECT organism_id FROM world_births b WHERE run_id = ? AND NOT "
+                                 "EXISTS (SELECT 1 FROM organism_rows o WHERE o.id = "
+                                 "b.organism_id AND o.run_id = b.run_id) ORDER BY 1",
+                                 {world.run_id});
+  if (!unborn.ok()) return unborn.status();
+  for (const Row& row : unborn->rows)
+    problems.push_back(name + ": birth of organism " + Show(row[0]) + " without its organism row");
+  return Status::Ok();
+}
+
+std::vector<StoreCheck> CheckWorld(LineageStore& store, const WorldRecord& world) {
+  const std::string name = "world " + std::to_string(world.run_id);
+  std::vector<StoreCheck> checks;
+  checks.push_back(RunCheck(name + ": contiguous epochs whose states decode and match their hashes",
+                            [&](Problems& p) { return WorldInvariants(store, world, p); }));
+  const int64_t commits = world.last_epoch + 1;
+  checks.push_back(
+      RunCheck(name + ": seal chain over " + std::to_string(commits) + " epoch(s)",
+               [&](Problems& p) { return CheckSealChain(store, world.run_id, commits, p); }));
   return checks;
 }
 

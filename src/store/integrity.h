@@ -28,5 +28,8 @@ StoreCheck RunCheck(const std::string& name,
 std::vector<StoreCheck> CheckStore(LineageStore& store);
 // The checks of one run: its invariants and its seal chain.
 std::vector<StoreCheck> CheckRun(LineageStore& store, const RunInfo& run);
+struct WorldRecord;  // world_store.h
+// A world's epochs (contiguous, decodable, matching their hashes) and its seal chain.
+std::vector<StoreCheck> CheckWorld(LineageStore& store, const WorldRecord& world);
 
 }  // namespace forage::store

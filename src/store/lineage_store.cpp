@@ -541,7 +541,10 @@ Result<std::vector<int64_t>> Ints(Database& db, const std::string& sql,
 }  // namespace
 
 Result<std::vector<int64_t>> LineageStore::ExperimentIds() {
-  return Ints(db_, "SELECT id FROM experiments ORDER BY id", {});
+  // By its text, so that a world's experiment killed before its run was stored is not one.
+  return Ints(db_,
+              "SELECT id FROM experiments WHERE substr(config_text, 1, 7) <> '[world]' ORDER BY id",
+              {});
 }
 
 Result<std::string> LineageStore::ExperimentBuild(int64_t experiment_id) {

@@ -96,7 +96,8 @@ class LineageStore {
   Result<Genome> OrganismGenome(int64_t organism_id);
   Result<OrganismContext> Organism(int64_t organism_id);
 
-  // What replay, verify and resume read.
+  // What replay, verify and resume read: the experiments of evolution (a world's experiment,
+  // whose config is a world config, is not one; world_store.h reads those).
   Result<std::vector<int64_t>> ExperimentIds();
   // The build fingerprint an experiment was written by.
   Result<std::string> ExperimentBuild(int64_t experiment_id);
