@@ -182,8 +182,9 @@ int RunResume(const StoreOptions& o) {
     return FailOrStopped(worlds.status(),
                          "forage resume --db " + ShellWord(o.db) +
                              (o.world_seconds.empty() ? "" : " --seconds " + o.world_seconds));
-  std::printf("%d run(s) and %d world(s) resumed to completion in %s\n", *touched, *worlds,
-              o.db.c_str());
+  std::printf("%d run(s) resumed to completion in %s\n", *touched, o.db.c_str());
+  if ((*s)->has_worlds() && (*worlds > 0 || !o.world_seconds.empty()))
+    std::printf("%d world(s) resumed to completion in %s\n", *worlds, o.db.c_str());
   return 0;
 }
 

@@ -85,7 +85,7 @@ fi
 "$forage" resume --db killed.db > resume.out 2>&1 && pass || fail "resume: $(tail -3 resume.out)"
 echo "stopped $kills time(s) before resuming"
 [ "$(dump whole.db)" = "$(dump killed.db)" ] && pass || fail "resumed world differs from the uninterrupted one ($kills stops)"
-"$forage" resume --db killed.db > again.out 2>&1 && grep -q "0 world(s) resumed" again.out && pass || fail "resume of a finished world did something: $(cat again.out)"
+"$forage" resume --db killed.db > again.out 2>&1 && grep -q "^0 run(s) resumed" again.out && ! grep -q "world(s) resumed" again.out && pass || fail "resume of a finished world did something: $(cat again.out)"
 
 # ---- replay, history, verify ----
 "$forage" replay world --db whole.db --epoch 3 > replay.out 2>&1 && grep -q "^identical" replay.out && pass || fail "replay world: $(cat replay.out)"

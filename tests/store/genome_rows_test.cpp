@@ -263,7 +263,7 @@ TEST(CompactLayout, AMigratedStoreShowsThePreviousLayoutsRowsUnchanged) {
   Result<Database> before = Database::Open(previous, Database::Access::kReadOnly);
   Result<Database> after = Database::Open(migrated, Database::Access::kReadOnly);
   ASSERT_TRUE(before.ok() && after.ok());
-  EXPECT_EQ(*after->QueryInt("PRAGMA user_version"), kCompactLayoutVersion);
+  EXPECT_EQ(*after->QueryInt("PRAGMA user_version"), CurrentSchemaVersion());
   for (const char* table : kLogicalTables) {
     const std::string rows = Rows(*before, table);
     EXPECT_EQ(Rows(*after, table), rows) << table;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "engine/evolve/experiment_config.h"
+#include "engine/world/world_config.h"
 
 namespace forage {
 namespace {
@@ -18,7 +19,7 @@ std::string Read(const std::filesystem::path& p) {
 }
 
 TEST(ShippedConfigs, EveryStageAndPlanParses) {
-  int stages = 0, plans = 0;
+  int stages = 0, plans = 0, worlds = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(
            std::string(FORAGE_SOURCE_DIR) + "/experiments")) {
     if (entry.path().extension() != ".toml") continue;
@@ -32,6 +33,10 @@ TEST(ShippedConfigs, EveryStageAndPlanParses) {
         ASSERT_TRUE(c.ok()) << c.status().message();
       }
       ++plans;
+    } else if (entry.path().parent_path().filename() == "world") {
+      Result<WorldConfig> c = ParseWorldConfig(text, entry.path().string());
+      ASSERT_TRUE(c.ok()) << c.status().message();
+      ++worlds;
     } else {
       Result<ExperimentConfig> c = ParseExperimentConfig(text, entry.path().string());
       ASSERT_TRUE(c.ok()) << c.status().message();
@@ -40,6 +45,7 @@ TEST(ShippedConfigs, EveryStageAndPlanParses) {
   }
   EXPECT_GE(plans, 2);
   EXPECT_GE(stages, 12);
+  EXPECT_GE(worlds, 1);
 }
 
 TEST(ShippedConfigs, PaperStagesCarryThePapersParameters) {
