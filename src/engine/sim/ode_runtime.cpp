@@ -47,8 +47,7 @@ OdeWorld::OdeWorld(uint32_t shuffle_seed, Space space) {
   InitOde();
   world_ = dWorldCreate();
   if (space == Space::kHash) {
-    space_ = dHashSpaceCreate(nullptr);
-    dHashSpaceSetLevels(space_, -2, 4);  // cells from 0.25 m (a block) to 16 m
+    space_ = dSweepAndPruneSpaceCreate(nullptr, dSAP_AXES_XYZ);
   } else {
     space_ = dSimpleSpaceCreate(nullptr);
   }

@@ -17,6 +17,7 @@ namespace {
 
 constexpr double kTwoPi = 6.28318530717958647692;
 constexpr const char* kSensors = "paper";  // the paper's sensors, unchanged brains
+constexpr double kWallThickness = 1.0, kWallHeight = 2.0;  // m
 
 // A grown body and its brain, built from a genome: what every organism of that genome shares.
 struct Anatomy {
@@ -69,13 +70,20 @@ class WorldRuntime {
     dWorldSetCFM(world_.world(), physics_.cfm);
     dWorldSetQuickStepNumIterations(world_.world(), static_cast<int>(physics_.solver_iterations));
     dWorldSetContactMaxCorrectingVel(world_.world(), physics_.contact_max_correcting_vel);
-    // The ground and four walls facing inwards, half the world's size from the centre.
+    // The ground, and four walls whose inner faces stand half the world's size from the
+    // centre. The walls are boxes, not planes: a plane is tested against every block at every
+    // step, a box only against the blocks beside it.
     const double half = config_.size / 2;
     environment_.push_back(dCreatePlane(world_.space(), 0, 0, 1, 0));
-    environment_.push_back(dCreatePlane(world_.space(), 1, 0, 0, -half));
-    environment_.push_back(dCreatePlane(world_.space(), -1, 0, 0, -half));
-    environment_.push_back(dCreatePlane(world_.space(), 0, 1, 0, -half));
-    environment_.push_back(dCreatePlane(world_.space(), 0, -1, 0, -half));
+    const double thick = kWallThickness, tall = kWallHeight, span = config_.size + 2 * thick;
+    for (int side = 0; side < 4; ++side) {
+      const double sign = side % 2 == 0 ? 1 : -1;
+      const bool across_x = side < 2;  // the walls at x = +-half
+      dGeomID wall = dCreateBox(world_.space(), across_x ? thick : span, across_x ? span : thick, tall);
+      const double offset = sign * (half + thick / 2);
+      dGeomSetPosition(wall, across_x ? offset : 0, across_x ? 0 : offset, tall / 2);
+      environment_.push_back(wall);
+    }
     for (dGeomID g : environment_) dGeomSetData(g, reinterpret_cast<void*>(intptr_t{-1}));
   }
   ~WorldRuntime() {
@@ -165,12 +173,14 @@ class WorldRuntime {
                             live->sensors);
   }
 
-  // The nearest item to `p` (the lowest id among equals), or `p` itself when none lies about.
+  // The nearest item to `p` by squared ground distance (the lowest id among equals), or `p`
+  // itself when none lies about.
   Vec2 NearestFood(const Vec2& p) const {
     Vec2 best = p;
     double best_d = INFINITY;
     for (const WorldItem& item : items_) {
-      const double d = GroundDistance(p, {item.x, item.y});
+      const double dx = item.x - p[0], dy = item.y - p[1];
+      const double d = dx * dx + dy * dy;
       if (d < best_d) {
         best_d = d;
         best = {item.x, item.y};
@@ -308,10 +318,14 @@ class WorldRuntime {
           config_.basal_cost * dt + config_.motor_cost * live.creature->MotorPower() * dt;
       ++i;
     }
+    // An item farther than the radius along x or y alone is not within it; the margin keeps
+    // that shortcut from ever deciding what the distance itself would not.
+    const double reach = config_.absorption_radius * (1 + 1e-9);
     for (auto& live : lives_) {
       const Vec2 root = live->creature->RootGroundPosition();
       for (size_t k = 0; k < items_.size();) {
-        if (GroundDistance(root, {items_[k].x, items_[k].y}) <= config_.absorption_radius) {
+        if (std::fabs(items_[k].x - root[0]) <= reach && std::fabs(items_[k].y - root[1]) <= reach &&
+            GroundDistance(root, {items_[k].x, items_[k].y}) <= config_.absorption_radius) {
           live->record.energy += config_.food_energy;
           events.absorptions.push_back(
               {items_[k].id, live->record.id, counters_.step, live->record.energy});
