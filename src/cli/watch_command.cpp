@@ -10,6 +10,7 @@
 #include "cli/file_input.h"
 #include "cli/output_file.h"
 #include "cli/watch_page.h"
+#include "cli/world_watch.h"
 #include "engine/genome/genome_codec.h"
 #include "engine/genome/growth.h"
 #include "engine/genome/limits.h"
@@ -33,6 +34,8 @@ struct WatchOptions {
   std::string sim = "0";
   std::string out;
   SpecOptions spec;
+  bool world = false;  // --world: a stretch of a stored world (world_watch.h)
+  std::string run, from, to;
 };
 
 // What is simulated, and what the store says of it when the target is a stored organism.
@@ -208,16 +211,43 @@ void AddWatchCommand(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<WatchOptions>();
   CLI::App* watch = app.add_subcommand(
       "watch", "Re-simulate an evaluation and write it as a self-contained web page");
-  watch->add_option("TARGET", o->target, "Organism id in --db, or a genome file")
-      ->check(NonEmptyPath())
-      ->required();
+  watch->add_option("TARGET", o->target, "Organism id in --db, or a genome file (not with --world)")
+      ->check(NonEmptyPath());
+  watch->add_flag("--world", o->world, "A stretch of a stored world instead (--from, --to, --run)");
+  watch->add_option("--from", o->from, "--world: from this simulated second (default 0)")
+      ->type_name("SECONDS");
+  watch->add_option("--to", o->to, "--world: to this one (default: a minute on)")
+      ->type_name("SECONDS");
+  watch->add_option("--run", o->run, "--world: the world's run id (default: the newest)")
+      ->type_name("INT");
   watch->add_option("--db", o->db, "Lineage store")->capture_default_str();
   watch->add_option("--generation", o->generation,
                     "A stored organism's evaluation in this generation (default: its latest)");
   watch->add_option("--sim", o->sim, "The simulation the page shows first")->capture_default_str();
   AddSpecOptions(watch, o->spec);
   watch->add_option("--out", o->out, "HTML file to write")->check(NonEmptyPath())->required();
-  watch->callback([o, watch, exit_code] { *exit_code = Run(*o, *watch); });
+  watch->callback([o, watch, exit_code] {
+    if (o->world) {
+      if (!o->target.empty()) {
+        *exit_code = Fail(Status::InvalidInput(
+            "watch --world shows a stored world, not " + o->target + " (give --db and --run)"));
+        return;
+      }
+      WorldWatchOptions w{o->db, o->run, o->from, o->to, o->out};
+      *exit_code = RunWorldWatch(w);
+      return;
+    }
+    if (o->target.empty()) {
+      *exit_code = Fail(Status::InvalidInput(
+          "watch: give TARGET (an organism id in --db, or a genome file), or --world"));
+      return;
+    }
+    if (!o->run.empty() || !o->from.empty() || !o->to.empty()) {
+      *exit_code = Fail(Status::InvalidInput("--run, --from and --to apply to watch --world"));
+      return;
+    }
+    *exit_code = Run(*o, *watch);
+  });
 }
 
 }  // namespace forage::cli

@@ -14,7 +14,6 @@ std::string_view watch_page_text();
 }  // namespace forage
 
 namespace forage::cli {
-namespace {
 
 std::string Base64(const void* data, size_t size) {
   static const char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -32,6 +31,8 @@ std::string Base64(const void* data, size_t size) {
   }
   return out;
 }
+
+namespace {
 
 std::string Number(double v) {
   return std::isfinite(v) ? FormatDouble(v) : "null";
@@ -72,14 +73,13 @@ uint32_t WatchSimulation::frames() const {
   return blocks == 0 ? 0 : static_cast<uint32_t>(poses.size() / (blocks * 7));
 }
 
-std::string WatchPage(const WatchRecording& recording) {
+std::string FillPage(std::string_view page, const std::string& data_json) {
   // The template is cut at its marks, in the order they stand in it, so that nothing inserted
   // (a title, three.js itself) is ever searched for a mark.
-  const std::string_view page = watch_page_text();
   const std::pair<std::string_view, std::string> parts[] = {
       {"/*THREE_JS*/", std::string(three_js_text())},
       {"/*ORBIT_CONTROLS_JS*/", std::string(three_orbit_controls_text())},
-      {"/*FORAGE_DATA*/", DataJson(recording)}};
+      {"/*FORAGE_DATA*/", data_json}};
   std::string out;
   size_t from = 0;
   for (const auto& [mark, with] : parts) {
@@ -91,6 +91,10 @@ std::string WatchPage(const WatchRecording& recording) {
   }
   out.append(page.substr(from));
   return out;
+}
+
+std::string WatchPage(const WatchRecording& recording) {
+  return FillPage(watch_page_text(), DataJson(recording));
 }
 
 }  // namespace forage::cli

@@ -106,6 +106,29 @@ cp whole.db damaged.db
 sqlite3 damaged.db "DROP TRIGGER world_epochs_append_only_update; UPDATE world_epochs SET state = substr(state, 1, 100) WHERE epoch = 2"
 "$forage" replay world --db damaged.db --epoch 2 > /dev/null 2> damaged.err; [ $? -ne 0 ] && grep -q "does not match its hash" damaged.err && pass || fail "replay of a damaged epoch: $(cat damaged.err)"
 
+# ---- watch --world: a stretch re-simulated, checked against the store, drawn in a browser ----
+"$forage" watch --world --db whole.db --from 2 --to 10 --out world.html > watch.out 2>&1 && grep -q "^wrote world.html: 81 frames of world 1" watch.out && grep -q "matches the store" watch.out && pass || fail "watch --world: $(cat watch.out)"
+"$forage" watch --world --db whole.db --from 2 --to 10 --out again.html > /dev/null 2>&1
+cmp -s world.html again.html && pass || fail "two pages of the same stretch differ"
+"$forage" watch --world --db whole.db --from 5 --to 2 --out x.html > /dev/null 2> order.err; [ $? -ne 0 ] && grep -q "expected 0 <= from < to" order.err && pass || fail "watch --world --from 5 --to 2: $(cat order.err)"
+"$forage" watch --world --db whole.db --to 9999 --out x.html > /dev/null 2>&1; [ $? -ne 0 ] && pass || fail "watch --world past the stored seconds"
+"$forage" watch --world --db whole.db --out whole.db > /dev/null 2>&1; [ $? -ne 0 ] && pass || fail "watch --world --out the store"
+"$forage" watch forager.genome --world --db whole.db --out x.html > /dev/null 2>&1; [ $? -ne 0 ] && pass || fail "watch TARGET --world"
+[ ! -e x.html ] && pass || fail "a refused watch --world wrote x.html"
+if command -v chromium > /dev/null; then
+  browser() {
+    chromium --headless --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader \
+      --enable-logging=stderr --v=0 --window-size=800,600 --virtual-time-budget=3000 "$@" 2>>browser.log
+  }
+  browser --dump-dom "file://$work/world.html#paused" > dom.html
+  grep -q 'data-ready="1"' dom.html && pass || fail "the world page never finished loading: $(tail -5 browser.log)"
+  grep -q 'id="frame-count">81<' dom.html && pass || fail "the world page does not show 81 frames"
+  grep -q 'id="errors"></div>' dom.html && pass || fail "the world page reported errors: $(grep -o 'id="errors">[^<]*' dom.html)"
+  browser --screenshot="$work/shown.png" "file://$work/world.html#paused" > /dev/null
+  browser --screenshot="$work/hidden.png" "file://$work/world.html#paused-no-organisms" > /dev/null
+  [ -s shown.png ] && [ -s hidden.png ] && ! cmp -s shown.png hidden.png && pass || fail "the world page does not draw the organisms"
+fi
+
 # ---- --seconds extends a finished world, to the same store as running longer at once ----
 outcome=$(sqlite3 whole.db "SELECT outcome FROM world_ends ORDER BY epoch DESC LIMIT 1")
 if [ "$outcome" = "completed" ]; then

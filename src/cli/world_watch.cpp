@@ -1,0 +1,226 @@
+#include "cli/world_watch.h"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "cli/arguments.h"
+#include "cli/output_file.h"
+#include "cli/table_output.h"
+#include "cli/watch_page.h"
+#include "engine/sim/ode_runtime.h"
+#include "engine/util/number_format.h"
+#include "store/world_store.h"
+
+namespace forage {
+std::string_view world_page_text();
+}  // namespace forage
+
+namespace forage::cli {
+namespace {
+
+constexpr uint64_t kMaxPageFloats = 16'000'000;  // as forage watch: an 85 MB page at most
+constexpr uint64_t kStepsPerFrame = 5;           // 10 frames per simulated second at 50 Hz
+
+struct Track {
+  uint64_t id = 0, depth = 0;
+  int64_t first = -1, last = -1;  // frames
+  std::vector<std::array<double, 3>> sizes;
+  std::vector<float> poses;
+  std::vector<double> energy;
+};
+
+struct ItemTrack {
+  uint64_t id = 0;
+  double x = 0, y = 0;
+  int64_t first = -1, last = -1;
+};
+
+std::string Number(double v) {
+  return std::isfinite(v) ? FormatDouble(v) : "null";
+}
+
+}  // namespace
+
+int RunWorldWatch(const WorldWatchOptions& o) {
+  OutputGuard guard;
+  guard.ProtectStore(o.db);
+  if (Status st = guard.Check("--out", o.out); !st.ok()) return Fail(st);
+  Result<std::unique_ptr<store::LineageStore>> s =
+      store::LineageStore::Open(o.db, store::LineageStore::Mode::kRead);
+  if (!s.ok()) return Fail(s.status());
+  Result<std::vector<store::WorldRecord>> worlds = store::Worlds(**s);
+  if (!worlds.ok()) return Fail(worlds.status());
+  const store::WorldRecord* world = nullptr;
+  if (o.run.empty()) {
+    if (!worlds->empty()) world = &worlds->back();
+  } else {
+    Result<int64_t> id = PositiveId("--run", o.run);
+    if (!id.ok()) return Fail(id.status());
+    for (const store::WorldRecord& w : *worlds)
+      if (w.run_id == *id) world = &w;
+  }
+  if (world == nullptr) {
+    return Fail(Status::NotFound(o.db + ": " +
+                                 (o.run.empty() ? "the store holds no world"
+                                                : "no world run " + o.run)));
+  }
+  Result<WorldSetup> setup = store::StoredWorldSetup(*world, o.db);
+  if (!setup.ok()) return Fail(setup.status());
+  const double dt = setup->config.physics.dt;
+  const double stored_seconds = static_cast<double>(world->last_step) * dt;
+  double from = 0, to = std::min(stored_seconds, 60.0);
+  if (!o.from.empty()) {
+    Result<double> v = FiniteNumber("--from", o.from);
+    if (!v.ok()) return Fail(v.status());
+    from = *v;
+  }
+  if (!o.to.empty()) {
+    Result<double> v = FiniteNumber("--to", o.to);
+    if (!v.ok()) return Fail(v.status());
+    to = *v;
+  } else if (!o.from.empty()) {
+    to = std::min(stored_seconds, from + 60.0);
+  }
+  if (!(from >= 0 && from < to && to <= stored_seconds)) {
+    return Fail(Status::InvalidInput("--from " + FormatDouble(from) + " --to " + FormatDouble(to) +
+                                     ": world " + std::to_string(world->run_id) +
+                                     " holds 0 to " + FormatDouble(stored_seconds) +
+                                     " s; expected 0 <= from < to <= that"));
+  }
+  const auto first_step = static_cast<uint64_t>(std::llround(from / dt));
+  const auto last_step = static_cast<uint64_t>(std::llround(to / dt));
+  const uint64_t epoch_steps = world->epoch_steps;
+  int64_t epoch = static_cast<int64_t>(first_step / epoch_steps);
+  Result<WorldState> state = store::StoredWorldState(**s, world->run_id, epoch);
+  if (!state.ok()) return Fail(state.status());
+
+  std::map<uint64_t, Track> tracks;
+  std::map<uint64_t, ItemTrack> item_tracks;
+  std::map<uint64_t, uint64_t> depth;  // within the stretch: founders and the first seen are 0
+  for (const WorldOrganism& org : state->organisms) depth[org.id] = 0;
+  uint64_t floats = 0;
+  int64_t frames = 0;
+  bool too_big = false;
+  const std::function<void(const World&)> observer = [&](const World& w) {
+    const uint64_t step = w.step();
+    if (step < first_step || step > last_step || (step - first_step) % kStepsPerFrame != 0) return;
+    const int64_t f = frames++;
+    for (const World::OrganismView& v : w.View()) {
+      Track& t = tracks[v.id];
+      if (t.first < 0) {
+        t.id = v.id;
+        t.first = f;
+        t.depth = depth.count(v.id) ? depth[v.id] : 0;
+        for (const World::BlockView& b : v.blocks) t.sizes.push_back(b.size);
+      }
+      t.last = f;
+      t.energy.push_back(v.energy);
+      for (const World::BlockView& b : v.blocks) {
+        for (double x : b.pose) t.poses.push_back(static_cast<float>(x));
+      }
+      floats += v.blocks.size() * 7;
+    }
+    for (const WorldItem& item : w.Items()) {
+      ItemTrack& t = item_tracks[item.id];
+      if (t.first < 0) t = {item.id, item.x, item.y, f, f};
+      t.last = f;
+    }
+    too_big = too_big || floats > kMaxPageFloats;
+  };
+  std::string events_json;
+  auto event = [&](uint64_t step, const std::string& text) {
+    events_json += (events_json.empty() ? "" : ", ") + std::string("{\"t\": ") +
+                   Number(static_cast<double>(step) * dt) + ", \"text\": " + JsonString(text) + "}";
+  };
+  if (state->step == first_step) {  // the stretch starts at an epoch: its state is frame 0
+    OdeThread thread_data;
+    Result<std::unique_ptr<World>> start = World::Build(*setup, *state);
+    if (!start.ok()) return Fail(start.status());
+    observer(**start);
+  }
+  while (state->step < last_step && !too_big) {
+    WorldEvents events;
+    Result<WorldState> next = RunEpoch(*setup, *state, events, &observer, last_step);
+    if (!next.ok()) return Fail(next.status());
+    for (const WorldBirth& b : events.births) {
+      depth[b.organism] = (depth.count(b.parent) ? depth[b.parent] : 0) + 1;
+      if (b.step >= first_step && b.step <= last_step)
+        event(b.step, "organism " + std::to_string(b.organism) + " born of " +
+                          std::to_string(b.parent));
+    }
+    for (const WorldDeath& d : events.deaths) {
+      if (d.step >= first_step && d.step <= last_step)
+        event(d.step, "organism " + std::to_string(d.organism) + " died: " + d.cause);
+    }
+    for (const WorldAbsorption& a : events.absorptions) {
+      if (a.step >= first_step && a.step <= last_step)
+        event(a.step, "organism " + std::to_string(a.organism) + " ate item " +
+                          std::to_string(a.item));
+    }
+    // A whole epoch re-simulated is checked against the store, as every watch checks.
+    if (next->step % epoch_steps == 0) {
+      ++epoch;
+      Result<WorldState> stored = store::StoredWorldState(**s, world->run_id, epoch);
+      if (!stored.ok()) return Fail(stored.status());
+      const std::string difference = FirstDifference(*stored, *next);
+      if (!difference.empty()) {
+        return Fail(Status::InvalidInput(
+            "the re-simulated world differs from the store at epoch " + std::to_string(epoch) +
+            ": " + difference + "; 'forage replay world --epoch " + std::to_string(epoch - 1) +
+            "' says more"));
+      }
+      state = std::move(stored);
+    } else {
+      state = std::move(next);
+    }
+  }
+  if (too_big) {
+    return Fail(Status::LimitExceeded("--from " + FormatDouble(from) + " --to " + FormatDouble(to) +
+                                      ": more than a page can carry (" +
+                                      std::to_string(kMaxPageFloats) +
+                                      " pose values); watch a shorter stretch"));
+  }
+  std::vector<float> poses;
+  std::string organisms_json;
+  for (auto& [id, t] : tracks) {
+    std::string sizes;
+    for (const auto& b : t.sizes)
+      sizes += (sizes.empty() ? "[" : ", [") + Number(b[0]) + ", " + Number(b[1]) + ", " +
+               Number(b[2]) + "]";
+    std::string energy;
+    for (double e : t.energy) energy += (energy.empty() ? "" : ",") + Number(std::round(e * 10) / 10);
+    organisms_json += (organisms_json.empty() ? "" : ", ") + std::string("{\"id\": ") +
+                      std::to_string(id) + ", \"generation\": " + std::to_string(t.depth) +
+                      ", \"first\": " + std::to_string(t.first) +
+                      ", \"last\": " + std::to_string(t.last) +
+                      ", \"offset\": " + std::to_string(poses.size()) + ", \"sizes\": [" + sizes +
+                      "], \"energy\": [" + energy + "]}";
+    poses.insert(poses.end(), t.poses.begin(), t.poses.end());
+  }
+  std::string items_json;
+  for (const auto& [id, t] : item_tracks) {
+    items_json += (items_json.empty() ? "" : ", ") + std::string("{\"id\": ") + std::to_string(id) +
+                  ", \"x\": " + Number(t.x) + ", \"y\": " + Number(t.y) +
+                  ", \"first\": " + std::to_string(t.first) + ", \"last\": " + std::to_string(t.last) +
+                  "}";
+  }
+  const std::string title = "world " + std::to_string(world->run_id) + " of " + o.db + ", " +
+                            FormatDouble(from) + " to " + FormatDouble(to) + " s";
+  const std::string json =
+      "{\"title\": " + JsonString(title) + ", \"size\": " + Number(setup->config.size) +
+      ", \"wall_height\": 2, \"from\": " + Number(from) +
+      ", \"frame_seconds\": " + Number(dt * kStepsPerFrame) + ", \"frames\": " +
+      std::to_string(frames) + ", \"organisms\": [" + organisms_json + "], \"items\": [" +
+      items_json + "], \"events\": [" + events_json + "], \"poses\": \"" +
+      Base64(poses.data(), poses.size() * sizeof(float)) + "\"}";
+  if (Status st = WriteOutputFile(o.out, FillPage(world_page_text(), json)); !st.ok())
+    return Fail(st);
+  std::printf("wrote %s: %lld frames of world %lld, %zu organisms, %zu food items; every epoch "
+              "re-simulated matches the store\n",
+              o.out.c_str(), static_cast<long long>(frames), static_cast<long long>(world->run_id),
+              tracks.size(), item_tracks.size());
+  return 0;
+}
+
+}  // namespace forage::cli
