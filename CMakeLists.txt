@@ -104,6 +104,7 @@ add_library(forage_engine STATIC
   src/engine/sim/paper_sensors.cpp
   src/engine/sim/ode_runtime.cpp
   src/engine/sim/creature.cpp
+  src/engine/sim/contacts.cpp
   src/engine/sim/evaluation.cpp
   src/engine/sim/local_evaluator.cpp
   src/engine/sim/evaluation_queue.cpp

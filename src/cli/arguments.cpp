@@ -1,5 +1,6 @@
 #include "cli/arguments.h"
 
+#include <cctype>
 #include <cstdio>
 
 #include "engine/util/number_format.h"
@@ -15,6 +16,18 @@ const CLI::Validator& NonEmptyPath() {
       },
       "PATH");
   return validator;
+}
+
+std::string ShellWord(const std::string& path) {
+  bool plain = !path.empty();
+  for (char c : path) {
+    plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || c == '/' || c == '.' ||
+                      c == '_' || c == '-' || c == '+' || c == ',');
+  }
+  if (plain) return path;
+  std::string quoted = "'";
+  for (char c : path) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
 }
 
 int Fail(const Status& status) {

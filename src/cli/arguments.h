@@ -24,6 +24,9 @@ Result<uint64_t> Integer(const std::string& flag, const std::string& text, uint6
 // Refuses an empty file name at parse time (`--out ''` must not mean "no output").
 const CLI::Validator& NonEmptyPath();
 
+// A path as one shell word, quoted when it needs to be, for the commands forage suggests.
+std::string ShellWord(const std::string& path);
+
 // A positive 64-bit id ("1 OR 1=1", "-1", "12abc" are refused).
 Result<int64_t> PositiveId(const std::string& what, const std::string& text);
 

@@ -58,19 +58,6 @@ struct StoreOptions {
   std::string world_seconds;  // resume --seconds: extends worlds
 };
 
-// A path as one shell word, for the commands forage suggests.
-std::string ShellWord(const std::string& path) {
-  bool plain = !path.empty();
-  for (char c : path) {
-    plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || c == '/' || c == '.' ||
-                      c == '_' || c == '-' || c == '+' || c == ',');
-  }
-  if (plain) return path;
-  std::string quoted = "'";
-  for (char c : path) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
-
 void ShowProgress(const run::Progress& p) {
   std::string flight;
   if (p.in_flight > 1) flight = "  " + std::to_string(p.in_flight) + " repeats in flight";

@@ -30,18 +30,6 @@ struct WorldOptions {
   std::string seconds, seed, epoch, run;
 };
 
-std::string Quote(const std::string& path) {
-  bool plain = !path.empty();
-  for (char c : path) {
-    plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || c == '/' || c == '.' ||
-                      c == '_' || c == '-' || c == '+' || c == ',');
-  }
-  if (plain) return path;
-  std::string quoted = "'";
-  for (char c : path) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
-
 void ShowWorldProgress(const run::WorldProgress& p) {
   std::fprintf(stderr,
                "world %lld  epoch %lld/%lld  %.0f s simulated  %llu organisms  %llu food items  "
@@ -97,7 +85,7 @@ Result<Seed> ResolveSeed(store::LineageStore& store, const WorldConfig& c,
       return Status::InvalidInput(
           "population.seed = \"best\": " + store.path() +
           " holds no validly evaluated organism; evolve first (forage evolve --db " +
-          Quote(store.path()) + "), or name an organism or a genome file");
+          ShellWord(store.path()) + "), or name an organism or a genome file");
     }
     id = **best;
   } else if (name.rfind("key of ", 0) == 0) {
@@ -157,7 +145,7 @@ int RunWorld(const WorldOptions& o) {
   if (config->genome.empty() && ::lstat(o.db.c_str(), &existing) != 0) {
     return Fail(Status::InvalidInput(
         "population.seed = \"" + config->seed_organism + "\": there is no store at " + o.db +
-        " to find it in; evolve into it first (forage evolve --db " + Quote(o.db) +
+        " to find it in; evolve into it first (forage evolve --db " + ShellWord(o.db) +
         "), or seed the world from a genome file (population.genome)"));
   }
   Result<std::unique_ptr<store::LineageStore>> s =
@@ -184,7 +172,7 @@ int RunWorld(const WorldOptions& o) {
                FormatDouble(config->seconds).c_str());
   const auto epochs = static_cast<int64_t>(config->steps() / config->epoch_steps());
   if (Status st = run::ContinueWorld(**s, *world, epochs, ShowWorldProgress); !st.ok())
-    return FailOrStopped(st, "forage resume --db " + Quote(o.db));
+    return FailOrStopped(st, "forage resume --db " + ShellWord(o.db));
   Result<store::WorldRecord> done = store::FindWorld(**s, *run);
   if (!done.ok()) return Fail(done.status());
   std::printf("world %lld %s after %s s: %llu organisms alive in %s\n", static_cast<long long>(*run),
@@ -192,7 +180,7 @@ int RunWorld(const WorldOptions& o) {
               FormatDouble(static_cast<double>(done->last_step) * config->physics.dt).c_str(),
               static_cast<unsigned long long>(done->last_population), o.db.c_str());
   std::printf("forage history --world --run %lld --db %s shows its census\n",
-              static_cast<long long>(*run), Quote(o.db).c_str());
+              static_cast<long long>(*run), ShellWord(o.db).c_str());
   return 0;
 }
 

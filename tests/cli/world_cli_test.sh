@@ -97,6 +97,17 @@ head -1 history.out | grep -q "^seconds  *population  *energy  *births  *deaths"
 [ "$(wc -l < census.csv)" -ge 30 ] && pass || fail "history --world --data: $(wc -l < census.csv) lines"
 "$forage" verify --db whole.db > verify.out 2>&1 && grep -q "seal chain over .* epoch(s): ok" verify.out && pass || fail "verify: $(tail -5 verify.out)"
 
+# Every query of docs/world.md runs on this store and returns rows.
+awk '/^```sql/ { on = 1; next } /^```/ { on = 0 } on' "$source_dir/docs/world.md" |
+  grep -v '^--' | tr '\n' ' ' | tr ';' '\n' | sed 's/^ *//' | grep -v '^$' > queries.sql
+queries=0
+while IFS= read -r query; do
+  queries=$((queries + 1))
+  rows=$("$forage" sql "$query" --db whole.db --csv 2> query.err | wc -l)
+  [ "$rows" -ge 2 ] && pass || fail "docs/world.md query $queries returns no row: $query $(cat query.err)"
+done < queries.sql
+[ $queries -ge 4 ] && pass || fail "docs/world.md: only $queries queries found"
+
 # Tampering with a stored event breaks the epoch's seal, and verify names the epoch.
 cp whole.db tampered.db
 sqlite3 tampered.db "DROP TRIGGER world_births_append_only_update; UPDATE world_births SET energy = energy + 1 WHERE organism_id = $child"

@@ -11,6 +11,7 @@
 #include "engine/fitness/fitness_function.h"
 #include "engine/math/det_math.h"
 #include "engine/rng/philox_stream.h"
+#include "engine/sim/contacts.h"
 #include "engine/sim/creature.h"
 #include "engine/sim/ode_runtime.h"
 #include "engine/sim/sensor_set.h"
@@ -51,17 +52,7 @@ void NearCallback(void* data, dGeomID a, dGeomID b) {
   auto* ctx = static_cast<CollisionContext*>(data);
   dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
   if (ba != nullptr && bb != nullptr && dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
-  dContact contact[16];
-  const int max = static_cast<int>(std::min<uint32_t>(ctx->physics->max_contacts, 16));
-  const int n = dCollide(a, b, max, &contact[0].geom, sizeof(dContact));
-  for (int i = 0; i < n; ++i) {
-    contact[i].surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
-    contact[i].surface.mu = ctx->physics->friction;
-    contact[i].surface.soft_erp = ctx->physics->contact_erp;
-    contact[i].surface.soft_cfm = ctx->physics->contact_cfm;
-    dJointID j = dJointCreateContact(ctx->world, ctx->contacts, &contact[i]);
-    dJointAttach(j, ba, bb);
-  }
+  const int n = AddContacts(ctx->world, ctx->contacts, *ctx->physics, a, b);
   if (n > 0) {
     MarkContact(a, ctx);
     MarkContact(b, ctx);
@@ -237,16 +228,7 @@ class Simulation {
   // What no real body does: a root faster than a sprinter, a block deep in the ground, or
   // energy appearing while the motors only hold still. "" when nothing.
   std::string Implausibility(bool settling) const {
-    const double speed = creature_->RootSpeed();
-    if (speed > physics_.max_root_speed) {
-      return "root speed " + FormatDouble(speed) + " m/s exceeds " +
-             FormatDouble(physics_.max_root_speed) + " m/s";
-    }
-    const double depth = creature_->GroundPenetration();
-    if (depth > physics_.max_ground_penetration) {
-      return "a block reaches " + FormatDouble(depth) + " m below the ground (at most " +
-             FormatDouble(physics_.max_ground_penetration) + " m)";
-    }
+    if (std::string why = ImplausibleMotion(*creature_, physics_); !why.empty()) return why;
     if (settling) {
       const double energy = creature_->MechanicalEnergy(physics_.gravity);
       if (energy > settle_energy_limit_) {

@@ -6,6 +6,7 @@
 #include "engine/genome/variation.h"
 #include "engine/math/det_math.h"
 #include "engine/rng/distributions.h"
+#include "engine/sim/contacts.h"
 #include "engine/sim/evaluation.h"
 #include "engine/sim/ode_runtime.h"
 #include "engine/sim/sensor_set.h"
@@ -148,18 +149,7 @@ class WorldRuntime {
       if (dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
       if (!config_.collisions && dBodyGetData(ba) != dBodyGetData(bb)) return;
     }
-    dContact contact[16];
-    const int max = static_cast<int>(std::min<uint32_t>(physics_.max_contacts, 16));
-    const int n = dCollide(a, b, max, &contact[0].geom, sizeof(dContact));
-    for (int i = 0; i < n; ++i) {
-      contact[i].surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
-      contact[i].surface.mu = physics_.friction;
-      contact[i].surface.soft_erp = physics_.contact_erp;
-      contact[i].surface.soft_cfm = physics_.contact_cfm;
-      dJointID j = dJointCreateContact(world_.world(), world_.contacts(), &contact[i]);
-      dJointAttach(j, ba, bb);
-    }
-    if (n > 0) {
+    if (AddContacts(world_.world(), world_.contacts(), physics_, a, b) > 0) {
       Mark(a, ba);
       Mark(b, bb);
     }
@@ -209,20 +199,6 @@ class WorldRuntime {
       live.creature->SetMotor(brain.EffectorBlock(e), brain.EffectorDof(e),
                               out * physics_.max_joint_speed);
     }
-  }
-
-  std::string Implausibility(const Creature& c) const {
-    const double speed = c.RootSpeed();
-    if (speed > physics_.max_root_speed) {
-      return "root speed " + FormatDouble(speed) + " m/s exceeds " +
-             FormatDouble(physics_.max_root_speed) + " m/s";
-    }
-    const double depth = c.GroundPenetration();
-    if (depth > physics_.max_ground_penetration) {
-      return "a block reaches " + FormatDouble(depth) + " m below the ground (at most " +
-             FormatDouble(physics_.max_ground_penetration) + " m)";
-    }
-    return "";
   }
 
   void Die(size_t index, std::string cause, WorldEvents& events) {
@@ -307,7 +283,7 @@ class WorldRuntime {
       std::string cause;
       if (!live.creature->StateIsFinite()) {
         cause = "diverged";
-      } else if (std::string why = Implausibility(*live.creature); !why.empty()) {
+      } else if (std::string why = ImplausibleMotion(*live.creature, physics_); !why.empty()) {
         cause = "implausible: " + why;
       }
       if (!cause.empty()) {
