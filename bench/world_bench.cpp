@@ -53,13 +53,12 @@ double EvaluationStepSeconds(const Genome& genome) {
   Result<EvaluationResult> r = Evaluate(genome, spec, physics, growth);
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   uint64_t steps = 0;
-  for (const SimulationResult& s : r->simulations)
-    steps += s.steps + SettleSteps(spec, physics);
+  for (const SimulationResult& s : r->simulations) steps += s.steps + SettleSteps(spec, physics);
   return seconds / static_cast<double>(steps);
 }
 
 struct WorldCost {
-  double organism_step = 0;      // seconds
+  double organism_step = 0;       // seconds
   double simulated_per_wall = 0;  // simulated seconds per wall second
 };
 
@@ -83,8 +82,7 @@ WorldCost MeasureWorld(const Genome& genome, uint32_t organisms, uint32_t steps)
   c.seed_organism = "";
   c.genome = "demo";
   WorldEvents events;
-  Result<WorldState> state =
-      FoundWorld(setup, std::make_shared<const Genome>(genome), 1, events);
+  Result<WorldState> state = FoundWorld(setup, std::make_shared<const Genome>(genome), 1, events);
   if (!state.ok()) {
     std::fprintf(stderr, "%s\n", state.status().message().c_str());
     std::exit(1);

@@ -30,6 +30,7 @@ add_executable(forage_tests
   engine/plugin/registry_test.cpp
   store/store_test.cpp
   store/genome_rows_test.cpp
+  store/world_store_test.cpp
   store/hardening_test.cpp
   store/scratch_folder.cpp
   run/divergence_test.cpp

@@ -3,12 +3,12 @@
 # world for 30 simulated minutes, against clones of a random valid walker? Five world seeds
 # each; every world goes to one store, so any of them can be replayed, watched or queried.
 # Usage: experiments/world/persistence.sh [FORAGE] [WORK_DIR] [SECONDS] [FOOD_ENERGY]
-# (docs/results.md; FOOD_ENERGY overrides food.energy, 40 in the built-in world)
+# (docs/results.md; FOOD_ENERGY overrides food.energy, 80 in the built-in world)
 set -eu
 forage=${1:-build/forage}
 work=${2:-world-persistence}
 seconds=${3:-1800}
-food_energy=${4:-40.0}
+food_energy=${4:-80.0}
 here=$(cd "$(dirname "$0")" && pwd)
 mkdir -p "$work"
 forage=$(cd "$(dirname "$forage")" && pwd)/$(basename "$forage")
@@ -28,7 +28,7 @@ echo "forager: organism $best of demo.db; walker: random genome seed $s"
 # The default world, seeded from each genome file.
 for kind in forager walker; do
   sed -e 's/^seed = "best"/seed = ""\ngenome = "'$kind'.genome"/' \
-      -e "s/^energy = 40.0/energy = $food_energy/" "$here/default.toml" > "$kind.toml"
+      -e "s/^energy = [0-9.]*\$/energy = $food_energy/" "$here/default.toml" > "$kind.toml"
 done
 run() {  # run KIND SEED
   "$forage" world --config "$1.toml" --db "$1-$2.db" --seed "$2" --seconds "$seconds" > "$1-$2.out" 2> "$1-$2.err"

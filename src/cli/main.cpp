@@ -15,8 +15,8 @@
 #include "cli/genome_commands.h"
 #include "cli/plugin_commands.h"
 #include "cli/store_commands.h"
-#include "cli/world_commands.h"
 #include "cli/watch_command.h"
+#include "cli/world_commands.h"
 #include "run/mpi_evaluator.h"
 
 namespace {

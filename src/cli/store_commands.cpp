@@ -54,7 +54,7 @@ struct StoreOptions {
   std::vector<std::string> shards;  // merge SHARD...
   bool genome_text = false;
   double time_limit = 10.0;
-  bool world = false;        // history --world
+  bool world = false;         // history --world
   std::string world_seconds;  // resume --seconds: extends worlds
 };
 

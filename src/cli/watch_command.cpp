@@ -229,8 +229,8 @@ void AddWatchCommand(CLI::App& app, int* exit_code) {
   watch->callback([o, watch, exit_code] {
     if (o->world) {
       if (!o->target.empty()) {
-        *exit_code = Fail(Status::InvalidInput(
-            "watch --world shows a stored world, not " + o->target + " (give --db and --run)"));
+        *exit_code = Fail(Status::InvalidInput("watch --world shows a stored world, not " +
+                                               o->target + " (give --db and --run)"));
         return;
       }
       WorldWatchOptions w{o->db, o->run, o->from, o->to, o->out};

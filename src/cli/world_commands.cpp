@@ -175,7 +175,8 @@ int RunWorld(const WorldOptions& o) {
     return FailOrStopped(st, "forage resume --db " + ShellWord(o.db));
   Result<store::WorldRecord> done = store::FindWorld(**s, *run);
   if (!done.ok()) return Fail(done.status());
-  std::printf("world %lld %s after %s s: %llu organisms alive in %s\n", static_cast<long long>(*run),
+  std::printf("world %lld %s after %s s: %llu organisms alive in %s\n",
+              static_cast<long long>(*run),
               done->outcome.empty() ? "stopped" : done->outcome.c_str(),
               FormatDouble(static_cast<double>(done->last_step) * config->physics.dt).c_str(),
               static_cast<unsigned long long>(done->last_population), o.db.c_str());
@@ -209,13 +210,13 @@ int RunReplayWorld(const WorldOptions& o) {
   Result<run::WorldReplayReport> r =
       run::ReplayWorldEpoch(**s, world->run_id, static_cast<int64_t>(*epoch));
   if (!r.ok()) return Fail(r.status());
-  std::printf("world %lld, epoch %llu: %llu steps re-simulated (%llu births, %llu deaths, %llu "
-              "absorptions, %llu food items)\n",
-              static_cast<long long>(world->run_id), static_cast<unsigned long long>(*epoch),
-              static_cast<unsigned long long>(r->steps), static_cast<unsigned long long>(r->births),
-              static_cast<unsigned long long>(r->deaths),
-              static_cast<unsigned long long>(r->absorptions),
-              static_cast<unsigned long long>(r->appearances));
+  std::printf(
+      "world %lld, epoch %llu: %llu steps re-simulated (%llu births, %llu deaths, %llu "
+      "absorptions, %llu food items)\n",
+      static_cast<long long>(world->run_id), static_cast<unsigned long long>(*epoch),
+      static_cast<unsigned long long>(r->steps), static_cast<unsigned long long>(r->births),
+      static_cast<unsigned long long>(r->deaths), static_cast<unsigned long long>(r->absorptions),
+      static_cast<unsigned long long>(r->appearances));
   if (r->identical) {
     std::printf("identical: every event and epoch %llu's state, bit for bit\n",
                 static_cast<unsigned long long>(*epoch + 1));
@@ -323,7 +324,9 @@ void AddWorldCommands(CLI::App& app, int* exit_code) {
       "world", "Run an open world: clones of a forager that feed, reproduce and die");
   world->add_option("--config", o->config_file, "World config (TOML; default: the built-in world)")
       ->check(NonEmptyPath());
-  world->add_option("--db", o->db, "Lineage store file")->check(NonEmptyPath())->capture_default_str();
+  world->add_option("--db", o->db, "Lineage store file")
+      ->check(NonEmptyPath())
+      ->capture_default_str();
   world->add_option("--seconds", o->seconds, "Override world.seconds (simulated)")
       ->type_name("SECONDS");
   world->add_option("--seed", o->seed, "Override world.seed")->type_name("INT");

@@ -61,9 +61,8 @@ int RunWorldWatch(const WorldWatchOptions& o) {
       if (w.run_id == *id) world = &w;
   }
   if (world == nullptr) {
-    return Fail(Status::NotFound(o.db + ": " +
-                                 (o.run.empty() ? "the store holds no world"
-                                                : "no world run " + o.run)));
+    return Fail(Status::NotFound(
+        o.db + ": " + (o.run.empty() ? "the store holds no world" : "no world run " + o.run)));
   }
   Result<WorldSetup> setup = store::StoredWorldSetup(*world, o.db);
   if (!setup.ok()) return Fail(setup.status());
@@ -84,8 +83,8 @@ int RunWorldWatch(const WorldWatchOptions& o) {
   }
   if (!(from >= 0 && from < to && to <= stored_seconds)) {
     return Fail(Status::InvalidInput("--from " + FormatDouble(from) + " --to " + FormatDouble(to) +
-                                     ": world " + std::to_string(world->run_id) +
-                                     " holds 0 to " + FormatDouble(stored_seconds) +
+                                     ": world " + std::to_string(world->run_id) + " holds 0 to " +
+                                     FormatDouble(stored_seconds) +
                                      " s; expected 0 <= from < to <= that"));
   }
   const auto first_step = static_cast<uint64_t>(std::llround(from / dt));
@@ -146,8 +145,8 @@ int RunWorldWatch(const WorldWatchOptions& o) {
     for (const WorldBirth& b : events.births) {
       depth[b.organism] = (depth.count(b.parent) ? depth[b.parent] : 0) + 1;
       if (b.step >= first_step && b.step <= last_step)
-        event(b.step, "organism " + std::to_string(b.organism) + " born of " +
-                          std::to_string(b.parent));
+        event(b.step,
+              "organism " + std::to_string(b.organism) + " born of " + std::to_string(b.parent));
     }
     for (const WorldDeath& d : events.deaths) {
       if (d.step >= first_step && d.step <= last_step)
@@ -155,8 +154,8 @@ int RunWorldWatch(const WorldWatchOptions& o) {
     }
     for (const WorldAbsorption& a : events.absorptions) {
       if (a.step >= first_step && a.step <= last_step)
-        event(a.step, "organism " + std::to_string(a.organism) + " ate item " +
-                          std::to_string(a.item));
+        event(a.step,
+              "organism " + std::to_string(a.organism) + " ate item " + std::to_string(a.item));
     }
     // A whole epoch re-simulated is checked against the store, as every watch checks.
     if (next->step % epoch_steps == 0) {
@@ -165,10 +164,10 @@ int RunWorldWatch(const WorldWatchOptions& o) {
       if (!stored.ok()) return Fail(stored.status());
       const std::string difference = FirstDifference(*stored, *next);
       if (!difference.empty()) {
-        return Fail(Status::InvalidInput(
-            "the re-simulated world differs from the store at epoch " + std::to_string(epoch) +
-            ": " + difference + "; 'forage replay world --epoch " + std::to_string(epoch - 1) +
-            "' says more"));
+        return Fail(Status::InvalidInput("the re-simulated world differs from the store at epoch " +
+                                         std::to_string(epoch) + ": " + difference +
+                                         "; 'forage replay world --epoch " +
+                                         std::to_string(epoch - 1) + "' says more"));
       }
       state = std::move(stored);
     } else {
@@ -189,37 +188,38 @@ int RunWorldWatch(const WorldWatchOptions& o) {
       sizes += (sizes.empty() ? "[" : ", [") + Number(b[0]) + ", " + Number(b[1]) + ", " +
                Number(b[2]) + "]";
     std::string energy;
-    for (double e : t.energy) energy += (energy.empty() ? "" : ",") + Number(std::round(e * 10) / 10);
-    organisms_json += (organisms_json.empty() ? "" : ", ") + std::string("{\"id\": ") +
-                      std::to_string(id) + ", \"generation\": " + std::to_string(t.depth) +
-                      ", \"first\": " + std::to_string(t.first) +
-                      ", \"last\": " + std::to_string(t.last) +
-                      ", \"offset\": " + std::to_string(poses.size()) + ", \"sizes\": [" + sizes +
-                      "], \"energy\": [" + energy + "]}";
+    for (double e : t.energy)
+      energy += (energy.empty() ? "" : ",") + Number(std::round(e * 10) / 10);
+    organisms_json +=
+        (organisms_json.empty() ? "" : ", ") + std::string("{\"id\": ") + std::to_string(id) +
+        ", \"generation\": " + std::to_string(t.depth) + ", \"first\": " + std::to_string(t.first) +
+        ", \"last\": " + std::to_string(t.last) + ", \"offset\": " + std::to_string(poses.size()) +
+        ", \"sizes\": [" + sizes + "], \"energy\": [" + energy + "]}";
     poses.insert(poses.end(), t.poses.begin(), t.poses.end());
   }
   std::string items_json;
   for (const auto& [id, t] : item_tracks) {
     items_json += (items_json.empty() ? "" : ", ") + std::string("{\"id\": ") + std::to_string(id) +
                   ", \"x\": " + Number(t.x) + ", \"y\": " + Number(t.y) +
-                  ", \"first\": " + std::to_string(t.first) + ", \"last\": " + std::to_string(t.last) +
-                  "}";
+                  ", \"first\": " + std::to_string(t.first) +
+                  ", \"last\": " + std::to_string(t.last) + "}";
   }
   const std::string title = "world " + std::to_string(world->run_id) + " of " + o.db + ", " +
                             FormatDouble(from) + " to " + FormatDouble(to) + " s";
   const std::string json =
       "{\"title\": " + JsonString(title) + ", \"size\": " + Number(setup->config.size) +
       ", \"wall_height\": 2, \"from\": " + Number(from) +
-      ", \"frame_seconds\": " + Number(dt * kStepsPerFrame) + ", \"frames\": " +
-      std::to_string(frames) + ", \"organisms\": [" + organisms_json + "], \"items\": [" +
-      items_json + "], \"events\": [" + events_json + "], \"poses\": \"" +
+      ", \"frame_seconds\": " + Number(dt * kStepsPerFrame) +
+      ", \"frames\": " + std::to_string(frames) + ", \"organisms\": [" + organisms_json +
+      "], \"items\": [" + items_json + "], \"events\": [" + events_json + "], \"poses\": \"" +
       Base64(poses.data(), poses.size() * sizeof(float)) + "\"}";
   if (Status st = WriteOutputFile(o.out, FillPage(world_page_text(), json)); !st.ok())
     return Fail(st);
-  std::printf("wrote %s: %lld frames of world %lld, %zu organisms, %zu food items; every epoch "
-              "re-simulated matches the store\n",
-              o.out.c_str(), static_cast<long long>(frames), static_cast<long long>(world->run_id),
-              tracks.size(), item_tracks.size());
+  std::printf(
+      "wrote %s: %lld frames of world %lld, %zu organisms, %zu food items; every epoch "
+      "re-simulated matches the store\n",
+      o.out.c_str(), static_cast<long long>(frames), static_cast<long long>(world->run_id),
+      tracks.size(), item_tracks.size());
   return 0;
 }
 

@@ -17,8 +17,9 @@ bool Same(double a, double b) {
 // The first event of `replayed` that the store does not hold as it is, or "".
 std::string EventDifference(const WorldEvents& stored, const WorldEvents& replayed) {
   auto count = [](const char* what, size_t a, size_t b) -> std::string {
-    return a == b ? "" : std::string(what) + ": " + std::to_string(a) + " stored, " +
-                             std::to_string(b) + " replayed";
+    return a == b ? ""
+                  : std::string(what) + ": " + std::to_string(a) + " stored, " + std::to_string(b) +
+                        " replayed";
   };
   for (const std::string& d :
        {count("births", stored.births.size(), replayed.births.size()),
@@ -104,11 +105,11 @@ Status ContinueWorld(store::LineageStore& store, const store::WorldRecord& world
   Result<uint64_t> next_id = store.NextOrganismId();
   if (!next_id.ok()) return next_id.status();
   if (*next_id > state->next_organism) {
-    return Status::InvalidInput(
-        store.path() + ": world " + std::to_string(world.run_id) +
-        " cannot continue: its next organism id " + std::to_string(state->next_organism) +
-        " was taken by another run written since (the store's next is " +
-        std::to_string(*next_id) + ")");
+    return Status::InvalidInput(store.path() + ": world " + std::to_string(world.run_id) +
+                                " cannot continue: its next organism id " +
+                                std::to_string(state->next_organism) +
+                                " was taken by another run written since (the store's next is " +
+                                std::to_string(*next_id) + ")");
   }
   for (int64_t epoch = world.last_epoch; epoch < target_epochs; ++epoch) {
     if (StopRequested()) return Status::Interrupted("stopped between epochs");
@@ -117,8 +118,7 @@ Status ContinueWorld(store::LineageStore& store, const store::WorldRecord& world
     Result<WorldState> next = RunEpoch(*setup, *state, events);
     if (!next.ok()) return next.status();
     const bool extinct = next->organisms.empty();
-    const std::string end =
-        extinct ? "extinct" : (epoch + 1 == target_epochs ? "completed" : "");
+    const std::string end = extinct ? "extinct" : (epoch + 1 == target_epochs ? "completed" : "");
     if (Status s = store::AppendWorldEpoch(store, world.run_id, epoch + 1, events, *next, end);
         !s.ok())
       return s;
@@ -167,8 +167,8 @@ Result<WorldReplayReport> ReplayWorldEpoch(store::LineageStore& store, int64_t r
     return Status::InvalidInput(
         "--epoch " + std::to_string(epoch) + ": world " + std::to_string(run_id) +
         " can replay epochs 0 to " + std::to_string(world->last_epoch - 1) +
-        " (each against the state of the epoch after it; " +
-        std::to_string(world->last_epoch + 1) + " epoch states are stored)");
+        " (each against the state of the epoch after it; " + std::to_string(world->last_epoch + 1) +
+        " epoch states are stored)");
   }
   Result<WorldSetup> setup = store::StoredWorldSetup(*world, store.path());
   if (!setup.ok()) return setup.status();
@@ -191,7 +191,8 @@ Result<WorldReplayReport> ReplayWorldEpoch(store::LineageStore& store, int64_t r
   report.difference = EventDifference(*stored, replayed);
   if (report.difference.empty()) {
     const std::string state = FirstDifference(*expected, *reached);
-    if (!state.empty()) report.difference = "epoch " + std::to_string(epoch + 1) + "'s state: " + state;
+    if (!state.empty())
+      report.difference = "epoch " + std::to_string(epoch + 1) + "'s state: " + state;
   }
   report.identical = report.difference.empty();
   return report;

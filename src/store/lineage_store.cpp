@@ -468,9 +468,14 @@ Result<OrganismContext> LineageStore::Organism(int64_t organism_id) {
   c.experiment_id = *experiment;
   Result<std::string> config_text = ExperimentConfigText(c.experiment_id);
   if (!config_text.ok()) return config_text.status();
-  const std::string source = path_ + ": stored config of experiment " + std::to_string(c.experiment_id);
+  const std::string source =
+      path_ + ": stored config of experiment " + std::to_string(c.experiment_id);
   // A world's organisms live under the world's physics, kept in its own config.
-  Result<int64_t> world = has_worlds_ ? db_.QueryInt("SELECT count(*) FROM worlds w JOIN runs r ON r.id = w.run_id WHERE r.experiment_id = " + std::to_string(c.experiment_id)) : Result<int64_t>(int64_t{0});
+  Result<int64_t> world = has_worlds_ ? db_.QueryInt(
+                                            "SELECT count(*) FROM worlds w JOIN runs r ON r.id = "
+                                            "w.run_id WHERE r.experiment_id = " +
+                                            std::to_string(c.experiment_id))
+                                      : Result<int64_t>(int64_t{0});
   if (!world.ok()) return world.status();
   PhysicsConfig physics;
   if (*world > 0) {

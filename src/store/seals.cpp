@@ -51,10 +51,10 @@ Status CheckSealChain(Database& db, int64_t run, int64_t commits,
     Result<Seal> seal = ComputeSeal(db, run, c, chain);
     if (!seal.ok()) return seal.status();
     const std::string commit = name + ", commit " + std::to_string(c) + " (" +
-                               (*world > 0   ? "epoch " + std::to_string(c)
-                                : c == 0 ? std::string("creation of generation 0")
-                                       : "evaluation of generation " + std::to_string(c - 1) +
-                                             ", births of generation " + std::to_string(c)) +
+                               (*world > 0 ? "epoch " + std::to_string(c)
+                                : c == 0   ? std::string("creation of generation 0")
+                                           : "evaluation of generation " + std::to_string(c - 1) +
+                                               ", births of generation " + std::to_string(c)) +
                                ")";
     auto found = stored.find(c);
     if (found == stored.end()) {
@@ -191,8 +191,8 @@ std::string DigestOf(const TableRows& rows) {
 }
 
 Result<int64_t> WorldEpochSteps(Database& db, int64_t run) {
-  Result<int64_t> has = db.QueryInt(
-      "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'worlds'");
+  Result<int64_t> has =
+      db.QueryInt("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'worlds'");
   if (!has.ok()) return has.status();
   if (*has == 0) return int64_t{0};
   Result<Statement> q = db.Prepare("SELECT epoch_steps FROM worlds WHERE run_id = ?");
@@ -259,8 +259,8 @@ Result<std::vector<TableRows>> StoredCommit(Database& db, int64_t run, int64_t c
     for (const TableRows& shape : WorldEventShapes()) {
       if (Status s = add(shape, steps, {run, first, last}); !s.ok()) return s;
     }
-    TableRows epochs{"world_epochs",
-                     {"run_id", "epoch", "step", "population", "state", "state_hash"}, 2, {}};
+    TableRows epochs{
+        "world_epochs", {"run_id", "epoch", "step", "population", "state", "state_hash"}, 2, {}};
     if (Status s = add(epochs, "run_id = ? AND epoch = ?", {run, commit}); !s.ok()) return s;
     TableRows ends{"world_ends", {"run_id", "epoch", "outcome"}, 2, {}};
     if (Status s = add(ends, "run_id = ? AND epoch = ?", {run, commit}); !s.ok()) return s;

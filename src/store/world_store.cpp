@@ -59,8 +59,8 @@ Status InsertEvents(Database& db, int64_t run, const WorldEvents& e, double dt) 
                               d.cause, d.energy, static_cast<int64_t>(d.age_steps)});
   }
   for (const WorldItem& i : e.appearances) {
-    tables[2].rows.push_back({run, static_cast<int64_t>(i.id),
-                              static_cast<int64_t>(i.appeared_step), i.x, i.y});
+    tables[2].rows.push_back(
+        {run, static_cast<int64_t>(i.id), static_cast<int64_t>(i.appeared_step), i.x, i.y});
   }
   for (const WorldAbsorption& a : e.absorptions) {
     tables[3].rows.push_back({run, static_cast<int64_t>(a.item), static_cast<int64_t>(a.organism),
@@ -229,9 +229,11 @@ Result<WorldRecord> FindWorld(LineageStore& store, int64_t run_id) {
     if (w.run_id == run_id) return std::move(w);
   }
   std::string known;
-  for (const WorldRecord& w : *worlds) known += (known.empty() ? "" : ", ") + std::to_string(w.run_id);
-  return Status::NotFound(store.path() + ": no world run " + std::to_string(run_id) +
-                          (known.empty() ? " (the store holds no world)" : " (its worlds: " + known + ")"));
+  for (const WorldRecord& w : *worlds)
+    known += (known.empty() ? "" : ", ") + std::to_string(w.run_id);
+  return Status::NotFound(
+      store.path() + ": no world run " + std::to_string(run_id) +
+      (known.empty() ? " (the store holds no world)" : " (its worlds: " + known + ")"));
 }
 
 Result<WorldState> StoredWorldState(LineageStore& store, int64_t run_id, int64_t epoch) {
@@ -260,15 +262,14 @@ Result<WorldState> StoredWorldState(LineageStore& store, int64_t run_id, int64_t
 }
 
 Result<WorldSetup> StoredWorldSetup(const WorldRecord& world, const std::string& store_path) {
-  const std::string where =
-      store_path + ": stored config of world " + std::to_string(world.run_id);
+  const std::string where = store_path + ": stored config of world " + std::to_string(world.run_id);
   Result<WorldConfig> config = ParseWorldConfig(world.config_text, where);
   if (!config.ok()) return config.status();
   WorldSetup setup;
   setup.config = std::move(config).value();
-  Result<Description> description = ParseDescription(
-      world.description_text,
-      store_path + ": stored description of world " + std::to_string(world.run_id));
+  Result<Description> description =
+      ParseDescription(world.description_text, store_path + ": stored description of world " +
+                                                   std::to_string(world.run_id));
   if (!description.ok()) return description.status();
   setup.description = std::move(description).value();
   setup.growth = GrowthOptions::FromDescription(setup.description);

@@ -67,7 +67,7 @@ Status CtrnnModel::LoadState(ControllerState& base, std::span<const double> in) 
   auto& state = static_cast<CtrnnState&>(base);
   if (in.size() != state.y.size()) {
     return Status::InvalidInput("the brain state has " + std::to_string(in.size()) +
-                           " numbers for " + std::to_string(state.y.size()) + " neurons");
+                                " numbers for " + std::to_string(state.y.size()) + " neurons");
   }
   state.y.assign(in.begin(), in.end());
   RefreshOutputs(state);

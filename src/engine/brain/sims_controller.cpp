@@ -50,7 +50,8 @@ Status SimsModel::LoadState(ControllerState& base, std::span<const double> in) c
   auto& state = static_cast<SimsState&>(base);
   size_t at = 0;
   for (size_t i = 0; i < state.neurons.size(); ++i) {
-    if (in.size() - at < 4) return Status::InvalidInput("the brain state ends within neuron " + std::to_string(i));
+    if (in.size() - at < 4)
+      return Status::InvalidInput("the brain state ends within neuron " + std::to_string(i));
     NeuronState& n = state.neurons[i];
     state.outputs[i] = in[at];
     n.value = in[at + 1];
@@ -58,12 +59,15 @@ Status SimsModel::LoadState(ControllerState& base, std::span<const double> in) c
     const double count = in[at + 3];
     at += 4;
     if (!(count >= 0 && count <= static_cast<double>(in.size() - at)))
-      return Status::InvalidInput("neuron " + std::to_string(i) + "'s history does not fit the brain state");
+      return Status::InvalidInput("neuron " + std::to_string(i) +
+                                  "'s history does not fit the brain state");
     n.history.assign(in.begin() + static_cast<std::ptrdiff_t>(at),
                      in.begin() + static_cast<std::ptrdiff_t>(at + static_cast<size_t>(count)));
     at += static_cast<size_t>(count);
   }
-  if (at != in.size()) return Status::InvalidInput("the brain state has " + std::to_string(in.size() - at) + " numbers more than its neurons");
+  if (at != in.size())
+    return Status::InvalidInput("the brain state has " + std::to_string(in.size() - at) +
+                                " numbers more than its neurons");
   return Status::Ok();
 }
 

@@ -25,9 +25,9 @@ enum class Purpose : uint64_t {
   kFoodPlacement = 7,
   kEvaluation = 8,
   kValidation = 9,
-  kWorldFood = 10,    // an open world's food items: id0 = the item's number
-  kWorldBirth = 11,   // an open world's births: id0 = the birth's number (placement, mutation)
-  kWorldFounder = 12, // an open world's founders: id0 = the founder's number (placement)
+  kWorldFood = 10,     // an open world's food items: id0 = the item's number
+  kWorldBirth = 11,    // an open world's births: id0 = the birth's number (placement, mutation)
+  kWorldFounder = 12,  // an open world's founders: id0 = the founder's number (placement)
 };
 
 // Where a stream sits in an experiment. Unused ids stay 0.

@@ -17,7 +17,7 @@ namespace forage {
 namespace {
 
 constexpr double kTwoPi = 6.28318530717958647692;
-constexpr const char* kSensors = "paper";  // the paper's sensors, unchanged brains
+constexpr const char* kSensors = "paper";                  // the paper's sensors, unchanged brains
 constexpr double kWallThickness = 1.0, kWallHeight = 2.0;  // m
 
 // A grown body and its brain, built from a genome: what every organism of that genome shares.
@@ -28,7 +28,7 @@ struct Anatomy {
 
 // The anatomy of `genome`, or why it cannot live (interpenetration is checked on the body).
 Result<std::shared_ptr<const Anatomy>> GrowAnatomy(const Genome& genome, const WorldSetup& setup,
-                                            std::string& unfit) {
+                                                   std::string& unfit) {
   auto a = std::make_shared<Anatomy>();
   a->phenotype = Grow(genome, setup.growth);
   if (a->phenotype.blocks.size() < 2) {
@@ -80,7 +80,8 @@ class WorldRuntime {
     for (int side = 0; side < 4; ++side) {
       const double sign = side % 2 == 0 ? 1 : -1;
       const bool across_x = side < 2;  // the walls at x = +-half
-      dGeomID wall = dCreateBox(world_.space(), across_x ? thick : span, across_x ? span : thick, tall);
+      dGeomID wall =
+          dCreateBox(world_.space(), across_x ? thick : span, across_x ? span : thick, tall);
       const double offset = sign * (half + thick / 2);
       dGeomSetPosition(wall, across_x ? offset : 0, across_x ? 0 : offset, tall / 2);
       environment_.push_back(wall);
@@ -216,8 +217,8 @@ class WorldRuntime {
     double sine = 0, cosine = 1;
     det::SinCos(angle, &sine, &cosine);
     const Vec2 root = parent.creature->RootGroundPosition();
-    const Vec2 at = Clamp({root[0] + config_.birth_distance * cosine,
-                           root[1] + config_.birth_distance * sine});
+    const Vec2 at =
+        Clamp({root[0] + config_.birth_distance * cosine, root[1] + config_.birth_distance * sine});
     Genome child = *parent.record.genome;
     RandomStream mutation(config_.seed, Purpose::kWorldBirth, n, 1);
     std::vector<MutationEvent> mutations = Mutate(child, setup_.description, mutation).events;
@@ -300,7 +301,8 @@ class WorldRuntime {
     for (auto& live : lives_) {
       const Vec2 root = live->creature->RootGroundPosition();
       for (size_t k = 0; k < items_.size();) {
-        if (std::fabs(items_[k].x - root[0]) <= reach && std::fabs(items_[k].y - root[1]) <= reach &&
+        if (std::fabs(items_[k].x - root[0]) <= reach &&
+            std::fabs(items_[k].y - root[1]) <= reach &&
             GroundDistance(root, {items_[k].x, items_[k].y}) <= config_.absorption_radius) {
           live->record.energy += config_.food_energy;
           events.absorptions.push_back(

@@ -82,7 +82,8 @@ std::string Quoted(const std::string& s) {
 }
 
 // A number in [lo, hi]; `positive` excludes 0.
-Key Real(std::string name, double lo, double hi, double WorldConfig::*field, bool positive = false) {
+Key Real(std::string name, double lo, double hi, double WorldConfig::*field,
+         bool positive = false) {
   Key k{name, "number", nullptr, nullptr};
   k.read = [=](const toml::node& n, WorldConfig& c, const std::string& where) -> Status {
     std::optional<double> v;
@@ -239,9 +240,9 @@ Status ValidateWorldConfig(const WorldConfig& c) {
                                 " s) into whole censuses");
   }
   if (c.steps() == 0 || c.steps() % c.epoch_steps() != 0) {
-    return Status::InvalidInput("world.seconds: " + FormatDouble(c.seconds) +
-                                " s is not a whole number of epochs (world.epoch = " +
-                                FormatDouble(c.epoch) + " s)");
+    return Status::InvalidInput(
+        "world.seconds: " + FormatDouble(c.seconds) +
+        " s is not a whole number of epochs (world.epoch = " + FormatDouble(c.epoch) + " s)");
   }
   if (!(c.food_margin * 2 < c.size)) {
     return Status::InvalidInput("food.margin: " + FormatDouble(c.food_margin) +
@@ -306,7 +307,8 @@ Result<WorldConfig> ParseWorldConfig(std::string_view text, std::string_view sou
           std::string message = checked.status().message();
           const std::string wrong = std::string(source) + ":2:";
           if (message.rfind(wrong, 0) == 0)
-            message = std::string(source) + ":" + std::to_string(line) + ":" + message.substr(wrong.size());
+            message = std::string(source) + ":" + std::to_string(line) + ":" +
+                      message.substr(wrong.size());
           return Status::InvalidInput(message);
         }
         config.physics_keys.emplace_back(key.str());
@@ -323,8 +325,8 @@ Result<WorldConfig> ParseWorldConfig(std::string_view text, std::string_view sou
           if (k.name.rfind(section + ".", 0) == 0)
             expected += (expected.empty() ? "" : ", ") + k.name.substr(section.size() + 1);
         }
-        return Status::InvalidInput(Where(source, node, name) + ": unknown key (expected one of: " +
-                                    expected + ")");
+        return Status::InvalidInput(Where(source, node, name) +
+                                    ": unknown key (expected one of: " + expected + ")");
       }
       if (Status s = it->second->read(node, config, Where(source, node, name)); !s.ok()) return s;
     }

@@ -16,19 +16,19 @@ namespace forage {
 struct WorldConfig {
   // [world]
   std::string name = "world";
-  uint64_t seed = 1;      // root of the world's streams (food, founders, births)
-  double seconds = 300;   // simulated; a whole number of epochs
-  double size = 30;       // m: the side of the square ground, walled on its four sides
+  uint64_t seed = 1;       // root of the world's streams (food, founders, births)
+  double seconds = 300;    // simulated; a whole number of epochs
+  double size = 30;        // m: the side of the square ground, walled on its four sides
   bool collisions = true;  // organisms collide with each other (always with ground and walls)
-  double epoch = 30;      // s between epochs (the world's state is stored, then rebuilt)
-  double census = 10;     // s between censuses; an epoch is a whole number of censuses
+  double epoch = 30;       // s between epochs (the world's state is stored, then rebuilt)
+  double census = 10;      // s between censuses; an epoch is a whole number of censuses
 
   // [food]
   double food_rate = 0.5;  // items appearing per second while fewer than food_max lie about
   uint32_t food_max = 30;
-  double food_energy = 40;        // energy an item gives
-  double absorption_radius = 2;   // m from the root, in the ground plane
-  double food_margin = 1;         // m: items appear at least this far inside the walls
+  double food_energy = 40;       // energy an item gives
+  double absorption_radius = 2;  // m from the root, in the ground plane
+  double food_margin = 1;        // m: items appear at least this far inside the walls
 
   // [energy]
   double initial_energy = 100;  // a founder's
@@ -43,11 +43,11 @@ struct WorldConfig {
   // organism id ("7513"), "key of STAGE" (that stage's key organism), or, with `genome`, a
   // genome file (then `seed` must be empty).
   std::string seed_organism = "best";
-  std::string genome;         // a genome file, relative to the config file
+  std::string genome;  // a genome file, relative to the config file
   uint32_t founders = 10;
-  uint32_t cap = 100;          // births wait while this many organisms live
-  double birth_distance = 2;   // m from the parent's root to the child's
-  double settle = 1;           // s a newborn's motors hold still before its brain starts
+  uint32_t cap = 100;         // births wait while this many organisms live
+  double birth_distance = 2;  // m from the parent's root to the child's
+  double settle = 1;          // s a newborn's motors hold still before its brain starts
 
   // [physics]: the seed organism's experiment's, with any key given here overriding it.
   PhysicsConfig physics;

@@ -37,10 +37,11 @@ bool ReadDoubles(ByteReader& r, std::vector<double>& v) {
   return !r.failed();
 }
 
-const char* kBodyValue[] = {"position x", "position y", "position z", "quaternion w",
-                            "quaternion x", "quaternion y", "quaternion z",
-                            "linear velocity x", "linear velocity y", "linear velocity z",
-                            "angular velocity x", "angular velocity y", "angular velocity z"};
+const char* kBodyValue[] = {"position x",        "position y",         "position z",
+                            "quaternion w",      "quaternion x",       "quaternion y",
+                            "quaternion z",      "linear velocity x",  "linear velocity y",
+                            "linear velocity z", "angular velocity x", "angular velocity y",
+                            "angular velocity z"};
 
 std::string Pair(double a, double b) {
   return FormatDouble(a) + " vs " + FormatDouble(b);
@@ -163,18 +164,22 @@ std::string FirstDifference(const WorldState& e, const WorldState& a) {
     const WorldOrganism& x = e.organisms[i];
     const WorldOrganism& y = a.organisms[i];
     const std::string who = "organism " + std::to_string(x.id);
-    if (x.id != y.id) return "organism " + std::to_string(i) + "'s id " + std::to_string(x.id) +
-                             " vs " + std::to_string(y.id);
+    if (x.id != y.id)
+      return "organism " + std::to_string(i) + "'s id " + std::to_string(x.id) + " vs " +
+             std::to_string(y.id);
     if (!SameBits(x.energy, y.energy)) return who + ": energy " + Pair(x.energy, y.energy);
-    if (x.age_steps != y.age_steps) return who + ": " + number("age in steps", x.age_steps, y.age_steps);
-    if (x.bodies.size() != y.bodies.size()) return who + ": " + number("body values", x.bodies.size(), y.bodies.size());
+    if (x.age_steps != y.age_steps)
+      return who + ": " + number("age in steps", x.age_steps, y.age_steps);
+    if (x.bodies.size() != y.bodies.size())
+      return who + ": " + number("body values", x.bodies.size(), y.bodies.size());
     for (size_t k = 0; k < x.bodies.size(); ++k) {
       if (!SameBits(x.bodies[k], y.bodies[k])) {
         return who + ": block " + std::to_string(k / Creature::kStatePerBody) + "'s " +
                kBodyValue[k % Creature::kStatePerBody] + " " + Pair(x.bodies[k], y.bodies[k]);
       }
     }
-    if (x.brain.size() != y.brain.size()) return who + ": " + number("brain values", x.brain.size(), y.brain.size());
+    if (x.brain.size() != y.brain.size())
+      return who + ": " + number("brain values", x.brain.size(), y.brain.size());
     for (size_t k = 0; k < x.brain.size(); ++k) {
       if (!SameBits(x.brain[k], y.brain[k]))
         return who + ": brain value " + std::to_string(k) + " " + Pair(x.brain[k], y.brain[k]);

@@ -19,13 +19,13 @@ namespace forage {
 
 struct WorldOrganism {
   uint64_t id = 0;
-  uint64_t parent = 0;        // 0: a founder
-  Placement birth;            // where its body was built: rebuilding it there rebuilds its joints
-  uint64_t born_step = 0;     // the world step it was born after
-  uint64_t age_steps = 0;     // steps lived
+  uint64_t parent = 0;     // 0: a founder
+  Placement birth;         // where its body was built: rebuilding it there rebuilds its joints
+  uint64_t born_step = 0;  // the world step it was born after
+  uint64_t age_steps = 0;  // steps lived
   double energy = 0;
-  std::vector<double> bodies;  // Creature::AppendState's layout
-  std::vector<double> brain;   // ControllerModel::SaveState's layout
+  std::vector<double> bodies;            // Creature::AppendState's layout
+  std::vector<double> brain;             // ControllerModel::SaveState's layout
   std::shared_ptr<const Genome> genome;  // not encoded: the store's, by id
 
   bool operator==(const WorldOrganism& o) const;
@@ -45,11 +45,11 @@ struct CensusCounters {
 };
 
 struct WorldState {
-  uint64_t step = 0;             // steps simulated
-  uint32_t shuffle_state = 0;    // ODE's constraint-shuffle generator
-  uint64_t items_drawn = 0;      // food items drawn (the food stream's next number)
-  uint64_t births_drawn = 0;     // births so far (the birth stream's next number)
-  uint64_t next_organism = 0;    // the id the next birth gets
+  uint64_t step = 0;           // steps simulated
+  uint32_t shuffle_state = 0;  // ODE's constraint-shuffle generator
+  uint64_t items_drawn = 0;    // food items drawn (the food stream's next number)
+  uint64_t births_drawn = 0;   // births so far (the birth stream's next number)
+  uint64_t next_organism = 0;  // the id the next birth gets
   CensusCounters since_census;
   std::vector<WorldOrganism> organisms;  // by id
   std::vector<WorldItem> items;          // by id

@@ -7,9 +7,9 @@
 #include <thread>
 
 #include "engine/genome/description.h"
+#include "engine/genome/test_genomes.h"
 #include "engine/rng/distributions.h"
 #include "engine/sim/evaluation.h"
-#include "engine/genome/test_genomes.h"
 
 namespace forage {
 namespace {
@@ -352,7 +352,8 @@ TEST(WorldConfigFile, BadConfigsNameTheKey) {
       {"[food]\nrate = -1\n", "w.toml:2: key 'food.rate'"},
       {"[food]\nrate = nan\n", "w.toml:2: key 'food.rate'"},
       {"[energy]\nchild_share = 1.5\n", "key 'energy.child_share'"},
-      {"[world]\nseconds = 31\nepoch = 30\n", "world.seconds: 31 s is not a whole number of epochs"},
+      {"[world]\nseconds = 31\nepoch = 30\n",
+       "world.seconds: 31 s is not a whole number of epochs"},
       {"[world]\ncensus = 7\n", "world.census"},
       {"[population]\nfounders = 200\ncap = 100\n", "population.founders"},
       {"[population]\ngenome = \"a.genome\"\n", "population.genome"},
