@@ -76,7 +76,7 @@ Result<WorldState> FoundWorld(const WorldSetup& setup, std::shared_ptr<const Gen
 
 class WorldRuntime;  // world.cpp
 
-// A world built from a state. Not copyable; one thread at a time.
+// A world built from a state. Not copyable; one thread at a time; `setup` must outlive it.
 class World {
  public:
   static Result<std::unique_ptr<World>> Build(const WorldSetup& setup, const WorldState& state);

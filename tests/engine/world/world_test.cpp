@@ -223,6 +223,32 @@ TEST(World, CensusEverySecondCountsWhatHappened) {
   EXPECT_EQ(events.censuses[1].counts.deaths, 1u);
 }
 
+// Two clones built in the same place: with collisions off they pass through each other and
+// move exactly alike (at 8 solver iterations ODE does not shuffle rows, so two identical
+// islands are solved alike); with collisions on their contacts push them apart.
+TEST(World, CollisionsBetweenOrganismsCanBeSwitchedOff) {
+  for (bool collisions : {false, true}) {
+    WorldSetup setup = SmallWorld();
+    setup.config.physics.solver_iterations = 8;
+    setup.config.founders = 2;
+    setup.config.collisions = collisions;
+    Started s = Found(setup);
+    s.state.organisms[1].birth = s.state.organisms[0].birth;
+    s.state.organisms[1].bodies = s.state.organisms[0].bodies;
+    WorldEvents events;
+    WorldState after = Steps(setup, s.state, 20, events);
+    ASSERT_EQ(after.organisms.size(), 2u);
+    const double dx = after.organisms[0].bodies[0] - after.organisms[1].bodies[0];
+    const double dy = after.organisms[0].bodies[1] - after.organisms[1].bodies[1];
+    const double apart = std::sqrt(dx * dx + dy * dy);
+    if (collisions) {
+      EXPECT_GT(apart, 0.01) << "overlapping clones were not pushed apart";
+    } else {
+      EXPECT_EQ(apart, 0.0) << "clones that do not collide moved differently";
+    }
+  }
+}
+
 TEST(WorldState, EncodingRoundTripsEveryBit) {
   WorldSetup setup = SmallWorld();
   setup.config.founders = 2;
