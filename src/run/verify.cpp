@@ -1,5 +1,6 @@
 #include "run/verify.h"
 
+#include "run/world_driver.h"
 #include "store/world_store.h"
 
 #include "engine/rng/distributions.h"
@@ -83,6 +84,31 @@ Result<VerifyReport> Verify(LineageStore& store, uint32_t replay_per_generation,
   } else {
     for (const store::WorldRecord& w : *worlds) {
       for (VerifyCheck& c : store::CheckWorld(store, w)) report.checks.push_back(std::move(c));
+      if (replay_per_generation == 0 || w.last_epoch < 1) continue;
+      // --replay K: K epochs of each world, chosen by the seed, each against the next.
+      size_t replayed = 0;
+      report.checks.push_back(store::RunCheck(
+          "world " + std::to_string(w.run_id), [&](std::vector<std::string>& p) -> Status {
+            std::vector<int64_t> epochs;
+            for (int64_t e = 0; e < w.last_epoch; ++e) epochs.push_back(e);
+            RandomStream pick(seed, Purpose::kValidation, static_cast<uint64_t>(w.run_id));
+            for (uint32_t i = 0; i < replay_per_generation && !epochs.empty(); ++i) {
+              const auto at = static_cast<size_t>(
+                  UniformInt(pick, 0, static_cast<int64_t>(epochs.size()) - 1));
+              Result<WorldReplayReport> r = ReplayWorldEpoch(store, w.run_id, epochs[at]);
+              if (!r.ok()) return r.status();
+              if (!r->identical) {
+                p.push_back("world " + std::to_string(w.run_id) + ", epoch " +
+                            std::to_string(epochs[at]) + ": " + r->difference);
+              }
+              epochs.erase(epochs.begin() + static_cast<long>(at));
+              ++replayed;
+            }
+            return Status::Ok();
+          }));
+      report.checks.back().name = "world " + std::to_string(w.run_id) + ": " +
+                                  std::to_string(replayed) +
+                                  " epoch(s) re-simulated bit for bit";
     }
   }
   if (Result<std::vector<std::string>> builds = store.Builds(); builds.ok()) {
