@@ -71,6 +71,7 @@ add_library(forage_engine STATIC
   src/engine/util/number_format.cpp
   src/engine/util/text_checks.cpp
   src/engine/util/hex.cpp
+  src/engine/util/toml_text.cpp
   src/engine/util/stop_request.cpp
   src/engine/rng/philox_stream.cpp
   src/engine/rng/distributions.cpp

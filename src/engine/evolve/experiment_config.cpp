@@ -5,9 +5,7 @@
 
 #include "engine/util/text_checks.h"
 
-#define TOML_EXCEPTIONS 0
-#define TOML_ENABLE_FORMATTERS 0
-#include <toml++/toml.h>
+#include "engine/util/toml_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,6 +16,11 @@
 #include "engine/util/number_format.h"
 
 namespace forage {
+
+using toml_text::Quoted;
+using toml_text::RealText;
+using toml_text::TypeError;
+using toml_text::Where;
 
 std::string_view Name(SelectionMethod method) {
   switch (method) {
@@ -77,22 +80,6 @@ struct Key {
   std::string shown_default{};
 };
 
-// A float as TOML reads it back as a float: a fraction or an exponent is always written.
-std::string RealText(double v) {
-  std::string s = FormatDouble(v);
-  if (s.find_first_of(".eE") == std::string::npos && s.find("inf") == std::string::npos) s += ".0";
-  return s;
-}
-
-std::string Quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    out += ch;
-  }
-  return out + "\"";
-}
-
 // A key whose reading is its own: with its type, range, meaning and writer.
 Key Custom(Key key, std::string type, std::string range, std::string doc,
            std::function<std::optional<std::string>(const ExperimentConfig&)> write) {
@@ -107,38 +94,6 @@ Key Custom(Key key, std::string type, std::string range, std::string doc,
 Key With(Key key, std::string doc) {
   key.doc = std::move(doc);
   return key;
-}
-
-std::string Where(std::string_view source, const toml::node& node, const std::string& key) {
-  const auto line = node.source().begin.line;
-  return std::string(source) + (line > 0 ? ":" + std::to_string(line) : "") + ": key '" + key + "'";
-}
-
-Status TypeError(const std::string& where, const char* expected, const toml::node& node) {
-  std::string found = "something else";
-  switch (node.type()) {
-    case toml::node_type::string:
-      found = "a string";
-      break;
-    case toml::node_type::integer:
-      found = "an integer";
-      break;
-    case toml::node_type::floating_point:
-      found = "a float";
-      break;
-    case toml::node_type::boolean:
-      found = "a boolean";
-      break;
-    case toml::node_type::array:
-      found = "an array";
-      break;
-    case toml::node_type::table:
-      found = "a table";
-      break;
-    default:
-      break;
-  }
-  return Status::InvalidInput(where + ": expected " + expected + ", found " + found);
 }
 
 template <typename T>

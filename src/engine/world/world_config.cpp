@@ -1,8 +1,6 @@
 #include "engine/world/world_config.h"
 
-#define TOML_EXCEPTIONS 0
-#define TOML_ENABLE_FORMATTERS 0
-#include <toml++/toml.h>
+#include "engine/util/toml_text.h"
 
 #include <cmath>
 #include <functional>
@@ -14,6 +12,11 @@
 #include "engine/util/number_format.h"
 
 namespace forage {
+
+using toml_text::Quoted;
+using toml_text::RealText;
+using toml_text::TypeError;
+using toml_text::Where;
 
 std::string_view DefaultWorldTextEmbedded();  // generated from experiments/world/default.toml
 
@@ -37,49 +40,6 @@ struct Key {
   std::function<Status(const toml::node&, WorldConfig&, const std::string& where)> read;
   std::function<std::string(const WorldConfig&)> write;
 };
-
-std::string Where(std::string_view source, const toml::node& node, const std::string& key) {
-  const auto line = node.source().begin.line;
-  return std::string(source) + (line > 0 ? ":" + std::to_string(line) : "") + ": key '" + key + "'";
-}
-
-std::string Found(const toml::node& node) {
-  switch (node.type()) {
-    case toml::node_type::string:
-      return "a string";
-    case toml::node_type::integer:
-      return "an integer";
-    case toml::node_type::floating_point:
-      return "a float";
-    case toml::node_type::boolean:
-      return "a boolean";
-    case toml::node_type::array:
-      return "an array";
-    case toml::node_type::table:
-      return "a table";
-    default:
-      return "something else";
-  }
-}
-
-Status TypeError(const std::string& where, const std::string& expected, const toml::node& n) {
-  return Status::InvalidInput(where + ": expected " + expected + ", found " + Found(n));
-}
-
-std::string RealText(double v) {
-  std::string s = FormatDouble(v);
-  if (s.find_first_of(".eE") == std::string::npos && s.find("inf") == std::string::npos) s += ".0";
-  return s;
-}
-
-std::string Quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    out += ch;
-  }
-  return out + "\"";
-}
 
 // A number in [lo, hi]; `positive` excludes 0.
 Key Real(std::string name, double lo, double hi, double WorldConfig::*field,
