@@ -39,7 +39,7 @@ int FailOrStopped(const Status& status, const std::string& resume_command) {
   if (status.code() != Status::Code::kInterrupted) return Fail(status);
   const int signal_number = StopRequested() > 0 ? StopRequested() : SIGINT;
   std::fprintf(stderr,
-               "forage: interrupted by %s (%s); the store keeps every generation committed "
+               "forage: interrupted by %s (%s); the store keeps everything committed "
                "before it.\nforage: continue with: %s\n",
                sigabbrev_np(signal_number) != nullptr
                    ? (std::string("SIG") + sigabbrev_np(signal_number)).c_str()

@@ -494,7 +494,7 @@ Result<WorldState> RunEpoch(const WorldSetup& setup, const WorldState& start, Wo
   const uint64_t end = std::min(stop_at, (start.step / epoch + 1) * epoch);
   while ((*world)->step() < end) {
     // A stop request abandons the epoch: nothing of it is kept, and a resume recomputes it.
-    if (StopRequested()) return Status::Interrupted("stopped within an epoch");
+    if (StopRequested()) return Status::Interrupted("stopped within an epoch, which was dropped");
     if (Status s = (*world)->Step(events); !s.ok()) return s;
     if (observer != nullptr) (*observer)(**world);
   }
