@@ -135,8 +135,10 @@ Status ContinueWorld(store::LineageStore& store, const store::WorldRecord& world
       progress(p);
     }
     if (extinct) break;
-    // The next epoch starts from the state as stored: the same bits a resume would read.
-    state = std::move(next);
+    // The next epoch starts from the state read back from the store, exactly as a resume
+    // does, so an uninterrupted world and a resumed one are the same by construction.
+    state = store::StoredWorldState(store, world.run_id, epoch + 1);
+    if (!state.ok()) return state.status();
   }
   return Status::Ok();
 }
