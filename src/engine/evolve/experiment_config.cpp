@@ -555,14 +555,9 @@ Result<ExperimentConfig> ParseExperimentConfig(std::string_view text, std::strin
   if (text.size() > (1u << 20)) {
     return Status::LimitExceeded(std::string(source) + ": larger than the 1 MiB limit for configs");
   }
-  toml::parse_result parsed = toml::parse(text, source);
-  if (!parsed) {
-    const toml::parse_error& e = parsed.error();
-    return Status::InvalidInput(std::string(source) + ":" + std::to_string(e.source().begin.line) +
-                                ":" + std::to_string(e.source().begin.column) + ": " +
-                                std::string(e.description()));
-  }
-  const toml::table& root = parsed.table();
+  Result<toml::table> parsed = toml_text::Parse(text, source);
+  if (!parsed.ok()) return parsed.status();
+  const toml::table& root = *parsed;
   const std::vector<Key> schema = Schema();
   std::map<std::string, const Key*> by_name;
   std::set<std::string> sections;
@@ -619,14 +614,9 @@ Result<ExperimentConfig> ParseExperimentConfig(std::string_view text, std::strin
 }
 
 Result<StagePlan> ParseStagePlan(std::string_view text, std::string_view source) {
-  toml::parse_result parsed = toml::parse(text, source);
-  if (!parsed) {
-    const toml::parse_error& e = parsed.error();
-    return Status::InvalidInput(std::string(source) + ":" + std::to_string(e.source().begin.line) +
-                                ":" + std::to_string(e.source().begin.column) + ": " +
-                                std::string(e.description()));
-  }
-  const toml::table& root = parsed.table();
+  Result<toml::table> parsed = toml_text::Parse(text, source);
+  if (!parsed.ok()) return parsed.status();
+  const toml::table& root = *parsed;
   StagePlan plan;
   for (const auto& [key, node] : root) {
     const std::string k(key.str());

@@ -4,6 +4,17 @@
 
 namespace forage::toml_text {
 
+Result<toml::table> Parse(std::string_view text, std::string_view source) {
+  toml::parse_result parsed = toml::parse(text, source);
+  if (!parsed) {
+    const toml::parse_error& e = parsed.error();
+    return Status::InvalidInput(std::string(source) + ":" + std::to_string(e.source().begin.line) +
+                                ":" + std::to_string(e.source().begin.column) + ": " +
+                                std::string(e.description()));
+  }
+  return std::move(parsed).table();
+}
+
 std::string Where(std::string_view source, const toml::node& node, const std::string& key) {
   const auto line = node.source().begin.line;
   return std::string(source) + (line > 0 ? ":" + std::to_string(line) : "") + ": key '" + key + "'";

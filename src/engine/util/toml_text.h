@@ -14,6 +14,9 @@
 
 namespace forage::toml_text {
 
+// The TOML text parsed, or its syntax error as "stage.toml:12:5: <what>".
+Result<toml::table> Parse(std::string_view text, std::string_view source);
+
 // "stage.toml:12: key 'selection.elite'" (without a line when the node has none).
 std::string Where(std::string_view source, const toml::node& node, const std::string& key);
 // "<where>: expected <expected>, found a string" (or an integer, a float, ...).

@@ -232,14 +232,9 @@ Result<WorldConfig> ParseWorldConfig(std::string_view text, std::string_view sou
     return Status::InvalidInput(std::string(source) +
                                 ": holds a NUL byte: not a TOML text (a binary file?)");
   }
-  toml::parse_result parsed = toml::parse(text, source);
-  if (!parsed) {
-    const toml::parse_error& e = parsed.error();
-    return Status::InvalidInput(std::string(source) + ":" + std::to_string(e.source().begin.line) +
-                                ":" + std::to_string(e.source().begin.column) + ": " +
-                                std::string(e.description()));
-  }
-  const toml::table& root = parsed.table();
+  Result<toml::table> parsed = toml_text::Parse(text, source);
+  if (!parsed.ok()) return parsed.status();
+  const toml::table& root = *parsed;
   std::map<std::string, const Key*> by_name;
   for (const Key& k : Schema()) by_name[k.name] = &k;
   const std::set<std::string> sections{"world", "food", "energy", "population", "physics"};
