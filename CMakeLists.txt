@@ -211,12 +211,16 @@ forage_embed(${THREE_JS} three_js_text ${GENERATED}/three_js.cpp)
 forage_embed(${THREE_ORBIT_JS} three_orbit_controls_text ${GENERATED}/three_orbit_controls.cpp)
 forage_embed(src/cli/watch_page.html watch_page_text ${GENERATED}/watch_page.cpp)
 forage_embed(src/cli/world_page.html world_page_text ${GENERATED}/world_page.cpp)
+forage_embed(src/cli/viewer_common.js viewer_common_js_text ${GENERATED}/viewer_common_js.cpp)
+forage_embed(src/cli/viewer_common.css viewer_common_css_text ${GENERATED}/viewer_common_css.cpp)
 
 add_executable(forage
   ${GENERATED}/three_js.cpp
   ${GENERATED}/three_orbit_controls.cpp
   ${GENERATED}/watch_page.cpp
   ${GENERATED}/world_page.cpp
+  ${GENERATED}/viewer_common_js.cpp
+  ${GENERATED}/viewer_common_css.cpp
   src/cli/watch_command.cpp
   src/cli/world_commands.cpp
   src/cli/world_watch.cpp

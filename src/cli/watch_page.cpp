@@ -11,6 +11,8 @@ namespace forage {
 std::string_view three_js_text();
 std::string_view three_orbit_controls_text();
 std::string_view watch_page_text();
+std::string_view viewer_common_js_text();
+std::string_view viewer_common_css_text();
 }  // namespace forage
 
 namespace forage::cli {
@@ -77,6 +79,8 @@ std::string FillPage(std::string_view page, const std::string& data_json) {
   // The template is cut at its marks, in the order they stand in it, so that nothing inserted
   // (a title, three.js itself) is ever searched for a mark.
   const std::pair<std::string_view, std::string> parts[] = {
+      {"/*VIEWER_CSS*/", std::string(viewer_common_css_text())},
+      {"/*VIEWER_JS*/", std::string(viewer_common_js_text())},
       {"/*THREE_JS*/", std::string(three_js_text())},
       {"/*ORBIT_CONTROLS_JS*/", std::string(three_orbit_controls_text())},
       {"/*FORAGE_DATA*/", data_json}};

@@ -39,7 +39,8 @@ struct WatchRecording {
 std::string WatchPage(const WatchRecording& recording);
 
 // The pieces every viewer page is made of: bytes as base64 (how poses travel), and a page
-// template with three.js, its orbit controls and `data_json` filled in at their marks.
+// template with the shared viewer style and script, three.js, its orbit controls and `data_json`
+// filled in at their marks.
 std::string Base64(const void* data, size_t size);
 std::string FillPage(std::string_view page, const std::string& data_json);
 
