@@ -146,6 +146,7 @@ class WorldRuntime {
 
   void Collide(dGeomID a, dGeomID b) {
     dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
+    if (ba == nullptr && bb == nullptr) return;  // a wall on the ground: nothing moves
     if (ba != nullptr && bb != nullptr) {
       if (dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
       if (!config_.collisions && dBodyGetData(ba) != dBodyGetData(bb)) return;
