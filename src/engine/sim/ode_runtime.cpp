@@ -46,7 +46,7 @@ OdeThread::OdeThread() {
 OdeWorld::OdeWorld(uint32_t shuffle_seed, Space space) {
   InitOde();
   world_ = dWorldCreate();
-  if (space == Space::kHash) {
+  if (space == Space::kSweepAndPrune) {
     space_ = dSweepAndPruneSpaceCreate(nullptr, dSAP_AXES_XYZ);
   } else {
     space_ = dSimpleSpaceCreate(nullptr);

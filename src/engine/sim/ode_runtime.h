@@ -38,9 +38,9 @@ class OdeThread {
 // destroyed together.
 class OdeWorld {
  public:
-  // kSimple tests every pair of geoms (cheapest for one creature); kHash sorts them into a
-  // multi-resolution grid, so that a world of many creatures collides in about linear time.
-  enum class Space { kSimple, kHash };
+  // kSimple tests every pair of geoms (cheapest for one creature); kSweepAndPrune sorts their
+  // boxes along the axes, so that a world of many creatures collides in about linear time.
+  enum class Space { kSimple, kSweepAndPrune };
   explicit OdeWorld(uint32_t shuffle_seed, Space space = Space::kSimple);
   ~OdeWorld();
   OdeWorld(const OdeWorld&) = delete;

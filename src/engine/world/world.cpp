@@ -65,7 +65,11 @@ class WorldRuntime {
         config_(setup.config),
         physics_(setup.config.physics),
         sensor_set_(*FindSensorSet(kSensors)),
-        world_(shuffle_state, OdeWorld::Space::kHash) {
+        settle_steps_(setup.config.settle_steps()),
+        max_age_steps_(setup.config.max_age_steps()),
+        food_period_steps_(setup.config.food_period_steps()),
+        census_steps_(setup.config.census_steps()),
+        world_(shuffle_state, OdeWorld::Space::kSweepAndPrune) {
     dWorldSetGravity(world_.world(), 0, 0, physics_.gravity);
     dWorldSetERP(world_.world(), physics_.erp);
     dWorldSetCFM(world_.world(), physics_.cfm);
@@ -97,6 +101,8 @@ class WorldRuntime {
   const WorldConfig& config_;
   const PhysicsConfig& physics_;
   const SensorSet& sensor_set_;
+  // The config's step counts, worked out once rather than at every step.
+  const uint64_t settle_steps_, max_age_steps_, food_period_steps_, census_steps_;
   OdeWorld world_;
   std::vector<dGeomID> environment_;
   std::vector<std::unique_ptr<Live>> lives_;  // by id
@@ -183,7 +189,7 @@ class WorldRuntime {
 
   void Think(Live& live) {
     const ControllerModel& brain = *live.anatomy->brain;
-    const uint64_t settle = config_.settle_steps();
+    const uint64_t settle = settle_steps_;
     if (live.record.age_steps < settle) return;  // motors hold still (set to 0 at build)
     const Vec2 food = NearestFood(live.creature->RootGroundPosition());
     sensor_set_.Measure(*live.creature, food, brain, live.sensors);
@@ -319,7 +325,7 @@ class WorldRuntime {
       const WorldOrganism& r = lives_[i]->record;
       if (r.energy <= 0) {
         Die(i, "starved", events);
-      } else if (r.age_steps >= config_.max_age_steps()) {
+      } else if (r.age_steps >= max_age_steps_) {
         Die(i, "old age", events);
       } else {
         ++i;
@@ -333,7 +339,7 @@ class WorldRuntime {
         if (Status s = GiveBirth(*lives_[i], events); !s.ok()) return s;
       }
     }
-    if (counters_.step % config_.food_period_steps() == 0 && items_.size() < config_.food_max) {
+    if (counters_.step % food_period_steps_ == 0 && items_.size() < config_.food_max) {
       WorldItem item;
       item.id = counters_.items_drawn++;
       RandomStream place(config_.seed, Purpose::kWorldFood, item.id);
@@ -344,7 +350,7 @@ class WorldRuntime {
       items_.push_back(item);
       events.appearances.push_back(item);
     }
-    if (counters_.step % config_.census_steps() == 0) {
+    if (counters_.step % census_steps_ == 0) {
       WorldCensus census;
       census.step = counters_.step;
       census.population = lives_.size();
