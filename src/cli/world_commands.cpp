@@ -185,20 +185,6 @@ int RunWorld(const WorldOptions& o) {
   return 0;
 }
 
-// The world a command names (--run), or the store's only or newest world.
-Result<store::WorldRecord> ChosenWorld(store::LineageStore& store, const std::string& run) {
-  if (!run.empty()) {
-    Result<int64_t> id = PositiveId("--run", run);
-    if (!id.ok()) return id.status();
-    return store::FindWorld(store, *id);
-  }
-  Result<std::vector<store::WorldRecord>> worlds = store::Worlds(store);
-  if (!worlds.ok()) return worlds.status();
-  if (worlds->empty())
-    return Status::NotFound(store.path() + ": the store holds no world (forage world makes one)");
-  return worlds->back();
-}
-
 int RunReplayWorld(const WorldOptions& o) {
   Result<uint64_t> epoch = Integer("--epoch", o.epoch, 0, INT64_MAX);
   if (!epoch.ok()) return Fail(epoch.status());
@@ -273,6 +259,19 @@ Status PlotCensus(const std::vector<store::CensusRow>& rows, const std::string& 
 }
 
 }  // namespace
+
+Result<store::WorldRecord> ChosenWorld(store::LineageStore& store, const std::string& run) {
+  if (!run.empty()) {
+    Result<int64_t> id = PositiveId("--run", run);
+    if (!id.ok()) return id.status();
+    return store::FindWorld(store, *id);
+  }
+  Result<std::vector<store::WorldRecord>> worlds = store::Worlds(store);
+  if (!worlds.ok()) return worlds.status();
+  if (worlds->empty())
+    return Status::NotFound(store.path() + ": the store holds no world (forage world makes one)");
+  return worlds->back();
+}
 
 int RunWorldHistory(const std::string& db, const std::string& run, const std::string& plot,
                     const std::string& data, bool json) {

@@ -7,11 +7,15 @@
 #include <string>
 
 #include "store/lineage_store.h"
+#include "store/world_store.h"
 
 namespace forage::cli {
 
 // After AddStoreCommands: `replay world` joins the replay command.
 void AddWorldCommands(CLI::App& app, int* exit_code);
+
+// The world a command names by its --run text, or with none the store's newest world.
+Result<store::WorldRecord> ChosenWorld(store::LineageStore& store, const std::string& run);
 
 // `forage history --world`: the census of a world (--run, else the newest) as a table, CSV
 // and plot.

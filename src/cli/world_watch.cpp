@@ -8,6 +8,7 @@
 #include "cli/output_file.h"
 #include "cli/table_output.h"
 #include "cli/watch_page.h"
+#include "cli/world_commands.h"
 #include "engine/sim/ode_runtime.h"
 #include "engine/util/number_format.h"
 #include "store/world_store.h"
@@ -49,21 +50,8 @@ int RunWorldWatch(const WorldWatchOptions& o) {
   Result<std::unique_ptr<store::LineageStore>> s =
       store::LineageStore::Open(o.db, store::LineageStore::Mode::kRead);
   if (!s.ok()) return Fail(s.status());
-  Result<std::vector<store::WorldRecord>> worlds = store::Worlds(**s);
-  if (!worlds.ok()) return Fail(worlds.status());
-  const store::WorldRecord* world = nullptr;
-  if (o.run.empty()) {
-    if (!worlds->empty()) world = &worlds->back();
-  } else {
-    Result<int64_t> id = PositiveId("--run", o.run);
-    if (!id.ok()) return Fail(id.status());
-    for (const store::WorldRecord& w : *worlds)
-      if (w.run_id == *id) world = &w;
-  }
-  if (world == nullptr) {
-    return Fail(Status::NotFound(
-        o.db + ": " + (o.run.empty() ? "the store holds no world" : "no world run " + o.run)));
-  }
+  Result<store::WorldRecord> world = ChosenWorld(**s, o.run);
+  if (!world.ok()) return Fail(world.status());
   Result<WorldSetup> setup = store::StoredWorldSetup(*world, o.db);
   if (!setup.ok()) return Fail(setup.status());
   const double dt = setup->config.physics.dt;
