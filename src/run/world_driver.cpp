@@ -84,14 +84,12 @@ Result<int64_t> FoundStoredWorld(store::LineageStore& store, const WorldSetup& s
   return *run;
 }
 
-Result<int64_t> TargetEpochs(const store::WorldRecord& world, const WorldSetup& setup,
-                             std::optional<double> seconds) {
+Result<int64_t> TargetEpochs(const WorldSetup& setup, std::optional<double> seconds) {
   WorldConfig c = setup.config;
   if (seconds) {
     c.seconds = *seconds;
     if (Status s = ValidateWorldConfig(c); !s.ok()) return s.WithContext("--seconds");
   }
-  (void)world;
   return static_cast<int64_t>(c.steps() / c.epoch_steps());
 }
 
@@ -152,7 +150,7 @@ Result<int> ResumeWorlds(store::LineageStore& store, std::optional<double> secon
     if (w.outcome == "extinct" && w.ended_epoch == w.last_epoch) continue;
     Result<WorldSetup> setup = store::StoredWorldSetup(w, store.path());
     if (!setup.ok()) return setup.status();
-    Result<int64_t> target = TargetEpochs(w, *setup, seconds);
+    Result<int64_t> target = TargetEpochs(*setup, seconds);
     if (!target.ok()) return target.status();
     if (w.last_epoch >= *target) continue;
     if (Status s = ContinueWorld(store, w, *target, progress); !s.ok()) return s;

@@ -36,8 +36,7 @@ Status ContinueWorld(store::LineageStore& store, const store::WorldRecord& world
 
 // The epochs a world runs to: its config's seconds, or `seconds` when given (which may
 // extend a finished world). Fails naming the value when it is not a whole number of epochs.
-Result<int64_t> TargetEpochs(const store::WorldRecord& world, const WorldSetup& setup,
-                             std::optional<double> seconds);
+Result<int64_t> TargetEpochs(const WorldSetup& setup, std::optional<double> seconds);
 
 // Continues every world of the store that has not reached its target; the count touched.
 Result<int> ResumeWorlds(store::LineageStore& store, std::optional<double> seconds,

@@ -3,8 +3,6 @@
 #define XXH_INLINE_ALL
 #include <xxhash.h>
 
-#include <map>
-
 #include "engine/genome/description.h"
 #include "store/seals.h"
 #include "store/store_access.h"
@@ -252,7 +250,6 @@ Result<WorldState> StoredWorldState(LineageStore& store, int64_t run_id, int64_t
     return Status::InvalidInput(where + ": the stored state does not match its hash (damaged)");
   Result<WorldState> state = DecodeWorldState(bytes);
   if (!state.ok()) return state.status().WithContext(where);
-  std::map<uint64_t, std::shared_ptr<const Genome>> cache;
   for (WorldOrganism& o : state->organisms) {
     Result<Genome> genome = store.OrganismGenome(static_cast<int64_t>(o.id));
     if (!genome.ok()) return genome.status().WithContext(where);
