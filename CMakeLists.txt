@@ -115,6 +115,7 @@ add_library(forage_engine STATIC
   src/engine/evolve/evolution.cpp
   src/engine/forage/foraging_map.cpp
   src/engine/forage/knockout.cpp
+  src/engine/forage/steering_assay.cpp
   src/engine/world/world_config.cpp
   src/engine/world/world_state.cpp
   src/engine/world/world.cpp
@@ -145,6 +146,7 @@ forage_embed(migrations/0008_experiment_plugins.sql migration_0008_text ${GENERA
 forage_embed(migrations/0009_executions.sql migration_0009_text ${GENERATED}/migration_0009.cpp)
 forage_embed(migrations/0010_compact_layout.sql migration_0010_text ${GENERATED}/migration_0010.cpp)
 forage_embed(migrations/0011_open_world.sql migration_0011_text ${GENERATED}/migration_0011.cpp)
+forage_embed(migrations/0012_rejected_draws_and_assays.sql migration_0012_text ${GENERATED}/migration_0012.cpp)
 add_library(forage_store STATIC
   src/store/sqlite.cpp
   src/store/migrations.cpp
@@ -161,6 +163,7 @@ add_library(forage_store STATIC
   ${GENERATED}/migration_0009.cpp
   ${GENERATED}/migration_0010.cpp
   ${GENERATED}/migration_0011.cpp
+  ${GENERATED}/migration_0012.cpp
   src/store/genome_rows.cpp
   src/store/layout_functions.cpp
   src/store/executions.cpp

@@ -40,13 +40,13 @@ void Evolve(benchmark::State& state, bool with_store) {
     std::remove((path + "-wal").c_str());
     std::unique_ptr<store::LineageStore> s;
     int64_t run = 0;
-    const std::vector<Birth> births = InitialPopulation(config, d, id, 1, nullptr, 0);
+    const std::vector<Birth> births = *InitialPopulation(config, d, id, 1, nullptr, 0, nullptr);
     if (with_store) {
       s = std::move(store::LineageStore::Open(path, store::LineageStore::Mode::kCreate)).value();
       const int64_t experiment = *s->CreateExperiment("bench", CanonicalConfigText(config),
                                                       std::string(default_description_text()));
       run = *s->CreateRun(*s->NextRunId(), experiment, 0, config.seed, std::nullopt,
-                          config.generations, births, FoodSeed(id, 0), config.evaluation);
+                          config.generations, births, {}, FoodSeed(id, 0), config.evaluation);
     }
     state.ResumeTiming();
     std::vector<Member> population;
@@ -87,7 +87,7 @@ void BM_RankZeroPerGeneration(benchmark::State& state) {
       ParseExperimentConfig("[experiment]\ngenerations = 40\n[population]\nsize = 200\n", "bench");
   const Description& d = DefaultDescription();
   const RunIdentity id{config->seed, 0};
-  const std::vector<Birth> births = InitialPopulation(*config, d, id, 1, nullptr, 0);
+  const std::vector<Birth> births = *InitialPopulation(*config, d, id, 1, nullptr, 0, nullptr);
   std::vector<Member> population;
   for (const Birth& b : births) population.push_back({b.organism, b.genome});
   EvaluationSpec spec = config->evaluation;
@@ -103,12 +103,12 @@ void BM_RankZeroPerGeneration(benchmark::State& state) {
   for (auto _ : state) {
     state.PauseTiming();
     const uint64_t first = *s->NextOrganismId();
-    const std::vector<Birth> born = InitialPopulation(*config, d, id, first, nullptr, 0);
+    const std::vector<Birth> born = *InitialPopulation(*config, d, id, first, nullptr, 0, nullptr);
     population.clear();
     for (const Birth& b : born) population.push_back({b.organism, b.genome});
-    run =
-        *s->CreateRun(*s->NextRunId(), experiment, static_cast<uint32_t>(run), config->seed,
-                      std::nullopt, config->generations, born, FoodSeed(id, 0), config->evaluation);
+    run = *s->CreateRun(*s->NextRunId(), experiment, static_cast<uint32_t>(run), config->seed,
+                        std::nullopt, config->generations, born, {}, FoodSeed(id, 0),
+                        config->evaluation);
     GenerationJobs jobs = PrepareGeneration(*config, id, 0, population);
     std::vector<EvaluationResult> results(jobs.jobs.size(), *one);
     for (size_t i = 0; i < results.size(); ++i) results[i].fitness = static_cast<double>(i);

@@ -51,11 +51,10 @@ Status Make(const std::string& path, int64_t organisms) {
   if (!experiment.ok()) return experiment.status();
   EvaluationSpec spec = config->evaluation;
   std::optional<EvaluationResult> one;
-  for (uint32_t repeat = 0; *(*s)->NextOrganismId() <= static_cast<uint64_t>(organisms);
-       ++repeat) {
+  for (uint32_t repeat = 0; *(*s)->NextOrganismId() <= static_cast<uint64_t>(organisms); ++repeat) {
     const RunIdentity id{config->seed, repeat};
     uint64_t next = *(*s)->NextOrganismId();
-    const std::vector<Birth> born = InitialPopulation(*config, d, id, next, nullptr, 0);
+    const std::vector<Birth> born = *InitialPopulation(*config, d, id, next, nullptr, 0, nullptr);
     next += born.size();
     if (!one) {
       spec.food_seed = FoodSeed(id, 0);
@@ -64,9 +63,9 @@ Status Make(const std::string& path, int64_t organisms) {
       if (!r.ok()) return r.status();
       one = *r;
     }
-    Result<int64_t> run = (*s)->CreateRun(*(*s)->NextRunId(), *experiment, repeat, config->seed,
-                                          std::nullopt, config->generations, born,
-                                          FoodSeed(id, 0), config->evaluation);
+    Result<int64_t> run =
+        (*s)->CreateRun(*(*s)->NextRunId(), *experiment, repeat, config->seed, std::nullopt,
+                        config->generations, born, {}, FoodSeed(id, 0), config->evaluation);
     if (!run.ok()) return run.status();
     std::vector<Member> population;
     for (const Birth& b : born) population.push_back({b.organism, b.genome});
@@ -82,8 +81,8 @@ Status Make(const std::string& path, int64_t organisms) {
           FinishGeneration(*config, d, id, population, std::move(jobs), std::move(results), next);
       if (!out.ok()) return out.status();
       const bool last = g + 1 == config->generations;
-      if (Status st = (*s)->AppendGeneration(*run, *out, last, FoodSeed(id, g + 1),
-                                             config->evaluation);
+      if (Status st =
+              (*s)->AppendGeneration(*run, *out, last, FoodSeed(id, g + 1), config->evaluation);
           !st.ok())
         return st;
       next += out->births.size();
@@ -143,8 +142,10 @@ void BM_ReadGenomeByOrganism(benchmark::State& state) {
   }
   state.counters["genome_bytes"] =
       benchmark::Counter(static_cast<double>(bytes), benchmark::Counter::kAvgIterations);
-  state.counters["mean_reads"] = static_cast<double>(
-      *db.QueryInt("SELECT CAST(AVG(reads) * 1000 AS INTEGER) FROM genome_rows")) / 1000.0;
+  state.counters["mean_reads"] =
+      static_cast<double>(
+          *db.QueryInt("SELECT CAST(AVG(reads) * 1000 AS INTEGER) FROM genome_rows")) /
+      1000.0;
 }
 
 void BM_StreamGeneration(benchmark::State& state) {

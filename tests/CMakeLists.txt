@@ -19,9 +19,11 @@ add_executable(forage_tests
   engine/fitness/fitness_test.cpp
   engine/sim/evaluation_spec_test.cpp
   engine/sim/evaluation_test.cpp
+  engine/sim/activation_test.cpp
   engine/sim/evaluation_codec_test.cpp
   engine/evolve/experiment_config_test.cpp
   engine/evolve/selection_test.cpp
+  engine/evolve/invalid_redraw_test.cpp
   engine/evolve/shipped_configs_test.cpp
   engine/forage/foraging_map_test.cpp
   engine/forage/knockout_test.cpp

@@ -493,9 +493,8 @@ int RunKnockout(const ForageOptions& o) {
   // under the built-in one.
   EvaluationSpec spec;
   if (target->organism) {
-    Result<std::string> text = target->store->ExperimentConfigText(target->organism->experiment_id);
-    if (!text.ok()) return Fail(text.status());
-    Result<ExperimentConfig> config = ParseExperimentConfig(*text, o.db + ": stored config");
+    Result<ExperimentConfig> config =
+        target->store->StoredExperimentConfig(target->organism->experiment_id);
     if (!config.ok()) return Fail(config.status());
     spec = config->evaluation;
   }

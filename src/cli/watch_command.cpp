@@ -178,7 +178,7 @@ int Run(const WatchOptions& o, const CLI::App& command) {
       WatchFood food;
       food.x = r.foods[f][0];
       food.y = r.foods[f][1];
-      food.appear_step = f == 0 ? 1 : absorbed_at[k][f - 1];
+      food.appear_step = f == 0 ? s.settle_steps + 1 : absorbed_at[k][f - 1];  // at activation
       if (f < absorbed_at[k].size()) food.absorbed_at = absorbed_at[k][f];
       s.foods.push_back(food);
     }

@@ -226,12 +226,14 @@ Status CompleteExperiment(LineageStore& store, int64_t experiment_id,
         a.first_organism = fresh->first_organism;
       }
       a.next_id = a.first_organism + config.population;
-      const std::vector<Birth> born =
+      std::vector<RejectedDraw> rejected;
+      Result<std::vector<Birth>> born =
           InitialPopulation(config, d, a.id, a.first_organism,
-                            seed_genome ? &*seed_genome : nullptr, config.seed_organism);
-      Result<int64_t> run_id =
-          store.CreateRun(run_number, experiment_id, repeat, config.seed, seed_organism,
-                          config.generations, born, FoodSeed(a.id, 0), config.evaluation);
+                            seed_genome ? &*seed_genome : nullptr, config.seed_organism, &rejected);
+      if (!born.ok()) return born.status();
+      Result<int64_t> run_id = store.CreateRun(run_number, experiment_id, repeat, config.seed,
+                                               seed_organism, config.generations, *born, rejected,
+                                               FoodSeed(a.id, 0), config.evaluation);
       if (!run_id.ok()) return run_id.status();
       a.info.id = *run_id;
       a.info.repeat = repeat;
@@ -420,10 +422,7 @@ Result<int> Resume(LineageStore& store, const Evaluator& evaluator, const Progre
   const auto resume = [&]() -> Status {
     for (int64_t experiment : *experiments) {
       if (Status s = RequirePlugins(store, experiment); !s.ok()) return s;
-      Result<std::string> text = store.ExperimentConfigText(experiment);
-      if (!text.ok()) return text.status();
-      Result<ExperimentConfig> config =
-          ParseExperimentConfig(*text, "stored config of experiment " + std::to_string(experiment));
+      Result<ExperimentConfig> config = store.StoredExperimentConfig(experiment);
       if (!config.ok()) return config.status();
       Result<std::string> description = store.ExperimentDescriptionText(experiment);
       if (!description.ok()) return description.status();

@@ -26,10 +26,8 @@ EvaluationSpec ValidationSpec(const ExperimentConfig& stage, uint64_t validation
 
 Result<KeyChoice> RankCandidates(LineageStore& store, int64_t experiment, uint64_t validation_seed,
                                  const Evaluator& evaluator) {
-  Result<std::string> text = store.ExperimentConfigText(experiment);
-  if (!text.ok()) return text.status();
   if (Status s = RequirePlugins(store, experiment); !s.ok()) return s;
-  Result<ExperimentConfig> config = ParseExperimentConfig(*text, "stored config");
+  Result<ExperimentConfig> config = store.StoredExperimentConfig(experiment);
   if (!config.ok()) return config.status();
   Result<std::string> description = store.ExperimentDescriptionText(experiment);
   if (!description.ok()) return description.status();

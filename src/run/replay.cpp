@@ -19,6 +19,7 @@ using store::LineageStore;
 using store::MutationRows;
 using store::OrganismRows;
 using store::PopulationRows;
+using store::RejectedDrawRows;
 using store::Row;
 using store::RunInfo;
 using store::SelectionRows;
@@ -47,10 +48,8 @@ Result<RunContext> LoadRun(LineageStore& store, int64_t run_id, ReplayReport& re
     }
   }
   if (!found) return Status::NotFound("no run " + std::to_string(run_id) + " in " + store.path());
-  Result<std::string> text = store.ExperimentConfigText(ctx.run.experiment_id);
-  if (!text.ok()) return text.status();
   if (Status s = RequirePlugins(store, ctx.run.experiment_id); !s.ok()) return s;
-  Result<ExperimentConfig> config = ParseExperimentConfig(*text, "stored config");
+  Result<ExperimentConfig> config = store.StoredExperimentConfig(ctx.run.experiment_id);
   if (!config.ok()) return config.status();
   ctx.config = *config;
   Result<std::string> description = store.ExperimentDescriptionText(ctx.run.experiment_id);
@@ -101,12 +100,23 @@ Status ReplayInitial(LineageStore& store, const RunContext& ctx, ReplayReport& r
     if (!g.ok()) return g.status();
     seed = std::move(g).value();
   }
-  const std::vector<Birth> births =
-      InitialPopulation(ctx.config, ctx.description, ctx.identity, *first, seed ? &*seed : nullptr,
-                        ctx.run.seed_organism ? static_cast<uint64_t>(*ctx.run.seed_organism) : 0);
+  std::vector<RejectedDraw> rejected;
+  Result<std::vector<Birth>> drawn = InitialPopulation(
+      ctx.config, ctx.description, ctx.identity, *first, seed ? &*seed : nullptr,
+      ctx.run.seed_organism ? static_cast<uint64_t>(*ctx.run.seed_organism) : 0, &rejected);
+  if (!drawn.ok()) return drawn.status();
+  const std::vector<Birth>& births = *drawn;
   std::vector<Member> population;
   for (const Birth& b : births) population.push_back({b.organism, b.genome});
   const std::string where = "generation 0 of run " + std::to_string(ctx.run.id);
+  if (ctx.config.invalid == InvalidPolicy::kRedraw) {
+    TableRows rows = RejectedDrawRows(ctx.run.id, rejected);
+    rows.SortByKey();
+    Result<TableRows> stored =
+        Stored(store, rows, "run_id = ? AND generation = ?", {ctx.run.id, 0});
+    if (!stored.ok()) return stored.status();
+    CompareRows(rows, *stored, where, report);
+  }
   for (TableRows rows :
        {OrganismRows(ctx.run.id, 0, births), MutationRows(births),
         PopulationRows(ctx.run.id, 0, population),
@@ -161,6 +171,13 @@ Status ReplayStep(LineageStore& store, const RunContext& ctx, int64_t g, const E
       Stored(store, selections, "run_id = ? AND generation = ?", {ctx.run.id, g});
   if (!stored.ok()) return stored.status();
   CompareRows(selections, *stored, where, report);
+  if (ctx.config.invalid == InvalidPolicy::kRedraw) {
+    TableRows rows = RejectedDrawRows(ctx.run.id, out->rejected);
+    rows.SortByKey();
+    Result<TableRows> s = Stored(store, rows, "run_id = ? AND generation = ?", {ctx.run.id, g + 1});
+    if (!s.ok()) return s.status();
+    CompareRows(rows, *s, next_where, report);
+  }
   for (TableRows rows :
        {OrganismRows(ctx.run.id, static_cast<uint32_t>(g + 1), out->births),
         MutationRows(out->births),
@@ -203,8 +220,13 @@ void CompareRows(const TableRows& replayed, const TableRows& stored, const std::
       if (replayed.columns[c] == "checkpoints" && b[c] == Value(std::string("[]"))) continue;
       if (replayed.columns[c] == "engine_version") {
         if (report.engine_note.empty()) {
+          const bool legacy = std::holds_alternative<int64_t>(b[c]) && std::get<int64_t>(b[c]) < 5;
           report.engine_note = "stored by engine version " + Show(b[c]) +
                                ", replayed by engine version " + Show(a[c]) +
+                               (legacy ? " under the stored engine's protocol (first food placed "
+                                         "at birth, a solver shuffle seed per simulation, invalid "
+                                         "births kept)"
+                                       : "") +
                                ": every other column compared bit for bit";
         }
         continue;

@@ -294,6 +294,7 @@ Status LineageStore::InsertGeneration(int64_t run_id, uint32_t generation, uint6
 Result<int64_t> LineageStore::CreateRun(int64_t run_id, int64_t experiment_id, uint32_t repeat,
                                         uint64_t seed, std::optional<int64_t> seed_organism,
                                         uint32_t generations, const std::vector<Birth>& births,
+                                        const std::vector<RejectedDraw>& rejected,
                                         uint64_t food_seed, const EvaluationSpec& spec) {
   Result<Transaction> txn = Transaction::Begin(db_);
   if (!txn.ok()) return txn.status();
@@ -310,6 +311,7 @@ Result<int64_t> LineageStore::CreateRun(int64_t run_id, int64_t experiment_id, u
   if (Status st = s->Run(); !st.ok()) return st;
   if (Status st = SealRecord(db_, "runs", run_id); !st.ok()) return st;
   if (Status st = InsertBirths(run_id, 0, births); !st.ok()) return st;
+  if (Status st = InsertRows(db_, RejectedDrawRows(run_id, rejected)); !st.ok()) return st;
   std::vector<Member> population;
   for (const Birth& b : births) population.push_back({b.organism, b.genome});
   if (Status st = InsertGeneration(run_id, 0, food_seed, spec, population); !st.ok()) return st;
@@ -332,6 +334,7 @@ Status LineageStore::AppendGeneration(int64_t run_id, const GenerationOutcome& o
   } else {
     if (Status s = InsertRows(db_, SelectionRows(run_id, o)); !s.ok()) return s;
     if (Status s = InsertBirths(run_id, o.generation + 1, o.births); !s.ok()) return s;
+    if (Status s = InsertRows(db_, RejectedDrawRows(run_id, o.rejected)); !s.ok()) return s;
     if (Status s =
             InsertGeneration(run_id, o.generation + 1, next_food_seed, spec, o.next_population);
         !s.ok())
@@ -405,6 +408,28 @@ Result<std::string> LineageStore::ExperimentConfigText(int64_t experiment_id) {
   if (!row.ok()) return row.status();
   if (!*row) return Status::NotFound("no experiment " + std::to_string(experiment_id));
   return s->Text(0);
+}
+
+Result<int> LineageStore::ExperimentEngineVersion(int64_t experiment_id) {
+  Result<Statement> s = db_.Prepare("SELECT engine_version FROM experiments WHERE id = ?");
+  if (!s.ok()) return s.status();
+  s->Bind(1, experiment_id);
+  Result<bool> row = s->Step();
+  if (!row.ok()) return row.status();
+  if (!*row) return Status::NotFound("no experiment " + std::to_string(experiment_id));
+  return static_cast<int>(s->Int(0));
+}
+
+Result<ExperimentConfig> LineageStore::StoredExperimentConfig(int64_t experiment_id) {
+  Result<std::string> text = ExperimentConfigText(experiment_id);
+  if (!text.ok()) return text.status();
+  Result<int> engine = ExperimentEngineVersion(experiment_id);
+  if (!engine.ok()) return engine.status();
+  Result<ExperimentConfig> config = ParseExperimentConfig(
+      *text, path_ + ": stored config of experiment " + std::to_string(experiment_id));
+  if (!config.ok()) return config.status();
+  ApplyLegacyProtocol(*config, *engine);
+  return config;
 }
 
 Result<std::string> LineageStore::ExperimentDescriptionText(int64_t experiment_id) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/evolve/evolution.h"
+#include "engine/evolve/experiment_config.h"
 #include "engine/genome/description.h"
 #include "engine/genome/genome.h"
 #include "engine/sim/build_fingerprint.h"
@@ -80,7 +81,8 @@ class LineageStore {
   // offsets) and its population, in one transaction.
   Result<int64_t> CreateRun(int64_t run_id, int64_t experiment_id, uint32_t repeat, uint64_t seed,
                             std::optional<int64_t> seed_organism, uint32_t generations,
-                            const std::vector<Birth>& births, uint64_t food_seed,
+                            const std::vector<Birth>& births,
+                            const std::vector<RejectedDraw>& rejected, uint64_t food_seed,
                             const EvaluationSpec& spec);
   // One generation: its evaluations, then (unless it was the last) its survivors, the births
   // and population of the next generation, or the run's end. One transaction.
@@ -91,6 +93,10 @@ class LineageStore {
   Result<int64_t> NextRunId();
   Result<std::vector<RunInfo>> Runs();
   Result<std::string> ExperimentConfigText(int64_t experiment_id);
+  // The experiment's config as it ran: its stored text parsed, with the protocol of the engine
+  // that created it (an experiment of engine 4 or before: ApplyLegacyProtocol).
+  Result<ExperimentConfig> StoredExperimentConfig(int64_t experiment_id);
+  Result<int> ExperimentEngineVersion(int64_t experiment_id);
   Result<std::string> ExperimentDescriptionText(int64_t experiment_id);
   Result<std::vector<Member>> Population(int64_t run_id, int64_t generation);
   Result<Genome> OrganismGenome(int64_t organism_id);

@@ -320,6 +320,7 @@ Result<MergeReport> MergeShards(LineageStore& out, const std::vector<std::string
           {"evaluations", "run_id = ?"},
           {"simulations", "run_id = ?"},
           {"selections", "run_id = ?"},
+          {"rejected_draws", "run_id = ?"},
           {"run_ends", "run_id = ?"},
           {"seals", "run_id = ?"},
       };

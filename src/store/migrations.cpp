@@ -14,6 +14,7 @@ std::string_view migration_0008_text();
 std::string_view migration_0009_text();
 std::string_view migration_0010_text();
 std::string_view migration_0011_text();
+std::string_view migration_0012_text();
 }  // namespace forage
 
 namespace forage::store {
@@ -31,6 +32,7 @@ const std::vector<Migration>& Migrations() {
       {9, "0009_executions", migration_0009_text()},
       {10, "0010_compact_layout", migration_0010_text()},
       {11, "0011_open_world", migration_0011_text()},
+      {12, "0012_rejected_draws_and_assays", migration_0012_text()},
   };
   return migrations;
 }

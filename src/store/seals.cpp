@@ -243,6 +243,17 @@ Result<std::vector<TableRows>> StoredCommit(Database& db, int64_t run, int64_t c
       !s.ok())
     return s;
   if (Status s = add(MutationRows({}), born, {run, commit}); !s.ok()) return s;
+  // Rejected draws (schema 12) count only where there are some, so that every seal made before
+  // them, and every commit without one, verifies as it did.
+  Result<int64_t> has_rejected = db.QueryInt(
+      "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'rejected_draws'");
+  if (!has_rejected.ok()) return has_rejected.status();
+  if (*has_rejected > 0) {
+    if (Status s = add(RejectedDrawRows(0, {}), "run_id = ? AND generation = ?", {run, commit});
+        !s.ok())
+      return s;
+    if (tables.back().rows.empty()) tables.pop_back();
+  }
   if (Status s = add(PopulationRows(0, 0, {}), "run_id = ? AND generation = ?", {run, commit});
       !s.ok())
     return s;

@@ -111,6 +111,19 @@ TableRows SelectionRows(int64_t run, const GenerationOutcome& o) {
   return t;
 }
 
+TableRows RejectedDrawRows(int64_t run, const std::vector<RejectedDraw>& rejected) {
+  TableRows t{
+      "rejected_draws",
+      {"run_id", "generation", "slot", "attempt", "operator", "parent1", "parent2", "reason"},
+      4,
+      {}};
+  for (const RejectedDraw& r : rejected) {
+    t.rows.push_back({run, int64_t{r.generation}, int64_t{r.slot}, int64_t{r.attempt},
+                      std::string(Name(r.op)), Optional(r.parent1), Optional(r.parent2), r.reason});
+  }
+  return t;
+}
+
 TableRows OrganismRows(int64_t run, uint32_t generation, const std::vector<Birth>& births) {
   TableRows t{
       "organisms",

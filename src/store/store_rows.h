@@ -22,6 +22,8 @@ struct TableRows {
 TableRows EvaluationRows(int64_t run, const GenerationOutcome& outcome);
 TableRows SimulationRows(int64_t run, const GenerationOutcome& outcome);
 TableRows SelectionRows(int64_t run, const GenerationOutcome& outcome);
+// Draws that failed the validity test and were drawn again (docs/schema.md: rejected_draws).
+TableRows RejectedDrawRows(int64_t run, const std::vector<RejectedDraw>& rejected);
 // Organisms born into `generation`, and their variation events.
 TableRows OrganismRows(int64_t run, uint32_t generation, const std::vector<Birth>& births);
 TableRows MutationRows(const std::vector<Birth>& births);

@@ -27,11 +27,11 @@ expect_error() {
 
 "$forage" eval "$reference" > "$work/summary" && pass || fail "eval: non-zero exit"
 grep -q "^fitness (a) " "$work/summary" && pass || fail "eval: no fitness line"
-grep -q "^trajectory      130926cca7f24252" "$work/summary" && pass || fail "eval: golden trajectory hash changed"
+grep -q "^trajectory      973316259a573350" "$work/summary" && pass || fail "eval: golden trajectory hash changed"
 
 "$forage" eval "$reference" --json > "$work/a.json" && "$forage" eval "$reference" --json > "$work/b.json" \
   && cmp -s "$work/a.json" "$work/b.json" && pass || fail "eval --json: two runs differ"
-for key in '"valid": true' '"invalid_reason": null' '"fitness": ' '"trajectory_hash": "' '"engine_version": 4' \
+for key in '"valid": true' '"invalid_reason": null' '"fitness": ' '"trajectory_hash": "' '"engine_version": 5' \
            '"simulations": [' '"direction": ' '"foods": [[' '"foods_absorbed": ' '"steps": ' '"W_l": ' \
            '"W_s": [' '"W_r": ' '"W": '; do
   grep -qF -- "$key" "$work/a.json" && pass || fail "eval --json lacks $key"

@@ -67,7 +67,7 @@ ExperimentConfig Tiny() {
 
 const char* const kTables[] = {"experiments", "runs",        "genomes",    "organisms",
                                "mutations",   "generations", "population", "evaluations",
-                               "simulations", "selections",  "run_ends"};
+                               "simulations", "selections",  "run_ends",   "rejected_draws"};
 
 std::string DumpAll(Database& db) {
   std::string all;
@@ -217,6 +217,35 @@ TEST(Store, SameRowsForAnyThreadCount) {
   EXPECT_NE(one.find("evaluations"), std::string::npos);
 }
 
+// docs/protocol.md section 2: an invalid birth is drawn again, never a population member, and
+// every rejected draw is on record with its reason.
+TEST(Store, EveryPopulationSlotHoldsAValidOrganismAndRejectedDrawsAreStored) {
+  const std::string path = TempPath("full.db");
+  EvolveInto(path, Tiny(), 2);
+  Result<std::unique_ptr<LineageStore>> s = LineageStore::Open(path, LineageStore::Mode::kRead);
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  Database& db = StoreAccess::Db(**s);
+  auto count = [&](const std::string& sql) { return *db.QueryInt(sql); };
+  const ExperimentConfig c = Tiny();
+  EXPECT_EQ(count("SELECT COUNT(*) FROM population"), c.repeats * c.generations * c.population);
+  EXPECT_EQ(count("SELECT COUNT(*) FROM population p JOIN evaluations e ON e.run_id = p.run_id "
+                  "AND e.generation = p.generation AND e.organism_id = p.organism_id "
+                  "WHERE e.valid = 0"),
+            0);
+  EXPECT_EQ(count("SELECT COUNT(*) FROM evaluations WHERE valid = 0"), 0);
+  // Random genomes of the built-in description are mostly invalid: generation 0 rejects many.
+  EXPECT_GT(count("SELECT COUNT(*) FROM rejected_draws WHERE generation = 0"), c.population);
+  EXPECT_EQ(count("SELECT COUNT(*) FROM rejected_draws WHERE reason = ''"), 0);
+  // A slot's draws are numbered from 0 without a gap, and its organism is the draw after them.
+  EXPECT_EQ(count("SELECT COUNT(*) FROM (SELECT run_id, generation, slot, COUNT(*) AS n, "
+                  "MAX(attempt) AS last FROM rejected_draws GROUP BY 1, 2, 3) WHERE last + 1 != n"),
+            0);
+  EXPECT_EQ(count("SELECT COUNT(*) FROM rejected_draws r JOIN organisms o ON o.run_id = r.run_id "
+                  "AND o.birth_generation = r.generation AND o.birth_slot = r.slot "
+                  "WHERE o.rng_slot >> 32 <= r.attempt"),
+            0);
+}
+
 TEST(Store, LogTablesAreAppendOnly) {
   const std::string path = TempPath("append.db");
   ExperimentConfig c = Tiny();
@@ -237,6 +266,7 @@ TEST(Store, LogTablesAreAppendOnly) {
       {"simulations", "w"},
       {"selections", "method"},
       {"run_ends", "generations"},
+      {"rejected_draws", "reason"},
       // The compact layout's own tables behind the views.
       {"genome_rows", "data"},
       {"organism_rows", "genome_id"},
@@ -295,7 +325,7 @@ TEST(Store, RefusesWhatIsNotAForageStoreAndLeavesItAlone) {
          (void)Migrate(*db);
          (void)db->Execute("PRAGMA user_version = 99");
        },
-       LineageStore::Mode::kCreate, "schema version 99 is newer than this forage supports (11)"},
+       LineageStore::Mode::kCreate, "schema version 99 is newer than this forage supports (12)"},
   };
   for (const Case& c : cases) {
     const std::string path = TempPath("bad.db");

@@ -55,6 +55,25 @@ ResolvedInput Resolve(const Input& in, int32_t block, const Genome& genome,
 
 }  // namespace
 
+std::string_view Name(FoodAblation ablation) {
+  switch (ablation) {
+    case FoodAblation::kZero:
+      return "zero";
+    case FoodAblation::kFrozen:
+      return "frozen";
+    case FoodAblation::kDecoy:
+      return "decoy";
+  }
+  return "?";
+}
+
+std::optional<FoodAblation> ParseFoodAblation(std::string_view name) {
+  for (FoodAblation a : {FoodAblation::kZero, FoodAblation::kFrozen, FoodAblation::kDecoy}) {
+    if (name == Name(a)) return a;
+  }
+  return std::nullopt;
+}
+
 Wiring Wiring::Build(const Genome& genome, const Phenotype& phenotype, const SensorLayout& layout,
                      const Knockout& knockout, const std::vector<uint32_t>& food_slots) {
   Wiring w;
@@ -98,7 +117,7 @@ Wiring Wiring::Build(const Genome& genome, const Phenotype& phenotype, const Sen
     if (i < w.silenced.size()) w.silenced[i] = true;
   }
   // A knocked-out food sensor reads exactly 0, whatever its weight: the input reads nothing.
-  if (knockout.food_sensors) {
+  if (knockout.food_sensors && knockout.food_ablation == FoodAblation::kZero) {
     const auto blind = [&](ResolvedInput& in) {
       if (in.kind == ResolvedInput::Kind::kSensor &&
           std::find(food_slots.begin(), food_slots.end(), in.slot) != food_slots.end()) {

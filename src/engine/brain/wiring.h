@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "engine/brain/sensor_layout.h"
@@ -27,11 +29,24 @@ struct NeuronInstance {
   int32_t block = -1;  // the block it lives in, or -1 for a global neuron
 };
 
+// How ablated food sensors (the sensor set's food slots: angle and distance to the food) read
+// (docs/foraging.md, "Ablating the food sensors").
+enum class FoodAblation : uint8_t {
+  kZero = 0,    // 0: "food right here, straight ahead" to the angle and distance sensors
+  kFrozen = 1,  // each holds the value it read when the brain took control
+  kDecoy = 2,   // they track a decoy food, as far away as the real one in a random direction
+};
+std::string_view Name(FoodAblation ablation);
+// "zero", "frozen" or "decoy"; nullopt otherwise.
+std::optional<FoodAblation> ParseFoodAblation(std::string_view name);
+
 // The paper's knockout analysis: neurons whose output is held at 0, and the food sensors
-// (the sensor set's food slots: angle and distance to the food) read as 0.
+// ablated. The wiring itself carries only the zero ablation (its inputs read nothing); frozen and
+// decoy sensors are the simulation's to feed.
 struct Knockout {
   std::vector<uint32_t> neurons;  // neuron instances, as Wiring numbers them
   bool food_sensors = false;
+  FoodAblation food_ablation = FoodAblation::kZero;
 };
 
 struct Wiring {

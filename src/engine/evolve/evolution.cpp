@@ -30,26 +30,77 @@ uint64_t FoodSeed(const RunIdentity& id, uint32_t generation) {
   return stream.NextU64() >> 1;  // 63 bits: stores as a non-negative SQLite integer
 }
 
-std::vector<Birth> InitialPopulation(const ExperimentConfig& config, const Description& d,
-                                     const RunIdentity& id, uint64_t first_id,
-                                     const Genome* seed_genome, uint64_t seed_organism) {
+uint64_t DrawId(uint32_t slot, uint32_t attempt) {
+  return uint64_t{slot} | (uint64_t{attempt} << 32);
+}
+
+namespace {
+
+// Draws `draw(attempt)` until it passes the validity test or the config allows no more: the
+// drawn birth, with the failed draws appended to `rejected`.
+template <typename Draw>
+Result<Birth> DrawValid(const ExperimentConfig& config, const Description& d, uint32_t generation,
+                        uint32_t slot, std::vector<RejectedDraw>* rejected, Draw draw) {
+  const GrowthOptions growth = GrowthOptions::FromDescription(d);
+  std::string last;
+  for (uint32_t attempt = 0;; ++attempt) {
+    Birth b = draw(attempt);
+    if (config.invalid == InvalidPolicy::kKeep) return b;
+    Result<std::string> reason =
+        InvalidReason(*b.genome, config.evaluation, config.physics, growth);
+    if (!reason.ok()) return reason.status();
+    if (reason->empty()) return b;
+    if (rejected != nullptr)
+      rejected->push_back({generation, slot, attempt, b.op, b.parent1, b.parent2, *reason});
+    last = *reason;
+    if (attempt + 1 >= config.max_redraws) {
+      return Status::InvalidInput(
+          "generation " + std::to_string(generation) + ", slot " + std::to_string(slot) + ": " +
+          std::to_string(config.max_redraws) + " draws, none valid (the last: " + last +
+          "); the genome description or the survivors cannot produce valid organisms (raise "
+          "reproduction.max_redraws, or change the description)");
+    }
+  }
+}
+
+}  // namespace
+
+Result<std::vector<Birth>> InitialPopulation(const ExperimentConfig& config, const Description& d,
+                                             const RunIdentity& id, uint64_t first_id,
+                                             const Genome* seed_genome, uint64_t seed_organism,
+                                             std::vector<RejectedDraw>* rejected) {
   std::vector<Birth> births;
   std::shared_ptr<const Genome> seed =
       seed_genome != nullptr ? std::make_shared<const Genome>(*seed_genome) : nullptr;
-  for (uint32_t slot = 0; slot < config.population; ++slot) {
-    Birth b;
-    b.organism = first_id + slot;
-    b.slot = slot;
-    b.key = StreamKey{id.seed, Purpose::kRandomGenome, id.run, 0, slot};
-    if (seed) {
-      b.op = Operator::kSeeded;  // exact clones: the seed's genome, shared, no mutation
-      b.parent1 = seed_organism;
-      b.genome = seed;
-    } else {
-      RandomStream stream(b.key);
-      b.genome = std::make_shared<const Genome>(RandomGenome(d, stream));
+  if (seed && config.invalid == InvalidPolicy::kRedraw) {
+    // Exact clones cannot be drawn again: an invalid seed fills no slot.
+    Result<std::string> reason =
+        InvalidReason(*seed, config.evaluation, config.physics, GrowthOptions::FromDescription(d));
+    if (!reason.ok()) return reason.status();
+    if (!reason->empty()) {
+      return Status::InvalidInput("seed organism " + std::to_string(seed_organism) +
+                                  " is invalid under this experiment (" + *reason +
+                                  "): its clones could fill no slot");
     }
-    births.push_back(std::move(b));
+  }
+  for (uint32_t slot = 0; slot < config.population; ++slot) {
+    Result<Birth> drawn = DrawValid(config, d, 0, slot, rejected, [&](uint32_t attempt) {
+      Birth b;
+      b.slot = slot;
+      b.key = StreamKey{id.seed, Purpose::kRandomGenome, id.run, 0, DrawId(slot, attempt)};
+      if (seed) {
+        b.op = Operator::kSeeded;  // exact clones: the seed's genome, shared, no mutation
+        b.parent1 = seed_organism;
+        b.genome = seed;
+      } else {
+        RandomStream stream(b.key);
+        b.genome = std::make_shared<const Genome>(RandomGenome(d, stream));
+      }
+      return b;
+    });
+    if (!drawn.ok()) return drawn.status();
+    drawn->organism = first_id + slot;
+    births.push_back(std::move(drawn).value());
   }
   return births;
 }
@@ -57,10 +108,12 @@ std::vector<Birth> InitialPopulation(const ExperimentConfig& config, const Descr
 namespace {
 
 Birth Breed(const ExperimentConfig& config, const Description& d, const RunIdentity& id,
-            uint32_t generation, uint32_t slot, const std::vector<Member>& survivors) {
+            uint32_t generation, uint32_t slot, uint32_t attempt,
+            const std::vector<Member>& survivors) {
   Birth b;
   b.slot = slot;
-  b.key = StreamKey{id.seed, Purpose::kReproduction, id.run, generation, slot};
+  const uint64_t draw = DrawId(slot, attempt);
+  b.key = StreamKey{id.seed, Purpose::kReproduction, id.run, generation, draw};
   RandomStream choice(b.key);
   const auto last = static_cast<int64_t>(survivors.size()) - 1;
   Genome child;
@@ -81,14 +134,14 @@ Birth Breed(const ExperimentConfig& config, const Description& d, const RunIdent
     b.parent1 = survivors[first].organism;
     b.parent2 = survivors[second].organism;
     RandomStream splice(id.seed, graft ? Purpose::kGraft : Purpose::kCrossover, id.run, generation,
-                        slot);
+                        draw);
     RecombinationResult r =
         graft ? Graft(*survivors[first].genome, *survivors[second].genome, d, splice)
               : Crossover(*survivors[first].genome, *survivors[second].genome, d, splice);
     child = std::move(r.child);
     b.splice_events = std::move(r.events);
   }
-  RandomStream mutation(id.seed, Purpose::kMutation, id.run, generation, slot);
+  RandomStream mutation(id.seed, Purpose::kMutation, id.run, generation, draw);
   b.mutation_events = Mutate(child, d, mutation).events;
   b.genome = std::make_shared<const Genome>(std::move(child));
   return b;
@@ -182,7 +235,12 @@ Result<GenerationOutcome> FinishGeneration(const ExperimentConfig& config, const
   }
   out.next_population = survivors;
   for (auto slot = static_cast<uint32_t>(survivors.size()); slot < config.population; ++slot) {
-    Birth b = Breed(config, d, id, generation + 1, slot, survivors);
+    Result<Birth> drawn =
+        DrawValid(config, d, generation + 1, slot, &out.rejected, [&](uint32_t attempt) {
+          return Breed(config, d, id, generation + 1, slot, attempt, survivors);
+        });
+    if (!drawn.ok()) return drawn.status();
+    Birth b = std::move(drawn).value();
     b.organism = next_id++;
     out.next_population.push_back({b.organism, b.genome});
     out.births.push_back(std::move(b));

@@ -40,6 +40,22 @@ struct Birth {
   std::shared_ptr<const Genome> genome;
 };
 
+// A birth that failed the validity test and was drawn again (InvalidPolicy::kRedraw): never a
+// population member, kept so that how many were rejected, and why, can be asked.
+struct RejectedDraw {
+  uint32_t generation = 0;  // the generation it would have been born into
+  uint32_t slot = 0;
+  uint32_t attempt = 0;  // 0 for the slot's first draw
+  Operator op = Operator::kRandom;
+  uint64_t parent1 = 0;  // 0: none
+  uint64_t parent2 = 0;
+  std::string reason;
+};
+
+// The stream id of a slot's draw `attempt`: the slot in the low 32 bits, so that a first draw
+// keeps the key it always had.
+uint64_t DrawId(uint32_t slot, uint32_t attempt);
+
 struct GenerationOutcome {
   uint32_t generation = 0;
   uint64_t food_seed = 0;
@@ -47,8 +63,9 @@ struct GenerationOutcome {
   std::vector<uint64_t> evaluated;
   std::vector<EvaluationResult> evaluations;
   // Empty after the last generation of a run.
-  std::vector<Pick> survivors;  // slots 0.. of the next generation
-  std::vector<Birth> births;    // the remaining slots of the next generation
+  std::vector<Pick> survivors;         // slots 0.. of the next generation
+  std::vector<Birth> births;           // the remaining slots of the next generation
+  std::vector<RejectedDraw> rejected;  // draws for those slots that failed the validity test
   std::vector<Member> next_population;
 };
 
@@ -62,10 +79,13 @@ struct RunIdentity {
 uint64_t FoodSeed(const RunIdentity& id, uint32_t generation);
 
 // Generation 0: random genomes, or clones of `seed_genome` (operator seeded, parent
-// `seed_organism`). Organisms are numbered from `first_id` in slot order.
-std::vector<Birth> InitialPopulation(const ExperimentConfig& config, const Description& d,
-                                     const RunIdentity& id, uint64_t first_id,
-                                     const Genome* seed_genome, uint64_t seed_organism);
+// `seed_organism`). Organisms are numbered from `first_id` in slot order. Under
+// InvalidPolicy::kRedraw every slot holds a valid organism: random draws that fail are drawn
+// again and appended to `rejected`; an invalid seed genome is an error.
+Result<std::vector<Birth>> InitialPopulation(const ExperimentConfig& config, const Description& d,
+                                             const RunIdentity& id, uint64_t first_id,
+                                             const Genome* seed_genome, uint64_t seed_organism,
+                                             std::vector<RejectedDraw>* rejected);
 
 // Organism ids: a run's organisms are one contiguous block, generation 0's population in slot
 // order, then each later generation's births in slot order; run r's block follows run r-1's.

@@ -423,6 +423,16 @@ std::vector<Key> Schema() {
   keys.push_back(With(Real("reproduction.graft_probability", 0, 1,
                            [](C& c) -> double& { return c.graft_probability; }),
                       "share of recombinations that are grafts (the rest crossovers)"));
+  keys.push_back(With(ComponentUnlessDefault(Enumerated<InvalidPolicy>(
+                          "reproduction.invalid", "invalid-organism policy",
+                          {{"redraw", InvalidPolicy::kRedraw}, {"keep", InvalidPolicy::kKeep}},
+                          [](C& c) -> InvalidPolicy& { return c.invalid; })),
+                      "an invalid birth is drawn again until the slot holds a valid organism "
+                      "(redraw), or kept with fitness 0 (keep: engine 4 and before)"));
+  keys.push_back(
+      With(ComponentUnlessDefault(UnsignedAt("reproduction.max_redraws", 1, 1000000,
+                                             [](C& c) -> uint32_t& { return c.max_redraws; })),
+           "draws at most for one slot before the run stops with an error"));
   keys.push_back(With(Component("evaluation.fitness", "fitness function", FitnessFunctions(),
                                 [](C& c) -> std::string& { return c.evaluation.fitness; }),
                       "the fitness function: a, b or c (docs/protocol.md section 5), or a plugin's "
@@ -464,6 +474,19 @@ std::vector<Key> Schema() {
   keys.push_back(With(Real("evaluation.settle_time", 0, 600,
                            [](C& c) -> double& { return c.evaluation.settle_time; }),
                       "s of the activation sequence (brain off, motors holding)"));
+  keys.push_back(With(ComponentUnlessDefault(Enumerated<FoodAnchor>(
+                          "evaluation.first_food", "food anchor",
+                          {{"activation", FoodAnchor::kActivation}, {"birth", FoodAnchor::kBirth}},
+                          [](C& c) -> FoodAnchor& { return c.evaluation.first_food_from; })),
+                      "where the first food is placed from: the root when the brain takes control "
+                      "(activation), or at birth (engine 4 and before)"));
+  keys.push_back(With(
+      ComponentUnlessDefault(Enumerated<ShuffleScope>(
+          "evaluation.shuffle", "shuffle scope",
+          {{"evaluation", ShuffleScope::kEvaluation}, {"simulation", ShuffleScope::kSimulation}},
+          [](C& c) -> ShuffleScope& { return c.evaluation.shuffle; })),
+      "which simulations share a solver shuffle seed: every one of an evaluation, "
+      "or each its own (engine 4 and before)"));
   keys.push_back(With(Real(
                           "physics.dt", 0, 1, [](C& c) -> double& { return c.physics.dt; }, true),
                       "s, the fixed step"));
@@ -528,6 +551,12 @@ std::vector<Key> Schema() {
 }
 
 }  // namespace
+
+void ApplyLegacyProtocol(ExperimentConfig& config, int stored_engine_version) {
+  if (stored_engine_version >= 5) return;
+  ApplyLegacyProtocol(config.evaluation);
+  config.invalid = InvalidPolicy::kKeep;
+}
 
 Status ValidateConfig(const ExperimentConfig& c) {
   double shares = 0;

@@ -27,6 +27,12 @@ struct SelectionStep {
   std::optional<double> share = std::nullopt;  // of the population, in [0, 1]
 };
 
+// What a generation does with a birth that fails the validity test (docs/protocol.md section 2).
+enum class InvalidPolicy : uint8_t {
+  kRedraw = 0,  // draw the birth again (a keyed redraw); the rejected draw is recorded
+  kKeep = 1,    // keep it, scored 0 (engine 4 and before)
+};
+
 struct ExperimentConfig {
   std::string name = "default";
   uint64_t seed = 1;  // root of every stream of the experiment; at most 2^63 - 1
@@ -49,6 +55,8 @@ struct ExperimentConfig {
 
   double clone_probability = 0.3;  // else a recombination of two survivors
   double graft_probability = 0.5;  // of recombinations, the share that are grafts
+  InvalidPolicy invalid = InvalidPolicy::kRedraw;
+  uint32_t max_redraws = 1000;  // draws for one slot before the run fails
 
   EvaluationSpec evaluation;  // its food_seed is drawn anew every generation
   PhysicsConfig physics;
@@ -57,6 +65,10 @@ struct ExperimentConfig {
   // The selection steps with every share turned into slots for `population`.
   std::vector<SelectionStep> SurvivorSlots() const;
 };
+
+// Experiments stored by engine 4 and before ran another protocol: the first food placed at birth,
+// a shuffle seed per simulation, invalid births kept. Reading such a stored config applies it.
+void ApplyLegacyProtocol(ExperimentConfig& config, int stored_engine_version);
 
 // Parses TOML text; `source` names it in messages ("stage.toml:12: key 'selection.elite' ...").
 Result<ExperimentConfig> ParseExperimentConfig(std::string_view text, std::string_view source);

@@ -28,6 +28,7 @@ enum class Purpose : uint64_t {
   kWorldFood = 10,     // an open world's food items: id0 = the item's number
   kWorldBirth = 11,    // an open world's births: id0 = the birth's number (placement, mutation)
   kWorldFounder = 12,  // an open world's founders: id0 = the founder's number (placement)
+  kDecoyFood = 13,     // a decoy food of ablated sensors: id0 = simulation, id1 = food
 };
 
 // Where a stream sits in an experiment. Unused ids stay 0.

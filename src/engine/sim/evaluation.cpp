@@ -10,6 +10,7 @@
 #include "engine/brain/controller.h"
 #include "engine/fitness/fitness_function.h"
 #include "engine/math/det_math.h"
+#include "engine/rng/distributions.h"
 #include "engine/rng/philox_stream.h"
 #include "engine/sim/contacts.h"
 #include "engine/sim/creature.h"
@@ -59,20 +60,37 @@ void NearCallback(void* data, dGeomID a, dGeomID b) {
   }
 }
 
+// The food position before any exists (traces of the activation sequence).
+constexpr Vec2 kNoFood = {std::numeric_limits<double>::quiet_NaN(),
+                          std::numeric_limits<double>::quiet_NaN()};
+
 double Distance(const Vec2& a, const Vec2& b) {
   return GroundDistance(a, b);
 }
 
 uint32_t ShuffleSeed(const EvaluationSpec& spec, uint32_t sim) {
-  RandomStream stream(spec.food_seed, Purpose::kEvaluation, sim);
+  const uint32_t stream_id = spec.shuffle == ShuffleScope::kEvaluation ? 0 : sim;
+  RandomStream stream(spec.food_seed, Purpose::kEvaluation, stream_id);
   return static_cast<uint32_t>(stream.NextU64() >> 32);
+}
+
+// Where ablated sensors see food `food` of simulation `sim`: as far from `organism` as the real
+// food, in a direction of its own stream, so that the distance sensor keeps its range and the
+// angle sensor is uninformative.
+Vec2 DecoyFood(const EvaluationSpec& spec, uint32_t sim, uint32_t food, const Vec2& organism,
+               const Vec2& real) {
+  constexpr double kTwoPi = 6.28318530717958647692;
+  RandomStream stream(spec.food_seed, Purpose::kDecoyFood, sim, food);
+  const double angle = UniformReal(stream, 0.0, kTwoPi);
+  const double d = GroundDistance(organism, real);
+  return {organism[0] + d * det::Cos(angle), organism[1] + d * det::Sin(angle)};
 }
 
 class Simulation {
  public:
   Simulation(const Phenotype& phenotype, const ControllerModel& brain, const SensorSet& sensor_set,
              const EvaluationSpec& spec, const PhysicsConfig& physics, uint32_t index,
-             const TraceSink* trace)
+             const TraceSink* trace, std::optional<FoodAblation> fed_ablation)
       : brain_(brain),
         brain_state_(brain.NewState()),
         sensor_set_(sensor_set),
@@ -81,7 +99,8 @@ class Simulation {
         index_(index),
         trace_(trace),
         fitness_(*FindFitnessFunction(spec.fitness)),  // Evaluate validated the name
-        world_(ShuffleSeed(spec, index)) {
+        world_(ShuffleSeed(spec, index)),
+        fed_ablation_(fed_ablation) {
     dWorldSetGravity(world_.world(), 0, 0, physics.gravity);
     dWorldSetERP(world_.world(), physics.erp);
     dWorldSetCFM(world_.world(), physics.cfm);
@@ -91,6 +110,7 @@ class Simulation {
     dGeomSetData(ground_, reinterpret_cast<void*>(intptr_t{-1}));
     creature_ = std::make_unique<Creature>(world_, phenotype, physics);
     sensors_.assign(brain_.sensors().size(), 0.0);
+    food_slots_ = sensor_set_.FoodSlots(brain_.sensors());
     hash_ = XXH3_createState();
     XXH3_64bits_reset(hash_);
   }
@@ -106,8 +126,10 @@ class Simulation {
     SimulationResult r;
     r.index = index_;
     r.direction = SimulationDirection(spec_, index_);
-    Vec2 food = PlaceFood(spec_, index_, 0, creature_->RootGroundPosition());
-    r.foods.push_back(food);
+    // Engine 5 places the first food once the brain takes control; until then none exists.
+    const bool food_at_birth = spec_.first_food_from == FoodAnchor::kBirth;
+    Vec2 food = kNoFood;
+    if (food_at_birth) food = PlaceFood(spec_, index_, 0, creature_->RootGroundPosition());
 
     const uint32_t settle_steps = SettleSteps(spec_, physics_);
     const auto timer_steps =
@@ -123,6 +145,9 @@ class Simulation {
 
     SimulationRecord record;
     r.first_position = creature_->RootGroundPosition();
+    if (!food_at_birth) food = PlaceFood(spec_, index_, 0, r.first_position);
+    r.foods.push_back(food);
+    sensed_food_ = SensedFood(0, r.first_position, food);
     ApproachReward reward(1, Distance(r.first_position, food));
     r.episodes.push_back({reward.last_distance(), reward.last_distance(), 0.0, false});
     uint32_t episode_start = 0;
@@ -134,7 +159,7 @@ class Simulation {
     clock.updates_per_step = updates;
     for (uint32_t active = 0;; ++active) {
       Collide();
-      Sense(food);
+      Sense(sensed_food_, active == 0);
       for (uint32_t u = 0; u < updates; ++u) {
         clock.time = static_cast<double>(active * updates + u) * clock.dt;
         brain_.Update(*brain_state_, sensors_, clock);
@@ -165,6 +190,7 @@ class Simulation {
           timer_left = timer_steps;
           if (r.foods.size() < spec_.foods_per_simulation) {
             food = PlaceFood(spec_, index_, static_cast<uint32_t>(r.foods.size()), position);
+            sensed_food_ = SensedFood(static_cast<uint32_t>(r.foods.size()), position, food);
             r.foods.push_back(food);
             reward =
                 ApproachReward(static_cast<uint32_t>(r.foods.size()), Distance(position, food));
@@ -200,7 +226,22 @@ class Simulation {
     dSpaceCollide(world_.space(), &ctx, &NearCallback);
   }
 
-  void Sense(const Vec2& food) { sensor_set_.Measure(*creature_, food, brain_, sensors_); }
+  // The food the food sensors see: the real one, or under a decoy ablation its decoy.
+  Vec2 SensedFood(uint32_t index, const Vec2& organism, const Vec2& real) const {
+    if (fed_ablation_ != FoodAblation::kDecoy) return real;
+    return DecoyFood(spec_, index_, index, organism, real);
+  }
+
+  // `first`: the step the brain takes control, whose food readings a frozen ablation keeps.
+  void Sense(const Vec2& food, bool first) {
+    sensor_set_.Measure(*creature_, food, brain_, sensors_);
+    if (fed_ablation_ != FoodAblation::kFrozen) return;
+    if (first) {
+      frozen_.clear();
+      for (uint32_t slot : food_slots_) frozen_.push_back(sensors_[slot]);
+    }
+    for (size_t i = 0; i < food_slots_.size(); ++i) sensors_[food_slots_[i]] = frozen_[i];
+  }
 
   // Steps the world, hashes the state; false when the simulation diverged or became
   // implausible (then its outcome, step and reason say so).
@@ -288,6 +329,11 @@ class Simulation {
   std::vector<double> state_;
   XXH3_state_t* hash_ = nullptr;
   double settle_energy_limit_ = 0;  // J: the start's energy plus the allowed gain
+  // Frozen or decoy food sensors, which the simulation feeds (a zero ablation is the wiring's).
+  std::optional<FoodAblation> fed_ablation_;
+  std::vector<uint32_t> food_slots_;
+  std::vector<double> frozen_;
+  Vec2 sensed_food_ = kNoFood;
 };
 
 }  // namespace
@@ -306,9 +352,14 @@ Result<EvaluationResult> Evaluate(const Genome& genome, const EvaluationSpec& sp
   }
   const SensorSet& sensor_set = *FindSensorSet(spec.sensors);  // Validate checked the name
   const SensorLayout layout = sensor_set.Layout(static_cast<uint32_t>(phenotype.blocks.size()));
+  std::optional<FoodAblation> fed_ablation;
+  Knockout wired = knockout != nullptr ? *knockout : Knockout{};
+  if (wired.food_sensors && wired.food_ablation != FoodAblation::kZero) {
+    fed_ablation = wired.food_ablation;
+    wired.food_sensors = false;  // the wiring reads them; the simulation feeds what they read
+  }
   Result<std::unique_ptr<const ControllerModel>> built =
-      BuildController(genome, phenotype, layout, knockout != nullptr ? *knockout : Knockout{},
-                      sensor_set.FoodSlots(layout));
+      BuildController(genome, phenotype, layout, wired, sensor_set.FoodSlots(layout));
   if (!built.ok()) return built.status();
   const ControllerModel& brain = **built;
   if (!brain.HasSensorToEffectorPath()) {
@@ -319,7 +370,7 @@ Result<EvaluationResult> Evaluate(const Genome& genome, const EvaluationSpec& sp
   XXH3_64bits_reset(hash);
   std::vector<SimulationRecord> records;
   for (uint32_t i = 0; i < spec.simulations(); ++i) {
-    Simulation sim(phenotype, brain, sensor_set, spec, physics, i, trace);
+    Simulation sim(phenotype, brain, sensor_set, spec, physics, i, trace, fed_ablation);
     if (i == 0) {
       if (auto overlap = sim.creature().FindInterpenetration(physics.penetration_tolerance)) {
         XXH3_freeState(hash);
@@ -342,6 +393,26 @@ Result<EvaluationResult> Evaluate(const Genome& genome, const EvaluationSpec& sp
   result.valid = true;
   result.fitness = CombineScores(scores, records, *FindFitnessFunction(spec.fitness));
   return result;
+}
+
+Result<std::string> InvalidReason(const Genome& genome, const EvaluationSpec& spec,
+                                  const PhysicsConfig& physics, const GrowthOptions& growth) {
+  if (Status s = Validate(spec); !s.ok()) return s;
+  if (const Status& s = OdeSelfCheck(); !s.ok()) return s;
+  OdeThread thread_data;
+  const Phenotype phenotype = Grow(genome, growth);
+  if (phenotype.blocks.size() < 2) return std::string("one block: nothing can move");
+  const SensorSet& sensor_set = *FindSensorSet(spec.sensors);
+  const SensorLayout layout = sensor_set.Layout(static_cast<uint32_t>(phenotype.blocks.size()));
+  Result<std::unique_ptr<const ControllerModel>> built =
+      BuildController(genome, phenotype, layout, Knockout{}, sensor_set.FoodSlots(layout));
+  if (!built.ok()) return built.status();
+  if (!(*built)->HasSensorToEffectorPath())
+    return std::string("no path in the network connects a sensor to an effector");
+  OdeWorld world(0);
+  const Creature creature(world, phenotype, physics);
+  if (auto overlap = creature.FindInterpenetration(physics.penetration_tolerance)) return *overlap;
+  return std::string();
 }
 
 double GroundDistance(const Vec2& a, const Vec2& b) {

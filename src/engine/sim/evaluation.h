@@ -69,6 +69,11 @@ struct EvaluationResult {
   std::vector<SimulationResult> simulations;
 };
 
+// The validity test alone (docs/protocol.md section 2), without simulating: "" when the organism
+// is valid, else the reason Evaluate would give. An error only for a genome that cannot be built.
+Result<std::string> InvalidReason(const Genome& genome, const EvaluationSpec& spec,
+                                  const PhysicsConfig& physics, const GrowthOptions& growth);
+
 // One row per simulated step, for --trace.
 struct TraceRow {
   uint32_t sim = 0;

@@ -9,7 +9,7 @@ namespace forage {
 namespace {
 
 // Bumped with any change of the layout below: both ends must agree on it.
-constexpr uint32_t kWireVersion = 2;
+constexpr uint32_t kWireVersion = 3;
 
 void PutSpec(ByteWriter& w, const EvaluationSpec& s) {
   w.Text(s.fitness);
@@ -28,6 +28,8 @@ void PutSpec(ByteWriter& w, const EvaluationSpec& s) {
     w.F64(f[1]);
   }
   w.U8(s.end_when_decided ? 1 : 0);
+  w.U8(static_cast<uint8_t>(s.first_food_from));
+  w.U8(static_cast<uint8_t>(s.shuffle));
 }
 
 void GetSpec(ByteReader& r, EvaluationSpec& s) {
@@ -47,6 +49,8 @@ void GetSpec(ByteReader& r, EvaluationSpec& s) {
     f[1] = r.F64();
   }
   s.end_when_decided = r.U8() == 1;
+  s.first_food_from = r.U8() == 1 ? FoodAnchor::kBirth : FoodAnchor::kActivation;
+  s.shuffle = r.U8() == 1 ? ShuffleScope::kSimulation : ShuffleScope::kEvaluation;
 }
 
 void PutContext(ByteWriter& w, const PhysicsConfig& p, const GrowthOptions& g) {
@@ -101,6 +105,7 @@ std::string EncodeJob(uint64_t id, const EvaluationJob& job, const PhysicsConfig
     w.U32(static_cast<uint32_t>(job.knockout->neurons.size()));
     for (uint32_t n : job.knockout->neurons) w.U32(n);
     w.U8(job.knockout->food_sensors ? 1 : 0);
+    w.U8(static_cast<uint8_t>(job.knockout->food_ablation));
   }
   PutContext(w, physics, growth);
   return w.Take();
@@ -123,6 +128,10 @@ Result<OwnedJob> DecodeJob(std::string_view bytes) {
     k.neurons.resize(r.Count(4));
     for (uint32_t& n : k.neurons) n = r.U32();
     k.food_sensors = r.U8() == 1;
+    const uint8_t ablation = r.U8();
+    k.food_ablation = ablation == 1   ? FoodAblation::kFrozen
+                      : ablation == 2 ? FoodAblation::kDecoy
+                                      : FoodAblation::kZero;
     job.knockout = std::move(k);
   }
   GetContext(r, job.physics, job.growth);

@@ -13,6 +13,19 @@
 
 namespace forage {
 
+std::string_view Name(FoodAnchor anchor) {
+  return anchor == FoodAnchor::kBirth ? "birth" : "activation";
+}
+
+std::string_view Name(ShuffleScope scope) {
+  return scope == ShuffleScope::kSimulation ? "simulation" : "evaluation";
+}
+
+void ApplyLegacyProtocol(EvaluationSpec& spec) {
+  spec.first_food_from = FoodAnchor::kBirth;
+  spec.shuffle = ShuffleScope::kSimulation;
+}
+
 Status Validate(const EvaluationSpec& s) {
   auto bad = [](const std::string& what) { return Status::InvalidInput(what); };
   if (FindFitnessFunction(s.fitness) == nullptr) {

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/util/status.h"
@@ -21,7 +22,24 @@ namespace forage {
 // 4: map cells and profile trials end once their last food is absorbed (end_when_decided):
 // their values are unchanged bit for bit, their trajectory hashes cover fewer steps. Evolution's
 // evaluations are unchanged from 3.
-inline constexpr int kEngineVersion = 4;
+// 5: the first food of a simulation is placed from the root's position when the brain takes
+// control, not at birth (a body that falls toward its food gains nothing), and all simulations of
+// an evaluation share one solver shuffle seed. Experiments of engine 4 and before replay with
+// their own protocol (FoodAnchor::kBirth, ShuffleScope::kSimulation: LegacyProtocol).
+inline constexpr int kEngineVersion = 5;
+
+// What the first food of a simulation is placed relative to (docs/protocol.md section 3).
+enum class FoodAnchor : uint8_t {
+  kActivation = 0,  // the root's position when the brain takes control (engine 5 on)
+  kBirth = 1,       // the root's position at birth, before the activation sequence (engine <= 4)
+};
+// Which simulations share one seed for ODE's solver row shuffle.
+enum class ShuffleScope : uint8_t {
+  kEvaluation = 0,  // every simulation of an evaluation: a food-blind body moves the same in each
+  kSimulation = 1,  // each simulation its own (engine <= 4)
+};
+std::string_view Name(FoodAnchor anchor);
+std::string_view Name(ShuffleScope scope);
 
 struct EvaluationSpec {
   // A registered fitness function (fitness_function.h): "a", "b", "c" or a plugin's.
@@ -49,9 +67,15 @@ struct EvaluationSpec {
   // step can change an episode or the count absorbed. Never set by an experiment: fitness
   // functions read the last position, which the remaining steps still move.
   bool end_when_decided = false;
+  FoodAnchor first_food_from = FoodAnchor::kActivation;
+  ShuffleScope shuffle = ShuffleScope::kEvaluation;
 
   uint32_t simulations() const { return directions; }
 };
+
+// The protocol of engine 4 and before, for replaying what it stored: the first food placed at
+// birth, a shuffle seed per simulation.
+void ApplyLegacyProtocol(EvaluationSpec& spec);
 
 // Ok, or a message naming the first offending value and what was expected.
 Status Validate(const EvaluationSpec& spec);

@@ -380,9 +380,11 @@ TEST(Golden, ReferenceGenomeTrajectoryAndFitness) {
   // in forage and behind ODE's libm imports; the walker's open-loop brain moves exactly as
   // before (the same fitness bits), but the joint angles its state records changed.
   // 4: map cells end when decided; evolution's evaluations, this one included, are unchanged.
-  EXPECT_EQ(r.engine_version, 4);
-  EXPECT_EQ(r.trajectory_hash, 0x130926cca7f24252ULL);
-  EXPECT_EQ(Bits(r.fitness), 0x4057d82a15e8efd6ULL);  // 95.377568700291...
+  // 5: the first food is placed when the brain takes control, and the four simulations share
+  // one solver shuffle seed: the walker's open-loop gait now walks the same path in each.
+  EXPECT_EQ(r.engine_version, 5);
+  EXPECT_EQ(r.trajectory_hash, 0x973316259a573350ULL);
+  EXPECT_EQ(Bits(r.fitness), 0x40566af7b90b1341ULL);  // 89.671369801345...
 }
 
 }  // namespace
