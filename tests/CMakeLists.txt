@@ -27,6 +27,7 @@ add_executable(forage_tests
   engine/evolve/shipped_configs_test.cpp
   engine/forage/foraging_map_test.cpp
   engine/forage/knockout_test.cpp
+  engine/forage/steering_assay_test.cpp
   engine/world/world_test.cpp
   engine/util/text_checks_test.cpp
   engine/plugin/registry_test.cpp

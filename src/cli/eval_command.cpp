@@ -27,6 +27,7 @@ struct EvalOptions {
   SpecOptions spec;
   bool json = false;
   bool no_food_sensors = false;
+  std::string ablation;  // with --no-food-sensors: how; alone, it implies --no-food-sensors
   std::string trace_file;
 };
 
@@ -138,10 +139,20 @@ int Run(const EvalOptions& o) {
     trace = &sink;
   }
   const PhysicsConfig physics;
-  const Knockout food_blind{{}, true};  // the control of a foraging claim
+  std::optional<FoodAblation> ablation;
+  if (!o.ablation.empty()) {
+    ablation = ParseFoodAblation(o.ablation);
+    if (!ablation) {
+      return Fail(Status::InvalidInput("--ablation: '" + o.ablation +
+                                       "' is not an ablation (expected zero, frozen or decoy)"));
+    }
+  }
+  // The control of a foraging claim: decoy sensors unless told otherwise (docs/foraging.md).
+  const bool blind = o.no_food_sensors || ablation.has_value();
+  const Knockout food_blind{{}, true, ablation.value_or(FoodAblation::kDecoy)};
   Result<EvaluationResult> result =
       Evaluate(*genome, *spec, physics, GrowthOptions::FromDescription(*description), trace,
-               o.no_food_sensors ? &food_blind : nullptr);
+               blind ? &food_blind : nullptr);
   if (result.ok() && trace != nullptr) {
     if (Status s = WriteOutputFile(o.trace_file, trace_text); !s.ok()) return Fail(s);
   }
@@ -166,7 +177,12 @@ void AddEvalCommand(CLI::App& app, int* exit_code) {
   AddSpecOptions(eval, o->spec);
   eval->add_flag("--json", o->json, "Print the result as one JSON object");
   eval->add_flag("--no-food-sensors", o->no_food_sensors,
-                 "Knock out the food sensors (angle and distance read 0): the food-blind control");
+                 "Ablate the food sensors (as --ablation says; decoy by default): the "
+                 "food-blind control");
+  eval->add_option("--ablation", o->ablation,
+                   "How the food sensors are ablated: zero (read 0), frozen (hold their reading "
+                   "when the brain took control) or decoy (track a decoy food); implies "
+                   "--no-food-sensors");
   eval->add_option("--trace", o->trace_file, "Write one CSV row per simulated step to this file")
       ->check(NonEmptyPath());
   eval->callback([o, exit_code] { *exit_code = Run(*o); });

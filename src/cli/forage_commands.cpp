@@ -40,8 +40,22 @@ struct ForageOptions {
   std::string foods = "10";
   std::string trials = "100";
   std::string seed = "1";
+  std::string ablation;  // map, profile: empty (intact); knockout: the default mode
+  std::string seeds = "1-5";
+  std::string directions = "8";
   bool json = false;
 };
+
+// The ablation of the food sensors that knockout and assay use unless told otherwise: decoy
+// sensors keep the statistics of their readings and lose only where the food is (docs/foraging.md).
+constexpr FoodAblation kDefaultAblation = FoodAblation::kDecoy;
+
+Result<std::optional<FoodAblation>> AblationOption(const std::string& text) {
+  if (text.empty()) return std::optional<FoodAblation>();
+  if (std::optional<FoodAblation> a = ParseFoodAblation(text)) return a;
+  return Status::InvalidInput("--ablation: '" + text +
+                              "' is not an ablation (expected zero, frozen or decoy)");
+}
 
 // The genome, what it is simulated under, and a label: organism N of the store (its
 // experiment's physics and description; the store kept open to store what is computed), or
@@ -273,6 +287,9 @@ int RunMap(const ForageOptions& o) {
           Status::InvalidInput("--conditional: '" + o.conditional + "' is not X,Y in metres"));
     settings.conditional = Vec2{*x, *y};
   }
+  Result<std::optional<FoodAblation>> ablation = AblationOption(o.ablation);
+  if (!ablation.ok()) return Fail(ablation.status());
+  settings.ablation = *ablation;
   Result<std::optional<ColourScale>> fixed_scale = ParseScale(o.scale);
   if (!fixed_scale.ok()) return Fail(fixed_scale.status());
   Result<std::unique_ptr<Evaluator>> evaluator = EvaluatorFor(o.threads);
@@ -281,7 +298,12 @@ int RunMap(const ForageOptions& o) {
   auto target = Target(o);
   if (!target.ok()) return Fail(target.status());
   std::optional<ForagingMap> stored;
-  if (target->store) {
+  // The store keeps intact maps; an ablated one is the control, drawn and not stored.
+  const bool storable = target->store && !settings.ablation;
+  if (settings.ablation && target->store)
+    std::fprintf(stderr, "map: the food sensors ablated (%s): drawn, not stored\n",
+                 std::string(Name(*settings.ablation)).c_str());
+  if (storable) {
     Result<std::optional<ForagingMap>> found =
         store::FindMap(*target->store, *target->organism, settings);
     if (!found.ok()) return Fail(found.status());
@@ -292,7 +314,7 @@ int RunMap(const ForageOptions& o) {
                                                 GrowthOptions::FromDescription(target->description),
                                                 **evaluator, Progress("map"));
   if (!map.ok()) return Fail(map.status());
-  if (target->store && !stored) {
+  if (storable && !stored) {
     Result<std::optional<int64_t>> id = store::SaveMap(*target->store, *target->organism, *map);
     if (!id.ok()) return Fail(id.status());
     if (!*id)
@@ -415,13 +437,20 @@ int RunProfile(const ForageOptions& o) {
   Result<uint64_t> seed = Integer("--seed", o.seed, 0, UINT64_MAX);
   if (!seed.ok()) return Fail(seed.status());
   settings.seed = *seed;
+  Result<std::optional<FoodAblation>> ablation = AblationOption(o.ablation);
+  if (!ablation.ok()) return Fail(ablation.status());
+  settings.ablation = *ablation;
   Result<std::unique_ptr<Evaluator>> evaluator = EvaluatorFor(o.threads);
   if (!evaluator.ok()) return Fail(evaluator.status());
   if (Status s = CheckOut(o); !s.ok()) return Fail(s);
   auto target = Target(o);
   if (!target.ok()) return Fail(target.status());
   std::optional<ForagingProfile> stored;
-  if (target->store) {
+  const bool storable = target->store && !settings.ablation;
+  if (settings.ablation && target->store)
+    std::fprintf(stderr, "profile: the food sensors ablated (%s): shown, not stored\n",
+                 std::string(Name(*settings.ablation)).c_str());
+  if (storable) {
     Result<std::optional<ForagingProfile>> found =
         store::FindProfile(*target->store, *target->organism, settings);
     if (!found.ok()) return Fail(found.status());
@@ -433,7 +462,7 @@ int RunProfile(const ForageOptions& o) {
                               GrowthOptions::FromDescription(target->description), **evaluator,
                               Progress("profile"));
   if (!p.ok()) return Fail(p.status());
-  if (target->store && !stored) {
+  if (storable && !stored) {
     Result<std::optional<int64_t>> id = store::SaveProfile(*target->store, *target->organism, *p);
     if (!id.ok()) return Fail(id.status());
     if (!*id)
@@ -476,8 +505,8 @@ int RunProfile(const ForageOptions& o) {
   return 0;
 }
 
-std::string KnockoutName(const KnockoutEntry& e) {
-  if (e.food_sensors) return "food sensors";
+std::string KnockoutName(const KnockoutEntry& e, FoodAblation ablation) {
+  if (e.food_sensors) return "food sensors (" + std::string(Name(ablation)) + ")";
   return "neuron " + std::to_string(e.neuron) + " (" + std::string(Info(e.type).name) + ", " +
          (e.block >= 0 ? "block " + std::to_string(e.block) : std::string("global")) + ")";
 }
@@ -485,6 +514,9 @@ std::string KnockoutName(const KnockoutEntry& e) {
 int RunKnockout(const ForageOptions& o) {
   Result<uint64_t> seed = Integer("--seed", o.seed, 0, UINT64_MAX);
   if (!seed.ok()) return Fail(seed.status());
+  Result<std::optional<FoodAblation>> chosen = AblationOption(o.ablation);
+  if (!chosen.ok()) return Fail(chosen.status());
+  const FoodAblation ablation = chosen->value_or(kDefaultAblation);
   Result<std::unique_ptr<Evaluator>> evaluator = EvaluatorFor(o.threads);
   if (!evaluator.ok()) return Fail(evaluator.status());
   auto target = Target(o);
@@ -500,7 +532,12 @@ int RunKnockout(const ForageOptions& o) {
   }
   spec.food_seed = *seed;
   std::optional<KnockoutReport> stored;
-  if (target->store) {
+  // The store keeps knockouts of the default ablation; another mode is shown, not stored.
+  const bool storable = target->store && ablation == kDefaultAblation;
+  if (target->store && !storable)
+    std::fprintf(stderr, "knockout: food sensors ablated as %s: shown, not stored\n",
+                 std::string(Name(ablation)).c_str());
+  if (storable) {
     Result<std::optional<KnockoutReport>> found =
         store::FindKnockouts(*target->store, *target->organism, *seed);
     if (!found.ok()) return Fail(found.status());
@@ -509,13 +546,14 @@ int RunKnockout(const ForageOptions& o) {
   Result<KnockoutReport> report =
       stored ? Result<KnockoutReport>(*stored)
              : ComputeKnockouts(target->genome, spec, target->physics,
-                                GrowthOptions::FromDescription(target->description), **evaluator);
+                                GrowthOptions::FromDescription(target->description), **evaluator,
+                                ablation);
   if (!report.ok()) return Fail(report.status());
   if (!report->valid) {
     return Fail(Status::InvalidInput(target->label + " is not simulated (" +
                                      report->invalid_reason + "); nothing to knock out"));
   }
-  if (target->store && !stored) {
+  if (storable && !stored) {
     Result<int64_t> id = store::SaveKnockouts(*target->store, *target->organism, *seed, *report);
     if (!id.ok()) return Fail(id.status());
   }
@@ -528,9 +566,9 @@ int RunKnockout(const ForageOptions& o) {
       const KnockoutEntry& e = report->knockouts[i];
       if (e.food_sensors) {
         std::printf(
-            "%s{\"target\": \"food sensors\", \"neuron\": null, \"block\": null, "
-            "\"type\": null, ",
-            i ? ", " : "");
+            "%s{\"target\": \"food sensors\", \"ablation\": \"%s\", \"neuron\": null, "
+            "\"block\": null, \"type\": null, ",
+            i ? ", " : "", std::string(Name(ablation)).c_str());
       } else {
         std::printf("%s{\"target\": \"neuron\", \"neuron\": %u, \"block\": %s, \"type\": \"%s\", ",
                     i ? ", " : "", e.neuron,
@@ -551,11 +589,114 @@ int RunKnockout(const ForageOptions& o) {
   for (const KnockoutEntry& e : report->knockouts) {
     const double change = report->fitness != 0 ? e.fitness / report->fitness - 1.0 : 0.0;
     if (e.fitness == report->fitness && !e.food_sensors) ++neutral;
-    std::printf("%-34s %14.6g %+9.1f%% %6u\n", KnockoutName(e).c_str(), e.fitness, 100.0 * change,
-                e.foods_absorbed);
+    std::printf("%-34s %14.6g %+9.1f%% %6u\n", KnockoutName(e, ablation).c_str(), e.fitness,
+                100.0 * change, e.foods_absorbed);
   }
   std::printf("%zu of %zu neuron(s) neutral (the same fitness without them)\n", neutral,
               report->knockouts.size() - 1);
+  return 0;
+}
+
+// "A-B" or "A": the assay's food seeds.
+Result<std::pair<uint64_t, uint64_t>> SeedRange(const std::string& text) {
+  const size_t dash = text.find('-');
+  const std::string first = dash == std::string::npos ? text : text.substr(0, dash);
+  const std::string last = dash == std::string::npos ? text : text.substr(dash + 1);
+  Result<uint64_t> a = Integer("--seeds", first, 0, static_cast<uint64_t>(INT64_MAX));
+  Result<uint64_t> b = Integer("--seeds", last, 0, static_cast<uint64_t>(INT64_MAX));
+  if (!a.ok() || !b.ok() || *b < *a || *b - *a >= 1000) {
+    return Status::InvalidInput("--seeds: '" + text +
+                                "' is not A-B with A <= B, at most 1000 seeds (e.g. 1-5)");
+  }
+  return std::make_pair(*a, *b);
+}
+
+std::string Metres(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%+.2f", v);
+  return text;
+}
+
+int RunAssay(const ForageOptions& o) {
+  AssaySettings settings;
+  Result<std::pair<uint64_t, uint64_t>> seeds = SeedRange(o.seeds);
+  if (!seeds.ok()) return Fail(seeds.status());
+  settings.first_seed = seeds->first;
+  settings.last_seed = seeds->second;
+  Result<uint64_t> k = Integer("--directions", o.directions, 1, 8);
+  if (!k.ok()) return Fail(k.status());
+  settings.directions = static_cast<uint32_t>(*k);
+  Result<std::optional<FoodAblation>> chosen = AblationOption(o.ablation);
+  if (!chosen.ok()) return Fail(chosen.status());
+  settings.ablation = chosen->value_or(kDefaultAblation);
+  if (Status s = Validate(settings); !s.ok()) return Fail(s.WithContext("assay"));
+  Result<std::unique_ptr<Evaluator>> evaluator = EvaluatorFor(o.threads);
+  if (!evaluator.ok()) return Fail(evaluator.status());
+  auto target = Target(o);
+  if (!target.ok()) return Fail(target.status());
+  // A stored organism is assayed under its experiment's timer, distance and noise; a genome
+  // file under the built-in protocol's.
+  EvaluationSpec spec;
+  if (target->organism) {
+    Result<ExperimentConfig> config =
+        target->store->StoredExperimentConfig(target->organism->experiment_id);
+    if (!config.ok()) return Fail(config.status());
+    spec = config->evaluation;
+  }
+  const std::string protocol = settings.ProtocolText(spec);
+  std::optional<store::StoredAssay> stored;
+  if (target->store) {
+    Result<std::optional<store::StoredAssay>> found =
+        store::FindAssay(*target->store, *target->organism, protocol);
+    if (!found.ok()) return Fail(found.status());
+    stored = std::move(found).value();
+  }
+  AssayReport report;
+  std::string json;
+  if (stored) {
+    report = stored->report;
+    json = stored->json;
+    std::fprintf(stderr, "assay: found in %s, shown without simulating\n", o.db.c_str());
+  } else {
+    Result<AssayReport> computed =
+        RunSteeringAssay(target->genome, spec, settings, target->physics,
+                         GrowthOptions::FromDescription(target->description), **evaluator);
+    if (!computed.ok()) return Fail(computed.status());
+    if (!computed->valid) {
+      return Fail(Status::InvalidInput(target->label + " is not simulated (" +
+                                       computed->invalid_reason + "); nothing to assay"));
+    }
+    report = std::move(computed).value();
+    json = AssayJson(report, settings);
+    if (target->store) {
+      Result<int64_t> id =
+          store::SaveAssay(*target->store, *target->organism, protocol, report, json);
+      if (!id.ok()) return Fail(id.status());
+    }
+  }
+  if (o.json) {
+    std::printf("%s\n", json.c_str());
+    return 0;
+  }
+  std::printf(
+      "%s: steering assay, %u direction(s) x %llu seed(s) (%llu-%llu), one food %s m away, "
+      "timer %s s\n",
+      target->label.c_str(), settings.directions, static_cast<unsigned long long>(settings.seeds()),
+      static_cast<unsigned long long>(settings.first_seed),
+      static_cast<unsigned long long>(settings.last_seed), FormatDouble(spec.food_distance).c_str(),
+      FormatDouble(spec.timer).c_str());
+  std::printf("%-10s %16s %16s %8s %8s\n", "direction", "intact (m)", "ablated (m)", "reached",
+              "ablated");
+  for (uint32_t d = 0; d < settings.directions; ++d) {
+    const double degrees = 360.0 * d / settings.directions;
+    char angle[16];
+    std::snprintf(angle, sizeof angle, "%.0f deg", degrees);
+    std::printf("%-10s %16s %16s %5u/%-2llu %5u/%-2llu\n", angle, Metres(report.intact[d]).c_str(),
+                Metres(report.ablated[d]).c_str(), report.intact_absorbed[d],
+                static_cast<unsigned long long>(settings.seeds()), report.ablated_absorbed[d],
+                static_cast<unsigned long long>(settings.seeds()));
+  }
+  std::printf("%s\n", report.reading.c_str());
   return 0;
 }
 
@@ -579,6 +720,8 @@ void AddForagingCommands(CLI::App& app, int* exit_code) {
   map->add_option("--threads", o->threads, "Threads (0: every core)")->capture_default_str();
   map->add_option("--out", o->out, "PNG file to draw (SVG if it ends in .svg)")
       ->check(NonEmptyPath());
+  map->add_option("--ablation", o->ablation,
+                  "Ablate the food sensors (zero, frozen or decoy): the map's control, not stored");
   map->add_flag("--json", o->json, "Every cell as JSON");
   map->callback([o, exit_code] { *exit_code = RunMap(*o); });
 
@@ -597,6 +740,8 @@ void AddForagingCommands(CLI::App& app, int* exit_code) {
   profile->add_option("--out", o->out, "PNG file to draw (SVG if it ends in .svg)")
       ->check(NonEmptyPath());
   profile->add_option("--data", o->data, "CSV file of the rates drawn")->check(NonEmptyPath());
+  profile->add_option("--ablation", o->ablation,
+                      "Ablate the food sensors (zero, frozen or decoy): the control, not stored");
   profile->add_flag("--json", o->json, "Rates as JSON");
   profile->callback([o, exit_code] { *exit_code = RunProfile(*o); });
 
@@ -610,8 +755,28 @@ void AddForagingCommands(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   knockout->add_option("--seed", o->seed, "Food seed of every evaluation")->capture_default_str();
   knockout->add_option("--threads", o->threads, "Threads (0: every core)")->capture_default_str();
+  knockout->add_option("--ablation", o->ablation,
+                       "How the food sensors' entry ablates them: zero, frozen or decoy "
+                       "(default decoy; only the default is stored)");
   knockout->add_flag("--json", o->json, "The result as JSON");
   knockout->callback([o, exit_code] { *exit_code = RunKnockout(*o); });
+
+  CLI::App* assay = app.add_subcommand(
+      "assay", "Does it steer? Approach toward food in K directions, intact and food-blind");
+  assay->add_option("TARGET", o->target, "Organism id in --db, or a genome file")
+      ->check(NonEmptyPath())
+      ->required();
+  assay->add_option("--db", o->db, "Lineage store")->check(NonEmptyPath())->capture_default_str();
+  assay->add_option("--seeds", o->seeds, "Food seeds A-B: each gives one food per direction")
+      ->capture_default_str();
+  assay->add_option("--directions", o->directions, "K primary directions: 1, 2, 4 or 8")
+      ->capture_default_str();
+  assay->add_option("--ablation", o->ablation,
+                    "How the control's food sensors are ablated: zero, frozen or decoy (default "
+                    "decoy)");
+  assay->add_option("--threads", o->threads, "Threads (0: every core)")->capture_default_str();
+  assay->add_flag("--json", o->json, "The result as JSON");
+  assay->callback([o, exit_code] { *exit_code = RunAssay(*o); });
 }
 
 }  // namespace forage::cli

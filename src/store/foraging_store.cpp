@@ -3,6 +3,7 @@
 #include "store/store_access.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 
 #include "store/seals.h"
@@ -308,6 +309,86 @@ Result<int64_t> SaveKnockouts(LineageStore& store, const OrganismContext& organi
     if (Status st = r->Run(); !st.ok()) return st;
   }
   if (Status st = SealRecord(StoreAccess::Db(store), "knockouts", id); !st.ok()) return st;
+  if (Status st = txn->Commit(); !st.ok()) return st;
+  return id;
+}
+
+namespace {
+
+// "[1.5, -2, 3]" (SQLite's json_extract of a number array) as numbers: every number was written
+// by FormatDouble, whose shortest round-trip text reads back to the same bits.
+template <typename T>
+std::vector<T> NumberArray(const std::string& text) {
+  std::vector<T> values;
+  const char* p = text.c_str();
+  while (*p != '\0') {
+    if (*p == '[' || *p == ',' || *p == ' ' || *p == ']') {
+      ++p;
+      continue;
+    }
+    char* end = nullptr;
+    const double v = std::strtod(p, &end);
+    if (end == p) break;
+    values.push_back(static_cast<T>(v));
+    p = end;
+  }
+  return values;
+}
+
+}  // namespace
+
+Result<std::optional<StoredAssay>> FindAssay(LineageStore& store, const OrganismContext& organism,
+                                             const std::string& protocol) {
+  Result<Statement> q = StoreAccess::Db(store).Prepare(
+      "SELECT report, steers, p_value, json_extract(report, '$.intact'), "
+      "json_extract(report, '$.ablated'), json_extract(report, '$.intact_absorbed'), "
+      "json_extract(report, '$.ablated_absorbed'), json_extract(report, '$.mean_intact'), "
+      "json_extract(report, '$.mean_ablated'), json_extract(report, '$.directions_approached'), "
+      "json_extract(report, '$.reading') FROM assays WHERE organism_id = ? AND "
+      "engine_version = ? AND context_hash = ? AND protocol = ?");
+  if (!q.ok()) return q.status();
+  q->Bind(1, organism.organism)
+      .Bind(2, int64_t{kEngineVersion})
+      .Bind(3, organism.context_hash)
+      .Bind(4, protocol);
+  Result<bool> row = q->Step();
+  if (!row.ok()) return row.status();
+  if (!*row) return std::optional<StoredAssay>();
+  StoredAssay a;
+  a.json = q->Text(0);
+  a.report.valid = true;
+  a.report.steers = q->Int(1) == 1;
+  a.report.p_value = q->Real(2);
+  a.report.intact = NumberArray<double>(q->Text(3));
+  a.report.ablated = NumberArray<double>(q->Text(4));
+  a.report.intact_absorbed = NumberArray<uint32_t>(q->Text(5));
+  a.report.ablated_absorbed = NumberArray<uint32_t>(q->Text(6));
+  a.report.mean_intact = q->Real(7);
+  a.report.mean_ablated = q->Real(8);
+  a.report.directions_approached = static_cast<uint32_t>(q->Int(9));
+  a.report.reading = q->Text(10);
+  return std::optional<StoredAssay>(std::move(a));
+}
+
+Result<int64_t> SaveAssay(LineageStore& store, const OrganismContext& organism,
+                          const std::string& protocol, const AssayReport& report,
+                          const std::string& json) {
+  Result<Statement> s = StoreAccess::Db(store).Prepare(
+      "INSERT INTO assays (organism_id, engine_version, context_hash, protocol, steers, p_value, "
+      "report) VALUES (?,?,?,?,?,?,?)");
+  if (!s.ok()) return s.status();
+  s->Bind(1, organism.organism)
+      .Bind(2, int64_t{kEngineVersion})
+      .Bind(3, organism.context_hash)
+      .Bind(4, protocol)
+      .Bind(5, int64_t{report.steers ? 1 : 0})
+      .Bind(6, report.p_value)
+      .Bind(7, json);
+  Result<Transaction> txn = Transaction::Begin(StoreAccess::Db(store));
+  if (!txn.ok()) return txn.status();
+  if (Status st = s->Run(); !st.ok()) return st;
+  const auto id = static_cast<int64_t>(sqlite3_last_insert_rowid(StoreAccess::Db(store).handle()));
+  if (Status st = SealRecord(StoreAccess::Db(store), "assays", id); !st.ok()) return st;
   if (Status st = txn->Commit(); !st.ok()) return st;
   return id;
 }

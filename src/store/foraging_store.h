@@ -8,6 +8,7 @@
 
 #include "engine/forage/foraging_map.h"
 #include "engine/forage/knockout.h"
+#include "engine/forage/steering_assay.h"
 #include "store/lineage_store.h"
 
 namespace forage::store {
@@ -31,5 +32,17 @@ Result<std::optional<KnockoutReport>> FindKnockouts(LineageStore& store,
                                                     uint64_t food_seed);
 Result<int64_t> SaveKnockouts(LineageStore& store, const OrganismContext& organism,
                               uint64_t food_seed, const KnockoutReport& report);
+
+// A steering assay under the organism's context, this engine version and `protocol`
+// (AssaySettings::ProtocolText): the report as stored, JSON and all.
+struct StoredAssay {
+  AssayReport report;
+  std::string json;
+};
+Result<std::optional<StoredAssay>> FindAssay(LineageStore& store, const OrganismContext& organism,
+                                             const std::string& protocol);
+Result<int64_t> SaveAssay(LineageStore& store, const OrganismContext& organism,
+                          const std::string& protocol, const AssayReport& report,
+                          const std::string& json);
 
 }  // namespace forage::store

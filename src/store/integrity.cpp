@@ -200,6 +200,9 @@ Status ExperimentTextCheck(Database& db, Problems& problems) {
 
 Status RecordSealCheck(Database& db, Problems& problems, size_t& count) {
   for (const RecordKind& kind : RecordKinds()) {
+    Result<bool> exists = TableExists(db, kind.table);
+    if (!exists.ok()) return exists.status();
+    if (!*exists) continue;
     Result<Table> keys = Collect(db,
                                  "SELECT t." + kind.key + ", s.digest FROM " + kind.table +
                                      " t LEFT JOIN record_seals s ON s.table_name = '" +

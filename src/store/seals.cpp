@@ -104,6 +104,7 @@ const std::vector<RecordKind>& RecordKinds() {
        "id",
        {{"profile_trials", "profile_id", "trial"}, {"profile_rates", "profile_id", "k"}}},
       {"knockouts", "id", {{"knockout_results", "knockout_id", "row"}}},
+      {"assays", "id", {}},  // schema 12 on: a store of an older schema has none to seal
   };
   return kinds;
 }
@@ -148,8 +149,21 @@ Status SealRecord(Database& db, const std::string& table, int64_t key) {
   return s->Run();
 }
 
+Result<bool> TableExists(Database& db, const std::string& table) {
+  Result<Statement> s =
+      db.Prepare("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = ?");
+  if (!s.ok()) return s.status();
+  s->Bind(1, table);
+  Result<bool> row = s->Step();
+  if (!row.ok()) return row.status();
+  return *row && s->Int(0) > 0;
+}
+
 Status SealUnsealedRecords(Database& db) {
   for (const RecordKind& kind : RecordKinds()) {
+    Result<bool> exists = TableExists(db, kind.table);
+    if (!exists.ok()) return exists.status();
+    if (!*exists) continue;
     Result<Statement> s =
         db.Prepare("SELECT " + kind.key + " FROM " + kind.table + " WHERE " + kind.key +
                    " NOT IN (SELECT row_key FROM record_seals WHERE table_name "
@@ -245,10 +259,9 @@ Result<std::vector<TableRows>> StoredCommit(Database& db, int64_t run, int64_t c
   if (Status s = add(MutationRows({}), born, {run, commit}); !s.ok()) return s;
   // Rejected draws (schema 12) count only where there are some, so that every seal made before
   // them, and every commit without one, verifies as it did.
-  Result<int64_t> has_rejected = db.QueryInt(
-      "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'rejected_draws'");
+  Result<bool> has_rejected = TableExists(db, "rejected_draws");
   if (!has_rejected.ok()) return has_rejected.status();
-  if (*has_rejected > 0) {
+  if (*has_rejected) {
     if (Status s = add(RejectedDrawRows(0, {}), "run_id = ? AND generation = ?", {run, commit});
         !s.ok())
       return s;

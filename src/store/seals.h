@@ -69,5 +69,7 @@ Result<std::string> RecordDigest(Database& db, const RecordKind& kind, int64_t k
 Status SealRecord(Database& db, const std::string& table, int64_t key);
 // Seals every record that has no seal yet (stores made before record seals existed).
 Status SealUnsealedRecords(Database& db);
+// Whether the store has `table` (a store of an older schema lacks the later ones).
+Result<bool> TableExists(Database& db, const std::string& table);
 
 }  // namespace forage::store

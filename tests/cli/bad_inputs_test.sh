@@ -164,6 +164,18 @@ refuse knockout-fifo "a FIFO, expected a regular file" "$forage" knockout fifo
 refuse knockout-missing-store "no such store" "$forage" knockout 1 --db none.db
 refuse knockout-unknown-organism "no organism 99999" "$forage" knockout 99999 --db s.db
 refuse knockout-seed "--seed: '-1' is not an integer" "$forage" knockout g.txt --seed -1
+refuse knockout-ablation "--ablation: 'none' is not an ablation (expected zero, frozen or decoy)" "$forage" knockout 1 --db s.db --ablation none
+refuse eval-ablation "--ablation: 'NaN' is not an ablation" "$forage" eval g.txt --ablation NaN
+refuse map-ablation "--ablation: 'ZERO' is not an ablation" "$forage" map 1 --db s.db --ablation ZERO
+refuse assay-fifo "a FIFO, expected a regular file" "$forage" assay fifo
+refuse assay-missing-store "no such store" "$forage" assay 1 --db none.db
+refuse assay-unknown-organism "no organism 99999" "$forage" assay 99999 --db s.db
+refuse assay-seeds-reversed "--seeds: '5-1' is not A-B with A <= B" "$forage" assay 1 --db s.db --seeds 5-1
+refuse assay-seeds-nan "--seeds: 'nan' is not A-B" "$forage" assay 1 --db s.db --seeds nan
+refuse assay-seeds-huge "at most 1000 seeds" "$forage" assay 1 --db s.db --seeds 1-99999999999
+refuse assay-directions "directions 3 is not one of 1, 2, 4, 8" "$forage" assay 1 --db s.db --directions 3
+refuse assay-directions-text "--directions: 'eight' is not an integer" "$forage" assay 1 --db s.db --directions eight
+refuse assay-ablation "--ablation: 'blind' is not an ablation" "$forage" assay 1 --db s.db --ablation blind
 
 # ---- a changed stage of a stage plan ----
 mkdir plan

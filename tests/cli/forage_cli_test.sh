@@ -78,6 +78,26 @@ assert all(k['target'] == 'neuron' and isinstance(k['neuron'], int) for k in d['
 [ "$(sqlite3 s.db 'SELECT COUNT(*) FROM knockout_results')" = "$(python3 -c "import json; print(len(json.load(open('k1.json'))['knockouts']))")" ] && pass || fail "knockout rows not stored"
 "$forage" knockout "$reference" > kfile.out 2>&1 && grep -q "food sensors" kfile.out && pass || fail "knockout of a genome file: $(tail -2 kfile.out)"
 "$forage" verify --db s.db > kverify.out 2>&1 && pass || fail "verify after knockout: $(grep problem kverify.out | head -3)"
+# Knockout with another ablation: shown, not stored.
+"$forage" knockout "$id" --db s.db --ablation zero --json > kz.json 2> kz.err && grep -q '"ablation": "zero"' kz.json && grep -q "shown, not stored" kz.err && pass || fail "knockout --ablation zero: $(cat kz.err)"
+[ "$(sqlite3 s.db 'SELECT COUNT(*) FROM knockouts')" = 1 ] && pass || fail "a non-default ablation was stored"
+# The steering assay: a food-blind walker does not steer (every paired difference is 0, p = 1);
+# stored for a stored organism and shown again without simulating; the same on 1 thread.
+"$forage" assay "$reference" --seeds 1-2 --json > a1.json 2>/dev/null && pass || fail "assay of a genome file"
+python3 -c "
+import json
+d = json.load(open('a1.json'))
+assert d['steers'] is False and d['p_value'] == 1 and len(d['intact']) == 8 and d['intact'] == d['ablated'], d
+" && pass || fail "assay of the food-blind reference walker: $(head -c 400 a1.json)"
+"$forage" assay "$reference" --seeds 1-2 --json --threads 1 > a1t.json 2>/dev/null
+cmp -s a1.json a1t.json && pass || fail "assay: different on 1 thread"
+"$forage" assay "$reference" --seeds 1-2 > a1.txt 2>/dev/null && grep -q "^does not steer: approaches food in" a1.txt && [ "$(grep -c ' deg ' a1.txt)" = 8 ] && pass || fail "assay table: $(cat a1.txt)"
+"$forage" assay "$id" --db s.db --seeds 1-1 --directions 4 --json > as1.json 2>/dev/null && pass || fail "assay of a stored organism"
+"$forage" assay "$id" --db s.db --seeds 1-1 --directions 4 --json > as2.json 2> as2.err
+cmp -s as1.json as2.json && grep -q "found in s.db, shown without simulating" as2.err && pass || fail "stored assay not reused: $(cat as2.err)"
+"$forage" assay "$id" --db s.db --seeds 1-1 --directions 4 > as3.txt 2>/dev/null && grep -q "steer" as3.txt && pass || fail "stored assay as a table: $(cat as3.txt)"
+[ "$(sqlite3 s.db "SELECT COUNT(*) FROM assays WHERE json_extract(report, '\$.directions') = 4")" = 1 ] && pass || fail "assay row not stored"
+"$forage" verify --db s.db > averify.out 2>&1 && pass || fail "verify after assay: $(grep problem averify.out | head -3)"
 
 # The built-in demo forages: a shortened run (6 of its 20 generations) already has organisms
 # that absorb food (the seed is fixed, so this is the same run every time).

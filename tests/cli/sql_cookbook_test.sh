@@ -15,6 +15,9 @@ mkdir bin && ln -s "$forage" bin/forage
 export PATH="$work/bin:$PATH"
 
 forage evolve --db lineage.db >/dev/null 2>&1 || fail "the README's main command failed"
+# The assays query reads what `forage assay` stores.
+best=$(forage sql "SELECT organism_id FROM evaluations ORDER BY generation DESC, fitness DESC, organism_id LIMIT 1" --db lineage.db --csv | tail -1 | tr -d "\r")
+forage assay "$best" --db lineage.db --seeds 1-1 --directions 4 >/dev/null 2>&1 || fail "forage assay $best failed"
 
 # Every ```sql block of the cookbook, in order.
 python3 - "$source_dir/docs/sql.md" <<'PY' >queries.txt

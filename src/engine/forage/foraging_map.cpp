@@ -161,8 +161,10 @@ Result<ForagingMap> ComputeMap(const Genome& genome, const MapSettings& settings
     if (blind.ok() && progress) progress(cells.size(), cells.size());
     return blind;
   }
+  const Knockout ablated{{}, true, settings.ablation.value_or(FoodAblation::kZero)};
+  const Knockout* knockout = settings.ablation ? &ablated : nullptr;
   std::vector<EvaluationJob> jobs;
-  for (const Vec2& cell : cells) jobs.push_back({&genome, CellSpec(settings, cell)});
+  for (const Vec2& cell : cells) jobs.push_back({&genome, CellSpec(settings, cell), knockout});
   Result<std::vector<EvaluationResult>> results =
       RunAll(jobs, physics, growth, evaluator, progress);
   if (!results.ok()) return results.status();
@@ -223,6 +225,8 @@ Result<ForagingProfile> ComputeProfile(const Genome& genome, const ProfileSettin
     return Status::InvalidInput("--trials must be in [1, 100000]");
   ForagingProfile profile;
   profile.settings = settings;
+  const Knockout ablated{{}, true, settings.ablation.value_or(FoodAblation::kZero)};
+  const Knockout* knockout = settings.ablation ? &ablated : nullptr;
   std::vector<EvaluationJob> jobs;
   for (uint32_t trial = 0; trial < settings.trials; ++trial) {
     EvaluationSpec spec =
@@ -230,7 +234,7 @@ Result<ForagingProfile> ComputeProfile(const Genome& genome, const ProfileSettin
     spec.foods_per_simulation = settings.foods;
     RandomStream stream(settings.seed, Purpose::kValidation, 1, trial);
     spec.food_seed = stream.NextU64() >> 1;
-    jobs.push_back({&genome, spec});
+    jobs.push_back({&genome, spec, knockout});
   }
   Result<std::vector<EvaluationResult>> results =
       RunAll(jobs, physics, growth, evaluator, progress);

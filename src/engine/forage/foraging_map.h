@@ -23,7 +23,8 @@ struct MapSettings {
   double timer = 60.0;        // s for each food source
   double settle_time = 2.0;
   double absorption_radius = 2.0;
-  std::optional<Vec2> conditional;  // the first food's position, for a conditional map
+  std::optional<Vec2> conditional;       // the first food's position, for a conditional map
+  std::optional<FoodAblation> ablation;  // the food sensors ablated: the map's control
 };
 
 // Cell centres in row-major order from (-w, -w): spacing 2w/(n-1), cells nearer than the
@@ -67,6 +68,7 @@ struct ProfileSettings {
   double settle_time = 2.0;
   double absorption_radius = 2.0;
   uint64_t seed = 1;
+  std::optional<FoodAblation> ablation;  // the food sensors ablated: the profile's control
 };
 
 struct ForagingProfile {

@@ -13,12 +13,12 @@ uint32_t FoodsAbsorbed(const EvaluationResult& r) {
 
 Result<KnockoutReport> ComputeKnockouts(const Genome& genome, const EvaluationSpec& spec,
                                         const PhysicsConfig& physics, const GrowthOptions& growth,
-                                        const Evaluator& evaluator) {
+                                        const Evaluator& evaluator, FoodAblation ablation) {
   const Phenotype phenotype = Grow(genome, growth);
   const Wiring wiring = Wiring::Build(genome, phenotype, SensorLayout{}, {}, {});
   std::vector<Knockout> knockouts;
   for (uint32_t i = 0; i < wiring.neurons.size(); ++i) knockouts.push_back({{i}, false});
-  knockouts.push_back({{}, true});
+  knockouts.push_back({{}, true, ablation});
   std::vector<EvaluationJob> jobs{{&genome, spec, nullptr}};
   for (const Knockout& k : knockouts) jobs.push_back({&genome, spec, &k});
   Result<std::vector<EvaluationResult>> results = evaluator.EvaluateAll(jobs, physics, growth);

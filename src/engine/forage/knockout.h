@@ -1,5 +1,5 @@
 // Knockout analysis (the paper's own instrument): an organism evaluated intact, then with each
-// neuron's output held at 0, then with its food sensors reading 0, all on the same seeds, so
+// neuron's output held at 0, then with its food sensors ablated, all on the same seeds, so
 // that each difference is the neuron's (or the sensors') alone.
 #pragma once
 
@@ -30,8 +30,10 @@ struct KnockoutReport {
   std::vector<KnockoutEntry> knockouts;  // every neuron in order, then the food sensors
 };
 
+// `ablation`: how the food sensors' entry reads them (docs/foraging.md).
 Result<KnockoutReport> ComputeKnockouts(const Genome& genome, const EvaluationSpec& spec,
                                         const PhysicsConfig& physics, const GrowthOptions& growth,
-                                        const Evaluator& evaluator);
+                                        const Evaluator& evaluator,
+                                        FoodAblation ablation = FoodAblation::kDecoy);
 
 }  // namespace forage

@@ -44,9 +44,8 @@ std::string JsonString(const std::string& text) {
   return s + "\"";
 }
 
-// One-sided paired sign-flip test of "intact approaches more than ablated": the share of
-// random sign assignments to the pairs' differences whose mean is at least the observed one,
-// with the observed assignment counted (so p > 0). Exact zeros (a food-blind body) give p = 1.
+}  // namespace
+
 double SignFlipPValue(const std::vector<double>& differences, uint32_t permutations,
                       uint64_t seed) {
   double observed = 0;
@@ -65,8 +64,6 @@ double SignFlipPValue(const std::vector<double>& differences, uint32_t permutati
   }
   return static_cast<double>(at_least) / (static_cast<double>(permutations) + 1.0);
 }
-
-}  // namespace
 
 std::string AssaySettings::ProtocolText(const EvaluationSpec& spec) const {
   return "directions " + std::to_string(directions) + " seeds " + std::to_string(first_seed) + "-" +

@@ -51,6 +51,12 @@ Result<AssayReport> RunSteeringAssay(const Genome& genome, const EvaluationSpec&
                                      const AssaySettings& settings, const PhysicsConfig& physics,
                                      const GrowthOptions& growth, const Evaluator& evaluator);
 
+// The assay's test: one-sided paired sign-flip (randomisation) test that the pairs' differences
+// (intact minus ablated approach) have a positive mean. `permutations` random sign assignments
+// from a keyed stream of `seed`; p = (1 + those whose sum is at least the observed) / (1 +
+// permutations), so p > 0, and exact zeros everywhere (a food-blind body) give p = 1.
+double SignFlipPValue(const std::vector<double>& differences, uint32_t permutations, uint64_t seed);
+
 // The report as JSON: {"steers": ..., "p_value": ..., "intact": [...], "ablated": [...], ...}.
 std::string AssayJson(const AssayReport& report, const AssaySettings& settings);
 
