@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Sims brain against CTRNN brain on the same protocols, seeds and budgets (docs/results.md):
 #  1. locomotion: scripts/results-locomotion.sh with each description;
-#  2. approach: scripts/results-conditional.sh with each description;
+#  2. steering: scripts/results-steering.sh with each description (the steering assay);
 #  3. food absorbed: the built-in demo (experiments/demo/default.toml and its CTRNN twin
 #     experiments/demo/ctrnn.toml) with seeds 1-5; each final best re-evaluated on the demo's
 #     protocol (2 directions, 3 foods 4 m away, 5 % noise, 10 s timers) on seed 99, which none
@@ -17,8 +17,10 @@ for brain in sims ctrnn; do
   [ "$brain" = ctrnn ] && desc=descriptions/ctrnn-walker.desc
   echo "== $brain: locomotion"
   FORAGE_DESCRIPTION=$desc scripts/results-locomotion.sh "$out/locomotion-$brain.db" | tail -1
-  echo "== $brain: approach"
-  FORAGE_DESCRIPTION=$desc scripts/results-conditional.sh "$out/conditional-$brain.db" | tail -1
+  echo "== $brain: steering"
+  rm -f "$out/steering-$brain.db" "$out/steering-$brain.db-wal" "$out/steering-$brain.db-shm"
+  FORAGE_DESCRIPTION=$desc scripts/results-steering.sh experiments/demo/stage1.toml 10 "" \
+    "$out/steering-$brain.db" | sed -n '2,12p'
 done
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT

@@ -382,6 +382,10 @@ Result<std::vector<int64_t>> RunStages(LineageStore& store, const std::vector<St
       if (say)
         say("stage '" + config.name + "': experiment " + std::to_string(experiment) +
             " already in the store; continuing it");
+      // An experiment continues under the protocol of the engine that began it.
+      Result<int> engine = store.ExperimentEngineVersion(experiment);
+      if (!engine.ok()) return engine.status();
+      ApplyLegacyProtocol(config, *engine);
       Tally tally;
       if (Status s = CompleteExperiment(store, experiment, config, *d, evaluator, progress, &tally,
                                         Shard{});

@@ -69,10 +69,10 @@ std::string AssaySettings::ProtocolText(const EvaluationSpec& spec) const {
   return "directions " + std::to_string(directions) + " seeds " + std::to_string(first_seed) + "-" +
          std::to_string(last_seed) + " ablation " + std::string(Name(ablation)) + " permutations " +
          std::to_string(permutations) + " alpha " + FormatDouble(alpha) + " share " +
-         FormatDouble(min_direction_share) + " timer " + FormatDouble(spec.timer) + " distance " +
-         FormatDouble(spec.food_distance) + " noise " + FormatDouble(spec.noise) + " radius " +
-         FormatDouble(spec.absorption_radius) + " settle " + FormatDouble(spec.settle_time) +
-         " sensors " + spec.sensors;
+         FormatDouble(min_direction_share) + " approach " + FormatDouble(min_approach) + " timer " +
+         FormatDouble(spec.timer) + " distance " + FormatDouble(spec.food_distance) + " noise " +
+         FormatDouble(spec.noise) + " radius " + FormatDouble(spec.absorption_radius) + " settle " +
+         FormatDouble(spec.settle_time) + " sensors " + spec.sensors;
 }
 
 Status Validate(const AssaySettings& s) {
@@ -90,6 +90,9 @@ Status Validate(const AssaySettings& s) {
                                 " is outside [100, 10000000]");
   if (!(s.alpha > 0 && s.alpha < 1))
     return Status::InvalidInput("alpha " + FormatDouble(s.alpha) + " is outside (0, 1)");
+  if (!(s.min_approach >= 0 && s.min_approach < 1e4))
+    return Status::InvalidInput("minimum approach " + FormatDouble(s.min_approach) +
+                                " is outside [0, 10000) m");
   if (!(s.min_direction_share >= 0 && s.min_direction_share <= 1))
     return Status::InvalidInput("direction share " + FormatDouble(s.min_direction_share) +
                                 " is outside [0, 1]");
@@ -147,7 +150,7 @@ Result<AssayReport> RunSteeringAssay(const Genome& genome, const EvaluationSpec&
   const auto pairs = static_cast<double>(differences.size());
   report.mean_intact /= pairs;
   report.mean_ablated /= pairs;
-  for (double a : report.intact) report.directions_approached += a > 0 ? 1 : 0;
+  for (double a : report.intact) report.directions_approached += a >= settings.min_approach ? 1 : 0;
   report.p_value = SignFlipPValue(differences, settings.permutations, settings.first_seed);
   const auto needed =
       static_cast<uint32_t>(std::ceil(settings.min_direction_share * static_cast<double>(k)));
@@ -156,8 +159,9 @@ Result<AssayReport> RunSteeringAssay(const Genome& genome, const EvaluationSpec&
   report.steers = significant && general;
   report.reading = std::string(report.steers ? "steers" : "does not steer") +
                    ": approaches food in " + std::to_string(report.directions_approached) + " of " +
-                   std::to_string(k) + " directions (mean " + Fixed(report.mean_intact, 2) +
-                   " m; " + std::to_string(needed) + " needed), " + Fixed(report.mean_ablated, 2) +
+                   std::to_string(k) + " directions by " + FormatDouble(settings.min_approach) +
+                   " m or more (mean " + Fixed(report.mean_intact, 2) + " m; " +
+                   std::to_string(needed) + " needed), " + Fixed(report.mean_ablated, 2) +
                    " m with its food sensors ablated (" + std::string(Name(settings.ablation)) +
                    "); paired sign-flip test p = " + FormatDouble(report.p_value) +
                    (significant ? " < " : " >= ") + FormatDouble(settings.alpha);
@@ -170,6 +174,7 @@ std::string AssayJson(const AssayReport& r, const AssaySettings& s) {
   j += ", \"test\": \"one-sided paired sign-flip test of intact minus ablated approach\"";
   j += ", \"alpha\": " + FormatDouble(s.alpha);
   j += ", \"min_direction_share\": " + FormatDouble(s.min_direction_share);
+  j += ", \"min_approach\": " + FormatDouble(s.min_approach);
   j += ", \"directions\": " + std::to_string(s.directions);
   j += ", \"seeds\": [" + std::to_string(s.first_seed) + ", " + std::to_string(s.last_seed) + "]";
   j += ", \"ablation\": \"" + std::string(Name(s.ablation)) + "\"";

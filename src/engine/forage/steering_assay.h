@@ -20,7 +20,8 @@ struct AssaySettings {
   FoodAblation ablation = FoodAblation::kDecoy;
   uint32_t permutations = 20000;      // sign flips drawn for the p-value
   double alpha = 0.01;                // steers needs p below this ...
-  double min_direction_share = 0.75;  // ... and a positive approach in this share of directions
+  double min_direction_share = 0.75;  // ... and an approach in this share of directions,
+  double min_approach = 0.1;          // m: a direction's mean approach that counts (not jitter)
 
   uint32_t seeds() const { return static_cast<uint32_t>(last_seed - first_seed + 1); }
   // The settings as one canonical line, with the spec's timer, distance and noise: what a
@@ -39,7 +40,7 @@ struct AssayReport {
   std::vector<double> intact, ablated;
   std::vector<uint32_t> intact_absorbed, ablated_absorbed;  // foods absorbed, summed over seeds
   double mean_intact = 0, mean_ablated = 0;                 // over every (direction, seed) pair
-  uint32_t directions_approached = 0;                       // intact mean approach > 0
+  uint32_t directions_approached = 0;                       // intact mean approach >= min_approach
   double p_value = 1;
   bool steers = false;
   std::string reading;  // one line that says what the numbers mean

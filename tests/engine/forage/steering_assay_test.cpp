@@ -59,6 +59,30 @@ TEST(SteeringAssay, AFoodBlindWalkerDoesNotSteer) {
   EXPECT_NE(r.reading.find("does not steer"), std::string::npos);
 }
 
+TEST(SteeringAssay, AStage1SteererSteers) {
+  // Evolved with the paper's stage 1 settings, whose protocol (10 m, 10 s, 0.1 % noise, the
+  // built-in physics and description) is the default spec.
+  const AssayReport r = Assay(test::Stage1Steerer(), AssaySettings{});
+  ASSERT_TRUE(r.valid) << r.invalid_reason;
+  EXPECT_TRUE(r.steers) << r.reading;
+  EXPECT_LT(r.p_value, 0.01);
+  EXPECT_GE(r.directions_approached, 6u);
+  EXPECT_GT(r.mean_intact, r.mean_ablated + 0.5);
+  EXPECT_NE(r.reading.find("steers: approaches food in"), std::string::npos);
+}
+
+TEST(SteeringAssay, AFrozenAblationKeepsTheFirstBearing) {
+  // Why decoy is the default: frozen sensors keep the bearing the steerer read when its brain
+  // took control, which still points at the one food, so the frozen control approaches it as
+  // well as the intact organism and the test cannot tell them apart.
+  AssaySettings s;
+  s.ablation = FoodAblation::kFrozen;
+  const AssayReport r = Assay(test::Stage1Steerer(), s);
+  ASSERT_TRUE(r.valid);
+  EXPECT_FALSE(r.steers) << r.reading;
+  EXPECT_GT(r.mean_ablated, 0.5);
+}
+
 TEST(SteeringAssay, SettingsOutOfRangeAreRefused) {
   AssaySettings s;
   s.directions = 3;

@@ -83,6 +83,10 @@ Genome ReferenceWalker() {
   return DataGenome("reference-walker.genome");
 }
 
+Genome Stage1Steerer() {
+  return DataGenome("stage1-steerer.genome");
+}
+
 Genome DemoForager() {
   return DataGenome("demo-forager.genome");
 }

@@ -21,6 +21,10 @@ Genome ReferenceWalker();
 // brain reads the food sensors.
 Genome DemoForager();
 
+// tests/data/stage1-steerer.genome: evolved with the paper's stage 1 settings under engine 5; the
+// steering assay passes it (its file says how it was made).
+Genome Stage1Steerer();
+
 // A description file shipped in descriptions/, parsed once ("ctrnn-walker.desc").
 const Description& ShippedDescription(const std::string& file);
 
