@@ -37,9 +37,8 @@ Result<StoredEvaluation> LoadStoredEvaluation(store::LineageStore& store, int64_
     if (r.id == key.run) experiment = r.experiment_id;
   }
   if (Status s = RequirePlugins(store, experiment); !s.ok()) return s;
-  Result<std::string> config_text = store.ExperimentConfigText(experiment);
-  if (!config_text.ok()) return config_text.status();
-  Result<ExperimentConfig> config = ParseExperimentConfig(*config_text, "stored config");
+  // Under the protocol the experiment ran (an engine-4 store: its own).
+  Result<ExperimentConfig> config = store.StoredExperimentConfig(experiment);
   if (!config.ok()) return config.status();
   Result<std::string> description_text = store.ExperimentDescriptionText(experiment);
   if (!description_text.ok()) return description_text.status();

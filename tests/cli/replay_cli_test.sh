@@ -133,6 +133,9 @@ sqlite3 engine3.db < "$data/engine3-store.sql"
 expect engine3-replay 0 "stored by engine version 3, replayed by engine version 5 under the stored engine's protocol (first food placed at birth, a solver shuffle seed per simulation, invalid births kept): every other column compared bit for bit" "$forage" replay run 1 --db engine3.db
 grep -q "^identical$" out && pass || fail "engine3-replay: not identical: $(tail -3 out)"
 expect engine3-verify 0 "verified: no problem found" "$forage" verify --db engine3.db --replay 2
+# watch re-simulates an engine-3 organism under its own protocol too, and matches the store.
+best3=$(sqlite3 engine3.db "SELECT organism_id FROM evaluations WHERE valid = 1 ORDER BY fitness DESC, organism_id LIMIT 1")
+expect engine3-watch 0 "matches the store" "$forage" watch "$best3" --db engine3.db --out engine3.html
 # The previous layout is read as it is, and written again only once migrated.
 before=$(sha256sum engine3.db)
 expect engine3-resume 1 "store schema version 9 is older than this forage's (12); run 'forage migrate --db engine3.db'" "$forage" resume --db engine3.db
