@@ -251,9 +251,7 @@ Status RunInvariants(LineageStore& store, const RunInfo& run, Problems& problems
       break;
     }
   }
-  Result<std::string> text = store.ExperimentConfigText(run.experiment_id);
-  if (!text.ok()) return text.status();
-  Result<ExperimentConfig> config = ParseExperimentConfig(*text, "stored config");
+  Result<ExperimentConfig> config = store.StoredExperimentConfig(run.experiment_id);
   if (!config.ok()) {
     problems.push_back(name +
                        ": its experiment's config does not parse: " + config.status().message());
@@ -275,6 +273,33 @@ Status RunInvariants(LineageStore& store, const RunInfo& run, Problems& problems
       problems.push_back(name + ", generation " + Show(row[0]) + ": population has " +
                          Show(row[1]) + " slot(s), the config says " +
                          std::to_string(config->population));
+    }
+  }
+  if (config->invalid == InvalidPolicy::kRedraw) {
+    // docs/protocol.md section 2: an invalid birth is drawn again, never a member.
+    Result<Table> invalid =
+        Collect(db,
+                "SELECT p.generation, p.slot, p.organism_id FROM population p JOIN evaluations e "
+                "ON e.run_id = p.run_id AND e.generation = p.generation AND e.organism_id = "
+                "p.organism_id WHERE p.run_id = ? AND e.valid = 0 ORDER BY 1, 2",
+                {run.id});
+    if (!invalid.ok()) return invalid.status();
+    for (const Row& row : invalid->rows) {
+      problems.push_back(name + ", generation " + Show(row[0]) + ", slot " + Show(row[1]) +
+                         ": organism " + Show(row[2]) +
+                         " is invalid, but this experiment draws invalid births again");
+    }
+    Result<Table> late = Collect(db,
+                                 "SELECT r.generation, r.slot, r.attempt, o.id FROM rejected_draws "
+                                 "r JOIN organisms o ON o.run_id = r.run_id AND "
+                                 "o.birth_generation = r.generation AND o.birth_slot = r.slot "
+                                 "WHERE r.run_id = ? AND (o.rng_slot >> 32) <= r.attempt",
+                                 {run.id});
+    if (!late.ok()) return late.status();
+    for (const Row& row : late->rows) {
+      problems.push_back(name + ", generation " + Show(row[0]) + ", slot " + Show(row[1]) +
+                         ": rejected draw " + Show(row[2]) + " is not before organism " +
+                         Show(row[3]) + ", the draw that filled the slot");
     }
   }
   Result<Table> unborn = Collect(db,

@@ -202,6 +202,39 @@ TEST(Verify, RecordSealsCatchAChangedExperimentOrRun) {
   }
 }
 
+TEST(Verify, ATamperedRejectedDrawOrAnInvalidMemberIsCaught) {
+  // Each tamper names what verify must say; the seal chain catches every one as well.
+  const std::pair<const char*, const char*> cases[] = {
+      {"DROP TRIGGER rejected_draws_append_only_update; UPDATE rejected_draws SET attempt = "
+       "attempt + 1000 WHERE generation = 0",
+       "is not before organism"},
+      {"DROP TRIGGER rejected_draws_append_only_delete; DELETE FROM rejected_draws WHERE "
+       "generation = 0",
+       "seal"},
+      {"DROP TRIGGER evaluation_rows_append_only_update; UPDATE evaluation_rows SET valid = 0 "
+       "WHERE generation = 0",
+       "is invalid, but this experiment draws invalid births again"}};
+  for (const auto& [tamper, expected] : cases) {
+    const std::string path = TempPath("rejected.db");
+    EvolveInto(path, Small(2));
+    ASSERT_NE(Rows(path, "SELECT COUNT(*) FROM rejected_draws WHERE generation = 0"), "0|\n");
+    {
+      Result<Database> db = Database::Open(path, Database::Access::kReadWrite);
+      ASSERT_TRUE(db.ok());
+      ASSERT_TRUE(db->Execute(tamper).ok()) << tamper;
+    }
+    Result<std::unique_ptr<LineageStore>> s = LineageStore::Open(path, LineageStore::Mode::kRead);
+    ASSERT_TRUE(s.ok());
+    Result<VerifyReport> report = Verify(**s, 0, 1, LocalEvaluator(1));
+    ASSERT_TRUE(report.ok());
+    EXPECT_FALSE(report->ok()) << tamper;
+    std::string all;
+    for (const VerifyCheck& c : report->checks)
+      for (const std::string& p : c.problems) all += p + "\n";
+    EXPECT_NE(all.find(expected), std::string::npos) << tamper << "\n" << all;
+  }
+}
+
 TEST(Stop, AStopRequestLeavesWholeGenerationsAndResumeGivesTheUninterruptedStore) {
   const ExperimentConfig config = Small(4);
   const std::string whole = TempPath("whole.db");
