@@ -330,9 +330,21 @@ Result<int64_t> Evolve(LineageStore& store, const ExperimentConfig& config,
   if (Status s = ValidateConfig(config); !s.ok()) return s;
   Result<Description> d = ParseStoredDescription(description_text);
   if (!d.ok()) return d.status();
+  std::optional<Genome> seed;
   if (config.seed_organism != 0) {  // refuse before anything is written
     Result<Genome> g = SeedGenome(store, config.seed_organism, *d);
     if (!g.ok()) return g.status();
+    seed = std::move(g).value();
+  }
+  {
+    // The first slot's draws, as the first run will make them: a description (or a seed
+    // organism) that cannot produce a valid organism is refused before anything is written.
+    ExperimentConfig first = config;
+    first.population = 1;
+    Result<std::vector<Birth>> drawn =
+        InitialPopulation(first, *d, RunIdentity{config.seed, 0}, 1, seed ? &*seed : nullptr,
+                          config.seed_organism, nullptr);
+    if (!drawn.ok()) return drawn.status();
   }
   const store::ExecutionStart start = StartOf("evolve", evaluator, shard);
   int64_t execution = 0;
