@@ -69,6 +69,17 @@ struct TargetGenome {
   std::unique_ptr<store::LineageStore> store;
 };
 
+// What a target is knocked out and assayed under: a stored organism, its experiment's own
+// protocol (timer, distance, noise, sensors; an engine-4 experiment's as it ran); a genome file,
+// the built-in one.
+Result<EvaluationSpec> TargetProtocol(const TargetGenome& target) {
+  if (!target.organism) return EvaluationSpec{};
+  Result<ExperimentConfig> config =
+      target.store->StoredExperimentConfig(target.organism->experiment_id);
+  if (!config.ok()) return config.status();
+  return config->evaluation;
+}
+
 // The colour scale of a map: speeds toward the food up to `toward` m/s are red, away up to
 // `away` m/s blue (both > 0); --scale MIN,MAX sets them to MAX and -MIN.
 struct ColourScale {
@@ -521,15 +532,9 @@ int RunKnockout(const ForageOptions& o) {
   if (!evaluator.ok()) return Fail(evaluator.status());
   auto target = Target(o);
   if (!target.ok()) return Fail(target.status());
-  // A stored organism is knocked out under its experiment's own protocol; a genome file
-  // under the built-in one.
-  EvaluationSpec spec;
-  if (target->organism) {
-    Result<ExperimentConfig> config =
-        target->store->StoredExperimentConfig(target->organism->experiment_id);
-    if (!config.ok()) return Fail(config.status());
-    spec = config->evaluation;
-  }
+  Result<EvaluationSpec> protocol = TargetProtocol(*target);
+  if (!protocol.ok()) return Fail(protocol.status());
+  EvaluationSpec spec = *protocol;
   spec.food_seed = *seed;
   std::optional<KnockoutReport> stored;
   // The store keeps knockouts of the default ablation; another mode is shown, not stored.
@@ -634,15 +639,9 @@ int RunAssay(const ForageOptions& o) {
   if (!evaluator.ok()) return Fail(evaluator.status());
   auto target = Target(o);
   if (!target.ok()) return Fail(target.status());
-  // A stored organism is assayed under its experiment's timer, distance and noise; a genome
-  // file under the built-in protocol's.
-  EvaluationSpec spec;
-  if (target->organism) {
-    Result<ExperimentConfig> config =
-        target->store->StoredExperimentConfig(target->organism->experiment_id);
-    if (!config.ok()) return Fail(config.status());
-    spec = config->evaluation;
-  }
+  Result<EvaluationSpec> own = TargetProtocol(*target);
+  if (!own.ok()) return Fail(own.status());
+  const EvaluationSpec& spec = *own;
   const std::string protocol = settings.ProtocolText(spec);
   std::optional<store::StoredAssay> stored;
   if (target->store) {

@@ -182,22 +182,27 @@ TEST(Verify, ACheckWhoseQueryFailsIsAProblem) {
   EXPECT_TRUE(could_not_run);
 }
 
+// A small evolution of `generations`, `tamper` executed on it, then verify's every problem.
+Result<VerifyReport> VerifyTampered(const char* tamper, uint32_t generations) {
+  const std::string path = TempPath("tampered.db");
+  EvolveInto(path, Small(generations));
+  {
+    Result<Database> db = Database::Open(path, Database::Access::kReadWrite);
+    if (!db.ok()) return db.status();
+    if (Status s = db->Execute(tamper); !s.ok()) return s;
+  }
+  Result<std::unique_ptr<LineageStore>> s = LineageStore::Open(path, LineageStore::Mode::kRead);
+  if (!s.ok()) return s.status();
+  return Verify(**s, 0, 1, LocalEvaluator(1));
+}
+
 TEST(Verify, RecordSealsCatchAChangedExperimentOrRun) {
   for (const char* tamper :
        {"DROP TRIGGER experiments_append_only_update; UPDATE experiments SET build = 'forged'",
         "DROP TRIGGER experiments_append_only_update; UPDATE experiments SET name = 'other'",
         "DROP TRIGGER runs_append_only_update; UPDATE runs SET seed = 6"}) {
-    const std::string path = TempPath("tampered.db");
-    EvolveInto(path, Small(1));
-    {
-      Result<Database> db = Database::Open(path, Database::Access::kReadWrite);
-      ASSERT_TRUE(db.ok());
-      ASSERT_TRUE(db->Execute(tamper).ok()) << tamper;
-    }
-    Result<std::unique_ptr<LineageStore>> s = LineageStore::Open(path, LineageStore::Mode::kRead);
-    ASSERT_TRUE(s.ok());
-    Result<VerifyReport> report = Verify(**s, 0, 1, LocalEvaluator(1));
-    ASSERT_TRUE(report.ok());
+    Result<VerifyReport> report = VerifyTampered(tamper, 1);
+    ASSERT_TRUE(report.ok()) << report.status().message();
     EXPECT_FALSE(report->ok()) << tamper;
   }
 }
@@ -214,19 +219,12 @@ TEST(Verify, ATamperedRejectedDrawOrAnInvalidMemberIsCaught) {
       {"DROP TRIGGER evaluation_rows_append_only_update; UPDATE evaluation_rows SET valid = 0 "
        "WHERE generation = 0",
        "is invalid, but this experiment draws invalid births again"}};
+  const std::string path = TempPath("untampered.db");
+  EvolveInto(path, Small(2));
+  ASSERT_NE(Rows(path, "SELECT COUNT(*) FROM rejected_draws WHERE generation = 0"), "0|\n");
   for (const auto& [tamper, expected] : cases) {
-    const std::string path = TempPath("rejected.db");
-    EvolveInto(path, Small(2));
-    ASSERT_NE(Rows(path, "SELECT COUNT(*) FROM rejected_draws WHERE generation = 0"), "0|\n");
-    {
-      Result<Database> db = Database::Open(path, Database::Access::kReadWrite);
-      ASSERT_TRUE(db.ok());
-      ASSERT_TRUE(db->Execute(tamper).ok()) << tamper;
-    }
-    Result<std::unique_ptr<LineageStore>> s = LineageStore::Open(path, LineageStore::Mode::kRead);
-    ASSERT_TRUE(s.ok());
-    Result<VerifyReport> report = Verify(**s, 0, 1, LocalEvaluator(1));
-    ASSERT_TRUE(report.ok());
+    Result<VerifyReport> report = VerifyTampered(tamper, 2);
+    ASSERT_TRUE(report.ok()) << report.status().message();
     EXPECT_FALSE(report->ok()) << tamper;
     std::string all;
     for (const VerifyCheck& c : report->checks)
