@@ -31,6 +31,11 @@ struct EvalOptions {
   std::string trace_file;
 };
 
+// A trace value, empty where there is none: no food exists before the brain takes control.
+std::string OrEmpty(double v) {
+  return std::isfinite(v) ? FormatDouble(v) : std::string();
+}
+
 // A JSON string; the texts here (reasons forage writes) hold no quote or control character,
 // but escape them anyway.
 std::string JsonText(const std::string& text) {
@@ -132,9 +137,9 @@ int Run(const EvalOptions& o) {
                     FormatDouble(row.t) + ',' + (row.active ? "active" : "settle") + ',' +
                     FormatDouble(row.root_x) + ',' + FormatDouble(row.root_y) + ',' +
                     FormatDouble(row.root_z) + ',' + std::to_string(row.food_index) + ',' +
-                    FormatDouble(row.food_x) + ',' + FormatDouble(row.food_y) + ',' +
-                    FormatDouble(row.distance) + ',' + (row.absorbed ? "1" : "0") + ',' +
-                    std::to_string(row.foods_absorbed) + '\n';
+                    OrEmpty(row.food_x) + ',' + OrEmpty(row.food_y) + ',' + OrEmpty(row.distance) +
+                    ',' + (row.absorbed ? "1" : "0") + ',' + std::to_string(row.foods_absorbed) +
+                    '\n';
     };
     trace = &sink;
   }
