@@ -47,7 +47,9 @@ const std::map<std::string, std::string>& ValueTypes() {
                                                            {"--description", "FILE"},
                                                            {"--sim", "INT"},
                                                            {"--format", "NAME"},
-                                                           {"--data", "FILE"}};
+                                                           {"--data", "FILE"},
+                                                           {"--ablation", "zero|frozen|decoy"},
+                                                           {"--seeds", "A-B"}};
   return types;
 }
 
