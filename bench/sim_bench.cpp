@@ -2,7 +2,8 @@
 // no brain, sensors, recording or hashing), measured in the same run; and the throughput of
 // the worker pool on 1 and 2 threads. Run:
 //   build/bench/forage_bench_sim --benchmark_repetitions=5 --benchmark_report_aggregates_only
-// The ratio Evaluate/BareOde per creature size is the overhead docs/performance.md reports.
+// The ratio Evaluate/BareOde per creature size is the overhead docs/performance.md reports;
+// ValidityTest/Evaluate what a redrawn birth costs.
 #include <benchmark/benchmark.h>
 
 #include <thread>
@@ -186,6 +187,23 @@ BENCHMARK(BM_Evaluate)
     ->Args({4, 0, 1})
     ->Args({12, 0, 1})
     ->Unit(benchmark::kMillisecond);
+
+// The validity test alone (growth, wiring, the interpenetration check in a fresh ODE world), as
+// breeding runs it once per draw since engine 5: against BM_Evaluate of the same creature, the
+// share of an evaluation a redrawn birth costs.
+void BM_ValidityTest(benchmark::State& state) {
+  const Genome g = ForBlocks(static_cast<int>(state.range(0)), false);
+  GrowthOptions growth;
+  for (auto _ : state) {
+    Result<std::string> why = InvalidReason(g, BenchSpec(), PhysicsConfig{}, growth);
+    if (!why.ok() || !why->empty()) {
+      state.SkipWithError(why.ok() ? why->c_str() : why.status().message().c_str());
+      return;
+    }
+    benchmark::DoNotOptimize(*why);
+  }
+}
+BENCHMARK(BM_ValidityTest)->Arg(4)->Arg(12)->Unit(benchmark::kMillisecond);
 
 void BM_Pool(benchmark::State& state) {
   const Genome g = ForBlocks(4, false);
