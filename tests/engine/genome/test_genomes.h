@@ -18,7 +18,8 @@ std::string TwoBlocksText();
 // tests/data/reference-walker.genome, the walker every golden value is measured on.
 Genome ReferenceWalker();
 // tests/data/demo-forager.genome: a built-in demo organism evolved further to reach food; its
-// brain reads the food sensors.
+// brain reads the food sensors and its approach depends on them (the steering assay's p is
+// below 0.01), but it approaches food in only 3 of 8 directions: by the assay, not a steerer.
 Genome DemoForager();
 
 // tests/data/stage1-steerer.genome: evolved with the paper's stage 1 settings under engine 5; the
