@@ -67,4 +67,11 @@ Result<int64_t> PositiveId(const std::string& what, const std::string& text) {
   return *v;
 }
 
+Result<std::optional<FoodAblation>> AblationOption(const std::string& text) {
+  if (text.empty()) return std::optional<FoodAblation>();
+  if (std::optional<FoodAblation> a = ParseFoodAblation(text)) return a;
+  return Status::InvalidInput("--ablation: '" + text +
+                              "' is not an ablation (expected zero, frozen or decoy)");
+}
+
 }  // namespace forage::cli

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "engine/sim/evaluator.h"
@@ -29,5 +30,8 @@ std::string ShellWord(const std::string& path);
 
 // A positive 64-bit id ("1 OR 1=1", "-1", "12abc" are refused).
 Result<int64_t> PositiveId(const std::string& what, const std::string& text);
+
+// --ablation's text: nothing when empty (not given), else zero, frozen or decoy.
+Result<std::optional<FoodAblation>> AblationOption(const std::string& text);
 
 }  // namespace forage::cli

@@ -144,17 +144,11 @@ int Run(const EvalOptions& o) {
     trace = &sink;
   }
   const PhysicsConfig physics;
-  std::optional<FoodAblation> ablation;
-  if (!o.ablation.empty()) {
-    ablation = ParseFoodAblation(o.ablation);
-    if (!ablation) {
-      return Fail(Status::InvalidInput("--ablation: '" + o.ablation +
-                                       "' is not an ablation (expected zero, frozen or decoy)"));
-    }
-  }
+  Result<std::optional<FoodAblation>> ablation = AblationOption(o.ablation);
+  if (!ablation.ok()) return Fail(ablation.status());
   // The control of a foraging claim: decoy sensors unless told otherwise (docs/foraging.md).
-  const bool blind = o.no_food_sensors || ablation.has_value();
-  const Knockout food_blind{{}, true, ablation.value_or(FoodAblation::kDecoy)};
+  const bool blind = o.no_food_sensors || ablation->has_value();
+  const Knockout food_blind{{}, true, ablation->value_or(kDefaultFoodAblation)};
   Result<EvaluationResult> result =
       Evaluate(*genome, *spec, physics, GrowthOptions::FromDescription(*description), trace,
                blind ? &food_blind : nullptr);

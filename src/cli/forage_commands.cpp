@@ -46,17 +46,6 @@ struct ForageOptions {
   bool json = false;
 };
 
-// The ablation of the food sensors that knockout and assay use unless told otherwise: decoy
-// sensors keep the statistics of their readings and lose only where the food is (docs/foraging.md).
-constexpr FoodAblation kDefaultAblation = FoodAblation::kDecoy;
-
-Result<std::optional<FoodAblation>> AblationOption(const std::string& text) {
-  if (text.empty()) return std::optional<FoodAblation>();
-  if (std::optional<FoodAblation> a = ParseFoodAblation(text)) return a;
-  return Status::InvalidInput("--ablation: '" + text +
-                              "' is not an ablation (expected zero, frozen or decoy)");
-}
-
 // The genome, what it is simulated under, and a label: organism N of the store (its
 // experiment's physics and description; the store kept open to store what is computed), or
 // a genome file (the built-in physics and description).
@@ -527,7 +516,7 @@ int RunKnockout(const ForageOptions& o) {
   if (!seed.ok()) return Fail(seed.status());
   Result<std::optional<FoodAblation>> chosen = AblationOption(o.ablation);
   if (!chosen.ok()) return Fail(chosen.status());
-  const FoodAblation ablation = chosen->value_or(kDefaultAblation);
+  const FoodAblation ablation = chosen->value_or(kDefaultFoodAblation);
   Result<std::unique_ptr<Evaluator>> evaluator = EvaluatorFor(o.threads);
   if (!evaluator.ok()) return Fail(evaluator.status());
   auto target = Target(o);
@@ -538,7 +527,7 @@ int RunKnockout(const ForageOptions& o) {
   spec.food_seed = *seed;
   std::optional<KnockoutReport> stored;
   // The store keeps knockouts of the default ablation; another mode is shown, not stored.
-  const bool storable = target->store && ablation == kDefaultAblation;
+  const bool storable = target->store && ablation == kDefaultFoodAblation;
   if (target->store && !storable)
     std::fprintf(stderr, "knockout: food sensors ablated as %s: shown, not stored\n",
                  std::string(Name(ablation)).c_str());
@@ -633,7 +622,7 @@ int RunAssay(const ForageOptions& o) {
   settings.directions = static_cast<uint32_t>(*k);
   Result<std::optional<FoodAblation>> chosen = AblationOption(o.ablation);
   if (!chosen.ok()) return Fail(chosen.status());
-  settings.ablation = chosen->value_or(kDefaultAblation);
+  settings.ablation = chosen->value_or(kDefaultFoodAblation);
   if (Status s = Validate(settings); !s.ok()) return Fail(s.WithContext("assay"));
   Result<std::unique_ptr<Evaluator>> evaluator = EvaluatorFor(o.threads);
   if (!evaluator.ok()) return Fail(evaluator.status());

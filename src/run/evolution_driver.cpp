@@ -394,12 +394,12 @@ Result<std::vector<int64_t>> RunStages(LineageStore& store, const std::vector<St
       if (say)
         say("stage '" + config.name + "': experiment " + std::to_string(experiment) +
             " already in the store; continuing it");
-      // An experiment continues under the protocol of the engine that began it.
-      Result<int> engine = store.ExperimentEngineVersion(experiment);
-      if (!engine.ok()) return engine.status();
-      ApplyLegacyProtocol(config, *engine);
+      // An experiment continues under the protocol it began with (its stored config is the
+      // plan's, checked above, read with the protocol of the engine that stored it).
+      Result<ExperimentConfig> stored = store.StoredExperimentConfig(experiment);
+      if (!stored.ok()) return stored.status();
       Tally tally;
-      if (Status s = CompleteExperiment(store, experiment, config, *d, evaluator, progress, &tally,
+      if (Status s = CompleteExperiment(store, experiment, *stored, *d, evaluator, progress, &tally,
                                         Shard{});
           !s.ok())
         return s;

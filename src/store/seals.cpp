@@ -205,10 +205,9 @@ std::string DigestOf(const TableRows& rows) {
 }
 
 Result<int64_t> WorldEpochSteps(Database& db, int64_t run) {
-  Result<int64_t> has =
-      db.QueryInt("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'worlds'");
+  Result<bool> has = TableExists(db, "worlds");
   if (!has.ok()) return has.status();
-  if (*has == 0) return int64_t{0};
+  if (!*has) return int64_t{0};
   Result<Statement> q = db.Prepare("SELECT epoch_steps FROM worlds WHERE run_id = ?");
   if (!q.ok()) return q.status();
   q->Bind(1, run);

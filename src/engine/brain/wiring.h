@@ -36,6 +36,9 @@ enum class FoodAblation : uint8_t {
   kFrozen = 1,  // each holds the value it read when the brain took control
   kDecoy = 2,   // they track a decoy food, as far away as the real one in a random direction
 };
+// What knockout, assay and eval's food-blind control use unless told otherwise: decoy sensors
+// keep the statistics of their readings and lose only where the food is (docs/decisions.md).
+inline constexpr FoodAblation kDefaultFoodAblation = FoodAblation::kDecoy;
 std::string_view Name(FoodAblation ablation);
 // "zero", "frozen" or "decoy"; nullopt otherwise.
 std::optional<FoodAblation> ParseFoodAblation(std::string_view name);

@@ -39,10 +39,9 @@ namespace {
 // Draws `draw(attempt)` until it passes the validity test or the config allows no more: the
 // drawn birth, with the failed draws appended to `rejected`.
 template <typename Draw>
-Result<Birth> DrawValid(const ExperimentConfig& config, const Description& d, uint32_t generation,
-                        uint32_t slot, std::vector<RejectedDraw>* rejected, Draw draw) {
-  const GrowthOptions growth = GrowthOptions::FromDescription(d);
-  std::string last;
+Result<Birth> DrawValid(const ExperimentConfig& config, const GrowthOptions& growth,
+                        uint32_t generation, uint32_t slot, std::vector<RejectedDraw>* rejected,
+                        Draw draw) {
   for (uint32_t attempt = 0;; ++attempt) {
     Birth b = draw(attempt);
     if (config.invalid == InvalidPolicy::kKeep) return b;
@@ -52,11 +51,10 @@ Result<Birth> DrawValid(const ExperimentConfig& config, const Description& d, ui
     if (reason->empty()) return b;
     if (rejected != nullptr)
       rejected->push_back({generation, slot, attempt, b.op, b.parent1, b.parent2, *reason});
-    last = *reason;
     if (attempt + 1 >= config.max_redraws) {
       return Status::InvalidInput(
           "generation " + std::to_string(generation) + ", slot " + std::to_string(slot) + ": " +
-          std::to_string(config.max_redraws) + " draws, none valid (the last: " + last +
+          std::to_string(config.max_redraws) + " draws, none valid (the last: " + *reason +
           "); the genome description or the survivors cannot produce valid organisms (raise "
           "reproduction.max_redraws, or change the description)");
     }
@@ -72,10 +70,10 @@ Result<std::vector<Birth>> InitialPopulation(const ExperimentConfig& config, con
   std::vector<Birth> births;
   std::shared_ptr<const Genome> seed =
       seed_genome != nullptr ? std::make_shared<const Genome>(*seed_genome) : nullptr;
+  const GrowthOptions growth = GrowthOptions::FromDescription(d);
   if (seed && config.invalid == InvalidPolicy::kRedraw) {
     // Exact clones cannot be drawn again: an invalid seed fills no slot.
-    Result<std::string> reason =
-        InvalidReason(*seed, config.evaluation, config.physics, GrowthOptions::FromDescription(d));
+    Result<std::string> reason = InvalidReason(*seed, config.evaluation, config.physics, growth);
     if (!reason.ok()) return reason.status();
     if (!reason->empty()) {
       return Status::InvalidInput("seed organism " + std::to_string(seed_organism) +
@@ -84,7 +82,7 @@ Result<std::vector<Birth>> InitialPopulation(const ExperimentConfig& config, con
     }
   }
   for (uint32_t slot = 0; slot < config.population; ++slot) {
-    Result<Birth> drawn = DrawValid(config, d, 0, slot, rejected, [&](uint32_t attempt) {
+    Result<Birth> drawn = DrawValid(config, growth, 0, slot, rejected, [&](uint32_t attempt) {
       Birth b;
       b.slot = slot;
       b.key = StreamKey{id.seed, Purpose::kRandomGenome, id.run, 0, DrawId(slot, attempt)};
@@ -234,9 +232,10 @@ Result<GenerationOutcome> FinishGeneration(const ExperimentConfig& config, const
     }
   }
   out.next_population = survivors;
+  const GrowthOptions growth = GrowthOptions::FromDescription(d);
   for (auto slot = static_cast<uint32_t>(survivors.size()); slot < config.population; ++slot) {
     Result<Birth> drawn =
-        DrawValid(config, d, generation + 1, slot, &out.rejected, [&](uint32_t attempt) {
+        DrawValid(config, growth, generation + 1, slot, &out.rejected, [&](uint32_t attempt) {
           return Breed(config, d, id, generation + 1, slot, attempt, survivors);
         });
     if (!drawn.ok()) return drawn.status();

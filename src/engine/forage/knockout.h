@@ -34,6 +34,6 @@ struct KnockoutReport {
 Result<KnockoutReport> ComputeKnockouts(const Genome& genome, const EvaluationSpec& spec,
                                         const PhysicsConfig& physics, const GrowthOptions& growth,
                                         const Evaluator& evaluator,
-                                        FoodAblation ablation = FoodAblation::kDecoy);
+                                        FoodAblation ablation = kDefaultFoodAblation);
 
 }  // namespace forage

@@ -17,7 +17,7 @@ struct AssaySettings {
   uint32_t directions = 8;  // K: 1, 2, 4 or 8
   uint64_t first_seed = 1;  // seeds first..last: each is the food seed of one K-direction set
   uint64_t last_seed = 5;
-  FoodAblation ablation = FoodAblation::kDecoy;
+  FoodAblation ablation = kDefaultFoodAblation;
   uint32_t permutations = 20000;      // sign flips drawn for the p-value
   double alpha = 0.01;                // steers needs p below this ...
   double min_direction_share = 0.75;  // ... and an approach in this share of directions,

@@ -336,6 +336,36 @@ class Simulation {
   Vec2 sensed_food_ = kNoFood;
 };
 
+// The organism as an evaluation simulates it: its grown body, sensor set and brain, or why the
+// validity test refuses it before any world exists (one block, no sensor-to-effector path).
+// The interpenetration part of the test needs a body in a world, so it is the caller's.
+struct BuiltOrganism {
+  Phenotype phenotype;
+  const SensorSet* sensor_set = nullptr;
+  std::unique_ptr<const ControllerModel> brain;
+  std::string invalid_reason;
+};
+
+Result<BuiltOrganism> BuildOrganism(const Genome& genome, const EvaluationSpec& spec,
+                                    const GrowthOptions& growth, const Knockout& wired) {
+  BuiltOrganism o;
+  o.phenotype = Grow(genome, growth);
+  if (o.phenotype.blocks.size() < 2) {
+    o.invalid_reason = "one block: nothing can move";
+    return o;
+  }
+  o.sensor_set = FindSensorSet(spec.sensors);  // Validate checked the name
+  const SensorLayout layout =
+      o.sensor_set->Layout(static_cast<uint32_t>(o.phenotype.blocks.size()));
+  Result<std::unique_ptr<const ControllerModel>> built =
+      BuildController(genome, o.phenotype, layout, wired, o.sensor_set->FoodSlots(layout));
+  if (!built.ok()) return built.status();
+  o.brain = std::move(built).value();
+  if (!o.brain->HasSensorToEffectorPath())
+    o.invalid_reason = "no path in the network connects a sensor to an effector";
+  return o;
+}
+
 }  // namespace
 
 Result<EvaluationResult> Evaluate(const Genome& genome, const EvaluationSpec& spec,
@@ -345,27 +375,21 @@ Result<EvaluationResult> Evaluate(const Genome& genome, const EvaluationSpec& sp
   if (const Status& s = OdeSelfCheck(); !s.ok()) return s;
   OdeThread thread_data;  // idempotent per thread
   EvaluationResult result;
-  const Phenotype phenotype = Grow(genome, growth);
-  if (phenotype.blocks.size() < 2) {
-    result.invalid_reason = "one block: nothing can move";
-    return result;
-  }
-  const SensorSet& sensor_set = *FindSensorSet(spec.sensors);  // Validate checked the name
-  const SensorLayout layout = sensor_set.Layout(static_cast<uint32_t>(phenotype.blocks.size()));
   std::optional<FoodAblation> fed_ablation;
   Knockout wired = knockout != nullptr ? *knockout : Knockout{};
   if (wired.food_sensors && wired.food_ablation != FoodAblation::kZero) {
     fed_ablation = wired.food_ablation;
     wired.food_sensors = false;  // the wiring reads them; the simulation feeds what they read
   }
-  Result<std::unique_ptr<const ControllerModel>> built =
-      BuildController(genome, phenotype, layout, wired, sensor_set.FoodSlots(layout));
-  if (!built.ok()) return built.status();
-  const ControllerModel& brain = **built;
-  if (!brain.HasSensorToEffectorPath()) {
-    result.invalid_reason = "no path in the network connects a sensor to an effector";
+  Result<BuiltOrganism> organism = BuildOrganism(genome, spec, growth, wired);
+  if (!organism.ok()) return organism.status();
+  if (!organism->invalid_reason.empty()) {
+    result.invalid_reason = organism->invalid_reason;
     return result;
   }
+  const Phenotype& phenotype = organism->phenotype;
+  const SensorSet& sensor_set = *organism->sensor_set;
+  const ControllerModel& brain = *organism->brain;
   XXH3_state_t* hash = XXH3_createState();
   XXH3_64bits_reset(hash);
   std::vector<SimulationRecord> records;
@@ -400,17 +424,11 @@ Result<std::string> InvalidReason(const Genome& genome, const EvaluationSpec& sp
   if (Status s = Validate(spec); !s.ok()) return s;
   if (const Status& s = OdeSelfCheck(); !s.ok()) return s;
   OdeThread thread_data;
-  const Phenotype phenotype = Grow(genome, growth);
-  if (phenotype.blocks.size() < 2) return std::string("one block: nothing can move");
-  const SensorSet& sensor_set = *FindSensorSet(spec.sensors);
-  const SensorLayout layout = sensor_set.Layout(static_cast<uint32_t>(phenotype.blocks.size()));
-  Result<std::unique_ptr<const ControllerModel>> built =
-      BuildController(genome, phenotype, layout, Knockout{}, sensor_set.FoodSlots(layout));
-  if (!built.ok()) return built.status();
-  if (!(*built)->HasSensorToEffectorPath())
-    return std::string("no path in the network connects a sensor to an effector");
+  Result<BuiltOrganism> organism = BuildOrganism(genome, spec, growth, Knockout{});
+  if (!organism.ok()) return organism.status();
+  if (!organism->invalid_reason.empty()) return organism->invalid_reason;
   OdeWorld world(0);
-  const Creature creature(world, phenotype, physics);
+  const Creature creature(world, organism->phenotype, physics);
   if (auto overlap = creature.FindInterpenetration(physics.penetration_tolerance)) return *overlap;
   return std::string();
 }
