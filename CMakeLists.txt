@@ -239,6 +239,7 @@ add_executable(forage
   src/cli/store_commands.cpp
   src/cli/table_output.cpp
   src/cli/forage_commands.cpp
+  src/cli/organism_target.cpp
   src/cli/png_canvas.cpp
   src/cli/file_input.cpp
   src/cli/output_file.cpp

@@ -5,10 +5,12 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <optional>
 
 #include "cli/arguments.h"
 #include "cli/eval_spec_options.h"
 #include "cli/file_input.h"
+#include "cli/organism_target.h"
 #include "cli/output_file.h"
 #include "engine/fitness/fitness_function.h"
 #include "engine/genome/description.h"
@@ -18,12 +20,17 @@
 #include "engine/util/hex.h"
 #include "engine/util/number_format.h"
 #include "engine/util/text_checks.h"
+#include "run/stored_evaluation.h"
+#include "store/lineage_store.h"
 
 namespace forage::cli {
 namespace {
 
 struct EvalOptions {
   std::string genome_file;
+  std::string db = "lineage.db";
+  std::string organism;    // --organism: a stored organism instead of GENOME_FILE
+  std::string generation;  // its evaluation in this generation (default: its latest)
   SpecOptions spec;
   bool json = false;
   bool no_food_sensors = false;
@@ -108,19 +115,91 @@ void PrintSummary(const EvaluationResult& r, const std::string& hash, const Eval
   }
 }
 
-int Run(const EvalOptions& o) {
-  Result<EvaluationSpec> spec = BuildSpec(o.spec);
-  if (!spec.ok()) return Fail(spec.status());
-  Result<std::string> bytes = ReadInputFile(o.genome_file, limits::kMaxGenomeFileBytes);
-  if (!bytes.ok()) return Fail(bytes.status());
-  Result<Genome> genome = DecodeAny(*bytes, o.genome_file);
-  if (!genome.ok()) return Fail(genome.status());
-  Result<Description> description = LoadDescription(o.spec);
-  if (!description.ok()) return Fail(description.status());
+// What is evaluated: a genome file under the options given, or a stored organism under its
+// experiment's protocol (its evaluation's food seed) with the options given laid over it.
+struct EvalTarget {
+  Genome genome;
+  EvaluationSpec spec;
+  PhysicsConfig physics;
+  GrowthOptions growth;
+  std::optional<run::StoredEvaluation> stored;
+  std::string changed;   // the options laid over a stored protocol
+  std::string organism;  // its id, "best" resolved
+};
+
+Result<EvalTarget> LoadTarget(const EvalOptions& o, const CLI::App& command) {
+  EvalTarget t;
+  if (o.organism.empty()) {
+    if (o.genome_file.empty())
+      return Status::InvalidInput("eval: give GENOME_FILE, or --organism ID with --db");
+    if (!o.generation.empty())
+      return Status::InvalidInput("--generation applies to --organism, not a genome file");
+    Result<EvaluationSpec> spec = BuildSpec(o.spec);
+    if (!spec.ok()) return spec.status();
+    Result<std::string> bytes = ReadInputFile(o.genome_file, limits::kMaxGenomeFileBytes);
+    if (!bytes.ok()) return bytes.status();
+    Result<Genome> genome = DecodeAny(*bytes, o.genome_file);
+    if (!genome.ok()) return genome.status();
+    Result<Description> description = LoadDescription(o.spec);
+    if (!description.ok()) return description.status();
+    t.genome = std::move(genome).value();
+    t.spec = *spec;
+    t.growth = GrowthOptions::FromDescription(*description);
+    return t;
+  }
+  if (!o.genome_file.empty()) {
+    return Status::InvalidInput("eval: " + o.genome_file + " and --organism " + o.organism +
+                                " name two genomes; give one");
+  }
+  Result<std::string> target = ResolveOrganismTarget(o.organism, o.db);
+  if (!target.ok()) return target.status();
+  Result<int64_t> id = PositiveId("--organism", *target);
+  t.organism = *target;
+  if (!id.ok()) return id.status();
+  std::optional<int64_t> generation;
+  if (!o.generation.empty()) {
+    Result<uint64_t> g = Integer("--generation", o.generation, 0, INT64_MAX);
+    if (!g.ok()) return g.status();
+    generation = static_cast<int64_t>(*g);
+  }
+  Result<std::unique_ptr<store::LineageStore>> store =
+      store::LineageStore::Open(o.db, store::LineageStore::Mode::kRead);
+  if (!store.ok()) return store.status();
+  Result<run::StoredEvaluation> e = run::LoadStoredEvaluation(**store, *id, generation);
+  if (!e.ok()) return e.status();
+  Result<EvaluationSpec> spec = OverrideSpec(command, o.spec, e->spec, &t.changed);
+  if (!spec.ok()) return spec.status();
+  t.genome = e->genome;
+  t.spec = *spec;
+  t.physics = e->physics;
+  t.growth = e->growth;
+  t.stored = std::move(e).value();
+  return t;
+}
+
+// Which protocol a stored organism was evaluated under, and what the command line changed.
+void PrintProtocol(const EvalTarget& t) {
+  std::printf("organism        %s, its evaluation in generation %lld of run %lld\n",
+              t.organism.c_str(), static_cast<long long>(t.stored->generation),
+              static_cast<long long>(t.stored->run));
+  std::printf("protocol        its experiment's: %s\n", DescribeProtocol(t.spec).c_str());
+  if (!t.changed.empty())
+    std::printf("changed         %s (not compared with the store)\n", t.changed.c_str());
+}
+
+int Run(const EvalOptions& o, const CLI::App& command) {
+  Result<EvalTarget> target = LoadTarget(o, command);
+  if (!target.ok()) return Fail(target.status());
+  const EvaluationSpec& spec = target->spec;
+  const Genome& genome = target->genome;
   if (!o.trace_file.empty()) {
     OutputGuard guard;
-    guard.ProtectInput(o.genome_file);
-    guard.ProtectInput(o.spec.description_file);
+    if (target->stored) {
+      guard.ProtectStore(o.db);
+    } else {
+      guard.ProtectInput(o.genome_file);
+      guard.ProtectInput(o.spec.description_file);
+    }
     if (Status s = guard.Check("--trace", o.trace_file); !s.ok()) return Fail(s);
   }
   // The trace is kept in memory and written whole once the evaluation succeeded, so a
@@ -143,24 +222,36 @@ int Run(const EvalOptions& o) {
     };
     trace = &sink;
   }
-  const PhysicsConfig physics;
   Result<std::optional<FoodAblation>> ablation = AblationOption(o.ablation);
   if (!ablation.ok()) return Fail(ablation.status());
   // The control of a foraging claim: decoy sensors unless told otherwise (docs/foraging.md).
   const bool blind = o.no_food_sensors || ablation->has_value();
   const Knockout food_blind{{}, true, ablation->value_or(kDefaultFoodAblation)};
   Result<EvaluationResult> result =
-      Evaluate(*genome, *spec, physics, GrowthOptions::FromDescription(*description), trace,
-               blind ? &food_blind : nullptr);
+      Evaluate(genome, spec, target->physics, target->growth, trace, blind ? &food_blind : nullptr);
   if (result.ok() && trace != nullptr) {
     if (Status s = WriteOutputFile(o.trace_file, trace_text); !s.ok()) return Fail(s);
   }
   if (!result.ok()) return Fail(result.status());
-  const std::string hash = ContentHash(*genome);
+  const std::string hash = ContentHash(genome);
   if (o.json) {
     PrintJson(*result, hash);
   } else {
-    PrintSummary(*result, hash, *spec);
+    if (target->stored) PrintProtocol(*target);
+    PrintSummary(*result, hash, spec);
+  }
+  if (target->stored && target->changed.empty() && !blind) {
+    // Its experiment's protocol and seed, unchanged: the store's result, bit for bit.
+    const std::string simulated = Hex64(result->trajectory_hash);
+    if (simulated != target->stored->trajectory_hash) {
+      std::fprintf(stderr,
+                   "forage: error: the trajectory differs from the store (stored %s, simulated "
+                   "%s); 'forage replay organism %s' says where\n",
+                   target->stored->trajectory_hash.c_str(), simulated.c_str(),
+                   target->organism.c_str());
+      return 1;
+    }
+    if (!o.json) std::printf("matches the store: trajectory %s\n", simulated.c_str());
   }
   return 0;
 }
@@ -171,8 +262,16 @@ void AddEvalCommand(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<EvalOptions>();
   CLI::App* eval = app.add_subcommand("eval", "Evaluate one genome in ODE physics");
   eval->add_option("GENOME_FILE", o->genome_file, "Genome (text or binary; - for stdin)")
+      ->check(NonEmptyPath());
+  eval->add_option("--organism", o->organism,
+                   "A stored organism instead (an id, or best), under its experiment's protocol "
+                   "and food seed; the evaluation options given change them")
+      ->check(NonEmptyPath());
+  eval->add_option("--db", o->db, "Lineage store of --organism")
       ->check(NonEmptyPath())
-      ->required();
+      ->capture_default_str();
+  eval->add_option("--generation", o->generation,
+                   "--organism's evaluation in this generation (default: its latest)");
   AddSpecOptions(eval, o->spec);
   eval->add_flag("--json", o->json, "Print the result as one JSON object");
   eval->add_flag("--no-food-sensors", o->no_food_sensors,
@@ -184,7 +283,7 @@ void AddEvalCommand(CLI::App& app, int* exit_code) {
                    "--no-food-sensors");
   eval->add_option("--trace", o->trace_file, "Write one CSV row per simulated step to this file")
       ->check(NonEmptyPath());
-  eval->callback([o, exit_code] { *exit_code = Run(*o); });
+  eval->callback([o, eval, exit_code] { *exit_code = Run(*o, *eval); });
 }
 
 }  // namespace forage::cli

@@ -69,6 +69,64 @@ Result<EvaluationSpec> BuildSpec(const SpecOptions& o) {
   return spec;
 }
 
+Result<EvaluationSpec> OverrideSpec(const CLI::App& command, const SpecOptions& o,
+                                    EvaluationSpec stored, std::string* changed) {
+  changed->clear();
+  if (!SpecOptionGiven(command)) return stored;
+  if (!o.description_file.empty()) {
+    return Status::InvalidInput(
+        "--description applies to a genome file; a stored organism grows under its "
+        "experiment's description");
+  }
+  if (o.random_placement && !o.noise.empty()) {
+    return Status::InvalidInput("--noise and --random-placement exclude each other");
+  }
+  // The given options parsed (and checked) as BuildSpec does; only they are copied over.
+  SpecOptions given = o;
+  given.fitness = command.get_option("--fitness")->count() > 0 ? o.fitness : stored.fitness;
+  Result<EvaluationSpec> parsed = BuildSpec(given);
+  if (!parsed.ok()) return parsed.status();
+  const EvaluationSpec& p = *parsed;
+  auto given_flag = [&](const char* flag) {
+    if (command.get_option(flag)->count() == 0) return false;
+    *changed += (changed->empty() ? "" : " ") + std::string(flag);
+    return true;
+  };
+  if (given_flag("--seed")) stored.food_seed = p.food_seed;
+  if (given_flag("--directions")) stored.directions = p.directions;
+  if (given_flag("--foods")) stored.foods_per_simulation = p.foods_per_simulation;
+  if (given_flag("--noise")) {
+    stored.noise = p.noise;
+    if (stored.placement == "random") stored.placement = "directional";
+  }
+  if (given_flag("--random-placement")) stored.placement = "random";
+  if (given_flag("--food-distance")) stored.food_distance = p.food_distance;
+  if (given_flag("--timer")) stored.timer = p.timer;
+  if (given_flag("--radius")) stored.absorption_radius = p.absorption_radius;
+  if (given_flag("--settle")) stored.settle_time = p.settle_time;
+  if (given_flag("--fitness")) stored.fitness = p.fitness;
+  if (Status s = Validate(stored); !s.ok()) return s;
+  return stored;
+}
+
+std::string DescribeProtocol(const EvaluationSpec& s) {
+  std::string text = s.placement == "random"
+                         ? std::to_string(s.directions) + " simulations x " +
+                               std::to_string(s.foods_per_simulation) + " foods placed at random"
+                         : std::to_string(s.directions) + " directions x " +
+                               std::to_string(s.foods_per_simulation) + " foods at " +
+                               FormatDouble(s.food_distance) + " m (" + s.placement + ", noise " +
+                               FormatDouble(s.noise) + ")";
+  text += ", timer " + FormatDouble(s.timer) + " s, radius " + FormatDouble(s.absorption_radius) +
+          " m, settle " + FormatDouble(s.settle_time) + " s, fitness " + s.fitness + ", sensors " +
+          s.sensors + ", first food from " +
+          (s.first_food_from == FoodAnchor::kActivation ? "activation" : "birth") +
+          ", one shuffle seed per " +
+          (s.shuffle == ShuffleScope::kEvaluation ? "evaluation" : "simulation") + ", food seed " +
+          std::to_string(s.food_seed);
+  return text;
+}
+
 Result<Description> LoadDescription(const SpecOptions& o) {
   if (o.description_file.empty()) return DefaultDescription();
   Result<std::string> text = ReadInputFile(o.description_file, limits::kMaxDescriptionBytes);

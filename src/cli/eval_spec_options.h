@@ -32,6 +32,14 @@ void AddSpecOptions(CLI::App* command, SpecOptions& o);
 // The first of those options the command line gave, if any ("--timer").
 std::optional<std::string> SpecOptionGiven(const CLI::App& command);
 Result<EvaluationSpec> BuildSpec(const SpecOptions& o);
+// A stored organism's protocol with the options the command line gave laid over it (the rest,
+// first-food anchor, shuffle scope and sensors among them, stay as stored); the flags that
+// changed something, space-separated, in `changed`. --description is refused: a stored
+// organism grows under its experiment's description.
+Result<EvaluationSpec> OverrideSpec(const CLI::App& command, const SpecOptions& o,
+                                    EvaluationSpec stored, std::string* changed);
+// The protocol in one line: "4 directions x 3 foods at 10 m (noise 0.001), timer 10 s, ...".
+std::string DescribeProtocol(const EvaluationSpec& spec);
 // The description given, or the built-in one.
 Result<Description> LoadDescription(const SpecOptions& o);
 

@@ -9,6 +9,7 @@
 
 #include "cli/arguments.h"
 #include "cli/file_input.h"
+#include "cli/organism_target.h"
 #include "cli/output_file.h"
 #include "cli/png_canvas.h"
 #include "cli/table_output.h"
@@ -26,6 +27,9 @@
 
 namespace forage::cli {
 namespace {
+
+constexpr const char* kTargetHelp =
+    "Organism id in --db, best (the store's best organism), or a genome file";
 
 struct ForageOptions {
   std::string target;  // an organism id in --db, or a genome file
@@ -688,15 +692,21 @@ int RunAssay(const ForageOptions& o) {
   return 0;
 }
 
+// Runs `command` with "best" resolved to the store's best organism.
+int OnTarget(ForageOptions o, int (*command)(const ForageOptions&)) {
+  Result<std::string> target = ResolveOrganismTarget(o.target, o.db);
+  if (!target.ok()) return Fail(target.status());
+  o.target = std::move(target).value();
+  return command(o);
+}
+
 }  // namespace
 
 void AddForagingCommands(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<ForageOptions>();
   CLI::App* map = app.add_subcommand(
       "map", "Foraging map: one simulation per grid cell, coloured by approach speed");
-  map->add_option("TARGET", o->target, "Organism id in --db, or a genome file")
-      ->check(NonEmptyPath())
-      ->required();
+  map->add_option("TARGET", o->target, kTargetHelp)->check(NonEmptyPath())->required();
   map->add_option("--db", o->db, "Lineage store")->check(NonEmptyPath())->capture_default_str();
   map->add_option("--resolution", o->resolution, "n of the n x n grid (11: 112 cells, 101: 8956)")
       ->capture_default_str();
@@ -711,13 +721,11 @@ void AddForagingCommands(CLI::App& app, int* exit_code) {
   map->add_option("--ablation", o->ablation,
                   "Ablate the food sensors (zero, frozen or decoy): the map's control, not stored");
   map->add_flag("--json", o->json, "Every cell as JSON");
-  map->callback([o, exit_code] { *exit_code = RunMap(*o); });
+  map->callback([o, exit_code] { *exit_code = OnTarget(*o, RunMap); });
 
   CLI::App* profile = app.add_subcommand(
       "profile", "Foraging profile: success rates over sequences of random food");
-  profile->add_option("TARGET", o->target, "Organism id in --db, or a genome file")
-      ->check(NonEmptyPath())
-      ->required();
+  profile->add_option("TARGET", o->target, kTargetHelp)->check(NonEmptyPath())->required();
   profile->add_option("--db", o->db, "Lineage store")->check(NonEmptyPath())->capture_default_str();
   profile->add_option("--foods", o->foods, "Food sources per trial")->capture_default_str();
   profile->add_option("--trials", o->trials, "Trials")->capture_default_str();
@@ -731,13 +739,11 @@ void AddForagingCommands(CLI::App& app, int* exit_code) {
   profile->add_option("--ablation", o->ablation,
                       "Ablate the food sensors (zero, frozen or decoy): the control, not stored");
   profile->add_flag("--json", o->json, "Rates as JSON");
-  profile->callback([o, exit_code] { *exit_code = RunProfile(*o); });
+  profile->callback([o, exit_code] { *exit_code = OnTarget(*o, RunProfile); });
 
   CLI::App* knockout = app.add_subcommand(
       "knockout", "Knockout analysis: fitness with each neuron, and the food sensors, silenced");
-  knockout->add_option("TARGET", o->target, "Organism id in --db, or a genome file")
-      ->check(NonEmptyPath())
-      ->required();
+  knockout->add_option("TARGET", o->target, kTargetHelp)->check(NonEmptyPath())->required();
   knockout->add_option("--db", o->db, "Lineage store")
       ->check(NonEmptyPath())
       ->capture_default_str();
@@ -747,13 +753,11 @@ void AddForagingCommands(CLI::App& app, int* exit_code) {
                        "How the food sensors' entry ablates them: zero, frozen or decoy "
                        "(default decoy; only the default is stored)");
   knockout->add_flag("--json", o->json, "The result as JSON");
-  knockout->callback([o, exit_code] { *exit_code = RunKnockout(*o); });
+  knockout->callback([o, exit_code] { *exit_code = OnTarget(*o, RunKnockout); });
 
   CLI::App* assay = app.add_subcommand(
       "assay", "Does it steer? Approach toward food in K directions, intact and food-blind");
-  assay->add_option("TARGET", o->target, "Organism id in --db, or a genome file")
-      ->check(NonEmptyPath())
-      ->required();
+  assay->add_option("TARGET", o->target, kTargetHelp)->check(NonEmptyPath())->required();
   assay->add_option("--db", o->db, "Lineage store")->check(NonEmptyPath())->capture_default_str();
   assay->add_option("--seeds", o->seeds, "Food seeds A-B: each gives one food per direction")
       ->capture_default_str();
@@ -764,7 +768,7 @@ void AddForagingCommands(CLI::App& app, int* exit_code) {
                     "decoy)");
   assay->add_option("--threads", o->threads, "Threads (0: every core)")->capture_default_str();
   assay->add_flag("--json", o->json, "The result as JSON");
-  assay->callback([o, exit_code] { *exit_code = RunAssay(*o); });
+  assay->callback([o, exit_code] { *exit_code = OnTarget(*o, RunAssay); });
 }
 
 }  // namespace forage::cli

@@ -8,6 +8,7 @@
 #include "cli/arguments.h"
 #include "cli/file_input.h"
 #include "cli/interrupts.h"
+#include "cli/organism_target.h"
 #include "cli/output_file.h"
 #include "cli/png_canvas.h"
 #include "cli/table_output.h"
@@ -28,6 +29,7 @@
 #include "store/executions.h"
 #include "store/file_identity.h"
 #include "store/merge.h"
+#include "store/seals.h"
 #include "store/store_queries.h"
 
 namespace forage::cli {
@@ -180,7 +182,9 @@ Result<std::unique_ptr<store::LineageStore>> OpenForReading(const StoreOptions& 
 }
 
 int RunShow(const StoreOptions& o) {
-  Result<int64_t> id = PositiveId("organism", o.id);
+  Result<std::string> target = ResolveOrganismTarget(o.id, o.db);
+  if (!target.ok()) return Fail(target.status());
+  Result<int64_t> id = PositiveId("organism", *target);
   if (!id.ok()) return Fail(id.status());
   auto s = OpenForReading(o);
   if (!s.ok()) return Fail(s.status());
@@ -224,7 +228,9 @@ int RunShow(const StoreOptions& o) {
 }
 
 int RunLineage(const StoreOptions& o) {
-  Result<int64_t> id = PositiveId("organism", o.id);
+  Result<std::string> target = ResolveOrganismTarget(o.id, o.db);
+  if (!target.ok()) return Fail(target.status());
+  Result<int64_t> id = PositiveId("organism", *target);
   if (!id.ok()) return Fail(id.status());
   auto s = OpenForReading(o);
   if (!s.ok()) return Fail(s.status());
@@ -462,6 +468,12 @@ int RunVerify(const StoreOptions& o) {
     for (const std::string& line : check.problems)
       std::printf("problem: %s\n", EscapeControl(line).c_str());
   }
+  Result<std::string> content = store::EvolutionContentHash(**s);
+  if (!content.ok()) return Fail(content.status());
+  if (!content->empty()) {
+    std::printf("content hash of the evolution (experiments and seal chains; docs/replay.md): %s\n",
+                content->c_str());
+  }
   std::printf("%s\n", report->ok()
                           ? "verified: no problem found"
                           : (std::to_string(report->problem_count()) + " problem(s)").c_str());
@@ -652,14 +664,14 @@ void AddStoreCommands(CLI::App& app, int* exit_code) {
   resume->callback([o, exit_code] { *exit_code = RunResume(*o); });
 
   CLI::App* show = app.add_subcommand("show", "An organism: birth, genome, mutations, evaluations");
-  show->add_option("ID", o->id, "Organism id")->required();
+  show->add_option("ID", o->id, "Organism id, or best (the store's best organism)")->required();
   AddDb(show, *o);
   show->add_flag("--json", o->json, "JSON output");
   show->add_flag("--genome", o->genome_text, "Print only the organism's genome, in text form");
   show->callback([o, exit_code] { *exit_code = RunShow(*o); });
 
   CLI::App* lineage = app.add_subcommand("lineage", "An organism's line of descent, oldest first");
-  lineage->add_option("ID", o->id, "Organism id")->required();
+  lineage->add_option("ID", o->id, "Organism id, or best (the store's best organism)")->required();
   AddDb(lineage, *o);
   lineage->add_flag("--json", o->json, "JSON output");
   lineage->callback([o, exit_code] { *exit_code = RunLineage(*o); });

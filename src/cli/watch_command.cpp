@@ -8,6 +8,7 @@
 #include "cli/arguments.h"
 #include "cli/eval_spec_options.h"
 #include "cli/file_input.h"
+#include "cli/organism_target.h"
 #include "cli/output_file.h"
 #include "cli/watch_page.h"
 #include "cli/world_watch.h"
@@ -31,7 +32,7 @@ struct WatchOptions {
   std::string target;
   std::string db = "lineage.db";
   std::string generation;
-  std::string sim = "0";
+  std::string sim;  // empty: the first simulation that absorbs food, else 0
   std::string out;
   SpecOptions spec;
   bool world = false;  // --world: a stretch of a stored world (world_watch.h)
@@ -46,16 +47,12 @@ struct WatchTarget {
   GrowthOptions growth;
   std::string title;
   std::optional<run::StoredEvaluation> stored;
+  std::string changed;  // the evaluation options laid over the stored protocol, if any
 };
 
 Result<WatchTarget> Load(const WatchOptions& o, const CLI::App& command) {
   WatchTarget t;
   if (std::optional<int64_t> id = ParseInt64(o.target); id && *id > 0) {
-    if (std::optional<std::string> flag = SpecOptionGiven(command)) {
-      return Status::InvalidInput(*flag + " applies to a genome file; organism " + o.target +
-                                  " is watched as its experiment evaluated it (--generation "
-                                  "chooses which evaluation)");
-    }
     std::optional<int64_t> generation;
     if (!o.generation.empty()) {
       Result<uint64_t> g = Integer("--generation", o.generation, 0, INT64_MAX);
@@ -67,12 +64,15 @@ Result<WatchTarget> Load(const WatchOptions& o, const CLI::App& command) {
     if (!store.ok()) return store.status();
     Result<run::StoredEvaluation> e = run::LoadStoredEvaluation(**store, *id, generation);
     if (!e.ok()) return e.status();
+    Result<EvaluationSpec> spec = OverrideSpec(command, o.spec, e->spec, &t.changed);
+    if (!spec.ok()) return spec.status();
     t.genome = e->genome;
-    t.spec = e->spec;
+    t.spec = *spec;
     t.physics = e->physics;
     t.growth = e->growth;
     t.title = "organism " + o.target + ", generation " + std::to_string(e->generation) +
               " of run " + std::to_string(e->run);
+    if (!t.changed.empty()) t.title += ", protocol changed: " + t.changed;
     t.stored = std::move(e).value();
     return t;
   }
@@ -115,7 +115,9 @@ int Run(const WatchOptions& o, const CLI::App& command) {
     guard.ProtectInput(o.spec.description_file);
   }
   if (Status s = guard.Check("--out", o.out); !s.ok()) return Fail(s);
-  Result<uint64_t> chosen = Integer("--sim", o.sim, 0, 1u << 20);
+  // No --sim: the page opens on the first simulation that absorbs food (decided below).
+  Result<uint64_t> chosen =
+      o.sim.empty() ? Result<uint64_t>(uint64_t{0}) : Integer("--sim", o.sim, 0, 1u << 20);
   if (!chosen.ok()) return Fail(chosen.status());
   if (*chosen >= target->spec.simulations()) {
     return Fail(Status::InvalidInput("--sim " + o.sim + ": the evaluation has simulations 0.." +
@@ -169,6 +171,14 @@ int Run(const WatchOptions& o, const CLI::App& command) {
                                      result->invalid_reason));
   }
   recording.fitness = result->fitness;
+  if (o.sim.empty()) {
+    for (size_t k = 0; k < result->simulations.size(); ++k) {
+      if (result->simulations[k].foods_absorbed > 0) {
+        recording.initial_simulation = static_cast<uint32_t>(k);
+        break;
+      }
+    }
+  }
   for (size_t k = 0; k < sims.size(); ++k) {
     const SimulationResult& r = result->simulations[k];
     WatchSimulation& s = sims[k];
@@ -187,9 +197,19 @@ int Run(const WatchOptions& o, const CLI::App& command) {
   if (Status s = WriteOutputFile(o.out, WatchPage(recording)); !s.ok()) return Fail(s);
   uint32_t frames = 0;
   for (const WatchSimulation& s : recording.simulations) frames += s.frames();
-  std::printf("wrote %s: %zu simulation(s), %u frames, fitness %s\n", o.out.c_str(),
-              recording.simulations.size(), frames, FormatDouble(result->fitness).c_str());
-  if (target->stored) {
+  std::printf(
+      "wrote %s: %zu simulation(s), %u frames, fitness %s; it opens on sim %u (%u of %zu "
+      "foods absorbed)\n",
+      o.out.c_str(), recording.simulations.size(), frames, FormatDouble(result->fitness).c_str(),
+      recording.initial_simulation,
+      result->simulations[recording.initial_simulation].foods_absorbed,
+      result->simulations[recording.initial_simulation].foods.size());
+  if (target->stored && !target->changed.empty()) {
+    std::printf(
+        "re-simulated under the stored protocol changed by %s: not compared with the "
+        "store\n",
+        target->changed.c_str());
+  } else if (target->stored) {
     const std::string simulated = Hex64(result->trajectory_hash);
     if (simulated != target->stored->trajectory_hash) {
       std::fprintf(stderr,
@@ -211,7 +231,10 @@ void AddWatchCommand(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<WatchOptions>();
   CLI::App* watch = app.add_subcommand(
       "watch", "Re-simulate an evaluation and write it as a self-contained web page");
-  watch->add_option("TARGET", o->target, "Organism id in --db, or a genome file (not with --world)")
+  watch
+      ->add_option("TARGET", o->target,
+                   "Organism id in --db, best (the store's best organism), or a genome file (not "
+                   "with --world)")
       ->check(NonEmptyPath());
   watch->add_flag("--world", o->world, "A stretch of a stored world instead (--from, --to, --run)");
   watch->add_option("--from", o->from, "--world: from this simulated second (default 0)")
@@ -223,7 +246,9 @@ void AddWatchCommand(CLI::App& app, int* exit_code) {
   watch->add_option("--db", o->db, "Lineage store")->capture_default_str();
   watch->add_option("--generation", o->generation,
                     "A stored organism's evaluation in this generation (default: its latest)");
-  watch->add_option("--sim", o->sim, "The simulation the page shows first")->capture_default_str();
+  watch->add_option("--sim", o->sim,
+                    "The simulation the page shows first (default: the first that absorbs food, "
+                    "else 0)");
   AddSpecOptions(watch, o->spec);
   watch->add_option("--out", o->out, "HTML file to write")->check(NonEmptyPath())->required();
   watch->callback([o, watch, exit_code] {
@@ -246,7 +271,14 @@ void AddWatchCommand(CLI::App& app, int* exit_code) {
       *exit_code = Fail(Status::InvalidInput("--run, --from and --to apply to watch --world"));
       return;
     }
-    *exit_code = Run(*o, *watch);
+    Result<std::string> target = ResolveOrganismTarget(o->target, o->db);
+    if (!target.ok()) {
+      *exit_code = Fail(target.status());
+      return;
+    }
+    WatchOptions resolved = *o;
+    resolved.target = std::move(target).value();
+    *exit_code = Run(resolved, *watch);
   });
 }
 

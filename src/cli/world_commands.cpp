@@ -19,6 +19,7 @@
 #include "run/world_driver.h"
 #include "store/file_identity.h"
 #include "store/key_store.h"
+#include "store/store_queries.h"
 #include "store/world_store.h"
 
 namespace forage::cli {
@@ -79,7 +80,7 @@ Result<Seed> ResolveSeed(store::LineageStore& store, const WorldConfig& c,
   const std::string& name = c.seed_organism;
   int64_t id = 0;
   if (name == "best") {
-    Result<std::optional<int64_t>> best = store::BestEvaluatedOrganism(store);
+    Result<std::optional<int64_t>> best = store::BestOrganism(store);
     if (!best.ok()) return best.status();
     if (!*best) {
       return Status::InvalidInput(

@@ -4,17 +4,19 @@
 
 #include <cstdio>
 #include <map>
+#include <optional>
 
 #include "engine/util/hex.h"
 
 namespace forage::store {
 namespace {
 
-// Every row `sql` returns for `key`, as values.
-Result<std::vector<Row>> RowsOf(Database& db, const std::string& sql, int64_t key) {
+// Every row `sql` returns (for `key`, when given), as values.
+Result<std::vector<Row>> RowsOf(Database& db, const std::string& sql,
+                                std::optional<int64_t> key = std::nullopt) {
   Result<Statement> s = db.Prepare(sql);
   if (!s.ok()) return s.status();
-  s->Bind(1, key);
+  if (key) s->Bind(1, *key);
   std::vector<Row> rows;
   for (;;) {
     Result<bool> row = s->Step();
@@ -320,6 +322,28 @@ Status WriteSeal(Database& db, int64_t run, int64_t commit) {
   if (!s.ok()) return s.status();
   s->Bind(1, run).Bind(2, commit).Bind(3, seal->tables).Bind(4, seal->digest).Bind(5, seal->chain);
   return s->Run();
+}
+
+Result<std::string> EvolutionContentHash(Database& db) {
+  Result<std::vector<Row>> experiments = RowsOf(
+      db, "SELECT id, config_hash, description_hash, engine_version FROM experiments ORDER BY id");
+  if (!experiments.ok()) return experiments.status();
+  Result<std::vector<Row>> runs = RowsOf(
+      db,
+      "SELECT r.id, r.experiment_id, r.repeat, r.seed, s.commit_index, s.chain FROM runs r JOIN "
+      "seals s ON s.run_id = r.id WHERE s.commit_index = (SELECT MAX(commit_index) FROM seals "
+      "WHERE run_id = r.id) ORDER BY r.id");
+  if (!runs.ok()) return runs.status();
+  if (runs->empty()) return std::string();
+  TableRows content{"evolution", {}, 1, {}};
+  content.rows = std::move(experiments).value();
+  std::string text = DigestOf(content);
+  content.rows = std::move(runs).value();
+  return Xxh128Hex(text + DigestOf(content));
+}
+
+Result<std::string> EvolutionContentHash(LineageStore& store) {
+  return EvolutionContentHash(StoreAccess::Db(store));
 }
 
 Status CheckSealChain(LineageStore& store, int64_t run, int64_t commits,

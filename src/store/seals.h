@@ -13,6 +13,8 @@
 
 namespace forage::store {
 
+class LineageStore;
+
 struct Seal {
   std::string tables;  // "evaluations=<hex>;simulations=<hex>;..."
   std::string digest;
@@ -43,9 +45,17 @@ Status WriteSeal(Database& db, int64_t run, int64_t commit);
 // seals of commits the run no longer holds.
 Status CheckSealChain(Database& db, int64_t run, int64_t commits,
                       std::vector<std::string>& problems);
-class LineageStore;
 Status CheckSealChain(LineageStore& store, int64_t run, int64_t commits,
                       std::vector<std::string>& problems);
+
+// The content hash of a store's evolution, as 32 hex digits: XXH3-128 over each experiment's
+// config, description and engine version and each run's identity and last seal chain, in id
+// order. The chains digest every row of every commit (births, genomes, evaluations,
+// populations), so two stores with the same hash hold the same evolution row for row, whatever
+// build, machine, thread, rank or shard count made them; the build string, executions and
+// analyses computed later (maps, profiles, assays) are left out. "" when the store holds no run.
+Result<std::string> EvolutionContentHash(Database& db);
+Result<std::string> EvolutionContentHash(LineageStore& store);
 
 // Rows written outside a run's commits (an experiment, a run, a key organism, a map, a
 // profile) are each sealed on their own, in the transaction that writes them: a digest of

@@ -268,8 +268,23 @@ Result<Table> BestOfExperiment(LineageStore& store, int64_t experiment) {
   return Collect(StoreAccess::Db(store),
                  "SELECT e.organism_id, e.run_id, e.generation, e.fitness, e.foods_absorbed "
                  "FROM evaluations e JOIN runs r ON r.id = e.run_id WHERE r.experiment_id = ? "
-                 "ORDER BY e.generation DESC, e.fitness DESC, e.organism_id LIMIT 1",
+                 "AND e.valid = 1 ORDER BY e.generation DESC, e.fitness DESC, e.organism_id "
+                 "LIMIT 1",
                  {experiment});
+}
+
+Result<std::optional<int64_t>> BestOrganism(LineageStore& store) {
+  Result<Table> newest = Collect(StoreAccess::Db(store),
+                                 "SELECT MAX(r.experiment_id) FROM evaluations e JOIN runs r ON "
+                                 "r.id = e.run_id WHERE e.valid = 1",
+                                 {});
+  if (!newest.ok()) return newest.status();
+  if (newest->rows.empty() || !std::holds_alternative<int64_t>(newest->rows[0][0]))
+    return std::optional<int64_t>();
+  Result<Table> best = BestOfExperiment(store, std::get<int64_t>(newest->rows[0][0]));
+  if (!best.ok()) return best.status();
+  if (best->rows.empty()) return std::optional<int64_t>();
+  return std::optional<int64_t>(std::get<int64_t>(best->rows[0][0]));
 }
 
 Result<std::vector<int64_t>> RunIdsOf(LineageStore& store, int64_t experiment) {

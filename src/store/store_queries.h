@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,9 +23,16 @@ Result<Table> HistoryOf(LineageStore& store, int64_t run);
 Result<Table> BirthOf(LineageStore& store, int64_t organism);
 Result<Table> MutationsOf(LineageStore& store, int64_t organism);
 Result<Table> EvaluationsOf(LineageStore& store, int64_t organism);
-// The best evaluation of an experiment's last evaluated generation: organism_id, run_id,
-// generation, fitness, foods_absorbed (no row when nothing was evaluated).
+// The best valid evaluation of an experiment's last evaluated generation: organism_id, run_id,
+// generation, fitness, foods_absorbed (no row when nothing was evaluated). Ties go to the
+// lowest organism id.
 Result<Table> BestOfExperiment(LineageStore& store, int64_t experiment);
+// "The best organism" of a store, as every command means it (forage map best, watch best, a
+// world's seed = "best", evolve's summary): the best of the last generation of the newest
+// experiment that evaluated anything. The last generation, not the highest fitness ever: a
+// fitness is one draw of food, and the all-time maximum is the luckiest draw, not the champion.
+// Nothing when the store holds no valid evaluation.
+Result<std::optional<int64_t>> BestOrganism(LineageStore& store);
 // An experiment's run ids, in order.
 Result<std::vector<int64_t>> RunIdsOf(LineageStore& store, int64_t experiment);
 

@@ -358,15 +358,4 @@ Result<WorldEvents> StoredWorldEvents(LineageStore& store, int64_t run_id, uint6
   return e;
 }
 
-Result<std::optional<int64_t>> BestEvaluatedOrganism(LineageStore& store) {
-  Result<Statement> s = StoreAccess::Db(store).Prepare(
-      "SELECT organism_id FROM evaluation_rows WHERE valid = 1 ORDER BY fitness DESC, "
-      "organism_id LIMIT 1");
-  if (!s.ok()) return s.status();
-  Result<bool> row = s->Step();
-  if (!row.ok()) return row.status();
-  if (!*row) return std::optional<int64_t>();
-  return std::optional<int64_t>(s->Int(0));
-}
-
 }  // namespace forage::store

@@ -65,8 +65,4 @@ Result<std::vector<CensusRow>> WorldCensusRows(LineageStore& store, int64_t run_
 Result<WorldEvents> StoredWorldEvents(LineageStore& store, int64_t run_id, uint64_t from,
                                       uint64_t to);
 
-// The organism with the best valid evaluation of the store (the lowest id among equals), or
-// nothing when no organism was validly evaluated: what a world's `seed = "best"` clones.
-Result<std::optional<int64_t>> BestEvaluatedOrganism(LineageStore& store);
-
 }  // namespace forage::store

@@ -24,6 +24,18 @@ cmp -s w.html again.html && pass || fail "two pages of the same evaluation diffe
 # (three.js credits sites in its comments; what would load is a src or href.)
 if grep -qE '(src|href)="(https?:)?//' w.html; then fail "the page loads from the network"; else pass; fi
 
+# Without --sim the page opens on the first simulation that absorbs food: the stage-1 steerer
+# reaches a food 5 m away in 30 s only toward 135 degrees (sim 3) of the eight.
+steerer=$source_dir/tests/data/stage1-steerer.genome
+absorbed=$("$forage" eval "$steerer" --food-distance 5 --timer 30 --directions 8 --json |
+  python3 -c "import json, sys; print([s['foods_absorbed'] for s in json.load(sys.stdin)['simulations']])")
+[ "$absorbed" = "[0, 0, 0, 1, 0, 0, 0, 0]" ] && pass || fail "the steerer's absorptions changed: $absorbed"
+expect watch-opens 0 "it opens on sim 3 (1 of 2 foods absorbed)" \
+  "$forage" watch "$steerer" --food-distance 5 --timer 30 --directions 8 --out opens.html
+grep -q '"initial_simulation": 3,' opens.html && pass || fail "the page does not open on sim 3"
+expect watch-sim0 0 "it opens on sim 0 (0 of 1 foods absorbed)" \
+  "$forage" watch "$steerer" --food-distance 5 --timer 30 --directions 8 --sim 0 --out zero.html
+
 # Frames: the settle steps (2 s at 50 Hz) plus the steps eval counts, for the simulation shown.
 steps=$("$forage" eval "$walker" --json | python3 -c "import json, sys; print(json.load(sys.stdin)['simulations'][2]['steps'])")
 "$forage" watch "$walker" --sim 2 --out s2.html >/dev/null 2>&1
@@ -58,7 +70,7 @@ expect out-is-store 1 "--out" "$forage" watch "$organism" --db s.db --out s.db
 [ "$(sha256sum s.db)" = "$before" ] && pass || fail "watch --out s.db changed the store"
 expect out-is-genome 1 "--out" "$forage" watch "$walker" --out "$walker"
 expect sim-range 1 "--sim 4: the evaluation has simulations 0..3" "$forage" watch "$walker" --sim 4 --out x.html
-expect spec-on-organism 1 "--timer applies to a genome file" "$forage" watch "$organism" --db s.db --timer 5 --out x.html
+expect spec-on-organism 1 "--description applies to a genome file" "$forage" watch "$organism" --db s.db --description "$source_dir/descriptions/ctrnn-walker.desc" --out x.html
 expect generation-on-file 1 "--generation applies to a stored organism" "$forage" watch "$walker" --generation 1 --out x.html
 expect no-organism 1 "no organism 99999 in s.db" "$forage" watch 99999 --db s.db --out x.html
 printf 'not a genome\n' >bad.genome

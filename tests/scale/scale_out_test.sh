@@ -45,6 +45,11 @@ done
 expect merge 0 "merged 3 shard(s) of experiment 1" "$forage" merge --db merged.db shard-2.db shard-0.db shard-1.db
 same merged one.db merged.db
 expect merged-verify 0 "verified: no problem found" "$forage" verify --db merged.db
+# One name for one evolution: the content hash is the same for one process, ranks and shards.
+content() { "$forage" verify --db "$1" | sed -n 's/^content hash of the evolution .*: \([0-9a-f]\{32\}\)$/\1/p'; }
+h=$(content one.db)
+[ -n "$h" ] && [ "$(content two.db)" = "$h" ] && [ "$(content three.db)" = "$h" ] &&
+  [ "$(content merged.db)" = "$h" ] && pass || fail "content hashes differ: $h $(content two.db) $(content three.db) $(content merged.db)"
 expect merge-twice 1 "shard-0.db: is given twice (also as shard-0.db)" "$forage" merge --db m2.db shard-0.db shard-1.db "$(pwd)/shard-0.db" shard-2.db
 expect merge-missing 1 "shard 1/3 is missing" "$forage" merge --db m2.db shard-0.db shard-2.db
 [ ! -e m2.db ] && pass || fail "a refused merge left m2.db behind"
