@@ -259,8 +259,11 @@ Result<std::vector<int64_t>> AddBirthGenomes(GenomeRows& rows,
   int64_t first_random = 0;
   for (const BornGenome& b : births) {
     const bool random = b.parent1 == 0 && b.parent2 == 0;
-    Result<int64_t> id =
-        rows.Add(b.bytes, b.organism, random ? first_random : b.parent1, b.parent2);
+    // A parent's genome first stored by a later organism (another run in flight grew it
+    // first) cannot be a reference: references point back. It is only a packing hint.
+    const auto earlier = [&](int64_t genome) { return genome < b.organism ? genome : 0; };
+    Result<int64_t> id = rows.Add(b.bytes, b.organism, random ? first_random : earlier(b.parent1),
+                                  earlier(b.parent2));
     if (!id.ok()) return id.status();
     if (random && first_random == 0) first_random = *id;
     ids.push_back(*id);

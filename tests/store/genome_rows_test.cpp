@@ -167,6 +167,31 @@ TEST(GenomeRows, AGenomeAlreadyStoredKeepsItsRowAndId) {
   EXPECT_FALSE(rows.Add(Bytes(h), 5, 7, 0).ok());
 }
 
+// Runs in flight commit in turn, and run ids order organism ids: a parent's genome may have been
+// stored first by an organism of a later run (two runs seeded with the same organism grow the
+// same mutants). Such a child is packed without that reference, never refused.
+TEST(GenomeRows, AParentGenomeFirstStoredByALaterOrganismIsNotAReference) {
+  Database db = Fresh();
+  GenomeRows rows(db);
+  RandomStream stream(5, Purpose::kTest);
+  const Genome parent = RandomGenome(DefaultDescription(), stream);
+  const Genome other = RandomGenome(DefaultDescription(), stream);
+  Genome child = parent;
+  child.nodes[0].size[0] *= 0.75;
+  ASSERT_TRUE(rows.Add(Bytes(other), 3, 0, 0).ok());
+  ASSERT_TRUE(rows.Add(Bytes(parent), 500, 0, 0).ok());  // the later run's organism 500
+  Result<std::vector<int64_t>> ids =
+      AddBirthGenomes(rows, {{40, Bytes(child), 500, 3}, {41, Bytes(child), 500, 0}});
+  ASSERT_TRUE(ids.ok()) << ids.status().message();
+  EXPECT_EQ((*ids)[0], 40);
+  EXPECT_EQ((*ids)[1], 40);
+  EXPECT_EQ(*db.QueryInt("SELECT COALESCE(reference1, 0) FROM genome_rows WHERE id = 40"), 3);
+  GenomeRows cold(db);
+  Result<std::string> back = cold.Bytes(40);
+  ASSERT_TRUE(back.ok()) << back.status().message();
+  EXPECT_EQ(*back, Bytes(child));
+}
+
 // Damage to any part of a packed genome is an error naming it, never another genome.
 TEST(GenomeRows, DamageIsCaughtAndNamed) {
   struct Case {
