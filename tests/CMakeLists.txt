@@ -105,6 +105,7 @@ add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build/install_tes
 add_test(NAME cli_figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/figures_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_command_line COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/command_line_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_best_organism COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/best_organism_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
+add_test(NAME cli_foragers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/foragers_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_forage COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/forage_cli_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_inputs_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_world COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/world_cli_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})

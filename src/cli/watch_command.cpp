@@ -32,7 +32,8 @@ struct WatchOptions {
   std::string target;
   std::string db = "lineage.db";
   std::string generation;
-  std::string sim;  // empty: the first simulation that absorbs food, else 0
+  std::string sim;       // empty: the first simulation that absorbs food, else 0
+  std::string ablation;  // the food-blind twin: zero, frozen or decoy
   std::string out;
   SpecOptions spec;
   bool world = false;  // --world: a stretch of a stored world (world_watch.h)
@@ -141,7 +142,9 @@ int Run(const WatchOptions& o, const CLI::App& command) {
   }
 
   WatchRecording recording;
-  recording.title = target->title;
+  recording.title =
+      target->title +
+      (o.ablation.empty() ? std::string() : ", food sensors ablated (" + o.ablation + ")");
   recording.dt = target->physics.dt;
   recording.absorption_radius = target->spec.absorption_radius;
   recording.initial_simulation = static_cast<uint32_t>(*chosen);
@@ -163,8 +166,12 @@ int Run(const WatchOptions& o, const CLI::App& command) {
     if (!row.active) s.settle_steps = row.step;
     if (row.absorbed) absorbed_at[row.sim].push_back(row.step);
   };
+  Result<std::optional<FoodAblation>> ablation = AblationOption(o.ablation);
+  if (!ablation.ok()) return Fail(ablation.status());
+  const Knockout food_blind{{}, true, ablation->value_or(kDefaultFoodAblation)};
   Result<EvaluationResult> result =
-      Evaluate(target->genome, target->spec, target->physics, target->growth, &sink);
+      Evaluate(target->genome, target->spec, target->physics, target->growth, &sink,
+               ablation->has_value() ? &food_blind : nullptr);
   if (!result.ok()) return Fail(result.status());
   if (!result->valid) {
     return Fail(Status::InvalidInput("the organism is invalid and was never simulated: " +
@@ -204,7 +211,10 @@ int Run(const WatchOptions& o, const CLI::App& command) {
       recording.initial_simulation,
       result->simulations[recording.initial_simulation].foods_absorbed,
       result->simulations[recording.initial_simulation].foods.size());
-  if (target->stored && !target->changed.empty()) {
+  if (target->stored && !o.ablation.empty()) {
+    std::printf("its food sensors ablated (%s): the food-blind twin, not compared with the store\n",
+                o.ablation.c_str());
+  } else if (target->stored && !target->changed.empty()) {
     std::printf(
         "re-simulated under the stored protocol changed by %s: not compared with the "
         "store\n",
@@ -249,6 +259,8 @@ void AddWatchCommand(CLI::App& app, int* exit_code) {
   watch->add_option("--sim", o->sim,
                     "The simulation the page shows first (default: the first that absorbs food, "
                     "else 0)");
+  watch->add_option("--ablation", o->ablation,
+                    "Watch the food-blind twin: the food sensors ablated (zero, frozen or decoy)");
   AddSpecOptions(watch, o->spec);
   watch->add_option("--out", o->out, "HTML file to write")->check(NonEmptyPath())->required();
   watch->callback([o, watch, exit_code] {

@@ -36,6 +36,15 @@ grep -q '"initial_simulation": 3,' opens.html && pass || fail "the page does not
 expect watch-sim0 0 "it opens on sim 0 (0 of 1 foods absorbed)" \
   "$forage" watch "$steerer" --food-distance 5 --timer 30 --directions 8 --sim 0 --out zero.html
 
+# The food-blind twin: toward 90 degrees only the intact steerer reaches a food 4 m away in 30 s.
+expect watch-intact 0 "it opens on sim 2 (1 of 2 foods absorbed)" \
+  "$forage" watch "$steerer" --food-distance 4 --timer 30 --directions 8 --out intact.html
+expect watch-blind 0 "it opens on sim 3 (1 of 2 foods absorbed)" \
+  "$forage" watch "$steerer" --food-distance 4 --timer 30 --directions 8 --ablation decoy --out blind.html
+grep -q "food sensors ablated (decoy)" blind.html && pass || fail "the blind page does not say it is ablated"
+expect watch-bad-ablation 1 "--ablation" "$forage" watch "$steerer" --ablation none --out bad.html
+[ -e bad.html ] && fail "a refused watch wrote bad.html" || pass
+
 # Frames: the settle steps (2 s at 50 Hz) plus the steps eval counts, for the simulation shown.
 steps=$("$forage" eval "$walker" --json | python3 -c "import json, sys; print(json.load(sys.stdin)['simulations'][2]['steps'])")
 "$forage" watch "$walker" --sim 2 --out s2.html >/dev/null 2>&1
