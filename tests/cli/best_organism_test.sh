@@ -76,6 +76,13 @@ expect no-organism 1 "organism 999999" "$forage" eval --organism 999999 --db s.d
 expect bad-id 1 "--organism" "$forage" eval --organism -4 --db s.db
 [ "$(sha256sum s.db)" = "$before" ] && pass || fail "a refused command changed the store"
 
+# A world's seed = "best" (the built-in world's) clones the same organism, and a world, which
+# evaluates nothing, leaves "best" where it was.
+expect world 0 "completed after 30 s" "$forage" world --db s.db --seconds 30
+[ "$(sql "SELECT seed_organism FROM runs ORDER BY id DESC LIMIT 1" s.db)" = "$want" ] && pass \
+  || fail "the world's founders are clones of $(sql "SELECT seed_organism FROM runs ORDER BY id DESC LIMIT 1" s.db), not of $want"
+expect after-world 0 "best: organism $want of s.db" "$forage" lineage best --db s.db
+
 # A newer experiment takes over "best", whatever the older one's fitness.
 "$forage" evolve --db s.db --population 12 --generations 2 --seed 7 --threads 2 > evolve2.out 2>&1 \
   && pass || fail "second evolve: $(tail -3 evolve2.out)"
