@@ -2,8 +2,8 @@
 # The foragers shipped under examples/foragers/ are what their provenance says. For each file:
 # the genome reads and matches its own `hash` line; its line of descent ends on that hash; the
 # ancestors of the first generations are re-derived by running the file's command for those
-# generations only and compared, id and genome hash, with the store that makes; a forager seeded
-# from another names that one's genome as its first ancestor. With FORAGE_SLOW_TESTS=1 the whole
+# generations only and compared, id and genome hash, with the store that makes; a forager of a
+# later stage, seeded from another, descends through that one's whole line. With FORAGE_SLOW_TESTS=1 the whole
 # command runs and must give the genome and the store content hash the file names.
 # Usage: foragers_test.sh FORAGE_BINARY SOURCE_DIR
 set -u
@@ -37,11 +37,12 @@ for file in "${files[@]}"; do
 
   seed_file=$(field seeded "$file" | awk '{print $1}')
   if [ -n "$seed_file" ]; then
-    # A later stage: the first ancestor is the seed organism, shipped as its own forager.
-    seed_hash=$(sed -n 's/^hash \([0-9a-f]\{32\}\)$/\1/p' "examples/foragers/$seed_file")
-    first=$(grep '^#   ancestor ' "$file" | head -1)
-    [ -n "$seed_hash" ] && [ "${first##* genome }" = "$seed_hash" ] && pass \
-      || fail "$name: its first ancestor is ${first##* genome }, not $seed_file's $seed_hash"
+    # A later stage: its line of descent runs through the seed organism, shipped as its own
+    # forager, and up to it is exactly that forager's line (re-derived there).
+    grep '^#   ancestor ' "examples/foragers/$seed_file" > "$work/seed.chain"
+    grep '^#   ancestor ' "$file" | head -n "$(wc -l < "$work/seed.chain")" > "$work/own.chain"
+    [ -s "$work/seed.chain" ] && cmp -s "$work/seed.chain" "$work/own.chain" && pass \
+      || fail "$name: its line of descent does not start with $seed_file's: $(diff "$work/seed.chain" "$work/own.chain" | head -3)"
     continue
   fi
 
