@@ -262,6 +262,7 @@ set_target_properties(forage_displacement PROPERTIES PREFIX "" OUTPUT_NAME displ
 include(GNUInstallDirs)
 install(TARGETS forage RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY descriptions experiments DESTINATION ${CMAKE_INSTALL_DATADIR}/forage)
+install(DIRECTORY examples/foragers DESTINATION ${CMAKE_INSTALL_DATADIR}/forage)
 install(FILES man/forage.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES completions/forage.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
         RENAME forage)

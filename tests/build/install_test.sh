@@ -12,7 +12,8 @@ prefix=$work/prefix
 cmake --install "$build" --prefix "$prefix" >"$work/install.log" 2>&1 && pass || fail "cmake --install failed: $(tail -3 "$work/install.log")"
 for f in bin/forage share/man/man1/forage.1 share/bash-completion/completions/forage \
   share/forage/experiments/demo/default.toml share/forage/experiments/paper/stages.toml \
-  share/forage/descriptions/sims-walker.desc share/doc/forage/README.md; do
+  share/forage/descriptions/sims-walker.desc share/forage/foragers/stage1-steerer-7925.genome \
+  share/doc/forage/README.md; do
   [ -e "$prefix/$f" ] && pass || fail "not installed: $f"
 done
 expect installed-runs 0 "forage 0.1.0" "$prefix/bin/forage" --version
