@@ -48,13 +48,19 @@ echo "store $db: $(sql "SELECT COUNT(*) FROM runs") runs, $(sql "SELECT COUNT(*)
 $forage verify --db "$db" | grep '^content hash\|^verified\|problem'
 
 # The random baseline: every generation-0 organism of the first two runs.
-baseline=0
+random_moves=()
 for run in $(sql "SELECT id FROM runs ORDER BY id LIMIT 2"); do
   for id in $(sql "SELECT organism_id FROM evaluations WHERE run_id = $run AND generation = 0 AND valid = 1 ORDER BY organism_id"); do
-    baseline=$(python3 -c "print(max($baseline, $(displacement "$id" 0)))")
+    random_moves+=("$(displacement "$id" 0)")
   done
 done
-echo "locomotion criterion: mean displacement above $baseline m, the largest of 400 random valid genomes (generation 0 of runs 1-2)"
+baseline=$(printf '%s\n' "${random_moves[@]}" | sort -g | tail -1)
+echo "random valid genomes (generation 0 of runs 1-2, ${#random_moves[@]} of them): mean displacement $(printf '%s\n' "${random_moves[@]}" | python3 -c '
+import sys
+v = sorted(float(x) for x in sys.stdin)
+q = lambda p: v[min(len(v) - 1, int(p * len(v)))]
+print("median %.2f m, 90th percentile %.2f m, 99th %.2f m, largest %.2f m" % (q(0.5), q(0.9), q(0.99), v[-1]))')"
+echo "locomotion criterion: mean displacement above $baseline m, the largest of them"
 
 printf '%-4s %-24s %-9s %-32s %-9s %s\n' run "moves from generation" "best g24" "steers dirs intact decoy p" "best g39" "steers dirs intact decoy p"
 steer24=0
