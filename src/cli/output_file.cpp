@@ -15,6 +15,34 @@ namespace forage::cli {
 using store::FolderOf;
 using store::KindOfFile;
 
+namespace {
+
+// Whether `path` (links followed) is an SQLite database: its first 16 bytes are SQLite's magic.
+bool IsSqliteDatabase(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return false;
+  char header[16] = {};
+  const ssize_t n = ::read(fd, header, sizeof header);
+  ::close(fd);
+  return n == static_cast<ssize_t>(sizeof header) &&
+         std::memcmp(header, "SQLite format 3", sizeof header) == 0;
+}
+
+// The database an SQLite side file (-wal, -shm, -journal) or forage's .lock belongs to, if the
+// path names one beside an existing database.
+std::string DatabaseOfSideFile(const std::string& path) {
+  for (const char* suffix : {"-wal", "-shm", "-journal", ".lock"}) {
+    const size_t n = std::strlen(suffix);
+    if (path.size() > n && path.compare(path.size() - n, n, suffix) == 0) {
+      const std::string base = path.substr(0, path.size() - n);
+      if (IsSqliteDatabase(base)) return base;
+    }
+  }
+  return std::string();
+}
+
+}  // namespace
+
 void OutputGuard::ProtectStore(const std::string& db_path) {
   for (const char* suffix : {"", "-wal", "-shm", "-journal", ".lock"}) {
     const std::string p = db_path + suffix;
@@ -54,6 +82,18 @@ Status OutputGuard::Check(const std::string& flag, const std::string& path) cons
     if (same) {
       return Status::InvalidInput(flag + ": " + path + " is " + p.path +
                                   ", an input of this command; choose another output file");
+    }
+  }
+  // Not an input of this command, perhaps, but a store all the same: no output replaces one.
+  if (exists && IsSqliteDatabase(path)) {
+    return Status::InvalidInput(flag + ": " + path +
+                                " is an SQLite database (a lineage store?); forage never "
+                                "replaces one with an output; choose another file");
+  }
+  for (const std::string& name : {path, resolved}) {
+    if (const std::string base = DatabaseOfSideFile(name); !base.empty()) {
+      return Status::InvalidInput(flag + ": " + path + " belongs to the SQLite database " + base +
+                                  " (its journal, shared memory or lock); choose another file");
     }
   }
   if (!exists) {

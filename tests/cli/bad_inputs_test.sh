@@ -101,6 +101,13 @@ refuse map-out-is-genome "an input of this command" "$forage" map g.txt --out g.
 refuse trace-is-genome "an input of this command" "$forage" eval g.txt --trace g.txt --timer 1
 refuse trace-is-description "an input of this command" "$forage" eval g.txt --description walker.desc --trace walker.desc --timer 1
 refuse convert-out-is-input "an input of this command" "$forage" genome convert g.txt --to binary --out g.txt
+# A store that is not an input of the command is still never replaced, nor its side files.
+refuse trace-onto-store "s.db is an SQLite database (a lineage store?)" "$forage" eval g.txt --trace s.db --timer 1
+refuse convert-onto-store "is an SQLite database" "$forage" genome convert g.txt --to text --out s.db
+refuse genome-map-onto-store "is an SQLite database" "$forage" map g.txt --db s.db --out s.db --resolution 2 --timer 1
+refuse genome-map-onto-store-link "is an SQLite database" "$forage" map g.txt --out store-link --resolution 2 --timer 1
+refuse trace-onto-wal "belongs to the SQLite database s.db" "$forage" eval g.txt --trace s.db-wal --timer 1
+refuse watch-onto-journal "belongs to the SQLite database" "$forage" watch g.txt --out s.db-journal --timer 1 --directions 1
 refuse out-fifo "is a FIFO" "$forage" genome convert g.txt --out fifo
 refuse out-device "is a device" "$forage" eval g.txt --trace /dev/null --timer 1
 refuse out-directory "is a directory" "$forage" history --run 1 --db s.db --plot folder
