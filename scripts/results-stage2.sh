@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Toward sequences (docs/results.md): the paper's stage 2 seeded with a stage-1 steerer. Evolves
-# the quickstart's stage 1 (seed 3069's repeat 1, 25 generations: organism 7925) and then
-# examples/foragers/stage2-from-7925.toml into one store (or finishes the store given), then for
+# the paper's stage 1 for seed 3069's repeat 1 (25 generations: organism 7925, the first steerer
+# found) and then examples/foragers/stage2-from-7925.toml into one store (a store given that
+# exists is measured as it is), then for
 # each stage-2 run's final best, its seed organism and their food-blind twins:
 #  - sequences in evolution: simulations of the final generation that absorbed 1, 2 and 3 foods;
 #  - the steering assay (seeds 1-5, 8 directions, decoy control);
