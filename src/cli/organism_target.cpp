@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "cli/arguments.h"
 #include "store/lineage_store.h"
@@ -28,6 +29,28 @@ Result<std::string> ResolveOrganismTarget(const std::string& target, const std::
                "generation)\n",
                static_cast<long long>(**best), db.c_str());
   return std::to_string(**best);
+}
+
+Result<run::StoredEvaluation> StoredEvaluationUnder(const std::string& db, int64_t id,
+                                                    const std::string& generation,
+                                                    const CLI::App& command,
+                                                    const SpecOptions& options,
+                                                    std::string* changed) {
+  std::optional<int64_t> chosen;
+  if (!generation.empty()) {
+    Result<uint64_t> g = Integer("--generation", generation, 0, INT64_MAX);
+    if (!g.ok()) return g.status();
+    chosen = static_cast<int64_t>(*g);
+  }
+  Result<std::unique_ptr<store::LineageStore>> store =
+      store::LineageStore::Open(db, store::LineageStore::Mode::kRead);
+  if (!store.ok()) return store.status();
+  Result<run::StoredEvaluation> e = run::LoadStoredEvaluation(**store, id, chosen);
+  if (!e.ok()) return e.status();
+  Result<EvaluationSpec> spec = OverrideSpec(command, options, e->spec, changed);
+  if (!spec.ok()) return spec.status();
+  e->spec = *spec;
+  return e;
 }
 
 }  // namespace forage::cli

@@ -54,21 +54,11 @@ struct WatchTarget {
 Result<WatchTarget> Load(const WatchOptions& o, const CLI::App& command) {
   WatchTarget t;
   if (std::optional<int64_t> id = ParseInt64(o.target); id && *id > 0) {
-    std::optional<int64_t> generation;
-    if (!o.generation.empty()) {
-      Result<uint64_t> g = Integer("--generation", o.generation, 0, INT64_MAX);
-      if (!g.ok()) return g.status();
-      generation = static_cast<int64_t>(*g);
-    }
-    Result<std::unique_ptr<store::LineageStore>> store =
-        store::LineageStore::Open(o.db, store::LineageStore::Mode::kRead);
-    if (!store.ok()) return store.status();
-    Result<run::StoredEvaluation> e = run::LoadStoredEvaluation(**store, *id, generation);
+    Result<run::StoredEvaluation> e =
+        StoredEvaluationUnder(o.db, *id, o.generation, command, o.spec, &t.changed);
     if (!e.ok()) return e.status();
-    Result<EvaluationSpec> spec = OverrideSpec(command, o.spec, e->spec, &t.changed);
-    if (!spec.ok()) return spec.status();
     t.genome = e->genome;
-    t.spec = *spec;
+    t.spec = e->spec;
     t.physics = e->physics;
     t.growth = e->growth;
     t.title = "organism " + o.target + ", generation " + std::to_string(e->generation) +
