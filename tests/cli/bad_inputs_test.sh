@@ -246,10 +246,19 @@ refuse_live second-writer-symlink "another forage process (pid $writer) is writi
 refuse_live second-writer-hard-link "is writing this store" "$forage" resume --db w-hard.db
 
 # ---- kill -9, then the WAL deleted: the main file holds what was committed, but for the
-# generation whose checkpoint the kill interrupted (or that a reader's snapshot held back) ----
-committed=$(sqlite3 w.db "SELECT COUNT(*) FROM generations")
+# generation whose checkpoint the kill interrupted. A reader's snapshot can hold checkpoints
+# back, so the kill waits for a checkpoint made after the last reader of this test closed: the
+# main file's modification time changes only when the writer, now alone, checkpoints. ----
+# Two changes: the first may finish a checkpoint that began while a reader was open.
+for _ in 1 2; do
+  stamp=$(stat -c %y w.db)
+  for _ in $(seq 300); do [ "$(stat -c %y w.db)" != "$stamp" ] && break; sleep 0.05; done
+done
 kill -9 $writer
 wait $writer 2> /dev/null
+cp w.db w-copy.db
+cp w.db-wal w-copy.db-wal 2> /dev/null
+committed=$(sqlite3 w-copy.db "SELECT COUNT(*) FROM generations")
 rm -f w.db-wal w.db-shm
 after=$(sqlite3 w.db "SELECT COUNT(*) FROM generations")
 [ "$after" -ge $((committed - 1)) ] && [ "$after" -ge 2 ] && pass || fail "kill -9 and a deleted WAL lost generations: $committed committed, $after left"
