@@ -35,6 +35,7 @@ add_executable(forage_tests
   store/genome_rows_test.cpp
   store/world_store_test.cpp
   store/hardening_test.cpp
+  store/store_creation_test.cpp
   store/scratch_folder.cpp
   run/divergence_test.cpp
   engine/sim/build_fingerprint_test.cpp)

@@ -45,32 +45,6 @@ Result<std::map<std::string, std::string>> SchemaOf(Database& db) {
   return objects;
 }
 
-// Tampering usually starts by dropping an append-only trigger: the schema must be exactly
-// what this forage's migrations make.
-Status SchemaCheck(Database& db, Problems& problems) {
-  Result<Database> fresh = Database::Open(":memory:", Database::Access::kReadWriteCreate);
-  if (!fresh.ok()) return fresh.status();
-  Result<int64_t> version = db.QueryInt("PRAGMA user_version");
-  if (!version.ok()) return version.status();
-  if (Status s = Migrate(*fresh, static_cast<int>(*version)); !s.ok()) return s;
-  Result<std::map<std::string, std::string>> expected = SchemaOf(*fresh);
-  if (!expected.ok()) return expected.status();
-  Result<std::map<std::string, std::string>> actual = SchemaOf(db);
-  if (!actual.ok()) return actual.status();
-  for (const auto& [object, sql] : *expected) {
-    auto found = actual->find(object);
-    if (found == actual->end()) {
-      problems.push_back("schema: " + object + " is missing");
-    } else if (found->second != sql) {
-      problems.push_back("schema: " + object + " differs from this forage's definition");
-    }
-  }
-  for (const auto& [object, sql] : *actual) {
-    if (expected->count(object) == 0) problems.push_back("schema: " + object + " is not forage's");
-  }
-  return Status::Ok();
-}
-
 // Every foreign key of every table, with the offending row named by its primary key.
 Status ReferenceCheck(Database& db, Problems& problems) {
   Result<Table> tables = Collect(
@@ -331,6 +305,72 @@ Status RunInvariants(LineageStore& store, const RunInfo& run, Problems& problems
 }
 
 }  // namespace
+
+// Tampering usually starts by dropping an append-only trigger: the schema must be exactly
+// what this forage's migrations make.
+Status SchemaCheck(Database& db, Problems& problems) {
+  Result<Database> fresh = Database::Open(":memory:", Database::Access::kReadWriteCreate);
+  if (!fresh.ok()) return fresh.status();
+  Result<int64_t> version = db.QueryInt("PRAGMA user_version");
+  if (!version.ok()) return version.status();
+  if (Status s = Migrate(*fresh, static_cast<int>(*version)); !s.ok()) return s;
+  Result<std::map<std::string, std::string>> expected = SchemaOf(*fresh);
+  if (!expected.ok()) return expected.status();
+  Result<std::map<std::string, std::string>> actual = SchemaOf(db);
+  if (!actual.ok()) return actual.status();
+  for (const auto& [object, sql] : *expected) {
+    auto found = actual->find(object);
+    if (found == actual->end()) {
+      problems.push_back("schema: " + object + " is missing");
+    } else if (found->second != sql) {
+      problems.push_back("schema: " + object + " differs from this forage's definition");
+    }
+  }
+  for (const auto& [object, sql] : *actual) {
+    if (expected->count(object) == 0) problems.push_back("schema: " + object + " is not forage's");
+  }
+  return Status::Ok();
+}
+
+namespace {
+
+Result<std::map<std::string, std::string>> ColumnsByTable(Database& db) {
+  Result<Table> t = Collect(db,
+                            "SELECT m.name, group_concat(c.name, ', ') FROM sqlite_master m, "
+                            "pragma_table_info(m.name) c WHERE m.type = 'table' AND m.name NOT "
+                            "LIKE 'sqlite_%' GROUP BY m.name ORDER BY m.name",
+                            {});
+  if (!t.ok()) return t.status();
+  std::map<std::string, std::string> columns;
+  for (const Row& row : t->rows) {
+    columns[std::get<std::string>(row[0])] = std::get<std::string>(row[1]);
+  }
+  return columns;
+}
+
+}  // namespace
+
+Status TableLayoutCheck(Database& db, Problems& problems) {
+  Result<Database> fresh = Database::Open(":memory:", Database::Access::kReadWriteCreate);
+  if (!fresh.ok()) return fresh.status();
+  Result<int64_t> version = db.QueryInt("PRAGMA user_version");
+  if (!version.ok()) return version.status();
+  if (Status s = Migrate(*fresh, static_cast<int>(*version)); !s.ok()) return s;
+  Result<std::map<std::string, std::string>> expected = ColumnsByTable(*fresh);
+  if (!expected.ok()) return expected.status();
+  Result<std::map<std::string, std::string>> actual = ColumnsByTable(db);
+  if (!actual.ok()) return actual.status();
+  for (const auto& [table, columns] : *expected) {
+    auto found = actual->find(table);
+    if (found == actual->end()) {
+      problems.push_back("table " + table + " is missing");
+    } else if (found->second != columns) {
+      problems.push_back("table " + table + " has columns (" + found->second + "), expected (" +
+                         columns + ")");
+    }
+  }
+  return Status::Ok();
+}
 
 StoreCheck RunCheck(const std::string& name,
                     const std::function<Status(std::vector<std::string>&)>& check) {

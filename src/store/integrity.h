@@ -24,6 +24,13 @@ struct StoreCheck {
 StoreCheck RunCheck(const std::string& name,
                     const std::function<Status(std::vector<std::string>&)>& check);
 
+// The schema against the one this forage's migrations make at the store's own version, object
+// by object and word for word (verify).
+Status SchemaCheck(Database& db, std::vector<std::string>& problems);
+// The tables and their columns, in order, against those of the store's own version; migrate
+// runs it before converting, so that a damaged layout is refused rather than rewritten.
+Status TableLayoutCheck(Database& db, std::vector<std::string>& problems);
+
 // The checks of the whole store, in the order above.
 std::vector<StoreCheck> CheckStore(LineageStore& store);
 // The checks of one run: its invariants and its seal chain.

@@ -20,6 +20,7 @@
 #include "engine/util/number_format.h"
 #include "store/file_identity.h"
 #include "store/genome_rows.h"
+#include "store/integrity.h"
 #include "store/layout_functions.h"
 #include "store/migrations.h"
 #include "store/seals.h"
@@ -104,6 +105,112 @@ Status QuickCheck(Database& db, const std::string& path) {
       "); nothing was written. 'forage verify --db " + path + "' shows what is wrong");
 }
 
+// Removes what a killed run of forage left at one of its own temporary paths (the writer
+// lock is held, so no live forage is using it); anything but a plain file is refused.
+Status RemoveLeftover(const std::string& temporary) {
+  for (const char* side : {"", "-wal", "-shm", "-journal"}) {
+    const std::string name = temporary + side;
+    struct stat info {};
+    if (::lstat(name.c_str(), &info) != 0) continue;
+    if (!S_ISREG(info.st_mode)) {
+      return Status::InvalidInput(name + ": " + KindOfFile(info.st_mode) +
+                                  " where forage keeps a temporary file; remove it");
+    }
+    if (::unlink(name.c_str()) != 0) {
+      return Status::IoError(name + ": cannot remove a leftover: " + std::strerror(errno));
+    }
+  }
+  return Status::Ok();
+}
+
+// Puts a finished file at `path` without replacing anything that appeared there meanwhile.
+Status PlaceWithoutReplacing(const std::string& finished, const std::string& path) {
+  if (::link(finished.c_str(), path.c_str()) == 0) {
+    ::unlink(finished.c_str());
+    return Status::Ok();
+  }
+  const int error = errno;
+  if (error == EEXIST) {
+    ::unlink(finished.c_str());
+    return Status::InvalidInput(path + ": a file appeared there while forage made it; nothing " +
+                                "was replaced");
+  }
+  // File systems without hard links: the lock keeps other forage writers away.
+  struct stat info {};
+  if ((error == EPERM || error == EOPNOTSUPP || error == ENOSYS) &&
+      ::lstat(path.c_str(), &info) != 0 && ::rename(finished.c_str(), path.c_str()) == 0) {
+    return Status::Ok();
+  }
+  ::unlink(finished.c_str());
+  return Status::IoError(path + ": cannot put the new file in place: " + std::strerror(error));
+}
+
+// A new store is made whole beside its path and then linked into place, so that a kill, a
+// signal or a full disk during its creation leaves no store at all, never a half-made one.
+Status CreateWhole(const std::string& path) {
+  const std::string creating = path + ".creating";
+  if (Status s = RemoveLeftover(creating); !s.ok()) return s;
+  Status made = [&]() -> Status {
+    Result<Database> db = Database::Open(creating, Database::Access::kReadWriteCreate);
+    if (!db.ok()) return db.status();
+    for (const char* pragma : {"PRAGMA journal_mode = WAL", "PRAGMA synchronous = FULL"}) {
+      if (Status s = db->Execute(pragma); !s.ok()) return s;
+    }
+    if (Status s = RegisterLayoutFunctions(*db); !s.ok()) return s;
+    return Migrate(*db);
+  }();  // closing the only connection checkpoints the WAL into the file and removes it
+  if (!made.ok()) {
+    (void)RemoveLeftover(creating);
+    return made.WithContext(path + ": making the new store");
+  }
+  return PlaceWithoutReplacing(creating, path);
+}
+
+bool NoExperiment(Database& db) {
+  Result<int64_t> n = db.QueryInt("SELECT COUNT(*) FROM experiments");
+  return n.ok() && *n == 0;
+}
+
+// Migrate refuses a store whose layout is not exactly what its version's migrations made: the
+// conversion would carry the damage into a store that then looks whole.
+Status CheckOldLayout(Database& db, const std::string& path, int64_t version) {
+  std::vector<std::string> problems;
+  if (Status s = TableLayoutCheck(db, problems); !s.ok()) return s.WithContext(path);
+  if (problems.empty()) return Status::Ok();
+  std::string shown;
+  for (size_t i = 0; i < problems.size() && i < 3; ++i) shown += (i ? "; " : "") + problems[i];
+  return Status::InvalidInput(
+      path + ": the layout is not that of a version-" + std::to_string(version) + " store (" +
+      shown + (problems.size() > 3 ? "; ..." : "") +
+      "); nothing was converted. 'forage verify --db " + path + "' shows what is wrong");
+}
+
+// The backup is written under a temporary name and renamed once SQLite has finished it, so a
+// kill never leaves a backup that is not a whole database.
+Status BackUp(Database& db, const std::string& backup) {
+  struct stat existing {};
+  if (::lstat(backup.c_str(), &existing) == 0) {
+    return Status::InvalidInput(backup + ": a backup is already there; move it away first");
+  }
+  const std::string partial = backup + ".partial";
+  if (Status s = RemoveLeftover(partial); !s.ok()) return s;
+  // A consistent copy taken through SQLite, so that a WAL is included; the path is bound,
+  // never spliced into the SQL.
+  Result<Statement> vacuum = db.Prepare("VACUUM INTO ?");
+  if (!vacuum.ok()) return vacuum.status().WithContext("backup before migrating");
+  vacuum->Bind(1, partial);
+  if (Status s = vacuum->Run(); !s.ok()) {
+    (void)RemoveLeftover(partial);
+    return s.WithContext("backup before migrating");
+  }
+  int fd = ::open(partial.c_str(), O_RDONLY);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+  return PlaceWithoutReplacing(partial, backup).WithContext("backup before migrating");
+}
+
 }  // namespace
 
 Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path, Mode mode) {
@@ -133,16 +240,15 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
     Result<WriterLock> taken = WriterLock::Acquire(path);
     if (!taken.ok()) return taken.status();
     lock = std::move(taken).value();
+    if (!exists) {
+      if (Status s = CreateWhole(path); !s.ok()) return s;
+    }
     // Before SQLite opens it: a second path to the same file (a hard link) has another -wal
     // name, so a writer through it would not see the first writer's commits at all.
-    if (exists) {
-      if (Status s = lock->LockStoreFile(path); !s.ok()) return s;
-    }
+    if (Status s = lock->LockStoreFile(path); !s.ok()) return s;
   }
-  Result<Database> db = Database::Open(
-      path, !writing
-                ? Database::Access::kReadOnly
-                : (exists ? Database::Access::kReadWrite : Database::Access::kReadWriteCreate));
+  Result<Database> db =
+      Database::Open(path, writing ? Database::Access::kReadWrite : Database::Access::kReadOnly);
   if (!db.ok()) return db.status();
   Result<int64_t> app = db->QueryInt("PRAGMA application_id");
   Result<int64_t> version = db->QueryInt("PRAGMA user_version");
@@ -175,10 +281,13 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
                                 std::to_string(CurrentSchemaVersion()) + "); use a newer forage");
   }
   const bool older = !empty && *version < CurrentSchemaVersion();
+  // Stores of earlier forages could be left half-made by a kill during their creation: a
+  // schema of an older version and no experiment. Nothing in one is lost by converting it.
+  const bool half_created = older && writing && *version >= 1 && NoExperiment(*db);
   // The previous layout is still read as it is: its tables have the columns the compact
   // layout's views show.
   const bool readable_as_is = mode == Mode::kRead && *version >= kPreviousLayoutVersion;
-  if (older && mode != Mode::kMigrate && !readable_as_is) {
+  if (older && mode != Mode::kMigrate && !readable_as_is && !half_created) {
     return Status::InvalidInput(path + ": store schema version " + std::to_string(*version) +
                                 " is older than this forage's (" +
                                 std::to_string(CurrentSchemaVersion()) +
@@ -187,18 +296,9 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
   if (writing && !empty) {
     if (Status s = QuickCheck(*db, path); !s.ok()) return s;
   }
-  if (older && mode == Mode::kMigrate) {
-    // A consistent copy taken through SQLite, so that a WAL is included; the path is bound,
-    // never spliced into the SQL.
-    const std::string backup = path + ".v" + std::to_string(*version) + ".bak";
-    struct stat existing {};
-    if (::lstat(backup.c_str(), &existing) == 0) {
-      return Status::InvalidInput(backup + ": a backup is already there; move it away first");
-    }
-    Result<Statement> vacuum = db->Prepare("VACUUM INTO ?");
-    if (!vacuum.ok()) return vacuum.status().WithContext("backup before migrating");
-    vacuum->Bind(1, backup);
-    if (Status s = vacuum->Run(); !s.ok()) return s.WithContext("backup before migrating");
+  if (older && mode == Mode::kMigrate && !half_created) {
+    if (Status s = CheckOldLayout(*db, path, *version); !s.ok()) return s;
+    if (Status s = BackUp(*db, path + ".v" + std::to_string(*version) + ".bak"); !s.ok()) return s;
   }
   if (writing) {
     for (const char* pragma : {"PRAGMA journal_mode = WAL", "PRAGMA synchronous = FULL",
@@ -206,15 +306,14 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
       if (Status s = db->Execute(pragma); !s.ok()) return s;
     }
     if (Status s = RegisterLayoutFunctions(*db); !s.ok()) return s;
-    if (empty || older) {
-      if (Status s = Migrate(*db); !s.ok()) return s;
-    }
     if (older) {
-      if (Status s = SealUnsealedCommits(*db); !s.ok())
-        return s.WithContext(path + ": sealing the migrated store");
-    }
-    if (!exists) {
-      if (Status s = lock->LockStoreFile(path); !s.ok()) return s;
+      if (Status s = Migrate(*db, CurrentSchemaVersion(),
+                             [&](Database& d) {
+                               return SealUnsealedCommits(d).WithContext(
+                                   path + ": sealing the migrated store");
+                             });
+          !s.ok())
+        return s;
     }
     db->CheckpointAfterCommit(true);
   }

@@ -91,13 +91,22 @@ Status ApplyMigrations(Database& db, int up_to) {
 
 }  // namespace
 
-Status Migrate(Database& db, int up_to) {
+Status Migrate(Database& db, int up_to, const std::function<Status(Database&)>& finish) {
   Result<int64_t> enforced = db.QueryInt("PRAGMA foreign_keys");
   if (!enforced.ok()) return enforced.status();
   if (Status s = RegisterLayoutFunctions(db); !s.ok()) return s;
   if (Status s = RegisterMigrationFunctions(db); !s.ok()) return s;
+  // Off before the transaction begins: inside one the pragma is a no-op.
   if (Status s = db.Execute("PRAGMA foreign_keys = OFF"); !s.ok()) return s;
-  Status applied = ApplyMigrations(db, up_to);
+  Status applied = [&]() -> Status {
+    Result<Transaction> whole = Transaction::Begin(db);
+    if (!whole.ok()) return whole.status();
+    if (Status s = ApplyMigrations(db, up_to); !s.ok()) return s;
+    if (finish) {
+      if (Status s = finish(db); !s.ok()) return s;
+    }
+    return whole->Commit();
+  }();
   UnregisterMigrationFunctions(db);
   if (Status s = db.Execute(*enforced ? "PRAGMA foreign_keys = ON" : "PRAGMA foreign_keys = OFF");
       !s.ok() && applied.ok())

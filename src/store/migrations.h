@@ -1,7 +1,8 @@
-// Schema migrations, applied in order inside one transaction each; the version lives in
+// Schema migrations, applied in order inside one transaction; the version lives in
 // PRAGMA user_version and forage's application_id marks the file as a lineage store.
 #pragma once
 
+#include <functional>
 #include <string_view>
 #include <vector>
 
@@ -31,7 +32,10 @@ inline constexpr int kCompactLayoutVersion = 10;
 inline constexpr int kOpenWorldVersion = 11;
 
 // Brings an empty or older store to version `up_to` (the current one unless older is asked
-// for, as verify does to check a store of the previous layout against its own schema).
-Status Migrate(Database& db, int up_to = CurrentSchemaVersion());
+// for, as verify does to check a store of the previous layout against its own schema), in one
+// transaction with `finish` (e.g. sealing what the new schema seals): a kill at any moment
+// leaves the store as it was or wholly converted, never at a version in between.
+Status Migrate(Database& db, int up_to = CurrentSchemaVersion(),
+               const std::function<Status(Database&)>& finish = nullptr);
 
 }  // namespace forage::store

@@ -191,18 +191,22 @@ std::string Statement::Blob(int column) const {
 }
 
 Result<Transaction> Transaction::Begin(Database& db) {
-  if (Status s = db.Execute("BEGIN IMMEDIATE"); !s.ok()) return s;
-  return Transaction(&db);
+  const bool nested = sqlite3_get_autocommit(db.handle()) == 0;
+  if (Status s = db.Execute(nested ? "SAVEPOINT nested_step" : "BEGIN IMMEDIATE"); !s.ok())
+    return s;
+  return Transaction(&db, nested);
 }
 
 Transaction::~Transaction() {
-  if (open_) (void)db_->Execute("ROLLBACK");
+  if (!open_) return;
+  (void)db_->Execute(nested_ ? "ROLLBACK TO nested_step; RELEASE nested_step" : "ROLLBACK");
 }
 
 Status Transaction::Commit() {
-  Status s = db_->Execute("COMMIT");
+  Status s = db_->Execute(nested_ ? "RELEASE nested_step" : "COMMIT");
   if (!s.ok()) return s;
   open_ = false;
+  if (nested_) return Status::Ok();
   if (db_->checkpoint_after_commit()) {
     // PASSIVE never waits for readers; a checkpoint that cannot finish leaves the commit
     // safe in the WAL, so its failure is not the commit's.

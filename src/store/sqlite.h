@@ -102,11 +102,14 @@ class Statement {
 };
 
 // BEGIN IMMEDIATE on construction (fails fast if another connection writes); ROLLBACK on
-// destruction unless Commit succeeded.
+// destruction unless Commit succeeded. Begun inside an open transaction it is a savepoint of
+// it, so that steps which each commit alone (a migration, a sealing) compose into one
+// transaction that a kill leaves wholly undone.
 class Transaction {
  public:
   static Result<Transaction> Begin(Database& db);
-  Transaction(Transaction&& other) noexcept : db_(other.db_), open_(other.open_) {
+  Transaction(Transaction&& other) noexcept
+      : db_(other.db_), open_(other.open_), nested_(other.nested_) {
     other.open_ = false;
   }
   Transaction(const Transaction&) = delete;
@@ -115,9 +118,10 @@ class Transaction {
   Status Commit();
 
  private:
-  explicit Transaction(Database* db) : db_(db), open_(true) {}
+  Transaction(Database* db, bool nested) : db_(db), open_(true), nested_(nested) {}
   Database* db_;
   bool open_;
+  bool nested_;
 };
 
 }  // namespace forage::store

@@ -265,6 +265,34 @@ after=$(sqlite3 w.db "SELECT COUNT(*) FROM generations")
 "$forage" verify --db w.db > "$work/out" 2>&1 && pass || fail "verify after kill -9 and a deleted WAL: $(grep problem "$work/out" | head -3)"
 rm -f w-link.db w-hard.db
 
+# ---- a store is created whole or not at all: kill -9 or SIGINT in evolve's first moments
+# leaves either no store or one that evolve takes up again and verify passes ----
+created_whole=0
+for delay in 0 0.002 0.005 0.01 0.02 0.04 0.07 0.1 0.15 0.25; do
+  for signal in KILL INT; do
+    rm -f k.db k.db-wal k.db-shm k.db.lock
+    "$forage" evolve --config tiny.toml --db k.db --threads 1 > /dev/null 2>&1 &
+    victim=$!
+    sleep $delay
+    kill -$signal $victim 2> /dev/null
+    wait $victim 2> /dev/null
+    [ -e k.db ] || continue
+    version=$(sqlite3 k.db 'PRAGMA user_version' 2> /dev/null)
+    if [ "$version" != "$(sqlite3 s.db 'PRAGMA user_version')" ]; then
+      fail "kill -$signal after ${delay}s of evolve left a store at schema version '$version'"
+      continue
+    fi
+    if ! "$forage" evolve --config tiny.toml --db k.db --threads 1 > "$work/out" 2>&1; then
+      fail "evolve after kill -$signal at ${delay}s: $(tail -2 "$work/out")"
+      continue
+    fi
+    "$forage" verify --db k.db > "$work/out" 2>&1 && created_whole=$((created_whole + 1)) ||
+      fail "verify after kill -$signal at ${delay}s: $(grep problem "$work/out" | head -2)"
+  done
+done
+[ -e k.db.creating ] && fail "a .creating leftover stayed beside a made store" || pass
+echo "  (stores that outlived a kill during creation and were taken up: $created_whole)"
+
 # ---- signals: stop at a safe point, say how to resume, exit 128+N; resume = uninterrupted ----
 stage_config signals 9 150 > sig.toml
 "$forage" evolve --config sig.toml --db whole.db --threads 1 > /dev/null 2>&1 || fail "uninterrupted run"
