@@ -415,7 +415,9 @@ int PrintReplay(const Result<run::ReplayReport>& report) {
   if (!report->fingerprint_note.empty()) std::printf("%s\n", report->fingerprint_note.c_str());
   if (!report->engine_note.empty()) std::printf("%s\n", report->engine_note.c_str());
   for (const std::string& line : report->lines) std::printf("%s\n", EscapeControl(line).c_str());
-  std::printf("%s\n", report->identical() ? "identical" : "differs");
+  std::printf("%s\n", report->identical()                                 ? "identical"
+                      : report->differences.empty() && report->incomplete ? "incomplete"
+                                                                          : "differs");
   return report->identical() ? 0 : 1;
 }
 

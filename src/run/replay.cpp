@@ -7,6 +7,7 @@
 #include "run/stored_evaluation.h"
 #include "store/seals.h"
 #include "store/store_rows.h"
+#include "store/writer_lock.h"
 
 namespace forage::run {
 namespace {
@@ -312,6 +313,21 @@ Result<ReplayReport> ReplayGeneration(LineageStore& store, int64_t run, int64_t 
   return report;
 }
 
+namespace {
+
+// Whether a run the reader's snapshot saw unfinished has an end in the store now.
+bool EndedSince(const std::string& path, int64_t run) {
+  Result<store::Database> now = store::Database::Open(path, store::Database::Access::kReadOnly);
+  if (!now.ok()) return false;
+  Result<store::Statement> s = now->Prepare("SELECT 1 FROM run_ends WHERE run_id = ?");
+  if (!s.ok()) return false;
+  s->Bind(1, run);
+  Result<bool> row = s->Step();
+  return row.ok() && *row;
+}
+
+}  // namespace
+
 Result<ReplayReport> ReplayRun(LineageStore& store, int64_t run, const Evaluator& evaluator) {
   ReplayReport report;
   Result<RunContext> ctx = LoadRun(store, run, report);
@@ -322,10 +338,25 @@ Result<ReplayReport> ReplayRun(LineageStore& store, int64_t run, const Evaluator
   }
   if (Status s = CheckSealed(store, *ctx, report); !s.ok()) return s;
   if (!ctx->run.ended) {
-    report.Differs("run " + std::to_string(run) + " is not complete: generations 0.." +
-                   std::to_string(ctx->run.last_generation) + " of " +
-                   std::to_string(ctx->config.generations) +
-                   " stored and no end recorded ('forage resume' finishes it)");
+    const std::string stored = "generations 0.." + std::to_string(ctx->run.last_generation) +
+                               " of " + std::to_string(ctx->config.generations);
+    if (std::optional<std::string> writer = store::LiveWriterPid(store.path())) {
+      // Read from one snapshot, so what was replayed is consistent; the rest is not there yet.
+      report.lines.push_back("run " + std::to_string(run) + " is being written now (forage pid " +
+                             *writer + "): " + stored +
+                             " were committed when this replay began; replay it again once it "
+                             "has finished to check the whole run");
+      report.incomplete = true;
+    } else if (EndedSince(store.path(), run)) {
+      report.lines.push_back("run " + std::to_string(run) +
+                             " finished while this replay read it: " + stored +
+                             " were committed when it began; replay it again to check the "
+                             "whole run");
+      report.incomplete = true;
+    } else {
+      report.Differs("run " + std::to_string(run) + " is not complete: " + stored +
+                     " stored and no end recorded ('forage resume' finishes it)");
+    }
   }
   return report;
 }

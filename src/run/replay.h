@@ -19,7 +19,9 @@ namespace forage::run {
 struct ReplayReport {
   std::vector<std::string> lines;        // what was checked, and every first difference
   std::vector<std::string> differences;  // only the differences and problems
-  bool identical() const { return differences.empty(); }
+  bool identical() const { return differences.empty() && !incomplete; }
+  // Nothing differed, but the store did not hold all of it (a run still being written).
+  bool incomplete = false;
   std::string fingerprint_note;  // set when the store was written by another build
   // Set when rows were stored by another engine version: that column is then not compared as a
   // result (a later engine may reproduce an earlier one's results exactly), and this says so.

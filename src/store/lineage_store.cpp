@@ -317,6 +317,15 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
     }
     db->CheckpointAfterCommit(true);
   }
+  if (!writing) {
+    // One snapshot for the reader's whole life: a writer committing meanwhile must never make
+    // the rows a reader sees disagree with each other (a seal without its generation). The
+    // wait covers the moments a writer resets the WAL, when a reader would get SQLITE_BUSY.
+    sqlite3_busy_timeout(db->handle(), 10000);
+    if (Status s = db->Execute("BEGIN"); !s.ok()) return s.WithContext(path);
+    Result<int64_t> pinned = db->QueryInt("SELECT COUNT(*) FROM sqlite_master");
+    if (!pinned.ok()) return pinned.status().WithContext(path);
+  }
   const bool compact = *version >= kCompactLayoutVersion || (writing && (empty || older));
   auto store = std::unique_ptr<LineageStore>(
       new LineageStore(std::move(lock), std::move(db).value(), path, compact));

@@ -71,4 +71,18 @@ void WriterLock::Release() {
   store_file_fd_ = lock_file_fd_ = -1;
 }
 
+std::optional<std::string> LiveWriterPid(const std::string& store_path) {
+  const std::string lock_path = ResolvedPath(store_path) + ".lock";
+  const int fd = ::open(lock_path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
+  if (fd < 0) return std::nullopt;
+  std::optional<std::string> pid;
+  if (::flock(fd, LOCK_SH | LOCK_NB) != 0) {
+    char holder[32] = {};
+    const ssize_t n = ::pread(fd, holder, sizeof holder - 1, 0);
+    pid = n > 0 ? std::string(holder, static_cast<size_t>(n)) : "unknown";
+  }
+  ::close(fd);
+  return pid;
+}
+
 }  // namespace forage::store

@@ -6,6 +6,7 @@
 // bind mount cannot slip past).
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "engine/util/status.h"
@@ -33,5 +34,9 @@ class WriterLock {
   int lock_file_fd_ = -1;
   int store_file_fd_ = -1;
 };
+
+// The pid of the forage process writing the store now, if one is: readers use it to tell an
+// unfinished run from one being written while they read.
+std::optional<std::string> LiveWriterPid(const std::string& store_path);
 
 }  // namespace forage::store

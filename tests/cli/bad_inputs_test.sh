@@ -245,6 +245,25 @@ ln w.db w-hard.db
 refuse_live second-writer-symlink "another forage process (pid $writer) is writing this store" "$forage" resume --db w-link.db
 refuse_live second-writer-hard-link "is writing this store" "$forage" resume --db w-hard.db
 
+# ---- readers during a write read one snapshot: never a false verdict of tampering ----
+raced=0
+for _ in $(seq 12); do
+  "$forage" replay run 1 --db w.db > "$work/out" 2>&1
+  rc=$?
+  if grep -q "sealed, but the run holds only\|no seal" "$work/out"; then
+    fail "replay run during a write saw tampering: $(grep -m1 'sealed\|no seal' "$work/out")"
+  elif [ $rc -ne 0 ] && ! grep -q "is being written now (forage pid $writer)" "$work/out"; then
+    fail "replay run during a write: exit $rc without saying the run is being written: $(tail -2 "$work/out")"
+  else
+    raced=$((raced + 1))
+  fi
+  g=$(sqlite3 w.db "SELECT MAX(generation) FROM generations")
+  "$forage" replay generation --run 1 --gen "$g" --db w.db > "$work/out" 2>&1 ||
+    fail "replay generation $g during a write: $(tail -2 "$work/out")"
+done
+[ $raced -eq 12 ] && pass
+tail -1 "$work/out" | grep -q "^identical$" && pass || fail "replay generation during a write: $(tail -1 "$work/out")"
+
 # ---- kill -9, then the WAL deleted: the main file holds what was committed, but for the
 # generation whose checkpoint the kill interrupted. A reader's snapshot can hold checkpoints
 # back, so the kill waits for a checkpoint made after the last reader of this test closed: the
