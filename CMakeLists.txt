@@ -174,6 +174,7 @@ add_library(forage_store STATIC
   src/store/store_rows.cpp
   src/store/seals.cpp
   src/store/file_identity.cpp
+  src/store/file_placement.cpp
   src/store/writer_lock.cpp
   src/store/bounded_printf.cpp
   src/store/integrity.cpp

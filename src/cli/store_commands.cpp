@@ -28,9 +28,11 @@
 #include "run/verify.h"
 #include "store/executions.h"
 #include "store/file_identity.h"
+#include "store/file_placement.h"
 #include "store/merge.h"
 #include "store/seals.h"
 #include "store/store_queries.h"
+#include "store/writer_lock.h"
 
 namespace forage::cli {
 namespace {
@@ -494,34 +496,58 @@ Result<run::Shard> ParseShard(const std::string& text) {
   Result<uint64_t> index = Integer("--shard", text.substr(0, slash), 0, 1000000);
   Result<uint64_t> count = Integer("--shard", text.substr(slash + 1), 1, 1000000);
   if (!index.ok() || !count.ok() || *index >= *count) return bad();
-  return run::Shard{static_cast<uint32_t>(*index), static_cast<uint32_t>(*count)};
+  return run::Shard{static_cast<uint32_t>(*index), static_cast<uint32_t>(*count), true};
 }
 
 int RunMerge(const StoreOptions& o) {
-  const bool existed = store::IdentityOf(o.db).has_value();
   for (const std::string& shard : o.shards) {
     if (store::ResolvedPath(shard) == store::ResolvedPath(o.db)) {
       return Fail(
           Status::InvalidInput(shard + ": is the output store itself; merge into another file"));
     }
   }
+  StopSafelyOnSignals();
+  // The output's name is held for the whole merge; a new output is written under a temporary
+  // name and appears only once complete, so a kill never leaves half a merge at that name.
+  const bool existed = store::IdentityOf(o.db).has_value();
+  const std::string target = existed ? o.db : o.db + ".merging";
+  std::optional<store::WriterLock> name;
+  if (!existed) {
+    Result<store::WriterLock> held = store::WriterLock::Acquire(o.db);
+    if (!held.ok()) return Fail(held.status());
+    name = std::move(held).value();
+    if (Status s = store::RemoveLeftover(target); !s.ok()) return Fail(s);
+  }
+  const auto remove_target = [&] {
+    for (const char* suffix : {"", "-wal", "-shm", ".lock"}) std::remove((target + suffix).c_str());
+  };
   Result<std::unique_ptr<store::LineageStore>> s =
-      store::LineageStore::Open(o.db, store::LineageStore::Mode::kCreate);
+      store::LineageStore::Open(target, store::LineageStore::Mode::kCreate);
   if (!s.ok()) return Fail(s.status());
   store::ExecutionStart start;
   start.command = "merge";
   start.evaluator = LocalEvaluator(1).Facts();
   Result<store::MergeReport> merged = store::MergeShards(**s, o.shards, start);
-  if (!merged.ok()) {
-    s->reset();
-    if (!existed) {  // a refused merge leaves no new file behind
-      for (const char* suffix : {"", "-wal", "-shm", ".lock"}) std::remove((o.db + suffix).c_str());
+  s->reset();
+  if (merged.ok() && !existed) {
+    std::remove((target + ".lock").c_str());
+    if (Status placed = store::PlaceWithoutReplacing(target, o.db); !placed.ok()) {
+      remove_target();
+      return Fail(placed);
     }
-    return Fail(merged.status());
+  }
+  if (!merged.ok()) {
+    if (!existed) {  // a refused merge leaves no new file behind
+      remove_target();
+      std::remove((o.db + ".lock").c_str());
+    }
+    return FailOrStopped(merged.status(), "the same forage merge command (" + ShellWord(o.db) +
+                                              (existed ? " is as it was)" : " was not made)"));
   }
   std::printf("merged %u shard(s) of experiment %lld into %s: %u run(s), %llu organism(s)\n",
-              merged->shards, static_cast<long long>(merged->experiment_id), o.db.c_str(),
-              merged->runs, static_cast<unsigned long long>(merged->organisms));
+              merged->shards, static_cast<long long>(merged->experiment_id),
+              EscapeControl(o.db).c_str(), merged->runs,
+              static_cast<unsigned long long>(merged->organisms));
   return 0;
 }
 

@@ -111,7 +111,7 @@ store::ExecutionStart StartOf(const char* command, const Evaluator& evaluator, c
   store::ExecutionStart start;
   start.command = command;
   start.evaluator = evaluator.Facts();
-  if (shard.count > 1) {
+  if (shard.count > 1 || shard.given) {
     start.shard_index = shard.index;
     start.shard_count = shard.count;
   }

@@ -31,6 +31,7 @@ struct Progress {
 struct Shard {
   uint32_t index = 0;
   uint32_t count = 1;
+  bool given = false;  // asked for by name (even 0/1), so that the store is marked a shard
 };
 using ProgressSink = std::function<void(const Progress&)>;
 

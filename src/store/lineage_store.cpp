@@ -19,6 +19,7 @@
 #include "engine/sim/ode_runtime.h"
 #include "engine/util/number_format.h"
 #include "store/file_identity.h"
+#include "store/file_placement.h"
 #include "store/genome_rows.h"
 #include "store/integrity.h"
 #include "store/layout_functions.h"
@@ -103,46 +104,6 @@ Status QuickCheck(Database& db, const std::string& path) {
   return Status::InvalidInput(
       path + ": the store is damaged (SQLite quick_check: " + found.substr(0, 300) +
       "); nothing was written. 'forage verify --db " + path + "' shows what is wrong");
-}
-
-// Removes what a killed run of forage left at one of its own temporary paths (the writer
-// lock is held, so no live forage is using it); anything but a plain file is refused.
-Status RemoveLeftover(const std::string& temporary) {
-  for (const char* side : {"", "-wal", "-shm", "-journal"}) {
-    const std::string name = temporary + side;
-    struct stat info {};
-    if (::lstat(name.c_str(), &info) != 0) continue;
-    if (!S_ISREG(info.st_mode)) {
-      return Status::InvalidInput(name + ": " + KindOfFile(info.st_mode) +
-                                  " where forage keeps a temporary file; remove it");
-    }
-    if (::unlink(name.c_str()) != 0) {
-      return Status::IoError(name + ": cannot remove a leftover: " + std::strerror(errno));
-    }
-  }
-  return Status::Ok();
-}
-
-// Puts a finished file at `path` without replacing anything that appeared there meanwhile.
-Status PlaceWithoutReplacing(const std::string& finished, const std::string& path) {
-  if (::link(finished.c_str(), path.c_str()) == 0) {
-    ::unlink(finished.c_str());
-    return Status::Ok();
-  }
-  const int error = errno;
-  if (error == EEXIST) {
-    ::unlink(finished.c_str());
-    return Status::InvalidInput(path + ": a file appeared there while forage made it; nothing " +
-                                "was replaced");
-  }
-  // File systems without hard links: the lock keeps other forage writers away.
-  struct stat info {};
-  if ((error == EPERM || error == EOPNOTSUPP || error == ENOSYS) &&
-      ::lstat(path.c_str(), &info) != 0 && ::rename(finished.c_str(), path.c_str()) == 0) {
-    return Status::Ok();
-  }
-  ::unlink(finished.c_str());
-  return Status::IoError(path + ": cannot put the new file in place: " + std::strerror(error));
 }
 
 // A new store is made whole beside its path and then linked into place, so that a kill, a

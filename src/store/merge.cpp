@@ -7,9 +7,12 @@
 
 #include "engine/evolve/experiment_config.h"
 #include "engine/sim/build_fingerprint.h"
+#include "engine/util/stop_request.h"
 #include "store/file_identity.h"
 #include "store/genome_rows.h"
+#include "store/integrity.h"
 #include "store/store_access.h"
+#include "store/world_store.h"
 
 namespace forage::store {
 namespace {
@@ -65,6 +68,14 @@ Status Describe(Shard& s) {
     return Status::InvalidInput(s.path +
                                 ": is not a shard (no experiment in it was evolved with --shard)");
   }
+  Result<std::vector<WorldRecord>> worlds = Worlds(*s.store);
+  if (!worlds.ok()) return worlds.status();
+  if (!worlds->empty()) {
+    return Status::InvalidInput(
+        s.path + ": holds world run " + std::to_string(worlds->front().run_id) +
+        "; a world is not sharded and merge would drop it: merge the shards first, then run " +
+        "the world on the merged store");
+  }
   if (s.experiment != experiments->back()) {
     return Status::InvalidInput(s.path + ": experiment " + std::to_string(experiments->back()) +
                                 " was added after the sharded one; a shard store ends with it");
@@ -103,6 +114,29 @@ Status Describe(Shard& s) {
     if (r.experiment_id == s.experiment) s.runs.push_back(r);
   }
   return Status::Ok();
+}
+
+// A merged store must verify: a shard whose rows were altered after they were sealed is
+// refused before anything of it is copied.
+Status CheckWhole(Shard& s) {
+  size_t count = 0;
+  std::string first;
+  std::vector<StoreCheck> checks = CheckStore(*s.store);
+  Result<std::vector<RunInfo>> runs = s.store->Runs();
+  if (!runs.ok()) return runs.status();
+  for (const RunInfo& run : *runs) {
+    for (StoreCheck& c : CheckRun(*s.store, run)) checks.push_back(std::move(c));
+  }
+  for (const StoreCheck& check : checks) {
+    for (const std::string& problem : check.problems) {
+      if (count++ == 0) first = check.name + ": " + problem;
+    }
+  }
+  if (count == 0) return Status::Ok();
+  return Status::InvalidInput(s.path + ": verify finds " + std::to_string(count) +
+                              " problem(s) in this shard (first: " + first +
+                              "); nothing was merged. 'forage verify --db " + s.path +
+                              "' lists them");
 }
 
 Status CheckFinished(const Shard& s) {
@@ -178,6 +212,10 @@ Status CopyGenomes(Database& from, bool from_compact, Database& to, int64_t run)
   return genomes.Finish().WithContext("copying genomes");
 }
 
+Status Interrupted() {
+  return Status::Interrupted("nothing was merged: the merge is one transaction, and it was undone");
+}
+
 }  // namespace
 
 Result<MergeReport> MergeShards(LineageStore& out, const std::vector<std::string>& paths,
@@ -202,6 +240,7 @@ Result<MergeReport> MergeShards(LineageStore& out, const std::vector<std::string
     s.path = path;
     s.store = std::move(store).value();
     if (Status st = Describe(s); !st.ok()) return st;
+    if (Status st = CheckWhole(s); !st.ok()) return st;
     shards.push_back(std::move(s));
   }
   std::sort(shards.begin(), shards.end(),
@@ -240,6 +279,7 @@ Result<MergeReport> MergeShards(LineageStore& out, const std::vector<std::string
     if (s.plugins != first.plugins) return differ("plugins", first.plugins, s.plugins);
     if (Status st = CheckFinished(s); !st.ok()) return st;
   }
+  if (StopRequested() != 0) return Interrupted();
   for (uint32_t index = 0; index < first.of.count; ++index) {
     bool present = false;
     for (const Shard& s : shards) present = present || s.of.index == index;
@@ -324,6 +364,7 @@ Result<MergeReport> MergeShards(LineageStore& out, const std::vector<std::string
           {"run_ends", "run_id = ?"},
           {"seals", "run_id = ?"},
       };
+      if (StopRequested() != 0) return Interrupted();
       if (Status st = CopyGenomes(from, s.store->compact(), to, r); !st.ok()) return st;
       for (const auto& [table, where] : tables) {
         if (Status st = CopyRows(from, to, table, where, r); !st.ok()) return st;
@@ -342,6 +383,7 @@ Result<MergeReport> MergeShards(LineageStore& out, const std::vector<std::string
         !st.ok())
       return st;
   }
+  if (StopRequested() != 0) return Interrupted();
   ExecutionStart merge = execution;
   merge.experiment_id = first.experiment;
   Result<int64_t> e = InsertExecutionStart(to, merge);

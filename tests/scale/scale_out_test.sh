@@ -68,6 +68,53 @@ expect merge-self 1 "shard-0.db: is the output store itself" "$forage" merge --d
 ln -s shard-0.db link.db
 expect merge-link-twice 1 "link.db: is given twice (also as shard-0.db)" "$forage" merge --db m2.db shard-0.db link.db shard-1.db shard-2.db
 
+# Merge checks its shards as verify does: an altered row (the append-only triggers put back
+# after it, so that only the seals can tell) is refused, and nothing is made.
+tamper_shard() {  # NAME SQL: shard-1.db altered into bad-1.db
+  rm -f m4.db
+  cp shard-1.db bad-1.db
+  triggers=$(sqlite3 bad-1.db "SELECT group_concat(sql, ';') || ';' FROM sqlite_master WHERE type = 'trigger'")
+  for t in $(sqlite3 bad-1.db "SELECT name FROM sqlite_master WHERE type = 'trigger'"); do sqlite3 bad-1.db "DROP TRIGGER $t"; done
+  sqlite3 bad-1.db "$2; $triggers"
+  expect "merge-tampered-$1" 1 "bad-1.db: verify finds" "$forage" merge --db m4.db shard-0.db bad-1.db shard-2.db
+  grep -q "nothing was merged" "$work/out" && [ ! -e m4.db ] && pass || fail "merge-tampered-$1 left m4.db or said otherwise"
+}
+tamper_shard fitness "UPDATE evaluation_rows SET fitness_bits = fitness_bits + 1 WHERE organism_id = (SELECT MAX(organism_id) FROM evaluation_rows)"
+tamper_shard parent "UPDATE organism_rows SET parent1 = parent2 WHERE id = (SELECT MAX(id) FROM organism_rows WHERE parent2 IS NOT NULL)"
+tamper_shard seal "UPDATE seals SET chain = 'ffffffffffffffffffffffffffffffff' WHERE commit_index = 1"
+tamper_shard generation-deleted "DELETE FROM selections WHERE generation = 2"
+tamper_shard experiment "UPDATE experiments SET name = 'other'"
+# A world is not sharded: a shard holding one is refused rather than dropped.
+cp shard-1.db world-1.db
+"$forage" world --db world-1.db --seconds 30 > /dev/null 2>&1 || fail "world on a shard"
+expect merge-world 1 "world-1.db: holds world run" "$forage" merge --db m4.db shard-0.db world-1.db shard-2.db
+# --shard 0/1 is a shard of one: its merge is the store itself.
+expect shard-of-one 0 "stored in" "$forage" evolve "${experiment[@]}" --shard 0/1 --db all-0.db --threads 2
+expect merge-shard-of-one 0 "merged 1 shard(s)" "$forage" merge --db m5.db all-0.db
+same merge-shard-of-one one.db m5.db
+# A merge stopped by a signal says so and leaves no output; kill -9 leaves none either, and the
+# re-run merges.
+for signal in INT TERM HUP KILL; do
+  rm -f m6.db*
+  "$forage" merge --db m6.db shard-0.db shard-1.db shard-2.db > "$work/out" 2>&1 &
+  pid=$!
+  sleep 0.08
+  kill -$signal $pid 2> /dev/null
+  wait $pid
+  rc=$?
+  if [ $rc -eq 0 ]; then
+    [ -s m6.db ] && pass || fail "merge ended 0 after SIG$signal without its output"
+  elif [ $signal != KILL ] && ! grep -q "forage: interrupted by SIG$signal (nothing was merged" "$work/out"; then
+    fail "merge stopped by SIG$signal (exit $rc) without saying what was kept: $(tail -2 "$work/out")"
+  elif [ -e m6.db ]; then
+    fail "merge stopped by SIG$signal left m6.db"
+  else
+    pass
+  fi
+  expect "merge-after-$signal" 0 "merged 3 shard(s)" "$forage" merge --db m6.db shard-0.db shard-1.db shard-2.db
+done
+same merge-after-signals one.db m6.db
+
 # An unfinished shard is refused, then resumed to its own repeats only, then merges.
 "$forage" evolve "${experiment[@]}" --shard 1/3 --db part-1.db --threads 1 >/dev/null 2>&1 &
 pid=$!
