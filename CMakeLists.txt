@@ -243,6 +243,7 @@ add_executable(forage
   src/cli/organism_target.cpp
   src/cli/png_canvas.cpp
   src/cli/file_input.cpp
+  src/cli/option_errors.cpp
   src/cli/output_file.cpp
   src/cli/interrupts.cpp
   src/cli/arguments.cpp)

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cstdio>
 
+#include "engine/sim/physics_config.h"
 #include "engine/util/number_format.h"
 #include "engine/util/text_checks.h"
 #include "run/mpi_evaluator.h"
@@ -39,6 +40,17 @@ int Fail(const Status& status) {
 Result<double> FiniteNumber(const std::string& flag, const std::string& text) {
   std::optional<double> v = ParseFiniteDouble(text);
   if (!v) return Status::InvalidInput(flag + ": '" + text + "' is not a finite number");
+  return *v;
+}
+
+Result<double> TimerSeconds(const std::string& flag, const std::string& text) {
+  Result<double> v = FiniteNumber(flag, text);
+  if (!v.ok()) return v.status();
+  const double step = PhysicsConfig{}.dt;
+  if (!(*v >= step) || *v > 3600) {
+    return Status::InvalidInput(flag + ": " + text + " s is outside [" + FormatDouble(step) +
+                                ", 3600] seconds (at least one physics step)");
+  }
   return *v;
 }
 

@@ -17,6 +17,8 @@ namespace forage::cli {
 int Fail(const Status& status);
 
 Result<double> FiniteNumber(const std::string& flag, const std::string& text);
+// A time limit of a trial: finite, at least one physics step, at most an hour.
+Result<double> TimerSeconds(const std::string& flag, const std::string& text);
 // The evaluator a command runs on, from its --threads text (0: every core).
 Result<std::unique_ptr<Evaluator>> EvaluatorFor(const std::string& threads_text);
 

@@ -1,5 +1,7 @@
 #include "cli/command_help.h"
 
+#include "cli/option_errors.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <map>
@@ -63,21 +65,6 @@ void NameIn(CLI::App& app) {
     if (auto it = ValueTypes().find(key); it != ValueTypes().end()) option->type_name(it->second);
   }
   for (CLI::App* sub : app.get_subcommands({})) NameIn(*sub);
-}
-
-size_t EditDistance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1] ? 1 : 0)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
 }
 
 void PrintCommands(CLI::App& app) {

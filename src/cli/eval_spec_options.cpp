@@ -47,9 +47,8 @@ Result<EvaluationSpec> BuildSpec(const SpecOptions& o) {
   Result<double> distance = FiniteNumber("--food-distance", o.food_distance);
   if (!distance.ok()) return distance.status();
   spec.food_distance = *distance;
-  Result<double> timer = FiniteNumber("--timer", o.timer);
+  Result<double> timer = TimerSeconds("--timer", o.timer);
   if (!timer.ok()) return timer.status();
-  if (!(*timer > 0)) return Status::InvalidInput("--timer: " + o.timer + " must be > 0 seconds");
   spec.timer = *timer;
   Result<double> radius = FiniteNumber("--radius", o.radius);
   if (!radius.ok()) return radius.status();

@@ -274,10 +274,8 @@ int RunMap(const ForageOptions& o) {
   Result<uint64_t> n = Integer("--resolution", o.resolution, 2, 1001);
   if (!n.ok()) return Fail(n.status());
   settings.resolution = static_cast<uint32_t>(*n);
-  Result<double> timer = FiniteNumber("--timer", o.timer);
+  Result<double> timer = TimerSeconds("--timer", o.timer);
   if (!timer.ok()) return Fail(timer.status());
-  if (!(*timer > 0) || *timer > 3600)
-    return Fail(Status::InvalidInput("--timer: must be in (0, 3600] seconds"));
   settings.timer = *timer;
   if (!o.conditional.empty()) {
     const size_t comma = o.conditional.find(',');
@@ -433,10 +431,8 @@ int RunProfile(const ForageOptions& o) {
   Result<uint64_t> trials = Integer("--trials", o.trials, 1, 100000);
   if (!trials.ok()) return Fail(trials.status());
   settings.trials = static_cast<uint32_t>(*trials);
-  Result<double> timer = FiniteNumber("--timer", o.timer);
+  Result<double> timer = TimerSeconds("--timer", o.timer);
   if (!timer.ok()) return Fail(timer.status());
-  if (!(*timer > 0) || *timer > 3600)
-    return Fail(Status::InvalidInput("--timer: must be in (0, 3600] seconds"));
   settings.timer = *timer;
   Result<uint64_t> seed = Integer("--seed", o.seed, 0, UINT64_MAX);
   if (!seed.ok()) return Fail(seed.status());

@@ -13,6 +13,7 @@
 #include "cli/export_command.h"
 #include "cli/forage_commands.h"
 #include "cli/genome_commands.h"
+#include "cli/option_errors.h"
 #include "cli/plugin_commands.h"
 #include "cli/store_commands.h"
 #include "cli/watch_command.h"
@@ -47,22 +48,25 @@ int main(int argc, char** argv) {
   forage::cli::AddWatchCommand(app, &exit_code);
   forage::cli::AddExportCommand(app, &exit_code);
   forage::cli::NameValueTypes(app);
-  if (std::optional<int> done = forage::cli::HelpOrUnknownCommand(app, argc, argv)) return *done;
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::Success& e) {  // --help, --version
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    (void)app.exit(e);  // prints the message and the usage hint
-    return 1;
-  } catch (const std::exception& e) {
-    // A last net, not a way to report errors: a value of an unexpected type in a tampered
-    // store, or memory exhausted, ends with a message instead of an abort.
-    std::fprintf(stderr, "forage: error: %s\n", e.what());
-    return 1;
-  }
+  exit_code = [&] {
+    if (std::optional<int> done = forage::cli::HelpOrUnknownCommand(app, argc, argv)) return *done;
+    if (std::optional<int> done = forage::cli::RefuseEmptyValues(app, argc, argv)) return *done;
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::Success& e) {  // --help, --version
+      return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+      return forage::cli::ReportParseError(app, e, argc, argv);
+    } catch (const std::exception& e) {
+      // A last net, not a way to report errors: a value of an unexpected type in a tampered
+      // store, or memory exhausted, ends with a message instead of an abort.
+      std::fprintf(stderr, "forage: error: %s\n", e.what());
+      return 1;
+    }
+    return exit_code;
+  }();
   // What could not reach standard output (a full disk, /dev/full, a closed descriptor) is
-  // an error: a result nobody received is not a success.
+  // an error, help and usage included: a result nobody received is not a success.
   std::cout.flush();
   errno = 0;
   if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {

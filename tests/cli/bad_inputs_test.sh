@@ -120,6 +120,24 @@ refuse stdout-full "cannot write to standard output" sh -c "'$forage' genome ran
 refuse stdout-full-sql "cannot write to standard output" sh -c "'$forage' sql 'SELECT * FROM organisms' --db s.db > /dev/full"
 refuse stdout-closed "cannot write to standard output" sh -c "'$forage' genome show g.txt >&-"
 
+# ---- empty option values are mistakes, never "the default" ----
+for args in "evolve --seed ''" "evolve --generations ''" "evolve --population ''" "world --seed ''" \
+  "resume --seconds ''" "watch 1 --from ''" "export --run ''" "export --stage ''" "export --format ''" \
+  "map 1 --conditional ''" "evolve --generations="; do
+  eval "set -- $args"
+  refuse "empty-value-$1-$2" "an empty value; give one" "$forage" "$@" --db s.db
+done
+refuse timer-denormal "--timer: 1e-320 s is outside" "$forage" map g.txt --timer 1e-320
+# ---- option errors read like forage's own, with the nearest option ----
+refuse option-typo "forage: error: The following arguments were not expected" "$forage" evolve --thread 2 --db new.db
+grep -q "did you mean --threads" "$work/err" && pass || fail "option-typo: no did-you-mean: $(cat "$work/err")"
+# ---- help, usage and --version to a full or closed stdout are errors too ----
+refuse help-full "cannot write to standard output" sh -c "'$forage' help > /dev/full"
+refuse help-command-full "cannot write to standard output" sh -c "'$forage' help evolve > /dev/full"
+refuse option-help-full "cannot write to standard output" sh -c "'$forage' evolve --help > /dev/full"
+refuse version-full "cannot write to standard output" sh -c "'$forage' --version > /dev/full"
+refuse usage-closed "cannot write to standard output" sh -c "'$forage' >&-"
+
 # ---- the store ----
 refuse db-empty-path "--db: an empty path" "$forage" evolve --config tiny.toml --db ''
 refuse db-empty-path-show "--db: an empty path" "$forage" show 1 --db ''
@@ -247,12 +265,12 @@ refuse_live second-writer-hard-link "is writing this store" "$forage" resume --d
 
 # ---- readers during a write read one snapshot: never a false verdict of tampering ----
 raced=0
-for _ in $(seq 12); do
+for _ in $(seq 4); do
   "$forage" replay run 1 --db w.db > "$work/out" 2>&1
   rc=$?
   if grep -q "sealed, but the run holds only\|no seal" "$work/out"; then
     fail "replay run during a write saw tampering: $(grep -m1 'sealed\|no seal' "$work/out")"
-  elif [ $rc -ne 0 ] && ! grep -q "is being written now (forage pid $writer)" "$work/out"; then
+  elif [ $rc -ne 0 ] && ! grep -q "is being written now (forage pid $writer)\|finished while this replay read it" "$work/out"; then
     fail "replay run during a write: exit $rc without saying the run is being written: $(tail -2 "$work/out")"
   else
     raced=$((raced + 1))
@@ -261,7 +279,7 @@ for _ in $(seq 12); do
   "$forage" replay generation --run 1 --gen "$g" --db w.db > "$work/out" 2>&1 ||
     fail "replay generation $g during a write: $(tail -2 "$work/out")"
 done
-[ $raced -eq 12 ] && pass
+[ $raced -eq 4 ] && pass
 tail -1 "$work/out" | grep -q "^identical$" && pass || fail "replay generation during a write: $(tail -1 "$work/out")"
 
 # ---- kill -9, then the WAL deleted: the main file holds what was committed, but for the

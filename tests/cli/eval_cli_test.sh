@@ -53,8 +53,8 @@ expect_error unknown-fitness "--fitness: unknown fitness function 'd' (expected 
 expect_error directions "directions 3 is not one of 1, 2, 4, 8" "$forage" eval "$reference" --directions 3
 expect_error directions-text "--directions: 'four' is not an integer" "$forage" eval "$reference" --directions four
 expect_error negative-noise "--noise: -0.5 is negative" "$forage" eval "$reference" --noise -0.5
-expect_error timer-zero "--timer: 0 must be > 0 seconds" "$forage" eval "$reference" --timer 0
-expect_error timer-negative "--timer: -3 must be > 0 seconds" "$forage" eval "$reference" --timer -3
+expect_error timer-zero "--timer: 0 s is outside [0.02, 3600] seconds" "$forage" eval "$reference" --timer 0
+expect_error timer-negative "--timer: -3 s is outside [0.02, 3600] seconds" "$forage" eval "$reference" --timer -3
 expect_error timer-nan "--timer: 'nan' is not a finite number" "$forage" eval "$reference" --timer nan
 expect_error noise-and-random "--noise and --random-placement exclude each other" "$forage" eval "$reference" --noise 0.1 --random-placement
 expect_error radius "--radius: 0 must be > 0 metres" "$forage" eval "$reference" --radius 0

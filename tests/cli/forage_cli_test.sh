@@ -33,7 +33,8 @@ expect_error() {
   [ $? -ne 0 ] && grep -qF -- "$fragment" out && pass || fail "$name: $(head -c 300 out)"
 }
 expect_error resolution "--resolution: '1' is not an integer in [2, 1001]" "$forage" map "$reference" --resolution 1
-expect_error timer "--timer: must be in (0, 3600] seconds" "$forage" map "$reference" --timer 0
+expect_error timer "--timer: 0 s is outside [0.02, 3600] seconds" "$forage" map "$reference" --timer 0
+expect_error timer-denormal "--timer: 1e-320 s is outside [0.02, 3600] seconds" "$forage" map "$reference" --timer 1e-320
 expect_error conditional "--conditional: 'a,b' is not X,Y in metres" "$forage" map "$reference" --conditional a,b
 expect_error organism "nothing.db: no such store" "$forage" map 12 --db nothing.db
 expect_error trials "--trials: '0' is not an integer in [1, 100000]" "$forage" profile "$reference" --trials 0
