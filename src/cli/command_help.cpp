@@ -1,6 +1,7 @@
 #include "cli/command_help.h"
 
 #include "cli/option_errors.h"
+#include "engine/util/text_checks.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -106,7 +107,7 @@ std::optional<int> HelpOrUnknownCommand(CLI::App& app, int argc, char** argv) {
       }
       if (sub == nullptr) {
         std::fprintf(stderr, "forage: error: '%s%s' is not a command; 'forage help' lists them\n",
-                     path.c_str(), argv[i]);
+                     EscapeControl(path).c_str(), EscapeControl(argv[i]).c_str());
         return 1;
       }
       path += std::string(argv[i]) + " ";
@@ -134,7 +135,7 @@ std::optional<int> HelpOrUnknownCommand(CLI::App& app, int argc, char** argv) {
     }
   }
   std::fprintf(stderr, "forage: error: '%s' is not a command%s; 'forage help' lists them\n",
-               first.c_str(),
+               EscapeControl(first).c_str(),
                nearest.empty() ? "" : (" (did you mean '" + nearest + "'?)").c_str());
   return 1;
 }

@@ -7,6 +7,7 @@
 #include "cli/arguments.h"
 #include "cli/output_file.h"
 #include "cli/table_output.h"
+#include "engine/util/text_checks.h"
 #include "store/exports.h"
 #include "store/key_store.h"
 #include "store/lineage_store.h"
@@ -73,7 +74,7 @@ int Run(const ExportOptions& o) {
     return 0;
   }
   if (Status st = WriteOutputFile(o.out, csv); !st.ok()) return Fail(st);
-  std::printf("wrote %s: %zu row(s)\n", o.out.c_str(), table->rows.size());
+  std::printf("wrote %s: %zu row(s)\n", EscapeControl(o.out).c_str(), table->rows.size());
   return 0;
 }
 

@@ -21,6 +21,7 @@
 #include "engine/genome/limits.h"
 #include "engine/math/det_math.h"
 #include "engine/util/number_format.h"
+#include "engine/util/text_checks.h"
 #include "run/plugin_loader.h"
 #include "store/foraging_store.h"
 #include "store/lineage_store.h"
@@ -323,9 +324,11 @@ int RunMap(const ForageOptions& o) {
       std::fprintf(stderr,
                    "map: not stored: %s holds a map of these settings made by an older forage "
                    "under the built-in physics\n",
-                   o.db.c_str());
+                   EscapeControl(o.db).c_str());
   }
-  if (stored) std::fprintf(stderr, "map: found in %s, drawn without simulating\n", o.db.c_str());
+  if (stored)
+    std::fprintf(stderr, "map: found in %s, drawn without simulating\n",
+                 EscapeControl(o.db).c_str());
   double scale = 0, mean = 0;
   size_t reached = 0, missed = 0;
   for (const MapCell& c : map->cells) {
@@ -359,7 +362,7 @@ int RunMap(const ForageOptions& o) {
   if (!o.out.empty()) {
     if (Status s = DrawMap(*map, target->label, colours, o.out); !s.ok()) return Fail(s);
     if (!o.json)
-      std::printf("map written to %s (colour scale -%s to +%s m/s)\n", o.out.c_str(),
+      std::printf("map written to %s (colour scale -%s to +%s m/s)\n", EscapeControl(o.out).c_str(),
                   Fixed(colours.away, 3).c_str(), Fixed(colours.toward, 3).c_str());
   }
   if (!o.data.empty()) {
@@ -469,10 +472,11 @@ int RunProfile(const ForageOptions& o) {
       std::fprintf(stderr,
                    "profile: not stored: %s holds a profile of these settings made by an older "
                    "forage under the built-in physics\n",
-                   o.db.c_str());
+                   EscapeControl(o.db).c_str());
   }
   if (stored)
-    std::fprintf(stderr, "profile: found in %s, shown without simulating\n", o.db.c_str());
+    std::fprintf(stderr, "profile: found in %s, shown without simulating\n",
+                 EscapeControl(o.db).c_str());
   if (o.json) {
     std::printf("[");
     for (size_t k = 0; k < p->success.size(); ++k) {
@@ -491,7 +495,7 @@ int RunProfile(const ForageOptions& o) {
   }
   if (!o.out.empty()) {
     if (Status s = DrawProfile(*p, target->label, o.out); !s.ok()) return Fail(s);
-    if (!o.json) std::printf("profile written to %s\n", o.out.c_str());
+    if (!o.json) std::printf("profile written to %s\n", EscapeControl(o.out).c_str());
   }
   if (!o.data.empty()) {
     store::Table t;
@@ -552,7 +556,8 @@ int RunKnockout(const ForageOptions& o) {
     if (!id.ok()) return Fail(id.status());
   }
   if (stored)
-    std::fprintf(stderr, "knockout: found in %s, shown without simulating\n", o.db.c_str());
+    std::fprintf(stderr, "knockout: found in %s, shown without simulating\n",
+                 EscapeControl(o.db).c_str());
   if (o.json) {
     std::printf("{\"fitness\": %s, \"foods_absorbed\": %u, \"knockouts\": [",
                 FormatDouble(report->fitness).c_str(), report->foods_absorbed);
@@ -644,7 +649,8 @@ int RunAssay(const ForageOptions& o) {
   if (stored) {
     report = stored->report;
     json = stored->json;
-    std::fprintf(stderr, "assay: found in %s, shown without simulating\n", o.db.c_str());
+    std::fprintf(stderr, "assay: found in %s, shown without simulating\n",
+                 EscapeControl(o.db).c_str());
   } else {
     Result<AssayReport> computed =
         RunSteeringAssay(target->genome, spec, settings, target->physics,

@@ -87,7 +87,7 @@ std::optional<int> RefuseEmptyValues(CLI::App& app, int argc, char** argv) {
     std::fprintf(stderr,
                  "forage: error: %s: an empty value; give one (%s), or leave the option out for "
                  "its default ('forage help %s' lists them)\n",
-                 name.c_str(), type.c_str(), path.c_str());
+                 name.c_str(), type.c_str(), EscapeControl(path).c_str());
     return 1;
   }
   return std::nullopt;
@@ -119,9 +119,23 @@ int ReportParseError(CLI::App& app, const CLI::ParseError& error, int argc, char
       if (!nearest.empty()) hint = "did you mean " + nearest + " (for " + word + ")?";
     }
   }
+  if (dynamic_cast<const CLI::RequiredError*>(&error) != nullptr ||
+      dynamic_cast<const CLI::ExtrasError*>(&error) != nullptr) {
+    // A value that starts with '-' (an SQL comment, a negative number) reads as an option.
+    for (int i = 1; i < argc && hint.empty(); ++i) {
+      const std::string word = argv[i];
+      if (word == "--") break;
+      if (word.size() < 2 || word[0] != '-') continue;
+      if (OptionOf(command, word.substr(0, word.find('='))) != nullptr) continue;
+      if (word.find_first_of(" \n") != std::string::npos || word.rfind("--", 0) != 0) {
+        hint = "a value that starts with '-' goes after '--', which ends the options: forage " +
+               path + " [OPTIONS] -- " + (word.find('\n') != std::string::npos ? "'--...'" : word);
+      }
+    }
+  }
   std::fprintf(stderr, "forage: error: %s%s\nforage: 'forage help%s%s' lists the options\n",
                EscapeControl(message).c_str(), hint.empty() ? "" : ("; " + hint).c_str(),
-               path.empty() ? "" : " ", path.c_str());
+               path.empty() ? "" : " ", EscapeControl(path).c_str());
   return 1;
 }
 

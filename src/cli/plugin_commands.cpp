@@ -9,6 +9,7 @@
 #include "engine/sim/evaluator.h"
 #include "engine/sim/food_placement.h"
 #include "engine/sim/sensor_set.h"
+#include "engine/util/text_checks.h"
 #include "run/plugin_loader.h"
 
 namespace forage::cli {
@@ -62,7 +63,7 @@ void AddPluginCommands(CLI::App& app, int* exit_code) {
     rows("evaluator", Evaluators());
     for (const run::LoadedPlugin& p : run::LoadedPlugins()) {
       std::printf("plugin %s %s: %s (file hash %s)\n", p.name.c_str(), p.version.c_str(),
-                  p.path.c_str(), p.file_hash.c_str());
+                  EscapeControl(p.path).c_str(), p.file_hash.c_str());
     }
     *exit_code = 0;
   });

@@ -122,9 +122,20 @@ int RunEvolve(const StoreOptions& o) {
     if (!parsed.ok()) return Fail(parsed.status());
     description_text = *d;
   }
+  const bool existed = store::IdentityOf(o.db).has_value();
   Result<std::unique_ptr<store::LineageStore>> s =
       store::LineageStore::Open(o.db, store::LineageStore::Mode::kCreate);
   if (!s.ok()) return Fail(s.status());
+  if (existed) {
+    // Appending is what evolve does to a store that exists; it must never be a surprise.
+    Result<std::vector<int64_t>> held = (*s)->ExperimentIds();
+    if (!held.ok()) return Fail(held.status());
+    if (!held->empty()) {
+      std::fprintf(stderr, "forage: appending experiment %zu to %s, which holds %zu already\n",
+                   static_cast<size_t>(held->back() + 1), EscapeControl(o.db).c_str(),
+                   held->size());
+    }
+  }
   if (!config->seed_key_of.empty()) {
     Result<int64_t> stage = store::FindStage(**s, config->seed_key_of);
     if (!stage.ok()) return Fail(stage.status().WithContext("population.seed_organism"));
@@ -143,7 +154,8 @@ int RunEvolve(const StoreOptions& o) {
     return FailOrStopped(experiment.status(), "forage resume --db " + ShellWord(o.db));
   Result<store::Table> best = store::BestOfExperiment(**s, *experiment);
   if (!best.ok()) return Fail(best.status());
-  std::printf("experiment %lld stored in %s\n", static_cast<long long>(*experiment), o.db.c_str());
+  std::printf("experiment %lld stored in %s\n", static_cast<long long>(*experiment),
+              EscapeControl(o.db).c_str());
   if (!best->rows.empty()) {
     const auto id = std::get<int64_t>(best->rows[0][0]);
     std::printf("best of the last generation: organism %lld (fitness %s)\n\n",
@@ -152,13 +164,17 @@ int RunEvolve(const StoreOptions& o) {
     Result<store::Table> lineage = store::LineageOf(**s, id);
     if (!lineage.ok()) return Fail(lineage.status());
     std::printf("line of descent of organism %lld (forage lineage %lld --db %s):\n",
-                static_cast<long long>(id), static_cast<long long>(id), o.db.c_str());
+                static_cast<long long>(id), static_cast<long long>(id),
+                EscapeControl(o.db).c_str());
     PrintTable(*lineage, false);
   }
   return 0;
 }
 
 int RunResume(const StoreOptions& o) {
+  // Refused before anything is recorded: a refusal must leave no execution behind.
+  if (Result<std::optional<double>> seconds = WorldSeconds(o.world_seconds); !seconds.ok())
+    return Fail(seconds.status());
   StopSafelyOnSignals();
   Result<std::unique_ptr<Evaluator>> evaluator = EvaluatorFor(o.threads);
   if (!evaluator.ok()) return Fail(evaluator.status());
@@ -173,9 +189,9 @@ int RunResume(const StoreOptions& o) {
     return FailOrStopped(worlds.status(),
                          "forage resume --db " + ShellWord(o.db) +
                              (o.world_seconds.empty() ? "" : " --seconds " + o.world_seconds));
-  std::printf("%d run(s) resumed to completion in %s\n", *touched, o.db.c_str());
+  std::printf("%d run(s) resumed to completion in %s\n", *touched, EscapeControl(o.db).c_str());
   if ((*s)->has_worlds() && (*worlds > 0 || !o.world_seconds.empty()))
-    std::printf("%d world(s) resumed to completion in %s\n", *worlds, o.db.c_str());
+    std::printf("%d world(s) resumed to completion in %s\n", *worlds, EscapeControl(o.db).c_str());
   return 0;
 }
 
@@ -557,7 +573,8 @@ int RunMigrate(const StoreOptions& o) {
   if (!s.ok()) return Fail(s.status());
   Result<int64_t> version = (*s)->SchemaVersion();
   if (!version.ok()) return Fail(version.status());
-  std::printf("%s: schema version %lld\n", o.db.c_str(), static_cast<long long>(*version));
+  std::printf("%s: schema version %lld\n", EscapeControl(o.db).c_str(),
+              static_cast<long long>(*version));
   return 0;
 }
 
@@ -641,7 +658,7 @@ int RunStagesCommand(const StoreOptions& o) {
   Result<std::optional<int64_t>> key = store::RecordedKey(**s, experiments->back());
   if (!key.ok()) return Fail(key.status());
   std::printf("%zu stage(s) in %s; the last key organism is %lld\n\n", experiments->size(),
-              o.db.c_str(), static_cast<long long>(key->value_or(0)));
+              EscapeControl(o.db).c_str(), static_cast<long long>(key->value_or(0)));
   if (*key) {
     Result<store::Table> lineage = store::LineageOf(**s, **key);
     if (!lineage.ok()) return Fail(lineage.status());

@@ -19,6 +19,7 @@
 #include "engine/sim/evaluation.h"
 #include "engine/util/hex.h"
 #include "engine/util/number_format.h"
+#include "engine/util/text_checks.h"
 #include "run/stored_evaluation.h"
 
 namespace forage::cli {
@@ -197,8 +198,8 @@ int Run(const WatchOptions& o, const CLI::App& command) {
   std::printf(
       "wrote %s: %zu simulation(s), %u frames, fitness %s; it opens on sim %u (%u of %zu "
       "foods absorbed)\n",
-      o.out.c_str(), recording.simulations.size(), frames, FormatDouble(result->fitness).c_str(),
-      recording.initial_simulation,
+      EscapeControl(o.out).c_str(), recording.simulations.size(), frames,
+      FormatDouble(result->fitness).c_str(), recording.initial_simulation,
       result->simulations[recording.initial_simulation].foods_absorbed,
       result->simulations[recording.initial_simulation].foods.size());
   if (target->stored && !o.ablation.empty()) {

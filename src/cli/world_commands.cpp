@@ -16,6 +16,7 @@
 #include "engine/genome/genome_codec.h"
 #include "engine/genome/limits.h"
 #include "engine/util/number_format.h"
+#include "engine/util/text_checks.h"
 #include "run/world_driver.h"
 #include "store/file_identity.h"
 #include "store/key_store.h"
@@ -39,14 +40,6 @@ void ShowWorldProgress(const run::WorldProgress& p) {
                static_cast<long long>(p.epochs), p.seconds,
                static_cast<unsigned long long>(p.population),
                static_cast<unsigned long long>(p.items), p.wall_seconds);
-}
-
-Result<std::optional<double>> Seconds(const std::string& text) {
-  if (text.empty()) return std::optional<double>();
-  Result<double> v = FiniteNumber("--seconds", text);
-  if (!v.ok()) return v.status();
-  if (!(*v > 0)) return Status::InvalidInput("--seconds " + text + ": expected a positive number");
-  return std::optional<double>(*v);
 }
 
 // Who the founders clone: the genome, what it lives under, and the organism it came from.
@@ -136,7 +129,7 @@ int RunWorld(const WorldOptions& o) {
     if (!v.ok()) return Fail(v.status());
     config->seed = *v;
   }
-  Result<std::optional<double>> seconds = Seconds(o.seconds);
+  Result<std::optional<double>> seconds = WorldSeconds(o.seconds);
   if (!seconds.ok()) return Fail(seconds.status());
   if (*seconds) config->seconds = **seconds;
   if (Status s = ValidateWorldConfig(*config); !s.ok())
@@ -180,7 +173,7 @@ int RunWorld(const WorldOptions& o) {
               static_cast<long long>(*run),
               done->outcome.empty() ? "stopped" : done->outcome.c_str(),
               FormatDouble(static_cast<double>(done->last_step) * config->physics.dt).c_str(),
-              static_cast<unsigned long long>(done->last_population), o.db.c_str());
+              static_cast<unsigned long long>(done->last_population), EscapeControl(o.db).c_str());
   std::printf("forage history --world --run %lld --db %s shows its census\n",
               static_cast<long long>(*run), ShellWord(o.db).c_str());
   return 0;
@@ -312,8 +305,20 @@ int RunWorldHistory(const std::string& db, const std::string& run, const std::st
   return 0;
 }
 
+Result<std::optional<double>> WorldSeconds(const std::string& text) {
+  if (text.empty()) return std::optional<double>();
+  Result<double> v = FiniteNumber("--seconds", text);
+  if (!v.ok()) return v.status();
+  // A century of simulated time bounds the epoch count far from any integer overflow.
+  if (!(*v > 0) || *v > kMaxWorldSeconds) {
+    return Status::InvalidInput("--seconds " + text + ": expected a number of seconds in (0, " +
+                                FormatDouble(kMaxWorldSeconds) + "]");
+  }
+  return std::optional<double>(*v);
+}
+
 Result<int> ResumeStoredWorlds(store::LineageStore& store, const std::string& seconds_text) {
-  Result<std::optional<double>> seconds = Seconds(seconds_text);
+  Result<std::optional<double>> seconds = WorldSeconds(seconds_text);
   if (!seconds.ok()) return seconds.status();
   return run::ResumeWorlds(store, *seconds, ShowWorldProgress);
 }

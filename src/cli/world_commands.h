@@ -22,7 +22,13 @@ Result<store::WorldRecord> ChosenWorld(store::LineageStore& store, const std::st
 int RunWorldHistory(const std::string& db, const std::string& run, const std::string& plot,
                     const std::string& data, bool json);
 
+// --seconds of world and resume: nothing when not given, else a positive, finite number of
+// simulated seconds no larger than kMaxWorldSeconds; checked before anything is opened.
+inline constexpr double kMaxWorldSeconds = 100 * 365.25 * 24 * 3600;
+Result<std::optional<double>> WorldSeconds(const std::string& text);
+
 // `forage resume`: every unfinished world, to its config's seconds or `seconds_text`.
+
 Result<int> ResumeStoredWorlds(store::LineageStore& store, const std::string& seconds_text);
 
 }  // namespace forage::cli

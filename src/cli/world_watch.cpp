@@ -11,6 +11,7 @@
 #include "cli/world_commands.h"
 #include "engine/sim/ode_runtime.h"
 #include "engine/util/number_format.h"
+#include "engine/util/text_checks.h"
 #include "store/world_store.h"
 
 namespace forage {
@@ -206,8 +207,8 @@ int RunWorldWatch(const WorldWatchOptions& o) {
   std::printf(
       "wrote %s: %lld frames of world %lld, %zu organisms, %zu food items; every epoch "
       "re-simulated matches the store\n",
-      o.out.c_str(), static_cast<long long>(frames), static_cast<long long>(world->run_id),
-      tracks.size(), item_tracks.size());
+      EscapeControl(o.out).c_str(), static_cast<long long>(frames),
+      static_cast<long long>(world->run_id), tracks.size(), item_tracks.size());
   return 0;
 }
 

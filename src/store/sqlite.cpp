@@ -37,6 +37,17 @@ std::string FileUri(const std::string& path) {
 }
 
 Result<Database> Database::Open(const std::string& path, Access access) {
+  if (path != ":memory:") {
+    // SQLite opens a hot journal to read it: a FIFO there would block every command forever.
+    for (const char* side : {"-journal", "-wal", "-shm"}) {
+      struct stat info {};
+      if (::stat((path + side).c_str(), &info) == 0 && !S_ISREG(info.st_mode)) {
+        return Status::InvalidInput(path + side + ": " + KindOfFile(info.st_mode) +
+                                    " where SQLite keeps the store's " + (side + 1) +
+                                    " file; remove it (it is no part of the store)");
+      }
+    }
+  }
   int flags = SQLITE_OPEN_NOMUTEX;
   std::string name = path;
   switch (access) {

@@ -138,6 +138,37 @@ refuse option-help-full "cannot write to standard output" sh -c "'$forage' evolv
 refuse version-full "cannot write to standard output" sh -c "'$forage' --version > /dev/full"
 refuse usage-closed "cannot write to standard output" sh -c "'$forage' >&-"
 
+# ---- a finished world's store is left as it was by a refused resume, execution rows included ----
+cp s.db wo.db
+"$forage" world --db wo.db --seconds 30 > /dev/null 2>&1 || fail "world fixture"
+before=$(sha256sum wo.db)
+for seconds in nan -30 0 1e308 inf; do
+  refuse "resume-seconds-$seconds" "$seconds" "$forage" resume --db wo.db --seconds "$seconds"
+  grep -q "expected a number of seconds in\|is not a finite number" "$work/err" && pass || fail "resume --seconds $seconds: $(cat "$work/err")"
+done
+[ "$(sha256sum wo.db)" = "$before" ] && pass || fail "a refused resume --seconds changed the store"
+printf '[world]\nname = "w\\u007fdel"\n' > del-world.toml
+refuse world-name-del "world.name" "$forage" world --config del-world.toml --db wd.db
+printf '[world]\nname = "w\\u009bc1"\n' > c1-world.toml
+refuse world-name-c1 "world.name" "$forage" world --config c1-world.toml --db wd.db
+[ ! -e wd.db ] && pass || fail "a refused world config left wd.db"
+# ---- a FIFO where SQLite looks for a journal would block every command: refused instead ----
+cp s.db fj.db
+mkfifo fj.db-journal
+refuse fifo-journal-show "fj.db-journal: a FIFO where SQLite keeps" timeout 20 "$forage" show 1 --db fj.db
+refuse fifo-journal-evolve "fj.db-journal: a FIFO where SQLite keeps" timeout 20 "$forage" evolve --config tiny.toml --db fj.db
+refuse fifo-journal-sql "fj.db-journal: a FIFO where SQLite keeps" timeout 20 "$forage" sql "SELECT 1" --db fj.db
+rm -f fj.db-journal
+# ---- user-supplied names are escaped in every message, never sent raw to the terminal ----
+esc_name=$(printf 'n\033]0;title\007.db')
+"$forage" evolve --config tiny.toml --db "$esc_name" --threads 1 > "$work/out" 2>&1
+! grep -q "$(printf '\033')" "$work/out" && grep -qF 'n\x1b]0;title\x07.db' "$work/out" && pass || fail "a control character in a path reached the terminal raw"
+"$forage" evolve --config tiny.toml --db "$esc_name" --threads 1 > "$work/out" 2> "$work/err"
+grep -qF "appending experiment 2 to n\x1b]0;title\x07.db, which holds 1 already" "$work/err" && pass || fail "evolve on an existing store did not say it appends: $(head -2 "$work/err")"
+# ---- an SQL text that starts with '-' goes after '--', and forage says so ----
+refuse sql-dash "a value that starts with '-' goes after '--'" "$forage" sql "$(printf -- '--note\nSELECT 1')" --db s.db
+"$forage" sql --db s.db -- "$(printf -- '--note\nSELECT 7')" > "$work/out" 2>&1 && grep -q 7 "$work/out" && pass || fail "sql after --: $(cat "$work/out")"
+
 # ---- the store ----
 refuse db-empty-path "--db: an empty path" "$forage" evolve --config tiny.toml --db ''
 refuse db-empty-path-show "--db: an empty path" "$forage" show 1 --db ''

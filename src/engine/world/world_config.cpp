@@ -1,5 +1,7 @@
 #include "engine/world/world_config.h"
 
+#include "engine/util/text_checks.h"
+
 #include "engine/util/toml_text.h"
 
 #include <cmath>
@@ -85,9 +87,9 @@ Key Text(std::string name, std::string WorldConfig::*field) {
     const auto v = n.value_exact<std::string>();
     if (!v) return TypeError(where, "a string", n);
     if (v->size() > 4096) return Status::InvalidInput(where + ": longer than 4096 characters");
-    for (unsigned char ch : *v) {
-      if (ch < 0x20) return Status::InvalidInput(where + ": holds a control character");
-    }
+    // DEL and C1 controls too: a name is printed and stored, and must not drive a terminal.
+    if (std::string problem = ControlCharacterProblem(*v, where); !problem.empty())
+      return Status::InvalidInput(problem);
     c.*field = *v;
     return Status::Ok();
   };
