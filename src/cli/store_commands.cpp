@@ -1,9 +1,14 @@
 #include "cli/store_commands.h"
 
 #include <cctype>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
+#include <mutex>
+#include <thread>
 
 #include "cli/arguments.h"
 #include "cli/file_input.h"
@@ -411,13 +416,52 @@ int RunHistory(const StoreOptions& o) {
   return 0;
 }
 
+// SQLite checks the time limit between steps of its virtual machine, and one function call
+// over large values (instr, replace, like with many '%') is a single step. Past the limit by a
+// margin, the watchdog ends the process: the query only reads, so nothing is lost.
+class SqlWatchdog {
+ public:
+  explicit SqlWatchdog(double limit_seconds)
+      : thread_([this, limit_seconds] {
+          std::unique_lock<std::mutex> lock(mutex_);
+          const auto grace = std::chrono::duration<double>(1.0 + 0.1 * limit_seconds);
+          if (done_.wait_for(lock, std::chrono::duration<double>(limit_seconds) + grace,
+                             [this] { return finished_; }))
+            return;
+          std::fprintf(stderr,
+                       "forage: error: sql: stopped after the time limit of %s s, inside one "
+                       "function call (instr, replace, like over large values cannot be "
+                       "interrupted); nothing was written\n",
+                       FormatDouble(limit_seconds).c_str());
+          std::fflush(stderr);
+          std::_Exit(1);
+        }) {}
+  ~SqlWatchdog() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      finished_ = true;
+    }
+    done_.notify_one();
+    thread_.join();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable done_;
+  bool finished_ = false;
+  std::thread thread_;
+};
+
 int RunSql(const StoreOptions& o) {
   if (!(o.time_limit > 0) || o.time_limit > 3600) {
     return Fail(Status::InvalidInput("--time-limit: must be in (0, 3600] seconds"));
   }
   if (o.json && o.csv) return Fail(Status::InvalidInput("--json and --csv exclude each other"));
-  Result<store::Table> t = store::ReadOnlySql(
-      o.db, o.sql, o.time_limit, o.csv ? store::BlobForm::kHex : store::BlobForm::kSize);
+  Result<store::Table> t = [&] {
+    SqlWatchdog watchdog(o.time_limit);
+    return store::ReadOnlySql(o.db, o.sql, o.time_limit,
+                              o.csv ? store::BlobForm::kHex : store::BlobForm::kSize);
+  }();
   if (!t.ok()) return Fail(t.status());
   if (o.csv) {
     const std::string csv = CsvText(*t);

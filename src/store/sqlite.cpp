@@ -3,6 +3,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+
 #include "store/file_identity.h"
 
 namespace forage::store {
@@ -15,6 +20,37 @@ bool FolderWritable(const std::string& path) {
 bool NonEmptyFile(const std::string& path) {
   struct stat info {};
   return ::stat(path.c_str(), &info) == 0 && info.st_size > 0;
+}
+
+bool CopyFile(const std::string& from, const std::string& to) {
+  std::ifstream in(from, std::ios::binary);
+  std::ofstream out(to, std::ios::binary | std::ios::trunc);
+  if (!in || !out) return false;
+  out << in.rdbuf();
+  out.flush();
+  return static_cast<bool>(out);
+}
+
+// The store and its WAL copied into a fresh folder of this user's temporary folder.
+Result<std::string> PrivateCopy(const std::string& path) {
+  const char* tmp = std::getenv("TMPDIR");
+  std::string pattern =
+      std::string(tmp != nullptr && *tmp != 0 ? tmp : "/tmp") + "/forage-read-XXXXXX";
+  if (::mkdtemp(pattern.data()) == nullptr) {
+    return Status::IoError(path +
+                           ": its WAL is pending and this user cannot write beside it, "
+                           "and no private copy could be made: " +
+                           std::strerror(errno));
+  }
+  if (!CopyFile(path, pattern + "/store") || !CopyFile(path + "-wal", pattern + "/store-wal")) {
+    ::unlink((pattern + "/store").c_str());
+    ::unlink((pattern + "/store-wal").c_str());
+    ::rmdir(pattern.c_str());
+    return Status::IoError(path +
+                           ": its WAL is pending and this user cannot write beside it, "
+                           "and copying it to a private folder failed");
+  }
+  return pattern;
 }
 
 }  // namespace
@@ -58,8 +94,26 @@ Result<Database> Database::Open(const std::string& path, Access access) {
         // file WAL mode needs, so there the file is read as immutable, which is exact as long
         // as no WAL holds commits the main file lacks (writers checkpoint at every commit,
         // and a clean exit removes the WAL).
-        const bool immutable = !FolderWritable(path) && !NonEmptyFile(path + "-wal");
+        const bool wal_pending = NonEmptyFile(path + "-wal");
+        const bool immutable = !FolderWritable(path) && !wal_pending;
         name = FileUri(path) + (immutable ? "?mode=ro&immutable=1" : "?mode=ro");
+        struct stat shm {};
+        if (wal_pending && !FolderWritable(path) && ::stat((path + "-shm").c_str(), &shm) != 0) {
+          // Another user's store, its WAL not yet folded in, in a folder this user cannot
+          // write: SQLite would need to create the -shm there. Read a private copy instead.
+          Result<std::string> copy = PrivateCopy(path);
+          if (!copy.ok()) return copy.status();
+          Result<Database> opened = Open(*copy + "/store", Access::kReadOnly);
+          if (!opened.ok()) {
+            ::unlink((*copy + "/store").c_str());
+            ::unlink((*copy + "/store-wal").c_str());
+            ::rmdir(copy->c_str());
+            return opened.status();
+          }
+          opened->path_ = path;
+          opened->private_copy_ = *copy;
+          return opened;
+        }
       }
       break;
     case Access::kReadWrite:
@@ -83,16 +137,29 @@ Result<Database> Database::Open(const std::string& path, Access access) {
 Database& Database::operator=(Database&& other) noexcept {
   if (this != &other) {
     sqlite3_close(db_);
+    RemovePrivateCopy();
     db_ = other.db_;
     path_ = std::move(other.path_);
     checkpoint_after_commit_ = other.checkpoint_after_commit_;
+    private_copy_ = std::move(other.private_copy_);
     other.db_ = nullptr;
+    other.private_copy_.clear();
   }
   return *this;
 }
 
 Database::~Database() {
   sqlite3_close(db_);
+  RemovePrivateCopy();
+}
+
+void Database::RemovePrivateCopy() {
+  if (private_copy_.empty()) return;
+  for (const char* name : {"/store", "/store-wal", "/store-shm"}) {
+    ::unlink((private_copy_ + name).c_str());
+  }
+  ::rmdir(private_copy_.c_str());
+  private_copy_.clear();
 }
 
 Status Database::Error(const std::string& what) const {

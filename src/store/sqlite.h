@@ -27,8 +27,10 @@ class Database {
   Database(Database&& other) noexcept
       : db_(other.db_),
         path_(std::move(other.path_)),
-        checkpoint_after_commit_(other.checkpoint_after_commit_) {
+        checkpoint_after_commit_(other.checkpoint_after_commit_),
+        private_copy_(std::move(other.private_copy_)) {
     other.db_ = nullptr;
+    other.private_copy_.clear();
   }
   Database& operator=(Database&& other) noexcept;
   Database(const Database&) = delete;
@@ -55,6 +57,10 @@ class Database {
   sqlite3* db_ = nullptr;
   std::string path_;
   bool checkpoint_after_commit_ = false;
+  // A reader that cannot make the -shm a pending WAL needs reads a private copy of the store
+  // and its WAL, in this folder, removed on close.
+  std::string private_copy_;
+  void RemovePrivateCopy();
 };
 
 // "file:" URI of a path, every byte outside [A-Za-z0-9/._~-] percent-encoded.

@@ -169,6 +169,25 @@ grep -qF "appending experiment 2 to n\x1b]0;title\x07.db, which holds 1 already"
 refuse sql-dash "a value that starts with '-' goes after '--'" "$forage" sql "$(printf -- '--note\nSELECT 1')" --db s.db
 "$forage" sql --db s.db -- "$(printf -- '--note\nSELECT 7')" > "$work/out" 2>&1 && grep -q 7 "$work/out" && pass || fail "sql after --: $(cat "$work/out")"
 
+# ---- sql --time-limit holds inside one slow function call too ----
+refuse sql-instr-time-limit "time limit of 1 s" timeout 60 "$forage" sql "SELECT instr(hex(zeroblob(30000000)) || 'b', hex(zeroblob(10000000)) || 'b')" --db s.db --time-limit 1
+refuse sql-replace-time-limit "time limit of 1 s" timeout 60 "$forage" sql "SELECT length(replace(hex(zeroblob(30000000)), hex(zeroblob(10000000)) || 'b', 'x'))" --db s.db --time-limit 1
+# ---- another user reads a store whose WAL is pending in a folder they cannot write ----
+if [ "$(id -u)" = 0 ] && command -v setpriv > /dev/null; then
+  mkdir -p ro-folder
+  stage_config slow 5 5000 > slow.toml
+  "$forage" evolve --config slow.toml --db ro-folder/live.db --threads 1 > /dev/null 2>&1 &
+  live=$!
+  for _ in $(seq 100); do [ -s ro-folder/live.db-wal ] && [ "$(sqlite3 ro-folder/live.db 'SELECT COUNT(*) FROM generations' 2>/dev/null)" -ge 2 ] 2>/dev/null && break; sleep 0.1; done
+  kill -9 $live; wait $live 2> /dev/null
+  rm -f ro-folder/live.db-shm
+  chmod 755 ro-folder; chmod 644 ro-folder/*
+  want=$(cp ro-folder/live.db wal-copy.db && cp ro-folder/live.db-wal wal-copy.db-wal && sqlite3 wal-copy.db "SELECT COUNT(*) FROM generations")
+  got=$(setpriv --reuid=nobody --regid=nogroup --clear-groups "$forage" sql "SELECT COUNT(*) FROM generations" --db ro-folder/live.db --csv 2> "$work/err" | tail -1 | tr -d '\r')
+  [ -n "$want" ] && [ "$got" = "$want" ] && pass || fail "a pending WAL in a folder the reader cannot write: read $got of $want generations: $(cat "$work/err")"
+  [ ! -e ro-folder/live.db-shm ] && pass || fail "the reader wrote a -shm beside another user's store"
+fi
+
 # ---- the store ----
 refuse db-empty-path "--db: an empty path" "$forage" evolve --config tiny.toml --db ''
 refuse db-empty-path-show "--db: an empty path" "$forage" show 1 --db ''
