@@ -21,7 +21,6 @@ struct ExportOptions {
   std::string run;
   std::string stage;
   std::string format;
-  bool csv = false;
   std::string out;
 };
 
@@ -54,6 +53,10 @@ int Run(const ExportOptions& o) {
     if (!runs.ok()) return Fail(runs.status());
     if (std::none_of(runs->begin(), runs->end(),
                      [&](const store::RunInfo& r) { return r.id == *run; })) {
+      if (Status world = store::RefuseWorldRun(
+              **s, *run, "history --world --run " + std::to_string(*run) + " --data FILE.csv");
+          !world.ok())
+        return Fail(world);
       return Fail(Status::NotFound("no run " + std::to_string(*run) + " in " + o.db));
     }
     scope.run = *run;
@@ -92,7 +95,6 @@ void AddExportCommand(CLI::App& app, int* exit_code) {
   command->add_option("--run", o->run, "Only this run");
   command->add_option("--stage", o->stage, "Only this stage (experiment id or name)");
   command->add_option("--format", o->format, "The phylogeny's format: alife (the default)");
-  command->add_flag("--csv", o->csv, "CSV (RFC 4180), the format of every export but phylogeny");
   command->add_option("--out", o->out, "File to write (default: standard output)")
       ->check(NonEmptyPath());
   command->callback([o, exit_code] { *exit_code = Run(*o); });

@@ -120,6 +120,7 @@ Status CheckOut(const ForageOptions& o) {
   }
   if (!o.out.empty()) {
     if (Status s = guard.Check("--out", o.out); !s.ok()) return s;
+    if (Status s = Canvas::CheckFormat("--out", o.out); !s.ok()) return s;
   }
   if (o.data.empty()) return Status::Ok();
   if (!o.out.empty()) guard.ProtectInput(o.out);  // the two outputs must differ too

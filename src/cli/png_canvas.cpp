@@ -111,7 +111,30 @@ int Canvas::TextWidth(const std::string& text, int scale) {
   return stb_easy_font_width(copy.data()) * scale;
 }
 
+namespace {
+
+// The extension of the file name, lower case, without the dot ("" when there is none).
+std::string ExtensionOf(const std::string& path) {
+  const size_t slash = path.rfind('/');
+  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const size_t dot = name.rfind('.');
+  if (dot == std::string::npos || dot == 0) return "";
+  std::string ext = name.substr(dot + 1);
+  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return ext;
+}
+
+}  // namespace
+
+Status Canvas::CheckFormat(const std::string& flag, const std::string& path) {
+  const std::string ext = ExtensionOf(path);
+  if (ext.empty() || ext == "png" || ext == "svg") return Status::Ok();
+  return Status::InvalidInput(flag + ": " + path + ": figures are written as PNG (.png) or SVG " +
+                              "(.svg), not ." + ext + "; name the file with one of those");
+}
+
 Status Canvas::Write(const std::string& path) const {
+  if (Status s = CheckFormat("figure", path); !s.ok()) return s;
   std::string lower = path;
   for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   const bool svg = lower.size() >= 4 && lower.compare(lower.size() - 4, 4, ".svg") == 0;

@@ -21,7 +21,11 @@ class Canvas {
   void Text(int x, int y, const std::string& text, int scale, Rgb colour);
   static int TextWidth(const std::string& text, int scale);
   // SVG when `path` ends in .svg (any case), PNG otherwise.
+  // SVG for a .svg path, PNG for .png or a name without an extension; any other extension
+  // (.pdf, .jpg) is refused by name rather than given PNG bytes.
   Status Write(const std::string& path) const;
+  // The check Write makes, for commands to run before the work that draws the figure.
+  static Status CheckFormat(const std::string& flag, const std::string& path);
   Status WritePng(const std::string& path) const;
   Status WriteSvg(const std::string& path) const;
   int width() const { return width_; }

@@ -338,6 +338,7 @@ Status CheckPlot(const StoreOptions& o) {
   guard.ProtectStore(o.db);
   if (!o.plot.empty()) {
     if (Status st = guard.Check("--plot", o.plot); !st.ok()) return st;
+    if (Status st = Canvas::CheckFormat("--plot", o.plot); !st.ok()) return st;
     guard.ProtectInput(o.plot);
   }
   if (!o.data.empty()) return guard.Check("--data", o.data);

@@ -273,6 +273,7 @@ int RunWorldHistory(const std::string& db, const std::string& run, const std::st
   guard.ProtectStore(db);
   if (!plot.empty()) {
     if (Status st = guard.Check("--plot", plot); !st.ok()) return Fail(st);
+    if (Status st = Canvas::CheckFormat("--plot", plot); !st.ok()) return Fail(st);
     guard.ProtectInput(plot);
   }
   if (!data.empty()) {

@@ -1,5 +1,7 @@
 #include "store/store_queries.h"
 
+#include "store/world_store.h"
+
 #include "store/store_access.h"
 
 #include "engine/util/hex.h"
@@ -79,11 +81,28 @@ Result<Table> LineageOf(LineageStore& store, int64_t organism) {
       {organism});
 }
 
+Status RefuseWorldRun(LineageStore& store, int64_t run, const std::string& instead) {
+  if (!store.has_worlds()) return Status::Ok();
+  Result<std::vector<WorldRecord>> worlds = Worlds(store);
+  if (!worlds.ok()) return worlds.status();
+  for (const WorldRecord& w : *worlds) {
+    if (w.run_id == run) {
+      return Status::InvalidInput("run " + std::to_string(run) + " of " + store.path() +
+                                  " is an open world, not an evolution (no generations); use " +
+                                  "forage " + instead);
+    }
+  }
+  return Status::Ok();
+}
+
 Result<Table> HistoryOf(LineageStore& store, int64_t run) {
   Result<Table> exists = Collect(StoreAccess::Db(store), "SELECT id FROM runs WHERE id = ?", {run});
   if (!exists.ok()) return exists.status();
   if (exists->rows.empty())
     return Status::NotFound("no run " + std::to_string(run) + " in " + store.path());
+  if (Status world = RefuseWorldRun(store, run, "history --world --run " + std::to_string(run));
+      !world.ok())
+    return world;
   // What the fitness_history view computes, in one pass over the run's evaluations in key
   // order: no sort of the whole run, which the view's window functions need.
   Result<Statement> s = StoreAccess::Db(store).Prepare(

@@ -18,6 +18,8 @@ Result<Table> Collect(Database& db, const std::string& sql, const std::vector<in
 // Oldest first: id, stage, run, generation, operator, mutations, best fitness, foods absorbed.
 Result<Table> LineageOf(LineageStore& store, int64_t organism);
 // Per generation: best, mean, median fitness, most foods absorbed, organisms evaluated.
+// Refuses a run that is an open world with a pointer to `instead` (a forage command line).
+Status RefuseWorldRun(LineageStore& store, int64_t run, const std::string& instead);
 Result<Table> HistoryOf(LineageStore& store, int64_t run);
 // The organism's birth row, or NotFound.
 Result<Table> BirthOf(LineageStore& store, int64_t organism);

@@ -67,11 +67,11 @@ for r in rows:
     assert r["operator"] != "crossover" or len(parents) == 2, r
 PY
 grep -q '"\[[0-9]*, [0-9]*\]",' phylogeny.csv && pass || fail "no recombinant is quoted as \"[a, b]\""
-expect organisms 0 "" forage export organisms --db lineage.db --csv --out organisms.csv
+expect organisms 0 "" forage export organisms --db lineage.db --out organisms.csv
 [ "$(($(wc -l <organisms.csv) - 1))" = "$(forage sql 'SELECT count(*) FROM organisms' --db lineage.db | tail -1)" ] && pass || fail "organisms.csv misses rows"
-expect evaluations 0 "" forage export evaluations --db lineage.db --run 1 --csv --out evaluations.csv
+expect evaluations 0 "" forage export evaluations --db lineage.db --run 1 --out evaluations.csv
 head -1 evaluations.csv | grep -q "^run_id,generation,organism_id" && pass || fail "evaluations header: $(head -1 evaluations.csv)"
-expect history 0 "" forage export history --db lineage.db --csv --out history.csv
+expect history 0 "" forage export history --db lineage.db --out history.csv
 sed -n 2p history.csv | grep -q "^1,0," && pass || fail "history: $(sed -n 2p history.csv)"
 forage export history --db lineage.db --stage "built-in demo" >stage.csv && cmp -s stage.csv history.csv && pass || fail "history of the stage by name differs"
 # NULL as empty, blobs as hex, a field with a comma quoted.
