@@ -26,14 +26,14 @@ struct ExportOptions {
 
 int Run(const ExportOptions& o) {
   const bool phylogeny = o.what == "phylogeny";
-  if (phylogeny && !o.format.empty() && o.format != "alife") {
+  if (phylogeny && !o.format.empty() && o.format != "alife" && o.format != "newick") {
     return Fail(Status::InvalidInput("--format '" + o.format +
-                                     "': the phylogeny is written in the ALife data standard "
-                                     "only (--format alife)"));
+                                     "': the phylogeny is written as alife (the ALife data "
+                                     "standard's CSV, the default) or newick"));
   }
   if (!phylogeny && !o.format.empty()) {
     return Fail(Status::InvalidInput("--format applies to the phylogeny; " + o.what +
-                                     " are written as CSV (--csv)"));
+                                     " are written as CSV"));
   }
   if (!o.run.empty() && !o.stage.empty())
     return Fail(Status::InvalidInput("--run and --stage exclude each other"));
@@ -66,6 +66,18 @@ int Run(const ExportOptions& o) {
     if (!stage.ok()) return Fail(stage.status());
     scope.experiment = *stage;
   }
+  if (phylogeny && o.format == "newick") {
+    Result<std::string> newick = store::PhylogenyNewick(**s, scope);
+    if (!newick.ok()) return Fail(newick.status());
+    if (o.out.empty()) {
+      std::fwrite(newick->data(), 1, newick->size(), stdout);
+      return 0;
+    }
+    if (Status st = WriteOutputFile(o.out, *newick); !st.ok()) return Fail(st);
+    std::printf("wrote %s: %zu tree(s)\n", EscapeControl(o.out).c_str(),
+                static_cast<size_t>(std::count(newick->begin(), newick->end(), '\n')));
+    return 0;
+  }
   Result<store::Table> table = phylogeny                 ? store::PhylogenyRows(**s, scope)
                                : o.what == "organisms"   ? store::OrganismRows(**s, scope)
                                : o.what == "evaluations" ? store::EvaluationExportRows(**s, scope)
@@ -94,7 +106,8 @@ void AddExportCommand(CLI::App& app, int* exit_code) {
   command->add_option("--db", o->db, "Lineage store")->capture_default_str();
   command->add_option("--run", o->run, "Only this run");
   command->add_option("--stage", o->stage, "Only this stage (experiment id or name)");
-  command->add_option("--format", o->format, "The phylogeny's format: alife (the default)");
+  command->add_option("--format", o->format,
+                      "The phylogeny's format: alife (the default) or newick");
   command->add_option("--out", o->out, "File to write (default: standard output)")
       ->check(NonEmptyPath());
   command->callback([o, exit_code] { *exit_code = Run(*o); });

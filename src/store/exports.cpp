@@ -1,5 +1,10 @@
 #include "store/exports.h"
 
+#include <algorithm>
+#include <map>
+#include <string>
+#include <vector>
+
 #include "store/store_access.h"
 #include "store/store_queries.h"
 
@@ -16,18 +21,91 @@ Result<Table> Scoped(LineageStore& store, const std::string& sql, const ExportSc
 }  // namespace
 
 Result<Table> PhylogenyRows(LineageStore& store, const ExportScope& scope) {
+  // A slice (--run, --stage) carries every ancestor its organisms name, marked in_slice = 0,
+  // so that the file is a whole tree on its own (a stage's seeded clones name a key organism
+  // of an earlier stage).
   return Scoped(
       store,
-      std::string("SELECT o.id, CASE WHEN o.parent1 IS NULL THEN '[none]' "
-                  "WHEN o.parent2 IS NULL THEN '[' || o.parent1 || ']' "
-                  "ELSE '[' || o.parent1 || ', ' || o.parent2 || ']' END AS ancestor_list, "
-                  "o.birth_generation AS origin_time, o.run_id AS run, r.experiment_id AS stage, "
-                  "o.operator, e.fitness, e.foods_absorbed "
-                  "FROM organisms o JOIN runs r ON r.id = o.run_id "
-                  "LEFT JOIN evaluations e ON e.run_id = o.run_id "
-                  "AND e.generation = o.birth_generation AND e.organism_id = o.id WHERE ") +
-          kScope + " ORDER BY o.id",
+      std::string("WITH RECURSIVE chosen (id) AS (SELECT o.id FROM organisms o JOIN runs r ON "
+                  "r.id = o.run_id WHERE ") +
+          kScope +
+          "), carried (id) AS (SELECT id FROM chosen UNION SELECT p.parent FROM carried c "
+          "JOIN (SELECT id, parent1 AS parent FROM organisms WHERE parent1 IS NOT NULL UNION "
+          "ALL SELECT id, parent2 FROM organisms WHERE parent2 IS NOT NULL) p ON p.id = c.id) "
+          "SELECT o.id, CASE WHEN o.parent1 IS NULL THEN '[]' "
+          "WHEN o.parent2 IS NULL THEN '[' || o.parent1 || ']' "
+          "ELSE '[' || o.parent1 || ', ' || o.parent2 || ']' END AS ancestor_list, "
+          "o.birth_generation AS origin_time, "
+          // The first generation it is no longer in the population; empty while it still is
+          // (in the run's last stored generation).
+          "(SELECT CASE WHEN MAX(p.generation) = (SELECT MAX(g.generation) FROM generations g "
+          "WHERE g.run_id = o.run_id) THEN NULL ELSE COALESCE(MAX(p.generation), "
+          "o.birth_generation - 1) + 1 END FROM population p WHERE p.run_id = o.run_id AND "
+          "p.organism_id = o.id) AS destruction_time, "
+          "o.run_id AS run, r.experiment_id AS stage, o.operator, e.fitness, e.foods_absorbed, "
+          "CASE WHEN o.id IN (SELECT id FROM chosen) THEN 1 ELSE 0 END AS in_slice "
+          "FROM carried c JOIN organisms o ON o.id = c.id JOIN runs r ON r.id = o.run_id "
+          "LEFT JOIN evaluations e ON e.run_id = o.run_id "
+          "AND e.generation = o.birth_generation AND e.organism_id = o.id ORDER BY o.id",
       scope);
+}
+
+Result<std::string> PhylogenyNewick(LineageStore& store, const ExportScope& scope) {
+  Result<Table> rows = PhylogenyRows(store, scope);
+  if (!rows.ok()) return rows.status();
+  // Newick is a tree: an organism hangs under its first parent (the one it was cloned, grafted
+  // or crossed from first); each root begins a tree of its own line.
+  std::map<int64_t, std::vector<int64_t>> children;
+  std::map<int64_t, int64_t> born;
+  std::vector<int64_t> roots;
+  std::map<int64_t, int64_t> parent_of;
+  for (const Row& row : rows->rows) {
+    const int64_t id = std::get<int64_t>(row[0]);
+    born[id] = std::get<int64_t>(row[2]);
+    const std::string& list = std::get<std::string>(row[1]);
+    if (list == "[]") {
+      roots.push_back(id);
+    } else {
+      parent_of[id] = std::stoll(list.substr(1));
+    }
+  }
+  for (const auto& [id, parent] : parent_of) {
+    if (born.count(parent) == 0) {
+      roots.push_back(id);  // cannot happen in a slice carrying its ancestors
+    } else {
+      children[parent].push_back(id);
+    }
+  }
+  std::sort(roots.begin(), roots.end());
+  std::string out;
+  // Iterative, post-order: a line of descent may be thousands of generations deep.
+  for (int64_t root : roots) {
+    struct Frame {
+      int64_t id;
+      size_t next = 0;
+    };
+    std::vector<Frame> stack{{root}};
+    std::string tree;
+    while (!stack.empty()) {
+      Frame& top = stack.back();
+      const std::vector<int64_t>& kids = children[top.id];
+      if (top.next == 0 && !kids.empty()) tree += "(";
+      if (top.next < kids.size()) {
+        if (top.next > 0) tree += ",";
+        stack.push_back({kids[top.next++]});
+        continue;
+      }
+      if (!kids.empty()) tree += ")";
+      tree += std::to_string(top.id);
+      const auto up = parent_of.find(top.id);
+      if (up != parent_of.end() && born.count(up->second) != 0) {
+        tree += ":" + std::to_string(born[top.id] - born[up->second]);
+      }
+      stack.pop_back();
+    }
+    out += tree + ";\n";
+  }
+  return out;
 }
 
 Result<Table> OrganismRows(LineageStore& store, const ExportScope& scope) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "store/lineage_store.h"
 #include "store/table.h"
@@ -16,12 +17,19 @@ struct ExportScope {
   int64_t experiment = 0;
 };
 
-// One row per organism, oldest first: id, ancestor_list ("[none]" for a random organism,
-// "[3]" for a clone, graft parent or a stage's seeded clone of a key organism, "[3, 7]" for
-// a recombinant), origin_time (birth generation), run, stage (experiment id), operator, and
-// the fitness and foods absorbed of its evaluation in the generation it was born into (empty
-// when it was never evaluated).
+// The ALife data standard's phylogeny (the revision that writes a root's ancestor_list as "[]",
+// "[none]" being deprecated): one row per organism, oldest first: id, ancestor_list ("[]" for
+// a random organism, "[3]" for a clone, graft parent or a stage's seeded clone of a key
+// organism, "[3, 7]" for a recombinant), origin_time (birth generation), destruction_time (the
+// first generation it is no longer in the population; empty while it is in the run's last
+// stored generation), run, stage (experiment id), operator, the fitness and foods absorbed of
+// its evaluation in its birth generation (empty when never evaluated), and in_slice: 1 for
+// the organisms the scope chose, 0 for the ancestors outside it that they name, carried so
+// that a slice is a whole tree.
 Result<Table> PhylogenyRows(LineageStore& store, const ExportScope& scope);
+// The same organisms as Newick, one tree per root and line: each organism under its first
+// parent, labelled by id, branch lengths in generations.
+Result<std::string> PhylogenyNewick(LineageStore& store, const ExportScope& scope);
 Result<Table> OrganismRows(LineageStore& store, const ExportScope& scope);
 Result<Table> EvaluationExportRows(LineageStore& store, const ExportScope& scope);
 // Per run and generation: best, mean, median fitness, the most foods absorbed, organisms.

@@ -51,7 +51,7 @@ PY
 expect phylogeny 0 "wrote phylogeny.csv: 1" forage export phylogeny --db lineage.db --format alife --out phylogeny.csv
 forage export phylogeny --db lineage.db >again.csv
 cmp -s phylogeny.csv again.csv && pass || fail "two phylogeny exports differ"
-head -1 phylogeny.csv | grep -q $'^id,ancestor_list,origin_time,run,stage,operator,fitness,foods_absorbed\r$' && pass ||
+head -1 phylogeny.csv | grep -q $'^id,ancestor_list,origin_time,destruction_time,run,stage,operator,fitness,foods_absorbed,in_slice\r$' && pass ||
   fail "phylogeny header: $(head -1 phylogeny.csv)"
 python3 - phylogeny.csv <<'PY' && pass || fail "the phylogeny is not a well-formed ALife phylogeny"
 import csv, sys
@@ -61,12 +61,30 @@ assert len(ids) == len(rows), "an organism twice"
 for r in rows:
     a = r["ancestor_list"]
     assert a.startswith("[") and a.endswith("]"), a
-    parents = [] if a == "[none]" else [p.strip() for p in a[1:-1].split(",")]
+    assert a != "[none]", "a root is written [] (the standard deprecates [none])"
+    parents = [] if a == "[]" else [p.strip() for p in a[1:-1].split(",")]
+    d = r["destruction_time"]
+    assert d == "" or int(d) > int(r["origin_time"]) or r["fitness"] == "", r
     assert (r["operator"] == "random") == (parents == []), r
     assert len(parents) <= 2 and all(p in ids and int(p) < int(r["id"]) for p in parents), r
     assert r["operator"] != "crossover" or len(parents) == 2, r
 PY
 grep -q '"\[[0-9]*, [0-9]*\]",' phylogeny.csv && pass || fail "no recombinant is quoted as \"[a, b]\""
+# A slice carries the ancestors it names (in_slice 0), so that it is a whole tree.
+forage export phylogeny --db lineage.db --run 1 > slice.csv
+python3 - slice.csv <<'PY' && pass || fail "a run's phylogeny names ancestors it does not hold"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1], newline="")))
+ids = {r["id"] for r in rows}
+for r in rows:
+    a = r["ancestor_list"]
+    assert all(p.strip() in ids for p in a[1:-1].split(",") if p.strip()), r
+assert all(r["in_slice"] in ("0", "1") for r in rows)
+PY
+# Newick: one tree per root, every organism once, labels the ids.
+forage export phylogeny --db lineage.db --format newick > tree.nwk
+[ "$(wc -l < tree.nwk)" = "$(grep -c ',\[\],' phylogeny.csv)" ] && pass || fail "newick: $(wc -l < tree.nwk) trees for $(grep -c ',\[\],' phylogeny.csv) roots"
+[ "$(grep -o '[0-9][0-9]*:' tree.nwk | wc -l)" -eq "$(($(wc -l < phylogeny.csv) - 1 - $(wc -l < tree.nwk)))" ] && pass || fail "newick does not hold every organism once"
 expect organisms 0 "" forage export organisms --db lineage.db --out organisms.csv
 [ "$(($(wc -l <organisms.csv) - 1))" = "$(forage sql 'SELECT count(*) FROM organisms' --db lineage.db | tail -1)" ] && pass || fail "organisms.csv misses rows"
 expect evaluations 0 "" forage export evaluations --db lineage.db --run 1 --out evaluations.csv
@@ -83,7 +101,7 @@ before=$(sha256sum lineage.db)
 expect out-is-store 1 "--out" forage export phylogeny --db lineage.db --out lineage.db
 [ "$(sha256sum lineage.db)" = "$before" ] && pass || fail "export --out lineage.db changed the store"
 expect unknown-what 1 "WHAT" forage export genomes --db lineage.db
-expect format 1 "--format 'newick'" forage export phylogeny --db lineage.db --format newick
+expect format 1 "--format 'nexus'" forage export phylogeny --db lineage.db --format nexus
 expect no-run 1 "no run 9 in lineage.db" forage export history --db lineage.db --run 9
 expect no-stage 1 "nope" forage export phylogeny --db lineage.db --stage nope
 expect both-scopes 1 "--run and --stage exclude each other" forage export organisms --db lineage.db --run 1 --stage 1
