@@ -108,5 +108,6 @@ add_test(NAME cli_command_line COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/comm
 add_test(NAME cli_best_organism COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/best_organism_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_foragers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/foragers_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_forage COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/forage_cli_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
+add_test(NAME cli_attack COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/attack_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_inputs_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_world COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/world_cli_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})

@@ -197,10 +197,22 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
 
   const bool writing = mode != Mode::kRead;
   std::optional<WriterLock> lock;
+  // A refused open leaves no lock file it made itself behind.
+  const std::string lock_path = ResolvedPath(path) + ".lock";
+  struct stat lock_info {};
+  const bool lock_existed = ::lstat(lock_path.c_str(), &lock_info) == 0;
+  struct RemoveLockUnlessKept {
+    const std::string& path;
+    bool remove;
+    ~RemoveLockUnlessKept() {
+      if (remove) ::unlink(path.c_str());
+    }
+  } lock_cleanup{lock_path, false};
   if (writing) {
     Result<WriterLock> taken = WriterLock::Acquire(path);
     if (!taken.ok()) return taken.status();
     lock = std::move(taken).value();
+    lock_cleanup.remove = !lock_existed;
     if (!exists) {
       if (Status s = CreateWhole(path); !s.ok()) return s;
     }
@@ -288,6 +300,7 @@ Result<std::unique_ptr<LineageStore>> LineageStore::Open(const std::string& path
     if (!pinned.ok()) return pinned.status().WithContext(path);
   }
   const bool compact = *version >= kCompactLayoutVersion || (writing && (empty || older));
+  lock_cleanup.remove = false;
   auto store = std::unique_ptr<LineageStore>(
       new LineageStore(std::move(lock), std::move(db).value(), path, compact));
   store->has_worlds_ = *version >= kOpenWorldVersion || (writing && (empty || older));

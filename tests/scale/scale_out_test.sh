@@ -58,7 +58,7 @@ expect merge-into-full 1 "its next experiment would be 2" "$forage" merge --db o
 "$forage" evolve --repeats 3 --population 16 --generations 5 --seed 5 --shard 1/3 --db other-1.db --threads 1 >/dev/null 2>&1
 expect merge-other-config 1 "other-1.db: config hash" "$forage" merge --db m2.db shard-0.db other-1.db shard-2.db
 expect merge-bad-shard 1 "--shard: '3/3' is not I/N" "$forage" evolve "${experiment[@]}" --shard 3/3 --db x.db
-expect shard-empty 1 "--shard '' is not I/N" "$forage" evolve "${experiment[@]}" --shard '' --db x.db
+expect shard-empty 1 "--shard: an empty value" "$forage" evolve "${experiment[@]}" --shard '' --db x.db
 expect shard-text 1 "--shard: 'a/b' is not I/N" "$forage" evolve "${experiment[@]}" --shard a/b --db x.db
 [ ! -e x.db ] && pass || fail "a refused --shard left x.db behind"
 mkfifo fifo.db
