@@ -6,6 +6,7 @@
 #include "run/plugin_loader.h"
 #include "run/stored_evaluation.h"
 #include "store/seals.h"
+#include "store/store_queries.h"
 #include "store/store_rows.h"
 #include "store/writer_lock.h"
 
@@ -313,21 +314,6 @@ Result<ReplayReport> ReplayGeneration(LineageStore& store, int64_t run, int64_t 
   return report;
 }
 
-namespace {
-
-// Whether a run the reader's snapshot saw unfinished has an end in the store now.
-bool EndedSince(const std::string& path, int64_t run) {
-  Result<store::Database> now = store::Database::Open(path, store::Database::Access::kReadOnly);
-  if (!now.ok()) return false;
-  Result<store::Statement> s = now->Prepare("SELECT 1 FROM run_ends WHERE run_id = ?");
-  if (!s.ok()) return false;
-  s->Bind(1, run);
-  Result<bool> row = s->Step();
-  return row.ok() && *row;
-}
-
-}  // namespace
-
 Result<ReplayReport> ReplayRun(LineageStore& store, int64_t run, const Evaluator& evaluator) {
   ReplayReport report;
   Result<RunContext> ctx = LoadRun(store, run, report);
@@ -347,7 +333,7 @@ Result<ReplayReport> ReplayRun(LineageStore& store, int64_t run, const Evaluator
                              " were committed when this replay began; replay it again once it "
                              "has finished to check the whole run");
       report.incomplete = true;
-    } else if (EndedSince(store.path(), run)) {
+    } else if (store::RunEndedSinceSnapshot(store.path(), run)) {
       report.lines.push_back("run " + std::to_string(run) +
                              " finished while this replay read it: " + stored +
                              " were committed when it began; replay it again to check the "

@@ -81,6 +81,16 @@ Result<Table> LineageOf(LineageStore& store, int64_t organism) {
       {organism});
 }
 
+bool RunEndedSinceSnapshot(const std::string& path, int64_t run) {
+  Result<Database> now = Database::Open(path, Database::Access::kReadOnly);
+  if (!now.ok()) return false;
+  Result<Statement> s = now->Prepare("SELECT 1 FROM run_ends WHERE run_id = ?");
+  if (!s.ok()) return false;
+  s->Bind(1, run);
+  Result<bool> row = s->Step();
+  return row.ok() && *row;
+}
+
 Status RefuseWorldRun(LineageStore& store, int64_t run, const std::string& instead) {
   if (!store.has_worlds()) return Status::Ok();
   Result<std::vector<WorldRecord>> worlds = Worlds(store);

@@ -18,6 +18,9 @@ Result<Table> Collect(Database& db, const std::string& sql, const std::vector<in
 // Oldest first: id, stage, run, generation, operator, mutations, best fitness, foods absorbed.
 Result<Table> LineageOf(LineageStore& store, int64_t organism);
 // Per generation: best, mean, median fitness, most foods absorbed, organisms evaluated.
+// Whether run `run` has an end in the store at `path` now, read through a fresh connection
+// (a reader's own snapshot may predate it); false when that cannot be read.
+bool RunEndedSinceSnapshot(const std::string& path, int64_t run);
 // Refuses a run that is an open world with a pointer to `instead` (a forage command line).
 Status RefuseWorldRun(LineageStore& store, int64_t run, const std::string& instead);
 Result<Table> HistoryOf(LineageStore& store, int64_t run);
