@@ -304,16 +304,38 @@ Status RunInvariants(LineageStore& store, const RunInfo& run, Problems& problems
   return Status::Ok();
 }
 
-}  // namespace
+// Each table's column names in order: the layout migrate checks before converting.
+Result<std::map<std::string, std::string>> ColumnsByTable(Database& db) {
+  Result<Table> t = Collect(db,
+                            "SELECT m.name, group_concat(c.name, ', ') FROM sqlite_master m, "
+                            "pragma_table_info(m.name) c WHERE m.type = 'table' AND m.name NOT "
+                            "LIKE 'sqlite_%' GROUP BY m.name ORDER BY m.name",
+                            {});
+  if (!t.ok()) return t.status();
+  std::map<std::string, std::string> columns;
+  for (const Row& row : t->rows) {
+    columns[std::get<std::string>(row[0])] = std::get<std::string>(row[1]);
+  }
+  return columns;
+}
 
-// Tampering usually starts by dropping an append-only trigger: the schema must be exactly
-// what this forage's migrations make.
-Status SchemaCheck(Database& db, Problems& problems) {
+// An empty in-memory database with the schema this forage's migrations make at `db`'s version.
+Result<Database> ReferenceFor(Database& db) {
   Result<Database> fresh = Database::Open(":memory:", Database::Access::kReadWriteCreate);
   if (!fresh.ok()) return fresh.status();
   Result<int64_t> version = db.QueryInt("PRAGMA user_version");
   if (!version.ok()) return version.status();
   if (Status s = Migrate(*fresh, static_cast<int>(*version)); !s.ok()) return s;
+  return fresh;
+}
+
+}  // namespace
+
+// Tampering usually starts by dropping an append-only trigger: the schema must be exactly
+// what this forage's migrations make.
+Status SchemaCheck(Database& db, Problems& problems) {
+  Result<Database> fresh = ReferenceFor(db);
+  if (!fresh.ok()) return fresh.status();
   Result<std::map<std::string, std::string>> expected = SchemaOf(*fresh);
   if (!expected.ok()) return expected.status();
   Result<std::map<std::string, std::string>> actual = SchemaOf(db);
@@ -332,30 +354,9 @@ Status SchemaCheck(Database& db, Problems& problems) {
   return Status::Ok();
 }
 
-namespace {
-
-Result<std::map<std::string, std::string>> ColumnsByTable(Database& db) {
-  Result<Table> t = Collect(db,
-                            "SELECT m.name, group_concat(c.name, ', ') FROM sqlite_master m, "
-                            "pragma_table_info(m.name) c WHERE m.type = 'table' AND m.name NOT "
-                            "LIKE 'sqlite_%' GROUP BY m.name ORDER BY m.name",
-                            {});
-  if (!t.ok()) return t.status();
-  std::map<std::string, std::string> columns;
-  for (const Row& row : t->rows) {
-    columns[std::get<std::string>(row[0])] = std::get<std::string>(row[1]);
-  }
-  return columns;
-}
-
-}  // namespace
-
 Status TableLayoutCheck(Database& db, Problems& problems) {
-  Result<Database> fresh = Database::Open(":memory:", Database::Access::kReadWriteCreate);
+  Result<Database> fresh = ReferenceFor(db);
   if (!fresh.ok()) return fresh.status();
-  Result<int64_t> version = db.QueryInt("PRAGMA user_version");
-  if (!version.ok()) return version.status();
-  if (Status s = Migrate(*fresh, static_cast<int>(*version)); !s.ok()) return s;
   Result<std::map<std::string, std::string>> expected = ColumnsByTable(*fresh);
   if (!expected.ok()) return expected.status();
   Result<std::map<std::string, std::string>> actual = ColumnsByTable(db);
