@@ -149,6 +149,7 @@ forage_embed(migrations/0010_compact_layout.sql migration_0010_text ${GENERATED}
 forage_embed(migrations/0011_open_world.sql migration_0011_text ${GENERATED}/migration_0011.cpp)
 forage_embed(migrations/0012_rejected_draws_and_assays.sql migration_0012_text ${GENERATED}/migration_0012.cpp)
 forage_embed(migrations/0013_unfinished_jobs.sql migration_0013_text ${GENERATED}/migration_0013.cpp)
+forage_embed(migrations/0014_short_checkpoints.sql migration_0014_text ${GENERATED}/migration_0014.cpp)
 add_library(forage_store STATIC
   src/store/sqlite.cpp
   src/store/migrations.cpp
@@ -167,6 +168,7 @@ add_library(forage_store STATIC
   ${GENERATED}/migration_0011.cpp
   ${GENERATED}/migration_0012.cpp
   ${GENERATED}/migration_0013.cpp
+  ${GENERATED}/migration_0014.cpp
   src/store/genome_rows.cpp
   src/store/layout_functions.cpp
   src/store/executions.cpp

@@ -1,4 +1,4 @@
--- The full current schema of the lineage store (user_version 13), as SQLite holds it after
+-- The full current schema of the lineage store (user_version 14), as SQLite holds it after
 -- every file of migrations/ has been applied in order; a test proves the two agree. Migration
 -- 10 calls forage's own SQL functions, so regenerate it from a new store:
 --   forage evolve --generations 1 --population 4 --db new.db
@@ -275,7 +275,7 @@ CREATE TABLE simulation_rows (
   diverged_at_step INTEGER NOT NULL,
   trajectory_hash BLOB NOT NULL,
   checkpoints BLOB NOT NULL,  -- 8 bytes per checkpoint
-  end_reason TEXT NOT NULL,
+  end_reason TEXT NOT NULL, checkpoint_bytes INTEGER NOT NULL DEFAULT 8 CHECK (checkpoint_bytes IN (2, 8)),
   PRIMARY KEY (run_id, generation, organism_id, sim),
   FOREIGN KEY (run_id, generation, organism_id)
     REFERENCES evaluation_rows (run_id, generation, organism_id)
@@ -325,21 +325,6 @@ CREATE VIEW evaluations AS
 SELECT run_id, generation, organism_id, food_seed, valid, invalid_reason, fitness, fitness_bits,
        foods_absorbed, lower(hex(trajectory_hash)) AS trajectory_hash, engine_version
 FROM evaluation_rows;
-CREATE VIEW simulations AS
-SELECT s.run_id, s.generation, s.organism_id, s.sim, s.direction, s.foods, s.foods_absorbed,
-       s.steps, s.w_l, s.w_s, s.w_r, s.w, s.log_w,
-       CASE s.outcome WHEN 0 THEN 'completed' WHEN 1 THEN 'diverged' WHEN 2 THEN 'implausible'
-       END AS outcome,
-       s.diverged_at_step, lower(hex(s.trajectory_hash)) AS trajectory_hash,
-       (WITH RECURSIVE c (k, list) AS (
-          SELECT 0, ''
-          UNION ALL
-          SELECT k + 1, list || CASE WHEN k > 0 THEN ', ' ELSE '' END || '"' ||
-                        lower(hex(substr(s.checkpoints, 8 * k + 1, 8))) || '"'
-          FROM c WHERE k < length(s.checkpoints) / 8)
-        SELECT '[' || list || ']' FROM c ORDER BY k DESC LIMIT 1) AS checkpoints,
-       s.end_reason
-FROM simulation_rows s;
 CREATE VIEW map_cells AS
 SELECT map_id, cell, x, y, speed, absorbed, seconds, missed_first,
        lower(hex(trajectory_hash)) AS trajectory_hash
@@ -395,16 +380,6 @@ CREATE TRIGGER evaluations_insert INSTEAD OF INSERT ON evaluations BEGIN
     NEW.fitness, NEW.fitness_bits, NEW.foods_absorbed, forage_unhex(NEW.trajectory_hash),
     NEW.engine_version);
 END;
-CREATE TRIGGER simulations_insert INSTEAD OF INSERT ON simulations BEGIN
-  INSERT INTO simulation_rows VALUES (
-    NEW.run_id, NEW.generation, NEW.organism_id, NEW.sim, NEW.direction, NEW.foods,
-    NEW.foods_absorbed, NEW.steps, NEW.w_l, NEW.w_s, NEW.w_r, NEW.w, NEW.log_w,
-    CASE NEW.outcome WHEN 'completed' THEN 0 WHEN 'diverged' THEN 1 WHEN 'implausible' THEN 2 END,
-    NEW.diverged_at_step, forage_unhex(NEW.trajectory_hash),
-    forage_unhex(replace(replace(replace(replace(NEW.checkpoints, '[', ''), ']', ''), '"', ''),
-                         ', ', '')),
-    NEW.end_reason);
-END;
 CREATE TRIGGER map_cells_insert INSTEAD OF INSERT ON map_cells BEGIN
   INSERT INTO map_cell_rows VALUES (
     NEW.map_id, NEW.cell, NEW.x, NEW.y, NEW.speed, NEW.absorbed, NEW.seconds, NEW.missed_first,
@@ -443,8 +418,6 @@ CREATE TRIGGER mutations_append_only_update INSTEAD OF UPDATE ON mutations BEGIN
 CREATE TRIGGER mutations_append_only_delete INSTEAD OF DELETE ON mutations BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: mutations'); END;
 CREATE TRIGGER evaluations_append_only_update INSTEAD OF UPDATE ON evaluations BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: evaluations'); END;
 CREATE TRIGGER evaluations_append_only_delete INSTEAD OF DELETE ON evaluations BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: evaluations'); END;
-CREATE TRIGGER simulations_append_only_update INSTEAD OF UPDATE ON simulations BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: simulations'); END;
-CREATE TRIGGER simulations_append_only_delete INSTEAD OF DELETE ON simulations BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: simulations'); END;
 CREATE TRIGGER map_cells_append_only_update INSTEAD OF UPDATE ON map_cells BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: map_cells'); END;
 CREATE TRIGGER map_cells_append_only_delete INSTEAD OF DELETE ON map_cells BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: map_cells'); END;
 CREATE TRIGGER knockout_results_append_only_update INSTEAD OF UPDATE ON knockout_results BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: knockout_results'); END;
@@ -597,3 +570,43 @@ CREATE TABLE unfinished_jobs (
                               -- digest (32 hex digits) of job_hash and those bytes
   PRIMARY KEY (organism_id, measurement, job)
 ) WITHOUT ROWID;
+CREATE VIEW simulations AS
+SELECT s.run_id, s.generation, s.organism_id, s.sim, s.direction, s.foods, s.foods_absorbed,
+       s.steps, s.w_l, s.w_s, s.w_r, s.w, s.log_w,
+       CASE s.outcome WHEN 0 THEN 'completed' WHEN 1 THEN 'diverged' WHEN 2 THEN 'implausible'
+       END AS outcome,
+       s.diverged_at_step, lower(hex(s.trajectory_hash)) AS trajectory_hash,
+       (WITH RECURSIVE c (k, list) AS (
+          SELECT 0, ''
+          UNION ALL
+          SELECT k + 1, list || CASE WHEN k > 0 THEN ', ' ELSE '' END || '"' ||
+                        lower(hex(substr(s.checkpoints, s.checkpoint_bytes * k + 1,
+                                         s.checkpoint_bytes))) || '"'
+          FROM c WHERE k < length(s.checkpoints) / s.checkpoint_bytes)
+        SELECT '[' || list || ']' FROM c ORDER BY k DESC LIMIT 1) AS checkpoints,
+       s.end_reason
+FROM simulation_rows s;
+CREATE TRIGGER simulations_insert INSTEAD OF INSERT ON simulations BEGIN
+  SELECT RAISE(ABORT, 'simulations: checkpoints of unequal widths')
+  WHERE length(replace(replace(replace(replace(NEW.checkpoints, '[', ''), ']', ''), '"', ''),
+                       ', ', ''))
+        != (length(NEW.checkpoints) - length(replace(NEW.checkpoints, '"', ''))) / 2 *
+           (CASE WHEN NEW.checkpoints = '[]' THEN 0
+                 ELSE instr(substr(NEW.checkpoints, 3), '"') - 1 END);
+  INSERT INTO simulation_rows (
+    run_id, generation, organism_id, sim, direction, foods, foods_absorbed, steps, w_l, w_s, w_r,
+    w, log_w, outcome, diverged_at_step, trajectory_hash, checkpoints, end_reason,
+    checkpoint_bytes)
+  VALUES (
+    NEW.run_id, NEW.generation, NEW.organism_id, NEW.sim, NEW.direction, NEW.foods,
+    NEW.foods_absorbed, NEW.steps, NEW.w_l, NEW.w_s, NEW.w_r, NEW.w, NEW.log_w,
+    CASE NEW.outcome WHEN 'completed' THEN 0 WHEN 'diverged' THEN 1 WHEN 'implausible' THEN 2 END,
+    NEW.diverged_at_step, forage_unhex(NEW.trajectory_hash),
+    forage_unhex(replace(replace(replace(replace(NEW.checkpoints, '[', ''), ']', ''), '"', ''),
+                         ', ', '')),
+    NEW.end_reason,
+    CASE WHEN NEW.checkpoints = '[]' THEN 2
+         ELSE (instr(substr(NEW.checkpoints, 3), '"') - 1) / 2 END);
+END;
+CREATE TRIGGER simulations_append_only_update INSTEAD OF UPDATE ON simulations BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: simulations'); END;
+CREATE TRIGGER simulations_append_only_delete INSTEAD OF DELETE ON simulations BEGIN SELECT RAISE(ABORT, 'the lineage store is append-only: simulations'); END;

@@ -81,7 +81,10 @@ std::string ExplainSimulationDifference(const TableRows& rows, const Row& replay
   const std::vector<std::string> b = Items(Text(Column(rows, stored, "checkpoints")));
   if (b.empty()) return "; " + sim + "'s trajectory differs (the store holds no checkpoints)";
   size_t k = 0;
-  while (k < a.size() && k < b.size() && a[k] == b[k]) ++k;
+  // A stored checkpoint may hold only the first bytes of the replayed one (schema 14 on: 2 of
+  // 8): two that agree there agree except with probability 2^-16, and then the divergence is
+  // placed in a later window.
+  while (k < a.size() && k < b.size() && a[k].compare(0, b[k].size(), b[k]) == 0) ++k;
   const int64_t lo = static_cast<int64_t>(k) * kCheckpointInterval;
   if (k < a.size() && k < b.size()) {
     return "; " + sim + " diverged between steps " + std::to_string(lo) + " and " +

@@ -17,6 +17,7 @@ namespace {
 
 // The rows replay rebuilds are the store's own builders' (store_rows.h), so that what is
 // written and what is compared cannot drift apart.
+using store::CheckpointWidth;
 using store::EvaluationRows;
 using store::GenerationRows;
 using store::LineageStore;
@@ -157,7 +158,8 @@ Status ReplayStep(LineageStore& store, const RunContext& ctx, int64_t g, const E
     report.lines.push_back(
         where + ": not evaluated in the store yet (an unfinished run); evaluations not compared");
   } else {
-    for (TableRows rows : {EvaluationRows(ctx.run.id, *out), SimulationRows(ctx.run.id, *out)}) {
+    for (TableRows rows : {EvaluationRows(ctx.run.id, *out),
+                           SimulationRows(ctx.run.id, *out, CheckpointWidth::kFull)}) {
       rows.SortByKey();
       Result<TableRows> stored =
           Stored(store, rows, "run_id = ? AND generation = ?", {ctx.run.id, g});
@@ -220,8 +222,15 @@ void CompareRows(const TableRows& replayed, const TableRows& stored, const std::
     const Row& b = stored.rows[r];
     for (size_t c = 0; c < a.size(); ++c) {
       if (a[c] == b[c]) continue;
-      // Stores migrated from schema version 1 never recorded checkpoints.
-      if (replayed.columns[c] == "checkpoints" && b[c] == Value(std::string("[]"))) continue;
+      if (replayed.columns[c] == "checkpoints") {
+        // Stores migrated from schema version 1 never recorded checkpoints; the others hold
+        // the first 2 or all 8 bytes of each (replay rebuilds all 8).
+        if (b[c] == Value(std::string("[]"))) continue;
+        if (std::holds_alternative<std::string>(a[c]) &&
+            std::holds_alternative<std::string>(b[c]) &&
+            store::CheckpointsAgree(std::get<std::string>(a[c]), std::get<std::string>(b[c])))
+          continue;
+      }
       if (replayed.columns[c] == "engine_version") {
         if (report.engine_note.empty()) {
           const bool legacy = std::holds_alternative<int64_t>(b[c]) && std::get<int64_t>(b[c]) < 5;
@@ -283,7 +292,8 @@ Result<ReplayReport> ReplayOrganism(LineageStore& store, int64_t organism,
     out.evaluations = {(*results)[i]};
     const std::string where = "organism " + std::to_string(organism) + ", generation " +
                               std::to_string(items[i].generation);
-    for (TableRows rows : {EvaluationRows(items[i].run, out), SimulationRows(items[i].run, out)}) {
+    for (TableRows rows : {EvaluationRows(items[i].run, out),
+                           SimulationRows(items[i].run, out, CheckpointWidth::kFull)}) {
       rows.SortByKey();
       Result<TableRows> stored =
           Stored(store, rows, "run_id = ? AND generation = ? AND organism_id = ?",

@@ -16,6 +16,7 @@ std::string_view migration_0010_text();
 std::string_view migration_0011_text();
 std::string_view migration_0012_text();
 std::string_view migration_0013_text();
+std::string_view migration_0014_text();
 }  // namespace forage
 
 namespace forage::store {
@@ -35,6 +36,7 @@ const std::vector<Migration>& Migrations() {
       {11, "0011_open_world", migration_0011_text()},
       {12, "0012_rejected_draws_and_assays", migration_0012_text()},
       {13, "0013_unfinished_jobs", migration_0013_text()},
+      {14, "0014_short_checkpoints", migration_0014_text()},
   };
   return migrations;
 }

@@ -75,7 +75,35 @@ TableRows EvaluationRows(int64_t run, const GenerationOutcome& o) {
   return t;
 }
 
-TableRows SimulationRows(int64_t run, const GenerationOutcome& o) {
+std::string CheckpointsText(const std::vector<uint64_t>& checkpoints, CheckpointWidth width) {
+  // Hex64 writes the most significant byte first, as forage_unhex stores it: the first bytes
+  // of the hex are the first bytes of the stored blob.
+  const size_t digits = 2 * static_cast<size_t>(width);
+  std::string text = "[";
+  for (size_t k = 0; k < checkpoints.size(); ++k)
+    text += (k ? ", \"" : "\"") + Hex64(checkpoints[k]).substr(0, digits) + "\"";
+  return text + "]";
+}
+
+bool CheckpointsAgree(const std::string& replayed, const std::string& stored) {
+  // Both texts are '["<hex>", "<hex>", ...]' with every item of one text equally wide, and the
+  // replayed items at least as wide as the stored ones.
+  size_t a = 0, b = 0;
+  for (;;) {
+    const size_t qa = replayed.find('"', a), qb = stored.find('"', b);
+    if (qa == std::string::npos || qb == std::string::npos) {
+      return qa == std::string::npos && qb == std::string::npos;
+    }
+    const size_t ea = replayed.find('"', qa + 1), eb = stored.find('"', qb + 1);
+    if (ea == std::string::npos || eb == std::string::npos) return false;
+    const size_t na = ea - qa - 1, nb = eb - qb - 1;
+    if (nb > na || replayed.compare(qa + 1, nb, stored, qb + 1, nb) != 0) return false;
+    a = ea + 1;
+    b = eb + 1;
+  }
+}
+
+TableRows SimulationRows(int64_t run, const GenerationOutcome& o, CheckpointWidth width) {
   TableRows t{"simulations",
               {"run_id", "generation", "organism_id", "sim", "direction", "foods", "foods_absorbed",
                "steps", "w_l", "w_s", "w_r", "w", "log_w", "outcome", "diverged_at_step",
@@ -87,15 +115,13 @@ TableRows SimulationRows(int64_t run, const GenerationOutcome& o) {
       std::string w_s = "[";
       for (size_t k = 0; k < s.score.w_s.size(); ++k)
         w_s += (k ? ", " : "") + JsonNumber(s.score.w_s[k]);
-      std::string checkpoints = "[";
-      for (size_t k = 0; k < s.checkpoints.size(); ++k)
-        checkpoints += (k ? ", \"" : "\"") + Hex64(s.checkpoints[k]) + "\"";
       t.rows.push_back(
           {run, int64_t{o.generation}, static_cast<int64_t>(o.evaluated[i]), int64_t{s.index},
            std::isfinite(s.direction) ? Value(s.direction) : Value(std::monostate{}),
            JsonPoints(s.foods), int64_t{s.foods_absorbed}, int64_t{s.steps}, s.score.w_l, w_s + "]",
            s.score.w_r, s.score.w, s.score.log_w, std::string(Name(s.outcome)),
-           int64_t{s.diverged_at_step}, Hex64(s.trajectory_hash), checkpoints + "]", s.end_reason});
+           int64_t{s.diverged_at_step}, Hex64(s.trajectory_hash),
+           CheckpointsText(s.checkpoints, width), s.end_reason});
     }
   }
   return t;

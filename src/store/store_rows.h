@@ -18,9 +18,21 @@ struct TableRows {
   void SortByKey();
 };
 
+// How many bytes of each 64-bit checkpoint a simulations row holds: a store keeps the first 2
+// (schema 14 on; rows stored earlier keep 8), and replay rebuilds all 8, to compare them with
+// rows of either width.
+enum class CheckpointWidth { kStored = 2, kFull = 8 };
+
 // Evaluations and their simulations of the generation the outcome evaluated.
 TableRows EvaluationRows(int64_t run, const GenerationOutcome& outcome);
-TableRows SimulationRows(int64_t run, const GenerationOutcome& outcome);
+TableRows SimulationRows(int64_t run, const GenerationOutcome& outcome,
+                         CheckpointWidth width = CheckpointWidth::kStored);
+// A simulation's checkpoints as the simulations view shows them: a JSON array of the first
+// `width` bytes of each, as lowercase hex.
+std::string CheckpointsText(const std::vector<uint64_t>& checkpoints, CheckpointWidth width);
+// Whether `replayed`, a checkpoints text of full width, holds the checkpoints `stored` holds,
+// at whatever width each of those was stored.
+bool CheckpointsAgree(const std::string& replayed, const std::string& stored);
 TableRows SelectionRows(int64_t run, const GenerationOutcome& outcome);
 // Draws that failed the validity test and were drawn again (docs/schema.md: rejected_draws).
 TableRows RejectedDrawRows(int64_t run, const std::vector<RejectedDraw>& rejected);

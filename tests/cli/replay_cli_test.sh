@@ -80,11 +80,11 @@ expect untouched-show 0 "evaluations (" "$forage" show "$organism" --db s.db
 
 # A simulation's trajectory: located between checkpoints.
 cp s.db traj.db; untrigger traj.db
-sqlite3 traj.db "UPDATE simulation_rows SET trajectory_hash = zeroblob(8), checkpoints = CAST(substr(checkpoints, 1, 8) || zeroblob(8) || substr(checkpoints, 17) AS BLOB) WHERE organism_id = $organism AND generation = 2 AND sim = 1"
+sqlite3 traj.db "UPDATE simulation_rows SET trajectory_hash = zeroblob(8), checkpoints = CAST(substr(checkpoints, 1, 2) || CASE WHEN substr(checkpoints, 3, 2) = zeroblob(2) THEN x'ffff' ELSE zeroblob(2) END || substr(checkpoints, 5) AS BLOB) WHERE organism_id = $organism AND generation = 2 AND sim = 1"
 expect trajectory-replay 1 "simulation 1 diverged between steps 50 and 100" "$forage" replay organism "$organism" --generation 2 --db traj.db
 # The same when the first column to differ is another (W_l comes before the hash).
 cp s.db wl.db; untrigger wl.db
-sqlite3 wl.db "UPDATE simulation_rows SET w_l = w_l + 1, trajectory_hash = zeroblob(8), checkpoints = CAST(zeroblob(8) || substr(checkpoints, 9) AS BLOB) WHERE organism_id = $organism AND generation = 2 AND sim = 0"
+sqlite3 wl.db "UPDATE simulation_rows SET w_l = w_l + 1, trajectory_hash = zeroblob(8), checkpoints = CAST(CASE WHEN substr(checkpoints, 1, 2) = zeroblob(2) THEN x'ffff' ELSE zeroblob(2) END || substr(checkpoints, 3) AS BLOB) WHERE organism_id = $organism AND generation = 2 AND sim = 0"
 expect wl-replay 1 "w_l stored" "$forage" replay organism "$organism" --generation 2 --db wl.db
 grep -qF "simulation 0 diverged between steps 0 and 50" out && pass || fail "wl-replay: no window: $(cat out)"
 # Only the last, partial window differs: it ends where the simulation did (settle_time 0.5 s
@@ -129,14 +129,15 @@ sqlite3 deleted.db "PRAGMA foreign_keys = OFF; DELETE FROM simulation_rows WHERE
 expect deleted-verify 1 "run 1: generation 2 is missing" "$forage" verify --db deleted.db
 
 # A newer forage's store; an older store is migrated on request only, after a backup.
+current=$(sqlite3 s.db 'PRAGMA user_version')
 cp s.db newer.db; sqlite3 newer.db "PRAGMA user_version = 99"
 expect newer 1 "schema version 99 is newer than this forage supports" "$forage" verify --db newer.db
 sqlite3 old.db < "$data/engine3-store.sql"
 sqlite3 old.db "DROP TABLE executions; DROP TABLE experiment_plugins; DROP TABLE seals; DROP TABLE record_seals; DROP TABLE knockout_results; DROP TABLE knockouts; ALTER TABLE maps DROP COLUMN context_hash; ALTER TABLE profiles DROP COLUMN context_hash; DROP TABLE key_candidates; DROP TABLE key_organisms; DROP TABLE map_cells; DROP TABLE maps; DROP TABLE profile_trials; DROP TABLE profile_rates; DROP TABLE profiles; ALTER TABLE simulations DROP COLUMN end_reason; ALTER TABLE simulations DROP COLUMN checkpoints; PRAGMA user_version = 1;"
 before=$(sha256sum old.db)
-expect older-refused 1 "store schema version 1 is older than this forage's (13); run 'forage migrate --db old.db'" "$forage" verify --db old.db
+expect older-refused 1 "store schema version 1 is older than this forage's ($current); run 'forage migrate --db old.db'" "$forage" verify --db old.db
 [ "$(sha256sum old.db)" = "$before" ] && pass || fail "refusing an older store changed it"
-expect migrate 0 "old.db: schema version 13" "$forage" migrate --db old.db
+expect migrate 0 "old.db: schema version $current" "$forage" migrate --db old.db
 [ -s old.db.v1.bak ] && [ "$(sqlite3 old.db.v1.bak 'PRAGMA user_version')" = 1 ] && pass || fail "migrate: no backup of version 1"
 expect migrated-verify 0 "verified: no problem found" "$forage" verify --db old.db --replay 1
 expect migrated-replay 0 "identical" "$forage" replay run 1 --db old.db
@@ -152,11 +153,16 @@ best3=$(sqlite3 engine3.db "SELECT organism_id FROM evaluations WHERE valid = 1 
 expect engine3-watch 0 "matches the store" "$forage" watch "$best3" --db engine3.db --out engine3.html
 # The previous layout is read as it is, and written again only once migrated.
 before=$(sha256sum engine3.db)
-expect engine3-resume 1 "store schema version 9 is older than this forage's (13); run 'forage migrate --db engine3.db'" "$forage" resume --db engine3.db
+expect engine3-resume 1 "store schema version 9 is older than this forage's ($current); run 'forage migrate --db engine3.db'" "$forage" resume --db engine3.db
 [ "$(sha256sum engine3.db)" = "$before" ] && pass || fail "refusing to write the previous layout changed it"
-expect engine3-migrate 0 "engine3.db: schema version 13" "$forage" migrate --db engine3.db
+expect engine3-migrate 0 "engine3.db: schema version $current" "$forage" migrate --db engine3.db
 [ "$(sqlite3 engine3.db.v9.bak 'PRAGMA user_version')" = 9 ] && pass || fail "migrate: no backup of version 9"
 expect engine3-migrated-verify 0 "verified: no problem found" "$forage" verify --db engine3.db --replay 2
 expect engine3-migrated-replay 0 "identical" "$forage" replay run 1 --db engine3.db
+# Rows stored before schema 14 keep their 8-byte checkpoints; a new store keeps 2 bytes of each.
+widths=$(sqlite3 engine3.db "SELECT group_concat(DISTINCT checkpoint_bytes) FROM simulation_rows")
+[ "$widths" = 8 ] && pass || fail "migrated checkpoints: widths '$widths', expected 8"
+widths=$(sqlite3 s.db "SELECT group_concat(DISTINCT checkpoint_bytes) || ' ' || min(length(r.checkpoints) = 2 * json_array_length(v.checkpoints)) FROM simulation_rows r JOIN simulations v USING (run_id, generation, organism_id, sim)")
+[ "$widths" = "2 1" ] && pass || fail "new checkpoints: '$widths', expected 2 bytes each"
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

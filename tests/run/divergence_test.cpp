@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <map>
 
 #include "run/replay.h"
@@ -89,6 +90,55 @@ TEST(Divergence, TheFirstCheckpointDiffering) {
   replayed.hash = "00000000000000bb";
   replayed.checkpoints = Checkpoints(24, 0);
   EXPECT_EQ(Explain(replayed, stored), "; simulation 2 diverged between steps 0 and 50");
+}
+
+// Full-width checkpoints "0000aaaaaaaaaaaa", "0001aaaaaaaaaaaa", ...; from `from` on the low 48
+// bits change, and from `high_from` on the first 16 bits too.
+std::vector<std::string> Wide(size_t n, size_t from = SIZE_MAX, size_t high_from = SIZE_MAX) {
+  std::vector<std::string> c;
+  char item[17];
+  for (size_t i = 0; i < n; ++i) {
+    std::snprintf(item, sizeof item, "%04zx%s", i + (i >= high_from ? 0x100 : 0),
+                  i >= from ? "bbbbbbbbbbbb" : "aaaaaaaaaaaa");
+    c.push_back(item);
+  }
+  return c;
+}
+
+std::vector<std::string> FirstTwoBytes(const std::vector<std::string>& wide) {
+  std::vector<std::string> c;
+  for (const std::string& w : wide) c.push_back(w.substr(0, 4));
+  return c;
+}
+
+TEST(Divergence, ShortStoredCheckpointsLocateTheWindow) {
+  Sim stored;
+  stored.checkpoints = FirstTwoBytes(Wide(24));  // as schema 14 stores them
+  Sim replayed = stored;
+  replayed.hash = "00000000000000bb";
+  replayed.checkpoints = Wide(24, 7, 7);  // replay rebuilds all 8 bytes
+  EXPECT_EQ(Explain(replayed, stored), "; simulation 2 diverged between steps 350 and 400");
+}
+
+TEST(Divergence, ShortCheckpointsThatCollidePlaceTheDivergenceLater) {
+  // The states differ from checkpoint 7 on, but its first 16 bits agree by chance (probability
+  // 2^-16 per window): the first checkpoint whose short form differs is 9.
+  Sim stored;
+  stored.checkpoints = FirstTwoBytes(Wide(24));
+  Sim replayed = stored;
+  replayed.hash = "00000000000000bb";
+  replayed.checkpoints = Wide(24, 7, 9);
+  EXPECT_EQ(Explain(replayed, stored), "; simulation 2 diverged between steps 450 and 500");
+}
+
+TEST(Divergence, FullStoredCheckpointsComparedInFull) {
+  // A row stored before schema 14 holds every checkpoint's 8 bytes, and all of them count.
+  Sim stored;
+  stored.checkpoints = Wide(24);
+  Sim replayed = stored;
+  replayed.hash = "00000000000000bb";
+  replayed.checkpoints = Wide(24, 7, 9);
+  EXPECT_EQ(Explain(replayed, stored), "; simulation 2 diverged between steps 350 and 400");
 }
 
 // Both ran 1220 steps; the last checkpoint is at 1200 and agrees, so the window ends at

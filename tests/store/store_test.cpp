@@ -303,7 +303,7 @@ TEST(Store, RefusesWhatIsNotAForageStoreAndLeavesItAlone) {
     const char* name;
     std::function<void(const std::string&)> make;
     LineageStore::Mode mode;
-    const char* expected;
+    std::string expected;
   };
   const std::vector<Case> cases = {
       {"text", [](const std::string& p) { WriteFile(p, "hello, I am a text file\n"); },
@@ -325,7 +325,9 @@ TEST(Store, RefusesWhatIsNotAForageStoreAndLeavesItAlone) {
          (void)Migrate(*db);
          (void)db->Execute("PRAGMA user_version = 99");
        },
-       LineageStore::Mode::kCreate, "schema version 99 is newer than this forage supports (13)"},
+       LineageStore::Mode::kCreate,
+       "schema version 99 is newer than this forage supports (" +
+           std::to_string(CurrentSchemaVersion()) + ")"},
   };
   for (const Case& c : cases) {
     const std::string path = TempPath("bad.db");
