@@ -153,6 +153,7 @@ forage_embed(migrations/0014_short_checkpoints.sql migration_0014_text ${GENERAT
 add_library(forage_store STATIC
   src/store/sqlite.cpp
   src/store/migrations.cpp
+  src/store/table_catalogue.cpp
   src/store/lineage_store.cpp
   src/store/store_queries.cpp
   ${GENERATED}/migration_0001.cpp
@@ -236,6 +237,7 @@ add_executable(forage
   src/cli/world_commands.cpp
   src/cli/world_watch.cpp
   src/cli/export_command.cpp
+  src/cli/tables_command.cpp
   src/cli/watch_page.cpp
   src/cli/main.cpp
   src/cli/command_help.cpp

@@ -37,6 +37,7 @@ add_executable(forage_tests
   store/genome_rows_test.cpp
   store/world_store_test.cpp
   store/short_checkpoints_test.cpp
+  store/table_catalogue_test.cpp
   store/hardening_test.cpp
   store/store_creation_test.cpp
   store/scratch_folder.cpp

@@ -17,7 +17,8 @@ namespace forage::cli {
 namespace {
 
 struct ExportOptions {
-  std::string what;  // phylogeny, organisms, evaluations, history, genomes
+  std::string what;   // phylogeny, organisms, evaluations, history, genomes, table
+  std::string table;  // what = table: the stored table's name
   std::string db = "lineage.db";
   std::string run;
   std::string stage;
@@ -36,6 +37,13 @@ int Run(const ExportOptions& o) {
     return Fail(Status::InvalidInput(
         "--format applies to the phylogeny; " + o.what +
         (o.what == "genomes" ? " are written as JSON lines" : " are written as CSV")));
+  }
+  if ((o.what == "table") != !o.table.empty()) {
+    return Fail(Status::InvalidInput(
+        o.what == "table" ? "export table: name the table (forage export table NAME; 'forage "
+                            "tables' lists them)"
+                          : "export " + o.what + ": a table name ('" + o.table +
+                                "') goes only with 'export table'"));
   }
   if (!o.run.empty() && !o.stage.empty())
     return Fail(Status::InvalidInput("--run and --stage exclude each other"));
@@ -100,8 +108,9 @@ int Run(const ExportOptions& o) {
     std::printf("wrote %s: %zu genome(s)\n", EscapeControl(o.out).c_str(), organisms->rows.size());
     return 0;
   }
-  Result<store::Table> table = phylogeny                 ? store::PhylogenyRows(**s, scope)
-                               : o.what == "organisms"   ? store::OrganismRows(**s, scope)
+  Result<store::Table> table = phylogeny               ? store::PhylogenyRows(**s, scope)
+                               : o.what == "table"     ? store::StoredTableRows(**s, o.table, scope)
+                               : o.what == "organisms" ? store::OrganismRows(**s, scope)
                                : o.what == "evaluations" ? store::EvaluationExportRows(**s, scope)
                                                          : store::HistoryRows(**s, scope);
   if (!table.ok()) return Fail(table.status());
@@ -121,11 +130,15 @@ void AddExportCommand(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<ExportOptions>();
   CLI::App* command = app.add_subcommand(
       "export",
-      "Write a store's phylogeny (ALife standard), organisms, evaluations or history as CSV, or "
-      "its genomes as JSON lines");
-  command->add_option("WHAT", o->what, "phylogeny, organisms, evaluations, history or genomes")
+      "Write a store's phylogeny (ALife standard), organisms, evaluations, history or any stored "
+      "table as CSV, or its genomes as JSON lines");
+  command
+      ->add_option("WHAT", o->what, "phylogeny, organisms, evaluations, history, genomes or table")
       ->required()
-      ->check(CLI::IsMember({"phylogeny", "organisms", "evaluations", "history", "genomes"}));
+      ->check(
+          CLI::IsMember({"phylogeny", "organisms", "evaluations", "history", "genomes", "table"}));
+  command->add_option("TABLE", o->table,
+                      "With 'table': the stored table to write, in key order ('forage tables')");
   command->add_option("--db", o->db, "Lineage store")->capture_default_str();
   command->add_option("--run", o->run, "Only this run");
   command->add_option("--stage", o->stage, "Only this stage (experiment id or name)");

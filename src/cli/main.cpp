@@ -16,6 +16,7 @@
 #include "cli/option_errors.h"
 #include "cli/plugin_commands.h"
 #include "cli/store_commands.h"
+#include "cli/tables_command.h"
 #include "cli/watch_command.h"
 #include "cli/world_commands.h"
 #include "run/mpi_evaluator.h"
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
   forage::cli::AddForagingCommands(app, &exit_code);
   forage::cli::AddWatchCommand(app, &exit_code);
   forage::cli::AddExportCommand(app, &exit_code);
+  forage::cli::AddTablesCommand(app, &exit_code);
   forage::cli::NameValueTypes(app);
   exit_code = [&] {
     if (std::optional<int> done = forage::cli::HelpOrUnknownCommand(app, argc, argv)) return *done;

@@ -7,6 +7,7 @@
 
 #include "store/store_access.h"
 #include "store/store_queries.h"
+#include "store/table_catalogue.h"
 
 #include "engine/util/number_format.h"
 
@@ -141,6 +142,58 @@ Result<Table> EvaluationExportRows(LineageStore& store, const ExportScope& scope
                   "(?2 = 0 OR r.experiment_id = ?2) "
                   "ORDER BY e.run_id, e.generation, e.organism_id"),
       scope);
+}
+
+Result<Table> StoredTableRows(LineageStore& store, std::string_view name,
+                              const ExportScope& scope) {
+  const StoredTable* table = FindStoredTable(name);
+  if (table == nullptr || table->name != name) {
+    return Status::InvalidInput("export table: '" + std::string(name) +
+                                "' is not a table of the lineage store ('forage tables' lists "
+                                "them)");
+  }
+  if (!table->exported) {
+    return Status::InvalidInput("export table: " + std::string(name) + " is not exported (" +
+                                std::string(table->about) + ")");
+  }
+  const std::vector<std::string> columns = table->ColumnNames();
+  auto has = [&](const std::string& c) {
+    return std::find(columns.begin(), columns.end(), c) != columns.end();
+  };
+  std::string where = "1";
+  std::vector<int64_t> params;
+  if (scope.run != 0) {
+    const std::string column = table->name == "runs" ? "id" : "run_id";
+    if (!has(column)) {
+      return Status::InvalidInput("export table " + std::string(name) +
+                                  ": --run applies to a table with a run_id column");
+    }
+    where += " AND " + column + " = ?";
+    params.push_back(scope.run);
+  }
+  if (scope.experiment != 0) {
+    if (has("experiment_id")) {
+      where += " AND experiment_id = ?";
+    } else if (table->name == "experiments") {
+      where += " AND id = ?";
+    } else if (has("run_id")) {
+      where += " AND run_id IN (SELECT id FROM runs WHERE experiment_id = ?)";
+    } else {
+      return Status::InvalidInput("export table " + std::string(name) +
+                                  ": --stage applies to a table with a run_id or experiment_id "
+                                  "column");
+    }
+    params.push_back(scope.experiment);
+  }
+  std::string list, order;
+  for (size_t c = 0; c < columns.size(); ++c) {
+    list += (c ? ", " : "") + columns[c];
+    if (c < table->key) order += (c ? ", " : "") + columns[c];
+  }
+  return Collect(StoreAccess::Db(store),
+                 "SELECT " + list + " FROM " + std::string(table->name) + " WHERE " + where +
+                     " ORDER BY " + order,
+                 params);
 }
 
 Result<Table> HistoryRows(LineageStore& store, const ExportScope& scope) {

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "store/lineage_store.h"
 #include "store/table.h"
@@ -32,6 +33,11 @@ Result<Table> PhylogenyRows(LineageStore& store, const ExportScope& scope);
 Result<std::string> PhylogenyNewick(LineageStore& store, const ExportScope& scope);
 Result<Table> OrganismRows(LineageStore& store, const ExportScope& scope);
 Result<Table> EvaluationExportRows(LineageStore& store, const ExportScope& scope);
+// Every row of a table the catalogue calls exported, in key order (docs/schema.md lists them):
+// every column as it is read, blobs as hex. A run or stage scope applies to a table with a
+// run_id or experiment_id column, and is refused for any other.
+Result<Table> StoredTableRows(LineageStore& store, std::string_view table,
+                              const ExportScope& scope);
 // Per run and generation: best, mean, median fitness, the most foods absorbed, organisms.
 Result<Table> HistoryRows(LineageStore& store, const ExportScope& scope);
 

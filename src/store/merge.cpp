@@ -12,6 +12,7 @@
 #include "store/genome_rows.h"
 #include "store/integrity.h"
 #include "store/store_access.h"
+#include "store/table_catalogue.h"
 #include "store/world_store.h"
 
 namespace forage::store {
@@ -216,6 +217,24 @@ Status Interrupted() {
   return Status::Interrupted("nothing was merged: the merge is one transaction, and it was undone");
 }
 
+// Copies the rows of every table the catalogue merges `how` (with the experiment or with a run)
+// that belong to `key`, in catalogue order (parents first), each record's seal after it.
+Status CopyMerged(Database& from, Database& to, Merge how, int64_t key) {
+  for (const StoredTable& table : Catalogue()) {
+    if (table.merge != how) continue;
+    const std::string name(table.name);
+    if (Status st = CopyRows(from, to, name, std::string(table.merge_rows), key); !st.ok())
+      return st;
+    if (table.sealing == Sealing::kRecord) {
+      if (Status st = CopyRows(from, to, "record_seals",
+                               "table_name = '" + name + "' AND row_key = ?", key);
+          !st.ok())
+        return st;
+    }
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 Result<MergeReport> MergeShards(LineageStore& out, const std::vector<std::string>& paths,
@@ -337,38 +356,16 @@ Result<MergeReport> MergeShards(LineageStore& out, const std::vector<std::string
   report.shards = static_cast<uint32_t>(shards.size());
   {
     Database& from = StoreAccess::Db(*first.store);
-    if (Status s = CopyRows(from, to, "experiments", "id = ?", first.experiment); !s.ok()) return s;
-    if (Status s = CopyRows(from, to, "experiment_plugins", "experiment_id = ?", first.experiment);
-        !s.ok())
-      return s;
-    if (Status s = CopyRows(from, to, "record_seals", "table_name = 'experiments' AND row_key = ?",
-                            first.experiment);
-        !s.ok())
-      return s;
+    if (Status st = CopyMerged(from, to, Merge::kWithExperiment, first.experiment); !st.ok())
+      return st;
   }
   for (const Shard& s : shards) {
     Database& from = StoreAccess::Db(*s.store);
     for (const RunInfo& run : s.runs) {
       const int64_t r = run.id;
-      const std::pair<const char*, const char*> tables[] = {
-          {"runs", "id = ?"},
-          {"record_seals", "table_name = 'runs' AND row_key = ?"},
-          {"organisms", "run_id = ?"},
-          {"mutations", "organism_id IN (SELECT id FROM organisms WHERE run_id = ?)"},
-          {"generations", "run_id = ?"},
-          {"population", "run_id = ?"},
-          {"evaluations", "run_id = ?"},
-          {"simulations", "run_id = ?"},
-          {"selections", "run_id = ?"},
-          {"rejected_draws", "run_id = ?"},
-          {"run_ends", "run_id = ?"},
-          {"seals", "run_id = ?"},
-      };
       if (StopRequested() != 0) return Interrupted();
       if (Status st = CopyGenomes(from, s.store->compact(), to, r); !st.ok()) return st;
-      for (const auto& [table, where] : tables) {
-        if (Status st = CopyRows(from, to, table, where, r); !st.ok()) return st;
-      }
+      if (Status st = CopyMerged(from, to, Merge::kWithRun, r); !st.ok()) return st;
       ++report.runs;
       Result<int64_t> n =
           from.QueryInt("SELECT COUNT(*) FROM organisms WHERE run_id = " + std::to_string(r));

@@ -1,6 +1,7 @@
 #include "store/seals.h"
 
 #include "store/store_access.h"
+#include "store/table_catalogue.h"
 
 #include <cstdio>
 #include <map>
@@ -100,19 +101,21 @@ Status CheckSealChain(Database& db, int64_t run, int64_t commits,
 }
 
 const std::vector<RecordKind>& RecordKinds() {
-  static const std::vector<RecordKind> kinds = {
-      {"experiments", "id", {{"experiment_plugins", "experiment_id", "name", true}}},
-      {"runs", "id", {}},
-      {"key_organisms",
-       "experiment_id",
-       {{"key_candidates", "experiment_id", "validation_seed, organism_id"}}},
-      {"maps", "id", {{"map_cells", "map_id", "cell"}}},
-      {"profiles",
-       "id",
-       {{"profile_trials", "profile_id", "trial"}, {"profile_rates", "profile_id", "k"}}},
-      {"knockouts", "id", {{"knockout_results", "knockout_id", "row"}}},
-      {"assays", "id", {}},  // schema 12 on: a store of an older schema has none to seal
-  };
+  static const std::vector<RecordKind> kinds = [] {
+    std::vector<RecordKind> out;
+    for (const StoredTable& t : Catalogue()) {
+      if (t.sealing != Sealing::kRecord) continue;
+      RecordKind kind{std::string(t.name), std::string(t.record_key), {}};
+      for (const StoredTable& part : Catalogue()) {
+        if (part.sealing == Sealing::kRecordPart && part.record_of == t.name) {
+          kind.parts.push_back({std::string(part.name), std::string(part.record_column),
+                                std::string(part.record_order), part.sealed_when_present});
+        }
+      }
+      out.push_back(std::move(kind));
+    }
+    return out;
+  }();
   return kinds;
 }
 
@@ -191,18 +194,23 @@ Status SealUnsealedRecords(Database& db) {
   return Status::Ok();
 }
 
-// Columns added after seals existed count in a digest only when they hold something, so
-// that every seal made before them still verifies.
-bool LateAndEmpty(const TableRows& rows, size_t column, const Value& v) {
-  return column < rows.columns.size() && rows.table == "simulations" &&
-         rows.columns[column] == "end_reason" && v == Value(std::string());
-}
-
 std::string DigestOf(const TableRows& rows) {
+  // Columns added after seals existed count only when they hold something, so that every seal
+  // made before them still verifies (the catalogue marks them).
+  std::vector<bool> when_set(rows.columns.size(), false);
+  if (const StoredTable* table = FindStoredTable(rows.table)) {
+    for (const CatalogueColumn& column : table->columns) {
+      for (size_t c = 0; c < rows.columns.size(); ++c) {
+        if (rows.columns[c] == column.name && column.seal == ColumnSeal::kWhenNotEmpty)
+          when_set[c] = true;
+      }
+    }
+  }
+  const Value empty = std::string();
   std::string text = rows.table + "\n";
   for (const Row& row : rows.rows) {
     for (size_t c = 0; c < row.size(); ++c) {
-      if (LateAndEmpty(rows, c, row[c])) continue;
+      if (c < when_set.size() && when_set[c] && row[c] == empty) continue;
       text += Show(row[c]);
       text += '\x1f';
     }
@@ -224,76 +232,75 @@ Result<int64_t> WorldEpochSteps(Database& db, int64_t run) {
 }
 
 const std::vector<TableRows>& WorldEventShapes() {
-  static const std::vector<TableRows> shapes = {
-      {"world_births", {"organism_id", "run_id", "step", "x", "y", "heading", "energy"}, 1, {}},
-      {"world_deaths", {"organism_id", "run_id", "step", "cause", "energy", "age_steps"}, 1, {}},
-      {"world_items", {"run_id", "item", "step", "x", "y"}, 2, {}},
-      {"world_absorptions", {"run_id", "item", "organism_id", "step", "energy_after"}, 2, {}},
-      {"world_census",
-       {"run_id", "step", "seconds", "population", "energy", "births", "deaths", "absorptions",
-        "items"},
-       2,
-       {}},
-  };
+  static const std::vector<TableRows> shapes = [] {
+    std::vector<TableRows> out;
+    for (const StoredTable* t : CommitTables()) {
+      if (t->commit_rows == CommitRows::kWorldSteps) out.push_back(ShapeOf(t->name));
+    }
+    return out;
+  }();
   return shapes;
 }
 
 Result<std::vector<TableRows>> StoredCommit(Database& db, int64_t run, int64_t commit) {
-  const GenerationOutcome none;
-  std::vector<TableRows> tables;
-  auto add = [&](const TableRows& shape, const std::string& where,
-                 std::vector<int64_t> params) -> Status {
-    Result<TableRows> rows = StoredRows(db, shape.table, shape.columns, where, params);
-    if (!rows.ok()) return rows.status();
-    tables.push_back(std::move(rows).value());
-    return Status::Ok();
-  };
-  const std::string born =
-      "organism_id IN (SELECT id FROM organisms WHERE run_id = ? AND birth_generation = ?)";
-  if (commit >= 1) {
-    const int64_t g = commit - 1;
-    for (const TableRows& shape :
-         {EvaluationRows(0, none), SimulationRows(0, none), SelectionRows(0, none)}) {
-      if (Status s = add(shape, "run_id = ? AND generation = ?", {run, g}); !s.ok()) return s;
-    }
-    TableRows ends{"run_ends", {"run_id", "generations"}, 1, {}};
-    if (Status s = add(ends, "run_id = ? AND generations = ?", {run, commit}); !s.ok()) return s;
-  }
-  if (Status s = add(OrganismRows(0, 0, {}), "run_id = ? AND birth_generation = ?", {run, commit});
-      !s.ok())
-    return s;
-  if (Status s = add(MutationRows({}), born, {run, commit}); !s.ok()) return s;
-  // Rejected draws (schema 12) count only where there are some, so that every seal made before
-  // them, and every commit without one, verifies as it did.
-  Result<bool> has_rejected = TableExists(db, "rejected_draws");
-  if (!has_rejected.ok()) return has_rejected.status();
-  if (*has_rejected) {
-    if (Status s = add(RejectedDrawRows(0, {}), "run_id = ? AND generation = ?", {run, commit});
-        !s.ok())
-      return s;
-    if (tables.back().rows.empty()) tables.pop_back();
-  }
-  if (Status s = add(PopulationRows(0, 0, {}), "run_id = ? AND generation = ?", {run, commit});
-      !s.ok())
-    return s;
-  TableRows generations{
-      "generations", {"run_id", "generation", "food_seed", "food_offsets"}, 2, {}};
-  if (Status s = add(generations, "run_id = ? AND generation = ?", {run, commit}); !s.ok())
-    return s;
-  // A world's commit also holds its events of the epoch's steps and the epoch's state.
   Result<int64_t> epoch_steps = WorldEpochSteps(db, run);
   if (!epoch_steps.ok()) return epoch_steps.status();
-  if (*epoch_steps > 0) {
-    const int64_t last = commit * *epoch_steps, first = commit == 0 ? 0 : last - *epoch_steps + 1;
-    const std::string steps = "run_id = ? AND step BETWEEN ? AND ?";
-    for (const TableRows& shape : WorldEventShapes()) {
-      if (Status s = add(shape, steps, {run, first, last}); !s.ok()) return s;
+  const int64_t last_step = commit * *epoch_steps;
+  const int64_t first_step = commit == 0 ? 0 : last_step - *epoch_steps + 1;
+  std::vector<TableRows> tables;
+  for (const StoredTable* table : CommitTables()) {
+    std::string where;
+    std::vector<int64_t> params;
+    switch (table->commit_rows) {
+      case CommitRows::kEvaluatedGeneration:
+        if (commit < 1) continue;
+        where = "run_id = ? AND generation = ?";
+        params = {run, commit - 1};
+        break;
+      case CommitRows::kRunEnd:
+        if (commit < 1) continue;
+        where = "run_id = ? AND generations = ?";
+        params = {run, commit};
+        break;
+      case CommitRows::kBirths:
+        where = "run_id = ? AND birth_generation = ?";
+        params = {run, commit};
+        break;
+      case CommitRows::kBornMutations:
+        where =
+            "organism_id IN (SELECT id FROM organisms WHERE run_id = ? AND birth_generation = ?)";
+        params = {run, commit};
+        break;
+      case CommitRows::kGeneration:
+        where = "run_id = ? AND generation = ?";
+        params = {run, commit};
+        break;
+      case CommitRows::kWorldSteps:
+        // A world's commit also holds its events of the epoch's steps and the epoch's state.
+        if (*epoch_steps == 0) continue;
+        where = "run_id = ? AND step BETWEEN ? AND ?";
+        params = {run, first_step, last_step};
+        break;
+      case CommitRows::kWorldEpoch:
+        if (*epoch_steps == 0) continue;
+        where = "run_id = ? AND epoch = ?";
+        params = {run, commit};
+        break;
+      case CommitRows::kNone:
+        continue;
     }
-    TableRows epochs{
-        "world_epochs", {"run_id", "epoch", "step", "population", "state", "state_hash"}, 2, {}};
-    if (Status s = add(epochs, "run_id = ? AND epoch = ?", {run, commit}); !s.ok()) return s;
-    TableRows ends{"world_ends", {"run_id", "epoch", "outcome"}, 2, {}};
-    if (Status s = add(ends, "run_id = ? AND epoch = ?", {run, commit}); !s.ok()) return s;
+    // A table added after seals existed counts only where it has rows, so that every seal
+    // made before it, and every commit without one, verifies as it did.
+    if (table->sealed_when_present) {
+      Result<bool> exists = TableExists(db, std::string(table->stored_in()));
+      if (!exists.ok()) return exists.status();
+      if (!*exists) continue;
+    }
+    Result<TableRows> rows =
+        StoredRows(db, std::string(table->name), table->SealedColumns(), where, params);
+    if (!rows.ok()) return rows.status();
+    if (table->sealed_when_present && rows->rows.empty()) continue;
+    tables.push_back(std::move(rows).value());
   }
   return tables;
 }

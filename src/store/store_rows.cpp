@@ -1,6 +1,7 @@
 #include "store/store_rows.h"
 
 #include "store/store_access.h"
+#include "store/table_catalogue.h"
 
 #include <algorithm>
 #include <cmath>
@@ -57,11 +58,7 @@ void TableRows::SortByKey() {
 }
 
 TableRows EvaluationRows(int64_t run, const GenerationOutcome& o) {
-  TableRows t{"evaluations",
-              {"run_id", "generation", "organism_id", "food_seed", "valid", "invalid_reason",
-               "fitness", "fitness_bits", "foods_absorbed", "trajectory_hash", "engine_version"},
-              3,
-              {}};
+  TableRows t = ShapeOf("evaluations");
   for (size_t i = 0; i < o.evaluated.size(); ++i) {
     const EvaluationResult& r = o.evaluations[i];
     int64_t absorbed = 0;
@@ -73,6 +70,11 @@ TableRows EvaluationRows(int64_t run, const GenerationOutcome& o) {
                       int64_t{r.engine_version}});
   }
   return t;
+}
+
+TableRows ShapeOf(std::string_view name) {
+  const StoredTable& table = StoredTableOf(name);
+  return TableRows{std::string(table.name), table.SealedColumns(), table.key, {}};
 }
 
 std::string CheckpointsText(const std::vector<uint64_t>& checkpoints, CheckpointWidth width) {
@@ -104,12 +106,7 @@ bool CheckpointsAgree(const std::string& replayed, const std::string& stored) {
 }
 
 TableRows SimulationRows(int64_t run, const GenerationOutcome& o, CheckpointWidth width) {
-  TableRows t{"simulations",
-              {"run_id", "generation", "organism_id", "sim", "direction", "foods", "foods_absorbed",
-               "steps", "w_l", "w_s", "w_r", "w", "log_w", "outcome", "diverged_at_step",
-               "trajectory_hash", "checkpoints", "end_reason"},
-              4,
-              {}};
+  TableRows t = ShapeOf("simulations");
   for (size_t i = 0; i < o.evaluated.size(); ++i) {
     for (const SimulationResult& s : o.evaluations[i].simulations) {
       std::string w_s = "[";
@@ -128,7 +125,7 @@ TableRows SimulationRows(int64_t run, const GenerationOutcome& o, CheckpointWidt
 }
 
 TableRows SelectionRows(int64_t run, const GenerationOutcome& o) {
-  TableRows t{"selections", {"run_id", "generation", "slot", "organism_id", "method"}, 3, {}};
+  TableRows t = ShapeOf("selections");
   for (size_t slot = 0; slot < o.survivors.size(); ++slot) {
     t.rows.push_back({run, int64_t{o.generation}, static_cast<int64_t>(slot),
                       static_cast<int64_t>(o.survivors[slot].organism),
@@ -138,11 +135,7 @@ TableRows SelectionRows(int64_t run, const GenerationOutcome& o) {
 }
 
 TableRows RejectedDrawRows(int64_t run, const std::vector<RejectedDraw>& rejected) {
-  TableRows t{
-      "rejected_draws",
-      {"run_id", "generation", "slot", "attempt", "operator", "parent1", "parent2", "reason"},
-      4,
-      {}};
+  TableRows t = ShapeOf("rejected_draws");
   for (const RejectedDraw& r : rejected) {
     t.rows.push_back({run, int64_t{r.generation}, int64_t{r.slot}, int64_t{r.attempt},
                       std::string(Name(r.op)), Optional(r.parent1), Optional(r.parent2), r.reason});
@@ -151,12 +144,7 @@ TableRows RejectedDrawRows(int64_t run, const std::vector<RejectedDraw>& rejecte
 }
 
 TableRows OrganismRows(int64_t run, uint32_t generation, const std::vector<Birth>& births) {
-  TableRows t{
-      "organisms",
-      {"id", "run_id", "birth_generation", "birth_slot", "genome_hash", "operator", "parent1",
-       "parent2", "rng_seed", "rng_purpose", "rng_run", "rng_generation", "rng_slot"},
-      1,
-      {}};
+  TableRows t = ShapeOf("organisms");
   for (const Birth& b : births) {
     t.rows.push_back({static_cast<int64_t>(b.organism), run, int64_t{generation}, int64_t{b.slot},
                       ContentHash(*b.genome), std::string(Name(b.op)), Optional(b.parent1),
@@ -168,10 +156,7 @@ TableRows OrganismRows(int64_t run, uint32_t generation, const std::vector<Birth
 }
 
 TableRows MutationRows(const std::vector<Birth>& births) {
-  TableRows t{"mutations",
-              {"organism_id", "ordinal", "phase", "site", "kind", "old_value", "new_value"},
-              2,
-              {}};
+  TableRows t = ShapeOf("mutations");
   for (const Birth& b : births) {
     int64_t ordinal = 0;
     for (const auto* list : {&b.splice_events, &b.mutation_events}) {
@@ -186,7 +171,7 @@ TableRows MutationRows(const std::vector<Birth>& births) {
 }
 
 TableRows PopulationRows(int64_t run, uint32_t generation, const std::vector<Member>& population) {
-  TableRows t{"population", {"run_id", "generation", "slot", "organism_id"}, 3, {}};
+  TableRows t = ShapeOf("population");
   for (size_t slot = 0; slot < population.size(); ++slot) {
     t.rows.push_back({run, int64_t{generation}, static_cast<int64_t>(slot),
                       static_cast<int64_t>(population[slot].organism)});
@@ -207,7 +192,7 @@ TableRows GenerationRows(int64_t run, uint32_t generation, uint64_t food_seed,
       foods.push_back(PlaceFood(s, sim, f, {0, 0}));
     json += (sim ? ", " : "") + JsonPoints(foods);
   }
-  TableRows t{"generations", {"run_id", "generation", "food_seed", "food_offsets"}, 2, {}};
+  TableRows t = ShapeOf("generations");
   t.rows.push_back({run, int64_t{generation}, static_cast<int64_t>(food_seed), json + "]"});
   return t;
 }
@@ -224,6 +209,11 @@ Status InsertRows(Database& db, const TableRows& rows) {
   Result<Statement> s = db.Prepare(sql);
   if (!s.ok()) return s.status();
   for (const Row& row : rows.rows) {
+    if (row.size() != rows.columns.size()) {
+      return Status::Internal(rows.table + ": a row of " + std::to_string(row.size()) +
+                              " value(s) for " + std::to_string(rows.columns.size()) +
+                              " column(s)");
+    }
     for (size_t c = 0; c < row.size(); ++c) {
       const int index = static_cast<int>(c + 1);
       std::visit(

@@ -18,6 +18,9 @@ struct TableRows {
   void SortByKey();
 };
 
+// No rows of the catalogue's table `name`, in its columns (those the store assigns left out).
+TableRows ShapeOf(std::string_view name);
+
 // How many bytes of each 64-bit checkpoint a simulations row holds: a store keeps the first 2
 // (schema 14 on; rows stored earlier keep 8), and replay rebuilds all 8, to compare them with
 // rows of either width.

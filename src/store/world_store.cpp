@@ -47,7 +47,9 @@ std::vector<Birth> LineageBirths(const std::vector<WorldBirth>& births,
 }
 
 Status InsertEvents(Database& db, int64_t run, const WorldEvents& e, double dt) {
-  std::vector<TableRows> tables = WorldEventShapes();
+  std::vector<TableRows> tables = {ShapeOf("world_births"), ShapeOf("world_deaths"),
+                                   ShapeOf("world_items"), ShapeOf("world_absorptions"),
+                                   ShapeOf("world_census")};
   for (const WorldBirth& b : e.births) {
     tables[0].rows.push_back({static_cast<int64_t>(b.organism), run, static_cast<int64_t>(b.step),
                               b.place.x, b.place.y, b.place.heading, b.energy});

@@ -61,7 +61,7 @@ complete_words map --db s.db 5 --th | grep -qx -- --threads && pass || fail "no 
 complete_words --plugin x.so ev | grep -qx evolve && pass || fail "no completion after a global option's value"
 [ "$(complete_words help "" | grep -cx 'evolve\|export\|genome')" = 3 ] && pass || fail "help <TAB> does not offer the commands: $(complete_words help "" | head -3)"
 [ "$(complete_words help genome "" | grep -cx 'random\|convert')" = 2 ] && pass || fail "help genome <TAB> does not offer its subcommands"
-[ "$(complete_words export "" | sort | tr '\n' ' ')" = "evaluations genomes history organisms phylogeny " ] && pass || fail "export <TAB>: $(complete_words export "" | tr '\n' ' ')"
+[ "$(complete_words export "" | sort | tr '\n' ' ')" = "evaluations genomes history organisms phylogeny table " ] && pass || fail "export <TAB>: $(complete_words export "" | tr '\n' ' ')"
 [ "$(complete_words genome convert g.genome --to "" | sort | tr '\n' ' ')" = "binary text " ] && pass || fail "--to <TAB>: $(complete_words genome convert g.genome --to "" | tr '\n' ' ')"
 [ "$(complete_words export phylogeny --format "" | sort | tr '\n' ' ')" = "alife newick " ] && pass || fail "--format <TAB>: $(complete_words export phylogeny --format "" | tr '\n' ' ')"
 [ "$(complete_words map 5 --ablation "" | sort | tr '\n' ' ')" = "decoy frozen zero " ] && pass || fail "--ablation <TAB>"

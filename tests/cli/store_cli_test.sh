@@ -138,5 +138,25 @@ kill -9 $first 2>/dev/null; wait $first 2>/dev/null
 "$forage" verify --db two.db > verify2.out 2>&1 && pass || fail "verify after resume beside a later experiment: $(tail -3 verify2.out)"
 [ "$(dump whole.db | grep -c '^INSERT INTO evaluation_rows ')" = "$(sqlite3 two.db "SELECT count(*) FROM evaluations e JOIN runs r ON r.id = e.run_id WHERE r.experiment_id = 1")" ] && pass || fail "the resumed experiment has not every evaluation"
 
+# The catalogue of stored tables, and any exported table as CSV in key order.
+refused() {  # refused NAME FRAGMENT COMMAND...: a non-zero exit whose stderr holds FRAGMENT
+  local name=$1 fragment=$2; shift 2
+  if "$@" > out 2> err; then fail "$name: exit 0"; return; fi
+  grep -qF -- "$fragment" err && pass || fail "$name: stderr lacks '$fragment': $(head -c 300 err)"
+}
+"$forage" tables --json > tables.json && pass || fail "tables --json"
+[ "$(python3 -c 'import json,sys; print(len(json.load(open("tables.json"))))')" = "$(sqlite3 whole.db "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name NOT LIKE 'sqlite_%'")" ] && pass || fail "tables: not one row per stored table"
+"$forage" tables simulations > table.out && grep -q "end_reason  *TEXT  *no   *when not empty" table.out && grep -q "a view over simulation_rows" table.out && pass || fail "tables simulations: $(head -c 300 table.out)"
+refused tables-unknown "no stored table 'nope'" "$forage" tables nope
+"$forage" export table simulations --run 1 --db whole.db > sims.csv && pass || fail "export table simulations"
+[ "$(($(wc -l < sims.csv) - 1))" = "$(sqlite3 whole.db "SELECT count(*) FROM simulations WHERE run_id = 1")" ] && pass || fail "export table: not every simulation of run 1"
+[ "$(head -1 sims.csv | tr -d '\r')" = "run_id,generation,organism_id,sim,direction,foods,foods_absorbed,steps,w_l,w_s,w_r,w,log_w,outcome,diverged_at_step,trajectory_hash,checkpoints,end_reason" ] && pass || fail "export table: header $(head -1 sims.csv)"
+"$forage" export table simulations --run 1 --db whole.db | cmp -s - sims.csv && pass || fail "export table: other bytes the second time"
+refused export-scratch "unfinished_jobs is not exported" "$forage" export table unfinished_jobs --db whole.db
+refused export-no-name "name the table" "$forage" export table --db whole.db
+refused export-name-elsewhere "goes only with 'export table'" "$forage" export organisms simulations --db whole.db
+refused export-not-a-table "'fitness_history' is not a table of the lineage store" "$forage" export table fitness_history --db whole.db
+refused export-run-scope "--run applies to a table with a run_id column" "$forage" export table genomes --run 1 --db whole.db
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -23,6 +23,7 @@
 #include "store/migrations.h"
 #include "store/store_access.h"
 #include "store/store_queries.h"
+#include "store/table_catalogue.h"
 
 namespace forage::store {
 namespace {
@@ -254,36 +255,32 @@ TEST(Store, LogTablesAreAppendOnly) {
   EvolveInto(path, c, 1);
   Result<Database> db = Database::Open(path, Database::Access::kReadWrite);
   ASSERT_TRUE(db.ok());
-  const std::pair<const char*, const char*> columns[] = {
-      {"experiments", "name"},
-      {"runs", "seed"},
-      {"genomes", "hash"},
-      {"organisms", "operator"},
-      {"mutations", "site"},
-      {"generations", "food_seed"},
-      {"population", "organism_id"},
-      {"evaluations", "fitness"},
-      {"simulations", "w"},
-      {"selections", "method"},
-      {"run_ends", "generations"},
-      {"rejected_draws", "reason"},
-      // The compact layout's own tables behind the views.
-      {"genome_rows", "data"},
-      {"organism_rows", "genome_id"},
-      {"mutation_rows", "site_id"},
-      {"mutation_sites", "site"},
-      {"mutation_values", "value"},
-      {"evaluation_rows", "fitness"},
-      {"simulation_rows", "checkpoints"}};
-  for (const auto& [table, column] : columns) {
-    for (const std::string& sql :
-         {std::string("UPDATE ") + table + " SET " + column + " = " + column,
-          std::string("DELETE FROM ") + table}) {
-      const Status s = db->Execute(sql);
-      EXPECT_FALSE(s.ok()) << sql;
-      EXPECT_NE(s.message().find("append-only"), std::string::npos) << sql << ": " << s.message();
+  // Every append-only table of the catalogue that a small evolution fills, through the table
+  // users read and the table behind it (Catalogued.EveryAppendOnlyTableRefusesUpdatesAndDeletes-
+  // OfARow covers the others with rows of their own).
+  size_t tested = 0;
+  for (const StoredTable& t : Catalogue()) {
+    if (!t.append_only) continue;
+    Result<int64_t> rows = db->QueryInt("SELECT count(*) FROM " + std::string(t.stored_in()));
+    ASSERT_TRUE(rows.ok());
+    if (*rows == 0) continue;
+    ++tested;
+    std::vector<std::pair<std::string, std::string>> objects = {
+        {std::string(t.name), std::string(t.columns.back().name)}};
+    if (!t.rows_table.empty()) {
+      const std::string last(t.rows_columns.substr(t.rows_columns.rfind(", ") + 2));
+      objects.emplace_back(std::string(t.rows_table), last.substr(0, last.find(' ')));
+    }
+    for (const auto& [table, column] : objects) {
+      for (const std::string& sql :
+           {"UPDATE " + table + " SET " + column + " = " + column, "DELETE FROM " + table}) {
+        const Status s = db->Execute(sql);
+        EXPECT_FALSE(s.ok()) << sql;
+        EXPECT_NE(s.message().find("append-only"), std::string::npos) << sql << ": " << s.message();
+      }
     }
   }
+  EXPECT_GE(tested, 15u);  // experiments, runs, genomes, organisms, ... seals, executions
 }
 
 void WriteFile(const std::string& path, const std::string& bytes) {
