@@ -159,6 +159,16 @@ expect engine3-migrate 0 "engine3.db: schema version $current" "$forage" migrate
 [ "$(sqlite3 engine3.db.v9.bak 'PRAGMA user_version')" = 9 ] && pass || fail "migrate: no backup of version 9"
 expect engine3-migrated-verify 0 "verified: no problem found" "$forage" verify --db engine3.db --replay 2
 expect engine3-migrated-replay 0 "identical" "$forage" replay run 1 --db engine3.db
+# A store of schema 13, the last with 8-byte checkpoints: read as it is, then migrated, it
+# verifies, keeps its content hash and every checkpoint's 8 bytes, and replays as identical.
+sqlite3 s13.db < "$data/schema13-store.sql"
+expect schema13-verify 0 "verified: no problem found" "$forage" verify --db s13.db
+hash13=$(grep -o "content hash of the evolution.*" out)
+expect schema13-migrate 0 "s13.db: schema version $current" "$forage" migrate --db s13.db
+expect schema13-migrated-verify 0 "verified: no problem found" "$forage" verify --db s13.db --replay 3
+grep -qF "$hash13" out && pass || fail "migrating schema 13 changed the content hash: $hash13 / $(grep -o 'content hash.*' out)"
+expect schema13-replay 0 "identical" "$forage" replay run 1 --db s13.db
+[ "$(sqlite3 s13.db "SELECT group_concat(DISTINCT checkpoint_bytes) FROM simulation_rows")" = 8 ] && pass || fail "schema 13's checkpoints lost their width"
 # Rows stored before schema 14 keep their 8-byte checkpoints; a new store keeps 2 bytes of each.
 widths=$(sqlite3 engine3.db "SELECT group_concat(DISTINCT checkpoint_bytes) FROM simulation_rows")
 [ "$widths" = 8 ] && pass || fail "migrated checkpoints: widths '$widths', expected 8"
