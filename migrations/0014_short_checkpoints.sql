@@ -1,6 +1,6 @@
 -- Version 14: short checkpoints. A simulation keeps one checkpoint of its trajectory hash every
 -- 50 steps, as before, but a new row stores only the first 16 bits (2 bytes) of each instead of
--- all 64. The full 128-bit trajectory hash of each simulation still proves that a replay is the
+-- all 64. The full 64-bit trajectory hash of each simulation still proves that a replay is the
 -- same trajectory; the checkpoints only say where a different one first departed, and 16 bits
 -- do that except with probability 2^-16 per 50-step window (then the divergence is placed in a
 -- later window). Rows stored before this version keep their 8-byte checkpoints: checkpoint_bytes

@@ -55,6 +55,7 @@ add_test(NAME libm_variants COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/engine/math
          $<TARGET_FILE:forage> $<TARGET_FILE:libm_variant_probe>)
 # Dependencies point down only; only the store reaches its database handle.
 add_test(NAME layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build/layers_test.sh ${CMAKE_SOURCE_DIR})
+add_test(NAME design_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build/design_paths_test.sh ${CMAKE_SOURCE_DIR})
 # Nothing on the result path reaches a CPU-dependent libm function (libode's imports, our code).
 add_test(NAME libm_imports COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build/libm_imports_test.sh
          ${CMAKE_SOURCE_DIR} $<TARGET_FILE:forage>)
