@@ -269,6 +269,19 @@ target_include_directories(forage_displacement PRIVATE ${CMAKE_SOURCE_DIR}/inclu
 target_include_directories(forage_displacement SYSTEM PRIVATE ${EIGEN3_INCLUDE_DIR})
 set_target_properties(forage_displacement PROPERTIES PREFIX "" OUTPUT_NAME displacement
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples/plugins/displacement)
+# The example sensor set (examples/plugins/bearing/).
+add_library(forage_bearing MODULE examples/plugins/bearing/bearing.cpp)
+target_include_directories(forage_bearing PRIVATE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(forage_bearing SYSTEM PRIVATE ${EIGEN3_INCLUDE_DIR})
+set_target_properties(forage_bearing PROPERTIES PREFIX "" OUTPUT_NAME bearing
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples/plugins/bearing)
+# A plugin's file hash is what a store records and replay requires: the example plugins are
+# built with the checkout's and the build's folders mapped away, so that the same source and
+# compiler give the same bytes wherever they are built (docs/plugins.md).
+foreach(plugin forage_displacement forage_bearing)
+  target_compile_options(${plugin} PRIVATE -ffile-prefix-map=${CMAKE_SOURCE_DIR}=.
+                         -ffile-prefix-map=${CMAKE_BINARY_DIR}=build)
+endforeach()
 
 # cmake --install BUILD --prefix P: the program, the shipped configs and descriptions, the man
 # page and bash completion, in the places Debian's tools look for them.
@@ -294,6 +307,15 @@ install(CODE "
 ")
 install(FILES completions/forage.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
         RENAME forage)
+# The plugin API: include/forage/plugin.h and the engine headers it includes (all of them, so
+# that a plugin may use any engine type or function), under PREFIX/include/forage, found with
+# `pkg-config --cflags forage-plugin`.
+install(FILES include/forage/plugin.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/forage)
+install(DIRECTORY src/engine DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/forage FILES_MATCHING
+        PATTERN "*.h")
+configure_file(cmake/forage-plugin.pc.in ${CMAKE_BINARY_DIR}/forage-plugin.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/forage-plugin.pc DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig)
+install(DIRECTORY examples/plugins DESTINATION ${CMAKE_INSTALL_DATADIR}/forage)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DOCDIR} FILES_MATCHING PATTERN "*.md")
 

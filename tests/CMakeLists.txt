@@ -84,7 +84,7 @@ add_library(ring_copy_plugin MODULE run/ring_placement_plugin.cpp)
 target_include_directories(ring_copy_plugin PRIVATE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src)
 target_include_directories(ring_copy_plugin SYSTEM PRIVATE ${EIGEN3_INCLUDE_DIR} ${RANDOM123_INCLUDE_DIR})
 target_compile_definitions(ring_copy_plugin PRIVATE RING_PLUGIN_NAME="ring-copy")
-foreach(way 1 2)
+foreach(way 1 2 3)
   add_library(misbehaving_plugin_${way} MODULE run/misbehaving_plugin.cpp)
   target_include_directories(misbehaving_plugin_${way} PRIVATE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src)
   target_include_directories(misbehaving_plugin_${way} SYSTEM PRIVATE ${EIGEN3_INCLUDE_DIR})
@@ -94,7 +94,8 @@ add_test(NAME cli_plugins COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_cl
          $<TARGET_FILE:forage> $<TARGET_FILE:forage_displacement> $<TARGET_FILE:bad_abi_plugin>
          $<TARGET_FILE:not_a_plugin> $<TARGET_FILE:ring_placement_plugin>
          $<TARGET_FILE:ring_copy_plugin> $<TARGET_FILE:misbehaving_plugin_1>
-         $<TARGET_FILE:misbehaving_plugin_2>)
+         $<TARGET_FILE:misbehaving_plugin_2> $<TARGET_FILE:misbehaving_plugin_3>
+         $<TARGET_FILE:forage_bearing>)
 
 add_test(NAME cli_ctrnn COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/ctrnn_cli_test.sh
          $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
@@ -120,6 +121,7 @@ add_test(NAME cli_stages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/stages_cli
 add_test(NAME cli_watch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/watch_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_sql_cookbook COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sql_cookbook_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
 add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build/install_test.sh ${CMAKE_BINARY_DIR})
+add_test(NAME plugin_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build/plugin_install_test.sh ${CMAKE_BINARY_DIR})
 add_test(NAME cli_figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/figures_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_command_line COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/command_line_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_best_organism COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/best_organism_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})

@@ -8,6 +8,11 @@
 // library. Then forage_plugin_register() adds the plugin's components; each is recorded with
 // the plugin's name, version and the hash of its file, and a store evolved with a plugin's
 // component will not replay, verify, resume or map without the same plugin.
+//
+// Installed, this header and the engine headers it includes live under
+// PREFIX/include/forage; `pkg-config --cflags forage-plugin` gives the flags a plugin is
+// compiled with (docs/plugins.md, which also says how to make a plugin's file hash
+// reproducible).
 #pragma once
 
 #include <memory>
@@ -15,9 +20,10 @@
 
 #include "engine/fitness/fitness_function.h"
 #include "engine/sim/food_placement.h"
+#include "engine/sim/sensor_set.h"
 
-// Bumped whenever a component interface or this registrar changes.
-#define FORAGE_PLUGIN_ABI_VERSION 1
+// Bumped whenever a component interface or this registrar changes (2: sensor sets).
+#define FORAGE_PLUGIN_ABI_VERSION 2
 
 namespace forage {
 
@@ -31,6 +37,11 @@ class PluginRegistrar {
   // A food placement, for `[evaluation] placement = "NAME"`.
   virtual void AddFoodPlacement(const std::string& name, const std::string& description,
                                 std::shared_ptr<const FoodPlacement> placement) = 0;
+  // A sensor set, for `[evaluation] sensors = "NAME"`: what a creature senses and where each
+  // value sits in the vector its controller reads. Its Layout may ask for at most
+  // limits::kLocalSensorCount local and limits::kGlobalSensorCount global sensors.
+  virtual void AddSensorSet(const std::string& name, const std::string& description,
+                            std::shared_ptr<const SensorSet> sensors) = 0;
 };
 
 }  // namespace forage

@@ -18,7 +18,9 @@
 #include <forage/plugin.h>
 
 #include "engine/fitness/fitness_function.h"
+#include "engine/genome/limits.h"
 #include "engine/sim/food_placement.h"
+#include "engine/sim/sensor_set.h"
 #include "engine/util/hex.h"
 #include "engine/util/text_checks.h"
 #include "store/file_identity.h"
@@ -78,8 +80,13 @@ class Collecting : public PluginRegistrar {
                         std::shared_ptr<const FoodPlacement> placement) override {
     placements.push_back({name, description, std::move(placement)});
   }
+  void AddSensorSet(const std::string& name, const std::string& description,
+                    std::shared_ptr<const SensorSet> set) override {
+    sensors.push_back({name, description, std::move(set)});
+  }
   std::vector<Offered<FitnessFunction>> fitness;
   std::vector<Offered<FoodPlacement>> placements;
+  std::vector<Offered<SensorSet>> sensors;
 };
 
 // The registry's own rules, on a scratch registry: "" or why the components are refused.
@@ -122,6 +129,26 @@ void RegisterOffered(Registry<T>& registry, const std::vector<Offered<T>>& offer
     (void)s;
     plugin.components.push_back(kind + " " + o.name);
   }
+}
+
+// A sensor set whose layout the genome could not address: more local or global sensors than
+// limits:: allows (checked for a body of one and of the most blocks).
+std::string SensorLimits(const std::vector<Offered<SensorSet>>& offered) {
+  for (const Offered<SensorSet>& o : offered) {
+    if (o.component == nullptr) continue;  // Refusal names it
+    for (uint32_t blocks : {1u, limits::kMaxBlockCap}) {
+      const SensorLayout layout = o.component->Layout(blocks);
+      if (layout.blocks != blocks || layout.local_count > limits::kLocalSensorCount ||
+          layout.global_count > limits::kGlobalSensorCount) {
+        return "sensor set '" + o.name + "' lays out " + std::to_string(layout.local_count) +
+               " local and " + std::to_string(layout.global_count) + " global sensor(s) for " +
+               std::to_string(blocks) + " block(s) (at most " +
+               std::to_string(limits::kLocalSensorCount) + " and " +
+               std::to_string(limits::kGlobalSensorCount) + ", for exactly that many blocks)";
+      }
+    }
+  }
+  return "";
 }
 
 template <typename F>
@@ -195,8 +222,10 @@ Status OpenAndCollect(const std::string& resolved, const std::string& hash, Open
   for (const std::string& why :
        {Refusal(out.collected.fitness, "fitness function", origin),
         Refusal(out.collected.placements, "food placement", origin),
+        Refusal(out.collected.sensors, "sensor set", origin), SensorLimits(out.collected.sensors),
         Clash(FitnessFunctions(), out.collected.fitness, "fitness function"),
-        Clash(FoodPlacements(), out.collected.placements, "food placement")}) {
+        Clash(FoodPlacements(), out.collected.placements, "food placement"),
+        Clash(SensorSets(), out.collected.sensors, "sensor set")}) {
     if (!why.empty()) return refuse(why);
   }
   out.handle = handle;
@@ -300,6 +329,7 @@ Result<LoadedPlugin> LoadPlugin(const std::string& path) {
   const std::string origin = "plugin " + plugin.name + " " + plugin.version + " (" + resolved + ")";
   RegisterOffered(FitnessFunctions(), opened.collected.fitness, "fitness", origin, plugin);
   RegisterOffered(FoodPlacements(), opened.collected.placements, "placement", origin, plugin);
+  RegisterOffered(SensorSets(), opened.collected.sensors, "sensors", origin, plugin);
   Loaded().push_back(plugin);  // the handle stays open: its code is registered
   return plugin;
 }
@@ -316,6 +346,7 @@ Status LoadRequested(const PluginRequest& request, const std::string& folder) {
   if (request.first) {
     FitnessFunctions().PreferPlugins(true);
     FoodPlacements().PreferPlugins(true);
+    SensorSets().PreferPlugins(true);
   }
   return Status::Ok();
 }
@@ -342,6 +373,7 @@ std::vector<store::PluginUse> PluginsUsedBy(const ExperimentConfig& config) {
   std::vector<store::PluginUse> uses;
   AddUse<FitnessFunction>(FitnessFunctions().Find(config.evaluation.fitness), "fitness", uses);
   AddUse<FoodPlacement>(FoodPlacements().Find(config.evaluation.placement), "placement", uses);
+  AddUse<SensorSet>(SensorSets().Find(config.evaluation.sensors), "sensors", uses);
   return uses;
 }
 

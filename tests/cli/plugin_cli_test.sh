@@ -8,8 +8,9 @@
 # Plugins that crash while they load (a truncated file, a null write, an exception), and two
 # plugins registering one name, are refused by name, and forage goes on unharmed. Reading
 # commands read a plugin's store without the plugin.
+# A sensor set plugin loads beside them; one whose layout a genome could not address is refused.
 # Usage: plugin_cli_test.sh FORAGE DISPLACEMENT_SO BAD_ABI_SO NOT_A_PLUGIN_SO RING_SO
-#        RING_COPY_SO CRASHING_SO THROWING_SO
+#        RING_COPY_SO CRASHING_SO THROWING_SO TOO_MANY_SENSORS_SO BEARING_SO
 set -u
 forage=$1
 plugin=$2
@@ -19,6 +20,8 @@ ring=$5
 ring_copy=$6
 crashing=$7
 throwing=$8
+too_many=$9
+bearing=${10}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 source "$(dirname "${BASH_SOURCE[0]}")/../harness.sh"
@@ -99,7 +102,7 @@ expect ring-listed 0 "placement   ring" "$forage" --plugin "$ring" plugins
 expect ring-foods 0 "1" sqlite3 "$work/r.db" "SELECT abs(json_extract(foods, '\$[0][1]')) > 0.5 FROM simulations WHERE sim = 0 ORDER BY organism_id LIMIT 1"
 
 # What is not a usable plugin.
-expect bad-abi 1 "built for plugin ABI version 2, but this forage has ABI version 1" "$forage" --plugin "$bad_abi" plugins
+expect bad-abi 1 "built for plugin ABI version 3, but this forage has ABI version 2" "$forage" --plugin "$bad_abi" plugins
 expect not-a-plugin 1 "not a forage plugin (it lacks forage_plugin_abi_version" "$forage" --plugin "$not_plugin" plugins
 expect missing 1 "plugin $work/none.so: cannot open it" "$forage" --plugin "$work/none.so" plugins
 expect device 1 "plugin /dev/null: a device, not a shared library file" "$forage" --plugin /dev/null plugins
@@ -116,6 +119,10 @@ expect crashing 1 "plugin $crashing: crashed while it loaded (SIGSEGV); forage t
   "$forage" --plugin "$crashing" plugins
 expect throwing 1 "plugin $throwing: its registration threw an exception: the plugin's own failure" \
   "$forage" --plugin "$throwing" plugins
+expect too-many-sensors 1 "plugin $too_many: sensor set 'too-many' lays out 3 local and 3 global sensor(s) for 1 block(s) (at most 3 and 2" \
+  "$forage" --plugin "$too_many" plugins
+expect bearing 0 "plugin bearing 1.0" "$forage" --plugin "$bearing" --plugin "$plugin" plugins
+grep -q "^sensors  *bearing" "$work/out" && pass || fail "bearing: not listed as a sensor set: $(cat "$work/out")"
 expect crash-then-good 1 "crashed while it loaded" "$forage" --plugin "$crashing" --plugin "$plugin" plugins
 expect two-of-one-name 1 "plugin $ring_copy: food placement 'ring' is already registered by plugin ring 0.1" \
   "$forage" --plugin "$ring" --plugin "$ring_copy" plugins

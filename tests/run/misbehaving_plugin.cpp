@@ -1,4 +1,4 @@
-// Plugins that misbehave while they register, built once per way (MISBEHAVE = 1, 2): forage
+// Plugins that misbehave while they register, built once per way (MISBEHAVE = 1, 2, 3): forage
 // tests a plugin in a child process first, so none of them may take forage down, and each
 // must be refused with a message naming it.
 #include <forage/plugin.h>
@@ -23,5 +23,19 @@ extern "C" void forage_plugin_register(forage::PluginRegistrar* registrar) {
   // A C++ exception out of the registration.
   (void)registrar;
   throw std::runtime_error("the plugin's own failure");
+#elif MISBEHAVE == 3
+  // A sensor set with more global sensors than a genome can address.
+  class TooMany : public forage::SensorSet {
+   public:
+    forage::SensorLayout Layout(uint32_t blocks) const override {
+      return forage::SensorLayout{blocks, 3, 3};
+    }
+    std::vector<uint32_t> FoodSlots(const forage::SensorLayout&) const override { return {}; }
+    void ClearContacts(const forage::SensorLayout&, std::span<double>) const override {}
+    void MarkContact(const forage::SensorLayout&, uint32_t, std::span<double>) const override {}
+    void Measure(const forage::Creature&, const forage::Vec2&, const forage::ControllerModel&,
+                 std::span<double>) const override {}
+  };
+  registrar->AddSensorSet("too-many", "three global sensors", std::make_shared<TooMany>());
 #endif
 }
