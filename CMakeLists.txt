@@ -79,7 +79,6 @@ add_library(forage_engine STATIC
   src/engine/math/libm_interposition.cpp
   src/engine/sim/build_fingerprint.cpp
   src/engine/genome/neuron_type.cpp
-  src/engine/genome/genome.cpp
   src/engine/genome/genome_check.cpp
   src/engine/genome/genome_binary.cpp
   src/engine/genome/genome_text.cpp
@@ -90,7 +89,6 @@ add_library(forage_engine STATIC
   src/engine/genome/random_genome.cpp
   src/engine/genome/genome_draw.cpp
   src/engine/genome/genome_edit.cpp
-  src/engine/genome/mutation_event.cpp
   src/engine/genome/mutation.cpp
   src/engine/genome/recombination.cpp
   src/engine/genome/growth.cpp

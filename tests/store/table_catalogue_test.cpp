@@ -9,6 +9,8 @@
 #include <optional>
 #include <set>
 
+#include "engine/evolve/evolution.h"
+#include "engine/sim/evaluation.h"
 #include "store/layout_functions.h"
 #include "store/migrations.h"
 #include "store/sqlite.h"
@@ -192,6 +194,34 @@ TEST_F(Catalogued, EveryAppendOnlyTableRefusesUpdatesAndDeletesOfARow) {
     }
   }
   EXPECT_GE(refused, 2 * Catalogue().size());
+}
+
+TEST_F(Catalogued, TheViewsNameEveryCodeAsTheEnginesEnumsDo) {
+  // The compact layout stores an organism's operator and a simulation's outcome as codes and
+  // its frozen SQL views turn them back into names: the same list as the engine's.
+  for (const Operator op : EnumValues<Operator>()) {
+    const int code = static_cast<int>(op);
+    ASSERT_TRUE(db_->Execute("INSERT INTO organism_rows (id, run_id, birth_generation, "
+                             "birth_slot, genome_id, operator, rng_seed, rng_purpose, rng_run, "
+                             "rng_generation, rng_slot) VALUES (" +
+                             std::to_string(code + 1) + ", 1, 0, 0, 1, " + std::to_string(code) +
+                             ", 0, 0, 0, 0, 0)")
+                    .ok());
+    EXPECT_EQ(Strings("SELECT operator FROM organisms WHERE id = " + std::to_string(code + 1)),
+              std::vector<std::string>{std::string(EnumName(op))});
+  }
+  for (const Outcome outcome : EnumValues<Outcome>()) {
+    const int code = static_cast<int>(outcome);
+    ASSERT_TRUE(db_->Execute("INSERT INTO simulation_rows (run_id, generation, organism_id, sim, "
+                             "direction, foods, foods_absorbed, steps, w_l, w_s, w_r, w, log_w, "
+                             "outcome, diverged_at_step, trajectory_hash, checkpoints, "
+                             "end_reason, checkpoint_bytes) VALUES (1, 0, 1, " +
+                             std::to_string(code) + ", 0, '[]', 0, 0, 0, '[]', 0, 0, 0, " +
+                             std::to_string(code) + ", 0, x'00', x'', '', 2)")
+                    .ok());
+    EXPECT_EQ(Strings("SELECT outcome FROM simulations WHERE sim = " + std::to_string(code)),
+              std::vector<std::string>{std::string(EnumName(outcome))});
+  }
 }
 
 TEST(Catalogue, EntriesAreWholeAndConsistent) {

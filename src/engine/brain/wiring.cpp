@@ -55,25 +55,6 @@ ResolvedInput Resolve(const Input& in, int32_t block, const Genome& genome,
 
 }  // namespace
 
-std::string_view Name(FoodAblation ablation) {
-  switch (ablation) {
-    case FoodAblation::kZero:
-      return "zero";
-    case FoodAblation::kFrozen:
-      return "frozen";
-    case FoodAblation::kDecoy:
-      return "decoy";
-  }
-  return "?";
-}
-
-std::optional<FoodAblation> ParseFoodAblation(std::string_view name) {
-  for (FoodAblation a : {FoodAblation::kZero, FoodAblation::kFrozen, FoodAblation::kDecoy}) {
-    if (name == Name(a)) return a;
-  }
-  return std::nullopt;
-}
-
 Wiring Wiring::Build(const Genome& genome, const Phenotype& phenotype, const SensorLayout& layout,
                      const Knockout& knockout, const std::vector<uint32_t>& food_slots) {
   Wiring w;

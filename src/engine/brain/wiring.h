@@ -12,6 +12,7 @@
 #include "engine/brain/sensor_layout.h"
 #include "engine/genome/genome.h"
 #include "engine/genome/growth.h"
+#include "engine/util/named_enum.h"
 
 namespace forage {
 
@@ -31,17 +32,21 @@ struct NeuronInstance {
 
 // How ablated food sensors (the sensor set's food slots: angle and distance to the food) read
 // (docs/foraging.md, "Ablating the food sensors").
-enum class FoodAblation : uint8_t {
-  kZero = 0,    // 0: "food right here, straight ahead" to the angle and distance sensors
-  kFrozen = 1,  // each holds the value it read when the brain took control
-  kDecoy = 2,   // they track a decoy food, as far away as the real one in a random direction
-};
+// zero: 0, "food right here, straight ahead" to the angle and distance sensors; frozen: each
+// holds the value it read when the brain took control; decoy: they track a decoy food, as far
+// away as the real one in a random direction.
+#define FORAGE_FOOD_ABLATIONS(X) X(kZero, "zero") X(kFrozen, "frozen") X(kDecoy, "decoy")
+FORAGE_NAMED_ENUM(FoodAblation, uint8_t, FORAGE_FOOD_ABLATIONS)
 // What knockout, assay and eval's food-blind control use unless told otherwise: decoy sensors
 // keep the statistics of their readings and lose only where the food is (docs/decisions.md).
 inline constexpr FoodAblation kDefaultFoodAblation = FoodAblation::kDecoy;
-std::string_view Name(FoodAblation ablation);
+inline std::string_view Name(FoodAblation ablation) {
+  return EnumName(ablation);
+}
 // "zero", "frozen" or "decoy"; nullopt otherwise.
-std::optional<FoodAblation> ParseFoodAblation(std::string_view name);
+inline std::optional<FoodAblation> ParseFoodAblation(std::string_view name) {
+  return EnumFromName<FoodAblation>(name);
+}
 
 // The paper's knockout analysis: neurons whose output is held at 0, and the food sensors
 // ablated. The wiring itself carries only the zero ablation (its inputs read nothing); frozen and

@@ -9,22 +9,6 @@
 
 namespace forage {
 
-std::string_view Name(Operator op) {
-  switch (op) {
-    case Operator::kRandom:
-      return "random";
-    case Operator::kClone:
-      return "clone";
-    case Operator::kCrossover:
-      return "crossover";
-    case Operator::kGraft:
-      return "graft";
-    case Operator::kSeeded:
-      return "seeded";
-  }
-  return "?";
-}
-
 uint64_t FoodSeed(const RunIdentity& id, uint32_t generation) {
   RandomStream stream(id.seed, Purpose::kFoodPlacement, id.run, generation);
   return stream.NextU64() >> 1;  // 63 bits: stores as a non-negative SQLite integer

@@ -17,11 +17,17 @@
 #include "engine/rng/philox_stream.h"
 #include "engine/sim/evaluation.h"
 #include "engine/sim/evaluator.h"
+#include "engine/util/named_enum.h"
 
 namespace forage {
 
-enum class Operator : uint8_t { kRandom = 0, kClone, kCrossover, kGraft, kSeeded };
-std::string_view Name(Operator op);
+#define FORAGE_OPERATORS(X) \
+  X(kRandom, "random")      \
+  X(kClone, "clone") X(kCrossover, "crossover") X(kGraft, "graft") X(kSeeded, "seeded")
+FORAGE_NAMED_ENUM(Operator, uint8_t, FORAGE_OPERATORS)
+inline std::string_view Name(Operator op) {
+  return EnumName(op);
+}
 
 struct Member {
   uint64_t organism = 0;

@@ -22,18 +22,6 @@ using toml_text::RealText;
 using toml_text::TypeError;
 using toml_text::Where;
 
-std::string_view Name(SelectionMethod method) {
-  switch (method) {
-    case SelectionMethod::kElite:
-      return "elite";
-    case SelectionMethod::kRoulette:
-      return "roulette";
-    case SelectionMethod::kTournament:
-      return "tournament";
-  }
-  return "?";
-}
-
 std::vector<SelectionStep> ExperimentConfig::SurvivorSlots() const {
   // Shares become slots by largest remainder: the shares' total, rounded, is split so that
   // each gets its share's floor and the largest fractions (ties: the earlier method) one more.
@@ -165,8 +153,9 @@ Key UnsignedAt(std::string name, int64_t lo, int64_t hi,
 
 // A string key with a fixed set of values.
 template <typename E>
-Key Enumerated(std::string name, std::string noun, std::vector<std::pair<std::string, E>> values,
-               std::function<E&(ExperimentConfig&)> at) {
+Key Enumerated(std::string name, std::string noun, std::function<E&(ExperimentConfig&)> at) {
+  std::vector<std::pair<std::string, E>> values;
+  for (const NamedValue<E>& v : NamesOf(E{})) values.emplace_back(std::string(v.name), v.value);
   Key key{name, [=](const toml::node& n, ExperimentConfig& c, const std::string& where) -> Status {
             const auto v = n.value_exact<std::string>();
             if (!v) return TypeError(where, "a string", n);
@@ -380,16 +369,11 @@ std::vector<Key> Schema() {
          for (const toml::node& item : *a) {
            const auto name = item.value_exact<std::string>();
            if (!name) return TypeError(where, "method names (strings)", item);
-           SelectionMethod m;
-           if (*name == "elite")
-             m = SelectionMethod::kElite;
-           else if (*name == "roulette")
-             m = SelectionMethod::kRoulette;
-           else if (*name == "tournament")
-             m = SelectionMethod::kTournament;
-           else
-             return Status::InvalidInput(where + ": unknown method '" + *name +
-                                         "' (expected elite, roulette or tournament)");
+           const std::optional<SelectionMethod> method = EnumFromName<SelectionMethod>(*name);
+           if (!method)
+             return Status::InvalidInput(where + ": unknown method '" + *name + "' (expected " +
+                                         EnumAlternatives<SelectionMethod>() + ")");
+           const SelectionMethod m = *method;
            if (!seen.insert(*name).second)
              return Status::InvalidInput(where + ": '" + *name + "' appears twice");
            SelectionStep step{m, 0, std::nullopt};
@@ -428,7 +412,6 @@ std::vector<Key> Schema() {
                       "share of recombinations that are grafts (the rest crossovers)"));
   keys.push_back(With(ComponentUnlessDefault(Enumerated<InvalidPolicy>(
                           "reproduction.invalid", "invalid-organism policy",
-                          {{"redraw", InvalidPolicy::kRedraw}, {"keep", InvalidPolicy::kKeep}},
                           [](C& c) -> InvalidPolicy& { return c.invalid; })),
                       "an invalid birth is drawn again until the slot holds a valid organism "
                       "(redraw), or kept with fitness 0 (keep: engine 4 and before)"));
@@ -479,17 +462,14 @@ std::vector<Key> Schema() {
                       "s of the activation sequence (brain off, motors holding)"));
   keys.push_back(With(ComponentUnlessDefault(Enumerated<FoodAnchor>(
                           "evaluation.first_food", "food anchor",
-                          {{"activation", FoodAnchor::kActivation}, {"birth", FoodAnchor::kBirth}},
                           [](C& c) -> FoodAnchor& { return c.evaluation.first_food_from; })),
                       "where the first food is placed from: the root when the brain takes control "
                       "(activation), or at birth (engine 4 and before)"));
-  keys.push_back(With(
-      ComponentUnlessDefault(Enumerated<ShuffleScope>(
-          "evaluation.shuffle", "shuffle scope",
-          {{"evaluation", ShuffleScope::kEvaluation}, {"simulation", ShuffleScope::kSimulation}},
-          [](C& c) -> ShuffleScope& { return c.evaluation.shuffle; })),
-      "which simulations share a solver shuffle seed: every one of an evaluation, "
-      "or each its own (engine 4 and before)"));
+  keys.push_back(With(ComponentUnlessDefault(Enumerated<ShuffleScope>(
+                          "evaluation.shuffle", "shuffle scope",
+                          [](C& c) -> ShuffleScope& { return c.evaluation.shuffle; })),
+                      "which simulations share a solver shuffle seed: every one of an evaluation, "
+                      "or each its own (engine 4 and before)"));
   keys.push_back(With(Real(
                           "physics.dt", 0, 1, [](C& c) -> double& { return c.physics.dt; }, true),
                       "s, the fixed step"));

@@ -11,12 +11,17 @@
 
 #include "engine/sim/evaluation_spec.h"
 #include "engine/sim/physics_config.h"
+#include "engine/util/named_enum.h"
 #include "engine/util/status.h"
 
 namespace forage {
 
-enum class SelectionMethod : uint8_t { kElite = 0, kRoulette, kTournament };
-std::string_view Name(SelectionMethod method);
+#define FORAGE_SELECTION_METHODS(X) \
+  X(kElite, "elite") X(kRoulette, "roulette") X(kTournament, "tournament")
+FORAGE_NAMED_ENUM(SelectionMethod, uint8_t, FORAGE_SELECTION_METHODS)
+inline std::string_view Name(SelectionMethod method) {
+  return EnumName(method);
+}
 
 // A method's survivor slots: a share of the population (a TOML float, `elite = 0.04`), so that
 // a population of any size keeps the same proportion, or an absolute count (an integer,
@@ -28,10 +33,10 @@ struct SelectionStep {
 };
 
 // What a generation does with a birth that fails the validity test (docs/protocol.md section 2).
-enum class InvalidPolicy : uint8_t {
-  kRedraw = 0,  // draw the birth again (a keyed redraw); the rejected draw is recorded
-  kKeep = 1,    // keep it, scored 0 (engine 4 and before)
-};
+// redraw: draw the birth again (a keyed redraw); the rejected draw is recorded.
+// keep: keep it, scored 0 (engine 4 and before).
+#define FORAGE_INVALID_POLICIES(X) X(kRedraw, "redraw") X(kKeep, "keep")
+FORAGE_NAMED_ENUM(InvalidPolicy, uint8_t, FORAGE_INVALID_POLICIES)
 
 struct ExperimentConfig {
   std::string name = "default";

@@ -6,20 +6,6 @@
 
 namespace forage {
 
-std::string_view Name(MutateKind kind) {
-  switch (kind) {
-    case MutateKind::kResample:
-      return "resample";
-    case MutateKind::kGauss:
-      return "gauss";
-    case MutateKind::kStep:
-      return "step";
-    case MutateKind::kFixed:
-      return "fixed";
-  }
-  return "?";
-}
-
 const FieldSpec& PartSpec::field(std::string_view field_name) const {
   for (const FieldSpec& f : fields) {
     if (f.name == field_name) return f;

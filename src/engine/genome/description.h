@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/genome/neuron_type.h"
+#include "engine/util/named_enum.h"
 #include "engine/util/status.h"
 
 namespace forage {
@@ -21,9 +22,13 @@ inline constexpr int kDescriptionLanguageVersion = 1;
 
 enum class FieldKind : uint8_t { kReal, kInt, kChoice };
 enum class InitKind : uint8_t { kUniform, kNormal, kValue };
-enum class MutateKind : uint8_t { kResample, kGauss, kStep, kFixed };
+#define FORAGE_MUTATE_KINDS(X) \
+  X(kResample, "resample") X(kGauss, "gauss") X(kStep, "step") X(kFixed, "fixed")
+FORAGE_NAMED_ENUM(MutateKind, uint8_t, FORAGE_MUTATE_KINDS)
 
-std::string_view Name(MutateKind kind);
+inline std::string_view Name(MutateKind kind) {
+  return EnumName(kind);
+}
 
 struct FieldSpec {
   std::string name;

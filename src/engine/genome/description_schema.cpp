@@ -2,6 +2,7 @@
 
 #include <numbers>
 
+#include "engine/genome/genome.h"
 #include "engine/genome/limits.h"
 #include "engine/util/number_format.h"
 
@@ -44,8 +45,8 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kMaxWeight = 1e6;
 
 std::vector<FieldSpec> ReferenceFields() {
-  return {Real("weight", -kMaxWeight, kMaxWeight), Choice("kind", {"constant", "sensor", "neuron"}),
-          Choice("scope", {"self", "parent", "child", "global"})};
+  return {Real("weight", -kMaxWeight, kMaxWeight), Choice("kind", EnumNames<SourceKind>()),
+          Choice("scope", EnumNames<Scope>())};
 }
 
 }  // namespace
@@ -53,14 +54,14 @@ std::vector<FieldSpec> ReferenceFields() {
 Description EmptyDescription() {
   Description d;
   d.node = Part("node", {Real("size_x", 0, 100, true), Real("size_y", 0, 100, true),
-                         Real("size_z", 0, 100, true), Choice("joint", {"hinge", "universal"}),
+                         Real("size_z", 0, 100, true), Choice("joint", EnumNames<JointType>()),
                          Real("dof0_min", -kPi, kPi), Real("dof0_max", -kPi, kPi),
                          Real("dof1_min", -kPi, kPi), Real("dof1_max", -kPi, kPi),
                          Int("recursion", 1, limits::kMaxRecursion)});
-  d.connection = Part("connection",
-                      {Choice("face", {"px", "nx", "py", "ny", "pz", "nz"}), Real("u", -1, 1),
-                       Real("v", -1, 1), Real("orientation", -kPi, kPi), Real("scale", 0, 10, true),
-                       Choice("reflect", {"no", "yes"}), Choice("terminal", {"no", "yes"})});
+  d.connection =
+      Part("connection", {Choice("face", EnumNames<Face>()), Real("u", -1, 1), Real("v", -1, 1),
+                          Real("orientation", -kPi, kPi), Real("scale", 0, 10, true),
+                          Choice("reflect", {"no", "yes"}), Choice("terminal", {"no", "yes"})});
   d.neuron = Part("neuron", {});
   d.global = Part("global", {});
   d.input = Part("input", ReferenceFields());

@@ -13,25 +13,40 @@
 
 #include "engine/genome/limits.h"
 #include "engine/genome/neuron_type.h"
+#include "engine/util/named_enum.h"
 
 namespace forage {
 
-enum class JointType : uint8_t { kHinge = 0, kUniversal = 1 };
+#define FORAGE_JOINT_TYPES(X) X(kHinge, "hinge") X(kUniversal, "universal")
+FORAGE_NAMED_ENUM(JointType, uint8_t, FORAGE_JOINT_TYPES)
 // The parent face a connection attaches to, in the parent block's frame.
-enum class Face : uint8_t { kPosX = 0, kNegX, kPosY, kNegY, kPosZ, kNegZ };
-enum class SourceKind : uint8_t { kConstant = 0, kSensor, kNeuron };
+#define FORAGE_FACES(X) \
+  X(kPosX, "px") X(kNegX, "nx") X(kPosY, "py") X(kNegY, "ny") X(kPosZ, "pz") X(kNegZ, "nz")
+FORAGE_NAMED_ENUM(Face, uint8_t, FORAGE_FACES)
+#define FORAGE_SOURCE_KINDS(X) X(kConstant, "constant") X(kSensor, "sensor") X(kNeuron, "neuron")
+FORAGE_NAMED_ENUM(SourceKind, uint8_t, FORAGE_SOURCE_KINDS)
 // Which block a reference reads from, relative to the block that holds the reader.
-enum class Scope : uint8_t { kSelf = 0, kParent, kChild, kGlobal };
+#define FORAGE_SCOPES(X) \
+  X(kSelf, "self") X(kParent, "parent") X(kChild, "child") X(kGlobal, "global")
+FORAGE_NAMED_ENUM(Scope, uint8_t, FORAGE_SCOPES)
 
-inline constexpr int kJointTypeCount = 2;
-inline constexpr int kFaceCount = 6;
-inline constexpr int kSourceKindCount = 3;
-inline constexpr int kScopeCount = 4;
+inline constexpr int kJointTypeCount = static_cast<int>(EnumCount<JointType>());
+inline constexpr int kFaceCount = static_cast<int>(EnumCount<Face>());
+inline constexpr int kSourceKindCount = static_cast<int>(EnumCount<SourceKind>());
+inline constexpr int kScopeCount = static_cast<int>(EnumCount<Scope>());
 
-std::string_view Name(JointType value);
-std::string_view Name(Face value);
-std::string_view Name(SourceKind value);
-std::string_view Name(Scope value);
+inline std::string_view Name(JointType value) {
+  return EnumName(value);
+}
+inline std::string_view Name(Face value) {
+  return EnumName(value);
+}
+inline std::string_view Name(SourceKind value) {
+  return EnumName(value);
+}
+inline std::string_view Name(Scope value) {
+  return EnumName(value);
+}
 
 // A weighted reference to a sensor, a neuron or the constant 1. `branch` picks the child
 // (by the ordinal of the parent node's connection) when scope is kChild, and is 0

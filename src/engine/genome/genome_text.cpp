@@ -108,14 +108,6 @@ std::vector<Word> SplitLine(std::string_view line) {
   return words;
 }
 
-template <typename Enum, int kCount>
-std::optional<Enum> EnumFromName(std::string_view text) {
-  for (int i = 0; i < kCount; ++i) {
-    if (Name(static_cast<Enum>(i)) == text) return static_cast<Enum>(i);
-  }
-  return std::nullopt;
-}
-
 class TextParser {
  public:
   TextParser(std::string_view text, std::string_view source) : text_(text), source_(source) {}
@@ -284,19 +276,20 @@ class TextParser {
     if (!kv) return std::nullopt;
     Input in;
     const Word& kind = (*kv)["kind"][0];
-    auto k = EnumFromName<SourceKind, kSourceKindCount>(kind.text);
+    auto k = EnumFromName<SourceKind>(kind.text);
     if (!k) {
       Fail(line_, kind.column,
-           "unknown kind '" + std::string(kind.text) + "' (expected constant, sensor or neuron)");
+           "unknown kind '" + std::string(kind.text) + "' (expected " +
+               EnumAlternatives<SourceKind>() + ")");
       return std::nullopt;
     }
     in.kind = *k;
     const Word& scope = (*kv)["scope"][0];
-    auto s = EnumFromName<Scope, kScopeCount>(scope.text);
+    auto s = EnumFromName<Scope>(scope.text);
     if (!s) {
       Fail(line_, scope.column,
-           "unknown scope '" + std::string(scope.text) +
-               "' (expected self, parent, child or global)");
+           "unknown scope '" + std::string(scope.text) + "' (expected " +
+               EnumAlternatives<Scope>() + ")");
       return std::nullopt;
     }
     in.scope = *s;
@@ -445,10 +438,11 @@ class TextParser {
         node.size[a] = *v;
       }
       const Word& joint = (*kv)["joint"][0];
-      auto j = EnumFromName<JointType, kJointTypeCount>(joint.text);
+      auto j = EnumFromName<JointType>(joint.text);
       if (!j) {
         Fail(line, joint.column,
-             "unknown joint '" + std::string(joint.text) + "' (expected hinge or universal)");
+             "unknown joint '" + std::string(joint.text) + "' (expected " +
+                 EnumAlternatives<JointType>() + ")");
         return;
       }
       node.joint = *j;
@@ -530,10 +524,11 @@ class TextParser {
       if (!to) return;
       c.to = *to;
       const Word& face = (*kv)["face"][0];
-      auto f = EnumFromName<Face, kFaceCount>(face.text);
+      auto f = EnumFromName<Face>(face.text);
       if (!f) {
         Fail(line, face.column,
-             "unknown face '" + std::string(face.text) + "' (expected px, nx, py, ny, pz or nz)");
+             "unknown face '" + std::string(face.text) + "' (expected " + EnumAlternatives<Face>() +
+                 ")");
         return;
       }
       c.face = *f;

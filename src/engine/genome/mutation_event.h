@@ -4,20 +4,24 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include "engine/util/named_enum.h"
 
 namespace forage {
 
-enum class EventKind : uint8_t {
-  kGauss = 0,  // a real value moved by a Gaussian step
-  kResample,   // a value, choice, reference or neuron type drawn anew
-  kStep,       // an integer moved by a bounded step
-  kAdd,        // an element added (new_value is its text line)
-  kRemove,     // an element removed (old_value is its text line)
-  kCollect,    // a node removed because nothing reaches it from the root any more
-  kRepair,     // a reference redrawn because what it referred to is gone
-};
+// gauss: a real value moved by a Gaussian step; resample: a value, choice, reference or
+// neuron type drawn anew; step: an integer moved by a bounded step; add: an element added
+// (new_value is its text line); remove: an element removed (old_value is its text line);
+// collect: a node removed because nothing reaches it from the root any more; repair: a
+// reference redrawn because what it referred to is gone.
+#define FORAGE_EVENT_KINDS(X)                                                   \
+  X(kGauss, "gauss")                                                            \
+  X(kResample, "resample") X(kStep, "step") X(kAdd, "add") X(kRemove, "remove") \
+      X(kCollect, "collect") X(kRepair, "repair")
+FORAGE_NAMED_ENUM(EventKind, uint8_t, FORAGE_EVENT_KINDS)
 
-std::string_view Name(EventKind kind);
+inline std::string_view Name(EventKind kind) {
+  return EnumName(kind);
+}
 
 struct MutationEvent {
   // The site in the genome as it was just before this event ("node[1].connection[0].scale").

@@ -15,33 +15,11 @@ constexpr std::array<std::string_view, 2> kControllers{kSimsController, kCtrnnCo
 
 constexpr int kVariadic = -1;
 
-const std::array<NeuronTypeInfo, kNeuronTypeCount> kTypes = {{
-    {NeuronType::kSum, "Sum", 1, kVariadic, kNoParams, kSimsController},
-    {NeuronType::kProduct, "Product", 1, kVariadic, kNoParams, kSimsController},
-    {NeuronType::kDivide, "Divide", 2, 2, kNoParams, kSimsController},
-    {NeuronType::kSumThreshold, "SumThreshold", 1, kVariadic, kThreshold, kSimsController},
-    {NeuronType::kGreaterThan, "GreaterThan", 2, 2, kNoParams, kSimsController},
-    {NeuronType::kSignOf, "SignOf", 1, 1, kNoParams, kSimsController},
-    {NeuronType::kMin, "Min", 2, 2, kNoParams, kSimsController},
-    {NeuronType::kMax, "Max", 2, 2, kNoParams, kSimsController},
-    {NeuronType::kAbs, "Abs", 1, 1, kNoParams, kSimsController},
-    {NeuronType::kIf, "If", 3, 3, kNoParams, kSimsController},
-    {NeuronType::kInterpolate, "Interpolate", 3, 3, kNoParams, kSimsController},
-    {NeuronType::kSin, "Sin", 1, 1, kNoParams, kSimsController},
-    {NeuronType::kCos, "Cos", 1, 1, kNoParams, kSimsController},
-    {NeuronType::kAtan, "Atan", 1, 1, kNoParams, kSimsController},
-    {NeuronType::kLog, "Log", 1, 1, kNoParams, kSimsController},
-    {NeuronType::kExp, "Exp", 1, 1, kNoParams, kSimsController},
-    {NeuronType::kSigmoid, "Sigmoid", 1, 1, kNoParams, kSimsController},
-    {NeuronType::kIntegrate, "Integrate", 1, 1, kNoParams, kSimsController},
-    {NeuronType::kDifferentiate, "Differentiate", 1, 1, kNoParams, kSimsController},
-    {NeuronType::kSmooth, "Smooth", 1, 1, kRate, kSimsController},
-    {NeuronType::kMemory, "Memory", 2, 2, kNoParams, kSimsController},
-    {NeuronType::kWave, "Wave", 1, 1, kPeriodPhase, kSimsController},
-    {NeuronType::kSaw, "Saw", 1, 1, kPeriodPhase, kSimsController},
-    {NeuronType::kConstant, "Constant", 0, 0, kValue, kSimsController},
-    {NeuronType::kCtrnn, "Ctrnn", 1, kVariadic, kTauBiasGain, kCtrnnController},
-}};
+#define FORAGE_NEURON_TYPE_INFO(id, text, min_inputs, max_inputs, params, controller) \
+  NeuronTypeInfo{NeuronType::id, text, min_inputs, max_inputs, params, controller},
+const std::array<NeuronTypeInfo, kNeuronTypeCount> kTypes = {
+    {FORAGE_NEURON_TYPES(FORAGE_NEURON_TYPE_INFO)}};
+#undef FORAGE_NEURON_TYPE_INFO
 
 }  // namespace
 

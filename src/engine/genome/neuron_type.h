@@ -8,38 +8,42 @@
 #include <span>
 #include <string_view>
 
+#include "engine/util/named_enum.h"
+
 namespace forage {
 
-// Stored in genomes: never renumber, add new types at the end.
-enum class NeuronType : uint8_t {
-  kSum = 0,
-  kProduct,
-  kDivide,
-  kSumThreshold,
-  kGreaterThan,
-  kSignOf,
-  kMin,
-  kMax,
-  kAbs,
-  kIf,
-  kInterpolate,
-  kSin,
-  kCos,
-  kAtan,
-  kLog,
-  kExp,
-  kSigmoid,
-  kIntegrate,
-  kDifferentiate,
-  kSmooth,
-  kMemory,
-  kWave,
-  kSaw,
-  kConstant,
-  kCtrnn,
-};
+// Every neuron type, once: (enumerator, name, fewest inputs, most inputs (kVariadic: bounded
+// by the description's input limit), evolvable parameters, controller). Stored in genomes as
+// its position in this list: never reorder, add new types at the end.
+#define FORAGE_NEURON_TYPES(X)                                                \
+  X(kSum, "Sum", 1, kVariadic, kNoParams, kSimsController)                    \
+  X(kProduct, "Product", 1, kVariadic, kNoParams, kSimsController)            \
+  X(kDivide, "Divide", 2, 2, kNoParams, kSimsController)                      \
+  X(kSumThreshold, "SumThreshold", 1, kVariadic, kThreshold, kSimsController) \
+  X(kGreaterThan, "GreaterThan", 2, 2, kNoParams, kSimsController)            \
+  X(kSignOf, "SignOf", 1, 1, kNoParams, kSimsController)                      \
+  X(kMin, "Min", 2, 2, kNoParams, kSimsController)                            \
+  X(kMax, "Max", 2, 2, kNoParams, kSimsController)                            \
+  X(kAbs, "Abs", 1, 1, kNoParams, kSimsController)                            \
+  X(kIf, "If", 3, 3, kNoParams, kSimsController)                              \
+  X(kInterpolate, "Interpolate", 3, 3, kNoParams, kSimsController)            \
+  X(kSin, "Sin", 1, 1, kNoParams, kSimsController)                            \
+  X(kCos, "Cos", 1, 1, kNoParams, kSimsController)                            \
+  X(kAtan, "Atan", 1, 1, kNoParams, kSimsController)                          \
+  X(kLog, "Log", 1, 1, kNoParams, kSimsController)                            \
+  X(kExp, "Exp", 1, 1, kNoParams, kSimsController)                            \
+  X(kSigmoid, "Sigmoid", 1, 1, kNoParams, kSimsController)                    \
+  X(kIntegrate, "Integrate", 1, 1, kNoParams, kSimsController)                \
+  X(kDifferentiate, "Differentiate", 1, 1, kNoParams, kSimsController)        \
+  X(kSmooth, "Smooth", 1, 1, kRate, kSimsController)                          \
+  X(kMemory, "Memory", 2, 2, kNoParams, kSimsController)                      \
+  X(kWave, "Wave", 1, 1, kPeriodPhase, kSimsController)                       \
+  X(kSaw, "Saw", 1, 1, kPeriodPhase, kSimsController)                         \
+  X(kConstant, "Constant", 0, 0, kValue, kSimsController)                     \
+  X(kCtrnn, "Ctrnn", 1, kVariadic, kTauBiasGain, kCtrnnController)
+FORAGE_NAMED_ENUM(NeuronType, uint8_t, FORAGE_NEURON_TYPES)
 
-inline constexpr int kNeuronTypeCount = 25;
+inline constexpr int kNeuronTypeCount = static_cast<int>(EnumCount<NeuronType>());
 
 // The controllers a genome may name (Genome::controller). Each neuron type belongs to exactly
 // one: the Sims brain's 24 types to "sims", the leaky integrator of Beer's continuous-time

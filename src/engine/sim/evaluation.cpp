@@ -20,18 +20,6 @@
 
 namespace forage {
 
-std::string_view Name(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::kCompleted:
-      return "completed";
-    case Outcome::kDiverged:
-      return "diverged";
-    case Outcome::kImplausible:
-      return "implausible";
-  }
-  return "?";
-}
-
 namespace {
 
 struct CollisionContext {

@@ -15,6 +15,7 @@
 #include "engine/genome/growth.h"
 #include "engine/sim/evaluation_spec.h"
 #include "engine/sim/physics_config.h"
+#include "engine/util/named_enum.h"
 #include "engine/util/status.h"
 
 namespace forage {
@@ -23,8 +24,12 @@ class Creature;
 
 // kImplausible: the plausibility monitor ended the simulation (PhysicsConfig: root speed,
 // ground penetration, energy gained while motors hold still); it scores 0 like a divergence.
-enum class Outcome : uint8_t { kCompleted = 0, kDiverged, kImplausible };
-std::string_view Name(Outcome outcome);
+#define FORAGE_OUTCOMES(X) \
+  X(kCompleted, "completed") X(kDiverged, "diverged") X(kImplausible, "implausible")
+FORAGE_NAMED_ENUM(Outcome, uint8_t, FORAGE_OUTCOMES)
+inline std::string_view Name(Outcome outcome) {
+  return EnumName(outcome);
+}
 
 struct SimulationResult {
   uint32_t index = 0;

@@ -13,14 +13,6 @@
 
 namespace forage {
 
-std::string_view Name(FoodAnchor anchor) {
-  return anchor == FoodAnchor::kBirth ? "birth" : "activation";
-}
-
-std::string_view Name(ShuffleScope scope) {
-  return scope == ShuffleScope::kSimulation ? "simulation" : "evaluation";
-}
-
 void ApplyLegacyProtocol(EvaluationSpec& spec) {
   spec.first_food_from = FoodAnchor::kBirth;
   spec.shuffle = ShuffleScope::kSimulation;

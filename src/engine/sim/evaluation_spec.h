@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/util/named_enum.h"
 #include "engine/util/status.h"
 
 namespace forage {
@@ -29,17 +30,21 @@ namespace forage {
 inline constexpr int kEngineVersion = 5;
 
 // What the first food of a simulation is placed relative to (docs/protocol.md section 3).
-enum class FoodAnchor : uint8_t {
-  kActivation = 0,  // the root's position when the brain takes control (engine 5 on)
-  kBirth = 1,       // the root's position at birth, before the activation sequence (engine <= 4)
-};
+// activation: the root's position when the brain takes control (engine 5 on); birth: the
+// root's position at birth, before the activation sequence (engine <= 4).
+#define FORAGE_FOOD_ANCHORS(X) X(kActivation, "activation") X(kBirth, "birth")
+FORAGE_NAMED_ENUM(FoodAnchor, uint8_t, FORAGE_FOOD_ANCHORS)
 // Which simulations share one seed for ODE's solver row shuffle.
-enum class ShuffleScope : uint8_t {
-  kEvaluation = 0,  // every simulation of an evaluation: a food-blind body moves the same in each
-  kSimulation = 1,  // each simulation its own (engine <= 4)
-};
-std::string_view Name(FoodAnchor anchor);
-std::string_view Name(ShuffleScope scope);
+// evaluation: every simulation of an evaluation (a food-blind body moves the same in each);
+// simulation: each simulation its own (engine <= 4).
+#define FORAGE_SHUFFLE_SCOPES(X) X(kEvaluation, "evaluation") X(kSimulation, "simulation")
+FORAGE_NAMED_ENUM(ShuffleScope, uint8_t, FORAGE_SHUFFLE_SCOPES)
+inline std::string_view Name(FoodAnchor anchor) {
+  return EnumName(anchor);
+}
+inline std::string_view Name(ShuffleScope scope) {
+  return EnumName(scope);
+}
 
 struct EvaluationSpec {
   // A registered fitness function (fitness_function.h): "a", "b", "c" or a plugin's.
