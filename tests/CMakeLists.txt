@@ -43,6 +43,7 @@ add_executable(forage_tests
   store/store_creation_test.cpp
   store/scratch_folder.cpp
   run/divergence_test.cpp
+  run/measurements_test.cpp
   engine/sim/build_fingerprint_test.cpp)
 target_include_directories(forage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(forage_tests PRIVATE forage_run forage_store forage_engine GTest::gtest GTest::gtest_main)

@@ -26,7 +26,7 @@
 #include "engine/util/number_format.h"
 #include "engine/util/stop_request.h"
 #include "engine/util/text_checks.h"
-#include "run/kept_work.h"
+#include "run/measurements.h"
 #include "run/plugin_loader.h"
 #include "store/foraging_store.h"
 #include "store/lineage_store.h"
@@ -155,42 +155,31 @@ ProgressCallback Progress(const char* what) {
   return ProgressLine(what, "simulations");
 }
 
-// Where a measurement keeps its finished simulations if interrupted: the store, for a stored
-// organism's measurement that is itself stored; nowhere for the rest (`why_not` says why).
-struct Keeping {
-  run::KeptWork work;
-  std::string why_not;
-};
-
-Result<Keeping> KeptWorkFor(const char* what, TargetGenome& target, bool storable,
-                            std::string measurement, const std::string& db) {
-  Keeping k{run::KeptWork(storable ? target.store.get() : nullptr,
-                          target.organism ? target.organism->organism : 0, std::move(measurement)),
-            ""};
-  if (!target.store) {
-    k.why_not =
-        "the measurement of a genome file is not stored (name a stored organism to keep "
-        "work)";
-  } else if (!storable) {
-    k.why_not = "this measurement is not stored";
-  }
-  if (Status s = k.work.Load(); !s.ok()) return s;
-  if (k.work.loaded() > 0)
-    std::fprintf(stderr, "%s: going on from an interrupted run: %zu simulation(s) kept in %s\n",
-                 what, k.work.loaded(), EscapeControl(db).c_str());
-  return k;
+// What a measurement's hooks say: its progress, and at once when it goes on from kept work.
+run::MeasurementHooks HooksFor(const char* what, const std::string& db) {
+  return {Progress(what), [what, db](size_t resumed) {
+            std::fprintf(stderr,
+                         "%s: going on from an interrupted run: %zu simulation(s) kept in %s\n",
+                         what, resumed, EscapeControl(db).c_str());
+          }};
 }
 
-// After the instrument ran: kept results that belonged to another job are said; an
-// interruption keeps what finished and says what was kept and how to go on (exit 128 + N).
-std::optional<int> AfterMeasuring(const char* what, const Status& outcome, Keeping& k,
-                                  const std::string& db) {
-  const FinishedJobs& f = k.work.finished();
-  if (f.discarded > 0)
+// The measurement of `target`: its genome, physics and description, and its store.
+run::Subject SubjectOf(const TargetGenome& target) {
+  return run::Subject{target.genome, target.physics,  target.description,
+                      target.label,  target.organism, target.store.get()};
+}
+
+// After a measurement: kept results that belonged to another job are said; an interruption
+// says what was kept and how to go on (exit 128 + N); a failure is reported. nullopt when the
+// measurement is there to show.
+std::optional<int> AfterMeasuring(const char* what, const Status& outcome,
+                                  const run::MeasurementReport& r, const std::string& db) {
+  if (r.discarded > 0)
     std::fprintf(stderr,
                  "%s: %zu kept simulation(s) did not match their job (other settings or another "
                  "forage) and were simulated again\n",
-                 what, f.discarded);
+                 what, r.discarded);
   if (outcome.code() != Status::Code::kInterrupted) {
     if (outcome.ok()) return std::nullopt;
     return Fail(outcome);
@@ -199,62 +188,35 @@ std::optional<int> AfterMeasuring(const char* what, const Status& outcome, Keepi
   const std::string by = sigabbrev_np(signal_number) != nullptr
                              ? std::string("SIG") + sigabbrev_np(signal_number)
                              : std::string("a signal");
-  if (!k.work.keeps()) {
-    std::fprintf(stderr, "forage: %s interrupted by %s: nothing is kept, since %s\n", what,
-                 by.c_str(), k.why_not.c_str());
-    return 128 + signal_number;
-  }
-  if (Status s = k.work.KeepIfInterrupted(outcome); !s.ok()) {
+  if (!r.keep_failed.empty()) {
     std::fprintf(stderr,
                  "forage: %s interrupted by %s, and its finished simulations could not be "
                  "kept: %s\n",
-                 what, by.c_str(), s.message().c_str());
-    return 128 + signal_number;
+                 what, by.c_str(), r.keep_failed.c_str());
+  } else if (!r.kept) {
+    std::fprintf(stderr, "forage: %s interrupted by %s: nothing is kept, since %s\n", what,
+                 by.c_str(), r.not_kept_because.c_str());
+  } else {
+    std::fprintf(stderr,
+                 "forage: %s interrupted by %s: %zu of %zu simulation(s) finished and are kept "
+                 "in %s\nforage: run the same command again to simulate only the other %zu\n",
+                 what, by.c_str(), r.finished, r.total, EscapeControl(db).c_str(),
+                 r.total - std::min(r.total, r.finished));
   }
-  std::fprintf(stderr,
-               "forage: %s interrupted by %s: %zu of %zu simulation(s) finished and are kept in "
-               "%s\nforage: run the same command again to simulate only the other %zu\n",
-               what, by.c_str(), f.jobs.size(), f.total, EscapeControl(db).c_str(),
-               f.total - std::min(f.total, f.jobs.size()));
   return 128 + signal_number;
 }
 
-// One measurement computed with the work an earlier, interrupted run kept: stops safely on
-// signals while it runs, keeps what finished when interrupted, and once it is stored (`save`,
-// for a storable one) forgets the kept work. The result, or the exit status to end with.
-template <typename T>
-std::variant<T, int> Measure(const char* what, TargetGenome& target, bool storable,
-                             std::string measurement, const std::string& db,
-                             const std::function<Result<T>(FinishedJobs*)>& compute,
-                             const std::function<Status(const T&)>& save) {
-  Result<Keeping> keeping = KeptWorkFor(what, target, storable, std::move(measurement), db);
-  if (!keeping.ok()) return Fail(keeping.status());
-  StopSafelyOnSignals();
-  Result<T> result = compute(keeping->work.jobs());
-  if (std::optional<int> code =
-          AfterMeasuring(what, result.ok() ? Status::Ok() : result.status(), *keeping, db))
-    return *code;
-  if (storable) {
-    if (Status s = save(*result); !s.ok()) return Fail(s);
-    if (Status s = keeping->work.Forget(); !s.ok()) return Fail(s);
-  }
-  return std::move(result).value();
-}
-
-// Canonical texts of what a kept simulation belongs to.
-std::string MapMeasurement(const MapSettings& s) {
-  std::string text = "map resolution " + std::to_string(s.resolution) + " timer " +
-                     FormatDouble(s.timer) + " settle " + FormatDouble(s.settle_time) + " radius " +
-                     FormatDouble(s.absorption_radius);
-  if (s.conditional)
-    text += " first " + FormatDouble((*s.conditional)[0]) + "," + FormatDouble((*s.conditional)[1]);
-  return text;
-}
-
-std::string ProfileMeasurement(const ProfileSettings& s) {
-  return "profile foods " + std::to_string(s.foods) + " trials " + std::to_string(s.trials) +
-         " timer " + FormatDouble(s.timer) + " settle " + FormatDouble(s.settle_time) + " radius " +
-         FormatDouble(s.absorption_radius) + " seed " + std::to_string(s.seed);
+// What a found or unstorable measurement says once it is there.
+void SayWhereItCameFrom(const char* what, const char* shown, const run::MeasurementReport& r,
+                        const std::string& db) {
+  if (r.found)
+    std::fprintf(stderr, "%s: found in %s, %s without simulating\n", what,
+                 EscapeControl(db).c_str(), shown);
+  if (r.older_kept)
+    std::fprintf(stderr,
+                 "%s: not stored: %s holds a %s of these settings made by an older forage under "
+                 "the built-in physics\n",
+                 what, EscapeControl(db).c_str(), what);
 }
 
 std::string Fixed(double v, int digits) {
@@ -387,43 +349,17 @@ int RunMap(const ForageOptions& o) {
   if (Status s = CheckOut(o); !s.ok()) return Fail(s);
   auto target = Target(o);
   if (!target.ok()) return Fail(target.status());
-  std::optional<ForagingMap> stored;
   // The store keeps intact maps; an ablated one is the control, drawn and not stored.
   const bool storable = target->store && !settings.ablation;
   if (settings.ablation && target->store)
     std::fprintf(stderr, "map: the food sensors ablated (%s): drawn, not stored\n",
                  std::string(Name(*settings.ablation)).c_str());
-  if (storable) {
-    Result<std::optional<ForagingMap>> found =
-        store::FindMap(*target->store, *target->organism, settings);
-    if (!found.ok()) return Fail(found.status());
-    stored = std::move(found).value();
-  }
-  std::optional<ForagingMap> map = stored;
-  if (!stored) {
-    std::variant<ForagingMap, int> measured = Measure<ForagingMap>(
-        "map", *target, storable, MapMeasurement(settings), o.db,
-        [&](FinishedJobs* kept) {
-          return ComputeMap(target->genome, settings, target->physics,
-                            GrowthOptions::FromDescription(target->description), **evaluator,
-                            Progress("map"), kept);
-        },
-        [&](const ForagingMap& m) -> Status {
-          Result<std::optional<int64_t>> id = store::SaveMap(*target->store, *target->organism, m);
-          if (!id.ok()) return id.status();
-          if (!*id)
-            std::fprintf(stderr,
-                         "map: not stored: %s holds a map of these settings made by an older "
-                         "forage under the built-in physics\n",
-                         EscapeControl(o.db).c_str());
-          return Status::Ok();
-        });
-    if (const int* code = std::get_if<int>(&measured)) return *code;
-    map = std::get<ForagingMap>(std::move(measured));
-  }
-  if (stored)
-    std::fprintf(stderr, "map: found in %s, drawn without simulating\n",
-                 EscapeControl(o.db).c_str());
+  StopSafelyOnSignals();
+  run::MeasurementReport said;
+  Result<ForagingMap> map = run::MeasureMap(SubjectOf(*target), settings, storable, **evaluator,
+                                            HooksFor("map", o.db), said);
+  if (std::optional<int> code = AfterMeasuring("map", map.status(), said, o.db)) return *code;
+  SayWhereItCameFrom("map", "drawn", said, o.db);
   double scale = 0, mean = 0;
   size_t reached = 0, missed = 0;
   for (const MapCell& c : map->cells) {
@@ -543,43 +479,16 @@ int RunProfile(const ForageOptions& o) {
   if (Status s = CheckOut(o); !s.ok()) return Fail(s);
   auto target = Target(o);
   if (!target.ok()) return Fail(target.status());
-  std::optional<ForagingProfile> stored;
   const bool storable = target->store && !settings.ablation;
   if (settings.ablation && target->store)
     std::fprintf(stderr, "profile: the food sensors ablated (%s): shown, not stored\n",
                  std::string(Name(*settings.ablation)).c_str());
-  if (storable) {
-    Result<std::optional<ForagingProfile>> found =
-        store::FindProfile(*target->store, *target->organism, settings);
-    if (!found.ok()) return Fail(found.status());
-    stored = std::move(found).value();
-  }
-  std::optional<ForagingProfile> p = stored;
-  if (!stored) {
-    std::variant<ForagingProfile, int> measured = Measure<ForagingProfile>(
-        "profile", *target, storable, ProfileMeasurement(settings), o.db,
-        [&](FinishedJobs* kept) {
-          return ComputeProfile(target->genome, settings, target->physics,
-                                GrowthOptions::FromDescription(target->description), **evaluator,
-                                Progress("profile"), kept);
-        },
-        [&](const ForagingProfile& measured_profile) -> Status {
-          Result<std::optional<int64_t>> id =
-              store::SaveProfile(*target->store, *target->organism, measured_profile);
-          if (!id.ok()) return id.status();
-          if (!*id)
-            std::fprintf(stderr,
-                         "profile: not stored: %s holds a profile of these settings made by an "
-                         "older forage under the built-in physics\n",
-                         EscapeControl(o.db).c_str());
-          return Status::Ok();
-        });
-    if (const int* code = std::get_if<int>(&measured)) return *code;
-    p = std::get<ForagingProfile>(std::move(measured));
-  }
-  if (stored)
-    std::fprintf(stderr, "profile: found in %s, shown without simulating\n",
-                 EscapeControl(o.db).c_str());
+  StopSafelyOnSignals();
+  run::MeasurementReport said;
+  Result<ForagingProfile> p = run::MeasureProfile(SubjectOf(*target), settings, storable,
+                                                  **evaluator, HooksFor("profile", o.db), said);
+  if (std::optional<int> code = AfterMeasuring("profile", p.status(), said, o.db)) return *code;
+  SayWhereItCameFrom("profile", "shown", said, o.db);
   if (o.json) {
     std::printf("[");
     for (size_t k = 0; k < p->success.size(); ++k) {
@@ -632,43 +541,18 @@ int RunKnockout(const ForageOptions& o) {
   if (!protocol.ok()) return Fail(protocol.status());
   EvaluationSpec spec = *protocol;
   spec.food_seed = *seed;
-  std::optional<KnockoutReport> stored;
   // The store keeps knockouts of the default ablation; another mode is shown, not stored.
   const bool storable = target->store && ablation == kDefaultFoodAblation;
   if (target->store && !storable)
     std::fprintf(stderr, "knockout: food sensors ablated as %s: shown, not stored\n",
                  std::string(Name(ablation)).c_str());
-  if (storable) {
-    Result<std::optional<KnockoutReport>> found =
-        store::FindKnockouts(*target->store, *target->organism, *seed);
-    if (!found.ok()) return Fail(found.status());
-    stored = std::move(found).value();
-  }
-  std::optional<KnockoutReport> report = stored;
-  if (!stored) {
-    std::variant<KnockoutReport, int> measured = Measure<KnockoutReport>(
-        "knockout", *target, storable,
-        "knockout food seed " + std::to_string(*seed) + " ablation " + std::string(Name(ablation)),
-        o.db,
-        [&](FinishedJobs* kept) -> Result<KnockoutReport> {
-          Result<KnockoutReport> r =
-              ComputeKnockouts(target->genome, spec, target->physics,
-                               GrowthOptions::FromDescription(target->description), **evaluator,
-                               ablation, Progress("knockout"), kept);
-          if (r.ok() && !r->valid)
-            return Status::InvalidInput(target->label + " is not simulated (" + r->invalid_reason +
-                                        "); nothing to knock out");
-          return r;
-        },
-        [&](const KnockoutReport& r) {
-          return store::SaveKnockouts(*target->store, *target->organism, *seed, r).status();
-        });
-    if (const int* code = std::get_if<int>(&measured)) return *code;
-    report = std::get<KnockoutReport>(std::move(measured));
-  }
-  if (stored)
-    std::fprintf(stderr, "knockout: found in %s, shown without simulating\n",
-                 EscapeControl(o.db).c_str());
+  StopSafelyOnSignals();
+  run::MeasurementReport said;
+  Result<KnockoutReport> report = run::MeasureKnockouts(
+      SubjectOf(*target), spec, ablation, storable, **evaluator, HooksFor("knockout", o.db), said);
+  if (std::optional<int> code = AfterMeasuring("knockout", report.status(), said, o.db))
+    return *code;
+  SayWhereItCameFrom("knockout", "shown", said, o.db);
   if (o.json) {
     std::printf("{\"fitness\": %s, \"foods_absorbed\": %u, \"knockouts\": [",
                 FormatDouble(report->fitness).c_str(), report->foods_absorbed);
@@ -747,42 +631,15 @@ int RunAssay(const ForageOptions& o) {
   Result<EvaluationSpec> own = TargetProtocol(*target);
   if (!own.ok()) return Fail(own.status());
   const EvaluationSpec& spec = *own;
-  const std::string protocol = settings.ProtocolText(spec);
-  std::optional<store::StoredAssay> stored;
-  if (target->store) {
-    Result<std::optional<store::StoredAssay>> found =
-        store::FindAssay(*target->store, *target->organism, protocol);
-    if (!found.ok()) return Fail(found.status());
-    stored = std::move(found).value();
-  }
-  AssayReport report;
-  std::string json;
-  if (stored) {
-    report = stored->report;
-    json = stored->json;
-    std::fprintf(stderr, "assay: found in %s, shown without simulating\n",
-                 EscapeControl(o.db).c_str());
-  } else {
-    std::variant<AssayReport, int> measured = Measure<AssayReport>(
-        "assay", *target, target->store != nullptr, "assay " + protocol, o.db,
-        [&](FinishedJobs* kept) -> Result<AssayReport> {
-          Result<AssayReport> r =
-              RunSteeringAssay(target->genome, spec, settings, target->physics,
-                               GrowthOptions::FromDescription(target->description), **evaluator,
-                               Progress("assay"), kept);
-          if (r.ok() && !r->valid)
-            return Status::InvalidInput(target->label + " is not simulated (" + r->invalid_reason +
-                                        "); nothing to assay");
-          return r;
-        },
-        [&](const AssayReport& r) {
-          json = AssayJson(r, settings);  // what is stored is what is shown
-          return store::SaveAssay(*target->store, *target->organism, protocol, r, json).status();
-        });
-    if (const int* code = std::get_if<int>(&measured)) return *code;
-    report = std::get<AssayReport>(std::move(measured));
-    if (json.empty()) json = AssayJson(report, settings);
-  }
+  StopSafelyOnSignals();
+  run::MeasurementReport said;
+  Result<run::MeasuredAssay> measured = run::MeasureAssay(
+      SubjectOf(*target), spec, settings, **evaluator, HooksFor("assay", o.db), said);
+  if (std::optional<int> code = AfterMeasuring("assay", measured.status(), said, o.db))
+    return *code;
+  SayWhereItCameFrom("assay", "shown", said, o.db);
+  const AssayReport& report = measured->report;
+  const std::string& json = measured->json;
   if (o.json) {
     std::printf("%s\n", json.c_str());
     return 0;
