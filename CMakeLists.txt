@@ -199,6 +199,7 @@ add_library(forage_run STATIC
   src/run/verify.cpp
   src/run/kept_work.cpp
   src/run/measurements.cpp
+  src/run/world_stretch.cpp
   src/run/plugin_loader.cpp
   src/run/mpi_evaluator.cpp)
 target_link_libraries(forage_run PUBLIC forage_store forage_engine ${CMAKE_DL_LIBS})

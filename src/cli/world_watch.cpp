@@ -13,6 +13,7 @@
 #include "engine/sim/ode_runtime.h"
 #include "engine/util/number_format.h"
 #include "engine/util/text_checks.h"
+#include "run/world_stretch.h"
 #include "store/world_store.h"
 
 namespace forage {
@@ -79,26 +80,8 @@ int RunWorldWatch(const WorldWatchOptions& o) {
   }
   const auto first_step = static_cast<uint64_t>(std::llround(from / dt));
   const auto last_step = static_cast<uint64_t>(std::llround(to / dt));
-  const uint64_t epoch_steps = world->epoch_steps;
-  int64_t epoch = static_cast<int64_t>(first_step / epoch_steps);
-  Result<WorldState> state = store::StoredWorldState(**s, world->run_id, epoch);
-  if (!state.ok()) return Fail(state.status());
-
   std::map<uint64_t, Track> tracks;
   std::map<uint64_t, ItemTrack> item_tracks;
-  // Lineage depth: founders 0, each birth one more than its parent, from the stored births
-  // before the stretch and the re-simulated ones in it.
-  std::map<uint64_t, uint64_t> depth;
-  const auto born = [&depth](const WorldBirth& b) {
-    auto parent = depth.find(b.parent);
-    depth[b.organism] = b.parent == 0 || parent == depth.end() ? 0 : parent->second + 1;
-  };
-  if (state->step > 0) {
-    Result<WorldEvents> before = store::StoredWorldEvents(**s, world->run_id, 0, state->step);
-    if (!before.ok()) return Fail(before.status());
-    for (const WorldBirth& b : before->births) born(b);
-  }
-  for (const WorldOrganism& org : state->organisms) depth.emplace(org.id, 0);
   uint64_t floats = 0;
   int64_t frames = 0;
   bool too_big = false;
@@ -127,6 +110,9 @@ int RunWorldWatch(const WorldWatchOptions& o) {
     }
     too_big = too_big || floats > kMaxPageFloats;
   };
+  Result<run::WorldStretch> stretch = run::ResimulateStretch(
+      **s, *world, *setup, first_step, last_step, observer, [&] { return too_big; });
+  if (!stretch.ok()) return Fail(stretch.status());
   // Births, deaths and meals in time order (within one step: births, deaths, meals).
   struct Event {
     uint64_t step;
@@ -134,51 +120,17 @@ int RunWorldWatch(const WorldWatchOptions& o) {
     std::string text;
   };
   std::vector<Event> events_seen;
-  auto event = [&](uint64_t step, const char* kind, const std::string& text) {
-    events_seen.push_back({step, kind, text});
-  };
-  if (state->step == first_step) {  // the stretch starts at an epoch: its state is frame 0
-    OdeThread thread_data;
-    Result<std::unique_ptr<World>> start = World::Build(*setup, *state);
-    if (!start.ok()) return Fail(start.status());
-    observer(**start);
-  }
-  while (state->step < last_step && !too_big) {
-    WorldEvents events;
-    Result<WorldState> next = RunEpoch(*setup, *state, events, &observer, last_step);
-    if (!next.ok()) return Fail(next.status());
-    for (const WorldBirth& b : events.births) {
-      born(b);
-      if (b.step >= first_step && b.step <= last_step)
-        event(b.step, "birth",
-              "organism " + std::to_string(b.organism) + " born of " + std::to_string(b.parent));
-    }
-    for (const WorldDeath& d : events.deaths) {
-      if (d.step >= first_step && d.step <= last_step)
-        event(d.step, "death", "organism " + std::to_string(d.organism) + " died: " + d.cause);
-    }
-    for (const WorldAbsorption& a : events.absorptions) {
-      if (a.step >= first_step && a.step <= last_step)
-        event(a.step, "meal",
-              "organism " + std::to_string(a.organism) + " ate item " + std::to_string(a.item));
-    }
-    // A whole epoch re-simulated is checked against the store, as every watch checks.
-    if (next->step % epoch_steps == 0) {
-      ++epoch;
-      Result<WorldState> stored = store::StoredWorldState(**s, world->run_id, epoch);
-      if (!stored.ok()) return Fail(stored.status());
-      const std::string difference = FirstDifference(*stored, *next);
-      if (!difference.empty()) {
-        return Fail(Status::InvalidInput("the re-simulated world differs from the store at epoch " +
-                                         std::to_string(epoch) + ": " + difference +
-                                         "; 'forage replay world --epoch " +
-                                         std::to_string(epoch - 1) + "' says more"));
-      }
-      state = std::move(stored);
-    } else {
-      state = std::move(next);
-    }
-  }
+  for (const WorldBirth& b : stretch->births)
+    events_seen.push_back(
+        {b.step, "birth",
+         "organism " + std::to_string(b.organism) + " born of " + std::to_string(b.parent)});
+  for (const WorldDeath& d : stretch->deaths)
+    events_seen.push_back(
+        {d.step, "death", "organism " + std::to_string(d.organism) + " died: " + d.cause});
+  for (const WorldAbsorption& a : stretch->absorptions)
+    events_seen.push_back(
+        {a.step, "meal",
+         "organism " + std::to_string(a.organism) + " ate item " + std::to_string(a.item)});
   if (too_big) {
     return Fail(Status::LimitExceeded("--from " + FormatDouble(from) + " --to " + FormatDouble(to) +
                                       ": more than a page can carry (" +
@@ -196,7 +148,7 @@ int RunWorldWatch(const WorldWatchOptions& o) {
   std::vector<float> poses;
   std::string organisms_json;
   for (auto& [id, t] : tracks) {
-    t.depth = depth.count(id) ? depth[id] : 0;
+    t.depth = stretch->depth.count(id) ? stretch->depth.at(id) : 0;
     std::string sizes;
     for (const auto& b : t.sizes)
       sizes += (sizes.empty() ? "[" : ", [") + Number(b[0]) + ", " + Number(b[1]) + ", " +
