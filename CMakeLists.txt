@@ -247,6 +247,9 @@ add_executable(forage
   src/cli/eval_command.cpp
   src/cli/eval_spec_options.cpp
   src/cli/store_commands.cpp
+  src/cli/store_options.cpp
+  src/cli/reading_commands.cpp
+  src/cli/check_commands.cpp
   src/cli/table_output.cpp
   src/cli/forage_commands.cpp
   src/cli/organism_target.cpp

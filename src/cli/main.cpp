@@ -7,6 +7,7 @@
 #include <iostream>
 #include <optional>
 
+#include "cli/check_commands.h"
 #include "cli/command_help.h"
 #include "cli/config_commands.h"
 #include "cli/eval_command.h"
@@ -15,6 +16,7 @@
 #include "cli/genome_commands.h"
 #include "cli/option_errors.h"
 #include "cli/plugin_commands.h"
+#include "cli/reading_commands.h"
 #include "cli/store_commands.h"
 #include "cli/tables_command.h"
 #include "cli/watch_command.h"
@@ -44,6 +46,8 @@ int main(int argc, char** argv) {
   forage::cli::AddConfigCommands(app, &exit_code);
   forage::cli::AddEvalCommand(app, &exit_code);
   forage::cli::AddStoreCommands(app, &exit_code);
+  forage::cli::AddReadingCommands(app, &exit_code);
+  forage::cli::AddCheckCommands(app, &exit_code);
   forage::cli::AddWorldCommands(app, &exit_code);
   forage::cli::AddForagingCommands(app, &exit_code);
   forage::cli::AddWatchCommand(app, &exit_code);

@@ -1,4 +1,4 @@
-// The commands that write and read a lineage store: evolve, resume, show, lineage, history, sql.
+// The commands that write a lineage store: evolve, resume, key, stages.
 #pragma once
 
 #include <CLI/CLI.hpp>
