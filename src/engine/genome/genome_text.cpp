@@ -346,276 +346,295 @@ class TextParser {
     return in_global_ ? "global" : "node[" + std::to_string(genome_.nodes.size() - 1) + "].neuron";
   }
 
+  // One line of the genome text: the header, then the lines each keyword starts.
   void ParseLine(const std::vector<Word>& words, int line) {
     line_ = line;
     const std::string_view keyword = words[0].text;
-    if (!seen_header_) {
-      if (keyword != kGenomeTextMagic) {
-        Fail(line, words[0].column,
-             "expected '" + std::string(kGenomeTextMagic) + " 1' on the first line, found '" +
-                 std::string(keyword) + "'");
-        return;
-      }
-      if (words.size() != 2) {
-        Fail(line, words[0].column, "expected '" + std::string(kGenomeTextMagic) + " VERSION'");
-        return;
-      }
-      std::optional<uint64_t> version = ParseUint64(words[1].text);
-      if (!version || *version == 0) {
-        Fail(line, words[1].column, "'" + std::string(words[1].text) + "' is not a format version");
-        return;
-      }
-      if (*version > static_cast<uint64_t>(kGenomeFormatVersion)) {
-        Fail(line, words[1].column,
-             "genome format version " + std::string(words[1].text) +
-                 " is newer than this forage reads (" + std::to_string(kGenomeFormatVersion) + ")");
-        return;
-      }
-      seen_header_ = true;
-      version_ = static_cast<int>(*version);
-      return;
-    }
+    if (!seen_header_) return ParseHeaderLine(words, line);
     if (declared_hash_) {
       Fail(line, words[0].column, "nothing may follow the hash line");
       return;
     }
-    if (keyword == "controller") {
-      if (version_ < 2) {
-        Fail(line, words[0].column,
-             "a 'controller' line needs format version 2 (version 1 genomes are sims genomes)");
-        return;
-      }
-      if (seen_controller_ || !genome_.nodes.empty()) {
-        Fail(line, words[0].column, "one 'controller' line, right after the header");
-        return;
-      }
-      if (words.size() != 2) {
-        Fail(line, words[0].column, "expected 'controller NAME'");
-        return;
-      }
-      if (words[1].text == kSimsController) {
-        Fail(line, words[1].column,
-             "a sims genome is written as format version 1, without a 'controller' line");
-        return;
-      }
-      if (!IsControllerName(words[1].text)) {
-        std::string known;
-        for (std::string_view name : ControllerNames())
-          known += (known.empty() ? "" : ", ") + std::string(name);
-        Fail(line, words[1].column,
-             "unknown controller '" + std::string(words[1].text) + "' (expected one of: " + known +
-                 ")");
-        return;
-      }
-      genome_.controller = std::string(words[1].text);
-      seen_controller_ = true;
-      return;
-    }
+    if (keyword == "controller") return ParseControllerLine(words, line);
     if (version_ >= 2 && !seen_controller_) {
       Fail(line, words[0].column,
            "format version 2 genomes name their controller first: 'controller NAME'");
       return;
     }
-    if (keyword == "node") {
-      if (in_global_) {
-        Fail(line, words[0].column, "nodes come before the 'global' line");
-        return;
-      }
-      if (!CloseNode(line).ok()) return;
-      if (genome_.nodes.size() >= limits::kMaxNodes) {
-        Fail(line, words[0].column,
-             "more than " + std::to_string(limits::kMaxNodes) + " nodes (the hard limit)");
-        return;
-      }
-      if (!Ordinal(words, genome_.nodes.size(), "node")) return;
-      auto kv = KeyValues(words, 2,
-                          {{"size", 3}, {"joint", 1}, {"dof0", 2}, {"dof1", 2}, {"recursion", 1}});
-      if (!kv) return;
-      BlockNode node;
-      for (int a = 0; a < 3; ++a) {
-        auto v = Real((*kv)["size"][a], "size");
-        if (!v) return;
-        node.size[a] = *v;
-      }
-      const Word& joint = (*kv)["joint"][0];
-      auto j = EnumFromName<JointType>(joint.text);
-      if (!j) {
-        Fail(line, joint.column,
-             "unknown joint '" + std::string(joint.text) + "' (expected " +
-                 EnumAlternatives<JointType>() + ")");
-        return;
-      }
-      node.joint = *j;
-      for (int d = 0; d < 2; ++d) {
-        const std::string key = "dof" + std::to_string(d);
-        auto lo = Real((*kv)[key][0], key);
-        if (!lo) return;
-        auto hi = Real((*kv)[key][1], key);
-        if (!hi) return;
-        node.dof_min[d] = *lo;
-        node.dof_max[d] = *hi;
-      }
-      auto recursion = Count((*kv)["recursion"][0], "recursion", 1u << 30);
-      if (!recursion) return;
-      node.recursion_limit = *recursion;
-      genome_.nodes.push_back(std::move(node));
-      effectors_seen_ = 0;
-      element_lines_["node[" + std::to_string(genome_.nodes.size() - 1) + "]"] = line;
-      return;
-    }
-    if (keyword == "global") {
-      if (words.size() != 1) {
-        Fail(line, words[1].column, "the 'global' line takes no values");
-        return;
-      }
-      if (in_global_) {
-        Fail(line, words[0].column, "a second 'global' line");
-        return;
-      }
-      if (genome_.nodes.empty()) {
-        Fail(line, words[0].column, "the genome needs a node before its 'global' line");
-        return;
-      }
-      if (!CloseNode(line).ok()) return;
-      in_global_ = true;
-      return;
-    }
-    if (keyword == "hash") {
-      if (words.size() != 2) {
-        Fail(line, words[0].column, "expected 'hash' and 32 hex digits");
-        return;
-      }
-      declared_hash_ = std::make_pair(std::string(words[1].text), line);
-      return;
-    }
+    if (keyword == "node") return ParseNodeLine(words, line);
+    if (keyword == "global") return ParseGlobalLine(words, line);
+    if (keyword == "hash") return ParseHashLine(words, line);
     if (genome_.nodes.empty()) {
       Fail(line, words[0].column, "'" + std::string(keyword) + "' before the first node");
       return;
     }
-    if (keyword == "connection") {
-      if (in_global_) {
-        Fail(line, words[0].column, "connections belong to nodes, not to the global group");
-        return;
-      }
-      BlockNode& node = genome_.nodes.back();
-      if (!node.neurons.empty() || effectors_seen_ > 0) {
-        Fail(line, words[0].column, "a node's connections come before its neurons and effectors");
-        return;
-      }
-      if (node.connections.size() >= limits::kMaxConnectionsPerNode) {
-        Fail(line, words[0].column,
-             "more than " + std::to_string(limits::kMaxConnectionsPerNode) +
-                 " connections in one node (the hard limit)");
-        return;
-      }
-      if (!Ordinal(words, node.connections.size(), "connection")) return;
-      auto kv = KeyValues(words, 2,
-                          {{"to", 1},
-                           {"face", 1},
-                           {"u", 1},
-                           {"v", 1},
-                           {"orientation", 1},
-                           {"scale", 1},
-                           {"reflect", 1},
-                           {"terminal", 1}});
-      if (!kv) return;
-      Connection c;
-      auto to = Count((*kv)["to"][0], "to", 1u << 30);
-      if (!to) return;
-      c.to = *to;
-      const Word& face = (*kv)["face"][0];
-      auto f = EnumFromName<Face>(face.text);
-      if (!f) {
-        Fail(line, face.column,
-             "unknown face '" + std::string(face.text) + "' (expected " + EnumAlternatives<Face>() +
-                 ")");
-        return;
-      }
-      c.face = *f;
-      for (auto [key, target] :
-           {std::pair{"u", &c.u}, std::pair{"v", &c.v}, std::pair{"orientation", &c.orientation},
-            std::pair{"scale", &c.scale}}) {
-        auto v = Real((*kv)[key][0], key);
-        if (!v) return;
-        *target = *v;
-      }
-      for (auto [key, target] :
-           {std::pair{"reflect", &c.reflect}, std::pair{"terminal", &c.terminal_only}}) {
-        const Word& w = (*kv)[key][0];
-        if (w.text != "yes" && w.text != "no") {
-          Fail(line, w.column,
-               std::string(key) + " must be yes or no, found '" + std::string(w.text) + "'");
-          return;
-        }
-        *target = w.text == "yes";
-      }
-      node.connections.push_back(c);
-      element_lines_["node[" + std::to_string(genome_.nodes.size() - 1) + "].connection[" +
-                     std::to_string(node.connections.size() - 1) + "]"] = line;
-      return;
-    }
-    if (keyword == "neuron") {
-      if (!in_global_ && effectors_seen_ > 0) {
-        Fail(line, words[0].column, "a node's neurons come before its effectors");
-        return;
-      }
-      std::vector<Neuron>& neurons = CurrentNeurons();
-      const uint32_t max = in_global_ ? limits::kMaxGlobalNeurons : limits::kMaxNeuronsPerNode;
-      if (neurons.size() >= max) {
-        Fail(line, words[0].column,
-             "more than " + std::to_string(max) + " neurons (the hard limit)");
-        return;
-      }
-      if (!Ordinal(words, neurons.size(), "neuron")) return;
-      auto n = ParseNeuron(words);
-      if (!n) return;
-      neurons.push_back(std::move(*n));
-      element_lines_[CurrentNeuronsPath() + "[" + std::to_string(neurons.size() - 1) + "]"] = line;
-      return;
-    }
-    if (keyword == "input") {
-      std::vector<Neuron>& neurons = CurrentNeurons();
-      if (neurons.empty() || (!in_global_ && effectors_seen_ > 0)) {
-        Fail(line, words[0].column, "an input line must follow its neuron");
-        return;
-      }
-      Neuron& n = neurons.back();
-      if (n.inputs.size() >= limits::kMaxInputsPerNeuron) {
-        Fail(line, words[0].column,
-             "more than " + std::to_string(limits::kMaxInputsPerNeuron) +
-                 " inputs in one neuron (the hard limit)");
-        return;
-      }
-      if (!Ordinal(words, n.inputs.size(), "input")) return;
-      auto in = ParseReference(words);
-      if (!in) return;
-      n.inputs.push_back(*in);
-      element_lines_[CurrentNeuronsPath() + "[" + std::to_string(neurons.size() - 1) + "].input[" +
-                     std::to_string(n.inputs.size() - 1) + "]"] = line;
-      return;
-    }
-    if (keyword == "effector") {
-      if (in_global_) {
-        Fail(line, words[0].column, "effectors belong to nodes, not to the global group");
-        return;
-      }
-      if (effectors_seen_ >= 2) {
-        Fail(line, words[0].column, "a node has exactly 2 effectors");
-        return;
-      }
-      if (!Ordinal(words, effectors_seen_, "effector")) return;
-      auto in = ParseReference(words);
-      if (!in) return;
-      genome_.nodes.back().effectors[effectors_seen_] = *in;
-      element_lines_["node[" + std::to_string(genome_.nodes.size() - 1) + "].effector[" +
-                     std::to_string(effectors_seen_) + "]"] = line;
-      ++effectors_seen_;
-      return;
-    }
+    if (keyword == "connection") return ParseConnectionLine(words, line);
+    if (keyword == "neuron") return ParseNeuronLine(words, line);
+    if (keyword == "input") return ParseInputLine(words, line);
+    if (keyword == "effector") return ParseEffectorLine(words, line);
     Fail(line, words[0].column,
          "unknown keyword '" + std::string(keyword) +
              "' (expected node, connection, neuron, input, effector, "
              "global or hash)");
+  }
+
+  void ParseHeaderLine(const std::vector<Word>& words, int line) {
+    const std::string_view keyword = words[0].text;
+    if (keyword != kGenomeTextMagic) {
+      Fail(line, words[0].column,
+           "expected '" + std::string(kGenomeTextMagic) + " 1' on the first line, found '" +
+               std::string(keyword) + "'");
+      return;
+    }
+    if (words.size() != 2) {
+      Fail(line, words[0].column, "expected '" + std::string(kGenomeTextMagic) + " VERSION'");
+      return;
+    }
+    std::optional<uint64_t> version = ParseUint64(words[1].text);
+    if (!version || *version == 0) {
+      Fail(line, words[1].column, "'" + std::string(words[1].text) + "' is not a format version");
+      return;
+    }
+    if (*version > static_cast<uint64_t>(kGenomeFormatVersion)) {
+      Fail(line, words[1].column,
+           "genome format version " + std::string(words[1].text) +
+               " is newer than this forage reads (" + std::to_string(kGenomeFormatVersion) + ")");
+      return;
+    }
+    seen_header_ = true;
+    version_ = static_cast<int>(*version);
+    return;
+  }
+
+  void ParseControllerLine(const std::vector<Word>& words, int line) {
+    if (version_ < 2) {
+      Fail(line, words[0].column,
+           "a 'controller' line needs format version 2 (version 1 genomes are sims genomes)");
+      return;
+    }
+    if (seen_controller_ || !genome_.nodes.empty()) {
+      Fail(line, words[0].column, "one 'controller' line, right after the header");
+      return;
+    }
+    if (words.size() != 2) {
+      Fail(line, words[0].column, "expected 'controller NAME'");
+      return;
+    }
+    if (words[1].text == kSimsController) {
+      Fail(line, words[1].column,
+           "a sims genome is written as format version 1, without a 'controller' line");
+      return;
+    }
+    if (!IsControllerName(words[1].text)) {
+      std::string known;
+      for (std::string_view name : ControllerNames())
+        known += (known.empty() ? "" : ", ") + std::string(name);
+      Fail(line, words[1].column,
+           "unknown controller '" + std::string(words[1].text) + "' (expected one of: " + known +
+               ")");
+      return;
+    }
+    genome_.controller = std::string(words[1].text);
+    seen_controller_ = true;
+    return;
+  }
+
+  void ParseNodeLine(const std::vector<Word>& words, int line) {
+    if (in_global_) {
+      Fail(line, words[0].column, "nodes come before the 'global' line");
+      return;
+    }
+    if (!CloseNode(line).ok()) return;
+    if (genome_.nodes.size() >= limits::kMaxNodes) {
+      Fail(line, words[0].column,
+           "more than " + std::to_string(limits::kMaxNodes) + " nodes (the hard limit)");
+      return;
+    }
+    if (!Ordinal(words, genome_.nodes.size(), "node")) return;
+    auto kv = KeyValues(words, 2,
+                        {{"size", 3}, {"joint", 1}, {"dof0", 2}, {"dof1", 2}, {"recursion", 1}});
+    if (!kv) return;
+    BlockNode node;
+    for (int a = 0; a < 3; ++a) {
+      auto v = Real((*kv)["size"][a], "size");
+      if (!v) return;
+      node.size[a] = *v;
+    }
+    const Word& joint = (*kv)["joint"][0];
+    auto j = EnumFromName<JointType>(joint.text);
+    if (!j) {
+      Fail(line, joint.column,
+           "unknown joint '" + std::string(joint.text) + "' (expected " +
+               EnumAlternatives<JointType>() + ")");
+      return;
+    }
+    node.joint = *j;
+    for (int d = 0; d < 2; ++d) {
+      const std::string key = "dof" + std::to_string(d);
+      auto lo = Real((*kv)[key][0], key);
+      if (!lo) return;
+      auto hi = Real((*kv)[key][1], key);
+      if (!hi) return;
+      node.dof_min[d] = *lo;
+      node.dof_max[d] = *hi;
+    }
+    auto recursion = Count((*kv)["recursion"][0], "recursion", 1u << 30);
+    if (!recursion) return;
+    node.recursion_limit = *recursion;
+    genome_.nodes.push_back(std::move(node));
+    effectors_seen_ = 0;
+    element_lines_["node[" + std::to_string(genome_.nodes.size() - 1) + "]"] = line;
+    return;
+  }
+
+  void ParseGlobalLine(const std::vector<Word>& words, int line) {
+    if (words.size() != 1) {
+      Fail(line, words[1].column, "the 'global' line takes no values");
+      return;
+    }
+    if (in_global_) {
+      Fail(line, words[0].column, "a second 'global' line");
+      return;
+    }
+    if (genome_.nodes.empty()) {
+      Fail(line, words[0].column, "the genome needs a node before its 'global' line");
+      return;
+    }
+    if (!CloseNode(line).ok()) return;
+    in_global_ = true;
+    return;
+  }
+
+  void ParseHashLine(const std::vector<Word>& words, int line) {
+    if (words.size() != 2) {
+      Fail(line, words[0].column, "expected 'hash' and 32 hex digits");
+      return;
+    }
+    declared_hash_ = std::make_pair(std::string(words[1].text), line);
+    return;
+  }
+
+  void ParseConnectionLine(const std::vector<Word>& words, int line) {
+    if (in_global_) {
+      Fail(line, words[0].column, "connections belong to nodes, not to the global group");
+      return;
+    }
+    BlockNode& node = genome_.nodes.back();
+    if (!node.neurons.empty() || effectors_seen_ > 0) {
+      Fail(line, words[0].column, "a node's connections come before its neurons and effectors");
+      return;
+    }
+    if (node.connections.size() >= limits::kMaxConnectionsPerNode) {
+      Fail(line, words[0].column,
+           "more than " + std::to_string(limits::kMaxConnectionsPerNode) +
+               " connections in one node (the hard limit)");
+      return;
+    }
+    if (!Ordinal(words, node.connections.size(), "connection")) return;
+    auto kv = KeyValues(words, 2,
+                        {{"to", 1},
+                         {"face", 1},
+                         {"u", 1},
+                         {"v", 1},
+                         {"orientation", 1},
+                         {"scale", 1},
+                         {"reflect", 1},
+                         {"terminal", 1}});
+    if (!kv) return;
+    Connection c;
+    auto to = Count((*kv)["to"][0], "to", 1u << 30);
+    if (!to) return;
+    c.to = *to;
+    const Word& face = (*kv)["face"][0];
+    auto f = EnumFromName<Face>(face.text);
+    if (!f) {
+      Fail(line, face.column,
+           "unknown face '" + std::string(face.text) + "' (expected " + EnumAlternatives<Face>() +
+               ")");
+      return;
+    }
+    c.face = *f;
+    for (auto [key, target] :
+         {std::pair{"u", &c.u}, std::pair{"v", &c.v}, std::pair{"orientation", &c.orientation},
+          std::pair{"scale", &c.scale}}) {
+      auto v = Real((*kv)[key][0], key);
+      if (!v) return;
+      *target = *v;
+    }
+    for (auto [key, target] :
+         {std::pair{"reflect", &c.reflect}, std::pair{"terminal", &c.terminal_only}}) {
+      const Word& w = (*kv)[key][0];
+      if (w.text != "yes" && w.text != "no") {
+        Fail(line, w.column,
+             std::string(key) + " must be yes or no, found '" + std::string(w.text) + "'");
+        return;
+      }
+      *target = w.text == "yes";
+    }
+    node.connections.push_back(c);
+    element_lines_["node[" + std::to_string(genome_.nodes.size() - 1) + "].connection[" +
+                   std::to_string(node.connections.size() - 1) + "]"] = line;
+    return;
+  }
+
+  void ParseNeuronLine(const std::vector<Word>& words, int line) {
+    if (!in_global_ && effectors_seen_ > 0) {
+      Fail(line, words[0].column, "a node's neurons come before its effectors");
+      return;
+    }
+    std::vector<Neuron>& neurons = CurrentNeurons();
+    const uint32_t max = in_global_ ? limits::kMaxGlobalNeurons : limits::kMaxNeuronsPerNode;
+    if (neurons.size() >= max) {
+      Fail(line, words[0].column, "more than " + std::to_string(max) + " neurons (the hard limit)");
+      return;
+    }
+    if (!Ordinal(words, neurons.size(), "neuron")) return;
+    auto n = ParseNeuron(words);
+    if (!n) return;
+    neurons.push_back(std::move(*n));
+    element_lines_[CurrentNeuronsPath() + "[" + std::to_string(neurons.size() - 1) + "]"] = line;
+    return;
+  }
+
+  void ParseInputLine(const std::vector<Word>& words, int line) {
+    std::vector<Neuron>& neurons = CurrentNeurons();
+    if (neurons.empty() || (!in_global_ && effectors_seen_ > 0)) {
+      Fail(line, words[0].column, "an input line must follow its neuron");
+      return;
+    }
+    Neuron& n = neurons.back();
+    if (n.inputs.size() >= limits::kMaxInputsPerNeuron) {
+      Fail(line, words[0].column,
+           "more than " + std::to_string(limits::kMaxInputsPerNeuron) +
+               " inputs in one neuron (the hard limit)");
+      return;
+    }
+    if (!Ordinal(words, n.inputs.size(), "input")) return;
+    auto in = ParseReference(words);
+    if (!in) return;
+    n.inputs.push_back(*in);
+    element_lines_[CurrentNeuronsPath() + "[" + std::to_string(neurons.size() - 1) + "].input[" +
+                   std::to_string(n.inputs.size() - 1) + "]"] = line;
+    return;
+  }
+
+  void ParseEffectorLine(const std::vector<Word>& words, int line) {
+    if (in_global_) {
+      Fail(line, words[0].column, "effectors belong to nodes, not to the global group");
+      return;
+    }
+    if (effectors_seen_ >= 2) {
+      Fail(line, words[0].column, "a node has exactly 2 effectors");
+      return;
+    }
+    if (!Ordinal(words, effectors_seen_, "effector")) return;
+    auto in = ParseReference(words);
+    if (!in) return;
+    genome_.nodes.back().effectors[effectors_seen_] = *in;
+    element_lines_["node[" + std::to_string(genome_.nodes.size() - 1) + "].effector[" +
+                   std::to_string(effectors_seen_) + "]"] = line;
+    ++effectors_seen_;
+    return;
   }
 
   std::string_view text_;
