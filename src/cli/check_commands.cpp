@@ -50,7 +50,6 @@ namespace {
 
 using store_command::AddDb;
 using store_command::OpenForReading;
-using store_command::ParseShard;
 using store_command::StoreOptions;
 
 int PrintReplay(const Result<run::ReplayReport>& report) {

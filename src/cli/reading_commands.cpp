@@ -50,21 +50,34 @@ namespace {
 
 using store_command::AddDb;
 using store_command::OpenForReading;
-using store_command::ParseShard;
 using store_command::StoreOptions;
 
-int RunShow(const StoreOptions& o) {
+// The organism a reading command names (an id or best) and its store, open to read.
+struct NamedOrganism {
+  int64_t id = 0;
+  std::unique_ptr<store::LineageStore> store;
+};
+
+Result<NamedOrganism> OpenNamedOrganism(const StoreOptions& o) {
   Result<std::string> target = ResolveOrganismTarget(o.id, o.db);
-  if (!target.ok()) return Fail(target.status());
+  if (!target.ok()) return target.status();
   Result<int64_t> id = PositiveId("organism", *target);
-  if (!id.ok()) return Fail(id.status());
-  auto s = OpenForReading(o);
-  if (!s.ok()) return Fail(s.status());
-  Result<store::Table> birth = store::BirthOf(**s, *id);
+  if (!id.ok()) return id.status();
+  Result<std::unique_ptr<store::LineageStore>> s = OpenForReading(o);
+  if (!s.ok()) return s.status();
+  return NamedOrganism{*id, std::move(s).value()};
+}
+
+int RunShow(const StoreOptions& o) {
+  Result<NamedOrganism> named = OpenNamedOrganism(o);
+  if (!named.ok()) return Fail(named.status());
+  const int64_t id = named->id;
+  store::LineageStore& s = *named->store;
+  Result<store::Table> birth = store::BirthOf(s, id);
   if (!birth.ok()) return Fail(birth.status());
-  Result<store::Table> mutations = store::MutationsOf(**s, *id);
-  Result<store::Table> evaluations = store::EvaluationsOf(**s, *id);
-  Result<store::OrganismContext> organism = (*s)->Organism(*id);
+  Result<store::Table> mutations = store::MutationsOf(s, id);
+  Result<store::Table> evaluations = store::EvaluationsOf(s, id);
+  Result<store::OrganismContext> organism = s.Organism(id);
   if (!mutations.ok()) return Fail(mutations.status());
   if (!evaluations.ok()) return Fail(evaluations.status());
   if (!organism.ok()) return Fail(organism.status());
@@ -85,7 +98,7 @@ int RunShow(const StoreOptions& o) {
   }
   const GenomeSummary summary =
       Summarize(genome, Grow(genome, GrowthOptions::FromDescription(organism->description)));
-  std::printf("organism %lld\n\nbirth\n", static_cast<long long>(*id));
+  std::printf("organism %lld\n\nbirth\n", static_cast<long long>(id));
   PrintTable(*birth, false);
   std::printf(
       "\ngenome %s: %s controller, %u node(s), %u block(s) grown, %u joint DOF(s), %u neuron(s), "
@@ -97,7 +110,7 @@ int RunShow(const StoreOptions& o) {
   std::printf("\nevaluations (%zu)\n", evaluations->rows.size());
   PrintTable(*evaluations, false);
   // Its fitness came from a plugin's components: re-simulating it needs that very plugin.
-  if (Status plugins = run::RequirePlugins(**s, organism->experiment_id); !plugins.ok()) {
+  if (Status plugins = run::RequirePlugins(s, organism->experiment_id); !plugins.ok()) {
     const std::string& m = plugins.message();
     const size_t list = m.find(':', m.find("was evolved with plugins"));
     std::printf("\nre-simulating it (replay, map, watch, eval --organism) needs:\n");
@@ -113,13 +126,11 @@ int RunShow(const StoreOptions& o) {
 }
 
 int RunLineage(const StoreOptions& o) {
-  Result<std::string> target = ResolveOrganismTarget(o.id, o.db);
-  if (!target.ok()) return Fail(target.status());
-  Result<int64_t> id = PositiveId("organism", *target);
-  if (!id.ok()) return Fail(id.status());
-  auto s = OpenForReading(o);
-  if (!s.ok()) return Fail(s.status());
-  Result<store::Table> t = store::LineageOf(**s, *id);
+  Result<NamedOrganism> named = OpenNamedOrganism(o);
+  if (!named.ok()) return Fail(named.status());
+  const int64_t id = named->id;
+  store::LineageStore& s = *named->store;
+  Result<store::Table> t = store::LineageOf(s, id);
   if (!t.ok()) return Fail(t.status());
   PrintTable(*t, o.json);
   return 0;

@@ -49,7 +49,6 @@ namespace forage::cli {
 namespace {
 
 using store_command::AddDb;
-using store_command::OpenForReading;
 using store_command::ParseShard;
 using store_command::StoreOptions;
 
