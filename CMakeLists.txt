@@ -278,10 +278,16 @@ target_include_directories(forage_bearing PRIVATE ${CMAKE_SOURCE_DIR}/include ${
 target_include_directories(forage_bearing SYSTEM PRIVATE ${EIGEN3_INCLUDE_DIR})
 set_target_properties(forage_bearing PROPERTIES PREFIX "" OUTPUT_NAME bearing
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples/plugins/bearing)
+# The example controller (examples/plugins/ctrnn-tanh/).
+add_library(forage_ctrnn_tanh MODULE examples/plugins/ctrnn-tanh/ctrnn-tanh.cpp)
+target_include_directories(forage_ctrnn_tanh PRIVATE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(forage_ctrnn_tanh SYSTEM PRIVATE ${EIGEN3_INCLUDE_DIR})
+set_target_properties(forage_ctrnn_tanh PROPERTIES PREFIX "" OUTPUT_NAME ctrnn-tanh
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples/plugins/ctrnn-tanh)
 # A plugin's file hash is what a store records and replay requires: the example plugins are
 # built with the checkout's and the build's folders mapped away, so that the same source and
 # compiler give the same bytes wherever they are built (docs/plugins.md).
-foreach(plugin forage_displacement forage_bearing)
+foreach(plugin forage_displacement forage_bearing forage_ctrnn_tanh)
   target_compile_options(${plugin} PRIVATE -ffile-prefix-map=${CMAKE_SOURCE_DIR}=.
                          -ffile-prefix-map=${CMAKE_BINARY_DIR}=build)
 endforeach()

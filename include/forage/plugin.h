@@ -18,11 +18,13 @@
 #include <memory>
 #include <string>
 
+#include "engine/brain/controller.h"
 #include "engine/fitness/fitness_function.h"
 #include "engine/sim/food_placement.h"
 #include "engine/sim/sensor_set.h"
 
-// Bumped whenever a component interface or this registrar changes (2: sensor sets).
+// Bumped whenever a component interface or this registrar changes (2: sensor sets and
+// controllers).
 #define FORAGE_PLUGIN_ABI_VERSION 2
 
 namespace forage {
@@ -42,6 +44,13 @@ class PluginRegistrar {
   // limits::kLocalSensorCount local and limits::kGlobalSensorCount global sensors.
   virtual void AddSensorSet(const std::string& name, const std::string& description,
                             std::shared_ptr<const SensorSet> sensors) = 0;
+  // A controller, named by a description's `controller NAME` line and by its genomes: it
+  // builds its network from the neurons of the built-in controller `neurons_of` ("sims" or
+  // "ctrnn"), so its genomes carry those neuron types and vary as that controller's do, and
+  // it says what they compute. At most 32 characters of a name.
+  virtual void AddController(const std::string& name, const std::string& description,
+                             const std::string& neurons_of,
+                             std::shared_ptr<const ControllerFactory> factory) = 0;
 };
 
 }  // namespace forage

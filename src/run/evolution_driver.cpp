@@ -356,7 +356,7 @@ Result<int64_t> Evolve(LineageStore& store, const ExperimentConfig& config,
   int64_t execution = 0;
   Result<int64_t> experiment =
       store.CreateExperiment(config.name, CanonicalConfigText(config), description_text,
-                             PluginsUsedBy(config), &start, &execution);
+                             PluginsUsedBy(config, d->controller), &start, &execution);
   if (!experiment.ok()) return experiment.status();
   ExecutionRecord record(store, execution);
   Tally tally;

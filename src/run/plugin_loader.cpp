@@ -18,7 +18,9 @@
 #include <forage/plugin.h>
 
 #include "engine/fitness/fitness_function.h"
+#include "engine/genome/genome_codec.h"
 #include "engine/genome/limits.h"
+#include "engine/genome/neuron_type.h"
 #include "engine/sim/food_placement.h"
 #include "engine/sim/sensor_set.h"
 #include "engine/util/hex.h"
@@ -84,9 +86,17 @@ class Collecting : public PluginRegistrar {
                     std::shared_ptr<const SensorSet> set) override {
     sensors.push_back({name, description, std::move(set)});
   }
+  void AddController(const std::string& name, const std::string& description,
+                     const std::string& neurons_of,
+                     std::shared_ptr<const ControllerFactory> factory) override {
+    controllers.push_back({name, description, std::move(factory)});
+    families.push_back(neurons_of);
+  }
   std::vector<Offered<FitnessFunction>> fitness;
   std::vector<Offered<FoodPlacement>> placements;
   std::vector<Offered<SensorSet>> sensors;
+  std::vector<Offered<ControllerFactory>> controllers;
+  std::vector<std::string> families;  // each controller's neurons_of
 };
 
 // The registry's own rules, on a scratch registry: "" or why the components are refused.
@@ -129,6 +139,31 @@ void RegisterOffered(Registry<T>& registry, const std::vector<Offered<T>>& offer
     (void)s;
     plugin.components.push_back(kind + " " + o.name);
   }
+}
+
+// A controller whose neurons are no built-in's, whose name is a built-in's or too long for a
+// genome, or that another loaded plugin added with other neurons.
+std::string ControllerFamilies(const Collecting& c) {
+  for (size_t i = 0; i < c.controllers.size(); ++i) {
+    const std::string& name = c.controllers[i].name;
+    const std::string& family = c.families[i];
+    if (IsControllerName(name) && NeuronFamily(name) != family) {
+      return "controller '" + name + "' is already known, with the " +
+             std::string(NeuronFamily(name)) + " neurons";
+    }
+    if (family != kSimsController && family != kCtrnnController) {
+      return "controller '" + name + "' builds from the neurons of '" + family +
+             "', which is no built-in controller (sims or ctrnn)";
+    }
+    if (name == kSimsController || name == kCtrnnController) {
+      return "controller '" + name + "' is a built-in's name";
+    }
+    if (name.size() > kMaxControllerNameBytes) {
+      return "controller '" + name + "' is longer than a genome holds (" +
+             std::to_string(kMaxControllerNameBytes) + " characters)";
+    }
+  }
+  return "";
 }
 
 // A sensor set whose layout the genome could not address: more local or global sensors than
@@ -222,10 +257,13 @@ Status OpenAndCollect(const std::string& resolved, const std::string& hash, Open
   for (const std::string& why :
        {Refusal(out.collected.fitness, "fitness function", origin),
         Refusal(out.collected.placements, "food placement", origin),
-        Refusal(out.collected.sensors, "sensor set", origin), SensorLimits(out.collected.sensors),
+        Refusal(out.collected.sensors, "sensor set", origin),
+        Refusal(out.collected.controllers, "controller", origin), ControllerFamilies(out.collected),
+        SensorLimits(out.collected.sensors),
         Clash(FitnessFunctions(), out.collected.fitness, "fitness function"),
         Clash(FoodPlacements(), out.collected.placements, "food placement"),
-        Clash(SensorSets(), out.collected.sensors, "sensor set")}) {
+        Clash(SensorSets(), out.collected.sensors, "sensor set"),
+        Clash(Controllers(), out.collected.controllers, "controller")}) {
     if (!why.empty()) return refuse(why);
   }
   out.handle = handle;
@@ -330,6 +368,14 @@ Result<LoadedPlugin> LoadPlugin(const std::string& path) {
   RegisterOffered(FitnessFunctions(), opened.collected.fitness, "fitness", origin, plugin);
   RegisterOffered(FoodPlacements(), opened.collected.placements, "placement", origin, plugin);
   RegisterOffered(SensorSets(), opened.collected.sensors, "sensors", origin, plugin);
+  // A controller's name is known to genomes and descriptions with its neurons' family, and its
+  // factory to the brain; ControllerFamilies checked both will be accepted.
+  for (size_t i = 0; i < opened.collected.controllers.size(); ++i) {
+    Status s =
+        AddControllerName(opened.collected.controllers[i].name, opened.collected.families[i]);
+    (void)s;
+  }
+  RegisterOffered(Controllers(), opened.collected.controllers, "controller", origin, plugin);
   Loaded().push_back(plugin);  // the handle stays open: its code is registered
   return plugin;
 }
@@ -347,6 +393,7 @@ Status LoadRequested(const PluginRequest& request, const std::string& folder) {
     FitnessFunctions().PreferPlugins(true);
     FoodPlacements().PreferPlugins(true);
     SensorSets().PreferPlugins(true);
+    Controllers().PreferPlugins(true);
   }
   return Status::Ok();
 }
@@ -369,11 +416,13 @@ void AddUse(const typename Registry<T>::Entry* e, const std::string& kind,
 
 }  // namespace
 
-std::vector<store::PluginUse> PluginsUsedBy(const ExperimentConfig& config) {
+std::vector<store::PluginUse> PluginsUsedBy(const ExperimentConfig& config,
+                                            std::string_view controller) {
   std::vector<store::PluginUse> uses;
   AddUse<FitnessFunction>(FitnessFunctions().Find(config.evaluation.fitness), "fitness", uses);
   AddUse<FoodPlacement>(FoodPlacements().Find(config.evaluation.placement), "placement", uses);
   AddUse<SensorSet>(SensorSets().Find(config.evaluation.sensors), "sensors", uses);
+  AddUse<ControllerFactory>(Controllers().Find(controller), "controller", uses);
   return uses;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/evolve/experiment_config.h"
@@ -32,8 +33,10 @@ const std::vector<LoadedPlugin>& LoadedPlugins();
 // `folder`.
 Status LoadRequested(const PluginRequest& request, const std::string& folder);
 
-// The plugins whose components `config` uses, as the store records them.
-std::vector<store::PluginUse> PluginsUsedBy(const ExperimentConfig& config);
+// The plugins whose components `config` and its description's `controller` use, as the store
+// records them.
+std::vector<store::PluginUse> PluginsUsedBy(const ExperimentConfig& config,
+                                            std::string_view controller);
 
 // Ok when every plugin the store recorded for `experiment` is loaded (same name, version and
 // file hash); otherwise a message naming each missing or different plugin.

@@ -103,6 +103,8 @@ Status ReferenceCheck(Database& db, Problems& problems) {
 }
 
 Status GenomeCheck(Database& db, Problems& problems, size_t& count) {
+  // Genomes may name a plugin's controller: checking that they decode needs no plugin.
+  UnknownControllersAllowed reading;
   Result<int64_t> version = db.QueryInt("PRAGMA user_version");
   if (!version.ok()) return version.status();
   if (*version >= kCompactLayoutVersion) {

@@ -535,6 +535,8 @@ Result<Genome> LineageStore::OrganismGenome(int64_t organism_id) {
     }
     return bytes.status().WithContext(path_);
   }
+  // A stored genome may name a plugin's controller: reading it needs no plugin.
+  UnknownControllersAllowed reading;
   return DecodeBinary(*bytes, path_ + ": genome of organism " + std::to_string(organism_id));
 }
 
@@ -611,6 +613,7 @@ Result<OrganismContext> LineageStore::Organism(int64_t organism_id) {
   }
   Result<std::string> description_text = ExperimentDescriptionText(c.experiment_id);
   if (!description_text.ok()) return description_text.status();
+  UnknownControllersAllowed reading;  // a plugin's controller: reading needs no plugin
   Result<Description> description =
       ParseDescription(*description_text, path_ + ": stored description of experiment " +
                                               std::to_string(c.experiment_id));

@@ -266,6 +266,7 @@ Result<WorldSetup> StoredWorldSetup(const WorldRecord& world, const std::string&
   if (!config.ok()) return config.status();
   WorldSetup setup;
   setup.config = std::move(config).value();
+  UnknownControllersAllowed reading;  // a plugin's controller: found when the world is built
   Result<Description> description =
       ParseDescription(world.description_text, store_path + ": stored description of world " +
                                                    std::to_string(world.run_id));

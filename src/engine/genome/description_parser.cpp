@@ -7,6 +7,7 @@
 #include "engine/genome/description_lexer.h"
 #include "engine/genome/description_schema.h"
 #include "engine/genome/limits.h"
+#include "engine/plugin/registry.h"
 #include "engine/util/number_format.h"
 
 namespace forage {
@@ -559,13 +560,14 @@ class Parser {
     const Token& name_token = Peek();
     Result<std::string> name = ExpectWord("a controller name");
     if (!name.ok()) return name.status();
-    if (!IsControllerName(*name)) {
+    if (!IsControllerName(*name) &&
+        !(UnknownControllersAllowed::active() && IsComponentName(*name))) {
       std::string expected;
       for (std::string_view known : ControllerNames()) {
         expected += (expected.empty() ? "" : ", ") + std::string(known);
       }
-      return ErrorAt(name_token,
-                     "unknown controller '" + *name + "' (expected one of: " + expected + ")");
+      return ErrorAt(name_token, "unknown controller '" + *name +
+                                     "' (expected one of: " + expected + ", or a loaded plugin's)");
     }
     description.controller = *name;
     controller_line_ = keyword.line;
@@ -589,7 +591,10 @@ class Parser {
     if (description.TypeSpec(*type) != nullptr) {
       return ErrorAt(name_token, "neuron type '" + *name + "' is declared twice");
     }
-    if (Info(*type).controller != description.controller) {
+    // The neurons of the controller's family (a plugin's controller builds from a built-in's);
+    // a controller no one added (a stored description read without its plugin) is not checked.
+    const std::string_view family = NeuronFamily(description.controller);
+    if (!family.empty() && Info(*type).controller != family) {
       return ErrorAt(
           name_token,
           "neuron type '" + *name + "' belongs to the " + std::string(Info(*type).controller) +

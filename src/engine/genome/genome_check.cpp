@@ -1,5 +1,7 @@
 #include "engine/genome/genome_check.h"
 
+#include "engine/plugin/registry.h"
+
 #include <cmath>
 #include <numbers>
 
@@ -32,7 +34,9 @@ Status CheckNeuron(const Neuron& neuron, const ReferenceContext& context,
     return Status::InvalidInput(At(path, "unknown neuron type"));
   }
   const NeuronTypeInfo& info = Info(neuron.type);
-  if (info.controller != controller) {
+  // A controller no one added (a stored genome read without its plugin) is not checked.
+  const std::string_view family = NeuronFamily(controller);
+  if (!family.empty() && info.controller != family) {
     return Status::InvalidInput(
         At(path, std::string(info.name) + " is a neuron of the " + std::string(info.controller) +
                      " controller, but the genome's controller is " + std::string(controller)));
@@ -111,12 +115,13 @@ bool IsValidReference(const Input& input, const ReferenceContext& context, std::
 }
 
 Status CheckGenome(const Genome& genome) {
-  if (!IsControllerName(genome.controller)) {
+  if (!IsControllerName(genome.controller) &&
+      !(UnknownControllersAllowed::active() && IsComponentName(genome.controller))) {
     std::string known;
     for (std::string_view name : ControllerNames())
       known += (known.empty() ? "" : ", ") + std::string(name);
     return Status::InvalidInput("unknown controller '" + genome.controller +
-                                "' (expected one of: " + known + ")");
+                                "' (expected one of: " + known + ", or a loaded plugin's)");
   }
   if (genome.nodes.empty()) return Status::InvalidInput("genome has no nodes (node 0 is the root)");
   if (genome.nodes.size() > limits::kMaxNodes) {

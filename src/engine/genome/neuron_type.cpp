@@ -1,6 +1,12 @@
 #include "engine/genome/neuron_type.h"
 
+#include "engine/genome/genome_codec.h"
+#include "engine/plugin/registry.h"
+
+#include <algorithm>
 #include <array>
+#include <deque>
+#include <mutex>
 
 namespace forage {
 namespace {
@@ -11,7 +17,21 @@ constexpr std::array<std::string_view, 1> kRate{"rate"};
 constexpr std::array<std::string_view, 2> kPeriodPhase{"period", "phase"};
 constexpr std::array<std::string_view, 1> kValue{"value"};
 constexpr std::array<std::string_view, 3> kTauBiasGain{"tau", "bias", "gain"};
-constexpr std::array<std::string_view, 2> kControllers{kSimsController, kCtrnnController};
+constexpr std::array<std::string_view, 2> kBuiltinControllers{kSimsController, kCtrnnController};
+
+// Plugins' controllers and their families: added while plugins load, before any evaluation,
+// and read from any thread after.
+struct PluginControllers {
+  std::mutex mutex;
+  std::deque<std::pair<std::string, std::string>> names;  // deque: entries never move
+};
+
+PluginControllers& Plugins() {
+  static auto* plugins = new PluginControllers();  // never destroyed: plugins may outlive main
+  return *plugins;
+}
+
+thread_local bool unknown_controllers_allowed = false;
 
 constexpr int kVariadic = -1;
 
@@ -31,15 +51,68 @@ std::span<const NeuronTypeInfo> AllNeuronTypes() {
   return kTypes;
 }
 
-std::span<const std::string_view> ControllerNames() {
-  return kControllers;
+std::vector<std::string> ControllerNames() {
+  std::vector<std::string> names(kBuiltinControllers.begin(), kBuiltinControllers.end());
+  PluginControllers& plugins = Plugins();
+  std::lock_guard<std::mutex> lock(plugins.mutex);
+  for (const auto& [name, family] : plugins.names) names.push_back(name);
+  return names;
+}
+
+std::string_view NeuronFamily(std::string_view controller) {
+  for (std::string_view known : kBuiltinControllers) {
+    if (known == controller) return known;
+  }
+  PluginControllers& plugins = Plugins();
+  std::lock_guard<std::mutex> lock(plugins.mutex);
+  for (const auto& [name, family] : plugins.names) {
+    if (name == controller) return family;
+  }
+  return {};
 }
 
 bool IsControllerName(std::string_view name) {
-  for (std::string_view known : kControllers) {
-    if (known == name) return true;
+  return !NeuronFamily(name).empty();
+}
+
+Status AddControllerName(std::string_view name, std::string_view family) {
+  if (!IsComponentName(name) || name.size() > kMaxControllerNameBytes) {
+    return Status::InvalidInput("controller name '" + std::string(name) +
+                                "' is not 1-32 of a-z, 0-9, '_' and '-', starting with a letter");
   }
-  return false;
+  for (std::string_view known : kBuiltinControllers) {
+    if (known == name) {
+      return Status::InvalidInput("controller '" + std::string(name) + "' is a built-in's name");
+    }
+  }
+  if (std::find(kBuiltinControllers.begin(), kBuiltinControllers.end(), family) ==
+      kBuiltinControllers.end()) {
+    return Status::InvalidInput("controller '" + std::string(name) +
+                                "' builds from the neurons of '" + std::string(family) +
+                                "', which is no built-in controller (sims or ctrnn)");
+  }
+  PluginControllers& plugins = Plugins();
+  std::lock_guard<std::mutex> lock(plugins.mutex);
+  for (const auto& [known, known_family] : plugins.names) {
+    if (known != name) continue;
+    if (known_family == family) return Status::Ok();
+    return Status::InvalidInput("controller '" + std::string(name) + "' was added with the " +
+                                known_family + " neurons already");
+  }
+  plugins.names.emplace_back(std::string(name), std::string(family));
+  return Status::Ok();
+}
+
+UnknownControllersAllowed::UnknownControllersAllowed() : before_(unknown_controllers_allowed) {
+  unknown_controllers_allowed = true;
+}
+
+UnknownControllersAllowed::~UnknownControllersAllowed() {
+  unknown_controllers_allowed = before_;
+}
+
+bool UnknownControllersAllowed::active() {
+  return unknown_controllers_allowed;
 }
 
 std::optional<NeuronType> NeuronTypeFromName(std::string_view name) {

@@ -6,9 +6,12 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "engine/util/named_enum.h"
+#include "engine/util/status.h"
 
 namespace forage {
 
@@ -50,8 +53,33 @@ inline constexpr int kNeuronTypeCount = static_cast<int>(EnumCount<NeuronType>()
 // recurrent network to "ctrnn". A genome's neurons are all of its controller's types.
 inline constexpr std::string_view kSimsController = "sims";
 inline constexpr std::string_view kCtrnnController = "ctrnn";
-std::span<const std::string_view> ControllerNames();
+// A plugin's controller builds its network from the neuron types of one built-in controller,
+// its family: its genomes carry those types and are checked as that controller's are.
+// Every controller a genome may name: the built-ins, then the plugins' in the order they
+// were added.
+std::vector<std::string> ControllerNames();
 bool IsControllerName(std::string_view name);
+// The built-in controller whose neuron types `controller`'s genomes carry: itself for a
+// built-in, the family a plugin gave; "" for a name no one added.
+std::string_view NeuronFamily(std::string_view controller);
+// A plugin's controller (before any genome names it): refused when the name is not a
+// component name or is a built-in's, or the family is not a built-in controller. Adding the
+// same name with the same family again is a no-op.
+Status AddControllerName(std::string_view name, std::string_view family);
+// While one is alive on this thread, a controller name no one added is accepted where a
+// stored genome or description names it (a reading command needs no plugin); its neurons are
+// then not checked against a family.
+class UnknownControllersAllowed {
+ public:
+  UnknownControllersAllowed();
+  ~UnknownControllersAllowed();
+  UnknownControllersAllowed(const UnknownControllersAllowed&) = delete;
+  UnknownControllersAllowed& operator=(const UnknownControllersAllowed&) = delete;
+  static bool active();
+
+ private:
+  bool before_;
+};
 
 struct NeuronTypeInfo {
   NeuronType type;

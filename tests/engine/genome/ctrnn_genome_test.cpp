@@ -2,8 +2,10 @@
 // hold only CTRNN neurons, vary within the description and survive both encodings.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "engine/genome/description.h"
 #include "engine/genome/genome_check.h"
@@ -153,6 +155,65 @@ TEST(CtrnnGenome, MalformedControllerNamesAreRefused) {
                              "evolves sims"),
             std::string::npos)
       << s.message();
+}
+
+}  // namespace
+}  // namespace forage
+
+namespace forage {
+namespace {
+
+// A ctrnn genome's text with its controller line naming `controller` instead, unhashed.
+std::string Renamed(const std::string& controller) {
+  std::string text = EncodeText(Random(4));
+  const std::string line = "controller ctrnn\n";
+  text.replace(text.find(line), line.size(), "controller " + controller + "\n");
+  return text.substr(0, text.find("hash "));
+}
+
+TEST(ControllerNames, APluginsControllerBuildsFromABuiltinsNeurons) {
+  ASSERT_TRUE(AddControllerName("test-tanh", "ctrnn").ok());
+  EXPECT_TRUE(AddControllerName("test-tanh", "ctrnn").ok());  // again: a no-op
+  EXPECT_EQ(NeuronFamily("test-tanh"), "ctrnn");
+  EXPECT_EQ(NeuronFamily("sims"), "sims");
+  EXPECT_EQ(NeuronFamily("nobody-added-it"), "");
+  EXPECT_TRUE(IsControllerName("test-tanh"));
+  const std::vector<std::string> names = ControllerNames();
+  EXPECT_NE(std::find(names.begin(), names.end(), "test-tanh"), names.end());
+  for (const auto& [name, family, why] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"test-tanh", "sims", "was added with the ctrnn neurons already"},
+           {"sims", "ctrnn", "is a built-in's name"},
+           {"test-other", "nope", "which is no built-in controller"},
+           {"Bad-Name", "ctrnn", "is not 1-32 of a-z"},
+           {std::string(33, 'a'), "ctrnn", "is not 1-32 of a-z"}}) {
+    const Status s = AddControllerName(name, family);
+    EXPECT_FALSE(s.ok()) << name;
+    EXPECT_NE(s.message().find(why), std::string::npos) << s.message();
+  }
+  // Its genomes carry the ctrnn's neurons and are checked as the ctrnn's are.
+  Result<Genome> g = DecodeText(Renamed("test-tanh"), "g.genome");
+  ASSERT_TRUE(g.ok()) << g.status().message();
+  EXPECT_EQ(g->controller, "test-tanh");
+  ASSERT_TRUE(AddControllerName("test-sims-family", "sims").ok());
+  Result<Genome> wrong = DecodeText(Renamed("test-sims-family"), "g.genome");
+  ASSERT_FALSE(wrong.ok());
+  EXPECT_NE(wrong.status().message().find("Ctrnn is a neuron of the ctrnn controller"),
+            std::string::npos)
+      << wrong.status().message();
+}
+
+TEST(ControllerNames, AStoredGenomeMayNameAControllerNoOneAdded) {
+  const std::string text = Renamed("not-loaded");
+  EXPECT_FALSE(DecodeText(text, "g.genome").ok());
+  {
+    UnknownControllersAllowed reading;
+    Result<Genome> g = DecodeText(text, "g.genome");
+    ASSERT_TRUE(g.ok()) << g.status().message();
+    EXPECT_EQ(g->controller, "not-loaded");
+    EXPECT_FALSE(DecodeText(Renamed("Not A Name"), "g.genome").ok());  // still a name
+  }
+  EXPECT_FALSE(DecodeText(text, "g.genome").ok());
 }
 
 }  // namespace

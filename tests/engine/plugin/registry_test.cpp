@@ -93,7 +93,8 @@ namespace {
 // Every controller a genome may name has a registered built-in, and the other kinds of
 // component resolve through Registry in the same way.
 TEST(Registry, ControllersSensorSetsAndEvaluatorsAreRegisteredLikeAnyOther) {
-  for (std::string_view name : ControllerNames()) {
+  for (const std::string& name : ControllerNames()) {
+    if (NeuronFamily(name) != name) continue;  // a plugin's, added by another test
     const Registry<ControllerFactory>::Entry* e = Controllers().Find(name);
     ASSERT_NE(e, nullptr) << name;
     EXPECT_EQ(e->origin, kBuiltinOrigin);
