@@ -134,32 +134,230 @@ struct ActiveRun {
   GenerationJobs jobs;
 };
 
+// What completing an experiment's runs shares: the store, the experiment, the numbers its
+// runs and organisms take, and the evaluator's queue. A run becomes active when its population
+// is submitted, and stays so until its last generation is stored.
+class ExperimentCompletion {
+ public:
+  ExperimentCompletion(LineageStore& store, int64_t experiment_id, const ExperimentConfig& config,
+                       const Description& d, const Evaluator& evaluator)
+      : store_(store),
+        experiment_id_(experiment_id),
+        config_(config),
+        d_(d),
+        evaluator_(evaluator),
+        growth_(GrowthOptions::FromDescription(d)),
+        per_run_(OrganismsPerRun(config)),
+        births_(BirthsPerGeneration(config)) {}
+
+  // The runs the experiment already has, and where its numbers begin.
+  Status Load() {
+    Result<std::vector<RunInfo>> runs = store_.Runs();
+    if (!runs.ok()) return runs.status();
+    for (const RunInfo& r : *runs) {
+      if (r.experiment_id == experiment_id_) existing_[r.repeat] = r;
+    }
+    Result<Bases> bases = ExperimentBases(store_, existing_, *runs, config_);
+    if (!bases.ok()) return bases.status();
+    bases_ = *bases;
+    return Status::Ok();
+  }
+
+  // This shard's unfinished repeats, in repeat order, and the evaluations they have left.
+  std::vector<uint32_t> Todo(const Shard& shard, uint64_t& evaluations_left) const {
+    std::vector<uint32_t> todo;
+    for (uint32_t repeat = 0; repeat < config_.repeats; ++repeat) {
+      if (repeat % shard.count != shard.index) continue;
+      auto found = existing_.find(repeat);
+      if (found != existing_.end() && found->second.ended) continue;
+      todo.push_back(repeat);
+      const int64_t from = found != existing_.end() ? found->second.last_generation : 0;
+      evaluations_left +=
+          uint64_t{config_.population} * static_cast<uint64_t>(config_.generations - from);
+    }
+    return todo;
+  }
+
+  // Opens the evaluator's queue.
+  void Open() { queue_ = evaluator_.OpenQueue(); }
+  EvaluationQueue& queue() { return *queue_; }
+  std::map<uint32_t, ActiveRun>& active() { return active_; }
+
+  // Resumes or starts run `repeat` and submits its current generation.
+  Status Activate(uint32_t repeat, Tally& tally) {
+    ActiveRun a;
+    a.id = RunIdentity{config_.seed, repeat};
+    a.first_organism = bases_.first_organism + uint64_t{repeat} * per_run_;
+    auto found = existing_.find(repeat);
+    if (Status s = found != existing_.end() ? Resume(a, found->second) : Start(a, repeat); !s.ok())
+      return s;
+    ++tally.touched;
+    Result<std::vector<Member>> population = store_.Population(a.info.id, a.info.last_generation);
+    if (!population.ok()) return population.status();
+    a.members = std::move(population).value();
+    a.jobs =
+        PrepareGeneration(config_, a.id, static_cast<uint32_t>(a.info.last_generation), a.members);
+    if (Status s = queue_->Submit(repeat, a.jobs.jobs, config_.physics, growth_); !s.ok()) return s;
+    active_.emplace(repeat, std::move(a));
+    return Status::Ok();
+  }
+
+  // Stores the generation an evaluated run finished and submits its next one, or retires
+  // the run after its last. The generation's outcome, for the progress line.
+  Result<GenerationOutcome> Finish(EvaluationQueue::Done done) {
+    ActiveRun& a = active_.at(static_cast<uint32_t>(done.tag));
+    const uint32_t g = a.jobs.generation;
+    Result<GenerationOutcome> outcome = FinishGeneration(
+        config_, d_, a.id, a.members, std::move(a.jobs), std::move(done.results), a.next_id);
+    if (!outcome.ok()) return outcome.status();
+    const bool last = g + 1 >= config_.generations;
+    if (!last && outcome->births.size() != births_) {
+      return Status::Internal(
+          "generation " + std::to_string(g) + " of run " + std::to_string(a.info.id) + " bred " +
+          std::to_string(outcome->births.size()) + " organisms, not " + std::to_string(births_));
+    }
+    if (Status s = store_.AppendGeneration(a.info.id, *outcome, last, FoodSeed(a.id, g + 1),
+                                           config_.evaluation);
+        !s.ok()) {
+      return s;
+    }
+    if (last) {
+      active_.erase(static_cast<uint32_t>(done.tag));
+      return outcome;
+    }
+    a.next_id += outcome->births.size();
+    a.members = std::move(outcome->next_population);
+    a.jobs = PrepareGeneration(config_, a.id, g + 1, a.members);
+    if (Status s = queue_->Submit(done.tag, a.jobs.jobs, config_.physics, growth_); !s.ok())
+      return s;
+    return outcome;
+  }
+
+ private:
+  // A run stored before: it goes on from its last generation, its next births numbered where
+  // they were reserved (or, if another experiment took those numbers, at fresh ones).
+  Status Resume(ActiveRun& a, const RunInfo& info) {
+    a.info = info;
+    Result<uint64_t> first = store_.FirstBornId(a.info.id, 0);
+    if (!first.ok()) return first.status();
+    a.first_organism = *first;
+    const auto g = static_cast<uint32_t>(a.info.last_generation);
+    a.next_id = FirstIdBornInto(config_, a.first_organism, g + 1);
+    const uint64_t left =
+        uint64_t{births_} * (config_.generations - 1 - std::min(g, config_.generations - 1));
+    if (left > 0) {
+      Result<bool> free = store_.RunNumbersFree(0, a.next_id, left);
+      if (!free.ok()) return free.status();
+      if (!*free) {
+        Result<Bases> fresh = Fresh(left);
+        if (!fresh.ok()) return fresh.status();
+        a.next_id = fresh->first_organism;
+      }
+    }
+    return Status::Ok();
+  }
+
+  // A new run: its generation 0 drawn (or seeded) and stored.
+  Status Start(ActiveRun& a, uint32_t repeat) {
+    std::optional<int64_t> seed_organism;
+    if (config_.seed_organism != 0) {
+      if (!seed_genome_) {  // read once, for every repeat it seeds
+        Result<Genome> g = SeedGenome(store_, config_.seed_organism, d_);
+        if (!g.ok()) return g.status();
+        seed_genome_ = std::move(g).value();
+      }
+      seed_organism = static_cast<int64_t>(config_.seed_organism);
+    }
+    int64_t run_number = bases_.first_run + int64_t{repeat};
+    // A store written before ids were fixed may have given these numbers to another
+    // experiment (one begun before this one was resumed): then take the next free ones.
+    Result<bool> free = store_.RunNumbersFree(run_number, a.first_organism, per_run_);
+    if (!free.ok()) return free.status();
+    if (!*free) {
+      Result<Bases> fresh = Fresh(per_run_);
+      if (!fresh.ok()) return fresh.status();
+      run_number = fresh->first_run;
+      a.first_organism = fresh->first_organism;
+    }
+    a.next_id = a.first_organism + config_.population;
+    std::vector<RejectedDraw> rejected;
+    Result<std::vector<Birth>> born = InitialPopulation(config_, d_, a.id, a.first_organism,
+                                                        seed_genome_ ? &*seed_genome_ : nullptr,
+                                                        config_.seed_organism, &rejected);
+    if (!born.ok()) return born.status();
+    Result<int64_t> run_id = store_.CreateRun(run_number, experiment_id_, repeat, config_.seed,
+                                              seed_organism, config_.generations, *born, rejected,
+                                              FoodSeed(a.id, 0), config_.evaluation);
+    if (!run_id.ok()) return run_id.status();
+    a.info.id = *run_id;
+    a.info.repeat = repeat;
+    a.info.generations = config_.generations;
+    a.info.last_generation = 0;
+    return Status::Ok();
+  }
+
+  // Numbers no experiment has reserved and no run of this invocation has taken yet.
+  Result<Bases> Fresh(uint64_t organisms) {
+    Result<std::vector<RunInfo>> now = store_.Runs();
+    if (!now.ok()) return now.status();
+    Result<Bases> end = ReservedEnd(store_, *now);
+    if (!end.ok()) return end.status();
+    Bases fresh{std::max(end->first_run, taken_until_.first_run),
+                std::max(end->first_organism, taken_until_.first_organism)};
+    taken_until_ = {fresh.first_run + 1, fresh.first_organism + organisms};
+    return fresh;
+  }
+
+  LineageStore& store_;
+  const int64_t experiment_id_;
+  const ExperimentConfig& config_;
+  const Description& d_;
+  const Evaluator& evaluator_;
+  const GrowthOptions growth_;
+  const uint64_t per_run_;
+  const uint32_t births_;
+  std::map<uint32_t, RunInfo> existing_;
+  Bases bases_{0, 0};
+  Bases taken_until_{0, 0};
+  std::optional<Genome> seed_genome_;
+  std::unique_ptr<EvaluationQueue> queue_;
+  std::map<uint32_t, ActiveRun> active_;
+};
+
+// The progress line of a generation just stored.
+Progress ProgressOf(const ActiveRun& a, const GenerationOutcome& outcome, uint32_t generation,
+                    const ExperimentConfig& config, size_t in_flight, double evaluations_per_second,
+                    uint64_t evaluations_left, const Evaluator& evaluator) {
+  Progress p;
+  p.run_id = a.info.id;
+  p.repeat = a.info.repeat;
+  p.repeats = config.repeats;
+  p.in_flight = in_flight;
+  p.generation = generation;
+  p.generations = config.generations;
+  double sum = 0;
+  p.best = 0;
+  for (const EvaluationResult& r : outcome.evaluations) {
+    p.best = std::max(p.best, r.fitness);
+    sum += r.fitness;
+  }
+  p.mean = outcome.evaluations.empty() ? 0 : sum / static_cast<double>(outcome.evaluations.size());
+  p.evaluations_per_second = evaluations_per_second;
+  p.seconds_left = evaluations_per_second > 0
+                       ? static_cast<double>(evaluations_left) / evaluations_per_second
+                       : 0;
+  p.evaluator = evaluator.Describe();
+  return p;
+}
+
 Status CompleteExperiment(LineageStore& store, int64_t experiment_id,
                           const ExperimentConfig& config, const Description& d,
                           const Evaluator& evaluator, const ProgressSink& progress, Tally* tally,
                           const Shard& shard) {
-  Result<std::vector<RunInfo>> runs = store.Runs();
-  if (!runs.ok()) return runs.status();
-  std::map<uint32_t, RunInfo> existing;
-  for (const RunInfo& r : *runs) {
-    if (r.experiment_id == experiment_id) existing[r.repeat] = r;
-  }
-  Result<Bases> bases = ExperimentBases(store, existing, *runs, config);
-  if (!bases.ok()) return bases.status();
-  const uint64_t per_run = OrganismsPerRun(config);
-  const uint32_t births = BirthsPerGeneration(config);
-  std::vector<uint32_t> todo;  // this shard's unfinished repeats, in repeat order
+  ExperimentCompletion completion(store, experiment_id, config, d, evaluator);
+  if (Status s = completion.Load(); !s.ok()) return s;
   uint64_t evaluations_left = 0;
-  for (uint32_t repeat = 0; repeat < config.repeats; ++repeat) {
-    if (repeat % shard.count != shard.index) continue;
-    auto found = existing.find(repeat);
-    if (found != existing.end() && found->second.ended) continue;
-    todo.push_back(repeat);
-    const int64_t from = found != existing.end() ? found->second.last_generation : 0;
-    evaluations_left +=
-        uint64_t{config.population} * static_cast<uint64_t>(config.generations - from);
-  }
-  const GrowthOptions growth = GrowthOptions::FromDescription(d);
+  const std::vector<uint32_t> todo = completion.Todo(shard, evaluations_left);
   // Enough runs in flight that every evaluator slot has work while a generation ends (a
   // generation's selection waits for its slowest evaluation, and a second run's jobs fill that
   // wait), but no more: each holds its population in memory. Which runs are in flight changes
@@ -168,158 +366,43 @@ Status CompleteExperiment(LineageStore& store, int64_t experiment_id,
       std::max<size_t>(2, (4 * size_t{evaluator.Capacity()} + config.population - 1) /
                               std::max(1u, config.population)),
       1, std::max<size_t>(1, todo.size()));
-  std::unique_ptr<EvaluationQueue> queue = evaluator.OpenQueue();
-  std::map<uint32_t, ActiveRun> active;
+  completion.Open();
+  std::map<uint32_t, ActiveRun>& active = completion.active();
   size_t next_todo = 0;
   const auto start = std::chrono::steady_clock::now();
   uint64_t evaluated = 0;
-
-  std::optional<Genome> seed_genome;
-  // Numbers no experiment has reserved and no run of this invocation has taken yet.
-  Bases taken_until{0, 0};
-  const auto Fresh = [&](uint64_t organisms) -> Result<Bases> {
-    Result<std::vector<RunInfo>> now = store.Runs();
-    if (!now.ok()) return now.status();
-    Result<Bases> end = ReservedEnd(store, *now);
-    if (!end.ok()) return end.status();
-    Bases fresh{std::max(end->first_run, taken_until.first_run),
-                std::max(end->first_organism, taken_until.first_organism)};
-    taken_until = {fresh.first_run + 1, fresh.first_organism + organisms};
-    return fresh;
-  };
-  const auto activate = [&](uint32_t repeat) -> Status {
-    ActiveRun a;
-    a.id = RunIdentity{config.seed, repeat};
-    a.first_organism = bases->first_organism + uint64_t{repeat} * per_run;
-    auto found = existing.find(repeat);
-    if (found != existing.end()) {
-      a.info = found->second;
-      Result<uint64_t> first = store.FirstBornId(a.info.id, 0);
-      if (!first.ok()) return first.status();
-      a.first_organism = *first;
-      const auto g = static_cast<uint32_t>(a.info.last_generation);
-      a.next_id = FirstIdBornInto(config, a.first_organism, g + 1);
-      const uint64_t left =
-          uint64_t{births} * (config.generations - 1 - std::min(g, config.generations - 1));
-      if (left > 0) {
-        Result<bool> free = store.RunNumbersFree(0, a.next_id, left);
-        if (!free.ok()) return free.status();
-        if (!*free) {
-          Result<Bases> fresh = Fresh(left);
-          if (!fresh.ok()) return fresh.status();
-          a.next_id = fresh->first_organism;
-        }
-      }
-    } else {
-      std::optional<int64_t> seed_organism;
-      if (config.seed_organism != 0) {
-        if (!seed_genome) {  // read once, for every repeat it seeds
-          Result<Genome> g = SeedGenome(store, config.seed_organism, d);
-          if (!g.ok()) return g.status();
-          seed_genome = std::move(g).value();
-        }
-        seed_organism = static_cast<int64_t>(config.seed_organism);
-      }
-      int64_t run_number = bases->first_run + int64_t{repeat};
-      // A store written before ids were fixed may have given these numbers to another
-      // experiment (one begun before this one was resumed): then take the next free ones.
-      Result<bool> free = store.RunNumbersFree(run_number, a.first_organism, per_run);
-      if (!free.ok()) return free.status();
-      if (!*free) {
-        Result<Bases> fresh = Fresh(per_run);
-        if (!fresh.ok()) return fresh.status();
-        run_number = fresh->first_run;
-        a.first_organism = fresh->first_organism;
-      }
-      a.next_id = a.first_organism + config.population;
-      std::vector<RejectedDraw> rejected;
-      Result<std::vector<Birth>> born =
-          InitialPopulation(config, d, a.id, a.first_organism,
-                            seed_genome ? &*seed_genome : nullptr, config.seed_organism, &rejected);
-      if (!born.ok()) return born.status();
-      Result<int64_t> run_id = store.CreateRun(run_number, experiment_id, repeat, config.seed,
-                                               seed_organism, config.generations, *born, rejected,
-                                               FoodSeed(a.id, 0), config.evaluation);
-      if (!run_id.ok()) return run_id.status();
-      a.info.id = *run_id;
-      a.info.repeat = repeat;
-      a.info.generations = config.generations;
-      a.info.last_generation = 0;
-    }
-    ++tally->touched;
-    Result<std::vector<Member>> population = store.Population(a.info.id, a.info.last_generation);
-    if (!population.ok()) return population.status();
-    a.members = std::move(population).value();
-    a.jobs =
-        PrepareGeneration(config, a.id, static_cast<uint32_t>(a.info.last_generation), a.members);
-    if (Status s = queue->Submit(repeat, a.jobs.jobs, config.physics, growth); !s.ok()) return s;
-    active.emplace(repeat, std::move(a));
-    return Status::Ok();
-  };
-
   while (!active.empty() || next_todo < todo.size()) {
     while (active.size() < window && next_todo < todo.size() && StopRequested() == 0) {
-      if (Status s = activate(todo[next_todo++]); !s.ok()) return s;
+      if (Status s = completion.Activate(todo[next_todo++], *tally); !s.ok()) return s;
     }
     if (StopRequested() != 0) {
       const uint32_t repeat = !active.empty() ? active.begin()->first : todo[next_todo];
       return Status::Interrupted("stopped with repeat " + std::to_string(repeat) + " unfinished");
     }
-    Result<EvaluationQueue::Done> done = queue->Next();
+    Result<EvaluationQueue::Done> done = completion.queue().Next();
     if (!done.ok()) return done.status();
-    ActiveRun& a = active.at(static_cast<uint32_t>(done->tag));
-    const uint32_t g = a.jobs.generation;
-    const size_t count = a.jobs.jobs.size();
-    Result<GenerationOutcome> outcome = FinishGeneration(
-        config, d, a.id, a.members, std::move(a.jobs), std::move(done->results), a.next_id);
+    const ActiveRun run = [&] {  // what the progress line names, before Finish moves on
+      const ActiveRun& a = active.at(static_cast<uint32_t>(done->tag));
+      ActiveRun named;
+      named.info = a.info;
+      return named;
+    }();
+    const GenerationJobs& jobs = active.at(static_cast<uint32_t>(done->tag)).jobs;
+    const uint32_t g = jobs.generation;
+    const size_t count = jobs.jobs.size();
+    const size_t in_flight = active.size();
+    Result<GenerationOutcome> outcome = completion.Finish(std::move(done).value());
     if (!outcome.ok()) return outcome.status();
-    const bool last = g + 1 >= config.generations;
-    if (!last && outcome->births.size() != births) {
-      return Status::Internal(
-          "generation " + std::to_string(g) + " of run " + std::to_string(a.info.id) + " bred " +
-          std::to_string(outcome->births.size()) + " organisms, not " + std::to_string(births));
-    }
-    if (Status s = store.AppendGeneration(a.info.id, *outcome, last, FoodSeed(a.id, g + 1),
-                                          config.evaluation);
-        !s.ok()) {
-      return s;
-    }
     evaluated += count;
     tally->evaluated += count;
     evaluations_left -= std::min<uint64_t>(evaluations_left, config.population);
     if (progress) {
-      Progress p;
-      p.run_id = a.info.id;
-      p.repeat = a.info.repeat;
-      p.repeats = config.repeats;
-      p.in_flight = active.size();
-      p.generation = g;
-      p.generations = config.generations;
-      double sum = 0;
-      p.best = 0;
-      for (const EvaluationResult& r : outcome->evaluations) {
-        p.best = std::max(p.best, r.fitness);
-        sum += r.fitness;
-      }
-      p.mean =
-          outcome->evaluations.empty() ? 0 : sum / static_cast<double>(outcome->evaluations.size());
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      p.evaluations_per_second = seconds > 0 ? static_cast<double>(evaluated) / seconds : 0;
-      p.seconds_left = p.evaluations_per_second > 0
-                           ? static_cast<double>(evaluations_left) / p.evaluations_per_second
-                           : 0;
-      p.evaluator = evaluator.Describe();
-      progress(p);
+      progress(ProgressOf(run, *outcome, g, config, in_flight,
+                          seconds > 0 ? static_cast<double>(evaluated) / seconds : 0,
+                          evaluations_left, evaluator));
     }
-    if (last) {
-      active.erase(static_cast<uint32_t>(done->tag));
-      continue;
-    }
-    a.next_id += outcome->births.size();
-    a.members = std::move(outcome->next_population);
-    a.jobs = PrepareGeneration(config, a.id, g + 1, a.members);
-    if (Status s = queue->Submit(done->tag, a.jobs.jobs, config.physics, growth); !s.ok()) return s;
   }
   return Status::Ok();
 }

@@ -235,11 +235,10 @@ Status CopyMerged(Database& from, Database& to, Merge how, int64_t key) {
   return Status::Ok();
 }
 
-}  // namespace
-
-Result<MergeReport> MergeShards(LineageStore& out, const std::vector<std::string>& paths,
-                                const ExecutionStart& execution) {
-  if (paths.empty()) return Status::InvalidInput("merge: no shard given");
+// Opens every shard to read, refusing the output itself, a file given twice and a shard that
+// is not whole; sorted by shard index.
+Result<std::vector<Shard>> OpenShards(const LineageStore& out,
+                                      const std::vector<std::string>& paths) {
   const std::optional<FileIdentity> out_file = IdentityOf(out.path());
   std::vector<Shard> shards;
   for (const std::string& path : paths) {
@@ -264,6 +263,12 @@ Result<MergeReport> MergeShards(LineageStore& out, const std::vector<std::string
   }
   std::sort(shards.begin(), shards.end(),
             [](const Shard& a, const Shard& b) { return a.of.index < b.of.index; });
+  return shards;
+}
+
+// The shards are all of one experiment (config, description, engine, build, plugins), each
+// given once, each finished, none missing.
+Status CheckShardsAgree(const std::vector<Shard>& shards) {
   const Shard& first = shards.front();
   const std::string first_build = BuildOnly(first.build);
   for (size_t i = 0; i < shards.size(); ++i) {
@@ -298,7 +303,6 @@ Result<MergeReport> MergeShards(LineageStore& out, const std::vector<std::string
     if (s.plugins != first.plugins) return differ("plugins", first.plugins, s.plugins);
     if (Status st = CheckFinished(s); !st.ok()) return st;
   }
-  if (StopRequested() != 0) return Interrupted();
   for (uint32_t index = 0; index < first.of.count; ++index) {
     bool present = false;
     for (const Shard& s : shards) present = present || s.of.index == index;
@@ -307,9 +311,13 @@ Result<MergeReport> MergeShards(LineageStore& out, const std::vector<std::string
                                   std::to_string(first.of.count) + " is missing");
     }
   }
+  return Status::Ok();
+}
 
-  // The output must hold exactly what every shard held before its experiment, so that the
-  // merged experiment numbers as one process would have numbered it.
+// The output must hold exactly what every shard held before its experiment, so that the
+// merged experiment numbers as one process would have numbered it.
+Status CheckOutputMatches(LineageStore& out, const std::vector<Shard>& shards) {
+  const Shard& first = shards.front();
   Database& to = StoreAccess::Db(out);
   Result<int64_t> next_experiment = to.QueryInt("SELECT COALESCE(MAX(id), 0) + 1 FROM experiments");
   if (!next_experiment.ok()) return next_experiment.status();
@@ -348,7 +356,14 @@ Result<MergeReport> MergeShards(LineageStore& out, const std::vector<std::string
       }
     }
   }
+  return Status::Ok();
+}
 
+// Every shard's runs, rows and executions into the output, in one transaction.
+Result<MergeReport> CopyShards(LineageStore& out, const std::vector<Shard>& shards,
+                               const ExecutionStart& execution) {
+  const Shard& first = shards.front();
+  Database& to = StoreAccess::Db(out);
   Result<Transaction> txn = Transaction::Begin(to);
   if (!txn.ok()) return txn.status();
   MergeReport report;
@@ -388,6 +403,19 @@ Result<MergeReport> MergeShards(LineageStore& out, const std::vector<std::string
   if (Status s = txn->Commit(); !s.ok()) return s;
   if (Status s = EndExecution(out, *e, 0, 0.0, "completed"); !s.ok()) return s;
   return report;
+}
+
+}  // namespace
+
+Result<MergeReport> MergeShards(LineageStore& out, const std::vector<std::string>& paths,
+                                const ExecutionStart& execution) {
+  if (paths.empty()) return Status::InvalidInput("merge: no shard given");
+  Result<std::vector<Shard>> shards = OpenShards(out, paths);
+  if (!shards.ok()) return shards.status();
+  if (Status s = CheckShardsAgree(*shards); !s.ok()) return s;
+  if (StopRequested() != 0) return Interrupted();
+  if (Status s = CheckOutputMatches(out, *shards); !s.ok()) return s;
+  return CopyShards(out, *shards, execution);
 }
 
 }  // namespace forage::store
