@@ -56,16 +56,11 @@ struct ForageOptions {
   bool json = false;
 };
 
-// The genome, what it is simulated under, and a label: organism N of the store (its
-// experiment's physics and description; the store kept open to store what is computed), or
-// a genome file (the built-in physics and description).
-struct TargetGenome {
-  Genome genome;
-  PhysicsConfig physics;
-  Description description = DefaultDescription();
-  std::string label;
-  std::optional<store::OrganismContext> organism;
-  std::unique_ptr<store::LineageStore> store;
+// What the command measures (run::Subject): organism N of the store (its experiment's physics
+// and description; the store kept open, and owned here, to store what is computed), or a
+// genome file (the built-in physics and description).
+struct TargetGenome : run::Subject {
+  std::unique_ptr<store::LineageStore> owned_store;
 };
 
 // What a target is knocked out and assayed under: a stored organism, its experiment's own
@@ -102,7 +97,8 @@ Result<TargetGenome> Target(const ForageOptions& o) {
     t.description = organism->description;
     t.label = "organism " + o.target;
     t.organism = std::move(organism).value();
-    t.store = std::move(s).value();
+    t.owned_store = std::move(s).value();
+    t.store = t.owned_store.get();  // the store itself does not move with `t`
     return t;
   }
   Result<std::string> bytes = ReadInputFile(o.target, limits::kMaxGenomeFileBytes);
@@ -162,12 +158,6 @@ run::MeasurementHooks HooksFor(const char* what, const std::string& db) {
                          "%s: going on from an interrupted run: %zu simulation(s) kept in %s\n",
                          what, resumed, EscapeControl(db).c_str());
           }};
-}
-
-// The measurement of `target`: its genome, physics and description, and its store.
-run::Subject SubjectOf(const TargetGenome& target) {
-  return run::Subject{target.genome, target.physics,  target.description,
-                      target.label,  target.organism, target.store.get()};
 }
 
 // After a measurement: kept results that belonged to another job are said; an interruption
@@ -356,8 +346,8 @@ int RunMap(const ForageOptions& o) {
                  std::string(Name(*settings.ablation)).c_str());
   StopSafelyOnSignals();
   run::MeasurementReport said;
-  Result<ForagingMap> map = run::MeasureMap(SubjectOf(*target), settings, storable, **evaluator,
-                                            HooksFor("map", o.db), said);
+  Result<ForagingMap> map =
+      run::MeasureMap(*target, settings, storable, **evaluator, HooksFor("map", o.db), said);
   if (std::optional<int> code = AfterMeasuring("map", map.status(), said, o.db)) return *code;
   SayWhereItCameFrom("map", "drawn", said, o.db);
   double scale = 0, mean = 0;
@@ -485,8 +475,8 @@ int RunProfile(const ForageOptions& o) {
                  std::string(Name(*settings.ablation)).c_str());
   StopSafelyOnSignals();
   run::MeasurementReport said;
-  Result<ForagingProfile> p = run::MeasureProfile(SubjectOf(*target), settings, storable,
-                                                  **evaluator, HooksFor("profile", o.db), said);
+  Result<ForagingProfile> p = run::MeasureProfile(*target, settings, storable, **evaluator,
+                                                  HooksFor("profile", o.db), said);
   if (std::optional<int> code = AfterMeasuring("profile", p.status(), said, o.db)) return *code;
   SayWhereItCameFrom("profile", "shown", said, o.db);
   if (o.json) {
@@ -549,7 +539,7 @@ int RunKnockout(const ForageOptions& o) {
   StopSafelyOnSignals();
   run::MeasurementReport said;
   Result<KnockoutReport> report = run::MeasureKnockouts(
-      SubjectOf(*target), spec, ablation, storable, **evaluator, HooksFor("knockout", o.db), said);
+      *target, spec, ablation, storable, **evaluator, HooksFor("knockout", o.db), said);
   if (std::optional<int> code = AfterMeasuring("knockout", report.status(), said, o.db))
     return *code;
   SayWhereItCameFrom("knockout", "shown", said, o.db);
@@ -633,8 +623,8 @@ int RunAssay(const ForageOptions& o) {
   const EvaluationSpec& spec = *own;
   StopSafelyOnSignals();
   run::MeasurementReport said;
-  Result<run::MeasuredAssay> measured = run::MeasureAssay(
-      SubjectOf(*target), spec, settings, **evaluator, HooksFor("assay", o.db), said);
+  Result<run::MeasuredAssay> measured =
+      run::MeasureAssay(*target, spec, settings, **evaluator, HooksFor("assay", o.db), said);
   if (std::optional<int> code = AfterMeasuring("assay", measured.status(), said, o.db))
     return *code;
   SayWhereItCameFrom("assay", "shown", said, o.db);

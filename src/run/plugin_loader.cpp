@@ -18,7 +18,6 @@
 #include <forage/plugin.h>
 
 #include "engine/fitness/fitness_function.h"
-#include "engine/genome/genome_codec.h"
 #include "engine/genome/limits.h"
 #include "engine/genome/neuron_type.h"
 #include "engine/sim/food_placement.h"
@@ -141,27 +140,12 @@ void RegisterOffered(Registry<T>& registry, const std::vector<Offered<T>>& offer
   }
 }
 
-// A controller whose neurons are no built-in's, whose name is a built-in's or too long for a
-// genome, or that another loaded plugin added with other neurons.
+// A controller the genome layer would refuse (CheckControllerName): checked before anything
+// of the plugin is registered.
 std::string ControllerFamilies(const Collecting& c) {
   for (size_t i = 0; i < c.controllers.size(); ++i) {
-    const std::string& name = c.controllers[i].name;
-    const std::string& family = c.families[i];
-    if (IsControllerName(name) && NeuronFamily(name) != family) {
-      return "controller '" + name + "' is already known, with the " +
-             std::string(NeuronFamily(name)) + " neurons";
-    }
-    if (family != kSimsController && family != kCtrnnController) {
-      return "controller '" + name + "' builds from the neurons of '" + family +
-             "', which is no built-in controller (sims or ctrnn)";
-    }
-    if (name == kSimsController || name == kCtrnnController) {
-      return "controller '" + name + "' is a built-in's name";
-    }
-    if (name.size() > kMaxControllerNameBytes) {
-      return "controller '" + name + "' is longer than a genome holds (" +
-             std::to_string(kMaxControllerNameBytes) + " characters)";
-    }
+    if (Status s = CheckControllerName(c.controllers[i].name, c.families[i]); !s.ok())
+      return s.message();
   }
   return "";
 }

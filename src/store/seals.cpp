@@ -231,17 +231,6 @@ Result<int64_t> WorldEpochSteps(Database& db, int64_t run) {
   return *row ? q->Int(0) : int64_t{0};
 }
 
-const std::vector<TableRows>& WorldEventShapes() {
-  static const std::vector<TableRows> shapes = [] {
-    std::vector<TableRows> out;
-    for (const StoredTable* t : CommitTables()) {
-      if (t->commit_rows == CommitRows::kWorldSteps) out.push_back(ShapeOf(t->name));
-    }
-    return out;
-  }();
-  return shapes;
-}
-
 Result<std::vector<TableRows>> StoredCommit(Database& db, int64_t run, int64_t commit) {
   Result<int64_t> epoch_steps = WorldEpochSteps(db, run);
   if (!epoch_steps.ok()) return epoch_steps.status();

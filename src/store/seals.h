@@ -23,8 +23,6 @@ struct Seal {
 
 // A world run's steps per epoch (its commits' length), or 0 for a run of evolution.
 Result<int64_t> WorldEpochSteps(Database& db, int64_t run);
-// The shapes of a world's event tables, in the order a commit's seal lists them.
-const std::vector<TableRows>& WorldEventShapes();
 
 // The rows commit `commit` of run `run` holds, as stored now. A world's commit c holds the
 // events of steps ((c-1) P, c P] and epoch c's state (commit 0: the founders, step 0).

@@ -7,29 +7,31 @@
 // Adding a stored table: its entry here, its migration, and its writer.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "engine/util/named_enum.h"
+
 namespace forage::store {
 
-// Whose rows a table holds.
-enum class Scope {
-  kStore,       // the store as a whole (executions, seals of records, genomes, scratch)
-  kExperiment,  // one experiment (a stage)
-  kRun,         // one run of evolution
-  kWorld,       // one open world (a run of the world's kind)
-  kAnalysis,    // one measurement of an organism made after evolution (map, profile, ...)
-};
+// Whose rows a table holds: the store as a whole (executions, seals of records, genomes,
+// scratch), one experiment (a stage), one run of evolution, one open world, or one measurement
+// of an organism made after evolution (map, profile, ...).
+#define FORAGE_TABLE_SCOPES(X) \
+  X(kStore, "store")           \
+  X(kExperiment, "experiment") X(kRun, "run") X(kWorld, "world") X(kAnalysis, "analysis")
+FORAGE_NAMED_ENUM(Scope, uint8_t, FORAGE_TABLE_SCOPES)
 
-// How a table's rows are sealed (docs/schema.md: seals and record seals).
-enum class Sealing {
-  kNone,        // not sealed (its rows are checked otherwise, or are scratch)
-  kCommit,      // digested in the seal of the run's commit that wrote them
-  kRecord,      // a record sealed on its own, in record_seals
-  kRecordPart,  // rows digested with the record they belong to
-  kSeal,        // holds seals
-};
+// How a table's rows are sealed (docs/schema.md: seals and record seals): not at all (checked
+// otherwise, or scratch), in the seal of the run's commit that wrote them, as a record sealed
+// on its own in record_seals, with the record they belong to, or it holds seals.
+#define FORAGE_SEALINGS(X)                                                    \
+  X(kNone, "no")                                                              \
+  X(kCommit, "commit") X(kRecord, "record") X(kRecordPart, "with its record") \
+      X(kSeal, "holds seals")
+FORAGE_NAMED_ENUM(Sealing, uint8_t, FORAGE_SEALINGS)
 
 // Which of a run's rows a commit c holds (kCommit tables).
 enum class CommitRows {
@@ -43,15 +45,16 @@ enum class CommitRows {
   kWorldEpoch,           // a world's epoch c
 };
 
-// How `forage merge` brings a table's rows from shards into one store.
-enum class Merge {
-  kNo,              // not merged (computed again in the merged store, or scratch)
-  kWithExperiment,  // copied once, with the sharded experiment
-  kWithRun,         // copied with each run
-  kWithRecord,      // copied with the record it belongs to (a record's seal)
-  kGenomes,         // copied with each run's organisms, packed again against the output
-  kRenumbered,      // copied with new ids after the output's own rows (executions)
-};
+// How `forage merge` brings a table's rows from shards into one store: not at all (computed
+// again in the merged store, or scratch), once with the sharded experiment, with each run,
+// with the record it belongs to (a record's seal), with each run's organisms packed again
+// against the output (genomes), or with new ids after the output's own rows (executions).
+#define FORAGE_MERGES(X)                                                           \
+  X(kNo, "no")                                                                     \
+  X(kWithExperiment, "with the experiment") X(kWithRun, "with each run")           \
+      X(kWithRecord, "with its record") X(kGenomes, "with each run, packed again") \
+          X(kRenumbered, "renumbered")
+FORAGE_NAMED_ENUM(Merge, uint8_t, FORAGE_MERGES)
 
 // How a column counts in a seal's digest.
 enum class ColumnSeal {
@@ -114,8 +117,14 @@ const StoredTable& StoredTableOf(std::string_view name);
 // The tables a commit's seal digests, in their order in the seal.
 std::vector<const StoredTable*> CommitTables();
 
-std::string_view Name(Scope scope);
-std::string_view Name(Sealing sealing);
-std::string_view Name(Merge merge);
+inline std::string_view Name(Scope scope) {
+  return EnumName(scope);
+}
+inline std::string_view Name(Sealing sealing) {
+  return EnumName(sealing);
+}
+inline std::string_view Name(Merge merge) {
+  return EnumName(merge);
+}
 
 }  // namespace forage::store

@@ -3,8 +3,7 @@
 // width, and replay's full-width checkpoints compared with either.
 #include <gtest/gtest.h>
 
-#include "store/layout_functions.h"
-#include "store/migrations.h"
+#include "store/migrated_memory_store.h"
 #include "store/sqlite.h"
 #include "store/store_rows.h"
 
@@ -35,11 +34,9 @@ TEST(ShortCheckpoints, FullReplayedCheckpointsAgreeWithEitherWidth) {
 class StoredCheckpoints : public ::testing::Test {
  protected:
   void SetUp() override {
-    Result<Database> db = Database::Open(":memory:", Database::Access::kReadWriteCreate);
-    ASSERT_TRUE(db.ok());
+    Result<Database> db = test::MigratedMemoryStore();
+    ASSERT_TRUE(db.ok()) << db.status().message();
     db_.emplace(std::move(db).value());
-    ASSERT_TRUE(RegisterLayoutFunctions(*db_).ok());
-    ASSERT_TRUE(Migrate(*db_).ok());
   }
 
   // Inserts simulation `sim` with `checkpoints` through the view, as the writer and merge do

@@ -11,8 +11,7 @@
 
 #include "engine/evolve/evolution.h"
 #include "engine/sim/evaluation.h"
-#include "store/layout_functions.h"
-#include "store/migrations.h"
+#include "store/migrated_memory_store.h"
 #include "store/sqlite.h"
 #include "store/store_queries.h"
 
@@ -22,11 +21,9 @@ namespace {
 class Catalogued : public ::testing::Test {
  protected:
   void SetUp() override {
-    Result<Database> db = Database::Open(":memory:", Database::Access::kReadWriteCreate);
-    ASSERT_TRUE(db.ok());
+    Result<Database> db = test::MigratedMemoryStore();
+    ASSERT_TRUE(db.ok()) << db.status().message();
     db_.emplace(std::move(db).value());
-    ASSERT_TRUE(RegisterLayoutFunctions(*db_).ok());
-    ASSERT_TRUE(Migrate(*db_).ok());
   }
 
   std::vector<std::string> Strings(const std::string& sql) {
@@ -91,7 +88,9 @@ TEST_F(Catalogued, ColumnsTypesAndKeysAgreeWithTheSchema) {
       if (typed_by_sqlite) expected += " " + std::string(c.type);
     }
     EXPECT_EQ(ColumnsOf(t.name), expected);
-    if (!t.rows_table.empty()) EXPECT_EQ(ColumnsOf(t.rows_table), t.rows_columns);
+    if (!t.rows_table.empty()) {
+      EXPECT_EQ(ColumnsOf(t.rows_table), t.rows_columns);
+    }
     // The key is the stored table's primary key, leading columns of what is read.
     const std::vector<std::string> pk =
         Strings("SELECT name FROM pragma_table_info('" + std::string(t.stored_in()) +

@@ -7,7 +7,6 @@
 #include "engine/genome/description_lexer.h"
 #include "engine/genome/description_schema.h"
 #include "engine/genome/limits.h"
-#include "engine/plugin/registry.h"
 #include "engine/util/number_format.h"
 
 namespace forage {
@@ -560,14 +559,9 @@ class Parser {
     const Token& name_token = Peek();
     Result<std::string> name = ExpectWord("a controller name");
     if (!name.ok()) return name.status();
-    if (!IsControllerName(*name) &&
-        !(UnknownControllersAllowed::active() && IsComponentName(*name))) {
-      std::string expected;
-      for (std::string_view known : ControllerNames()) {
-        expected += (expected.empty() ? "" : ", ") + std::string(known);
-      }
+    if (!MayNameController(*name)) {
       return ErrorAt(name_token, "unknown controller '" + *name +
-                                     "' (expected one of: " + expected + ", or a loaded plugin's)");
+                                     "' (expected one of: " + ExpectedControllers() + ")");
     }
     description.controller = *name;
     controller_line_ = keyword.line;

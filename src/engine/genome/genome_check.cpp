@@ -1,7 +1,5 @@
 #include "engine/genome/genome_check.h"
 
-#include "engine/plugin/registry.h"
-
 #include <cmath>
 #include <numbers>
 
@@ -115,13 +113,9 @@ bool IsValidReference(const Input& input, const ReferenceContext& context, std::
 }
 
 Status CheckGenome(const Genome& genome) {
-  if (!IsControllerName(genome.controller) &&
-      !(UnknownControllersAllowed::active() && IsComponentName(genome.controller))) {
-    std::string known;
-    for (std::string_view name : ControllerNames())
-      known += (known.empty() ? "" : ", ") + std::string(name);
+  if (!MayNameController(genome.controller)) {
     return Status::InvalidInput("unknown controller '" + genome.controller +
-                                "' (expected one of: " + known + ", or a loaded plugin's)");
+                                "' (expected one of: " + ExpectedControllers() + ")");
   }
   if (genome.nodes.empty()) return Status::InvalidInput("genome has no nodes (node 0 is the root)");
   if (genome.nodes.size() > limits::kMaxNodes) {

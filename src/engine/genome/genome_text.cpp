@@ -7,7 +7,6 @@
 #include "engine/genome/genome_check.h"
 #include "engine/genome/genome_codec.h"
 #include "engine/genome/limits.h"
-#include "engine/plugin/registry.h"
 #include "engine/util/number_format.h"
 #include "engine/util/text_checks.h"
 
@@ -426,14 +425,10 @@ class TextParser {
            "a sims genome is written as format version 1, without a 'controller' line");
       return;
     }
-    if (!IsControllerName(words[1].text) &&
-        !(UnknownControllersAllowed::active() && IsComponentName(words[1].text))) {
-      std::string known;
-      for (std::string_view name : ControllerNames())
-        known += (known.empty() ? "" : ", ") + std::string(name);
+    if (!MayNameController(words[1].text)) {
       Fail(line, words[1].column,
-           "unknown controller '" + std::string(words[1].text) + "' (expected one of: " + known +
-               ", or a loaded plugin's)");
+           "unknown controller '" + std::string(words[1].text) +
+               "' (expected one of: " + ExpectedControllers() + ")");
       return;
     }
     genome_.controller = std::string(words[1].text);

@@ -75,7 +75,7 @@ bool IsControllerName(std::string_view name) {
   return !NeuronFamily(name).empty();
 }
 
-Status AddControllerName(std::string_view name, std::string_view family) {
+Status CheckControllerName(std::string_view name, std::string_view family) {
   if (!IsComponentName(name) || name.size() > kMaxControllerNameBytes) {
     return Status::InvalidInput("controller name '" + std::string(name) +
                                 "' is not 1-32 of a-z, 0-9, '_' and '-', starting with a letter");
@@ -91,16 +91,33 @@ Status AddControllerName(std::string_view name, std::string_view family) {
                                 "' builds from the neurons of '" + std::string(family) +
                                 "', which is no built-in controller (sims or ctrnn)");
   }
+  const std::string_view known_family = NeuronFamily(name);
+  if (!known_family.empty() && known_family != family) {
+    return Status::InvalidInput("controller '" + std::string(name) + "' was added with the " +
+                                std::string(known_family) + " neurons already");
+  }
+  return Status::Ok();
+}
+
+Status AddControllerName(std::string_view name, std::string_view family) {
+  if (Status s = CheckControllerName(name, family); !s.ok()) return s;
   PluginControllers& plugins = Plugins();
   std::lock_guard<std::mutex> lock(plugins.mutex);
   for (const auto& [known, known_family] : plugins.names) {
-    if (known != name) continue;
-    if (known_family == family) return Status::Ok();
-    return Status::InvalidInput("controller '" + std::string(name) + "' was added with the " +
-                                known_family + " neurons already");
+    if (known == name) return Status::Ok();  // CheckControllerName found the same family
   }
   plugins.names.emplace_back(std::string(name), std::string(family));
   return Status::Ok();
+}
+
+bool MayNameController(std::string_view name) {
+  return IsControllerName(name) || (UnknownControllersAllowed::active() && IsComponentName(name));
+}
+
+std::string ExpectedControllers() {
+  std::string known;
+  for (const std::string& name : ControllerNames()) known += name + ", ";
+  return known + "or a loaded plugin's";
 }
 
 UnknownControllersAllowed::UnknownControllersAllowed() : before_(unknown_controllers_allowed) {

@@ -62,10 +62,18 @@ bool IsControllerName(std::string_view name);
 // The built-in controller whose neuron types `controller`'s genomes carry: itself for a
 // built-in, the family a plugin gave; "" for a name no one added.
 std::string_view NeuronFamily(std::string_view controller);
-// A plugin's controller (before any genome names it): refused when the name is not a
-// component name or is a built-in's, or the family is not a built-in controller. Adding the
-// same name with the same family again is a no-op.
+// Whether a plugin's controller could be added: refused when the name is not a component name
+// of at most 32 characters or is a built-in's, the family is not a built-in controller, or
+// the name was added with another family.
+Status CheckControllerName(std::string_view name, std::string_view family);
+// Adds a plugin's controller (before any genome names it), as CheckControllerName allows.
+// Adding the same name with the same family again is a no-op.
 Status AddControllerName(std::string_view name, std::string_view family);
+// Whether a genome or description may name `controller`: a known one, or, while
+// UnknownControllersAllowed is alive, any component name.
+bool MayNameController(std::string_view controller);
+// What a message says was expected: "sims, ctrnn, or a loaded plugin's".
+std::string ExpectedControllers();
 // While one is alive on this thread, a controller name no one added is accepted where a
 // stored genome or description names it (a reading command needs no plugin); its neurons are
 // then not checked against a family.
