@@ -72,6 +72,7 @@ add_library(forage_engine STATIC
   src/engine/util/text_checks.cpp
   src/engine/util/hex.cpp
   src/engine/util/toml_text.cpp
+  src/engine/util/config_schema.cpp
   src/engine/util/stop_request.cpp
   src/engine/rng/philox_stream.cpp
   src/engine/rng/distributions.cpp
@@ -100,6 +101,7 @@ add_library(forage_engine STATIC
   src/engine/brain/controllers.cpp
   src/engine/fitness/fitness.cpp
   src/engine/sim/evaluation_spec.cpp
+  src/engine/sim/physics_keys.cpp
   src/engine/sim/paper_sensors.cpp
   src/engine/sim/ode_runtime.cpp
   src/engine/sim/creature.cpp

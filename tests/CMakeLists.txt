@@ -33,6 +33,7 @@ add_executable(forage_tests
   engine/util/text_checks_test.cpp
   engine/util/status_test.cpp
   engine/util/named_enum_test.cpp
+  engine/util/config_schema_test.cpp
   engine/plugin/registry_test.cpp
   store/store_test.cpp
   store/genome_rows_test.cpp

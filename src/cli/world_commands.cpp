@@ -147,7 +147,7 @@ int RunWorld(const WorldOptions& o) {
   if (!s.ok()) return Fail(s.status());
   Result<Seed> seed = ResolveSeed(**s, *config, source);
   if (!seed.ok()) return Fail(seed.status());
-  if (Status st = ResolveWorldPhysics(*config, seed->physics, source); !st.ok()) return Fail(st);
+  ResolveWorldPhysics(*config, seed->physics);
   if (Status st = ValidateWorldConfig(*config); !st.ok()) return Fail(st.WithContext(source));
   WorldSetup setup;
   setup.config = *config;

@@ -11,6 +11,7 @@
 
 #include "engine/sim/evaluation_spec.h"
 #include "engine/sim/physics_config.h"
+#include "engine/util/config_schema.h"
 #include "engine/util/named_enum.h"
 #include "engine/util/status.h"
 
@@ -96,9 +97,6 @@ Status ValidateConfig(const ExperimentConfig& config);
 // config file; every stage after the first is seeded with the previous stage's key organism.
 // The configuration keys, from the one table that parsing and the canonical text use too: in
 // schema order, each with its type, default (as canonical TOML), range and meaning.
-struct ConfigKeyInfo {
-  std::string name, type, default_value, range, doc;
-};
 std::vector<ConfigKeyInfo> ConfigKeys();
 // The same as a Markdown table (docs/config.md holds exactly this; a test compares them).
 std::string ConfigKeysMarkdown();

@@ -1,24 +1,13 @@
 #include "engine/world/world_config.h"
 
-#include "engine/util/text_checks.h"
-
-#include "engine/util/toml_text.h"
-
+#include <algorithm>
 #include <cmath>
-#include <functional>
-#include <map>
 #include <set>
-#include <sstream>
 
-#include "engine/evolve/experiment_config.h"
+#include "engine/sim/physics_keys.h"
 #include "engine/util/number_format.h"
 
 namespace forage {
-
-using toml_text::Quoted;
-using toml_text::RealText;
-using toml_text::TypeError;
-using toml_text::Where;
 
 std::string_view DefaultWorldTextEmbedded();  // generated from experiments/world/default.toml
 
@@ -36,133 +25,46 @@ uint64_t WholeSteps(double seconds, double dt) {
   return static_cast<uint64_t>(rounded);
 }
 
-struct Key {
-  std::string name;
-  std::string type;
-  std::function<Status(const toml::node&, WorldConfig&, const std::string& where)> read;
-  std::function<std::string(const WorldConfig&)> write;
-};
+using C = WorldConfig;
+using config_keys::Boolean;
+using config_keys::Integer;
+using config_keys::Number;
+using config_keys::Text;
 
-// A number in [lo, hi]; `positive` excludes 0.
-Key Real(std::string name, double lo, double hi, double WorldConfig::*field,
-         bool positive = false) {
-  Key k{name, "number", nullptr, nullptr};
-  k.read = [=](const toml::node& n, WorldConfig& c, const std::string& where) -> Status {
-    std::optional<double> v;
-    if (auto f = n.value_exact<double>()) v = *f;
-    if (auto i = n.value_exact<int64_t>()) v = static_cast<double>(*i);
-    if (!v) return TypeError(where, "a number", n);
-    if (!std::isfinite(*v) || *v < lo || *v > hi || (positive && !(*v > 0))) {
-      return Status::InvalidInput(where + ": " + FormatDouble(*v) + " is outside " +
-                                  (positive ? "(" : "[") + FormatDouble(lo) + ", " +
-                                  FormatDouble(hi) + "]");
-    }
-    c.*field = *v;
-    return Status::Ok();
-  };
-  k.write = [field](const WorldConfig& c) { return RealText(c.*field); };
-  return k;
-}
-
-template <typename T>
-Key Integer(std::string name, int64_t lo, int64_t hi, T WorldConfig::*field) {
-  Key k{name, "integer", nullptr, nullptr};
-  k.read = [=](const toml::node& n, WorldConfig& c, const std::string& where) -> Status {
-    const auto v = n.value_exact<int64_t>();
-    if (!v) return TypeError(where, "an integer", n);
-    if (*v < lo || *v > hi) {
-      return Status::InvalidInput(where + ": " + std::to_string(*v) + " is outside [" +
-                                  std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    }
-    c.*field = static_cast<T>(*v);
-    return Status::Ok();
-  };
-  k.write = [field](const WorldConfig& c) { return std::to_string(c.*field); };
-  return k;
-}
-
-Key Text(std::string name, std::string WorldConfig::*field) {
-  Key k{name, "string", nullptr, nullptr};
-  k.read = [=](const toml::node& n, WorldConfig& c, const std::string& where) -> Status {
-    const auto v = n.value_exact<std::string>();
-    if (!v) return TypeError(where, "a string", n);
-    if (v->size() > 4096) return Status::InvalidInput(where + ": longer than 4096 characters");
-    // DEL and C1 controls too: a name is printed and stored, and must not drive a terminal.
-    if (std::string problem = ControlCharacterProblem(*v, where); !problem.empty())
-      return Status::InvalidInput(problem);
-    c.*field = *v;
-    return Status::Ok();
-  };
-  k.write = [field](const WorldConfig& c) { return Quoted(c.*field); };
-  return k;
-}
-
-Key Boolean(std::string name, bool WorldConfig::*field) {
-  Key k{name, "boolean", nullptr, nullptr};
-  k.read = [=](const toml::node& n, WorldConfig& c, const std::string& where) -> Status {
-    const auto v = n.value_exact<bool>();
-    if (!v) return TypeError(where, "true or false", n);
-    c.*field = *v;
-    return Status::Ok();
-  };
-  k.write = [field](const WorldConfig& c) { return std::string(c.*field ? "true" : "false"); };
-  return k;
-}
-
-const std::vector<Key>& Schema() {
-  static const std::vector<Key> keys = [] {
-    using C = WorldConfig;
-    std::vector<Key> k;
-    k.push_back(Text("world.name", &C::name));
-    k.push_back(Integer("world.seed", 0, INT64_MAX, &C::seed));
-    k.push_back(Real("world.seconds", 0, 1e7, &C::seconds, true));
-    k.push_back(Real("world.size", 0, 10000, &C::size, true));
-    k.push_back(Boolean("world.collisions", &C::collisions));
-    k.push_back(Real("world.epoch", 0, 1e6, &C::epoch, true));
-    k.push_back(Real("world.census", 0, 1e6, &C::census, true));
-    k.push_back(Real("food.rate", 0, 1000, &C::food_rate, true));
-    k.push_back(Integer("food.max_items", 0, 100000, &C::food_max));
-    k.push_back(Real("food.energy", 0, 1e9, &C::food_energy));
-    k.push_back(Real("food.absorption_radius", 0, 1000, &C::absorption_radius, true));
-    k.push_back(Real("food.margin", 0, 1000, &C::food_margin));
-    k.push_back(Real("energy.initial", 0, 1e9, &C::initial_energy, true));
-    k.push_back(Real("energy.basal", 0, 1e9, &C::basal_cost));
-    k.push_back(Real("energy.motor", 0, 1e9, &C::motor_cost));
-    k.push_back(Real("energy.reproduce_at", 0, 1e12, &C::reproduce_at, true));
-    k.push_back(Real("energy.child_share", 0, 1, &C::child_share, true));
-    k.push_back(Real("energy.max_age", 0, 1e7, &C::max_age, true));
-    k.push_back(Text("population.seed", &C::seed_organism));
-    k.push_back(Text("population.genome", &C::genome));
-    k.push_back(Integer("population.founders", 1, 100000, &C::founders));
-    k.push_back(Integer("population.cap", 1, 100000, &C::cap));
-    k.push_back(Real("population.birth_distance", 0, 1000, &C::birth_distance));
-    k.push_back(Real("population.settle", 0, 1e4, &C::settle));
+// Every key of a world config, in canonical order; the physics keys are a stage config's.
+const ConfigSchema<C>& Schema() {
+  static const ConfigSchema<C> schema = [] {
+    ConfigSchema<C> k{
+        Text<C>("world.name", &C::name),
+        Integer<C>("world.seed", 0, INT64_MAX, &C::seed),
+        Number<C>("world.seconds", 0, 1e7, &C::seconds, true),
+        Number<C>("world.size", 0, 10000, &C::size, true),
+        Boolean<C>("world.collisions", &C::collisions),
+        Number<C>("world.epoch", 0, 1e6, &C::epoch, true),
+        Number<C>("world.census", 0, 1e6, &C::census, true),
+        Number<C>("food.rate", 0, 1000, &C::food_rate, true),
+        Integer<C>("food.max_items", 0, 100000, &C::food_max),
+        Number<C>("food.energy", 0, 1e9, &C::food_energy),
+        Number<C>("food.absorption_radius", 0, 1000, &C::absorption_radius, true),
+        Number<C>("food.margin", 0, 1000, &C::food_margin),
+        Number<C>("energy.initial", 0, 1e9, &C::initial_energy, true),
+        Number<C>("energy.basal", 0, 1e9, &C::basal_cost),
+        Number<C>("energy.motor", 0, 1e9, &C::motor_cost),
+        Number<C>("energy.reproduce_at", 0, 1e12, &C::reproduce_at, true),
+        Number<C>("energy.child_share", 0, 1, &C::child_share, true),
+        Number<C>("energy.max_age", 0, 1e7, &C::max_age, true),
+        Text<C>("population.seed", &C::seed_organism),
+        Text<C>("population.genome", &C::genome),
+        Integer<C>("population.founders", 1, 100000, &C::founders),
+        Integer<C>("population.cap", 1, 100000, &C::cap),
+        Number<C>("population.birth_distance", 0, 1000, &C::birth_distance),
+        Number<C>("population.settle", 0, 1e4, &C::settle),
+    };
+    for (ConfigKey<C>& physics : config_keys::Lift(PhysicsKeys(), &C::physics))
+      k.push_back(std::move(physics));
     return k;
   }();
-  return keys;
-}
-
-// The canonical [physics] table of a stage config with these physics.
-// Line `line` (from 1) of `text`, without its end.
-std::string LineOf(std::string_view text, size_t line) {
-  size_t start = 0;
-  for (size_t i = 1; i < line && start != std::string_view::npos; ++i) {
-    start = text.find('\n', start);
-    if (start != std::string_view::npos) ++start;
-  }
-  if (start == std::string_view::npos) return "";
-  const size_t end = text.find('\n', start);
-  return std::string(text.substr(start, end == std::string_view::npos ? end : end - start));
-}
-
-std::string PhysicsSection(const PhysicsConfig& physics) {
-  ExperimentConfig c;
-  c.physics = physics;
-  const std::string text = CanonicalConfigText(c);
-  const size_t start = text.find("[physics]\n");
-  if (start == std::string::npos) return "";
-  const size_t end = text.find("\n[", start + 1);
-  return text.substr(start, end == std::string::npos ? std::string::npos : end + 1 - start);
+  return schema;
 }
 
 }  // namespace
@@ -227,109 +129,32 @@ Status ValidateWorldConfig(const WorldConfig& c) {
 }
 
 Result<WorldConfig> ParseWorldConfig(std::string_view text, std::string_view source) {
-  if (text.size() > (1u << 20)) {
-    return Status::LimitExceeded(std::string(source) + ": larger than the 1 MiB limit for configs");
-  }
-  if (text.find('\0') != std::string_view::npos) {
-    return Status::InvalidInput(std::string(source) +
-                                ": holds a NUL byte: not a TOML text (a binary file?)");
-  }
-  Result<toml::table> parsed = toml_text::Parse(text, source);
-  if (!parsed.ok()) return parsed.status();
-  const toml::table& root = *parsed;
-  std::map<std::string, const Key*> by_name;
-  for (const Key& k : Schema()) by_name[k.name] = &k;
-  const std::set<std::string> sections{"world", "food", "energy", "population", "physics"};
   WorldConfig config;
-  for (const auto& [section_key, section_node] : root) {
-    const std::string section(section_key.str());
-    if (sections.count(section) == 0) {
-      return Status::InvalidInput(Where(source, section_node, section) +
-                                  ": unknown section (expected world, food, energy, population "
-                                  "or physics)");
-    }
-    const toml::table* table = section_node.as_table();
-    if (table == nullptr)
-      return TypeError(Where(source, section_node, section), "a [section] table", section_node);
-    if (section == "physics") {
-      // Each physics key is read by a stage config's own parser, from its line of the file,
-      // so that world physics mean what stage physics mean; its messages keep the line.
-      for (const auto& [key, node] : *table) {
-        const auto line = node.source().begin.line;
-        std::string text_line = LineOf(text, line);
-        if (text_line.rfind("physics.", 0) == 0) text_line = text_line.substr(8);
-        const std::string mini = "[physics]\n" + text_line + "\n";
-        Result<ExperimentConfig> checked = ParseExperimentConfig(mini, source);
-        if (!checked.ok()) {
-          std::string message = checked.status().message();
-          const std::string wrong = std::string(source) + ":2:";
-          if (message.rfind(wrong, 0) == 0)
-            message = std::string(source) + ":" + std::to_string(line) + ":" +
-                      message.substr(wrong.size());
-          return Status::InvalidInput(message);
-        }
-        config.physics_keys.emplace_back(key.str());
-        config.physics_text += text_line + "\n";
-      }
-      continue;
-    }
-    for (const auto& [key, node] : *table) {
-      const std::string name = section + "." + std::string(key.str());
-      const auto it = by_name.find(name);
-      if (it == by_name.end()) {
-        std::string expected;
-        for (const Key& k : Schema()) {
-          if (k.name.rfind(section + ".", 0) == 0)
-            expected += (expected.empty() ? "" : ", ") + k.name.substr(section.size() + 1);
-        }
-        return Status::InvalidInput(Where(source, node, name) +
-                                    ": unknown key (expected one of: " + expected + ")");
-      }
-      if (Status s = it->second->read(node, config, Where(source, node, name)); !s.ok()) return s;
-    }
+  std::set<std::string> keys_set;
+  if (Status s =
+          ReadConfig(Schema(), text, source, config, {.read_last = {}, .keys_set = &keys_set});
+      !s.ok())
+    return s;
+  for (const std::string& name : keys_set) {
+    if (name.rfind("physics.", 0) == 0) config.physics_keys.push_back(name);
   }
-  // The physics keys are checked now (against the defaults), so that a typo is named with the
-  // file; ResolveWorldPhysics applies them to the seed's physics later.
-  if (Status s = ResolveWorldPhysics(config, PhysicsConfig{}, source); !s.ok()) return s;
   if (Status s = ValidateWorldConfig(config); !s.ok()) return s.WithContext(std::string(source));
   return config;
 }
 
-Status ResolveWorldPhysics(WorldConfig& config, const PhysicsConfig& base,
-                           std::string_view source) {
-  // The file's keys take their values from the file, every other key from `base`.
-  Result<ExperimentConfig> own = ParseExperimentConfig("[physics]\n" + config.physics_text, source);
-  if (!own.ok()) return own.status();
-  auto key_of = [](const std::string& line) { return line.substr(0, line.find(' ')); };
-  std::string merged = "[physics]\n";
-  for (const auto& [lines, from_file] :
-       {std::pair{PhysicsSection(base), false}, std::pair{PhysicsSection(own->physics), true}}) {
-    std::istringstream in(lines);
-    for (std::string line; std::getline(in, line);) {
-      if (line.empty() || line[0] == '[') continue;
-      bool set = false;
-      for (const std::string& k : config.physics_keys) set |= k == key_of(line);
-      if (set == from_file) merged += line + "\n";
-    }
+void ResolveWorldPhysics(WorldConfig& config, const PhysicsConfig& base) {
+  // The file's keys keep the file's values; every other key takes the seed's.
+  PhysicsConfig resolved = base;
+  for (const ConfigKey<PhysicsConfig>& key : PhysicsKeys()) {
+    if (std::find(config.physics_keys.begin(), config.physics_keys.end(), key.name) !=
+        config.physics_keys.end())
+      key.copy(config.physics, resolved);
   }
-  Result<ExperimentConfig> parsed = ParseExperimentConfig(merged, source);
-  if (!parsed.ok()) return parsed.status();
-  config.physics = parsed->physics;
-  return Status::Ok();
+  config.physics = resolved;
 }
 
 std::string CanonicalWorldText(const WorldConfig& config) {
-  std::string out;
-  std::string section;
-  for (const Key& k : Schema()) {
-    const std::string s = k.name.substr(0, k.name.find('.'));
-    if (s != section) {
-      out += (section.empty() ? "" : "\n") + std::string("[") + s + "]\n";
-      section = s;
-    }
-    out += k.name.substr(k.name.find('.') + 1) + " = " + k.write(config) + "\n";
-  }
-  return out + "\n" + PhysicsSection(config.physics);
+  return CanonicalText(Schema(), config);
 }
 
 }  // namespace forage

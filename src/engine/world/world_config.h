@@ -51,8 +51,7 @@ struct WorldConfig {
 
   // [physics]: the seed organism's experiment's, with any key given here overriding it.
   PhysicsConfig physics;
-  std::vector<std::string> physics_keys;  // the physics keys the file set (as written)
-  std::string physics_text;               // the file's [physics] table as TOML, or ""
+  std::vector<std::string> physics_keys;  // the physics keys the file set ("physics.dt")
 
   // Derived step counts (ValidateWorldConfig checks that they are whole).
   uint64_t steps() const;
@@ -64,11 +63,12 @@ struct WorldConfig {
 };
 
 // Parses TOML text; `source` names it in messages ("world.toml:12: key 'food.rate' ...").
-// The [physics] table is kept as text (physics_text) for ResolveWorldPhysics.
+// Its [physics] keys are read over the defaults and listed in physics_keys for
+// ResolveWorldPhysics.
 Result<WorldConfig> ParseWorldConfig(std::string_view text, std::string_view source);
 
 // The world's physics: `base` (the seed's) with the config's [physics] keys applied.
-Status ResolveWorldPhysics(WorldConfig& config, const PhysicsConfig& base, std::string_view source);
+void ResolveWorldPhysics(WorldConfig& config, const PhysicsConfig& base);
 
 // Semantic checks shared by the parser and command-line overrides (--seconds, --seed).
 Status ValidateWorldConfig(const WorldConfig& config);

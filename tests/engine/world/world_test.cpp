@@ -366,7 +366,7 @@ TEST(WorldConfigFile, PhysicsKeysOverrideTheSeedsPhysics) {
   PhysicsConfig base;
   base.friction = 2;
   base.density = 700;
-  ASSERT_TRUE(ResolveWorldPhysics(*c, base, "w.toml").ok());
+  ResolveWorldPhysics(*c, base);
   EXPECT_EQ(c->physics.friction, 0.5);
   EXPECT_EQ(c->physics.density, 700);
 }
