@@ -113,6 +113,7 @@ add_library(forage_engine STATIC
   src/engine/sim/evaluation_codec.cpp
   src/engine/evolve/experiment_config.cpp
   src/engine/evolve/selection.cpp
+  src/engine/evolve/organism_id.cpp
   src/engine/evolve/evolution.cpp
   src/engine/forage/foraging_map.cpp
   src/engine/forage/knockout.cpp

@@ -102,7 +102,7 @@ void BM_RankZeroPerGeneration(benchmark::State& state) {
   int64_t run = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    const uint64_t first = *s->NextOrganismId();
+    const uint64_t first = s->NextOrganismId()->value();
     const std::vector<Birth> born = *InitialPopulation(*config, d, id, first, nullptr, 0, nullptr);
     population.clear();
     for (const Birth& b : born) population.push_back({b.organism, b.genome});

@@ -51,9 +51,9 @@ Status Make(const std::string& path, int64_t organisms) {
   if (!experiment.ok()) return experiment.status();
   EvaluationSpec spec = config->evaluation;
   std::optional<EvaluationResult> one;
-  for (uint32_t repeat = 0; *(*s)->NextOrganismId() <= static_cast<uint64_t>(organisms); ++repeat) {
+  for (uint32_t repeat = 0; (*s)->NextOrganismId()->value() <= static_cast<uint64_t>(organisms); ++repeat) {
     const RunIdentity id{config->seed, repeat};
-    uint64_t next = *(*s)->NextOrganismId();
+    uint64_t next = (*s)->NextOrganismId()->value();
     const std::vector<Birth> born = *InitialPopulation(*config, d, id, next, nullptr, 0, nullptr);
     next += born.size();
     if (!one) {
@@ -89,7 +89,7 @@ Status Make(const std::string& path, int64_t organisms) {
       population = std::move(out->next_population);
     }
     std::fprintf(stderr, "bench store: %llu organisms\n",
-                 static_cast<unsigned long long>(*(*s)->NextOrganismId() - 1));
+                 static_cast<unsigned long long>((*s)->NextOrganismId()->value() - 1));
   }
   return Status::Ok();
 }

@@ -34,6 +34,7 @@ add_executable(forage_tests
   engine/util/status_test.cpp
   engine/util/named_enum_test.cpp
   engine/util/config_schema_test.cpp
+  engine/evolve/organism_id_test.cpp
   engine/plugin/registry_test.cpp
   store/store_test.cpp
   store/genome_rows_test.cpp

@@ -75,7 +75,7 @@ int RunReplay(const StoreOptions& o, const std::string& what) {
   auto s = OpenForReading(o);
   if (!s.ok()) return Fail(s.status());
   if (what == "organism") {
-    Result<int64_t> id = PositiveId("organism", o.id);
+    Result<OrganismId> id = OrganismId::Parse(o.id, "organism");
     if (!id.ok()) return Fail(id.status());
     std::optional<int64_t> generation;
     if (!o.generation.empty()) {

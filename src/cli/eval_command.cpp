@@ -153,7 +153,7 @@ Result<EvalTarget> LoadTarget(const EvalOptions& o, const CLI::App& command) {
   }
   Result<std::string> target = ResolveOrganismTarget(o.organism, o.db);
   if (!target.ok()) return target.status();
-  Result<int64_t> id = PositiveId("--organism", *target);
+  Result<OrganismId> id = OrganismId::Parse(*target, "--organism");
   t.organism = *target;
   if (!id.ok()) return id.status();
   Result<run::StoredEvaluation> e =

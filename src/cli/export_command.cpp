@@ -94,10 +94,10 @@ int Run(const ExportOptions& o) {
     if (!organisms.ok()) return Fail(organisms.status());
     std::string lines;
     for (const store::Row& row : organisms->rows) {
-      const int64_t id = std::get<int64_t>(row[0]);
+      const OrganismId id = OrganismId::Stored(std::get<int64_t>(row[0]));
       Result<Genome> genome = (*s)->OrganismGenome(id);
       if (!genome.ok()) return Fail(genome.status());
-      lines += "{\"organism\": " + std::to_string(id) + ", \"genome_hash\": \"" +
+      lines += "{\"organism\": " + id.text() + ", \"genome_hash\": \"" +
                ContentHash(*genome) + "\", \"genome\": " + JsonString(EncodeText(*genome)) + "}\n";
     }
     if (o.out.empty()) {

@@ -83,7 +83,7 @@ struct ColourScale {
 
 Result<TargetGenome> Target(const ForageOptions& o) {
   TargetGenome t;
-  if (std::optional<int64_t> id = ParseInt64(o.target); id && *id > 0) {
+  if (std::optional<OrganismId> id = OrganismId::IfId(o.target)) {
     Result<std::unique_ptr<store::LineageStore>> s =
         store::LineageStore::Open(o.db, store::LineageStore::Mode::kAppend);
     if (!s.ok()) return s.status();

@@ -31,7 +31,7 @@ Result<std::string> ResolveOrganismTarget(const std::string& target, const std::
   return std::to_string(**best);
 }
 
-Result<run::StoredEvaluation> StoredEvaluationUnder(const std::string& db, int64_t id,
+Result<run::StoredEvaluation> StoredEvaluationUnder(const std::string& db, OrganismId id,
                                                     const std::string& generation,
                                                     const CLI::App& command,
                                                     const SpecOptions& options,

@@ -25,7 +25,7 @@ Result<std::string> ResolveOrganismTarget(const std::string& target, const std::
 // read from the store at `db`, with the evaluation options `command` was given laid over its
 // protocol (OverrideSpec; the flags that changed it in `changed`): what eval --organism and
 // watch of a stored organism simulate.
-Result<run::StoredEvaluation> StoredEvaluationUnder(const std::string& db, int64_t id,
+Result<run::StoredEvaluation> StoredEvaluationUnder(const std::string& db, OrganismId id,
                                                     const std::string& generation,
                                                     const CLI::App& command,
                                                     const SpecOptions& options,

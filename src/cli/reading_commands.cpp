@@ -54,14 +54,14 @@ using store_command::StoreOptions;
 
 // The organism a reading command names (an id or best) and its store, open to read.
 struct NamedOrganism {
-  int64_t id = 0;
+  OrganismId id;
   std::unique_ptr<store::LineageStore> store;
 };
 
 Result<NamedOrganism> OpenNamedOrganism(const StoreOptions& o) {
   Result<std::string> target = ResolveOrganismTarget(o.id, o.db);
   if (!target.ok()) return target.status();
-  Result<int64_t> id = PositiveId("organism", *target);
+  Result<OrganismId> id = OrganismId::Parse(*target, "organism");
   if (!id.ok()) return id.status();
   Result<std::unique_ptr<store::LineageStore>> s = OpenForReading(o);
   if (!s.ok()) return s.status();
@@ -71,7 +71,7 @@ Result<NamedOrganism> OpenNamedOrganism(const StoreOptions& o) {
 int RunShow(const StoreOptions& o) {
   Result<NamedOrganism> named = OpenNamedOrganism(o);
   if (!named.ok()) return Fail(named.status());
-  const int64_t id = named->id;
+  const OrganismId id = named->id;
   store::LineageStore& s = *named->store;
   Result<store::Table> birth = store::BirthOf(s, id);
   if (!birth.ok()) return Fail(birth.status());
@@ -98,7 +98,7 @@ int RunShow(const StoreOptions& o) {
   }
   const GenomeSummary summary =
       Summarize(genome, Grow(genome, GrowthOptions::FromDescription(organism->description)));
-  std::printf("organism %lld\n\nbirth\n", static_cast<long long>(id));
+  std::printf("organism %s\n\nbirth\n", id.text().c_str());
   PrintTable(*birth, false);
   std::printf(
       "\ngenome %s: %s controller, %u node(s), %u block(s) grown, %u joint DOF(s), %u neuron(s), "
@@ -128,7 +128,7 @@ int RunShow(const StoreOptions& o) {
 int RunLineage(const StoreOptions& o) {
   Result<NamedOrganism> named = OpenNamedOrganism(o);
   if (!named.ok()) return Fail(named.status());
-  const int64_t id = named->id;
+  const OrganismId id = named->id;
   store::LineageStore& s = *named->store;
   Result<store::Table> t = store::LineageOf(s, id);
   if (!t.ok()) return Fail(t.status());

@@ -157,7 +157,7 @@ int RunEvolve(const StoreOptions& o) {
     std::printf("best of the last generation: organism %lld (fitness %s)\n\n",
                 static_cast<long long>(id),
                 FormatDouble(std::get<double>(best->rows[0][3])).c_str());
-    Result<store::Table> lineage = store::LineageOf(**s, id);
+    Result<store::Table> lineage = store::LineageOf(**s, OrganismId::Stored(id));
     if (!lineage.ok()) return Fail(lineage.status());
     std::printf("line of descent of organism %lld (forage lineage %lld --db %s):\n",
                 static_cast<long long>(id), static_cast<long long>(id),
@@ -197,9 +197,9 @@ int RunKey(const StoreOptions& o) {
   if (!evaluator.ok()) return Fail(evaluator.status());
   Result<uint64_t> seed = Integer("--validation-seed", o.validation_seed, 0, INT64_MAX);
   if (!seed.ok()) return Fail(seed.status());
-  std::optional<int64_t> by_hand;
+  std::optional<OrganismId> by_hand;
   if (!o.id.empty()) {
-    Result<int64_t> id = PositiveId("--organism", o.id);
+    Result<OrganismId> id = OrganismId::Parse(o.id, "--organism");
     if (!id.ok()) return Fail(id.status());
     by_hand = *id;
   }
@@ -274,7 +274,7 @@ int RunStagesCommand(const StoreOptions& o) {
   std::printf("%zu stage(s) in %s; the last key organism is %lld\n\n", experiments->size(),
               EscapeControl(o.db).c_str(), static_cast<long long>(key->value_or(0)));
   if (*key) {
-    Result<store::Table> lineage = store::LineageOf(**s, **key);
+    Result<store::Table> lineage = store::LineageOf(**s, OrganismId::Stored(**key));
     if (!lineage.ok()) return Fail(lineage.status());
     PrintTable(*lineage, false);
   }

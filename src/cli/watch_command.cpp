@@ -54,7 +54,7 @@ struct WatchTarget {
 
 Result<WatchTarget> Load(const WatchOptions& o, const CLI::App& command) {
   WatchTarget t;
-  if (std::optional<int64_t> id = ParseInt64(o.target); id && *id > 0) {
+  if (std::optional<OrganismId> id = OrganismId::IfId(o.target)) {
     Result<run::StoredEvaluation> e =
         StoredEvaluationUnder(o.db, *id, o.generation, command, o.spec, &t.changed);
     if (!e.ok()) return e.status();

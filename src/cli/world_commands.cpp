@@ -100,7 +100,7 @@ Result<Seed> ResolveSeed(store::LineageStore& store, const WorldConfig& c,
     }
     id = *parsed;
   }
-  Result<store::OrganismContext> organism = store.Organism(id);
+  Result<store::OrganismContext> organism = store.Organism(OrganismId::Stored(id));
   if (!organism.ok()) return organism.status().WithContext("population.seed");
   Result<std::string> text = store.ExperimentDescriptionText(organism->experiment_id);
   if (!text.ok()) return text.status();

@@ -22,7 +22,7 @@ namespace {
 // produced: variation keeps genomes valid only from valid ones (a Sims brain seeding a CTRNN
 // experiment would breed networks of both kinds).
 Result<Genome> SeedGenome(store::LineageStore& store, uint64_t organism, const Description& d) {
-  Result<Genome> g = store.OrganismGenome(static_cast<int64_t>(organism));
+  Result<Genome> g = store.OrganismGenome(OrganismId(organism));
   if (!g.ok()) return g.status().WithContext("population.seed_organism");
   if (Status s = CheckGenomeAgainst(*g, d); !s.ok()) {
     return s.WithContext("population.seed_organism: organism " + std::to_string(organism) +
@@ -48,9 +48,9 @@ struct Bases {
 Result<Bases> ReservedEnd(LineageStore& store, const std::vector<RunInfo>& runs) {
   Result<int64_t> run = store.NextRunId();
   if (!run.ok()) return run.status();
-  Result<uint64_t> organism = store.NextOrganismId();
+  Result<OrganismId> organism = store.NextOrganismId();
   if (!organism.ok()) return organism.status();
-  Bases end{*run, *organism};
+  Bases end{*run, organism->value()};
   std::map<int64_t, const RunInfo*> one_run;  // per experiment, any of its runs
   for (const RunInfo& r : runs) one_run.emplace(r.experiment_id, &r);
   for (const auto& [experiment, r] : one_run) {
@@ -58,12 +58,13 @@ Result<Bases> ReservedEnd(LineageStore& store, const std::vector<RunInfo>& runs)
     if (!text.ok()) return text.status();
     Result<ExperimentConfig> config = ParseExperimentConfig(*text, "stored config");
     if (!config.ok()) return config.status();
-    Result<uint64_t> first = store.FirstBornId(r->id, 0);
-    if (!first.ok()) return first.status();
+    Result<OrganismId> first_born = store.FirstBornId(r->id, 0);
+    if (!first_born.ok()) return first_born.status();
+    const uint64_t first = first_born->value();
     const uint64_t per_run = OrganismsPerRun(*config);
     end.first_run = std::max(end.first_run, r->id - int64_t{r->repeat} + config->repeats);
     end.first_organism =
-        std::max(end.first_organism, *first + (uint64_t{config->repeats} - r->repeat) * per_run);
+        std::max(end.first_organism, first + (uint64_t{config->repeats} - r->repeat) * per_run);
   }
   return end;
 }
@@ -73,9 +74,10 @@ Result<Bases> ExperimentBases(LineageStore& store, const std::map<uint32_t, RunI
                               const ExperimentConfig& config) {
   if (!existing.empty()) {
     const RunInfo& r = existing.begin()->second;
-    Result<uint64_t> first = store.FirstBornId(r.id, 0);
+    Result<OrganismId> first = store.FirstBornId(r.id, 0);
     if (!first.ok()) return first.status();
-    return Bases{r.id - int64_t{r.repeat}, *first - uint64_t{r.repeat} * OrganismsPerRun(config)};
+    return Bases{r.id - int64_t{r.repeat},
+                 first->value() - uint64_t{r.repeat} * OrganismsPerRun(config)};
   }
   return ReservedEnd(store, all_runs);
 }
@@ -238,15 +240,15 @@ class ExperimentCompletion {
   // they were reserved (or, if another experiment took those numbers, at fresh ones).
   Status Resume(ActiveRun& a, const RunInfo& info) {
     a.info = info;
-    Result<uint64_t> first = store_.FirstBornId(a.info.id, 0);
+    Result<OrganismId> first = store_.FirstBornId(a.info.id, 0);
     if (!first.ok()) return first.status();
-    a.first_organism = *first;
+    a.first_organism = first->value();
     const auto g = static_cast<uint32_t>(a.info.last_generation);
     a.next_id = FirstIdBornInto(config_, a.first_organism, g + 1);
     const uint64_t left =
         uint64_t{births_} * (config_.generations - 1 - std::min(g, config_.generations - 1));
     if (left > 0) {
-      Result<bool> free = store_.RunNumbersFree(0, a.next_id, left);
+      Result<bool> free = store_.RunNumbersFree(0, OrganismId(a.next_id), left);
       if (!free.ok()) return free.status();
       if (!*free) {
         Result<Bases> fresh = Fresh(left);
@@ -271,7 +273,7 @@ class ExperimentCompletion {
     int64_t run_number = bases_.first_run + int64_t{repeat};
     // A store written before ids were fixed may have given these numbers to another
     // experiment (one begun before this one was resumed): then take the next free ones.
-    Result<bool> free = store_.RunNumbersFree(run_number, a.first_organism, per_run_);
+    Result<bool> free = store_.RunNumbersFree(run_number, OrganismId(a.first_organism), per_run_);
     if (!free.ok()) return free.status();
     if (!*free) {
       Result<Bases> fresh = Fresh(per_run_);

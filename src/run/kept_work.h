@@ -14,7 +14,7 @@ namespace forage::run {
 class KeptWork {
  public:
   // `store` null: nothing is kept. `measurement`: the kind and settings, canonical text.
-  KeptWork(store::LineageStore* store, int64_t organism_id, std::string measurement);
+  KeptWork(store::LineageStore* store, OrganismId organism, std::string measurement);
 
   // What an earlier, interrupted run of the same measurement kept.
   Status Load();
@@ -31,7 +31,7 @@ class KeptWork {
 
  private:
   store::LineageStore* store_;
-  int64_t organism_id_;
+  OrganismId organism_;
   std::string measurement_;
   FinishedJobs jobs_;
   size_t loaded_ = 0;

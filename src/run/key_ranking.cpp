@@ -57,7 +57,7 @@ Result<KeyChoice> RankCandidates(LineageStore& store, int64_t experiment, uint64
 
   std::vector<Genome> genomes;
   for (const auto& [run, organism] : best) {
-    Result<Genome> g = store.OrganismGenome(organism);
+    Result<Genome> g = store.OrganismGenome(OrganismId::Stored(organism));
     if (!g.ok()) return g.status();
     genomes.push_back(std::move(g).value());
   }
@@ -105,7 +105,7 @@ Result<KeyChoice> RankCandidates(LineageStore& store, int64_t experiment, uint64
 }
 
 Result<KeyChoice> ChooseKey(LineageStore& store, int64_t experiment, uint64_t validation_seed,
-                            std::optional<int64_t> by_hand, const Evaluator& evaluator) {
+                            std::optional<OrganismId> by_hand, const Evaluator& evaluator) {
   Result<std::optional<int64_t>> existing = store::RecordedKey(store, experiment);
   if (!existing.ok()) return existing.status();
   if (*existing) {
@@ -117,14 +117,14 @@ Result<KeyChoice> ChooseKey(LineageStore& store, int64_t experiment, uint64_t va
     Result<bool> belongs = store::IsOrganismOf(store, *by_hand, experiment);
     if (!belongs.ok()) return belongs.status();
     if (!*belongs) {
-      return Status::InvalidInput("organism " + std::to_string(*by_hand) +
-                                  " is not an organism of stage " + std::to_string(experiment));
+      return Status::InvalidInput("organism " + by_hand->text() + " is not an organism of stage " +
+                                  std::to_string(experiment));
     }
   }
   Result<KeyChoice> choice = RankCandidates(store, experiment, validation_seed, evaluator);
   if (!choice.ok()) return choice.status();
   if (by_hand) {
-    choice->organism = *by_hand;
+    choice->organism = by_hand->stored();
     choice->chosen_by = "hand";
   }
   if (Status st = store::SaveKeyChoice(store, *choice); !st.ok()) return st;

@@ -27,7 +27,7 @@ Result<store::KeyChoice> RankCandidates(store::LineageStore& store, int64_t expe
 // Ranks, then records the candidates and the key organism (the best, or `by_hand`, which must
 // be an organism of the stage) in one transaction. Refuses if the stage has a key already.
 Result<store::KeyChoice> ChooseKey(store::LineageStore& store, int64_t experiment,
-                                   uint64_t validation_seed, std::optional<int64_t> by_hand,
+                                   uint64_t validation_seed, std::optional<OrganismId> by_hand,
                                    const Evaluator& evaluator);
 
 }  // namespace forage::run

@@ -17,7 +17,7 @@ Result<T> WithKeptWork(const Subject& subject, bool storable, std::string measur
                        const std::function<Result<T>(FinishedJobs*)>& compute,
                        const std::function<Status(const T&)>& save) {
   const bool keeps = storable && subject.store != nullptr && subject.organism.has_value();
-  KeptWork work(keeps ? subject.store : nullptr, keeps ? subject.organism->organism : 0,
+  KeptWork work(keeps ? subject.store : nullptr, keeps ? subject.organism->organism : OrganismId(),
                 std::move(measurement));
   if (!subject.store) {
     report.not_kept_because =

@@ -97,7 +97,7 @@ Status CheckGeneration(const RunContext& ctx, int64_t generation) {
 
 // Generation 0 as the seed makes it: births and population.
 Status ReplayInitial(LineageStore& store, const RunContext& ctx, ReplayReport& report) {
-  Result<uint64_t> first = store.FirstBornId(ctx.run.id, 0);
+  Result<OrganismId> first = store.FirstBornId(ctx.run.id, 0);
   if (!first.ok()) return first.status();
   std::optional<Genome> seed;
   if (ctx.run.seed_organism) {
@@ -107,8 +107,8 @@ Status ReplayInitial(LineageStore& store, const RunContext& ctx, ReplayReport& r
   }
   std::vector<RejectedDraw> rejected;
   Result<std::vector<Birth>> drawn = InitialPopulation(
-      ctx.config, ctx.description, ctx.identity, *first, seed ? &*seed : nullptr,
-      ctx.run.seed_organism ? static_cast<uint64_t>(*ctx.run.seed_organism) : 0, &rejected);
+      ctx.config, ctx.description, ctx.identity, first->value(), seed ? &*seed : nullptr,
+      ctx.run.seed_organism ? ctx.run.seed_organism->value() : 0, &rejected);
   if (!drawn.ok()) return drawn.status();
   const std::vector<Birth>& births = *drawn;
   std::vector<Member> population;
@@ -145,11 +145,11 @@ Status ReplayStep(LineageStore& store, const RunContext& ctx, int64_t g, const E
                   bool with_offspring, ReplayReport& report) {
   Result<std::vector<Member>> population = store.Population(ctx.run.id, g);
   if (!population.ok()) return population.status();
-  Result<uint64_t> next = store.FirstBornId(ctx.run.id, g + 1);
+  Result<OrganismId> next = store.FirstBornId(ctx.run.id, g + 1);
   if (!next.ok()) return next.status();
   Result<GenerationOutcome> out =
       RunGeneration(ctx.config, ctx.description, ctx.identity, static_cast<uint32_t>(g),
-                    *population, *next, evaluator);
+                    *population, next->value(), evaluator);
   if (!out.ok()) return out.status();
   const std::string where =
       "generation " + std::to_string(g) + " of run " + std::to_string(ctx.run.id);
@@ -263,7 +263,7 @@ void CompareRows(const TableRows& replayed, const TableRows& stored, const std::
   report.lines.push_back(head + std::to_string(n) + " row(s) identical");
 }
 
-Result<ReplayReport> ReplayOrganism(LineageStore& store, int64_t organism,
+Result<ReplayReport> ReplayOrganism(LineageStore& store, OrganismId organism,
                                     std::optional<int64_t> generation, const Evaluator& evaluator,
                                     bool check_seals) {
   ReplayReport report;
@@ -288,16 +288,16 @@ Result<ReplayReport> ReplayOrganism(LineageStore& store, int64_t organism,
     GenerationOutcome out;
     out.generation = static_cast<uint32_t>(items[i].generation);
     out.food_seed = items[i].food_seed;
-    out.evaluated = {static_cast<uint64_t>(organism)};
+    out.evaluated = {organism.value()};
     out.evaluations = {(*results)[i]};
-    const std::string where = "organism " + std::to_string(organism) + ", generation " +
-                              std::to_string(items[i].generation);
+    const std::string where =
+        "organism " + organism.text() + ", generation " + std::to_string(items[i].generation);
     for (TableRows rows : {EvaluationRows(items[i].run, out),
                            SimulationRows(items[i].run, out, CheckpointWidth::kFull)}) {
       rows.SortByKey();
       Result<TableRows> stored =
           Stored(store, rows, "run_id = ? AND generation = ? AND organism_id = ?",
-                 {items[i].run, items[i].generation, organism});
+                 {items[i].run, items[i].generation, organism.stored()});
       if (!stored.ok()) return stored.status();
       CompareRows(rows, *stored, where, report,
                   SettleSteps(ctx->config.evaluation, ctx->config.physics));

@@ -37,7 +37,7 @@ struct ReplayReport {
 
 // `check_seals`: also check the run's seal chain (verify, which checks every chain once
 // itself, replays many organisms without it).
-Result<ReplayReport> ReplayOrganism(store::LineageStore& store, int64_t organism,
+Result<ReplayReport> ReplayOrganism(store::LineageStore& store, OrganismId organism,
                                     std::optional<int64_t> generation, const Evaluator& evaluator,
                                     bool check_seals = true);
 Result<ReplayReport> ReplayGeneration(store::LineageStore& store, int64_t run, int64_t generation,

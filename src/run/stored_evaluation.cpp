@@ -8,20 +8,19 @@
 namespace forage::run {
 
 Result<std::vector<store::LineageStore::EvaluationKey>> StoredEvaluationKeys(
-    store::LineageStore& store, int64_t organism, std::optional<int64_t> generation) {
+    store::LineageStore& store, OrganismId organism, std::optional<int64_t> generation) {
   Result<std::vector<store::LineageStore::EvaluationKey>> keys =
       store.EvaluationKeys(organism, generation);
   if (!keys.ok() || !keys->empty()) return keys;
   Result<bool> exists = store.HasOrganism(organism);
   if (!exists.ok()) return exists.status();
-  if (!*exists)
-    return Status::NotFound("no organism " + std::to_string(organism) + " in " + store.path());
+  if (!*exists) return Status::NotFound("no organism " + organism.text() + " in " + store.path());
   return Status::NotFound(
-      "organism " + std::to_string(organism) + " has no stored evaluation" +
+      "organism " + organism.text() + " has no stored evaluation" +
       (generation ? " in generation " + std::to_string(*generation) : std::string()));
 }
 
-Result<StoredEvaluation> LoadStoredEvaluation(store::LineageStore& store, int64_t organism,
+Result<StoredEvaluation> LoadStoredEvaluation(store::LineageStore& store, OrganismId organism,
                                               std::optional<int64_t> generation) {
   Result<std::vector<store::LineageStore::EvaluationKey>> keys =
       StoredEvaluationKeys(store, organism, generation);
@@ -55,13 +54,13 @@ Result<StoredEvaluation> LoadStoredEvaluation(store::LineageStore& store, int64_
   const store::TableRows shape{"evaluations", {"trajectory_hash", "fitness"}, 0, {}};
   Result<store::TableRows> row =
       store::StoredRows(store, shape, "run_id = ? AND generation = ? AND organism_id = ?",
-                        {key.run, key.generation, organism});
+                        {key.run, key.generation, organism.stored()});
   if (!row.ok()) return row.status();
   if (row->rows.size() != 1 || !std::holds_alternative<std::string>(row->rows[0][0]) ||
       !std::holds_alternative<double>(row->rows[0][1])) {
     return Status::InvalidInput(store.path() + ": the evaluations row of organism " +
-                                std::to_string(organism) + ", generation " +
-                                std::to_string(key.generation) + " is missing or malformed");
+                                organism.text() + ", generation " + std::to_string(key.generation) +
+                                " is missing or malformed");
   }
   e.trajectory_hash = std::get<std::string>(row->rows[0][0]);
   e.fitness = std::get<double>(row->rows[0][1]);

@@ -28,10 +28,10 @@ struct StoredEvaluation {
 // The organism's stored evaluations (only `generation`'s when given), at least one: an organism
 // that is not in the store, or has no such evaluation, is NotFound with a message saying which.
 Result<std::vector<store::LineageStore::EvaluationKey>> StoredEvaluationKeys(
-    store::LineageStore& store, int64_t organism, std::optional<int64_t> generation);
+    store::LineageStore& store, OrganismId organism, std::optional<int64_t> generation);
 
 // The organism's evaluation in `generation`, or its latest when none is given.
-Result<StoredEvaluation> LoadStoredEvaluation(store::LineageStore& store, int64_t organism,
+Result<StoredEvaluation> LoadStoredEvaluation(store::LineageStore& store, OrganismId organism,
                                               std::optional<int64_t> generation);
 
 }  // namespace forage::run

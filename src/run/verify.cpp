@@ -21,9 +21,9 @@ Status ReplaySample(LineageStore& store, const RunInfo& run, uint32_t k, uint64_
                     const Evaluator& evaluator, std::vector<std::string>& problems,
                     size_t& replayed, bool& stopped) {
   for (int64_t g = 0; g <= run.last_generation; ++g) {
-    Result<std::vector<int64_t>> evaluated = store.ValidlyEvaluated(run.id, g);
+    Result<std::vector<OrganismId>> evaluated = store.ValidlyEvaluated(run.id, g);
     if (!evaluated.ok()) return evaluated.status();
-    std::vector<int64_t> ids = std::move(evaluated).value();
+    std::vector<OrganismId> ids = std::move(evaluated).value();
     RandomStream pick(seed, Purpose::kValidation, static_cast<uint64_t>(run.id),
                       static_cast<uint64_t>(g));
     for (uint32_t i = 0; i < k && !ids.empty(); ++i) {
@@ -38,7 +38,7 @@ Status ReplaySample(LineageStore& store, const RunInfo& run, uint32_t k, uint64_
       }
       if (!r.ok()) {
         problems.push_back("run " + std::to_string(run.id) + ", generation " + std::to_string(g) +
-                           ", organism " + std::to_string(ids[at]) + ": " + r.status().message());
+                           ", organism " + ids[at].text() + ": " + r.status().message());
       } else {
         for (const std::string& d : r->differences) problems.push_back(d);
       }

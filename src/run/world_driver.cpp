@@ -67,12 +67,12 @@ Result<int64_t> FoundStoredWorld(store::LineageStore& store, const WorldSetup& s
                                  const std::string& description_text,
                                  std::shared_ptr<const Genome> seed,
                                  std::optional<int64_t> seed_organism) {
-  Result<uint64_t> first = store.NextOrganismId();
+  Result<OrganismId> first = store.NextOrganismId();
   if (!first.ok()) return first.status();
   Result<int64_t> run = store.NextRunId();
   if (!run.ok()) return run.status();
   WorldEvents founders;
-  Result<WorldState> state = FoundWorld(setup, std::move(seed), *first, founders);
+  Result<WorldState> state = FoundWorld(setup, std::move(seed), first->value(), founders);
   if (!state.ok()) return state.status();
   const WorldConfig& c = setup.config;
   Result<int64_t> experiment =
@@ -102,14 +102,13 @@ Status ContinueWorld(store::LineageStore& store, const store::WorldRecord& world
   Result<WorldState> state = store::StoredWorldState(store, world.run_id, world.last_epoch);
   if (!state.ok()) return state.status();
   // Births continue the store's organism ids: refuse when something else took them since.
-  Result<uint64_t> next_id = store.NextOrganismId();
+  Result<OrganismId> next_id = store.NextOrganismId();
   if (!next_id.ok()) return next_id.status();
-  if (*next_id > state->next_organism) {
-    return Status::InvalidInput(store.path() + ": world " + std::to_string(world.run_id) +
-                                " cannot continue: its next organism id " +
-                                std::to_string(state->next_organism) +
-                                " was taken by another run written since (the store's next is " +
-                                std::to_string(*next_id) + ")");
+  if (next_id->value() > state->next_organism) {
+    return Status::InvalidInput(
+        store.path() + ": world " + std::to_string(world.run_id) +
+        " cannot continue: its next organism id " + std::to_string(state->next_organism) +
+        " was taken by another run written since (the store's next is " + next_id->text() + ")");
   }
   for (int64_t epoch = world.last_epoch; epoch < target_epochs; ++epoch) {
     if (StopRequested()) return Status::Interrupted("stopped between epochs");

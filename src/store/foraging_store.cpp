@@ -81,7 +81,7 @@ Result<std::optional<ForagingMap>> FindMap(LineageStore& store, const OrganismCo
       "AND absorption_radius = ? AND first_x = ? AND first_y = ? AND engine_version = ?" +
       ContextCondition(organism, 10));
   if (!s.ok()) return s.status();
-  BindMapKey(*s, organism.organism, settings);
+  BindMapKey(*s, organism.organism.stored(), settings);
   s->Bind(10, organism.context_hash);
   Result<bool> row = s->Step();
   if (!row.ok()) return row.status();
@@ -118,7 +118,7 @@ Result<std::optional<int64_t>> SaveMap(LineageStore& store, const OrganismContex
       "SELECT 1 FROM maps WHERE organism_id = ? AND kind = ? AND resolution = ? AND timer = ? AND "
       "settle_time = ? AND absorption_radius = ? AND first_x = ? AND first_y = ? AND "
       "engine_version = ?",
-      [&](Statement& q) { BindMapKey(q, organism.organism, s); });
+      [&](Statement& q) { BindMapKey(q, organism.organism.stored(), s); });
   if (!taken.ok()) return taken.status();
   if (*taken) return std::optional<int64_t>();
   Result<Transaction> txn = Transaction::Begin(StoreAccess::Db(store));
@@ -128,7 +128,7 @@ Result<std::optional<int64_t>> SaveMap(LineageStore& store, const OrganismContex
       "first_x, first_y, "
       "engine_version, context_hash) VALUES (?,?,?,?,?,?,?,?,?,?)");
   if (!m.ok()) return m.status();
-  BindMapKey(*m, organism.organism, s);
+  BindMapKey(*m, organism.organism.stored(), s);
   m->Bind(10, organism.context_hash);
   if (Status st = m->Run(); !st.ok()) return st;
   const int64_t id = sqlite3_last_insert_rowid(StoreAccess::Db(store).handle());
@@ -164,7 +164,7 @@ Result<std::optional<ForagingProfile>> FindProfile(LineageStore& store,
       "AND absorption_radius = ? AND seed = ? AND engine_version = ?" +
       ContextCondition(organism, 9));
   if (!q.ok()) return q.status();
-  BindProfileKey(*q, organism.organism, s);
+  BindProfileKey(*q, organism.organism.stored(), s);
   q->Bind(9, organism.context_hash);
   Result<bool> row = q->Step();
   if (!row.ok()) return row.status();
@@ -192,7 +192,7 @@ Result<std::optional<int64_t>> SaveProfile(LineageStore& store, const OrganismCo
       store,
       "SELECT 1 FROM profiles WHERE organism_id = ? AND foods = ? AND trials = ? AND timer = ? "
       "AND settle_time = ? AND absorption_radius = ? AND seed = ? AND engine_version = ?",
-      [&](Statement& q) { BindProfileKey(q, organism.organism, s); });
+      [&](Statement& q) { BindProfileKey(q, organism.organism.stored(), s); });
   if (!taken.ok()) return taken.status();
   if (*taken) return std::optional<int64_t>();
   Result<Transaction> txn = Transaction::Begin(StoreAccess::Db(store));
@@ -202,7 +202,7 @@ Result<std::optional<int64_t>> SaveProfile(LineageStore& store, const OrganismCo
       "seed, engine_version, context_hash) "
       "VALUES (?,?,?,?,?,?,?,?,?)");
   if (!q.ok()) return q.status();
-  BindProfileKey(*q, organism.organism, s);
+  BindProfileKey(*q, organism.organism.stored(), s);
   q->Bind(9, organism.context_hash);
   if (Status st = q->Run(); !st.ok()) return st;
   const int64_t id = sqlite3_last_insert_rowid(StoreAccess::Db(store).handle());

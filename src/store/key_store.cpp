@@ -33,7 +33,7 @@ Result<std::optional<int64_t>> BestOfGeneration(LineageStore& store, int64_t run
   return std::optional<int64_t>(s->Int(0));
 }
 
-Result<bool> IsOrganismOf(LineageStore& store, int64_t organism, int64_t experiment) {
+Result<bool> IsOrganismOf(LineageStore& store, OrganismId organism, int64_t experiment) {
   Result<Statement> s = StoreAccess::Db(store).Prepare(
       "SELECT 1 FROM organisms o JOIN runs r ON r.id = o.run_id WHERE o.id = ? AND "
       "r.experiment_id = ?");

@@ -36,7 +36,7 @@ Result<std::optional<int64_t>> BestOfGeneration(LineageStore& store, int64_t run
                                                 int64_t generation);
 
 // Whether `organism` was born in a run of `experiment`.
-Result<bool> IsOrganismOf(LineageStore& store, int64_t organism, int64_t experiment);
+Result<bool> IsOrganismOf(LineageStore& store, OrganismId organism, int64_t experiment);
 
 // The recorded key organism of a stage, if any.
 Result<std::optional<int64_t>> RecordedKey(LineageStore& store, int64_t experiment);

@@ -426,20 +426,18 @@ Status LineageStore::AppendGeneration(int64_t run_id, const GenerationOutcome& o
   return txn->Commit();
 }
 
-Result<uint64_t> LineageStore::NextOrganismId() {
+Result<OrganismId> LineageStore::NextOrganismId() {
   Result<int64_t> max = db_.QueryInt("SELECT COALESCE(MAX(id), 0) FROM organisms");
   if (!max.ok()) return max.status();
-  return static_cast<uint64_t>(*max) + 1;
+  return OrganismId::Stored(*max + 1);
 }
 
-Result<bool> LineageStore::RunNumbersFree(int64_t run_id, uint64_t first, uint64_t count) {
+Result<bool> LineageStore::RunNumbersFree(int64_t run_id, OrganismId first, uint64_t count) {
   Result<Statement> s = db_.Prepare(
       "SELECT (SELECT COUNT(*) FROM runs WHERE id = ?) + "
       "(SELECT COUNT(*) FROM organisms WHERE id BETWEEN ? AND ?)");
   if (!s.ok()) return s.status();
-  s->Bind(1, run_id)
-      .Bind(2, static_cast<int64_t>(first))
-      .Bind(3, static_cast<int64_t>(first + count - 1));
+  s->Bind(1, run_id).Bind(2, first).Bind(3, OrganismId(first.value() + count - 1));
   Result<bool> row = s->Step();
   if (!row.ok()) return row.status();
   return s->Int(0) == 0;
@@ -472,7 +470,7 @@ Result<std::vector<RunInfo>> LineageStore::Runs() {
     r.experiment_id = s->Int(1);
     r.repeat = static_cast<uint32_t>(s->Int(2));
     r.seed = static_cast<uint64_t>(s->Int(3));
-    if (!s->IsNull(4)) r.seed_organism = s->Int(4);
+    if (!s->IsNull(4)) r.seed_organism = OrganismId::Stored(s->Int(4));
     r.generations = static_cast<uint32_t>(s->Int(5));
     r.ended = s->Int(6) != 0;
     r.last_generation = s->IsNull(7) ? -1 : s->Int(7);
@@ -527,17 +525,17 @@ Result<std::string> LineageStore::ExperimentDescriptionText(int64_t experiment_i
   return s->Text(0);
 }
 
-Result<Genome> LineageStore::OrganismGenome(int64_t organism_id) {
-  Result<std::string> bytes = OrganismGenomeBytes(db_, Genomes(), organism_id, compact_);
+Result<Genome> LineageStore::OrganismGenome(OrganismId organism) {
+  Result<std::string> bytes = OrganismGenomeBytes(db_, Genomes(), organism.stored(), compact_);
   if (!bytes.ok()) {
     if (bytes.status().code() == Status::Code::kNotFound) {
-      return Status::NotFound("no organism " + std::to_string(organism_id) + " in " + path_);
+      return Status::NotFound("no organism " + organism.text() + " in " + path_);
     }
     return bytes.status().WithContext(path_);
   }
   // A stored genome may name a plugin's controller: reading it needs no plugin.
   UnknownControllersAllowed reading;
-  return DecodeBinary(*bytes, path_ + ": genome of organism " + std::to_string(organism_id));
+  return DecodeBinary(*bytes, path_ + ": genome of organism " + organism.text());
 }
 
 LineageStore::LineageStore(std::optional<WriterLock> lock, Database db, std::string path,
@@ -569,24 +567,24 @@ std::string DefaultContextHash() {
   return ContextHash(PhysicsConfig{}, std::string(default_description_text()));
 }
 
-Status LineageStore::CheckOrganismSealed(int64_t organism_id) {
-  Status sealed = CheckBirthSealed(db_, organism_id);
+Status LineageStore::CheckOrganismSealed(OrganismId organism) {
+  Status sealed = CheckBirthSealed(db_, organism.stored());
   return sealed.ok() || sealed.code() == Status::Code::kNotFound ? sealed
                                                                  : sealed.WithContext(path_);
 }
 
-Result<OrganismContext> LineageStore::Organism(int64_t organism_id) {
+Result<OrganismContext> LineageStore::Organism(OrganismId organism) {
   OrganismContext c;
-  c.organism = organism_id;
+  c.organism = organism;
   // What is read of one organism is checked against its birth's seal first (an organism that
   // is not there is reported below, as before).
-  if (Status sealed = CheckBirthSealed(db_, organism_id);
+  if (Status sealed = CheckBirthSealed(db_, organism.stored());
       !sealed.ok() && sealed.code() != Status::Code::kNotFound)
     return sealed.WithContext(path_);
-  Result<Genome> genome = OrganismGenome(organism_id);
+  Result<Genome> genome = OrganismGenome(organism);
   if (!genome.ok()) return genome.status();
   c.genome = std::move(genome).value();
-  Result<int64_t> experiment = ExperimentOf(organism_id);
+  Result<int64_t> experiment = ExperimentOf(organism);
   if (!experiment.ok()) return experiment.status();
   c.experiment_id = *experiment;
   Result<std::string> config_text = ExperimentConfigText(c.experiment_id);
@@ -639,7 +637,7 @@ Result<std::vector<Member>> LineageStore::Population(int64_t run_id, int64_t gen
     const int64_t id = s->Int(0);
     auto it = cache.find(id);
     if (it == cache.end()) {
-      Result<Genome> g = OrganismGenome(id);
+      Result<Genome> g = OrganismGenome(OrganismId::Stored(id));
       if (!g.ok()) return g.status();
       it = cache.emplace(id, std::make_shared<const Genome>(std::move(g).value())).first;
     }
@@ -712,30 +710,30 @@ Result<std::optional<LineageStore::NamedExperiment>> LineageStore::ExperimentNam
   return std::optional<NamedExperiment>(NamedExperiment{s->Int(0), s->Text(1), s->Text(2)});
 }
 
-Result<uint64_t> LineageStore::FirstBornId(int64_t run_id, int64_t generation) {
+Result<OrganismId> LineageStore::FirstBornId(int64_t run_id, int64_t generation) {
   Result<std::vector<int64_t>> id = Ints(
       db_,
       "SELECT COALESCE(MIN(id), (SELECT COALESCE(MAX(id), 0) + 1 FROM organisms)) FROM organisms "
       "WHERE run_id = ? AND birth_generation = ?",
       {run_id, generation});
   if (!id.ok()) return id.status();
-  return static_cast<uint64_t>(id->at(0));
+  return OrganismId::Stored(id->at(0));
 }
 
-Result<bool> LineageStore::HasOrganism(int64_t organism_id) {
+Result<bool> LineageStore::HasOrganism(OrganismId organism) {
   Result<std::vector<int64_t>> found =
-      Ints(db_, "SELECT 1 FROM organisms WHERE id = ?", {organism_id});
+      Ints(db_, "SELECT 1 FROM organisms WHERE id = ?", {organism.stored()});
   if (!found.ok()) return found.status();
   return !found->empty();
 }
 
 Result<std::vector<LineageStore::EvaluationKey>> LineageStore::EvaluationKeys(
-    int64_t organism_id, std::optional<int64_t> generation) {
+    OrganismId organism, std::optional<int64_t> generation) {
   Result<Statement> s = db_.Prepare(
       "SELECT run_id, generation, food_seed FROM evaluations WHERE organism_id = ? AND (? IS NULL "
       "OR generation = ?) ORDER BY generation");
   if (!s.ok()) return s.status();
-  s->Bind(1, organism_id);
+  s->Bind(1, organism);
   if (generation) {
     s->Bind(2, *generation).Bind(3, *generation);
   } else {
@@ -750,20 +748,25 @@ Result<std::vector<LineageStore::EvaluationKey>> LineageStore::EvaluationKeys(
   }
 }
 
-Result<std::vector<int64_t>> LineageStore::ValidlyEvaluated(int64_t run_id, int64_t generation) {
-  return Ints(db_,
-              "SELECT organism_id FROM evaluations WHERE run_id = ? AND generation = ? AND valid = "
-              "1 ORDER BY organism_id",
-              {run_id, generation});
+Result<std::vector<OrganismId>> LineageStore::ValidlyEvaluated(int64_t run_id, int64_t generation) {
+  Result<std::vector<int64_t>> ids =
+      Ints(db_,
+           "SELECT organism_id FROM evaluations WHERE run_id = ? AND generation = ? AND valid = "
+           "1 ORDER BY organism_id",
+           {run_id, generation});
+  if (!ids.ok()) return ids.status();
+  std::vector<OrganismId> organisms;
+  for (int64_t id : *ids) organisms.push_back(OrganismId::Stored(id));
+  return organisms;
 }
 
-Result<int64_t> LineageStore::ExperimentOf(int64_t organism_id) {
+Result<int64_t> LineageStore::ExperimentOf(OrganismId organism) {
   Result<std::vector<int64_t>> e = Ints(
       db_, "SELECT r.experiment_id FROM organisms o JOIN runs r ON r.id = o.run_id WHERE o.id = ?",
-      {organism_id});
+      {organism.stored()});
   if (!e.ok()) return e.status();
   if (e->empty()) {
-    return Status::InvalidInput(path_ + ": organism " + std::to_string(organism_id) +
+    return Status::InvalidInput(path_ + ": organism " + organism.text() +
                                 " belongs to no stored run");
   }
   return e->front();

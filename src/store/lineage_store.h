@@ -10,6 +10,7 @@
 
 #include "engine/evolve/evolution.h"
 #include "engine/evolve/experiment_config.h"
+#include "engine/evolve/organism_id.h"
 #include "engine/genome/description.h"
 #include "engine/genome/genome.h"
 #include "engine/sim/build_fingerprint.h"
@@ -22,7 +23,7 @@ namespace forage::store {
 // A stored organism with what it is simulated under: its experiment's physics and genome
 // description. Every command that simulates or grows a stored organism starts here.
 struct OrganismContext {
-  int64_t organism = 0;
+  OrganismId organism;
   int64_t experiment_id = 0;
   Genome genome;
   PhysicsConfig physics;
@@ -49,7 +50,7 @@ struct RunInfo {
   int64_t experiment_id = 0;
   uint32_t repeat = 0;
   uint64_t seed = 0;
-  std::optional<int64_t> seed_organism;
+  std::optional<OrganismId> seed_organism;
   uint32_t generations = 0;  // planned
   bool ended = false;
   int64_t last_generation = -1;  // the last generation whose population is stored
@@ -89,7 +90,7 @@ class LineageStore {
   Status AppendGeneration(int64_t run_id, const GenerationOutcome& outcome, bool last,
                           uint64_t next_food_seed, const EvaluationSpec& spec);
 
-  Result<uint64_t> NextOrganismId();
+  Result<OrganismId> NextOrganismId();
   Result<int64_t> NextRunId();
   Result<std::vector<RunInfo>> Runs();
   Result<std::string> ExperimentConfigText(int64_t experiment_id);
@@ -99,11 +100,11 @@ class LineageStore {
   Result<int> ExperimentEngineVersion(int64_t experiment_id);
   Result<std::string> ExperimentDescriptionText(int64_t experiment_id);
   Result<std::vector<Member>> Population(int64_t run_id, int64_t generation);
-  Result<Genome> OrganismGenome(int64_t organism_id);
+  Result<Genome> OrganismGenome(OrganismId organism);
   // Ok when the commit of the organism's birth still holds what was sealed (seals.h): what a
   // command that reads one organism checks first. Organism() does it itself.
-  Status CheckOrganismSealed(int64_t organism_id);
-  Result<OrganismContext> Organism(int64_t organism_id);
+  Status CheckOrganismSealed(OrganismId organism);
+  Result<OrganismContext> Organism(OrganismId organism);
 
   // What replay, verify and resume read: the experiments of evolution (a world's experiment,
   // whose config is a world config, is not one; world_store.h reads those).
@@ -120,19 +121,19 @@ class LineageStore {
   Result<std::optional<NamedExperiment>> ExperimentNamed(const std::string& name);
   // The first organism id born into `generation` (where its newborns were numbered from):
   // the next free id when it has none yet.
-  Result<uint64_t> FirstBornId(int64_t run_id, int64_t generation);
-  Result<bool> HasOrganism(int64_t organism_id);
+  Result<OrganismId> FirstBornId(int64_t run_id, int64_t generation);
+  Result<bool> HasOrganism(OrganismId organism);
   // Whether run `run_id` and the organism ids [first, first + count) are all unused.
-  Result<bool> RunNumbersFree(int64_t run_id, uint64_t first, uint64_t count);
+  Result<bool> RunNumbersFree(int64_t run_id, OrganismId first, uint64_t count);
   struct EvaluationKey {
     int64_t run = 0, generation = 0;
     uint64_t food_seed = 0;
   };
   // An organism's stored evaluations, by generation (only `generation`'s when given).
-  Result<std::vector<EvaluationKey>> EvaluationKeys(int64_t organism_id,
+  Result<std::vector<EvaluationKey>> EvaluationKeys(OrganismId organism,
                                                     std::optional<int64_t> generation);
   // The organisms of a run's generation whose evaluation was valid, by id.
-  Result<std::vector<int64_t>> ValidlyEvaluated(int64_t run_id, int64_t generation);
+  Result<std::vector<OrganismId>> ValidlyEvaluated(int64_t run_id, int64_t generation);
   Result<int64_t> SchemaVersion();
   // Births and their genomes and mutations, born into commit `commit` of run `run_id`,
   // inside the caller's transaction (the world writer's; generations use their own).
@@ -144,7 +145,7 @@ class LineageStore {
   // Whether the store has the compact layout (version 10 on), else the previous one (read only).
   bool compact() const { return compact_; }
   // The experiment an organism was born in.
-  Result<int64_t> ExperimentOf(int64_t organism_id);
+  Result<int64_t> ExperimentOf(OrganismId organism);
   Result<std::vector<PluginUse>> ExperimentPlugins(int64_t experiment_id);
 
  private:

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/evolve/organism_id.h"
 #include "engine/util/status.h"
 
 namespace forage::store {
@@ -78,6 +79,7 @@ class Statement {
   // Parameters are 1-based, as in SQLite.
   Statement& Bind(int index, int64_t value);
   Statement& Bind(int index, double value);
+  Statement& Bind(int index, OrganismId id) { return Bind(index, id.stored()); }
   Statement& Bind(int index, std::string_view text);
   Statement& BindBlob(int index, const void* data, size_t size);
   Statement& BindNull(int index);

@@ -59,7 +59,7 @@ Result<Table> Collect(Database& db, const std::string& sql, const std::vector<in
   for (size_t i = 0; i < params.size(); ++i) s->Bind(static_cast<int>(i + 1), params[i]);
   return ReadRows(*s);
 }
-Result<Table> LineageOf(LineageStore& store, int64_t organism) {
+Result<Table> LineageOf(LineageStore& store, OrganismId organism) {
   Result<Table> birth = BirthOf(store, organism);
   if (!birth.ok()) return birth.status();
   return Collect(
@@ -78,7 +78,7 @@ Result<Table> LineageOf(LineageStore& store, int64_t organism) {
       "  (SELECT MAX(e.foods_absorbed) FROM evaluations e WHERE e.organism_id = o.id) AS "
       "foods_absorbed"
       " FROM descent d JOIN organisms o ON o.id = d.id ORDER BY d.depth DESC",
-      {organism});
+      {organism.stored()});
 }
 
 bool RunEndedSinceSnapshot(const std::string& path, int64_t run) {
@@ -154,33 +154,33 @@ Result<Table> HistoryOf(LineageStore& store, int64_t run) {
   return t;
 }
 
-Result<Table> BirthOf(LineageStore& store, int64_t organism) {
+Result<Table> BirthOf(LineageStore& store, OrganismId organism) {
   Result<Table> t = Collect(
       StoreAccess::Db(store),
       "SELECT id, run_id AS run, birth_generation AS generation, birth_slot AS slot, operator, "
       "parent1, parent2, genome_hash, rng_seed, rng_purpose, rng_run, rng_generation, rng_slot "
       "FROM organisms WHERE id = ?",
-      {organism});
+      {organism.stored()});
   if (!t.ok()) return t.status();
   if (t->rows.empty())
-    return Status::NotFound("no organism " + std::to_string(organism) + " in " + store.path());
+    return Status::NotFound("no organism " + organism.text() + " in " + store.path());
   return t;
 }
 
-Result<Table> MutationsOf(LineageStore& store, int64_t organism) {
+Result<Table> MutationsOf(LineageStore& store, OrganismId organism) {
   return Collect(StoreAccess::Db(store),
                  "SELECT ordinal, phase, kind, site, old_value, new_value FROM mutations WHERE "
                  "organism_id = ? "
                  "ORDER BY ordinal",
-                 {organism});
+                 {organism.stored()});
 }
 
-Result<Table> EvaluationsOf(LineageStore& store, int64_t organism) {
+Result<Table> EvaluationsOf(LineageStore& store, OrganismId organism) {
   return Collect(StoreAccess::Db(store),
                  "SELECT generation, valid, invalid_reason, fitness, foods_absorbed, "
                  "trajectory_hash, food_seed "
                  "FROM evaluations WHERE organism_id = ? ORDER BY generation",
-                 {organism});
+                 {organism.stored()});
 }
 
 namespace {

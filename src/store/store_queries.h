@@ -16,7 +16,7 @@ namespace forage::store {
 Result<Table> Collect(Database& db, const std::string& sql, const std::vector<int64_t>& params);
 
 // Oldest first: id, stage, run, generation, operator, mutations, best fitness, foods absorbed.
-Result<Table> LineageOf(LineageStore& store, int64_t organism);
+Result<Table> LineageOf(LineageStore& store, OrganismId organism);
 // Per generation: best, mean, median fitness, most foods absorbed, organisms evaluated.
 // Whether run `run` has an end in the store at `path` now, read through a fresh connection
 // (a reader's own snapshot may predate it); false when that cannot be read.
@@ -25,9 +25,9 @@ bool RunEndedSinceSnapshot(const std::string& path, int64_t run);
 Status RefuseWorldRun(LineageStore& store, int64_t run, const std::string& instead);
 Result<Table> HistoryOf(LineageStore& store, int64_t run);
 // The organism's birth row, or NotFound.
-Result<Table> BirthOf(LineageStore& store, int64_t organism);
-Result<Table> MutationsOf(LineageStore& store, int64_t organism);
-Result<Table> EvaluationsOf(LineageStore& store, int64_t organism);
+Result<Table> BirthOf(LineageStore& store, OrganismId organism);
+Result<Table> MutationsOf(LineageStore& store, OrganismId organism);
+Result<Table> EvaluationsOf(LineageStore& store, OrganismId organism);
 // The best valid evaluation of an experiment's last evaluated generation: organism_id, run_id,
 // generation, fitness, foods_absorbed (no row when nothing was evaluated). Ties go to the
 // lowest organism id.

@@ -18,14 +18,14 @@ std::string Digest(const std::string& job_hash, std::string_view bytes) {
 
 }  // namespace
 
-Result<FinishedJobs> LoadUnfinishedJobs(LineageStore& store, int64_t organism_id,
+Result<FinishedJobs> LoadUnfinishedJobs(LineageStore& store, OrganismId organism,
                                         const std::string& measurement) {
   FinishedJobs finished;
   Result<Statement> q = StoreAccess::Db(store).Prepare(
       "SELECT job, job_hash, result FROM unfinished_jobs WHERE organism_id = ? AND "
       "measurement = ? ORDER BY job");
   if (!q.ok()) return q.status();
-  q->Bind(1, organism_id).Bind(2, measurement);
+  q->Bind(1, organism).Bind(2, measurement);
   for (;;) {
     Result<bool> row = q->Step();
     if (!row.ok()) return row.status();
@@ -47,12 +47,12 @@ Result<FinishedJobs> LoadUnfinishedJobs(LineageStore& store, int64_t organism_id
   return finished;
 }
 
-Status KeepUnfinishedJobs(LineageStore& store, int64_t organism_id, const std::string& measurement,
+Status KeepUnfinishedJobs(LineageStore& store, OrganismId organism, const std::string& measurement,
                           const FinishedJobs& finished) {
   Database& db = StoreAccess::Db(store);
   Result<Transaction> txn = Transaction::Begin(db);
   if (!txn.ok()) return txn.status();
-  if (Status s = ForgetUnfinishedJobs(store, organism_id, measurement); !s.ok()) return s;
+  if (Status s = ForgetUnfinishedJobs(store, organism, measurement); !s.ok()) return s;
   Result<Statement> insert = db.Prepare(
       "INSERT INTO unfinished_jobs (organism_id, measurement, job, job_hash, result) "
       "VALUES (?,?,?,?,?)");
@@ -60,7 +60,7 @@ Status KeepUnfinishedJobs(LineageStore& store, int64_t organism_id, const std::s
   for (const auto& [job, kept] : finished.jobs) {
     std::string bytes = EncodeResult(kept.result);
     bytes += Digest(kept.job_hash, bytes);
-    insert->Bind(1, organism_id)
+    insert->Bind(1, organism)
         .Bind(2, measurement)
         .Bind(3, static_cast<int64_t>(job))
         .Bind(4, kept.job_hash)
@@ -70,12 +70,12 @@ Status KeepUnfinishedJobs(LineageStore& store, int64_t organism_id, const std::s
   return txn->Commit();
 }
 
-Status ForgetUnfinishedJobs(LineageStore& store, int64_t organism_id,
+Status ForgetUnfinishedJobs(LineageStore& store, OrganismId organism,
                             const std::string& measurement) {
   Result<Statement> s = StoreAccess::Db(store).Prepare(
       "DELETE FROM unfinished_jobs WHERE organism_id = ? AND measurement = ?");
   if (!s.ok()) return s.status();
-  s->Bind(1, organism_id).Bind(2, measurement);
+  s->Bind(1, organism).Bind(2, measurement);
   return s->Run();
 }
 

@@ -14,13 +14,13 @@ namespace forage::store {
 
 // What an earlier, interrupted run of the measurement kept (none: empty). A row whose result
 // does not decode is left out and counted in `discarded`: it is simulated again.
-Result<FinishedJobs> LoadUnfinishedJobs(LineageStore& store, int64_t organism_id,
+Result<FinishedJobs> LoadUnfinishedJobs(LineageStore& store, OrganismId organism,
                                         const std::string& measurement);
 // Every finished job, in one transaction, replacing what was kept before.
-Status KeepUnfinishedJobs(LineageStore& store, int64_t organism_id, const std::string& measurement,
+Status KeepUnfinishedJobs(LineageStore& store, OrganismId organism, const std::string& measurement,
                           const FinishedJobs& finished);
 // Once the measurement is stored: its kept jobs are no longer needed.
-Status ForgetUnfinishedJobs(LineageStore& store, int64_t organism_id,
+Status ForgetUnfinishedJobs(LineageStore& store, OrganismId organism,
                             const std::string& measurement);
 
 }  // namespace forage::store

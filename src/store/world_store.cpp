@@ -253,7 +253,7 @@ Result<WorldState> StoredWorldState(LineageStore& store, int64_t run_id, int64_t
   Result<WorldState> state = DecodeWorldState(bytes);
   if (!state.ok()) return state.status().WithContext(where);
   for (WorldOrganism& o : state->organisms) {
-    Result<Genome> genome = store.OrganismGenome(static_cast<int64_t>(o.id));
+    Result<Genome> genome = store.OrganismGenome(OrganismId(o.id));
     if (!genome.ok()) return genome.status().WithContext(where);
     o.genome = std::make_shared<const Genome>(std::move(genome).value());
   }

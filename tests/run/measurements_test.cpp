@@ -56,7 +56,7 @@ class Measurements : public ::testing::Test {
     ASSERT_TRUE(
         Evolve(*store_, Tiny(), std::string(default_description_text()), LocalEvaluator(2), nullptr)
             .ok());
-    Result<store::OrganismContext> o = store_->Organism(1);
+    Result<store::OrganismContext> o = store_->Organism(OrganismId(1));
     ASSERT_TRUE(o.ok()) << o.status().message();
     subject_.genome = o->genome;
     subject_.physics = o->physics;

@@ -197,7 +197,7 @@ TEST(Store, SmallEvolutionHasTheExpectedRowsAndEveryReferenceResolves) {
   EXPECT_EQ(count("SELECT COUNT(*) FROM organism_summary"),
             count("SELECT COUNT(*) FROM organisms"));
   const int64_t newest = count("SELECT MAX(id) FROM organisms");
-  Result<Table> lineage = LineageOf(**s, newest);
+  Result<Table> lineage = LineageOf(**s, OrganismId::Stored(newest));
   ASSERT_TRUE(lineage.ok());
   EXPECT_GE(lineage->rows.size(), 2u);
   EXPECT_EQ(std::get<int64_t>(lineage->rows.back()[0]), newest);

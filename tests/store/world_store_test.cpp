@@ -90,7 +90,7 @@ TEST(WorldStore, EpochStatesReadBackBitForBitWithTheirGenomes) {
   EXPECT_EQ(state->step, 200u);
   for (const WorldOrganism& o : state->organisms) {
     ASSERT_NE(o.genome, nullptr);
-    Result<Genome> stored = store->OrganismGenome(static_cast<int64_t>(o.id));
+    Result<Genome> stored = store->OrganismGenome(OrganismId(o.id));
     ASSERT_TRUE(stored.ok());
     EXPECT_EQ(ContentHash(*stored), ContentHash(*o.genome));
   }
