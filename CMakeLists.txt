@@ -213,6 +213,15 @@ if(MPI_CXX_FOUND)
   target_link_libraries(forage_run PUBLIC MPI::MPI_CXX)
   target_compile_definitions(forage_run PRIVATE FORAGE_WITH_MPI)
 endif()
+# Figures (maps, profiles, histories) as PNG, SVG and PDF: Debian's cairo draws them, in
+# DejaVu Sans (fonts-dejavu-core); the layer needs nothing of the store, run or cli.
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf)
+add_library(forage_figure STATIC
+  src/figure/figure.cpp
+  src/figure/axis_ticks.cpp
+  src/figure/chart.cpp)
+target_link_libraries(forage_figure PUBLIC forage_engine PkgConfig::CAIRO)
+
 # include/forage/: the plugin API, the one header a plugin includes.
 target_include_directories(forage_engine PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_compile_definitions(forage_store PRIVATE FORAGE_VERSION="${PROJECT_VERSION}")
@@ -256,7 +265,7 @@ add_executable(forage
   src/cli/table_output.cpp
   src/cli/forage_commands.cpp
   src/cli/organism_target.cpp
-  src/cli/png_canvas.cpp
+  src/cli/plots.cpp
   src/cli/progress_line.cpp
   src/cli/manual_page.cpp
   src/cli/file_input.cpp
@@ -264,7 +273,7 @@ add_executable(forage
   src/cli/output_file.cpp
   src/cli/interrupts.cpp
   src/cli/arguments.cpp)
-target_link_libraries(forage PRIVATE forage_run forage_store forage_engine CLI11::CLI11)
+target_link_libraries(forage PRIVATE forage_run forage_store forage_figure forage_engine CLI11::CLI11)
 # Plugins call forage's own functions (det:: math, the fitness parts) from the executable.
 set_target_properties(forage PROPERTIES ENABLE_EXPORTS ON)
 

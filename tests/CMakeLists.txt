@@ -35,6 +35,8 @@ add_executable(forage_tests
   engine/util/named_enum_test.cpp
   engine/util/config_schema_test.cpp
   engine/evolve/organism_id_test.cpp
+  figure/axis_ticks_test.cpp
+  figure/figure_test.cpp
   engine/plugin/registry_test.cpp
   store/store_test.cpp
   store/genome_rows_test.cpp
@@ -48,7 +50,7 @@ add_executable(forage_tests
   run/measurements_test.cpp
   engine/sim/build_fingerprint_test.cpp)
 target_include_directories(forage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(forage_tests PRIVATE forage_run forage_store forage_engine GTest::gtest GTest::gtest_main)
+target_link_libraries(forage_tests PRIVATE forage_run forage_store forage_figure forage_engine GTest::gtest GTest::gtest_main)
 target_compile_definitions(forage_tests PRIVATE FORAGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(forage_tests DISCOVERY_TIMEOUT 60)
 

@@ -54,7 +54,9 @@ const std::map<std::string, std::string>& ValueTypes() {
                                                            {"--sim", "INT"},
                                                            {"--data", "FILE"},
                                                            {"--ablation", "zero|frozen|decoy"},
-                                                           {"--seeds", "A-B"}};
+                                                           {"--seeds", "A-B"},
+                                                           {"--size", "WxH"},
+                                                           {"--dpi", "INT"}};
   return types;
 }
 

@@ -13,7 +13,7 @@
 #include "cli/interrupts.h"
 #include "cli/organism_target.h"
 #include "cli/output_file.h"
-#include "cli/png_canvas.h"
+#include "cli/plots.h"
 #include "cli/progress_line.h"
 #include "cli/table_output.h"
 #include "engine/evolve/experiment_config.h"
@@ -46,7 +46,8 @@ struct ForageOptions {
   std::string out;
   std::string conditional;
   std::string scale;
-  std::string data;  // CSV of the plotted numbers
+  std::string data;              // CSV of the plotted numbers
+  std::string figure_size, dpi;  // --size WxH and --dpi of --out
   std::string foods = "10";
   std::string trials = "100";
   std::string seed = "1";
@@ -73,13 +74,6 @@ Result<EvaluationSpec> TargetProtocol(const TargetGenome& target) {
   if (!config.ok()) return config.status();
   return config->evaluation;
 }
-
-// The colour scale of a map: speeds toward the food up to `toward` m/s are red, away up to
-// `away` m/s blue (both > 0); --scale MIN,MAX sets them to MAX and -MIN.
-struct ColourScale {
-  double away = 1, toward = 1;
-  Rgb Of(double speed) const { return SpeedColour(speed, speed > 0 ? toward : away); }
-};
 
 Result<TargetGenome> Target(const ForageOptions& o) {
   TargetGenome t;
@@ -110,9 +104,14 @@ Result<TargetGenome> Target(const ForageOptions& o) {
   return t;
 }
 
-// --out and --data must not reach the store or the genome file the target was read from.
-Status CheckOut(const ForageOptions& o) {
-  if (o.out.empty() && o.data.empty()) return Status::Ok();
+// --out and --data must not reach the store or the genome file the target was read from; the
+// figure's format, --size and --dpi are checked too, before any work.
+Result<std::optional<FigureOutput>> CheckOut(const ForageOptions& o,
+                                             const figure::FigureSize& defaults) {
+  if (o.out.empty() && (!o.figure_size.empty() || !o.dpi.empty()))
+    return Status::InvalidInput("--size and --dpi shape the --out figure; give --out FILE too");
+  std::optional<FigureOutput> figure;
+  if (o.out.empty() && o.data.empty()) return figure;
   OutputGuard guard;
   if (std::optional<int64_t> id = ParseInt64(o.target); id && *id > 0) {
     guard.ProtectStore(o.db);
@@ -121,11 +120,15 @@ Status CheckOut(const ForageOptions& o) {
   }
   if (!o.out.empty()) {
     if (Status s = guard.Check("--out", o.out); !s.ok()) return s;
-    if (Status s = Canvas::CheckFormat("--out", o.out); !s.ok()) return s;
+    Result<FigureOutput> checked =
+        CheckFigureOutput("--out", o.out, o.figure_size, o.dpi, defaults);
+    if (!checked.ok()) return checked.status();
+    figure = *checked;
   }
-  if (o.data.empty()) return Status::Ok();
+  if (o.data.empty()) return figure;
   if (!o.out.empty()) guard.ProtectInput(o.out);  // the two outputs must differ too
-  return guard.Check("--data", o.data);
+  if (Status s = guard.Check("--data", o.data); !s.ok()) return s;
+  return figure;
 }
 
 // --scale V (the same both ways) or MIN,MAX (MIN < 0 < MAX), in m/s.
@@ -215,100 +218,6 @@ std::string Fixed(double v, int digits) {
   return buffer;
 }
 
-Status DrawMap(const ForagingMap& map, const std::string& label, const ColourScale& scale,
-               const std::string& path) {
-  const uint32_t n = map.settings.resolution;
-  const int cell = std::max(2, 600 / static_cast<int>(n));
-  const int side = cell * static_cast<int>(n);
-  const int left = 60, right = 30, title = 56, axis = 44, legend = 70;
-  Canvas c(left + side + right, title + side + axis + legend, Rgb{245, 245, 245});
-  const Rgb ink{20, 20, 20};
-  std::string heading = label + " - " +
-                        (map.settings.conditional ? "conditional foraging map" : "foraging map") +
-                        " " + std::to_string(n) + " x " + std::to_string(n) + ", timer " +
-                        FormatDouble(map.settings.timer) + " s";
-  c.Text(left, 10, heading, Canvas::TextWidth(heading, 2) <= c.width() - left - 10 ? 2 : 1, ink);
-  std::string sub = std::to_string(map.cells.size()) +
-                    " cells, none within 4 m; colour: mean approach speed; dot: food reached";
-  if (map.settings.conditional) {
-    sub = "first food (ring) at (" + FormatDouble((*map.settings.conditional)[0]) + ", " +
-          FormatDouble((*map.settings.conditional)[1]) +
-          ") m; cells: the second food, from where the first was reached";
-  }
-  c.Text(left, 34, sub, 1, ink);
-  const double w = map.settings.half_width;
-  const double spacing = 2 * w / static_cast<double>(n - 1);
-  // Cell centres sit at -w + spacing * index, so metre x maps to the pixel below.
-  auto px = [&](double x) {
-    return left + static_cast<int>(std::lround((x + w) / spacing * cell + cell / 2.0));
-  };
-  auto py = [&](double y) {
-    return title + side - static_cast<int>(std::lround((y + w) / spacing * cell + cell / 2.0));
-  };
-  c.Fill(left, title, side, side, Rgb{200, 200, 200});
-  for (const MapCell& m : map.cells) {
-    const int col = static_cast<int>(std::lround((m.position[0] + w) / spacing));
-    const int row =
-        static_cast<int>(n) - 1 - static_cast<int>(std::lround((m.position[1] + w) / spacing));
-    const Rgb colour = m.missed_first ? kMissedColour : scale.Of(m.speed);
-    c.Fill(left + col * cell, title + row * cell, cell, cell, colour);
-    if (m.missed_first && cell >= 6)
-      c.Line(left + col * cell, title + row * cell, left + (col + 1) * cell - 1,
-             title + (row + 1) * cell - 1, Rgb{200, 230, 200});
-    if (m.absorbed) {
-      const int d = std::max(1, cell / 4);
-      c.Fill(left + col * cell + cell / 2 - d / 2, title + row * cell + cell / 2 - d / 2, d, d,
-             Rgb{255, 255, 255});
-    }
-  }
-  // Axes in metres, the organism's start at the origin.
-  c.Line(left, title + side, left + side, title + side, ink);
-  c.Line(left - 1, title, left - 1, title + side, ink);
-  const double step = w >= 8 ? 5 : w >= 4 ? 2 : 1;
-  for (double v = -std::floor(w / step) * step; v <= w + 1e-9; v += step) {
-    const std::string t = FormatDouble(v);
-    c.Line(px(v), title + side, px(v), title + side + 5, ink);
-    c.Text(px(v) - Canvas::TextWidth(t, 1) / 2, title + side + 8, t, 1, ink);
-    c.Line(left - 6, py(v), left - 1, py(v), ink);
-    c.Text(left - 10 - Canvas::TextWidth(t, 1), py(v) - 4, t, 1, ink);
-  }
-  c.Text(left + side / 2 - 14, title + side + 22, "x (m)", 1, ink);
-  c.Text(6, title - 14, "y (m)", 1, ink);
-  // The organism at the origin, heading +x (right).
-  const int cx = px(0), cy = py(0);
-  c.Fill(cx - 4, cy - 4, 9, 9, Rgb{255, 255, 255});
-  for (int t = -1; t <= 1; ++t)
-    c.Line(cx, cy + t, cx + std::max(24, cell * 2), cy + t, Rgb{255, 255, 255});
-  c.Text(cx + std::max(26, cell * 2 + 2), cy - 6, "heading", 1, Rgb{255, 255, 255});
-  if (map.settings.conditional) {
-    const Vec2& f = *map.settings.conditional;
-    const int fx = std::clamp(px(f[0]), left, left + side - 1);
-    const int fy = std::clamp(py(f[1]), title, title + side - 1);
-    for (int a = 0; a < 64; ++a) {  // a ring 8 px across, in black and white
-      const double t = 2 * M_PI * a / 64;
-      c.Fill(fx + static_cast<int>(std::lround(8 * det::Cos(t))),
-             fy + static_cast<int>(std::lround(8 * det::Sin(t))), 2, 2, Rgb{0, 0, 0});
-    }
-    c.Text(fx + 11, fy - 4, "first food", 1, Rgb{0, 0, 0});
-  }
-  // Legend: away (blue) .. slow (dark) .. toward (red).
-  const int ly = title + side + axis, lw = side / 2;
-  for (int i = 0; i < lw; ++i) {
-    const double u = 2.0 * i / (lw - 1) - 1.0;
-    c.Fill(left + i, ly, 1, 16, scale.Of(u < 0 ? u * scale.away : u * scale.toward));
-  }
-  c.Text(left, ly + 22, "-" + Fixed(scale.away, 2) + " m/s (away)", 1, ink);
-  c.Text(left + lw / 2 - 4, ly + 22, "0", 1, ink);
-  const std::string toward = "+" + Fixed(scale.toward, 2) + " m/s (toward)";
-  c.Text(left + lw - Canvas::TextWidth(toward, 1), ly + 22, toward, 1, ink);
-  c.Text(left, ly + 38, "mean approach speed to the cell's food", 1, ink);
-  if (map.settings.conditional) {
-    c.Fill(left + lw + 30, ly, 16, 16, kMissedColour);
-    c.Text(left + lw + 52, ly + 4, "first food missed", 1, ink);
-  }
-  return c.Write(path);
-}
-
 int RunMap(const ForageOptions& o) {
   MapSettings settings;
   Result<uint64_t> n = Integer("--resolution", o.resolution, 2, 1001);
@@ -336,7 +245,8 @@ int RunMap(const ForageOptions& o) {
   if (!fixed_scale.ok()) return Fail(fixed_scale.status());
   Result<std::unique_ptr<Evaluator>> evaluator = EvaluatorFor(o.threads);
   if (!evaluator.ok()) return Fail(evaluator.status());
-  if (Status s = CheckOut(o); !s.ok()) return Fail(s);
+  Result<std::optional<FigureOutput>> out = CheckOut(o, kMapSize);
+  if (!out.ok()) return Fail(out.status());
   auto target = Target(o);
   if (!target.ok()) return Fail(target.status());
   // The store keeps intact maps; an ablated one is the control, drawn and not stored.
@@ -381,7 +291,9 @@ int RunMap(const ForageOptions& o) {
         mean / static_cast<double>(map->cells.size()));
   }
   if (!o.out.empty()) {
-    if (Status s = DrawMap(*map, target->label, colours, o.out); !s.ok()) return Fail(s);
+    if (Status s = WriteFigure(**out, MapFigure(*map, target->label, colours, (*out)->size));
+        !s.ok())
+      return Fail(s);
     if (!o.json)
       std::printf("map written to %s (colour scale -%s to +%s m/s)\n", EscapeControl(o.out).c_str(),
                   Fixed(colours.away, 3).c_str(), Fixed(colours.toward, 3).c_str());
@@ -405,48 +317,6 @@ bool RatioDefined(const ForagingProfile& p, size_t k) {
   return k == 0 || p.success[k - 1] > 0;
 }
 
-Status DrawProfile(const ForagingProfile& p, const std::string& label, const std::string& path) {
-  const int bars = static_cast<int>(p.settings.foods);
-  const int bw = 48, gap = 16, left = 70, top = 76, height = 300;
-  Canvas c(std::max(left + bars * (bw + gap) + 40, 760), top + height + 86, Rgb{245, 245, 245});
-  const Rgb ink{20, 20, 20};
-  const std::string heading = label + " - foraging profile, " + std::to_string(p.settings.trials) +
-                              " trials of " + std::to_string(p.settings.foods) +
-                              " random food sources, timer " + FormatDouble(p.settings.timer) +
-                              " s";
-  c.Text(20, 10, heading, Canvas::TextWidth(heading, 2) <= c.width() - 40 ? 2 : 1, ink);
-  c.Text(20, 36,
-         "bars: share of trials that reached at least k food sources; below: chance to go on after "
-         "k-1",
-         1, ink);
-  c.Line(left - 4, top, left - 4, top + height, ink);
-  c.Line(left - 4, top + height, left + bars * (bw + gap), top + height, ink);
-  for (int tick = 0; tick <= 4; ++tick) {
-    const int y = top + height - tick * height / 4;
-    c.Line(left - 8, y, left - 4, y, ink);
-    const std::string t = std::to_string(tick * 25) + " %";
-    c.Text(left - 12 - Canvas::TextWidth(t, 1), y - 4, t, 1, ink);
-  }
-  c.Text(8, top - 18, "success (% of trials)", 1, ink);
-  for (int k = 0; k < bars; ++k) {
-    const int x = left + k * (bw + gap);
-    const int h = static_cast<int>(std::lround(p.success[static_cast<size_t>(k)] * height));
-    c.Fill(x, top + height - h, bw, h, Rgb{200, 60, 50});
-    c.Text(x + 8, top + height - h - 12, Fixed(100 * p.success[static_cast<size_t>(k)], 1), 1, ink);
-    c.Text(x + bw / 2 - 4, top + height + 8, std::to_string(k + 1), 1, ink);
-    if (RatioDefined(p, static_cast<size_t>(k)))
-      c.Text(x + 6, top + height + 28, Fixed(p.ratio[static_cast<size_t>(k)], 2), 1,
-             Rgb{90, 90, 90});
-  }
-  c.Text(8, top + height + 8, "k", 1, ink);
-  c.Text(8, top + height + 28, "ratio", 1, Rgb{90, 90, 90});
-  c.Text(left, top + height + 48,
-         "k: food sources reached; ratio: success(k) / success(k-1), absent where no trial "
-         "reached k-1",
-         1, ink);
-  return c.Write(path);
-}
-
 int RunProfile(const ForageOptions& o) {
   ProfileSettings settings;
   Result<uint64_t> foods = Integer("--foods", o.foods, 1, 100);
@@ -466,7 +336,8 @@ int RunProfile(const ForageOptions& o) {
   settings.ablation = *ablation;
   Result<std::unique_ptr<Evaluator>> evaluator = EvaluatorFor(o.threads);
   if (!evaluator.ok()) return Fail(evaluator.status());
-  if (Status s = CheckOut(o); !s.ok()) return Fail(s);
+  Result<std::optional<FigureOutput>> out = CheckOut(o, figure::FigureSize{});
+  if (!out.ok()) return Fail(out.status());
   auto target = Target(o);
   if (!target.ok()) return Fail(target.status());
   const bool storable = target->store && !settings.ablation;
@@ -496,7 +367,8 @@ int RunProfile(const ForageOptions& o) {
     }
   }
   if (!o.out.empty()) {
-    if (Status s = DrawProfile(*p, target->label, o.out); !s.ok()) return Fail(s);
+    if (Status s = WriteFigure(**out, ProfileFigure(*p, target->label, (*out)->size)); !s.ok())
+      return Fail(s);
     if (!o.json) std::printf("profile written to %s\n", EscapeControl(o.out).c_str());
   }
   if (!o.data.empty()) {
@@ -680,8 +552,10 @@ void AddForagingCommands(CLI::App& app, int* exit_code) {
                   "Colour scale in m/s, V or MIN,MAX, so maps compare (default: the fastest cell)");
   map->add_option("--data", o->data, "CSV file of every cell drawn")->check(NonEmptyPath());
   map->add_option("--threads", o->threads, "Threads (0: every core)")->capture_default_str();
-  map->add_option("--out", o->out, "PNG file to draw (SVG if it ends in .svg)")
+  map->add_option("--out", o->out, "Figure file to draw: .png, .svg or .pdf")
       ->check(NonEmptyPath());
+  map->add_option("--size", o->figure_size, "The figure's size, WxH pixels at 96 dpi (720x860)");
+  map->add_option("--dpi", o->dpi, "PNG resolution, dots per inch (96)");
   map->add_option("--ablation", o->ablation,
                   "Ablate the food sensors (zero, frozen or decoy): the map's control, not stored");
   map->add_flag("--json", o->json, "Every cell as JSON");
@@ -697,8 +571,11 @@ void AddForagingCommands(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   profile->add_option("--seed", o->seed, "Seed of the trials' food")->capture_default_str();
   profile->add_option("--threads", o->threads, "Threads (0: every core)")->capture_default_str();
-  profile->add_option("--out", o->out, "PNG file to draw (SVG if it ends in .svg)")
+  profile->add_option("--out", o->out, "Figure file to draw: .png, .svg or .pdf")
       ->check(NonEmptyPath());
+  profile->add_option("--size", o->figure_size,
+                      "The figure's size, WxH pixels at 96 dpi (800x480)");
+  profile->add_option("--dpi", o->dpi, "PNG resolution, dots per inch (96)");
   profile->add_option("--data", o->data, "CSV file of the rates drawn")->check(NonEmptyPath());
   profile->add_option("--ablation", o->ablation,
                       "Ablate the food sensors (zero, frozen or decoy): the control, not stored");

@@ -19,7 +19,7 @@
 #include "cli/interrupts.h"
 #include "cli/organism_target.h"
 #include "cli/output_file.h"
-#include "cli/png_canvas.h"
+#include "cli/plots.h"
 #include "cli/progress_line.h"
 #include "cli/table_output.h"
 #include "cli/world_commands.h"
@@ -136,134 +136,91 @@ int RunLineage(const StoreOptions& o) {
   return 0;
 }
 
-struct Series {
-  std::string label;
-  Rgb colour;
-  std::vector<std::pair<int64_t, double>> points;  // (generation, fitness)
-};
-
-// Fitness per generation on a log scale, one line per series.
-Status PlotSeries(const std::vector<Series>& series, const std::string& title,
-                  const std::string& path) {
-  const int left = 70, top = 62, w = 640, h = 320;
-  Canvas c(left + w + 30, top + h + 60, Rgb{245, 245, 245});
-  const Rgb ink{20, 20, 20};
-  c.Text(20, 12, title, 2, ink);
-  c.Text(8, top - 20, "fitness (log scale)", 1, ink);
-  double lo = 1e300, hi = 0;
-  int64_t last = 1;
-  for (const Series& s : series) {
-    for (const auto& [g, v] : s.points) {
-      last = std::max(last, g);
-      if (v > 0) {
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
-      }
-    }
-  }
-  if (!(hi > 0)) {
-    lo = 1;
-    hi = 10;
-  }
-  // det:: rather than libm, so that the same store draws the same pixels on every CPU.
-  const double l0 = std::floor(det::Log10(lo)), l1 = std::max(l0 + 1, std::ceil(det::Log10(hi)));
-  auto y_of = [&](double v) {
-    const double l = v > 0 ? det::Log10(v) : l0;
-    return top + h - static_cast<int>(std::lround((l - l0) / (l1 - l0) * h));
-  };
-  auto x_of = [&](int64_t g) { return left + static_cast<int>(g * w / last); };
-  c.Line(left, top, left, top + h, ink);
-  c.Line(left, top + h, left + w, top + h, ink);
-  for (double e = l0; e <= l1; e += 1) {
-    const int y = y_of(det::Exp10(e));
-    c.Line(left - 5, y, left, y, ink);
-    const std::string t = std::fabs(e) <= 4 ? FormatDouble(det::Exp10(e))
-                                            : "1e" + std::to_string(static_cast<int>(e));
-    c.Text(left - 8 - Canvas::TextWidth(t, 1), y - 4, t, 1, ink);
-  }
-  for (int64_t g = 0; g <= last; g += std::max<int64_t>(1, last / 10)) {
-    c.Text(x_of(g) - 4, top + h + 8, std::to_string(g), 1, ink);
-  }
-  c.Text(left + w / 2 - 30, top + h + 24, "generation", 1, ink);
-  int legend_x = left + 10;
-  for (const Series& s : series) {
-    for (size_t i = 1; i < s.points.size(); ++i) {
-      c.Line(x_of(s.points[i - 1].first), y_of(s.points[i - 1].second), x_of(s.points[i].first),
-             y_of(s.points[i].second), s.colour);
-    }
-    if (series.size() <= 12) {
-      c.Fill(legend_x, top + 8, 12, 4, s.colour);
-      c.Text(legend_x + 16, top + 4, s.label, 1, ink);
-      legend_x += 24 + Canvas::TextWidth(s.label, 1);
-    }
-  }
-  return c.Write(path);
-}
-
-Rgb Palette(size_t i) {
-  static const Rgb colours[] = {{200, 50, 40},  {40, 90, 200},  {30, 150, 70}, {200, 130, 20},
-                                {140, 60, 170}, {20, 160, 170}, {120, 80, 40}, {200, 60, 140}};
-  return colours[i % 8];
-}
-
-Status CheckPlot(const StoreOptions& o) {
+// The --plot file, checked (format, --size, --dpi, never the store) before anything is read.
+Result<std::optional<FigureOutput>> CheckPlot(const StoreOptions& o) {
   OutputGuard guard;
   guard.ProtectStore(o.db);
+  std::optional<FigureOutput> plot;
   if (!o.plot.empty()) {
     if (Status st = guard.Check("--plot", o.plot); !st.ok()) return st;
-    if (Status st = Canvas::CheckFormat("--plot", o.plot); !st.ok()) return st;
+    Result<FigureOutput> checked = CheckFigureOutput("--plot", o.plot, o.figure_size, o.dpi);
+    if (!checked.ok()) return checked.status();
+    plot = *checked;
     guard.ProtectInput(o.plot);
+  } else if (!o.figure_size.empty() || !o.dpi.empty()) {
+    return Status::InvalidInput("--size and --dpi shape the --plot figure; give --plot FILE too");
   }
-  if (!o.data.empty()) return guard.Check("--data", o.data);
-  return Status::Ok();
+  if (!o.data.empty()) {
+    if (Status st = guard.Check("--data", o.data); !st.ok()) return st;
+  }
+  return plot;
+}
+
+// "stage 'stage1' (experiment 1)": what a figure's title calls an experiment.
+std::string StageName(store::LineageStore& s, int64_t experiment) {
+  Result<ExperimentConfig> config = s.StoredExperimentConfig(experiment);
+  const std::string id = "experiment " + std::to_string(experiment);
+  return config.ok() ? "stage '" + config->name + "' (" + id + ")" : id;
 }
 
 int RunStageHistory(const StoreOptions& o) {
-  if (Status st = CheckPlot(o); !st.ok()) return Fail(st);
+  Result<std::optional<FigureOutput>> plot = CheckPlot(o);
+  if (!plot.ok()) return Fail(plot.status());
   auto s = OpenForReading(o);
   if (!s.ok()) return Fail(s.status());
   Result<int64_t> experiment = store::FindStage(**s, o.stage);
   if (!experiment.ok()) return Fail(experiment.status());
   Result<std::vector<int64_t>> runs = store::RunIdsOf(**s, *experiment);
   if (!runs.ok()) return Fail(runs.status());
-  std::vector<Series> series;
+  Result<std::vector<store::RunInfo>> infos = (*s)->Runs();
+  if (!infos.ok()) return Fail(infos.status());
+  std::vector<RepeatHistory> repeats;
   store::Table all;
   all.columns = {"run", "generation", "best", "mean", "median", "max_foods_absorbed", "organisms"};
   for (size_t i = 0; i < runs->size(); ++i) {
     const int64_t run = (*runs)[i];
     Result<store::Table> t = store::HistoryOf(**s, run);
     if (!t.ok()) return Fail(t.status());
-    Series line{"run " + std::to_string(run), Palette(i), {}};
+    uint32_t repeat = static_cast<uint32_t>(i);
+    for (const store::RunInfo& info : *infos)
+      if (info.id == run) repeat = info.repeat;
+    RepeatHistory line{"repeat " + std::to_string(repeat) + " (run " + std::to_string(run) + ")",
+                       {}};
     for (const store::Row& row : t->rows) {
-      line.points.push_back({std::get<int64_t>(row[0]), std::get<double>(row[1])});
+      line.best.push_back({std::get<int64_t>(row[0]), std::get<double>(row[1])});
       store::Row r{run};
       r.insert(r.end(), row.begin(), row.end());
       all.rows.push_back(r);
     }
-    series.push_back(line);
+    repeats.push_back(line);
   }
   PrintTable(all, o.json);
   if (!o.data.empty()) {
     if (Status st = WriteOutputFile(o.data, CsvText(all)); !st.ok()) return Fail(st);
   }
-  if (!o.plot.empty()) {
-    if (Status st =
-            PlotSeries(series, "stage " + o.stage + " - best fitness of each repeat", o.plot);
-        !st.ok()) {
+  if (*plot) {
+    const std::string title = StageName(**s, *experiment) + ": " + std::to_string(repeats.size()) +
+                              (repeats.size() == 1 ? " repeat" : " repeats");
+    if (Status st = WriteFigure(**plot, StageHistoryFigure(title, repeats, (*plot)->size));
+        !st.ok())
       return Fail(st);
-    }
-    if (!o.json) std::printf("plot written to %s\n", o.plot.c_str());
+    if (!o.json) std::printf("plot written to %s\n", EscapeControl(o.plot).c_str());
   }
   return 0;
 }
 
 int RunHistory(const StoreOptions& o) {
-  if (o.world) return RunWorldHistory(o.db, o.run, o.plot, o.data, o.json);
+  if (o.world) {
+    Result<std::optional<FigureOutput>> plot = CheckPlot(o);
+    if (!plot.ok()) return Fail(plot.status());
+    return RunWorldHistory(o.db, o.run, *plot, o.data, o.json);
+  }
   if (!o.stage.empty()) return RunStageHistory(o);
   if (o.run.empty()) return Fail(Status::InvalidInput("history: give --run R or --stage S"));
   Result<int64_t> run = PositiveId("--run", o.run);
   if (!run.ok()) return Fail(run.status());
-  if (Status st = CheckPlot(o); !st.ok()) return Fail(st);
+  Result<std::optional<FigureOutput>> plot = CheckPlot(o);
+  if (!plot.ok()) return Fail(plot.status());
   auto s = OpenForReading(o);
   if (!s.ok()) return Fail(s.status());
   Result<store::Table> t = store::HistoryOf(**s, *run);
@@ -272,20 +229,25 @@ int RunHistory(const StoreOptions& o) {
   if (!o.data.empty()) {
     if (Status st = WriteOutputFile(o.data, CsvText(*t)); !st.ok()) return Fail(st);
   }
-  if (!o.plot.empty()) {
-    Series best{"best", Rgb{200, 50, 40}, {}}, mean{"mean", Rgb{110, 110, 110}, {}},
-        median{"median", Rgb{40, 90, 200}, {}};
+  if (*plot) {
+    FitnessPoints best, mean, median;
     for (const store::Row& row : t->rows) {
-      best.points.push_back({std::get<int64_t>(row[0]), std::get<double>(row[1])});
-      mean.points.push_back({std::get<int64_t>(row[0]), std::get<double>(row[2])});
-      median.points.push_back({std::get<int64_t>(row[0]), std::get<double>(row[3])});
+      best.push_back({std::get<int64_t>(row[0]), std::get<double>(row[1])});
+      mean.push_back({std::get<int64_t>(row[0]), std::get<double>(row[2])});
+      median.push_back({std::get<int64_t>(row[0]), std::get<double>(row[3])});
     }
-    if (Status st = PlotSeries({best, median, mean},
-                               "run " + std::to_string(*run) + " - fitness per generation", o.plot);
-        !st.ok()) {
+    std::string title = "run " + std::to_string(*run);
+    Result<std::vector<store::RunInfo>> runs = (*s)->Runs();
+    if (!runs.ok()) return Fail(runs.status());
+    for (const store::RunInfo& info : *runs) {
+      if (info.id == *run)
+        title +=
+            ": " + StageName(**s, info.experiment_id) + ", repeat " + std::to_string(info.repeat);
+    }
+    if (Status st = WriteFigure(**plot, RunHistoryFigure(title, best, median, mean, (*plot)->size));
+        !st.ok())
       return Fail(st);
-    }
-    if (!o.json) std::printf("plot written to %s\n", o.plot.c_str());
+    if (!o.json) std::printf("plot written to %s\n", EscapeControl(o.plot).c_str());
   }
   return 0;
 }
@@ -372,8 +334,12 @@ void AddReadingCommands(CLI::App& app, int* exit_code) {
   history->add_flag("--json", o->json, "JSON output");
   history
       ->add_option("--plot", o->plot,
-                   "Draw best, median and mean fitness (log scale) to this PNG (SVG if *.svg)")
+                   "Draw the history (fitness on a log scale; --world: the census) to this file: "
+                   ".png, .svg or .pdf")
       ->check(NonEmptyPath());
+  history->add_option("--size", o->figure_size,
+                      "The figure's size, WxH pixels at 96 dpi (800x480)");
+  history->add_option("--dpi", o->dpi, "PNG resolution, dots per inch (96)");
   history->add_option("--data", o->data, "CSV file of the numbers drawn")->check(NonEmptyPath());
   history->callback([o, exit_code] { *exit_code = RunHistory(*o); });
 

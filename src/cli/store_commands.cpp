@@ -19,7 +19,6 @@
 #include "cli/interrupts.h"
 #include "cli/organism_target.h"
 #include "cli/output_file.h"
-#include "cli/png_canvas.h"
 #include "cli/progress_line.h"
 #include "cli/table_output.h"
 #include "cli/world_commands.h"

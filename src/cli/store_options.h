@@ -21,6 +21,7 @@ struct StoreOptions {
   std::string seed, repeats, generations, population, threads = "0";
   std::string id, run, sql, generation, replay_count = "0", verify_seed = "1";
   std::string stage, validation_seed = "2012", plot;
+  std::string figure_size, dpi;     // --size WxH, --dpi N of a --plot figure
   std::string shard;                // evolve --shard I/N
   std::vector<std::string> shards;  // merge SHARD...
   bool genome_text = false;

@@ -9,7 +9,6 @@
 #include "cli/file_input.h"
 #include "cli/interrupts.h"
 #include "cli/output_file.h"
-#include "cli/png_canvas.h"
 #include "cli/table_output.h"
 #include "engine/genome/description.h"
 #include "engine/genome/genome_check.h"
@@ -206,52 +205,6 @@ int RunReplayWorld(const WorldOptions& o) {
   return 2;
 }
 
-// Population and births and deaths per census over simulated time, on linear axes.
-Status PlotCensus(const std::vector<store::CensusRow>& rows, const std::string& title,
-                  const std::string& path) {
-  const int left = 70, top = 62, w = 640, h = 320;
-  Canvas c(left + w + 30, top + h + 60, Rgb{245, 245, 245});
-  const Rgb ink{20, 20, 20};
-  c.Text(20, 12, title, 2, ink);
-  c.Text(8, top - 20, "organisms; births and deaths per census", 1, ink);
-  double x_max = 1, y_max = 1;
-  for (const store::CensusRow& r : rows) {
-    x_max = std::max(x_max, r.seconds);
-    y_max = std::max({y_max, static_cast<double>(r.population), static_cast<double>(r.births),
-                      static_cast<double>(r.deaths)});
-  }
-  auto x_of = [&](double s) { return left + static_cast<int>(std::lround(s / x_max * w)); };
-  auto y_of = [&](double v) { return top + h - static_cast<int>(std::lround(v / y_max * h)); };
-  c.Line(left, top, left, top + h, ink);
-  c.Line(left, top + h, left + w, top + h, ink);
-  for (int k = 0; k <= 5; ++k) {
-    const double v = y_max * k / 5;
-    const std::string t = FormatDouble(std::round(v * 10) / 10);
-    c.Line(left - 5, y_of(v), left, y_of(v), ink);
-    c.Text(left - 8 - Canvas::TextWidth(t, 1), y_of(v) - 4, t, 1, ink);
-    const double s = x_max * k / 5;
-    const std::string ts = FormatDouble(std::round(s));
-    c.Text(x_of(s) - Canvas::TextWidth(ts, 1) / 2, top + h + 8, ts, 1, ink);
-  }
-  c.Text(left + w / 2 - 50, top + h + 24, "simulated seconds", 1, ink);
-  const std::pair<std::string, Rgb> series[] = {
-      {"population", Rgb{40, 90, 200}}, {"births", Rgb{30, 150, 70}}, {"deaths", Rgb{200, 50, 40}}};
-  int legend_x = left + 10;
-  for (size_t k = 0; k < 3; ++k) {
-    auto value = [&](const store::CensusRow& r) {
-      return static_cast<double>(k == 0 ? r.population : k == 1 ? r.births : r.deaths);
-    };
-    for (size_t i = 1; i < rows.size(); ++i) {
-      c.Line(x_of(rows[i - 1].seconds), y_of(value(rows[i - 1])), x_of(rows[i].seconds),
-             y_of(value(rows[i])), series[k].second);
-    }
-    c.Fill(legend_x, top + 8, 12, 4, series[k].second);
-    c.Text(legend_x + 16, top + 4, series[k].first, 1, ink);
-    legend_x += 24 + Canvas::TextWidth(series[k].first, 1);
-  }
-  return c.Write(path);
-}
-
 }  // namespace
 
 Result<store::WorldRecord> ChosenWorld(store::LineageStore& store, const std::string& run) {
@@ -267,18 +220,8 @@ Result<store::WorldRecord> ChosenWorld(store::LineageStore& store, const std::st
   return worlds->back();
 }
 
-int RunWorldHistory(const std::string& db, const std::string& run, const std::string& plot,
-                    const std::string& data, bool json) {
-  OutputGuard guard;
-  guard.ProtectStore(db);
-  if (!plot.empty()) {
-    if (Status st = guard.Check("--plot", plot); !st.ok()) return Fail(st);
-    if (Status st = Canvas::CheckFormat("--plot", plot); !st.ok()) return Fail(st);
-    guard.ProtectInput(plot);
-  }
-  if (!data.empty()) {
-    if (Status st = guard.Check("--data", data); !st.ok()) return Fail(st);
-  }
+int RunWorldHistory(const std::string& db, const std::string& run,
+                    const std::optional<FigureOutput>& plot, const std::string& data, bool json) {
   Result<std::unique_ptr<store::LineageStore>> s =
       store::LineageStore::Open(db, store::LineageStore::Mode::kRead);
   if (!s.ok()) return Fail(s.status());
@@ -297,11 +240,15 @@ int RunWorldHistory(const std::string& db, const std::string& run, const std::st
   if (!data.empty()) {
     if (Status st = WriteOutputFile(data, CsvText(t)); !st.ok()) return Fail(st);
   }
-  if (!plot.empty()) {
-    if (Status st = PlotCensus(*rows, "world " + std::to_string(world->run_id) + " - census", plot);
-        !st.ok())
+  if (plot) {
+    std::string title = "world " + std::to_string(world->run_id);
+    if (Result<WorldConfig> config = ParseWorldConfig(world->config_text, "stored world");
+        config.ok())
+      title += " ('" + config->name + "')";
+    title += ": census";
+    if (Status st = WriteFigure(*plot, CensusFigure(*rows, title, plot->size)); !st.ok())
       return Fail(st);
-    if (!json) std::printf("plot written to %s\n", plot.c_str());
+    if (!json) std::printf("plot written to %s\n", EscapeControl(plot->path).c_str());
   }
   return 0;
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include "cli/plots.h"
 
 #include <string>
 
@@ -18,9 +19,9 @@ void AddWorldCommands(CLI::App& app, int* exit_code);
 Result<store::WorldRecord> ChosenWorld(store::LineageStore& store, const std::string& run);
 
 // `forage history --world`: the census of a world (--run, else the newest) as a table, CSV
-// and plot.
-int RunWorldHistory(const std::string& db, const std::string& run, const std::string& plot,
-                    const std::string& data, bool json);
+// and plot (`plot` and `data` checked by the caller).
+int RunWorldHistory(const std::string& db, const std::string& run,
+                    const std::optional<FigureOutput>& plot, const std::string& data, bool json);
 
 // --seconds of world and resume: nothing when not given, else a positive, finite number of
 // simulated seconds no larger than kMaxWorldSeconds; checked before anything is opened.

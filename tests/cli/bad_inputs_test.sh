@@ -188,10 +188,10 @@ if [ "$(id -u)" = 0 ] && command -v setpriv > /dev/null; then
   [ ! -e ro-folder/live.db-shm ] && pass || fail "the reader wrote a -shm beside another user's store"
 fi
 
-# ---- figures are PNG or SVG; another extension is refused by name, before any work ----
-refuse plot-pdf "figures are written as PNG (.png) or SVG (.svg), not .pdf" "$forage" history --run 1 --db s.db --plot out.pdf
-refuse map-jpg "figures are written as PNG (.png) or SVG (.svg), not .jpg" "$forage" map g.txt --resolution 2 --out x.jpg
-[ ! -e out.pdf ] && [ ! -e x.jpg ] && pass || fail "a refused figure was written"
+# ---- figures are PNG, SVG or PDF; another extension is refused by name, before any work ----
+refuse plot-gif "forage draws figures as .png, .svg or .pdf, not .gif" "$forage" history --run 1 --db s.db --plot out.gif
+refuse map-jpg "forage draws figures as .png, .svg or .pdf, not .jpg" "$forage" map g.txt --resolution 2 --out x.jpg
+[ ! -e out.gif ] && [ ! -e x.jpg ] && pass || fail "a refused figure was written"
 # ---- a world's run is named as a world, with the command that reads it ----
 world_run=$(sqlite3 wo.db "SELECT MAX(id) FROM runs")
 refuse history-world-run "is an open world, not an evolution" "$forage" history --run "$world_run" --db wo.db
