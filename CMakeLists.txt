@@ -152,6 +152,7 @@ forage_embed(migrations/0012_rejected_draws_and_assays.sql migration_0012_text $
 forage_embed(migrations/0013_unfinished_jobs.sql migration_0013_text ${GENERATED}/migration_0013.cpp)
 forage_embed(migrations/0014_short_checkpoints.sql migration_0014_text ${GENERATED}/migration_0014.cpp)
 add_library(forage_store STATIC
+  src/store/browse_queries.cpp
   src/store/sqlite.cpp
   src/store/migrations.cpp
   src/store/table_catalogue.cpp
@@ -219,8 +220,21 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf)
 add_library(forage_figure STATIC
   src/figure/figure.cpp
   src/figure/axis_ticks.cpp
-  src/figure/chart.cpp)
+  src/figure/chart.cpp
+  src/figure/plots.cpp)
 target_link_libraries(forage_figure PUBLIC forage_engine PkgConfig::CAIRO)
+
+# forage serve: the store as a local website (Debian's cpp-httplib, libcpp-httplib-dev).
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(Threads REQUIRED)
+add_library(forage_serve STATIC
+  src/serve/store_reader.cpp
+  src/serve/html.cpp
+  src/serve/brain_graph.cpp
+  src/serve/pages.cpp
+  src/serve/server.cpp)
+target_link_libraries(forage_serve PRIVATE PkgConfig::HTTPLIB)
+target_link_libraries(forage_serve PUBLIC forage_store forage_figure forage_engine Threads::Threads)
 
 # include/forage/: the plugin API, the one header a plugin includes.
 target_include_directories(forage_engine PUBLIC ${CMAKE_SOURCE_DIR}/include)
@@ -265,7 +279,8 @@ add_executable(forage
   src/cli/table_output.cpp
   src/cli/forage_commands.cpp
   src/cli/organism_target.cpp
-  src/cli/plots.cpp
+  src/cli/figure_output.cpp
+  src/cli/serve_command.cpp
   src/cli/progress_line.cpp
   src/cli/manual_page.cpp
   src/cli/file_input.cpp
@@ -273,7 +288,7 @@ add_executable(forage
   src/cli/output_file.cpp
   src/cli/interrupts.cpp
   src/cli/arguments.cpp)
-target_link_libraries(forage PRIVATE forage_run forage_store forage_figure forage_engine CLI11::CLI11)
+target_link_libraries(forage PRIVATE forage_serve forage_run forage_store forage_figure forage_engine CLI11::CLI11)
 # Plugins call forage's own functions (det:: math, the fitness parts) from the executable.
 set_target_properties(forage PROPERTIES ENABLE_EXPORTS ON)
 

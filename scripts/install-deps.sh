@@ -11,7 +11,7 @@ packages=(
   libcli11-dev libtomlplusplus-dev librandom123-dev libxxhash-dev libstb-dev libsleef-dev
   libopenmpi-dev openmpi-bin
   libjs-three chromium python3-pandas
-  libcairo2-dev fonts-dejavu-core
+  libcairo2-dev fonts-dejavu-core libcpp-httplib-dev
 )
 
 missing=()

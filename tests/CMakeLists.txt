@@ -37,6 +37,7 @@ add_executable(forage_tests
   engine/evolve/organism_id_test.cpp
   figure/axis_ticks_test.cpp
   figure/figure_test.cpp
+  serve/html_test.cpp
   engine/plugin/registry_test.cpp
   store/store_test.cpp
   store/genome_rows_test.cpp
@@ -50,7 +51,7 @@ add_executable(forage_tests
   run/measurements_test.cpp
   engine/sim/build_fingerprint_test.cpp)
 target_include_directories(forage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(forage_tests PRIVATE forage_run forage_store forage_figure forage_engine GTest::gtest GTest::gtest_main)
+target_link_libraries(forage_tests PRIVATE forage_serve forage_run forage_store forage_figure forage_engine GTest::gtest GTest::gtest_main)
 target_compile_definitions(forage_tests PRIVATE FORAGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(forage_tests DISCOVERY_TIMEOUT 60)
 
@@ -121,6 +122,7 @@ add_test(NAME cli_genome COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/genome_cli
          $<TARGET_FILE:forage>)
 add_test(NAME cli_eval COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_cli_test.sh
          $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
+add_test(NAME serve COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/serve/serve_test.sh $<TARGET_FILE:forage>)
 add_test(NAME cli_store COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/store_cli_test.sh $<TARGET_FILE:forage>)
 add_test(NAME cli_replay COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/replay_cli_test.sh $<TARGET_FILE:forage>)
 add_test(NAME cli_stages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/stages_cli_test.sh $<TARGET_FILE:forage>)

@@ -97,8 +97,8 @@ int Run(const ExportOptions& o) {
       const OrganismId id = OrganismId::Stored(std::get<int64_t>(row[0]));
       Result<Genome> genome = (*s)->OrganismGenome(id);
       if (!genome.ok()) return Fail(genome.status());
-      lines += "{\"organism\": " + id.text() + ", \"genome_hash\": \"" +
-               ContentHash(*genome) + "\", \"genome\": " + JsonString(EncodeText(*genome)) + "}\n";
+      lines += "{\"organism\": " + id.text() + ", \"genome_hash\": \"" + ContentHash(*genome) +
+               "\", \"genome\": " + JsonString(EncodeText(*genome)) + "}\n";
     }
     if (o.out.empty()) {
       std::fwrite(lines.data(), 1, lines.size(), stdout);

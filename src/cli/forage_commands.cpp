@@ -9,11 +9,11 @@
 #include <variant>
 
 #include "cli/arguments.h"
+#include "cli/figure_output.h"
 #include "cli/file_input.h"
 #include "cli/interrupts.h"
 #include "cli/organism_target.h"
 #include "cli/output_file.h"
-#include "cli/plots.h"
 #include "cli/progress_line.h"
 #include "cli/table_output.h"
 #include "engine/evolve/experiment_config.h"
@@ -26,6 +26,7 @@
 #include "engine/util/number_format.h"
 #include "engine/util/stop_request.h"
 #include "engine/util/text_checks.h"
+#include "figure/plots.h"
 #include "run/measurements.h"
 #include "run/plugin_loader.h"
 #include "store/foraging_store.h"
@@ -33,6 +34,8 @@
 
 namespace forage::cli {
 namespace {
+
+using figure::ColourScale;
 
 constexpr const char* kTargetHelp =
     "Organism id in --db, best (the store's best organism), or a genome file";
@@ -245,7 +248,7 @@ int RunMap(const ForageOptions& o) {
   if (!fixed_scale.ok()) return Fail(fixed_scale.status());
   Result<std::unique_ptr<Evaluator>> evaluator = EvaluatorFor(o.threads);
   if (!evaluator.ok()) return Fail(evaluator.status());
-  Result<std::optional<FigureOutput>> out = CheckOut(o, kMapSize);
+  Result<std::optional<FigureOutput>> out = CheckOut(o, figure::kMapSize);
   if (!out.ok()) return Fail(out.status());
   auto target = Target(o);
   if (!target.ok()) return Fail(target.status());
@@ -291,7 +294,8 @@ int RunMap(const ForageOptions& o) {
         mean / static_cast<double>(map->cells.size()));
   }
   if (!o.out.empty()) {
-    if (Status s = WriteFigure(**out, MapFigure(*map, target->label, colours, (*out)->size));
+    if (Status s =
+            WriteFigure(**out, figure::MapFigure(*map, target->label, colours, (*out)->size));
         !s.ok())
       return Fail(s);
     if (!o.json)
@@ -367,7 +371,8 @@ int RunProfile(const ForageOptions& o) {
     }
   }
   if (!o.out.empty()) {
-    if (Status s = WriteFigure(**out, ProfileFigure(*p, target->label, (*out)->size)); !s.ok())
+    if (Status s = WriteFigure(**out, figure::ProfileFigure(*p, target->label, (*out)->size));
+        !s.ok())
       return Fail(s);
     if (!o.json) std::printf("profile written to %s\n", EscapeControl(o.out).c_str());
   }

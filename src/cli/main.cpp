@@ -17,6 +17,7 @@
 #include "cli/option_errors.h"
 #include "cli/plugin_commands.h"
 #include "cli/reading_commands.h"
+#include "cli/serve_command.h"
 #include "cli/store_commands.h"
 #include "cli/tables_command.h"
 #include "cli/watch_command.h"
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
   forage::cli::AddReadingCommands(app, &exit_code);
   forage::cli::AddCheckCommands(app, &exit_code);
   forage::cli::AddWorldCommands(app, &exit_code);
+  forage::cli::AddServeCommand(app, &exit_code);
   forage::cli::AddForagingCommands(app, &exit_code);
   forage::cli::AddWatchCommand(app, &exit_code);
   forage::cli::AddExportCommand(app, &exit_code);

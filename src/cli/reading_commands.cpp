@@ -15,11 +15,11 @@
 #include <thread>
 
 #include "cli/arguments.h"
+#include "cli/figure_output.h"
 #include "cli/file_input.h"
 #include "cli/interrupts.h"
 #include "cli/organism_target.h"
 #include "cli/output_file.h"
-#include "cli/plots.h"
 #include "cli/progress_line.h"
 #include "cli/table_output.h"
 #include "cli/world_commands.h"
@@ -32,6 +32,7 @@
 #include "engine/util/number_format.h"
 #include "engine/util/stop_request.h"
 #include "engine/util/text_checks.h"
+#include "figure/plots.h"
 #include "run/evolution_driver.h"
 #include "run/key_ranking.h"
 #include "run/plugin_loader.h"
@@ -174,7 +175,7 @@ int RunStageHistory(const StoreOptions& o) {
   if (!runs.ok()) return Fail(runs.status());
   Result<std::vector<store::RunInfo>> infos = (*s)->Runs();
   if (!infos.ok()) return Fail(infos.status());
-  std::vector<RepeatHistory> repeats;
+  std::vector<figure::RepeatHistory> repeats;
   store::Table all;
   all.columns = {"run", "generation", "best", "mean", "median", "max_foods_absorbed", "organisms"};
   for (size_t i = 0; i < runs->size(); ++i) {
@@ -184,8 +185,8 @@ int RunStageHistory(const StoreOptions& o) {
     uint32_t repeat = static_cast<uint32_t>(i);
     for (const store::RunInfo& info : *infos)
       if (info.id == run) repeat = info.repeat;
-    RepeatHistory line{"repeat " + std::to_string(repeat) + " (run " + std::to_string(run) + ")",
-                       {}};
+    figure::RepeatHistory line{
+        "repeat " + std::to_string(repeat) + " (run " + std::to_string(run) + ")", {}};
     for (const store::Row& row : t->rows) {
       line.best.push_back({std::get<int64_t>(row[0]), std::get<double>(row[1])});
       store::Row r{run};
@@ -201,7 +202,7 @@ int RunStageHistory(const StoreOptions& o) {
   if (*plot) {
     const std::string title = StageName(**s, *experiment) + ": " + std::to_string(repeats.size()) +
                               (repeats.size() == 1 ? " repeat" : " repeats");
-    if (Status st = WriteFigure(**plot, StageHistoryFigure(title, repeats, (*plot)->size));
+    if (Status st = WriteFigure(**plot, figure::StageHistoryFigure(title, repeats, (*plot)->size));
         !st.ok())
       return Fail(st);
     if (!o.json) std::printf("plot written to %s\n", EscapeControl(o.plot).c_str());
@@ -230,7 +231,7 @@ int RunHistory(const StoreOptions& o) {
     if (Status st = WriteOutputFile(o.data, CsvText(*t)); !st.ok()) return Fail(st);
   }
   if (*plot) {
-    FitnessPoints best, mean, median;
+    figure::FitnessPoints best, mean, median;
     for (const store::Row& row : t->rows) {
       best.push_back({std::get<int64_t>(row[0]), std::get<double>(row[1])});
       mean.push_back({std::get<int64_t>(row[0]), std::get<double>(row[2])});
@@ -244,7 +245,8 @@ int RunHistory(const StoreOptions& o) {
         title +=
             ": " + StageName(**s, info.experiment_id) + ", repeat " + std::to_string(info.repeat);
     }
-    if (Status st = WriteFigure(**plot, RunHistoryFigure(title, best, median, mean, (*plot)->size));
+    if (Status st =
+            WriteFigure(**plot, figure::RunHistoryFigure(title, best, median, mean, (*plot)->size));
         !st.ok())
       return Fail(st);
     if (!o.json) std::printf("plot written to %s\n", EscapeControl(o.plot).c_str());

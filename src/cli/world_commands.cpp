@@ -246,7 +246,10 @@ int RunWorldHistory(const std::string& db, const std::string& run,
         config.ok())
       title += " ('" + config->name + "')";
     title += ": census";
-    if (Status st = WriteFigure(*plot, CensusFigure(*rows, title, plot->size)); !st.ok())
+    std::vector<figure::CensusPoint> census;
+    for (const store::CensusRow& r : *rows)
+      census.push_back({r.seconds, r.population, r.births, r.deaths});
+    if (Status st = WriteFigure(*plot, figure::CensusFigure(census, title, plot->size)); !st.ok())
       return Fail(st);
     if (!json) std::printf("plot written to %s\n", EscapeControl(plot->path).c_str());
   }

@@ -3,7 +3,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include "cli/plots.h"
+#include "cli/figure_output.h"
+#include "figure/plots.h"
 
 #include <string>
 

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "engine/util/number_format.h"
+#include "engine/util/text_checks.h"
 
 #define STB_IMAGE_WRITE_STATIC
 #define STB_IMAGE_WRITE_IMPLEMENTATION
@@ -214,29 +215,6 @@ std::string Hex(Colour c) {
   return buffer;
 }
 
-std::string Escaped(const std::string& text) {
-  std::string out;
-  for (char ch : text) {
-    switch (ch) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += ch;
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 std::vector<std::string> Figure::Texts() const {
@@ -349,10 +327,11 @@ std::string SvgDocument(const Figure& f) {
              (t->rotation != 0 ? " transform=\"rotate(" + Number(-t->rotation) + " " +
                                      Number(t->x) + " " + Number(t->y) + ")\""
                                : std::string()) +
-             ">" + Escaped(t->text);
+             ">" + XmlEscaped(t->text);
       if (!t->superscript.empty()) {
         out += "<tspan dy=\"" + Number(-t->size * kSuperscriptRise) + "\" font-size=\"" +
-               Number(t->size * kSuperscriptScale) + "\">" + Escaped(t->superscript) + "</tspan>";
+               Number(t->size * kSuperscriptScale) + "\">" + XmlEscaped(t->superscript) +
+               "</tspan>";
       }
       out += "</text>\n";
     }

@@ -17,10 +17,10 @@ namespace {
 
 // Every row of a prepared statement, values typed as SQLite stored them; a blob as its size
 // ("<12 bytes>") for people, or as hex digits for files other tools read.
-Result<Table> ReadRows(Statement& s, BlobForm blobs = BlobForm::kSize) {
+Result<Table> ReadRows(Statement& s, BlobForm blobs = BlobForm::kSize, size_t max_rows = SIZE_MAX) {
   Table t;
   for (int c = 0; c < s.ColumnCount(); ++c) t.columns.push_back(s.ColumnName(c));
-  for (;;) {
+  while (t.rows.size() < max_rows) {
     Result<bool> row = s.Step();
     if (!row.ok()) return row.status();
     if (!*row) break;
@@ -228,7 +228,7 @@ constexpr int kMaxSqlValueBytes = 64 << 20;
 constexpr int64_t kMaxSqlHeapBytes = int64_t{1} << 30;
 
 Result<Table> ReadOnlySql(const std::string& path, const std::string& sql, double seconds,
-                          BlobForm blobs) {
+                          BlobForm blobs, size_t max_rows) {
   Result<std::unique_ptr<LineageStore>> store = LineageStore::Open(path, LineageStore::Mode::kRead);
   if (!store.ok()) return store.status();
   Database& db = StoreAccess::Db(**store);
@@ -270,7 +270,7 @@ Result<Table> ReadOnlySql(const std::string& path, const std::string& sql, doubl
   }
   if (!sqlite3_stmt_readonly(s->handle()))
     return Status::InvalidInput("sql: refused: the statement would write");
-  Result<Table> t = ReadRows(*s, blobs);
+  Result<Table> t = ReadRows(*s, blobs, max_rows);
   if (!t.ok()) {
     if (guard.timed_out) {
       return Status::LimitExceeded("sql: interrupted after the time limit of " +

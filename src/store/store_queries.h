@@ -46,7 +46,8 @@ Result<std::vector<int64_t>> RunIdsOf(LineageStore& store, int64_t experiment);
 // longer than `seconds`.
 // How a blob column is returned: its size ("<12 bytes>"), or its bytes as hex digits.
 enum class BlobForm { kSize, kHex };
+// At most `max_rows` rows are read (the rest are never computed).
 Result<Table> ReadOnlySql(const std::string& path, const std::string& sql, double seconds,
-                          BlobForm blobs = BlobForm::kSize);
+                          BlobForm blobs = BlobForm::kSize, size_t max_rows = SIZE_MAX);
 
 }  // namespace forage::store

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Dependencies point down only: engine <- store <- run <- cli, and engine <- figure <- cli
-# (docs/design.md). The engine includes nothing above it; the store nothing of run, figure or
-# cli; run nothing of cli or figure; figure nothing but the engine; and only the store library
-# itself (and the store's tests) reaches the raw database handle through
+# Dependencies point down only: engine <- store <- run <- cli, engine <- figure <- cli, and
+# store, figure <- serve <- cli (docs/design.md). The engine includes nothing above it; the
+# store nothing of run, figure, serve or cli; run nothing of cli, figure or serve; figure
+# nothing but the engine; serve nothing of run or cli; and only the store library itself (and the store's tests) reaches the raw database handle through
 # store/store_access.h, so the schema has one home. Every violation is named with its line.
 set -uo pipefail
 src=$1/src
@@ -19,10 +19,12 @@ check() {  # check WHAT DIR PATTERN
     failed=$((failed + 1))
   fi
 }
-check "the engine includes a layer above it" engine '#include "(store|run|cli|figure)/'
-check "the store includes run, figure or cli" store '#include "(run|cli|figure)/'
-check "run includes cli or figure" run '#include "(cli|figure)/'
-check "figure includes the store, run or cli" figure '#include "(store|run|cli)/'
+check "the engine includes a layer above it" engine '#include "(store|run|cli|figure|serve)/'
+check "the store includes run, figure, serve or cli" store '#include "(run|cli|figure|serve)/'
+check "run includes cli, figure or serve" run '#include "(cli|figure|serve)/'
+check "figure includes the store, run or cli" figure '#include "(store|run|cli|serve)/'
+check "serve includes run or cli" serve '#include "(run|cli)/'
+check "serve reaches the database handle" serve '#include "store/(store_access|sqlite)\.h"|Prepare\(|StoreAccess'
 check "run reaches the database handle" run '#include "store/(store_access|sqlite)\.h"|Prepare\(|StoreAccess'
 check "cli reaches the database handle" cli '#include "store/(store_access|sqlite)\.h"|Prepare\(|StoreAccess'
 echo "$passed passed, $failed failed"

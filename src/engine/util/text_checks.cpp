@@ -90,4 +90,32 @@ std::string ControlCharacterProblem(std::string_view text, const std::string& wh
          "'; names may not contain control characters";
 }
 
+std::string XmlEscaped(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char ch : text) {
+    switch (ch) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\n':
+      case '\t':
+        out += ch;
+        break;
+      default:
+        if (static_cast<unsigned char>(ch) >= 0x20 && ch != 0x7f) out += ch;
+    }
+  }
+  return out;
+}
+
 }  // namespace forage

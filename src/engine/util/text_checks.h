@@ -18,6 +18,11 @@ size_t FirstControlCharacter(std::string_view text);
 // for printing text a user or a store supplied. `keep_newlines` leaves '\n' as it is.
 std::string EscapeControl(std::string_view text, bool keep_newlines = false);
 
+// The text as XML or HTML text or double-quoted attribute value (SVG, the server's pages):
+// & < > " escaped, control characters other than newline and tab dropped (XML 1.0 cannot
+// hold them).
+std::string XmlEscaped(std::string_view text);
+
 // "a name" check for config values: an error message naming `where`, or "" when fine.
 std::string ControlCharacterProblem(std::string_view text, const std::string& where);
 

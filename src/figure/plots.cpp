@@ -1,28 +1,14 @@
-#include "cli/plots.h"
+#include "figure/plots.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "cli/output_file.h"
 #include "engine/util/number_format.h"
 #include "figure/axis_ticks.h"
 #include "figure/chart.h"
 
-namespace forage::cli {
-
-using figure::Anchor;
-using figure::ChartAxis;
-using figure::ChartBand;
-using figure::ChartLine;
-using figure::ChartSpec;
-using figure::CircleMark;
-using figure::Colour;
-using figure::Figure;
-using figure::FigureSize;
-using figure::LineMark;
-using figure::RectMark;
-using figure::TextMark;
+namespace forage::figure {
 
 namespace {
 
@@ -75,7 +61,7 @@ Figure MapFigure(const ForagingMap& map, const std::string& label, const ColourS
   Figure f;
   f.width = size.width;
   f.height = size.height;
-  const double b = figure::BaseTextSize(size), tick = b * 0.9;
+  const double b = BaseTextSize(size), tick = b * 0.9;
   const uint32_t n = map.settings.resolution;
   const std::string title =
       label + ": " + (map.settings.conditional ? "conditional foraging map" : "foraging map");
@@ -88,10 +74,9 @@ Figure MapFigure(const ForagingMap& map, const std::string& label, const ColourS
   const double top = Heading(f, b, title, subtitle);
   const double w = map.settings.half_width;
   const double spacing = 2 * w / static_cast<double>(n - 1);
-  const std::vector<figure::Tick> ticks = figure::LinearTicks(-w, w, 5);
+  const std::vector<Tick> ticks = LinearTicks(-w, w, 5);
   double tick_width = 0;
-  for (const figure::Tick& t : ticks)
-    tick_width = std::max(tick_width, figure::TextWidth(t.label, tick));
+  for (const Tick& t : ticks) tick_width = std::max(tick_width, TextWidth(t.label, tick));
   const double left = b * 1.8 + tick_width + b * 0.6;
   const double legend = b * 7.5;
   const double side = std::max(50.0, std::min(size.width - left - b * 1.5,
@@ -138,7 +123,7 @@ Figure MapFigure(const ForagingMap& map, const std::string& label, const ColourS
   // Axes in metres.
   f.Add(LineMark{{{x0, y0 + side}, {x0 + side, y0 + side}}, kInk, 1});
   f.Add(LineMark{{{x0, y0}, {x0, y0 + side}}, kInk, 1});
-  for (const figure::Tick& t : ticks) {
+  for (const Tick& t : ticks) {
     f.Add(LineMark{{{px(t.value), y0 + side}, {px(t.value), y0 + side + b * 0.35}}, kInk, 1});
     Text(f, px(t.value), y0 + side + b * 0.45 + tick, t.label, tick, Anchor::kMiddle);
     f.Add(LineMark{{{x0 - b * 0.35, py(t.value)}, {x0, py(t.value)}}, kInk, 1});
@@ -163,17 +148,17 @@ Figure MapFigure(const ForagingMap& map, const std::string& label, const ColourS
   const double ky = ly + b * 3.6;
   f.Add(CircleMark{kx + b * 0.4, ky - b * 0.3, b * 0.3, kWhite, Colour{0, 0, 0}, 1});
   Text(f, kx + b, ky, "food reached", tick);
-  kx += b * 1.6 + figure::TextWidth("food reached", tick);
+  kx += b * 1.6 + TextWidth("food reached", tick);
   f.Add(CircleMark{kx + b * 0.4, ky - b * 0.3, b * 0.3, kWhite, kInk, 1});
   f.Add(LineMark{{{kx + b * 0.4, ky - b * 0.3}, {kx + b * 1.3, ky - b * 0.3}}, kInk, 1});
   Text(f, kx + b * 1.6, ky, "start, heading +x", tick);
-  kx += b * 2.4 + figure::TextWidth("start, heading +x", tick);
+  kx += b * 2.4 + TextWidth("start, heading +x", tick);
   if (map.settings.conditional) {
     f.Add(CircleMark{kx + b * 0.4, ky - b * 0.3, b * 0.35, std::nullopt, Colour{0, 0, 0}, 1.5});
     const std::string first = "first food at (" + FormatDouble((*map.settings.conditional)[0]) +
                               ", " + FormatDouble((*map.settings.conditional)[1]) + ") m";
     Text(f, kx + b, ky, first, tick);
-    kx += b * 1.6 + figure::TextWidth(first, tick);
+    kx += b * 1.6 + TextWidth(first, tick);
     f.Add(RectMark{kx, ky - b * 0.7, b * 0.8, b * 0.8, Of(kMissedColour)});
     Text(f, kx + b, ky, "first food missed", tick);
   }
@@ -184,7 +169,7 @@ Figure ProfileFigure(const ForagingProfile& p, const std::string& label, const F
   Figure f;
   f.width = size.width;
   f.height = size.height;
-  const double b = figure::BaseTextSize(size), tick = b * 0.9;
+  const double b = BaseTextSize(size), tick = b * 0.9;
   const double top =
       Heading(f, b, label + ": foraging profile",
               std::to_string(p.settings.trials) + " trials of " + std::to_string(p.settings.foods) +
@@ -192,14 +177,14 @@ Figure ProfileFigure(const ForagingProfile& p, const std::string& label, const F
                   (p.settings.ablation
                        ? ", food sensors ablated (" + std::string(Name(*p.settings.ablation)) + ")"
                        : ""));
-  const std::vector<figure::Tick> ticks = figure::LinearTicks(0, 100, 5);
-  const double left = b * 1.8 + figure::TextWidth("100", tick) + b * 0.6;
+  const std::vector<Tick> ticks = LinearTicks(0, 100, 5);
+  const double left = b * 1.8 + TextWidth("100", tick) + b * 0.6;
   const double bottom = b * 6.5;
   const double x0 = left, x1 = size.width - b * 1.5, y1 = top + b, y0 = size.height - bottom;
   const size_t k_count = p.success.size();
   const double slot = (x1 - x0) / static_cast<double>(std::max<size_t>(k_count, 1));
   auto py = [&](double percent) { return y0 - percent / 100 * (y0 - y1); };
-  for (const figure::Tick& t : ticks) {
+  for (const Tick& t : ticks) {
     f.Add(LineMark{{{x0, py(t.value)}, {x1, py(t.value)}}, Colour{225, 225, 225}, 0.8});
     f.Add(LineMark{{{x0 - b * 0.35, py(t.value)}, {x0, py(t.value)}}, kInk, 1});
     Text(f, x0 - b * 0.5, py(t.value) + tick * 0.35, t.label, tick, Anchor::kEnd);
@@ -236,10 +221,10 @@ Figure RunHistoryFigure(const std::string& title, const FitnessPoints& best,
   spec.subtitle = "fitness per generation, log scale";
   spec.x = ChartAxis{ChartAxis::Kind::kLinear, "generation", true, true};
   spec.y = ChartAxis{ChartAxis::Kind::kLog, "fitness", false, false};
-  spec.lines = {Line("best", figure::PaletteColour(0), best, 2.2),
-                Line("median", figure::PaletteColour(1), median, 1.6),
+  spec.lines = {Line("best", PaletteColour(0), best, 2.2),
+                Line("median", PaletteColour(1), median, 1.6),
                 Line("mean", Colour{110, 110, 110}, mean, 1.4, true)};
-  return figure::DrawChart(spec, size);
+  return DrawChart(spec, size);
 }
 
 Figure StageHistoryFigure(const std::string& title, const std::vector<RepeatHistory>& repeats,
@@ -252,8 +237,8 @@ Figure StageHistoryFigure(const std::string& title, const std::vector<RepeatHist
   const bool labelled = repeats.size() <= 8;
   for (size_t i = 0; i < repeats.size(); ++i) {
     spec.lines.push_back(Line(labelled ? repeats[i].label : "",
-                              labelled ? figure::PaletteColour(i) : Colour{150, 150, 150},
-                              repeats[i].best, 1.1));
+                              labelled ? PaletteColour(i) : Colour{150, 150, 150}, repeats[i].best,
+                              1.1));
   }
   if (repeats.size() >= 2) {
     // Across repeats, per generation every repeat reached.
@@ -275,47 +260,26 @@ Figure StageHistoryFigure(const std::string& title, const std::vector<RepeatHist
   }
   if (!labelled)
     spec.notes.push_back(std::to_string(repeats.size()) + " repeats, one grey line each");
-  return figure::DrawChart(spec, size);
+  return DrawChart(spec, size);
 }
 
-Figure CensusFigure(const std::vector<store::CensusRow>& rows, const std::string& title,
+Figure CensusFigure(const std::vector<CensusPoint>& rows, const std::string& title,
                     const FigureSize& size) {
   ChartSpec spec;
   spec.title = title;
   spec.subtitle = "organisms alive, and births and deaths per census";
   spec.x = ChartAxis{ChartAxis::Kind::kTime, "simulated time", false, true};
   spec.y = ChartAxis{ChartAxis::Kind::kLinear, "organisms", true, true};
-  ChartLine population{"population", figure::PaletteColour(1), {}, 2.2, false};
-  ChartLine births{"births", figure::PaletteColour(2), {}, 1.4, false};
-  ChartLine deaths{"deaths", figure::PaletteColour(0), {}, 1.4, true};
-  for (const store::CensusRow& r : rows) {
+  ChartLine population{"population", PaletteColour(1), {}, 2.2, false};
+  ChartLine births{"births", PaletteColour(2), {}, 1.4, false};
+  ChartLine deaths{"deaths", PaletteColour(0), {}, 1.4, true};
+  for (const CensusPoint& r : rows) {
     population.points.push_back({r.seconds, static_cast<double>(r.population)});
     births.points.push_back({r.seconds, static_cast<double>(r.births)});
     deaths.points.push_back({r.seconds, static_cast<double>(r.deaths)});
   }
   spec.lines = {population, births, deaths};
-  return figure::DrawChart(spec, size);
+  return DrawChart(spec, size);
 }
 
-Result<FigureOutput> CheckFigureOutput(const std::string& flag, const std::string& path,
-                                       const std::string& size, const std::string& dpi,
-                                       const FigureSize& defaults) {
-  FigureOutput out;
-  out.flag = flag;
-  out.path = path;
-  Result<figure::Format> format = figure::FormatOf(flag, path);
-  if (!format.ok()) return format.status();
-  out.format = *format;
-  Result<FigureSize> parsed = figure::ParseFigureSize(size, dpi, defaults);
-  if (!parsed.ok()) return parsed.status();
-  out.size = *parsed;
-  return out;
-}
-
-Status WriteFigure(const FigureOutput& output, const Figure& figure) {
-  Result<std::string> bytes = figure::Render(figure, output.format, output.size.dpi);
-  if (!bytes.ok()) return bytes.status().WithContext(output.flag + " " + output.path);
-  return WriteOutputFile(output.path, *bytes);
-}
-
-}  // namespace forage::cli
+}  // namespace forage::figure

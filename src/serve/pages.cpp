@@ -1,0 +1,363 @@
+#include "serve/pages.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "engine/brain/wiring.h"
+#include "engine/evolve/organism_id.h"
+#include "engine/genome/genome_codec.h"
+#include "engine/genome/genome_summary.h"
+#include "engine/genome/growth.h"
+#include "engine/sim/sensor_set.h"
+#include "engine/util/number_format.h"
+#include "figure/plots.h"
+#include "serve/brain_graph.h"
+#include "serve/html.h"
+#include "store/browse_queries.h"
+#include "store/store_queries.h"
+#include "store/world_store.h"
+
+namespace forage::serve {
+
+namespace {
+
+Reply Html(const std::string& title, const std::string& body) {
+  return Reply{200, "text/html; charset=utf-8", PageHtml(title, body)};
+}
+
+// A page's id: a whole number in [1, 2^63 - 1], or the reason it is not one.
+Result<int64_t> PageId(const std::string& what, const std::string& text) {
+  const std::optional<int64_t> v = ParseInt64(text);
+  if (!v || *v < 1) {
+    return Status::InvalidInput("'" + (text.size() > 40 ? text.substr(0, 40) + "..." : text) +
+                                "' is not " + what + " id (a positive integer)");
+  }
+  return *v;
+}
+
+// A non-negative integer parameter, `fallback` when absent.
+Result<int64_t> Parameter(const Query& query, const std::string& name, int64_t fallback) {
+  const auto it = query.find(name);
+  if (it == query.end() || it->second.empty()) return fallback;
+  const std::optional<int64_t> v = ParseInt64(it->second);
+  if (!v || *v < 0) {
+    return Status::InvalidInput(
+        name + "=" + (it->second.size() > 40 ? it->second.substr(0, 40) + "..." : it->second) +
+        ": expected a whole number, 0 or more");
+  }
+  return *v;
+}
+
+Reply Failed(const Status& s) {
+  const int status = s.code() == Status::Code::kNotFound       ? 404
+                     : s.code() == Status::Code::kInvalidInput ? 400
+                                                               : 500;
+  return ErrorPage(status, s.message());
+}
+
+std::string Figure(const figure::Figure& f) {
+  std::string svg = figure::SvgDocument(f);
+  // Inline in the page: without the XML declaration.
+  if (svg.rfind("<?xml", 0) == 0) svg = svg.substr(svg.find('\n') + 1);
+  return "<figure>" + svg + "</figure>\n";
+}
+
+std::string Section(const std::string& heading, const std::string& body) {
+  return "<h2>" + Escape(heading) + "</h2>\n" + body;
+}
+
+std::string Pre(const std::string& text) {
+  return "<pre>" + Escape(text) + "</pre>\n";
+}
+
+std::string Link(const std::string& href, const std::string& text) {
+  return "<a href=\"" + Escape(href) + "\">" + Escape(text) + "</a>";
+}
+
+// The repeats' histories of an experiment's runs (at most 50 runs), for its figure.
+Result<std::vector<figure::RepeatHistory>> Repeats(store::LineageStore& s,
+                                                   const store::Table& runs) {
+  std::vector<figure::RepeatHistory> repeats;
+  for (size_t i = 0; i < runs.rows.size() && i < 50; ++i) {
+    const int64_t run = std::get<int64_t>(runs.rows[i][0]);
+    Result<store::Table> t = store::HistoryOf(s, run);
+    if (!t.ok()) return t.status();
+    figure::RepeatHistory r{
+        "repeat " + ValueText(runs.rows[i][1]) + " (run " + std::to_string(run) + ")", {}};
+    for (const store::Row& row : t->rows)
+      r.best.push_back({std::get<int64_t>(row[0]), std::get<double>(row[1])});
+    repeats.push_back(std::move(r));
+  }
+  return repeats;
+}
+
+}  // namespace
+
+Reply ErrorPage(int status, const std::string& message) {
+  const char* title = status == 400   ? "Bad request"
+                      : status == 404 ? "Not found"
+                      : status == 405 ? "Method not allowed"
+                      : status == 503 ? "Store unavailable"
+                                      : "Error";
+  return Reply{status, "text/html; charset=utf-8",
+               PageHtml(title, "<p class=\"error\">" + Escape(message) + "</p>\n")};
+}
+
+Reply StorePage(const StoreReader& reader) {
+  Result<store::LineageStore*> opened = reader.Get();
+  if (!opened.ok()) return ErrorPage(503, opened.status().message());
+  store::LineageStore& s = **opened;
+  std::string body = "<p class=\"muted\">" + Escape(reader.path()) + ", read only</p>\n";
+  Result<int64_t> schema = s.SchemaVersion();
+  if (schema.ok()) body += "<p>schema version " + std::to_string(*schema) + "</p>\n";
+  Result<store::Table> counts = store::StoreCounts(s);
+  if (!counts.ok()) return Failed(counts.status());
+  Result<store::Table> experiments = store::ExperimentsOverview(s);
+  if (!experiments.ok()) return Failed(experiments.status());
+  body += Section("Experiments", TableHtml(*experiments, "experiment"));
+  if (s.has_worlds()) {
+    Result<std::vector<store::WorldRecord>> worlds = store::Worlds(s);
+    if (!worlds.ok()) return Failed(worlds.status());
+    store::Table t{{"world", "experiment_id", "seed", "last_epoch", "population", "outcome"}, {}};
+    for (const store::WorldRecord& w : *worlds) {
+      t.rows.push_back({w.run_id, w.experiment_id, static_cast<int64_t>(w.seed), w.last_epoch,
+                        static_cast<int64_t>(w.last_population), w.outcome});
+    }
+    std::string table = TableHtml(t);
+    // The world column links to the world's page.
+    for (const store::WorldRecord& w : *worlds) {
+      const std::string id = std::to_string(w.run_id);
+      const std::string cell = "<td class=\"n\">" + id + "</td>";
+      const size_t at = table.find(cell);
+      if (at != std::string::npos)
+        table.replace(at, cell.size(),
+                      "<td class=\"n\"><a href=\"/world/" + id + "\">" + id + "</a></td>");
+    }
+    body += Section("Worlds", table);
+  }
+  body += Section("Contents", TableHtml(*counts));
+  return Html("Lineage store", body);
+}
+
+Reply ExperimentPage(const StoreReader& reader, const std::string& id_text) {
+  Result<int64_t> id = PageId("an experiment", id_text);
+  if (!id.ok()) return Failed(id.status());
+  Result<store::LineageStore*> opened = reader.Get();
+  if (!opened.ok()) return ErrorPage(503, opened.status().message());
+  store::LineageStore& s = **opened;
+  Result<std::string> config = s.ExperimentConfigText(*id);
+  if (!config.ok()) return Failed(config.status());
+  Result<std::string> build = s.ExperimentBuild(*id);
+  if (!build.ok()) return Failed(build.status());
+  Result<store::Table> runs = store::RunsOfExperiment(s, *id);
+  if (!runs.ok()) return Failed(runs.status());
+  Result<ExperimentConfig> parsed = s.StoredExperimentConfig(*id);
+  const std::string name = parsed.ok() ? parsed->name : "experiment " + std::to_string(*id);
+  std::string body;
+  Result<std::vector<store::PluginUse>> plugins = s.ExperimentPlugins(*id);
+  if (plugins.ok() && !plugins->empty()) {
+    store::Table t{{"plugin", "version", "file_hash", "components"}, {}};
+    for (const store::PluginUse& p : *plugins)
+      t.rows.push_back({p.name, p.version, p.file_hash, p.components});
+    body += Section("Plugins it needs", TableHtml(t, ""));
+  }
+  // A world's experiment holds a world config: its census is on the world's page.
+  const bool evolution = parsed.ok();
+  if (evolution && !runs->rows.empty()) {
+    Result<std::vector<figure::RepeatHistory>> repeats = Repeats(s, *runs);
+    if (repeats.ok()) {
+      const std::string title = "stage '" + name + "' (experiment " + std::to_string(*id) +
+                                "): " + std::to_string(repeats->size()) +
+                                (repeats->size() == 1 ? " repeat" : " repeats");
+      body += Section("Fitness history", Figure(figure::StageHistoryFigure(
+                                             title, *repeats, figure::FigureSize{900, 460, 96})));
+    }
+  }
+  body += Section("Runs", TableHtml(*runs, "run"));
+  body += Section("Build", "<p><code>" + Escape(*build) + "</code></p>\n");
+  body += Section("Config (canonical, as stored and hashed)", Pre(*config));
+  return Html("Experiment " + std::to_string(*id) + ": " + name, body);
+}
+
+Reply RunPage(const StoreReader& reader, const std::string& id_text, const Query& query) {
+  Result<int64_t> id = PageId("a run", id_text);
+  if (!id.ok()) return Failed(id.status());
+  Result<int64_t> offset = Parameter(query, "offset", 0);
+  if (!offset.ok()) return Failed(offset.status());
+  Result<store::LineageStore*> opened = reader.Get();
+  if (!opened.ok()) return ErrorPage(503, opened.status().message());
+  store::LineageStore& s = **opened;
+  Result<store::Table> history = store::HistoryOf(s, *id);
+  if (!history.ok()) return Failed(history.status());
+  const int64_t last = history->rows.empty() ? 0 : std::get<int64_t>(history->rows.back()[0]);
+  Result<int64_t> generation = Parameter(query, "generation", last);
+  if (!generation.ok()) return Failed(generation.status());
+  figure::FitnessPoints best, median, mean;
+  for (const store::Row& row : history->rows) {
+    best.push_back({std::get<int64_t>(row[0]), std::get<double>(row[1])});
+    mean.push_back({std::get<int64_t>(row[0]), std::get<double>(row[2])});
+    median.push_back({std::get<int64_t>(row[0]), std::get<double>(row[3])});
+  }
+  std::string title = "run " + std::to_string(*id);
+  int64_t experiment = 0;
+  Result<std::vector<store::RunInfo>> runs = s.Runs();
+  if (!runs.ok()) return Failed(runs.status());
+  for (const store::RunInfo& r : *runs) {
+    if (r.id != *id) continue;
+    experiment = r.experiment_id;
+    Result<ExperimentConfig> config = s.StoredExperimentConfig(r.experiment_id);
+    title += ": stage '" + (config.ok() ? config->name : std::string("?")) + "' (experiment " +
+             std::to_string(r.experiment_id) + "), repeat " + std::to_string(r.repeat);
+  }
+  std::string body = "<p>" +
+                     Link("/experiment/" + std::to_string(experiment),
+                          "experiment " + std::to_string(experiment)) +
+                     "</p>\n";
+  body +=
+      Figure(figure::RunHistoryFigure(title, best, median, mean, figure::FigureSize{900, 460, 96}));
+  Result<store::Table> page = store::GenerationPage(s, *id, *generation, *offset, kPageRows);
+  if (!page.ok()) return Failed(page.status());
+  std::string nav;
+  const std::string base =
+      "/run/" + std::to_string(*id) + "?generation=" + std::to_string(*generation);
+  if (*offset > 0)
+    nav += Link(base + "&offset=" + std::to_string(std::max<int64_t>(0, *offset - kPageRows)),
+                "previous") +
+           " ";
+  if (static_cast<int64_t>(page->rows.size()) == kPageRows)
+    nav += Link(base + "&offset=" + std::to_string(*offset + kPageRows), "next");
+  std::string generations;
+  for (const store::Row& row : history->rows) {
+    const std::string g = std::to_string(std::get<int64_t>(row[0]));
+    generations += (std::get<int64_t>(row[0]) == *generation
+                        ? "<b>" + g + "</b>"
+                        : Link("/run/" + std::to_string(*id) + "?generation=" + g, g)) +
+                   " ";
+  }
+  body += Section(
+      "Generation " + std::to_string(*generation) + ", best first (rows " +
+          std::to_string(*offset + 1) + " to " +
+          std::to_string(*offset + static_cast<int64_t>(page->rows.size())) + ")",
+      "<p>generations: " + generations + "</p>\n" + TableHtml(*page) + "<p>" + nav + "</p>\n");
+  body += Section("History", TableHtml(*history, ""));
+  return Html(title, body);
+}
+
+Reply OrganismPage(const StoreReader& reader, const std::string& id_text) {
+  Result<OrganismId> id =
+      OrganismId::Parse(id_text.size() > 40 ? id_text.substr(0, 40) + "..." : id_text, "organism");
+  if (!id.ok()) return Failed(id.status());
+  Result<store::LineageStore*> opened = reader.Get();
+  if (!opened.ok()) return ErrorPage(503, opened.status().message());
+  store::LineageStore& s = **opened;
+  Result<store::Table> birth = store::BirthOf(s, *id);
+  if (!birth.ok()) return Failed(birth.status());
+  Result<store::OrganismContext> organism = s.Organism(*id);
+  if (!organism.ok()) return Failed(organism.status());
+  Result<store::Table> lineage = store::LineageOf(s, *id);
+  Result<store::Table> children = store::ChildrenOf(s, *id, kPageRows);
+  Result<store::Table> mutations = store::MutationsOf(s, *id);
+  Result<store::Table> evaluations = store::EvaluationsOf(s, *id);
+  Result<store::Table> measured = store::MeasurementsOf(s, *id);
+  for (const auto* r : {&lineage, &children, &mutations, &evaluations, &measured})
+    if (!r->ok()) return Failed(r->status());
+  std::string body = Section("Birth", TableHtml(*birth));
+  const GrowthOptions growth = GrowthOptions::FromDescription(organism->description);
+  const Phenotype phenotype = Grow(organism->genome, growth);
+  const GenomeSummary g = Summarize(organism->genome, phenotype);
+  store::Table summary{
+      {"genome", "blocks", "joints (dofs)", "neurons", "sensors", "effectors", "controller"}, {}};
+  summary.rows.push_back(
+      {g.hash.substr(0, 16), int64_t{g.blocks},
+       std::to_string(g.hinges + g.universals) + " (" + std::to_string(g.dofs) + ")",
+       int64_t{g.neurons()}, int64_t{g.sensors()}, int64_t{g.effectors},
+       organism->genome.controller});
+  body += Section("Genome", TableHtml(summary, ""));
+  // A world's organisms sense with the paper's set (a world's experiment has no stage config).
+  Result<ExperimentConfig> config = s.StoredExperimentConfig(organism->experiment_id);
+  const std::string sensor_set = config.ok() ? config->evaluation.sensors : "paper";
+  const SensorSet* sensors = FindSensorSet(sensor_set);
+  if (sensors != nullptr) {
+    const SensorLayout layout = sensors->Layout(static_cast<uint32_t>(phenotype.blocks.size()));
+    const std::vector<uint32_t> food = sensors->FoodSlots(layout);
+    const Wiring wiring = Wiring::Build(organism->genome, phenotype, layout, Knockout{}, food);
+    body +=
+        Section("Brain",
+                "<p class=\"muted\">blue: positive weight, orange: negative, thicker: stronger; "
+                "dashed: a connection within the neuron column; food sensors in yellow</p>\n" +
+                    Figure(BrainGraph(wiring, food)));
+  } else {
+    body += Section("Brain", "<p class=\"muted\">its sensor set '" + Escape(sensor_set) +
+                                 "' is a plugin's that this server has not loaded</p>\n");
+  }
+  body += Section("Line of descent (oldest first)", TableHtml(*lineage));
+  body += Section("Children" + std::string(static_cast<int64_t>(children->rows.size()) == kPageRows
+                                               ? " (the first " + std::to_string(kPageRows) + ")"
+                                               : ""),
+                  TableHtml(*children));
+  body += Section("Mutations", TableHtml(*mutations, ""));
+  body += Section("Evaluations", TableHtml(*evaluations, ""));
+  body += Section(
+      "Stored measurements",
+      measured->rows.empty()
+          ? "<p class=\"muted\">none: forage map, profile, knockout or assay store them</p>\n"
+          : TableHtml(*measured, ""));
+  body += Section("Genome text", Pre(EncodeText(organism->genome)));
+  return Html("Organism " + id->text(), body);
+}
+
+Reply WorldPage(const StoreReader& reader, const std::string& id_text) {
+  Result<int64_t> id = PageId("a world", id_text);
+  if (!id.ok()) return Failed(id.status());
+  Result<store::LineageStore*> opened = reader.Get();
+  if (!opened.ok()) return ErrorPage(503, opened.status().message());
+  store::LineageStore& s = **opened;
+  if (!s.has_worlds()) return ErrorPage(404, reader.path() + " holds no world");
+  Result<store::WorldRecord> world = store::FindWorld(s, *id);
+  if (!world.ok()) return Failed(world.status());
+  Result<std::vector<store::CensusRow>> rows = store::WorldCensusRows(s, *id);
+  if (!rows.ok()) return Failed(rows.status());
+  std::vector<figure::CensusPoint> census;
+  store::Table t{{"seconds", "population", "energy", "births", "deaths", "absorptions", "items"},
+                 {}};
+  for (const store::CensusRow& r : *rows) {
+    census.push_back({r.seconds, r.population, r.births, r.deaths});
+    t.rows.push_back({r.seconds, static_cast<int64_t>(r.population), r.energy,
+                      static_cast<int64_t>(r.births), static_cast<int64_t>(r.deaths),
+                      static_cast<int64_t>(r.absorptions), static_cast<int64_t>(r.items)});
+  }
+  const std::string title = "world " + std::to_string(*id) + ": census";
+  std::string body = Figure(figure::CensusFigure(census, title, figure::FigureSize{900, 460, 96}));
+  body += Section("Census", TableHtml(t, ""));
+  body += Section("Config", Pre(world->config_text));
+  return Html("World " + std::to_string(*id), body);
+}
+
+Reply SqlPage(const StoreReader& reader, const Query& query) {
+  const auto q = query.find("q");
+  const std::string sql = q == query.end() ? "" : q->second;
+  std::string body =
+      "<form method=\"get\" action=\"/sql\"><textarea name=\"q\" rows=\"6\">" +
+      Escape(sql.empty() ? "SELECT * FROM fitness_history LIMIT 20" : sql) +
+      "</textarea><br><button type=\"submit\">Run</button> <span class=\"muted\">one read-only "
+      "statement; at most " +
+      std::to_string(kSqlRows) + " rows shown, " + FormatDouble(kSqlSeconds) +
+      " s (docs/sql.md)</span></form>\n";
+  if (!sql.empty()) {
+    Result<store::Table> t =
+        store::ReadOnlySql(reader.path(), sql, kSqlSeconds, store::BlobForm::kSize, kSqlRows + 1);
+    if (!t.ok()) {
+      body += "<p class=\"error\">" + Escape(t.status().message()) + "</p>\n";
+      return Reply{400, "text/html; charset=utf-8", PageHtml("SQL", body)};
+    }
+    const bool more = static_cast<int64_t>(t->rows.size()) > kSqlRows;
+    if (more) t->rows.resize(kSqlRows);
+    body += TableHtml(*t, "") + (more ? "<p class=\"muted\">the first " + std::to_string(kSqlRows) +
+                                            " rows; there are more</p>\n"
+                                      : "");
+  }
+  return Html("SQL", body);
+}
+
+}  // namespace forage::serve
