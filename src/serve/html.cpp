@@ -40,6 +40,8 @@ std::string PageHtml(const std::string& title, const std::string& body) {
          "padding:.6em;overflow:auto;font-size:.85em}h1{font-size:1.35em}h2{font-size:1.1em;"
          "margin-top:1.4em}.muted{color:#5a5a5a}.error{color:#a01010}textarea{width:100%;"
          "font-family:monospace}figure{margin:.5em 0}figure svg{max-width:100%;height:auto}"
+         "ul.tree,ul.tree ul{list-style:none;padding-left:1.2em;border-left:1px solid #ccc;"
+         "margin:.2em 0}ul.tree li{margin:.15em 0}"
          "</style></head><body><header><a href=\"/\"><b>forage</b></a><a href=\"/\">store</a>"
          "<a href=\"/sql\">SQL</a></header><main><h1>" +
          Escape(title) + "</h1>\n" + body + "</main></body></html>\n";

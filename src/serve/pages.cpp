@@ -92,6 +92,39 @@ Result<std::vector<figure::RepeatHistory>> Repeats(store::LineageStore& s,
   return repeats;
 }
 
+// The tree around an organism: its nearest ancestors along the line of descent (first
+// parents), then the organism, then its children with how many children each has, every one a
+// link to its own page and tree.
+std::string PhylogenyTree(const store::Table& lineage, const store::Table& children,
+                          OrganismId self) {
+  const size_t shown = std::min<size_t>(lineage.rows.size(), 6);  // the organism and 5 above
+  const size_t first = lineage.rows.size() - shown;
+  std::string out = "<ul class=\"tree\">";
+  if (first > 0)
+    out += "<li class=\"muted\">" + std::to_string(first) +
+           " older ancestors (the line of descent below)<ul>";
+  for (size_t i = first; i < lineage.rows.size(); ++i) {
+    const store::Row& r = lineage.rows[i];
+    const std::string id = ValueText(r[0]);
+    const std::string label = "generation " + ValueText(r[3]) + ", " + ValueText(r[4]) +
+                              ", best fitness " + ValueText(r[6]);
+    out += "<li>" +
+           (id == self.text() ? "<b>organism " + id + "</b>"
+                              : Link("/organism/" + id, "organism " + id)) +
+           " <span class=\"muted\">" + Escape(label) + "</span><ul>";
+  }
+  for (const store::Row& c : children.rows) {
+    const std::string id = ValueText(c[0]);
+    out += "<li>" + Link("/organism/" + id, "organism " + id) +
+           " <span class=\"muted\">generation " + ValueText(c[2]) + ", " + Escape(ValueText(c[3])) +
+           ", best fitness " + ValueText(c[4]) + ", " + ValueText(c[5]) + " children</span></li>";
+  }
+  if (children.rows.empty()) out += "<li class=\"muted\">no children</li>";
+  for (size_t i = first; i < lineage.rows.size(); ++i) out += "</ul></li>";
+  if (first > 0) out += "</ul></li>";
+  return out + "</ul>\n";
+}
+
 }  // namespace
 
 Reply ErrorPage(int status, const std::string& message) {
@@ -291,6 +324,7 @@ Reply OrganismPage(const StoreReader& reader, const std::string& id_text) {
     body += Section("Brain", "<p class=\"muted\">its sensor set '" + Escape(sensor_set) +
                                  "' is a plugin's that this server has not loaded</p>\n");
   }
+  body += Section("Phylogeny around it", PhylogenyTree(*lineage, *children, *id));
   body += Section("Line of descent (oldest first)", TableHtml(*lineage));
   body += Section("Children" + std::string(static_cast<int64_t>(children->rows.size()) == kPageRows
                                                ? " (the first " + std::to_string(kPageRows) + ")"

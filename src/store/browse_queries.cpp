@@ -57,7 +57,8 @@ Result<Table> ChildrenOf(LineageStore& store, OrganismId organism, int64_t limit
   return Collect(StoreAccess::Db(store),
                  "SELECT o.id, o.run_id, o.birth_generation, o.operator, "
                  "  (SELECT MAX(e.fitness) FROM evaluations e WHERE e.organism_id = o.id) AS "
-                 "best_fitness "
+                 "best_fitness, "
+                 "  (SELECT COUNT(*) FROM organism_rows c WHERE c.parent1 = o.id) AS children "
                  "FROM organisms o WHERE o.id IN ("
                  "  SELECT id FROM organism_rows WHERE parent1 = ?1 "
                  "  UNION SELECT id FROM organism_rows WHERE parent2 = ?1) "

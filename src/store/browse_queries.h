@@ -18,8 +18,9 @@ Result<Table> RunsOfExperiment(LineageStore& store, int64_t experiment);
 // one generation of a run, best first, `limit` from `offset`.
 Result<Table> GenerationPage(LineageStore& store, int64_t run, int64_t generation, int64_t offset,
                              int64_t limit);
-// id, run_id, birth_generation, operator, best_fitness: an organism's children (as first or
-// second parent), at most `limit`.
+// id, run_id, birth_generation, operator, best_fitness, children: an organism's children (as
+// first or second parent), at most `limit`; `children` counts each one's own children through
+// their first parent (the line of descent's parent, from its index).
 Result<Table> ChildrenOf(LineageStore& store, OrganismId organism, int64_t limit);
 // kind, id, settings, result: the maps, profiles, knockout analyses and assays stored of an
 // organism.

@@ -68,7 +68,10 @@ page experiment /experiment/1 200 "Experiment 1" "stage 'built-in demo' (experim
 page run /run/1 200 "run 1: stage 'built-in demo' (experiment 1), repeat 0" "Generation 2, best first" "href=\"/organism/" "<svg" ">median<"
 page run-generation "/run/1?generation=0&offset=5" 200 "Generation 0, best first (rows 6 to 12)" "previous"
 page organism "/organism/$organism" 200 "Organism $organism" "Birth" "Brain" "neurons (" "effectors (" "Line of descent" "Mutations" "Evaluations" "Genome text" "Stored measurements"
-page child "/organism/$child" 200 "href=\"/organism/$(sqlite3 s.db "SELECT parent1 FROM organisms WHERE id = $child")\""
+parent=$(sqlite3 s.db "SELECT parent1 FROM organisms WHERE id = $child")
+page child "/organism/$child" 200 "href=\"/organism/$parent\"" "Phylogeny around it" "<b>organism $child</b>"
+page parent "/organism/$parent" 200 "Phylogeny around it" "<a href=\"/organism/$child\">organism $child</a>" \
+  "$(sqlite3 s.db "SELECT COUNT(*) FROM organisms WHERE parent1 = $child") children"
 page world "/world/$world" 200 "World $world" ">simulated time (s)<" "Census" "[food]"
 page sql "/sql?q=SELECT%20COUNT(*)%20AS%20n%20FROM%20organisms" 200 "<th>n</th>" ">$(sqlite3 s.db "SELECT COUNT(*) FROM organisms")<"
 page sql-form /sql 200 "<textarea" "one read-only statement"
