@@ -157,13 +157,6 @@ Result<std::optional<FigureOutput>> CheckPlot(const StoreOptions& o) {
   return plot;
 }
 
-// "stage 'stage1' (experiment 1)": what a figure's title calls an experiment.
-std::string StageName(store::LineageStore& s, int64_t experiment) {
-  Result<ExperimentConfig> config = s.StoredExperimentConfig(experiment);
-  const std::string id = "experiment " + std::to_string(experiment);
-  return config.ok() ? "stage '" + config->name + "' (" + id + ")" : id;
-}
-
 int RunStageHistory(const StoreOptions& o) {
   Result<std::optional<FigureOutput>> plot = CheckPlot(o);
   if (!plot.ok()) return Fail(plot.status());
@@ -200,7 +193,8 @@ int RunStageHistory(const StoreOptions& o) {
     if (Status st = WriteOutputFile(o.data, CsvText(all)); !st.ok()) return Fail(st);
   }
   if (*plot) {
-    const std::string title = StageName(**s, *experiment) + ": " + std::to_string(repeats.size()) +
+    const std::string title = store::StageLabel(**s, *experiment) + ": " +
+                              std::to_string(repeats.size()) +
                               (repeats.size() == 1 ? " repeat" : " repeats");
     if (Status st = WriteFigure(**plot, figure::StageHistoryFigure(title, repeats, (*plot)->size));
         !st.ok())
@@ -242,8 +236,8 @@ int RunHistory(const StoreOptions& o) {
     if (!runs.ok()) return Fail(runs.status());
     for (const store::RunInfo& info : *runs) {
       if (info.id == *run)
-        title +=
-            ": " + StageName(**s, info.experiment_id) + ", repeat " + std::to_string(info.repeat);
+        title += ": " + store::StageLabel(**s, info.experiment_id) + ", repeat " +
+                 std::to_string(info.repeat);
     }
     if (Status st =
             WriteFigure(**plot, figure::RunHistoryFigure(title, best, median, mean, (*plot)->size));

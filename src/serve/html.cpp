@@ -62,6 +62,7 @@ std::string TableHtml(const store::Table& table, const std::string& id_page) {
       return "organism";
     if (column == "run_id" || column == "run") return "run";
     if (column == "experiment_id" || column == "experiment") return "experiment";
+    if (column == "world") return "world";
     return "";
   };
   std::string out = "<table><tr>";

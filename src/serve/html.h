@@ -18,7 +18,7 @@ std::string PageHtml(const std::string& title, const std::string& body);
 
 // The table as HTML. Columns that hold ids link to their pages: id (to `id_page`, e.g.
 // "organism"), organism_id, parent1, parent2, seed_organism, ancestor (organisms), run_id and
-// run (runs), experiment_id (experiments).
+// run (runs), experiment_id (experiments), world (worlds).
 std::string TableHtml(const store::Table& table, const std::string& id_page = "organism");
 
 // A value as the pages show it: numbers as forage prints them, NULL as an empty cell.

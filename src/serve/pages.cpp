@@ -157,17 +157,7 @@ Reply StorePage(const StoreReader& reader) {
       t.rows.push_back({w.run_id, w.experiment_id, static_cast<int64_t>(w.seed), w.last_epoch,
                         static_cast<int64_t>(w.last_population), w.outcome});
     }
-    std::string table = TableHtml(t);
-    // The world column links to the world's page.
-    for (const store::WorldRecord& w : *worlds) {
-      const std::string id = std::to_string(w.run_id);
-      const std::string cell = "<td class=\"n\">" + id + "</td>";
-      const size_t at = table.find(cell);
-      if (at != std::string::npos)
-        table.replace(at, cell.size(),
-                      "<td class=\"n\"><a href=\"/world/" + id + "\">" + id + "</a></td>");
-    }
-    body += Section("Worlds", table);
+    body += Section("Worlds", TableHtml(t));
   }
   body += Section("Contents", TableHtml(*counts));
   return Html("Lineage store", body);
@@ -200,8 +190,7 @@ Reply ExperimentPage(const StoreReader& reader, const std::string& id_text) {
   if (evolution && !runs->rows.empty()) {
     Result<std::vector<figure::RepeatHistory>> repeats = Repeats(s, *runs);
     if (repeats.ok()) {
-      const std::string title = "stage '" + name + "' (experiment " + std::to_string(*id) +
-                                "): " + std::to_string(repeats->size()) +
+      const std::string title = store::StageLabel(s, *id) + ": " + std::to_string(repeats->size()) +
                                 (repeats->size() == 1 ? " repeat" : " repeats");
       body += Section("Fitness history", Figure(figure::StageHistoryFigure(
                                              title, *repeats, figure::FigureSize{900, 460, 96})));
@@ -239,9 +228,7 @@ Reply RunPage(const StoreReader& reader, const std::string& id_text, const Query
   for (const store::RunInfo& r : *runs) {
     if (r.id != *id) continue;
     experiment = r.experiment_id;
-    Result<ExperimentConfig> config = s.StoredExperimentConfig(r.experiment_id);
-    title += ": stage '" + (config.ok() ? config->name : std::string("?")) + "' (experiment " +
-             std::to_string(r.experiment_id) + "), repeat " + std::to_string(r.repeat);
+    title += ": " + store::StageLabel(s, r.experiment_id) + ", repeat " + std::to_string(r.repeat);
   }
   std::string body = "<p>" +
                      Link("/experiment/" + std::to_string(experiment),

@@ -316,6 +316,12 @@ Result<std::optional<int64_t>> BestOrganism(LineageStore& store) {
   return std::optional<int64_t>(std::get<int64_t>(best->rows[0][0]));
 }
 
+std::string StageLabel(LineageStore& store, int64_t experiment) {
+  Result<ExperimentConfig> config = store.StoredExperimentConfig(experiment);
+  const std::string id = "experiment " + std::to_string(experiment);
+  return config.ok() ? "stage '" + config->name + "' (" + id + ")" : id;
+}
+
 Result<std::vector<int64_t>> RunIdsOf(LineageStore& store, int64_t experiment) {
   Result<Table> t =
       Collect(StoreAccess::Db(store), "SELECT id FROM runs WHERE experiment_id = ? ORDER BY id",

@@ -38,6 +38,9 @@ Result<Table> BestOfExperiment(LineageStore& store, int64_t experiment);
 // fitness is one draw of food, and the all-time maximum is the luckiest draw, not the champion.
 // Nothing when the store holds no valid evaluation.
 Result<std::optional<int64_t>> BestOrganism(LineageStore& store);
+// "stage 'stage1' (experiment 1)": what a title calls an experiment ("experiment 1" when its
+// config is not a stage's, as a world's).
+std::string StageLabel(LineageStore& store, int64_t experiment);
 // An experiment's run ids, in order.
 Result<std::vector<int64_t>> RunIdsOf(LineageStore& store, int64_t experiment);
 
