@@ -185,6 +185,7 @@ add_library(forage_store STATIC
   src/store/file_identity.cpp
   src/store/file_placement.cpp
   src/store/writer_lock.cpp
+  src/store/store_file_descriptor.cpp
   src/store/bounded_printf.cpp
   src/store/integrity.cpp
   src/store/world_store.cpp)

@@ -25,6 +25,7 @@
 #include "store/layout_functions.h"
 #include "store/migrations.h"
 #include "store/seals.h"
+#include "store/store_file_descriptor.h"
 #include "store/store_rows.h"
 
 #include "engine/evolve/experiment_config.h"
@@ -33,13 +34,16 @@
 namespace forage::store {
 namespace {
 
+// Read through the process's own descriptor of the file, never one opened and closed here
+// (store_file_descriptor.h: that close would drop the locks of the process's connections).
 Status CheckHeader(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::IoError(path + ": cannot read: " + std::strerror(errno));
+  Result<int> fd = StoreFileDescriptor(path);
+  if (!fd.ok()) return fd.status();
   char header[16] = {};
-  in.read(header, sizeof header);
-  if (in.gcount() == 0) return Status::Ok();  // empty: refused once SQLite has opened it
-  if (in.gcount() < 16 || std::memcmp(header, "SQLite format 3", 16) != 0) {
+  const ssize_t n = ::pread(*fd, header, sizeof header, 0);
+  if (n < 0) return Status::IoError(path + ": cannot read: " + std::strerror(errno));
+  if (n == 0) return Status::Ok();  // empty: refused once SQLite has opened it
+  if (n < 16 || std::memcmp(header, "SQLite format 3", 16) != 0) {
     return Status::InvalidInput(path + ": not a forage lineage store (not an SQLite database)");
   }
   return Status::Ok();
@@ -774,6 +778,17 @@ Result<int64_t> LineageStore::ExperimentOf(OrganismId organism) {
 
 Result<int64_t> LineageStore::SchemaVersion() {
   return db_.QueryInt("PRAGMA user_version");
+}
+
+Result<bool> LineageStore::RenewSnapshot() {
+  if (lock_) return true;
+  Result<int64_t> before = SchemaVersion();
+  if (!before.ok()) return before.status();
+  if (Status s = db_.Execute("COMMIT"); !s.ok()) return s.WithContext(path_);
+  if (Status s = db_.Execute("BEGIN"); !s.ok()) return s.WithContext(path_);
+  Result<int64_t> now = SchemaVersion();  // the first read takes the snapshot
+  if (!now.ok()) return now.status().WithContext(path_);
+  return *now == *before;
 }
 
 Result<std::vector<PluginUse>> LineageStore::ExperimentPlugins(int64_t experiment_id) {

@@ -135,6 +135,11 @@ class LineageStore {
   // The organisms of a run's generation whose evaluation was valid, by id.
   Result<std::vector<OrganismId>> ValidlyEvaluated(int64_t run_id, int64_t generation);
   Result<int64_t> SchemaVersion();
+  // A reader's snapshot ended and a new one taken, so that what writers committed since is
+  // seen, consistent with itself as before. False when the schema changed meanwhile (a newer
+  // forage migrated the store): the reader must open the store again. A writer's store sees
+  // its own commits already and is left as it is.
+  Result<bool> RenewSnapshot();
   // Births and their genomes and mutations, born into commit `commit` of run `run_id`,
   // inside the caller's transaction (the world writer's; generations use their own).
   Status AppendBirths(int64_t run_id, uint32_t commit, const std::vector<Birth>& births) {

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "store/file_identity.h"
+#include "store/store_file_descriptor.h"
 
 namespace forage::store {
 
@@ -34,16 +35,7 @@ Result<WriterLock> WriterLock::Acquire(const std::string& store_path) {
 }
 
 Status WriterLock::LockStoreFile(const std::string& store_path) {
-  store_file_fd_ = ::open(store_path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (store_file_fd_ < 0) {
-    return Status::IoError(store_path + ": cannot open to lock: " + std::strerror(errno));
-  }
-  if (::flock(store_file_fd_, LOCK_EX | LOCK_NB) != 0) {
-    return Status::IoError(store_path +
-                           ": another forage process is writing this store through another path "
-                           "(a hard link or another mount); wait for it to finish or stop it");
-  }
-  return Status::Ok();
+  return LockStoreFileExclusively(store_path, &store_file_fd_);
 }
 
 WriterLock::WriterLock(WriterLock&& other) noexcept
@@ -66,7 +58,8 @@ WriterLock::~WriterLock() {
 }
 
 void WriterLock::Release() {
-  if (store_file_fd_ >= 0) ::close(store_file_fd_);
+  // The store file's descriptor is the process's own, never closed (store_file_descriptor.h).
+  if (store_file_fd_ >= 0) UnlockStoreFile(store_file_fd_);
   if (lock_file_fd_ >= 0) ::close(lock_file_fd_);
   store_file_fd_ = lock_file_fd_ = -1;
 }

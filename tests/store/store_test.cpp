@@ -339,6 +339,67 @@ TEST(Store, RefusesWhatIsNotAForageStoreAndLeavesItAlone) {
   }
 }
 
+// A reader holds one snapshot (rows that agree with each other) until it renews it; then it
+// sees what a writer committed meanwhile (forage serve renews per page).
+TEST(Store, ReaderSeesCommitsOnlyOnceItRenewsItsSnapshot) {
+  const std::string path = TempPath("renew.db");
+  ExperimentConfig c = Tiny();
+  c.repeats = 1;
+  EvolveInto(path, c, 1);
+  Result<std::unique_ptr<LineageStore>> reader =
+      LineageStore::Open(path, LineageStore::Mode::kRead);
+  ASSERT_TRUE(reader.ok()) << reader.status().message();
+  Database& db = StoreAccess::Db(**reader);
+  const int64_t runs = *db.QueryInt("SELECT COUNT(*) FROM runs");
+  {
+    Result<std::unique_ptr<LineageStore>> writer =
+        LineageStore::Open(path, LineageStore::Mode::kAppend);
+    ASSERT_TRUE(writer.ok()) << writer.status().message();
+    Result<int64_t> e =
+        Evolve(**writer, c, std::string(default_description_text()), LocalEvaluator(1), nullptr);
+    ASSERT_TRUE(e.ok()) << e.status().message();
+  }
+  EXPECT_EQ(*db.QueryInt("SELECT COUNT(*) FROM runs"), runs);  // still its own snapshot
+  Result<bool> same_layout = (*reader)->RenewSnapshot();
+  ASSERT_TRUE(same_layout.ok()) << same_layout.status().message();
+  EXPECT_TRUE(*same_layout);
+  EXPECT_EQ(*db.QueryInt("SELECT COUNT(*) FROM runs"), runs + 1);
+}
+
+// A writer opened and closed in a process that also reads the store (forage serve measuring
+// from a page) must leave the readers' SQLite locks in place: closing any descriptor of the
+// store file drops every POSIX lock the process holds on it, and a reader without its lock
+// lets another process's last close delete the WAL index under it, after which the reader
+// never sees a commit again.
+TEST(Store, AWriterClosedBesideAReaderLeavesTheReaderSeeingNewCommits) {
+  const std::string path = TempPath("beside.db");
+  ExperimentConfig c = Tiny();
+  c.repeats = 1;
+  EvolveInto(path, c, 1);
+  Result<std::unique_ptr<LineageStore>> reader =
+      LineageStore::Open(path, LineageStore::Mode::kRead);
+  ASSERT_TRUE(reader.ok()) << reader.status().message();
+  auto write_here = [&] {
+    Result<std::unique_ptr<LineageStore>> writer =
+        LineageStore::Open(path, LineageStore::Mode::kAppend);
+    ASSERT_TRUE(writer.ok()) << writer.status().message();
+    Result<int64_t> e =
+        Evolve(**writer, c, std::string(default_description_text()), LocalEvaluator(1), nullptr);
+    ASSERT_TRUE(e.ok()) << e.status().message();
+  };
+  write_here();
+  // Another process opens the store and closes it: with the reader's lock in place, it is not
+  // the last connection and leaves the WAL index alone.
+  ASSERT_EQ(std::system(("sqlite3 '" + path + "' 'SELECT COUNT(*) FROM runs' >/dev/null").c_str()),
+            0);
+  struct stat index {};
+  EXPECT_EQ(::stat((path + "-shm").c_str(), &index), 0) << "the WAL index was deleted";
+  write_here();
+  Result<bool> renewed = (*reader)->RenewSnapshot();
+  ASSERT_TRUE(renewed.ok()) << renewed.status().message();
+  EXPECT_EQ(*StoreAccess::Db(**reader).QueryInt("SELECT COUNT(*) FROM runs"), 3);
+}
+
 TEST(Store, SecondWriterIsRefusedAtOnce) {
   const std::string path = TempPath("locked.db");
   Result<std::unique_ptr<LineageStore>> first =
