@@ -225,6 +225,29 @@ add_library(forage_figure STATIC
   src/figure/plots.cpp)
 target_link_libraries(forage_figure PUBLIC forage_engine PkgConfig::CAIRO)
 
+# The viewer pages (forage watch, forage serve) inline Debian's three.js (libjs-three), so that a
+# page needs no network; the files are read at build time, never fetched.
+find_file(THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH REQUIRED)
+find_file(THREE_ORBIT_JS OrbitControls.js PATHS /usr/share/javascript/three/examples/js/controls
+          NO_DEFAULT_PATH REQUIRED)
+forage_embed(${THREE_JS} three_js_text ${GENERATED}/three_js.cpp)
+forage_embed(${THREE_ORBIT_JS} three_orbit_controls_text ${GENERATED}/three_orbit_controls.cpp)
+forage_embed(src/viewer/watch_page.html watch_page_text ${GENERATED}/watch_page.cpp)
+forage_embed(src/viewer/world_page.html world_page_text ${GENERATED}/world_page.cpp)
+forage_embed(src/viewer/viewer_common.js viewer_common_js_text ${GENERATED}/viewer_common_js.cpp)
+forage_embed(src/viewer/viewer_common.css viewer_common_css_text ${GENERATED}/viewer_common_css.cpp)
+
+add_library(forage_viewer STATIC
+  ${GENERATED}/three_js.cpp
+  ${GENERATED}/three_orbit_controls.cpp
+  ${GENERATED}/watch_page.cpp
+  ${GENERATED}/world_page.cpp
+  ${GENERATED}/viewer_common_js.cpp
+  ${GENERATED}/viewer_common_css.cpp
+  src/viewer/watch_page.cpp
+  src/viewer/evaluation_recording.cpp)
+target_link_libraries(forage_viewer PUBLIC forage_engine)
+
 # forage serve: the store as a local website (Debian's cpp-httplib, libcpp-httplib-dev).
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(Threads REQUIRED)
@@ -233,39 +256,23 @@ add_library(forage_serve STATIC
   src/serve/html.cpp
   src/serve/brain_graph.cpp
   src/serve/pages.cpp
+  src/serve/organism_watch.cpp
+  src/serve/measure_request.cpp
   src/serve/server.cpp)
 target_link_libraries(forage_serve PRIVATE PkgConfig::HTTPLIB)
-target_link_libraries(forage_serve PUBLIC forage_store forage_figure forage_engine Threads::Threads)
+target_link_libraries(forage_serve PUBLIC forage_run forage_viewer forage_store forage_figure forage_engine
+                      Threads::Threads)
 
 # include/forage/: the plugin API, the one header a plugin includes.
 target_include_directories(forage_engine PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_compile_definitions(forage_store PRIVATE FORAGE_VERSION="${PROJECT_VERSION}")
 
-# forage watch inlines Debian's three.js (libjs-three) into every page it writes, so that the
-# page needs no network; the files are read at build time, never fetched.
-find_file(THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH REQUIRED)
-find_file(THREE_ORBIT_JS OrbitControls.js PATHS /usr/share/javascript/three/examples/js/controls
-          NO_DEFAULT_PATH REQUIRED)
-forage_embed(${THREE_JS} three_js_text ${GENERATED}/three_js.cpp)
-forage_embed(${THREE_ORBIT_JS} three_orbit_controls_text ${GENERATED}/three_orbit_controls.cpp)
-forage_embed(src/cli/watch_page.html watch_page_text ${GENERATED}/watch_page.cpp)
-forage_embed(src/cli/world_page.html world_page_text ${GENERATED}/world_page.cpp)
-forage_embed(src/cli/viewer_common.js viewer_common_js_text ${GENERATED}/viewer_common_js.cpp)
-forage_embed(src/cli/viewer_common.css viewer_common_css_text ${GENERATED}/viewer_common_css.cpp)
-
 add_executable(forage
-  ${GENERATED}/three_js.cpp
-  ${GENERATED}/three_orbit_controls.cpp
-  ${GENERATED}/watch_page.cpp
-  ${GENERATED}/world_page.cpp
-  ${GENERATED}/viewer_common_js.cpp
-  ${GENERATED}/viewer_common_css.cpp
   src/cli/watch_command.cpp
   src/cli/world_commands.cpp
   src/cli/world_watch.cpp
   src/cli/export_command.cpp
   src/cli/tables_command.cpp
-  src/cli/watch_page.cpp
   src/cli/main.cpp
   src/cli/command_help.cpp
   src/cli/plugin_commands.cpp
@@ -289,7 +296,7 @@ add_executable(forage
   src/cli/output_file.cpp
   src/cli/interrupts.cpp
   src/cli/arguments.cpp)
-target_link_libraries(forage PRIVATE forage_serve forage_run forage_store forage_figure forage_engine CLI11::CLI11)
+target_link_libraries(forage PRIVATE forage_serve forage_viewer forage_run forage_store forage_figure forage_engine CLI11::CLI11)
 # Plugins call forage's own functions (det:: math, the fitness parts) from the executable.
 set_target_properties(forage PROPERTIES ENABLE_EXPORTS ON)
 

@@ -37,7 +37,9 @@ add_executable(forage_tests
   engine/evolve/organism_id_test.cpp
   figure/axis_ticks_test.cpp
   figure/figure_test.cpp
+  figure/plots_test.cpp
   serve/html_test.cpp
+  viewer/evaluation_recording_test.cpp
   engine/plugin/registry_test.cpp
   store/store_test.cpp
   store/genome_rows_test.cpp
@@ -51,7 +53,7 @@ add_executable(forage_tests
   run/measurements_test.cpp
   engine/sim/build_fingerprint_test.cpp)
 target_include_directories(forage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(forage_tests PRIVATE forage_serve forage_run forage_store forage_figure forage_engine GTest::gtest GTest::gtest_main)
+target_link_libraries(forage_tests PRIVATE forage_serve forage_viewer forage_run forage_store forage_figure forage_engine GTest::gtest GTest::gtest_main)
 target_compile_definitions(forage_tests PRIVATE FORAGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(forage_tests DISCOVERY_TIMEOUT 60)
 

@@ -67,35 +67,17 @@ struct TargetGenome : run::Subject {
   std::unique_ptr<store::LineageStore> owned_store;
 };
 
-// What a target is knocked out and assayed under: a stored organism, its experiment's own
-// protocol (timer, distance, noise, sensors; an engine-4 experiment's as it ran); a genome file,
-// the built-in one.
-Result<EvaluationSpec> TargetProtocol(const TargetGenome& target) {
-  if (!target.organism) return EvaluationSpec{};
-  Result<ExperimentConfig> config =
-      target.store->StoredExperimentConfig(target.organism->experiment_id);
-  if (!config.ok()) return config.status();
-  return config->evaluation;
-}
-
 Result<TargetGenome> Target(const ForageOptions& o) {
   TargetGenome t;
   if (std::optional<OrganismId> id = OrganismId::IfId(o.target)) {
     Result<std::unique_ptr<store::LineageStore>> s =
         store::LineageStore::Open(o.db, store::LineageStore::Mode::kAppend);
     if (!s.ok()) return s.status();
-    if (Result<int64_t> experiment = (*s)->ExperimentOf(*id); experiment.ok()) {
-      if (Status st = run::RequirePlugins(**s, *experiment); !st.ok()) return st;
-    }
-    Result<store::OrganismContext> organism = (*s)->Organism(*id);
-    if (!organism.ok()) return organism.status();
-    t.genome = organism->genome;
-    t.physics = organism->physics;
-    t.description = organism->description;
+    Result<run::Subject> subject = run::StoredSubject(**s, *id);
+    if (!subject.ok()) return subject.status();
+    static_cast<run::Subject&>(t) = std::move(subject).value();
     t.label = "organism " + o.target;
-    t.organism = std::move(organism).value();
-    t.owned_store = std::move(s).value();
-    t.store = t.owned_store.get();  // the store itself does not move with `t`
+    t.owned_store = std::move(s).value();  // the store itself does not move with `t`
     return t;
   }
   Result<std::string> bytes = ReadInputFile(o.target, limits::kMaxGenomeFileBytes);
@@ -404,7 +386,7 @@ int RunKnockout(const ForageOptions& o) {
   if (!evaluator.ok()) return Fail(evaluator.status());
   auto target = Target(o);
   if (!target.ok()) return Fail(target.status());
-  Result<EvaluationSpec> protocol = TargetProtocol(*target);
+  Result<EvaluationSpec> protocol = run::OwnProtocol(*target);
   if (!protocol.ok()) return Fail(protocol.status());
   EvaluationSpec spec = *protocol;
   spec.food_seed = *seed;
@@ -495,7 +477,7 @@ int RunAssay(const ForageOptions& o) {
   if (!evaluator.ok()) return Fail(evaluator.status());
   auto target = Target(o);
   if (!target.ok()) return Fail(target.status());
-  Result<EvaluationSpec> own = TargetProtocol(*target);
+  Result<EvaluationSpec> own = run::OwnProtocol(*target);
   if (!own.ok()) return Fail(own.status());
   const EvaluationSpec& spec = *own;
   StopSafelyOnSignals();

@@ -17,6 +17,7 @@ struct ServeCommandOptions {
   std::string port = "8080";
   std::string bind = "127.0.0.1";
   std::string threads = "8";
+  bool allow_compute = false;
 };
 
 int RunServe(const ServeCommandOptions& o) {
@@ -28,13 +29,15 @@ int RunServe(const ServeCommandOptions& o) {
       o.bind.find_first_of(" /\\\"'<>") != std::string::npos)
     return Fail(
         Status::InvalidInput("--bind: '" + o.bind + "' is not an address (such as 127.0.0.1)"));
-  serve::ServeOptions options{o.db, o.bind, static_cast<int>(*port), static_cast<int>(*threads)};
+  serve::ServeOptions options{o.db, o.bind, static_cast<int>(*port), static_cast<int>(*threads),
+                              o.allow_compute};
   StopSafelyOnSignals();
   const bool loopback = o.bind == "127.0.0.1" || o.bind == "::1" || o.bind == "localhost";
   Status served = serve::Serve(options, [&](int bound) {
     const std::string host = o.bind.find(':') != std::string::npos ? "[" + o.bind + "]" : o.bind;
-    std::printf("serving %s read-only at http://%s:%d/ (Ctrl-C stops)\n",
-                EscapeControl(o.db).c_str(), host.c_str(), bound);
+    std::printf("serving %s %s at http://%s:%d/ (Ctrl-C stops)\n", EscapeControl(o.db).c_str(),
+                o.allow_compute ? "(measuring maps and assays from the page)" : "read-only",
+                host.c_str(), bound);
     if (!loopback)
       std::printf(
           "note: bound to %s, not 127.0.0.1: anyone who can reach this address can read the "
@@ -43,7 +46,11 @@ int RunServe(const ServeCommandOptions& o) {
     std::fflush(stdout);
   });
   if (!served.ok()) return Fail(served);
-  std::printf("stopped; %s is unchanged\n", EscapeControl(o.db).c_str());
+  if (o.allow_compute) {
+    std::printf("stopped\n");
+  } else {
+    std::printf("stopped; %s is unchanged\n", EscapeControl(o.db).c_str());
+  }
   return 0;
 }
 
@@ -57,6 +64,9 @@ void AddServeCommand(CLI::App& app, int* exit_code) {
   serve->add_option("--port", o->port, "Port (0: any free one, printed)")->capture_default_str();
   serve->add_option("--bind", o->bind, "Address to listen on")->capture_default_str();
   serve->add_option("--threads", o->threads, "Requests answered at once")->capture_default_str();
+  serve->add_flag("--allow-compute", o->allow_compute,
+                  "Let an organism's page measure its map or assay, stored as forage map and "
+                  "forage assay store them");
   serve->callback([o, exit_code] { *exit_code = RunServe(*o); });
 }
 

@@ -45,24 +45,6 @@ std::string Csv(const store::Value& v) {
 
 }  // namespace
 
-// '<' too, so that the text can stand inside an HTML script element (forage watch).
-std::string JsonString(const std::string& s) {
-  std::string out = "\"";
-  for (unsigned char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += static_cast<char>(c);
-    } else if (c < 0x20 || c == 0x7f || c == '<') {
-      char buffer[8];
-      std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-      out += buffer;
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  return out + "\"";
-}
-
 std::string CsvText(const store::Table& table) {
   std::string out;
   for (size_t c = 0; c < table.columns.size(); ++c)

@@ -13,7 +13,4 @@ void PrintTable(const store::Table& table, bool json);
 // break (quotes doubled); NULL as an empty field, numbers as their shortest exact text.
 std::string CsvText(const store::Table& table);
 
-// A JSON string literal; control characters, quotes, backslashes and '<' escaped.
-std::string JsonString(const std::string& text);
-
 }  // namespace forage::cli

@@ -10,7 +10,6 @@
 #include "cli/file_input.h"
 #include "cli/organism_target.h"
 #include "cli/output_file.h"
-#include "cli/watch_page.h"
 #include "cli/world_watch.h"
 #include "engine/genome/genome_codec.h"
 #include "engine/genome/growth.h"
@@ -21,13 +20,11 @@
 #include "engine/util/number_format.h"
 #include "engine/util/text_checks.h"
 #include "run/stored_evaluation.h"
+#include "viewer/evaluation_recording.h"
+#include "viewer/watch_page.h"
 
 namespace forage::cli {
 namespace {
-
-// 16 M floats: 64 MB of poses, an 85 MB page; the paper's longest protocol (6 simulations of
-// 3 foods, 60 s timers) of a 20-block creature needs 7.6 M.
-constexpr uint64_t kMaxPageFloats = 16'000'000;
 
 struct WatchOptions {
   std::string target;
@@ -85,16 +82,6 @@ Result<WatchTarget> Load(const WatchOptions& o, const CLI::App& command) {
   return t;
 }
 
-std::string SimulationLabel(const SimulationResult& s) {
-  std::string label = "sim " + std::to_string(s.index);
-  if (std::isfinite(s.direction)) {
-    char direction[32];
-    std::snprintf(direction, sizeof direction, ": %.4f rad", s.direction);
-    label += direction;
-  }
-  return label + ", " + std::to_string(s.foods_absorbed) + " absorbed";
-}
-
 int Run(const WatchOptions& o, const CLI::App& command) {
   if (o.out.empty()) return Fail(Status::InvalidInput("--out FILE.html is required"));
   Result<WatchTarget> target = Load(o, command);
@@ -107,101 +94,44 @@ int Run(const WatchOptions& o, const CLI::App& command) {
     guard.ProtectInput(o.spec.description_file);
   }
   if (Status s = guard.Check("--out", o.out); !s.ok()) return Fail(s);
-  // No --sim: the page opens on the first simulation that absorbs food (decided below).
+  // No --sim: the page opens on the first simulation that absorbs food.
   Result<uint64_t> chosen =
       o.sim.empty() ? Result<uint64_t>(uint64_t{0}) : Integer("--sim", o.sim, 0, 1u << 20);
   if (!chosen.ok()) return Fail(chosen.status());
-  if (*chosen >= target->spec.simulations()) {
-    return Fail(Status::InvalidInput("--sim " + o.sim + ": the evaluation has simulations 0.." +
-                                     std::to_string(target->spec.simulations() - 1)));
-  }
 
-  // Every frame is kept in memory and in the page: refuse, before simulating, an evaluation
-  // whose longest possible run would make a page no browser opens.
-  const uint64_t longest = uint64_t{target->spec.simulations()} *
-                           (SettleSteps(target->spec, target->physics) +
-                            uint64_t{target->spec.foods_per_simulation} *
-                                static_cast<uint64_t>(std::max(
-                                    1.0, std::round(target->spec.timer / target->physics.dt))));
-  const uint64_t blocks = Grow(target->genome, target->growth).blocks.size();
-  if (longest * blocks * 7 > kMaxPageFloats) {
-    return Fail(Status::LimitExceeded(
-        "the page could hold up to " + std::to_string(longest) + " frames of " +
-        std::to_string(blocks) + " blocks, more than a page can carry (" +
-        std::to_string(kMaxPageFloats / 7) +
-        " block-frames); choose fewer --directions or --foods, or a shorter --timer"));
-  }
-
-  WatchRecording recording;
-  recording.title =
-      target->title +
-      (o.ablation.empty() ? std::string() : ", food sensors ablated (" + o.ablation + ")");
-  recording.dt = target->physics.dt;
-  recording.absorption_radius = target->spec.absorption_radius;
-  recording.initial_simulation = static_cast<uint32_t>(*chosen);
-  std::vector<WatchSimulation> sims(target->spec.simulations());
-  std::vector<std::vector<uint32_t>> absorbed_at(sims.size());
-  const TraceSink sink = [&](const TraceRow& row) {
-    WatchSimulation& s = sims[row.sim];
-    const Creature& c = *row.creature;
-    if (s.blocks == 0) {
-      s.blocks = c.block_count();
-      if (recording.block_sizes.empty()) {
-        for (size_t b = 0; b < c.block_count(); ++b)
-          recording.block_sizes.push_back(c.BlockSize(b));
-      }
-    }
-    for (size_t b = 0; b < c.block_count(); ++b) {
-      for (double v : c.Pose(b)) s.poses.push_back(static_cast<float>(v));
-    }
-    if (!row.active) s.settle_steps = row.step;
-    if (row.absorbed) absorbed_at[row.sim].push_back(row.step);
-  };
   Result<std::optional<FoodAblation>> ablation = AblationOption(o.ablation);
   if (!ablation.ok()) return Fail(ablation.status());
   const Knockout food_blind{{}, true, ablation->value_or(kDefaultFoodAblation)};
-  Result<EvaluationResult> result =
-      Evaluate(target->genome, target->spec, target->physics, target->growth, &sink,
-               ablation->has_value() ? &food_blind : nullptr);
-  if (!result.ok()) return Fail(result.status());
-  if (!result->valid) {
-    return Fail(Status::InvalidInput("the organism is invalid and was never simulated: " +
-                                     result->invalid_reason));
-  }
-  recording.fitness = result->fitness;
-  if (o.sim.empty()) {
-    for (size_t k = 0; k < result->simulations.size(); ++k) {
-      if (result->simulations[k].foods_absorbed > 0) {
-        recording.initial_simulation = static_cast<uint32_t>(k);
-        break;
-      }
-    }
-  }
-  for (size_t k = 0; k < sims.size(); ++k) {
-    const SimulationResult& r = result->simulations[k];
-    WatchSimulation& s = sims[k];
-    s.label = SimulationLabel(r);
-    s.score = r.score.w;
-    for (size_t f = 0; f < r.foods.size(); ++f) {
-      WatchFood food;
-      food.x = r.foods[f][0];
-      food.y = r.foods[f][1];
-      food.appear_step = f == 0 ? s.settle_steps + 1 : absorbed_at[k][f - 1];  // at activation
-      if (f < absorbed_at[k].size()) food.absorbed_at = absorbed_at[k][f];
-      s.foods.push_back(food);
-    }
-  }
-  recording.simulations = std::move(sims);
-  if (Status s = WriteOutputFile(o.out, WatchPage(recording)); !s.ok()) return Fail(s);
+  Result<viewer::RecordedEvaluation> recorded = viewer::RecordEvaluation(
+      target->genome, target->spec, target->physics, target->growth,
+      ablation->has_value() ? &food_blind : nullptr,
+      o.sim.empty() ? std::nullopt : std::optional<uint32_t>(static_cast<uint32_t>(*chosen)));
+  if (!recorded.ok()) return Fail(recorded.status());
+  const EvaluationResult& result = recorded->result;
+  viewer::WatchRecording& recording = recorded->recording;
+  recording.title =
+      target->title +
+      (o.ablation.empty() ? std::string() : ", food sensors ablated (" + o.ablation + ")");
+  // A stored organism's page says whether its trajectory is the store's (watched as stored).
+  const bool compared = target->stored && o.ablation.empty() && target->changed.empty();
+  const std::string simulated = Hex64(result.trajectory_hash);
+  const bool matches = !compared || viewer::CheckAgainstStore(
+                                        recording, simulated, target->stored->trajectory_hash,
+                                        "generation " + std::to_string(target->stored->generation) +
+                                            " of run " + std::to_string(target->stored->run));
+  if (target->stored && !compared)
+    recording.check = std::string("not compared with the store: ") +
+                      (o.ablation.empty() ? "its protocol changed" : "its food sensors ablated");
+  if (Status s = WriteOutputFile(o.out, viewer::WatchPage(recording)); !s.ok()) return Fail(s);
   uint32_t frames = 0;
-  for (const WatchSimulation& s : recording.simulations) frames += s.frames();
+  for (const viewer::WatchSimulation& s : recording.simulations) frames += s.frames();
   std::printf(
       "wrote %s: %zu simulation(s), %u frames, fitness %s; it opens on sim %u (%u of %zu "
       "foods absorbed)\n",
       EscapeControl(o.out).c_str(), recording.simulations.size(), frames,
-      FormatDouble(result->fitness).c_str(), recording.initial_simulation,
-      result->simulations[recording.initial_simulation].foods_absorbed,
-      result->simulations[recording.initial_simulation].foods.size());
+      FormatDouble(result.fitness).c_str(), recording.initial_simulation,
+      result.simulations[recording.initial_simulation].foods_absorbed,
+      result.simulations[recording.initial_simulation].foods.size());
   if (target->stored && !o.ablation.empty()) {
     std::printf("its food sensors ablated (%s): the food-blind twin, not compared with the store\n",
                 o.ablation.c_str());
@@ -210,15 +140,13 @@ int Run(const WatchOptions& o, const CLI::App& command) {
         "re-simulated under the stored protocol changed by %s: not compared with the "
         "store\n",
         target->changed.c_str());
+  } else if (target->stored && !matches) {
+    std::fprintf(stderr,
+                 "forage: error: the trajectory differs from the store (stored %s, simulated "
+                 "%s); 'forage replay organism %s' says where\n",
+                 target->stored->trajectory_hash.c_str(), simulated.c_str(), o.target.c_str());
+    return 1;
   } else if (target->stored) {
-    const std::string simulated = Hex64(result->trajectory_hash);
-    if (simulated != target->stored->trajectory_hash) {
-      std::fprintf(stderr,
-                   "forage: error: the trajectory differs from the store (stored %s, simulated "
-                   "%s); 'forage replay organism %s' says where\n",
-                   target->stored->trajectory_hash.c_str(), simulated.c_str(), o.target.c_str());
-      return 1;
-    }
     std::printf("trajectory %s matches the store (generation %lld of run %lld)\n",
                 simulated.c_str(), static_cast<long long>(target->stored->generation),
                 static_cast<long long>(target->stored->run));

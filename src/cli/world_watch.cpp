@@ -8,13 +8,13 @@
 #include "cli/arguments.h"
 #include "cli/output_file.h"
 #include "cli/table_output.h"
-#include "cli/watch_page.h"
 #include "cli/world_commands.h"
 #include "engine/sim/ode_runtime.h"
 #include "engine/util/number_format.h"
 #include "engine/util/text_checks.h"
 #include "run/world_stretch.h"
 #include "store/world_store.h"
+#include "viewer/watch_page.h"
 
 namespace forage {
 std::string_view world_page_text();
@@ -224,8 +224,8 @@ int RunWorldWatch(const WorldWatchOptions& o) {
       ", \"frame_seconds\": " + Number(dt * kStepsPerFrame) +
       ", \"frames\": " + std::to_string(page.frames()) + ", \"organisms\": [" + organisms_json +
       "], \"items\": [" + page.ItemsJson() + "], \"events\": [" + EventsJson(*stretch, dt) +
-      "], \"poses\": \"" + Base64(poses.data(), poses.size() * sizeof(float)) + "\"}";
-  if (Status st = WriteOutputFile(o.out, FillPage(world_page_text(), json)); !st.ok())
+      "], \"poses\": \"" + viewer::Base64(poses.data(), poses.size() * sizeof(float)) + "\"}";
+  if (Status st = WriteOutputFile(o.out, viewer::FillPage(world_page_text(), json)); !st.ok())
     return Fail(st);
   std::printf(
       "wrote %s: %lld frames of world %lld, %zu organisms, %zu food items; every epoch "

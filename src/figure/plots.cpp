@@ -227,6 +227,20 @@ Figure RunHistoryFigure(const std::string& title, const FitnessPoints& best,
   return DrawChart(spec, size);
 }
 
+Figure DescentFigure(const std::string& title, const FitnessPoints& descent,
+                     const FitnessPoints& run_best, const FitnessPoints& run_median,
+                     const FigureSize& size) {
+  ChartSpec spec;
+  spec.title = title;
+  spec.subtitle = "best fitness of each ancestor by its birth generation, log scale";
+  spec.x = ChartAxis{ChartAxis::Kind::kLinear, "generation", true, true};
+  spec.y = ChartAxis{ChartAxis::Kind::kLog, "fitness", false, false};
+  spec.lines = {Line("run best", Colour{150, 150, 150}, run_best, 1.2),
+                Line("run median", Colour{150, 150, 150}, run_median, 1.2, true),
+                Line("its line of descent", PaletteColour(0), descent, 2.2)};
+  return DrawChart(spec, size);
+}
+
 Figure StageHistoryFigure(const std::string& title, const std::vector<RepeatHistory>& repeats,
                           const FigureSize& size) {
   ChartSpec spec;

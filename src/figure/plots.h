@@ -31,6 +31,12 @@ using FitnessPoints = std::vector<std::pair<int64_t, double>>;  // (generation, 
 Figure RunHistoryFigure(const std::string& title, const FitnessPoints& best,
                         const FitnessPoints& median, const FitnessPoints& mean,
                         const FigureSize& size);
+// An organism's history: the best fitness of each of its ancestors in its run, by the
+// generation it was born in, ending at the organism, over the run's best and median per
+// generation, on a log axis.
+Figure DescentFigure(const std::string& title, const FitnessPoints& descent,
+                     const FitnessPoints& run_best, const FitnessPoints& run_median,
+                     const FigureSize& size);
 // A stage: each repeat's best fitness per generation, with the median across repeats and the
 // band from the lowest to the highest repeat.
 struct RepeatHistory {

@@ -3,6 +3,7 @@
 #include "engine/genome/growth.h"
 #include "engine/util/number_format.h"
 #include "run/kept_work.h"
+#include "run/plugin_loader.h"
 #include "store/foraging_store.h"
 
 namespace forage::run {
@@ -72,6 +73,30 @@ GrowthOptions GrowthOf(const Subject& subject) {
 }
 
 }  // namespace
+
+Result<Subject> StoredSubject(store::LineageStore& store, OrganismId id) {
+  if (Result<int64_t> experiment = store.ExperimentOf(id); experiment.ok()) {
+    if (Status s = RequirePlugins(store, *experiment); !s.ok()) return s;
+  }
+  Result<store::OrganismContext> organism = store.Organism(id);
+  if (!organism.ok()) return organism.status();
+  Subject subject;
+  subject.genome = organism->genome;
+  subject.physics = organism->physics;
+  subject.description = organism->description;
+  subject.label = "organism " + id.text();
+  subject.organism = std::move(organism).value();
+  subject.store = &store;
+  return subject;
+}
+
+Result<EvaluationSpec> OwnProtocol(const Subject& subject) {
+  if (!subject.organism) return EvaluationSpec{};
+  Result<ExperimentConfig> config =
+      subject.store->StoredExperimentConfig(subject.organism->experiment_id);
+  if (!config.ok()) return config.status();
+  return config->evaluation;
+}
 
 Result<ForagingMap> MeasureMap(const Subject& subject, const MapSettings& settings, bool storable,
                                const Evaluator& evaluator, const MeasurementHooks& hooks,

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "engine/evolve/organism_id.h"
 #include "engine/forage/foraging_map.h"
 #include "engine/forage/knockout.h"
 #include "engine/forage/steering_assay.h"
@@ -33,6 +34,16 @@ struct Subject {
   std::optional<store::OrganismContext> organism;
   store::LineageStore* store = nullptr;
 };
+
+// Organism `id` of `store` as a subject: its genome under its experiment's physics and
+// description, labelled "organism N", the store kept (not owned) to find and store what is
+// measured. An experiment whose plugins are not loaded is refused, naming them.
+Result<Subject> StoredSubject(store::LineageStore& store, OrganismId id);
+
+// What a subject is knocked out and assayed under: a stored organism, its experiment's own
+// protocol (timer, distance, noise, sensors; an engine-4 experiment's as it ran); a genome file,
+// the built-in one.
+Result<EvaluationSpec> OwnProtocol(const Subject& subject);
 
 // How a measurement went: what a command tells its user.
 struct MeasurementReport {

@@ -46,7 +46,9 @@ figure::Figure BrainGraph(const Wiring& w, const std::vector<uint32_t>& food_slo
   f.width = kLeft + 2 * kColumn + 170;
   f.height = kTop + kRow * static_cast<double>(rows) + 30;
   auto column_y = [&](size_t i, size_t count) {
-    return kTop + kRow * (static_cast<double>(i) + (static_cast<double>(rows) - count) / 2.0) +
+    return kTop +
+           kRow * (static_cast<double>(i) +
+                   (static_cast<double>(rows) - static_cast<double>(count)) / 2.0) +
            kRow / 2;
   };
   std::map<uint32_t, Node> sensor_at;

@@ -42,6 +42,10 @@ std::string PageHtml(const std::string& title, const std::string& body) {
          "font-family:monospace}figure{margin:.5em 0}figure svg{max-width:100%;height:auto}"
          "ul.tree,ul.tree ul{list-style:none;padding-left:1.2em;border-left:1px solid #ccc;"
          "margin:.2em 0}ul.tree li{margin:.15em 0}"
+         ".row{display:flex;flex-wrap:wrap;gap:1.5em;align-items:flex-start}"
+         ".row>div:first-child{max-width:642px}.row>div:last-child{flex:1;min-width:420px}"
+         "iframe.viewer{width:640px;height:440px;border:1px solid #ccc;background:#20242a}"
+         "form.inline{display:inline}"
          "</style></head><body><header><a href=\"/\"><b>forage</b></a><a href=\"/\">store</a>"
          "<a href=\"/sql\">SQL</a></header><main><h1>" +
          Escape(title) + "</h1>\n" + body + "</main></body></html>\n";

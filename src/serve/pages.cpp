@@ -49,13 +49,6 @@ Result<int64_t> Parameter(const Query& query, const std::string& name, int64_t f
   return *v;
 }
 
-Reply Failed(const Status& s) {
-  const int status = s.code() == Status::Code::kNotFound       ? 404
-                     : s.code() == Status::Code::kInvalidInput ? 400
-                                                               : 500;
-  return ErrorPage(status, s.message());
-}
-
 std::string Figure(const figure::Figure& f) {
   std::string svg = figure::SvgDocument(f);
   // Inline in the page: without the XML declaration.
@@ -125,13 +118,84 @@ std::string PhylogenyTree(const store::Table& lineage, const store::Table& child
   return out + "</ul>\n";
 }
 
+// The 3D viewer of the organism's latest evaluation, simulated when the frame loads.
+std::string ViewerFrame(OrganismId id, bool evaluated) {
+  if (!evaluated) {
+    return "<h2>Watch it</h2>\n<p class=\"muted\">never evaluated: nothing to watch</p>\n";
+  }
+  const std::string watch = "/organism/" + id.text() + "/watch";
+  return "<h2>Watch it</h2>\n<iframe class=\"viewer\" src=\"" + watch +
+         "\" title=\"3D viewer of organism " + id.text() +
+         "\"></iframe>\n<p class=\"muted\">its latest evaluation simulated again from the "
+         "store's genome, seed and physics; the viewer says whether the trajectory matches the "
+         "store. " +
+         Link(watch, "open it full size") + "</p>\n";
+}
+
+// The organism's history: its ancestors' best fitness in its own run over the run's best and
+// median (the run's history).
+std::string DescentHistory(store::LineageStore& s, const store::Table& lineage, OrganismId self) {
+  if (lineage.rows.empty()) return "";
+  const store::Row& own = lineage.rows.back();
+  if (!std::holds_alternative<int64_t>(own[2])) return "";
+  const int64_t run = std::get<int64_t>(own[2]);
+  figure::FitnessPoints descent, best, median;
+  for (const store::Row& r : lineage.rows) {
+    if (r[2] != own[2] || !std::holds_alternative<double>(r[6])) continue;
+    descent.push_back({std::get<int64_t>(r[3]), std::get<double>(r[6])});
+  }
+  Result<store::Table> history = store::HistoryOf(s, run);
+  if (!history.ok()) return "";
+  for (const store::Row& row : history->rows) {
+    best.push_back({std::get<int64_t>(row[0]), std::get<double>(row[1])});
+    median.push_back({std::get<int64_t>(row[0]), std::get<double>(row[3])});
+  }
+  const std::string title = "organism " + self.text() + ": its line of descent in run " +
+                            std::to_string(run) + " (" + ValueText(own[1]) + ")";
+  return Section("History", Figure(figure::DescentFigure(title, descent, best, median,
+                                                         figure::FigureSize{900, 340, 96})));
+}
+
+// The map and assay buttons: shown when the server measures (--allow-compute), else how to.
+std::string MeasureForms(OrganismId id, const std::string& token) {
+  if (token.empty()) {
+    return "<p class=\"muted\">this server only reads: start it with --allow-compute to "
+           "measure a map or an assay from here (stored as forage map and forage assay store "
+           "them)</p>\n";
+  }
+  std::string out;
+  for (const char* kind : {"map", "assay"}) {
+    out += "<form method=\"post\" action=\"/organism/" + id.text() +
+           "/measure\" class=\"inline\"><input type=\"hidden\" name=\"kind\" value=\"" + kind +
+           "\"><input type=\"hidden\" name=\"token\" value=\"" + Escape(token) +
+           "\"><button type=\"submit\">" +
+           (std::string(kind) == "map" ? "Compute its foraging map" : "Run its steering assay") +
+           "</button></form> ";
+  }
+  return "<p>" + out +
+         "<span class=\"muted\">the settings forage map and forage assay use by default; "
+         "found in the store or computed and stored</span></p>\n";
+}
+
 }  // namespace
+
+Reply FailedPage(const Status& s) {
+  const int status = s.code() == Status::Code::kNotFound       ? 404
+                     : s.code() == Status::Code::kInvalidInput ? 400
+                                                               : 500;
+  return ErrorPage(status, s.message());
+}
+
+Result<OrganismId> PageOrganism(const std::string& text) {
+  return OrganismId::Parse(text.size() > 40 ? text.substr(0, 40) + "..." : text, "organism");
+}
 
 Reply ErrorPage(int status, const std::string& message) {
   const char* title = status == 400   ? "Bad request"
                       : status == 404 ? "Not found"
+                      : status == 403 ? "Forbidden"
                       : status == 405 ? "Method not allowed"
-                      : status == 503 ? "Store unavailable"
+                      : status == 503 ? "Unavailable"
                                       : "Error";
   return Reply{status, "text/html; charset=utf-8",
                PageHtml(title, "<p class=\"error\">" + Escape(message) + "</p>\n")};
@@ -145,13 +209,13 @@ Reply StorePage(const StoreReader& reader) {
   Result<int64_t> schema = s.SchemaVersion();
   if (schema.ok()) body += "<p>schema version " + std::to_string(*schema) + "</p>\n";
   Result<store::Table> counts = store::StoreCounts(s);
-  if (!counts.ok()) return Failed(counts.status());
+  if (!counts.ok()) return FailedPage(counts.status());
   Result<store::Table> experiments = store::ExperimentsOverview(s);
-  if (!experiments.ok()) return Failed(experiments.status());
+  if (!experiments.ok()) return FailedPage(experiments.status());
   body += Section("Experiments", TableHtml(*experiments, "experiment"));
   if (s.has_worlds()) {
     Result<std::vector<store::WorldRecord>> worlds = store::Worlds(s);
-    if (!worlds.ok()) return Failed(worlds.status());
+    if (!worlds.ok()) return FailedPage(worlds.status());
     store::Table t{{"world", "experiment_id", "seed", "last_epoch", "population", "outcome"}, {}};
     for (const store::WorldRecord& w : *worlds) {
       t.rows.push_back({w.run_id, w.experiment_id, static_cast<int64_t>(w.seed), w.last_epoch,
@@ -165,16 +229,16 @@ Reply StorePage(const StoreReader& reader) {
 
 Reply ExperimentPage(const StoreReader& reader, const std::string& id_text) {
   Result<int64_t> id = PageId("an experiment", id_text);
-  if (!id.ok()) return Failed(id.status());
+  if (!id.ok()) return FailedPage(id.status());
   Result<store::LineageStore*> opened = reader.Get();
   if (!opened.ok()) return ErrorPage(503, opened.status().message());
   store::LineageStore& s = **opened;
   Result<std::string> config = s.ExperimentConfigText(*id);
-  if (!config.ok()) return Failed(config.status());
+  if (!config.ok()) return FailedPage(config.status());
   Result<std::string> build = s.ExperimentBuild(*id);
-  if (!build.ok()) return Failed(build.status());
+  if (!build.ok()) return FailedPage(build.status());
   Result<store::Table> runs = store::RunsOfExperiment(s, *id);
-  if (!runs.ok()) return Failed(runs.status());
+  if (!runs.ok()) return FailedPage(runs.status());
   Result<ExperimentConfig> parsed = s.StoredExperimentConfig(*id);
   const std::string name = parsed.ok() ? parsed->name : "experiment " + std::to_string(*id);
   std::string body;
@@ -204,17 +268,17 @@ Reply ExperimentPage(const StoreReader& reader, const std::string& id_text) {
 
 Reply RunPage(const StoreReader& reader, const std::string& id_text, const Query& query) {
   Result<int64_t> id = PageId("a run", id_text);
-  if (!id.ok()) return Failed(id.status());
+  if (!id.ok()) return FailedPage(id.status());
   Result<int64_t> offset = Parameter(query, "offset", 0);
-  if (!offset.ok()) return Failed(offset.status());
+  if (!offset.ok()) return FailedPage(offset.status());
   Result<store::LineageStore*> opened = reader.Get();
   if (!opened.ok()) return ErrorPage(503, opened.status().message());
   store::LineageStore& s = **opened;
   Result<store::Table> history = store::HistoryOf(s, *id);
-  if (!history.ok()) return Failed(history.status());
+  if (!history.ok()) return FailedPage(history.status());
   const int64_t last = history->rows.empty() ? 0 : std::get<int64_t>(history->rows.back()[0]);
   Result<int64_t> generation = Parameter(query, "generation", last);
-  if (!generation.ok()) return Failed(generation.status());
+  if (!generation.ok()) return FailedPage(generation.status());
   figure::FitnessPoints best, median, mean;
   for (const store::Row& row : history->rows) {
     best.push_back({std::get<int64_t>(row[0]), std::get<double>(row[1])});
@@ -224,7 +288,7 @@ Reply RunPage(const StoreReader& reader, const std::string& id_text, const Query
   std::string title = "run " + std::to_string(*id);
   int64_t experiment = 0;
   Result<std::vector<store::RunInfo>> runs = s.Runs();
-  if (!runs.ok()) return Failed(runs.status());
+  if (!runs.ok()) return FailedPage(runs.status());
   for (const store::RunInfo& r : *runs) {
     if (r.id != *id) continue;
     experiment = r.experiment_id;
@@ -237,7 +301,7 @@ Reply RunPage(const StoreReader& reader, const std::string& id_text, const Query
   body +=
       Figure(figure::RunHistoryFigure(title, best, median, mean, figure::FigureSize{900, 460, 96}));
   Result<store::Table> page = store::GenerationPage(s, *id, *generation, *offset, kPageRows);
-  if (!page.ok()) return Failed(page.status());
+  if (!page.ok()) return FailedPage(page.status());
   std::string nav;
   const std::string base =
       "/run/" + std::to_string(*id) + "?generation=" + std::to_string(*generation);
@@ -264,25 +328,25 @@ Reply RunPage(const StoreReader& reader, const std::string& id_text, const Query
   return Html(title, body);
 }
 
-Reply OrganismPage(const StoreReader& reader, const std::string& id_text) {
-  Result<OrganismId> id =
-      OrganismId::Parse(id_text.size() > 40 ? id_text.substr(0, 40) + "..." : id_text, "organism");
-  if (!id.ok()) return Failed(id.status());
+Reply OrganismPage(const StoreReader& reader, const std::string& id_text,
+                   const std::string& measure_token) {
+  Result<OrganismId> id = PageOrganism(id_text);
+  if (!id.ok()) return FailedPage(id.status());
   Result<store::LineageStore*> opened = reader.Get();
   if (!opened.ok()) return ErrorPage(503, opened.status().message());
   store::LineageStore& s = **opened;
   Result<store::Table> birth = store::BirthOf(s, *id);
-  if (!birth.ok()) return Failed(birth.status());
+  if (!birth.ok()) return FailedPage(birth.status());
   Result<store::OrganismContext> organism = s.Organism(*id);
-  if (!organism.ok()) return Failed(organism.status());
+  if (!organism.ok()) return FailedPage(organism.status());
   Result<store::Table> lineage = store::LineageOf(s, *id);
   Result<store::Table> children = store::ChildrenOf(s, *id, kPageRows);
   Result<store::Table> mutations = store::MutationsOf(s, *id);
   Result<store::Table> evaluations = store::EvaluationsOf(s, *id);
   Result<store::Table> measured = store::MeasurementsOf(s, *id);
   for (const auto* r : {&lineage, &children, &mutations, &evaluations, &measured})
-    if (!r->ok()) return Failed(r->status());
-  std::string body = Section("Birth", TableHtml(*birth));
+    if (!r->ok()) return FailedPage(r->status());
+  std::string body;
   const GrowthOptions growth = GrowthOptions::FromDescription(organism->description);
   const Phenotype phenotype = Grow(organism->genome, growth);
   const GenomeSummary g = Summarize(organism->genome, phenotype);
@@ -293,24 +357,29 @@ Reply OrganismPage(const StoreReader& reader, const std::string& id_text) {
        std::to_string(g.hinges + g.universals) + " (" + std::to_string(g.dofs) + ")",
        int64_t{g.neurons()}, int64_t{g.sensors()}, int64_t{g.effectors},
        organism->genome.controller});
-  body += Section("Genome", TableHtml(summary, ""));
   // A world's organisms sense with the paper's set (a world's experiment has no stage config).
   Result<ExperimentConfig> config = s.StoredExperimentConfig(organism->experiment_id);
   const std::string sensor_set = config.ok() ? config->evaluation.sensors : "paper";
   const SensorSet* sensors = FindSensorSet(sensor_set);
+  std::string brain;
   if (sensors != nullptr) {
     const SensorLayout layout = sensors->Layout(static_cast<uint32_t>(phenotype.blocks.size()));
     const std::vector<uint32_t> food = sensors->FoodSlots(layout);
     const Wiring wiring = Wiring::Build(organism->genome, phenotype, layout, Knockout{}, food);
-    body +=
-        Section("Brain",
-                "<p class=\"muted\">blue: positive weight, orange: negative, thicker: stronger; "
-                "dashed: a connection within the neuron column; food sensors in yellow</p>\n" +
-                    Figure(BrainGraph(wiring, food)));
+    brain =
+        "<h2>Brain</h2>\n<p class=\"muted\">blue: positive weight, orange: negative, "
+        "thicker: stronger; dashed: a connection within the neuron column; food sensors in "
+        "yellow</p>\n" +
+        Figure(BrainGraph(wiring, food));
   } else {
-    body += Section("Brain", "<p class=\"muted\">its sensor set '" + Escape(sensor_set) +
-                                 "' is a plugin's that this server has not loaded</p>\n");
+    brain = "<h2>Brain</h2>\n<p class=\"muted\">its sensor set '" + Escape(sensor_set) +
+            "' is a plugin's that this server has not loaded</p>\n";
   }
+  body += "<div class=\"row\"><div>" + ViewerFrame(*id, !evaluations->rows.empty()) +
+          "</div><div>" + brain + "</div></div>\n";
+  body += DescentHistory(s, *lineage, *id);
+  body += Section("Birth", TableHtml(*birth));
+  body += Section("Genome", TableHtml(summary, ""));
   body += Section("Phylogeny around it", PhylogenyTree(*lineage, *children, *id));
   body += Section("Line of descent (oldest first)", TableHtml(*lineage));
   body += Section("Children" + std::string(static_cast<int64_t>(children->rows.size()) == kPageRows
@@ -321,24 +390,25 @@ Reply OrganismPage(const StoreReader& reader, const std::string& id_text) {
   body += Section("Evaluations", TableHtml(*evaluations, ""));
   body += Section(
       "Stored measurements",
-      measured->rows.empty()
-          ? "<p class=\"muted\">none: forage map, profile, knockout or assay store them</p>\n"
-          : TableHtml(*measured, ""));
+      (measured->rows.empty()
+           ? "<p class=\"muted\">none: forage map, profile, knockout or assay store them</p>\n"
+           : TableHtml(*measured, "")) +
+          MeasureForms(*id, measure_token));
   body += Section("Genome text", Pre(EncodeText(organism->genome)));
   return Html("Organism " + id->text(), body);
 }
 
 Reply WorldPage(const StoreReader& reader, const std::string& id_text) {
   Result<int64_t> id = PageId("a world", id_text);
-  if (!id.ok()) return Failed(id.status());
+  if (!id.ok()) return FailedPage(id.status());
   Result<store::LineageStore*> opened = reader.Get();
   if (!opened.ok()) return ErrorPage(503, opened.status().message());
   store::LineageStore& s = **opened;
   if (!s.has_worlds()) return ErrorPage(404, reader.path() + " holds no world");
   Result<store::WorldRecord> world = store::FindWorld(s, *id);
-  if (!world.ok()) return Failed(world.status());
+  if (!world.ok()) return FailedPage(world.status());
   Result<std::vector<store::CensusRow>> rows = store::WorldCensusRows(s, *id);
-  if (!rows.ok()) return Failed(rows.status());
+  if (!rows.ok()) return FailedPage(rows.status());
   std::vector<figure::CensusPoint> census;
   store::Table t{{"seconds", "population", "energy", "births", "deaths", "absorptions", "items"},
                  {}};

@@ -8,6 +8,7 @@
 #include <map>
 #include <string>
 
+#include "engine/evolve/organism_id.h"
 #include "serve/store_reader.h"
 
 namespace forage::serve {
@@ -16,6 +17,8 @@ struct Reply {
   int status = 200;
   std::string content_type = "text/html; charset=utf-8";
   std::string body;
+  // The page runs its own inline scripts (the 3D viewer); every other page runs none.
+  bool runs_script = false;
 };
 
 using Query = std::map<std::string, std::string>;  // the request's parameters, decoded
@@ -28,9 +31,17 @@ inline constexpr double kSqlSeconds = 5;
 Reply StorePage(const StoreReader& reader);
 Reply ExperimentPage(const StoreReader& reader, const std::string& id);
 Reply RunPage(const StoreReader& reader, const std::string& id, const Query& query);
-Reply OrganismPage(const StoreReader& reader, const std::string& id);
+// `measure_token`: the token the map and assay forms carry, or "" when the server only reads.
+Reply OrganismPage(const StoreReader& reader, const std::string& id,
+                   const std::string& measure_token);
 Reply WorldPage(const StoreReader& reader, const std::string& id);
 Reply SqlPage(const StoreReader& reader, const Query& query);
+// A failed status as a page: 404 for what is not in the store, 400 for a malformed request,
+// else 500, with its message.
+Reply FailedPage(const Status& status);
+// The organism id a page path names (a long text cut short in the message).
+Result<OrganismId> PageOrganism(const std::string& text);
+
 // 404 naming what was asked for; `status` 400, 404, 405 or 503 with its message.
 Reply ErrorPage(int status, const std::string& message);
 

@@ -2,9 +2,14 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
+#include <random>
+#include <regex>
 #include <thread>
 
 #include "engine/util/stop_request.h"
+#include "serve/measure_request.h"
+#include "serve/organism_watch.h"
 #include "serve/pages.h"
 #include "serve/store_reader.h"
 
@@ -24,13 +29,36 @@ Query QueryOf(const httplib::Request& request) {
 void Send(httplib::Response& response, const Reply& reply) {
   response.status = reply.status;
   response.set_content(reply.body, reply.content_type.c_str());
-  // The pages run no script and embed nothing from elsewhere.
+  // The pages embed nothing from elsewhere and run no script, but for the 3D viewer, whose
+  // page carries its own (three.js inlined) and is framed by the organism's page only.
   response.set_header("Content-Security-Policy",
-                      "default-src 'none'; style-src 'unsafe-inline'; img-src 'self' data:; "
-                      "form-action 'self'; frame-ancestors 'none'");
+                      reply.runs_script
+                          ? "default-src 'none'; script-src 'unsafe-inline'; style-src "
+                            "'unsafe-inline'; img-src 'self' data: blob:; frame-ancestors 'self'"
+                          : "default-src 'none'; style-src 'unsafe-inline'; img-src 'self' data:; "
+                            "frame-src 'self'; form-action 'self'; frame-ancestors 'self'");
   response.set_header("X-Content-Type-Options", "nosniff");
   response.set_header("Cache-Control", "no-store");
   response.set_header("Referrer-Policy", "no-referrer");
+}
+
+// The token the measuring forms carry: 128 random bits, new each time the server starts, so
+// that only a page this server served can ask it to measure (a page of another site can post
+// a form to localhost, but cannot read the token).
+std::string NewToken() {
+  std::random_device device;
+  std::string token;
+  char digits[9];
+  for (int i = 0; i < 4; ++i) {
+    std::snprintf(digits, sizeof digits, "%08x", static_cast<unsigned>(device()));
+    token += digits;
+  }
+  return token;
+}
+
+bool MeasurePath(const std::string& path) {
+  static const std::regex pattern("/organism/[^/]*/measure");
+  return std::regex_match(path, pattern);
 }
 
 // Whether the request's Host names this server: the bound address or, on a loopback address,
@@ -70,6 +98,15 @@ Status Serve(const ServeOptions& o, const std::function<void(int port)>& listeni
                                         std::to_string(port) + " only"));
       return httplib::Server::HandlerResponse::Handled;
     }
+    if (request.method == "POST" && MeasurePath(request.path)) {
+      if (!o.allow_compute) {
+        Send(response, ErrorPage(403,
+                                 "this server only reads: start forage serve with "
+                                 "--allow-compute to measure from the page"));
+        return httplib::Server::HandlerResponse::Handled;
+      }
+      return httplib::Server::HandlerResponse::Unhandled;
+    }
     if (request.method != "GET" && request.method != "HEAD") {
       Send(response, ErrorPage(405, request.method + ": forage serve only reads (GET)"));
       return httplib::Server::HandlerResponse::Handled;
@@ -84,8 +121,24 @@ Status Serve(const ServeOptions& o, const std::function<void(int port)>& listeni
   server.Get(R"(/run/([^/]*))", [&](const httplib::Request& q, httplib::Response& r) {
     Send(r, RunPage(reader, q.matches[1], QueryOf(q)));
   });
+  const std::string token = o.allow_compute ? NewToken() : std::string();
   server.Get(R"(/organism/([^/]*))", [&](const httplib::Request& q, httplib::Response& r) {
-    Send(r, OrganismPage(reader, q.matches[1]));
+    Send(r, OrganismPage(reader, q.matches[1], token));
+  });
+  server.Get(R"(/organism/([^/]*)/watch)", [&](const httplib::Request& q, httplib::Response& r) {
+    Send(r, OrganismWatchPage(reader, q.matches[1], QueryOf(q)));
+  });
+  server.Post(R"(/organism/([^/]*)/measure)", [&](const httplib::Request& q, httplib::Response& r) {
+    const Query form = QueryOf(q);
+    const auto given = form.find("token");
+    if (given == form.end() || given->second != token) {
+      Send(r, ErrorPage(403,
+                        "this request did not come from a page of this server (its token "
+                        "is missing or stale: reload the organism's page)"));
+      return;
+    }
+    const auto kind = form.find("kind");
+    Send(r, MeasureFromPage(o.db, q.matches[1], kind == form.end() ? "" : kind->second, 0));
   });
   server.Get(R"(/world/([^/]*))", [&](const httplib::Request& q, httplib::Response& r) {
     Send(r, WorldPage(reader, q.matches[1]));

@@ -23,8 +23,8 @@ cd "$work" || exit 1
 "$forage" evolve --db other.db --population 8 --generations 2 --seed 9 >/dev/null 2>&1 || { echo "evolve failed"; exit 1; }
 before=$(sha256sum s.db | cut -d' ' -f1)
 
-start_server() {
-  "$forage" serve --db "$1" --port 0 > serve.log 2>&1 &
+start_server() {  # start_server DB [OPTIONS...]
+  "$forage" serve --db "$@" --port 0 > serve.log 2>&1 &
   server_pid=$!
   for _ in $(seq 100); do
     grep -q "^serving" serve.log 2>/dev/null && break
@@ -68,6 +68,23 @@ page experiment /experiment/1 200 "Experiment 1" "stage 'built-in demo' (experim
 page run /run/1 200 "run 1: stage 'built-in demo' (experiment 1), repeat 0" "Generation 2, best first" "href=\"/organism/" "<svg" ">median<"
 page run-generation "/run/1?generation=0&offset=5" 200 "Generation 0, best first (rows 6 to 12)" "previous"
 page organism "/organism/$organism" 200 "Organism $organism" "Birth" "Brain" "neurons (" "effectors (" "Line of descent" "Mutations" "Evaluations" "Genome text" "Stored measurements"
+page organism-viewer "/organism/$organism" 200 "<iframe class=\"viewer\" src=\"/organism/$organism/watch\"" \
+  "History" "its line of descent in run 1" "start it with --allow-compute"
+# The viewer: the organism's latest evaluation simulated again and checked against the store.
+page watch "/organism/$organism/watch" 200 "matches the store (generation" '"check_failed": false' "organism $organism, generation"
+first=$(sqlite3 s.db "SELECT MIN(generation) FROM evaluations WHERE organism_id = $organism")
+page watch-generation "/organism/$organism/watch?generation=$first" 200 "matches the store (generation $first of run 1)"
+page watch-bad-generation "/organism/$organism/watch?generation=x" 400 "generation=x: expected a whole number"
+page watch-absent-generation "/organism/$organism/watch?generation=999" 404 "999"
+page watch-absent /organism/999999/watch 404 "no organism 999999"
+page watch-text /organism/abc/watch 400 "'abc' is not an id"
+headers=$(curl -s -D - -o /dev/null "$base/organism/$organism/watch")
+grep -qi "content-security-policy: default-src 'none'; script-src 'unsafe-inline'" <<<"$headers" && pass || fail "the viewer's policy: $headers"
+headers=$(curl -s -D - -o /dev/null "$base/organism/$organism")
+grep -qi "content-security-policy: default-src 'none'; style-src" <<<"$headers" && ! grep -qi "script-src" <<<"$headers" && pass || fail "the organism page may run scripts: $headers"
+# Measuring from the page is refused by a server that only reads.
+get "/organism/$organism/measure" -X POST -d "kind=map"
+[ "$code" = 403 ] && grep -q -- "--allow-compute" page.html && pass || fail "a read-only server's measure answered $code: $(head -c 300 page.html)"
 parent=$(sqlite3 s.db "SELECT parent1 FROM organisms WHERE id = $child")
 page child "/organism/$child" 200 "href=\"/organism/$parent\"" "Phylogeny around it" "<b>organism $child</b>"
 page parent "/organism/$parent" 200 "Phylogeny around it" "<a href=\"/organism/$child\">organism $child</a>" \
@@ -123,19 +140,32 @@ get / -H "Host: localhost:$port"
 
 # A slow client holds a connection open without finishing its request; others are answered
 # meanwhile, and 200 concurrent requests all are.
-/usr/bin/python3 - "$port" <<'PY' && pass || fail "a slow client, or 200 concurrent requests, were not served"
-import concurrent.futures, socket, sys, time, urllib.request
+/usr/bin/python3 - "$port" "/organism/$organism/watch" <<'PY' && pass || fail "a slow client, or 200 concurrent requests, were not served"
+import concurrent.futures, socket, sys, time, urllib.error, urllib.request
 port = int(sys.argv[1])
 slow = [socket.create_connection(("127.0.0.1", port)) for _ in range(4)]
 for s in slow:
     s.sendall(b"GET / HTTP/1.1\r\nHost: 127.0.0.1:%d\r\n" % port)  # never finished
 paths = ["/", "/experiment/1", "/run/1", "/run/2", "/sql?q=SELECT%201"] * 40
+viewer = sys.argv[2]
 def fetch(path):
     with urllib.request.urlopen("http://127.0.0.1:%d%s" % (port, path), timeout=60) as r:
         return path, r.status, r.read()
 with concurrent.futures.ThreadPoolExecutor(max_workers=40) as pool:
     answers = list(pool.map(fetch, paths))
 assert [a[1] for a in answers] == [200] * len(paths), [a[1] for a in answers]
+# Viewer pages beyond the ones simulated at once are answered 503 at once, never queued; every
+# page simulated is the same bytes.
+def fetch_viewer(_):
+    try:
+        with urllib.request.urlopen("http://127.0.0.1:%d%s" % (port, viewer), timeout=60) as r:
+            return r.status, r.read()
+    except urllib.error.HTTPError as e:
+        return e.code, b""
+with concurrent.futures.ThreadPoolExecutor(max_workers=12) as pool:
+    watched = list(pool.map(fetch_viewer, range(24)))
+assert {w[0] for w in watched} <= {200, 503} and 200 in {w[0] for w in watched}, [w[0] for w in watched]
+assert len({w[1] for w in watched if w[0] == 200}) == 1
 # The same page is the same bytes, whichever of the server's threads built it.
 bodies = {}
 for path, _, body in answers:
@@ -145,12 +175,19 @@ for s in slow:
     s.close()
 PY
 
-# Headless Chromium: the pages load with no console error (the policy allows what they use),
-# and the organism page shows its brain graph.
+# Headless Chromium (software WebGL): the pages load with no console error (the policy allows
+# what they use); the served viewer draws the creature (a screenshot differs from one with the
+# creature hidden); and the organism page shows the viewer drawn in its frame (its screenshot
+# differs from one taken with WebGL off) beside its brain graph.
 if command -v chromium >/dev/null; then
+  browser() {  # browser ARGS... URL
+    timeout 90 chromium --headless --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader \
+      --hide-scrollbars --enable-logging=stderr --v=0 --user-data-dir="$work/chrome" \
+      --virtual-time-budget=4000 "$@" 2>> console.log
+  }
   for path in / /experiment/1 /run/1 "/organism/$organism" "/world/$world" "/sql?q=SELECT%201"; do
-    timeout 90 chromium --headless --no-sandbox --disable-gpu --enable-logging=stderr --v=0 \
-      --user-data-dir="$work/chrome" --dump-dom "$base$path" > dom.html 2> console.log
+    : > console.log
+    browser --dump-dom "$base$path" > dom.html
     if grep -q "CONSOLE" console.log; then
       fail "$path: console messages: $(grep CONSOLE console.log | head -3)"
     elif ! grep -q "</main>" dom.html; then
@@ -159,9 +196,18 @@ if command -v chromium >/dev/null; then
       pass
     fi
   done
-  timeout 90 chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --user-data-dir="$work/chrome" \
-    --window-size=1280,1400 --screenshot="$work/organism.png" "$base/organism/$organism" >/dev/null 2>&1
-  [ -s organism.png ] && pass || fail "no screenshot of the organism page"
+  : > console.log
+  browser --dump-dom "$base/organism/$organism/watch#paused" > dom.html
+  grep -q 'data-ready="1"' dom.html && grep -q 'id="errors"></div>' dom.html && ! grep -q CONSOLE console.log && pass ||
+    fail "the served viewer did not load cleanly: $(grep -o 'id="errors">[^<]*' dom.html) $(grep CONSOLE console.log | head -2)"
+  browser --window-size=800,600 --screenshot="$work/shown.png" "$base/organism/$organism/watch#paused" >/dev/null
+  browser --window-size=800,600 --screenshot="$work/hidden.png" "$base/organism/$organism/watch#paused-no-creature" >/dev/null
+  [ -s shown.png ] && [ -s hidden.png ] && ! cmp -s shown.png hidden.png && pass ||
+    fail "the served viewer does not show the creature (shown and hidden look the same)"
+  browser --window-size=1400,1100 --screenshot="$work/organism.png" "$base/organism/$organism" >/dev/null
+  browser --window-size=1400,1100 --disable-3d-apis --screenshot="$work/organism-no-webgl.png" "$base/organism/$organism" >/dev/null
+  [ -s organism.png ] && [ -s organism-no-webgl.png ] && ! cmp -s organism.png organism-no-webgl.png && pass ||
+    fail "the organism page's screenshot does not show the viewer drawn in its frame"
 fi
 
 # The store replaced while serving: the next page reads the new file; removed: 503, said.
@@ -184,6 +230,41 @@ rc=$?
 server_pid=
 [ "$rc" = 0 ] && grep -q "stopped; s.db is unchanged" serve.log && pass || fail "SIGINT: exit $rc, $(tail -2 serve.log)"
 [ "$(sha256sum s.db | cut -d' ' -f1)" = "$before" ] && pass || fail "the store changed"
+
+# --allow-compute: the organism's page measures its map and assay, stored as forage map and
+# forage assay store them (each then finds the other's); only with the page's own token.
+cp s.db c.db
+start_server c.db --allow-compute
+grep -q "measuring maps and assays from the page" serve.log && pass || fail "the server does not say it measures: $(cat serve.log)"
+page compute-forms "/organism/$organism" 200 "Compute its foraging map" "Run its steering assay"
+token=$(grep -o 'name="token" value="[0-9a-f]*"' page.html | head -1 | sed 's/.*value="//; s/"//')
+[ ${#token} = 32 ] && pass || fail "no token in the page's forms: '$token'"
+measure() {  # measure NAME ORGANISM FORM STATUS TEXT
+  get "/organism/$2/measure" -X POST -d "$3"
+  [ "$code" = "$4" ] && grep -qF -- "$5" page.html && pass || fail "$1: answered $code: $(grep -o 'class="error">[^<]*' page.html)$(grep -o '<p>[^<]*</p>' page.html | head -2)"
+}
+c_before=$(sha256sum c.db | cut -d' ' -f1)
+measure no-token "$organism" "kind=map" 403 "token is missing or stale"
+measure bad-token "$organism" "kind=map&token=0123" 403 "token is missing or stale"
+measure bad-kind "$organism" "kind=profile;DROP&token=$token" 400 "the page measures a map or an assay"
+measure absent "999999" "kind=map&token=$token" 404 "no organism 999999"
+[ "$(sha256sum c.db | cut -d' ' -f1)" = "$c_before" ] && pass || fail "a refused measurement changed the store"
+measure map "$organism" "kind=map&token=$token" 200 "computed and stored"
+measure map-again "$organism" "kind=map&token=$token" 200 "found in the store; nothing was simulated"
+expect cli-finds-map 0 "map: found in c.db" "$forage" map "$organism" --db c.db
+measure assay "$organism" "kind=assay&token=$token" 200 "Steering assay of organism $organism: computed and stored"
+expect cli-finds-assay 0 "assay: found in c.db" "$forage" assay "$organism" --db c.db
+page measured "/organism/$organism" 200 "Stored measurements" ">map<" ">assay<"
+expect verify-after 0 "" "$forage" verify --db c.db
+kill -INT "$server_pid"; wait "$server_pid"; server_pid=
+
+# A store whose recorded trajectory was changed: the viewer says it differs.
+cp s.db t.db
+for t in $(sqlite3 t.db "SELECT name FROM sqlite_master WHERE type = 'trigger'"); do sqlite3 t.db "DROP TRIGGER $t"; done
+sqlite3 t.db "UPDATE evaluation_rows SET trajectory_hash = zeroblob(8) WHERE organism_id = $organism"
+start_server t.db
+page watch-tampered "/organism/$organism/watch" 200 "the trajectory differs from the store (stored 0000000000000000" '"check_failed": true'
+kill -INT "$server_pid"; wait "$server_pid"; server_pid=
 
 # Bad command lines.
 expect not-a-store 1 "not-there.db" "$forage" serve --db not-there.db --port 0

@@ -35,7 +35,9 @@ std::string JsonArray(const std::vector<uint32_t>& v) {
   return s + "]";
 }
 
-std::string JsonString(const std::string& text) {
+// Quotes and backslashes only: the assay JSON is stored, and its reading holds " < ", which
+// the viewer pages' JsonString would escape and so change the stored bytes.
+std::string StoredJsonString(const std::string& text) {
   std::string s = "\"";
   for (char c : text) {
     if (c == '"' || c == '\\') s += '\\';
@@ -188,7 +190,7 @@ std::string AssayJson(const AssayReport& r, const AssaySettings& s) {
   j += ", \"mean_intact\": " + FormatDouble(r.mean_intact);
   j += ", \"mean_ablated\": " + FormatDouble(r.mean_ablated);
   j += ", \"directions_approached\": " + std::to_string(r.directions_approached);
-  j += ", \"reading\": " + JsonString(r.reading) + "}";
+  j += ", \"reading\": " + StoredJsonString(r.reading) + "}";
   return j;
 }
 

@@ -23,6 +23,10 @@ std::string EscapeControl(std::string_view text, bool keep_newlines = false);
 // hold them).
 std::string XmlEscaped(std::string_view text);
 
+// A JSON string literal: control characters, quotes and backslashes escaped, and '<' too, so
+// that the text can stand inside an HTML script element (the viewer pages).
+std::string JsonString(const std::string& text);
+
 // "a name" check for config values: an error message naming `where`, or "" when fine.
 std::string ControlCharacterProblem(std::string_view text, const std::string& where);
 

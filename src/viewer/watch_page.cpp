@@ -1,11 +1,11 @@
-#include "cli/watch_page.h"
+#include "viewer/watch_page.h"
 
 #include <cmath>
 #include <cstdio>
 #include <utility>
 
-#include "cli/table_output.h"
 #include "engine/util/number_format.h"
+#include "engine/util/text_checks.h"
 
 namespace forage {
 std::string_view three_js_text();
@@ -15,7 +15,7 @@ std::string_view viewer_common_js_text();
 std::string_view viewer_common_css_text();
 }  // namespace forage
 
-namespace forage::cli {
+namespace forage::viewer {
 
 std::string Base64(const void* data, size_t size) {
   static const char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -44,7 +44,9 @@ std::string DataJson(const WatchRecording& r) {
   std::string json =
       "{\"title\": " + JsonString(r.title) + ", \"fitness\": " + Number(r.fitness) +
       ", \"dt\": " + Number(r.dt) + ", \"absorption_radius\": " + Number(r.absorption_radius) +
-      ", \"initial_simulation\": " + std::to_string(r.initial_simulation) + ", \"blocks\": [";
+      ", \"initial_simulation\": " + std::to_string(r.initial_simulation) +
+      ", \"check\": " + JsonString(r.check) +
+      ", \"check_failed\": " + (r.check_failed ? "true" : "false") + ", \"blocks\": [";
   for (size_t i = 0; i < r.block_sizes.size(); ++i) {
     const auto& b = r.block_sizes[i];
     json += (i ? ", [" : "[") + Number(b[0]) + ", " + Number(b[1]) + ", " + Number(b[2]) + "]";
@@ -101,4 +103,4 @@ std::string WatchPage(const WatchRecording& recording) {
   return FillPage(watch_page_text(), DataJson(recording));
 }
 
-}  // namespace forage::cli
+}  // namespace forage::viewer

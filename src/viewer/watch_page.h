@@ -1,14 +1,16 @@
-// The page `forage watch` writes: every block's pose at every step of each simulation, the
-// food sources, and three.js, in one self-contained HTML file (docs/watch.md).
+// The page `forage watch` writes and `forage serve` shows: every block's pose at every step of
+// each simulation, the food sources, and three.js, in one self-contained HTML file
+// (docs/watch.md).
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
-namespace forage::cli {
+namespace forage::viewer {
 
 struct WatchFood {
   double x = 0, y = 0;
@@ -34,6 +36,10 @@ struct WatchRecording {
   std::vector<std::array<double, 3>> block_sizes;
   std::vector<WatchSimulation> simulations;
   uint32_t initial_simulation = 0;
+  // What the page says of the simulation against the store, under the title: "trajectory ...
+  // matches the store", or how it differs (`check_failed`); empty for a genome file.
+  std::string check;
+  bool check_failed = false;
 };
 
 std::string WatchPage(const WatchRecording& recording);
@@ -44,4 +50,4 @@ std::string WatchPage(const WatchRecording& recording);
 std::string Base64(const void* data, size_t size);
 std::string FillPage(std::string_view page, const std::string& data_json);
 
-}  // namespace forage::cli
+}  // namespace forage::viewer
