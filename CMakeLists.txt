@@ -107,6 +107,7 @@ add_library(forage_engine STATIC
   src/engine/sim/creature.cpp
   src/engine/sim/contacts.cpp
   src/engine/sim/evaluation.cpp
+  src/engine/sim/evaluation_json.cpp
   src/engine/sim/local_evaluator.cpp
   src/engine/sim/evaluation_queue.cpp
   src/engine/sim/finished_jobs.cpp
@@ -362,6 +363,34 @@ install(FILES ${CMAKE_BINARY_DIR}/forage-plugin.pc DESTINATION ${CMAKE_INSTALL_D
 install(DIRECTORY examples/plugins DESTINATION ${CMAKE_INSTALL_DATADIR}/forage)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DOCDIR} FILES_MATCHING PATTERN "*.md")
+
+# The Python module `forage` (docs/python.md): python/forage/ and the engine, store and run
+# bound by Debian's pybind11 in src/python/, for Debian's own python3 (not another one that
+# may come first on PATH). Built into BUILD/python/forage/, so that PYTHONPATH=BUILD/python
+# imports it from the build tree, and installed into PREFIX/lib/python3.X/site-packages.
+if(EXISTS /usr/bin/python3 AND NOT DEFINED Python_EXECUTABLE)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
+find_package(pybind11 CONFIG REQUIRED)
+set_target_properties(forage_engine forage_store forage_run PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Inside python3, libm is loaded before the module, so the dynamic linker binds libode's libm
+# calls to glibc's CPU-dependent functions, not forage's: the module points libode's import
+# slots at forage's definitions itself (src/python/ode_imports.h), and binds its own references
+# to its own definitions (-Bsymbolic), so that those are forage's.
+pybind11_add_module(forage_python MODULE src/python/module.cpp src/python/ode_imports.cpp)
+target_link_libraries(forage_python PRIVATE forage_run forage_store forage_engine -Wl,-Bsymbolic)
+set(FORAGE_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/forage)
+set_target_properties(forage_python PROPERTIES OUTPUT_NAME _forage
+                      LIBRARY_OUTPUT_DIRECTORY ${FORAGE_PYTHON_DIR})
+add_custom_command(TARGET forage_python POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_SOURCE_DIR}/python/forage/__init__.py
+          ${FORAGE_PYTHON_DIR}/__init__.py)
+set(FORAGE_PYTHON_INSTALL_DIR
+    lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages/forage)
+install(TARGETS forage_python LIBRARY DESTINATION ${FORAGE_PYTHON_INSTALL_DIR})
+install(FILES python/forage/__init__.py DESTINATION ${FORAGE_PYTHON_INSTALL_DIR})
 
 if(FORAGE_BUILD_TESTS)
   enable_testing()

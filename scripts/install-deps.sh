@@ -12,6 +12,7 @@ packages=(
   libopenmpi-dev openmpi-bin
   libjs-three chromium python3-pandas
   libcairo2-dev fonts-dejavu-core libcpp-httplib-dev
+  python3-dev pybind11-dev python3-pybind11 python3-pytest python3-numpy
 )
 
 missing=()

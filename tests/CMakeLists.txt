@@ -131,6 +131,11 @@ add_test(NAME cli_stages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/stages_cli
 add_test(NAME cli_watch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/watch_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_sql_cookbook COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sql_cookbook_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
 add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build/install_test.sh ${CMAKE_BINARY_DIR})
+# The Python module (docs/python.md), from the build tree, compared with the forage command.
+add_test(NAME python COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+         ${CMAKE_CURRENT_SOURCE_DIR}/python)
+set_tests_properties(python PROPERTIES ENVIRONMENT
+  "PYTHONPATH=${CMAKE_BINARY_DIR}/python;FORAGE_CLI=$<TARGET_FILE:forage>;PYTHONDONTWRITEBYTECODE=1")
 add_test(NAME plugin_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build/plugin_install_test.sh ${CMAKE_BINARY_DIR})
 add_test(NAME cli_figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/figures_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_command_line COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/command_line_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})

@@ -17,6 +17,7 @@
 #include "engine/genome/genome_codec.h"
 #include "engine/genome/limits.h"
 #include "engine/sim/evaluation.h"
+#include "engine/sim/evaluation_json.h"
 #include "engine/util/hex.h"
 #include "engine/util/number_format.h"
 #include "engine/util/text_checks.h"
@@ -41,55 +42,6 @@ struct EvalOptions {
 // A trace value, empty where there is none: no food exists before the brain takes control.
 std::string OrEmpty(double v) {
   return std::isfinite(v) ? FormatDouble(v) : std::string();
-}
-
-// A JSON string; the texts here (reasons forage writes) hold no quote or control character,
-// but escape them anyway.
-std::string JsonText(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) >= 0x20) out += c;
-  }
-  return out + "\"";
-}
-
-std::string Json(double v) {
-  return std::isfinite(v) ? FormatDouble(v) : "null";
-}
-
-void PrintJson(const EvaluationResult& r, const std::string& hash) {
-  std::printf(
-      "{\"genome\": \"%s\", \"valid\": %s, \"invalid_reason\": %s, \"fitness\": %s, "
-      "\"trajectory_hash\": \"%s\", \"engine_version\": %d, \"simulations\": [",
-      hash.c_str(), r.valid ? "true" : "false",
-      r.valid ? "null" : ("\"" + r.invalid_reason + "\"").c_str(), Json(r.fitness).c_str(),
-      Hex64(r.trajectory_hash).c_str(), r.engine_version);
-  for (size_t i = 0; i < r.simulations.size(); ++i) {
-    const SimulationResult& s = r.simulations[i];
-    std::printf("%s{\"index\": %u, \"direction\": %s, \"foods\": [", i ? ", " : "", s.index,
-                Json(s.direction).c_str());
-    for (size_t f = 0; f < s.foods.size(); ++f) {
-      std::printf("%s[%s, %s]", f ? ", " : "", Json(s.foods[f][0]).c_str(),
-                  Json(s.foods[f][1]).c_str());
-    }
-    std::printf("], \"foods_absorbed\": %u, \"steps\": %u, \"W_l\": %s, \"W_s\": [",
-                s.foods_absorbed, s.steps, Json(s.score.w_l).c_str());
-    for (size_t f = 0; f < s.score.w_s.size(); ++f)
-      std::printf("%s%s", f ? ", " : "", Json(s.score.w_s[f]).c_str());
-    const double dx = s.last_position[0] - s.first_position[0];
-    const double dy = s.last_position[1] - s.first_position[1];
-    std::printf(
-        "], \"W_r\": %s, \"W\": %s, \"outcome\": \"%s\", \"end_reason\": %s, "
-        "\"ended_at_step\": %u, \"trajectory_hash\": \"%s\", "
-        "\"displacement\": %s, \"first_food_start_distance\": %s, \"first_food_end_distance\": %s}",
-        Json(s.score.w_r).c_str(), Json(s.score.w).c_str(), std::string(Name(s.outcome)).c_str(),
-        JsonText(s.end_reason).c_str(), s.diverged_at_step, Hex64(s.trajectory_hash).c_str(),
-        Json(std::sqrt(dx * dx + dy * dy)).c_str(),
-        Json(s.episodes.empty() ? 0.0 : s.episodes[0].start_distance).c_str(),
-        Json(s.episodes.empty() ? 0.0 : s.episodes[0].end_distance).c_str());
-  }
-  std::printf("]}\n");
 }
 
 void PrintSummary(const EvaluationResult& r, const std::string& hash, const EvaluationSpec& spec) {
@@ -225,7 +177,7 @@ int Run(const EvalOptions& o, const CLI::App& command) {
   if (!result.ok()) return Fail(result.status());
   const std::string hash = ContentHash(genome);
   if (o.json) {
-    PrintJson(*result, hash);
+    std::printf("%s\n", EvaluationJson(*result, hash).c_str());
   } else {
     if (target->stored) PrintProtocol(*target);
     PrintSummary(*result, hash, spec);

@@ -131,18 +131,7 @@ int RunEvolve(const StoreOptions& o) {
                    held->size());
     }
   }
-  if (!config->seed_key_of.empty()) {
-    Result<int64_t> stage = store::FindStage(**s, config->seed_key_of);
-    if (!stage.ok()) return Fail(stage.status().WithContext("population.seed_organism"));
-    Result<std::optional<int64_t>> key = store::RecordedKey(**s, *stage);
-    if (!key.ok()) return Fail(key.status());
-    if (!*key) {
-      return Fail(Status::InvalidInput("population.seed_organism: stage '" + config->seed_key_of +
-                                       "' has no key organism yet (forage key --stage ...)"));
-    }
-    config->seed_organism = static_cast<uint64_t>(**key);
-    config->seed_key_of.clear();
-  }
+  if (Status st = run::ResolveSeedKey(**s, *config); !st.ok()) return Fail(st);
   Result<int64_t> experiment =
       run::Evolve(**s, *config, description_text, **evaluator, ShowProgress, *shard);
   if (!experiment.ok())

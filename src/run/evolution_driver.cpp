@@ -415,6 +415,21 @@ Result<Description> ParseStoredDescription(const std::string& text) {
 
 }  // namespace
 
+Status ResolveSeedKey(LineageStore& store, ExperimentConfig& config) {
+  if (config.seed_key_of.empty()) return Status::Ok();
+  Result<int64_t> stage = store::FindStage(store, config.seed_key_of);
+  if (!stage.ok()) return stage.status().WithContext("population.seed_organism");
+  Result<std::optional<int64_t>> key = store::RecordedKey(store, *stage);
+  if (!key.ok()) return key.status();
+  if (!*key) {
+    return Status::InvalidInput("population.seed_organism: stage '" + config.seed_key_of +
+                                "' has no key organism yet (forage key --stage ...)");
+  }
+  config.seed_organism = static_cast<uint64_t>(**key);
+  config.seed_key_of.clear();
+  return Status::Ok();
+}
+
 Result<int64_t> Evolve(LineageStore& store, const ExperimentConfig& config,
                        const std::string& description_text, const Evaluator& evaluator,
                        const ProgressSink& progress, const Shard& shard) {

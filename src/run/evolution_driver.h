@@ -41,6 +41,11 @@ Result<int64_t> Evolve(store::LineageStore& store, const ExperimentConfig& confi
                        const std::string& description_text, const Evaluator& evaluator,
                        const ProgressSink& progress, const Shard& shard = {});
 
+// A config whose population is seeded with a stage's key organism (population.seed_organism
+// names the stage): that organism's id put in its place, or why it cannot be (no such stage,
+// or no key organism recorded yet).
+Status ResolveSeedKey(store::LineageStore& store, ExperimentConfig& config);
+
 // A staged experiment: stage after stage, each seeded with clones of the previous stage's key
 // organism (ranked on the validation set, unless one was recorded by hand). Stages already in
 // the store (same name, same resolved config) are continued, not repeated, so running it

@@ -18,6 +18,11 @@ for f in bin/forage share/man/man1/forage.1 share/bash-completion/completions/fo
   [ -e "$prefix/$f" ] && pass || fail "not installed: $f"
 done
 expect installed-runs 0 "forage 0.1.0" "$prefix/bin/forage" --version
+# The Python module, importable from the prefix with the documented PYTHONPATH (docs/python.md).
+site=$(ls -d "$prefix"/lib/python3.*/site-packages 2>/dev/null | head -1)
+[ -n "$site" ] && [ -e "$site/forage/__init__.py" ] && pass || fail "the Python module is not installed under $prefix/lib/python3.X/site-packages"
+(cd "$work" && PYTHONPATH="$site" PYTHONDONTWRITEBYTECODE=1 /usr/bin/python3 -c "import forage; g = forage.Genome.random(5); print(forage.evaluate(g, directions=1, timer=1.0)['genome'] == g.hash)") >py.out 2>&1
+grep -q True py.out && pass || fail "import forage from the prefix: $(tail -3 py.out)"
 cd "$work" || exit 1
 expect installed-config 0 "stored in" "$prefix/bin/forage" evolve --config "$prefix/share/forage/experiments/demo/default.toml" --population 6 --generations 1 --db s.db
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Dependencies point down only: engine <- store <- run <- cli; engine <- figure, viewer; and
-# run, figure, viewer <- serve <- cli (docs/design.md). The engine includes nothing above it;
+# run, figure, viewer <- serve <- cli; run <- python (the Python module; docs/design.md). The engine includes nothing above it;
 # the store nothing of run, figure, viewer, serve or cli; run nothing of cli, figure, viewer or
 # serve; figure and viewer nothing but the engine; serve nothing of cli; and only the store
 # library itself (and the store's tests) reaches the raw database handle through
@@ -26,6 +26,8 @@ check "run includes cli, figure, viewer or serve" run '#include "(cli|figure|vie
 check "figure includes the store, run, viewer, serve or cli" figure '#include "(store|run|cli|viewer|serve)/'
 check "the viewer includes the store, run, figure, serve or cli" viewer '#include "(store|run|cli|figure|serve)/'
 check "serve includes cli" serve '#include "cli/'
+check "python includes cli, serve, figure or viewer" python '#include "(cli|serve|figure|viewer)/'
+check "python reaches the database handle" python '#include "store/(store_access|sqlite)\.h"|Prepare\(|StoreAccess'
 check "serve reaches the database handle" serve '#include "store/(store_access|sqlite)\.h"|Prepare\(|StoreAccess'
 check "run reaches the database handle" run '#include "store/(store_access|sqlite)\.h"|Prepare\(|StoreAccess'
 check "cli reaches the database handle" cli '#include "store/(store_access|sqlite)\.h"|Prepare\(|StoreAccess'

@@ -1,5 +1,7 @@
 #include "engine/math/libm_interposition.h"
 
+#include <atomic>
+
 #include "engine/math/det_math.h"
 
 // No <cmath> here: this file defines the C library's names itself.
@@ -87,6 +89,18 @@ void* InterposedAddress(LibmImport f) {
 
 uint64_t InterposedCalls(LibmImport f) {
   return calls[static_cast<int>(f)];
+}
+
+namespace {
+std::atomic<bool> bound_in_ode{false};
+}  // namespace
+
+void DeclareLibmImportsBoundInOde() {
+  bound_in_ode = true;
+}
+
+bool LibmImportsBoundInOde() {
+  return bound_in_ode.load();
 }
 
 }  // namespace forage

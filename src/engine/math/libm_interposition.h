@@ -24,4 +24,11 @@ void* InterposedAddress(LibmImport f);
 // How many calls reached forage's definition on the calling thread.
 uint64_t InterposedCalls(LibmImport f);
 
+// Where the dynamic linker cannot put forage's definitions first (inside python3, libm is
+// loaded before forage), libode's own import slots are pointed at them instead
+// (src/python/ode_imports.h); that code says so here, and the self-check then checks the calls
+// arriving rather than what the names resolve to.
+void DeclareLibmImportsBoundInOde();
+bool LibmImportsBoundInOde();
+
 }  // namespace forage
