@@ -1,6 +1,7 @@
 // What forage's viewer pages (forage watch, forage watch --world) share: errors shown on the
-// page, the floats of a base64 string, and a three.js view in ODE's frame (z up) with orbit
-// controls, lights and a resize handler. forage inlines this file into each page.
+// page, the floats of a base64 string, a three.js view in ODE's frame (z up) with orbit
+// controls, lights and a resize handler, and real-time playback. forage inlines this file into
+// each page.
 window.addEventListener('error', function (e) {
   document.getElementById('errors').textContent += (e.message || String(e)) + '\n';
 });
@@ -31,5 +32,33 @@ var ForageViewer = {
       renderer.setSize(window.innerWidth, window.innerHeight);
     });
     return { renderer: renderer, scene: scene, camera: camera, controls: controls };
+  },
+  // Plays the frames in real time at the #speed chosen, `frameSeconds` of simulated time each,
+  // from the last back to the first; #play pauses and plays, and a URL whose hash holds
+  // 'paused' starts paused (the browser tests). `frames()` counts the frames, `current()` is the
+  // one shown, `show(k)` shows frame k.
+  play: function (view, frameSeconds, frames, current, show) {
+    var playing = location.hash.indexOf('paused') < 0, lastTime = null, carry = 0;
+    var button = document.getElementById('play'), speed = document.getElementById('speed');
+    button.textContent = playing ? 'Pause' : 'Play';
+    button.addEventListener('click', function () {
+      playing = !playing;
+      button.textContent = playing ? 'Pause' : 'Play';
+    });
+    function tick(now) {
+      if (lastTime !== null && playing) {
+        carry += (now - lastTime) / 1000 * Number(speed.value) / frameSeconds;
+        var whole = Math.floor(carry);
+        if (whole > 0) {
+          carry -= whole;
+          var next = current() + whole;
+          show(next >= frames() ? 0 : next);
+        }
+      }
+      lastTime = now;
+      view.renderer.render(view.scene, view.camera);
+      requestAnimationFrame(tick);
+    }
+    requestAnimationFrame(tick);
   }
 };
