@@ -120,6 +120,21 @@ class Store:
     def genome(self, organism):
         return self._store.genome(_whole(organism, "organism"))
 
+    def evaluate(self, organism, generation=None):
+        """The organism's stored evaluation (in `generation`, default its latest) simulated again
+        under its experiment's protocol and food seed: the dict `forage eval --organism N --json`
+        prints, with `stored_trajectory_hash`, `matches_store` (bit for bit the store's),
+        `generation` and `run` added."""
+        if generation is not None and (isinstance(generation, bool) or
+                                       not isinstance(generation, int) or generation < 0):
+            raise Error(f"generation {generation!r}: expected a whole number, 0 or more")
+        text, stored, generation, run = self._store.evaluate(_whole(organism, "organism"),
+                                                             generation)
+        result = json.loads(text)
+        result.update(stored_trajectory_hash=stored, generation=generation, run=run,
+                      matches_store=result["trajectory_hash"] == stored)
+        return result
+
 
 def open(path):  # noqa: A001 - the module's entry point, as forage.open(path)
     """Opens a lineage store read-only; forage.Error names what is wrong with the path."""

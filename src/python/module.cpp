@@ -29,6 +29,8 @@
 #include "python/ode_imports.h"
 #include "run/evolution_driver.h"
 #include "run/measurements.h"
+#include "run/plugin_loader.h"
+#include "run/stored_evaluation.h"
 #include "store/lineage_store.h"
 #include "store/store_queries.h"
 #include "store/world_store.h"
@@ -217,6 +219,25 @@ class PyStore {
     return PyGenome(
         Take(Fresh().OrganismGenome(Take(OrganismId::Parse(std::to_string(id), "organism")))));
   }
+  // The organism's stored evaluation (in `generation`, else its latest) simulated again under
+  // its experiment's protocol and food seed, the GIL released: what `forage eval --organism`
+  // prints, and the trajectory hash the store recorded.
+  py::tuple Evaluate(int64_t id, std::optional<int64_t> generation) {
+    const OrganismId organism = Take(OrganismId::Parse(std::to_string(id), "organism"));
+    store::LineageStore& s = Fresh();
+    if (Result<int64_t> experiment = s.ExperimentOf(organism); experiment.ok())
+      Check(run::RequirePlugins(s, *experiment));
+    run::StoredEvaluation stored = Take(run::LoadStoredEvaluation(s, organism, generation));
+    Result<EvaluationResult> result = Status::Ok();
+    {
+      py::gil_scoped_release released;
+      result = forage::Evaluate(stored.genome, stored.spec, stored.physics, stored.growth);
+    }
+    const EvaluationResult r = Take(std::move(result));
+    return py::make_tuple(EvaluationJson(r, ContentHash(stored.genome)), stored.trajectory_hash,
+                          stored.generation, stored.run);
+  }
+
   py::tuple Census(int64_t run) {
     std::vector<store::CensusRow> rows = Take(store::WorldCensusRows(Fresh(), run));
     store::Table t{{"seconds", "population", "energy", "births", "deaths", "absorptions", "items"},
@@ -526,7 +547,8 @@ PYBIND11_MODULE(_forage, m) {
       .def("history", &PyStore::History, py::arg("run"))
       .def("evaluations", &PyStore::Evaluations, py::arg("organism"))
       .def("genome", &PyStore::GenomeOf, py::arg("organism"))
-      .def("world_census", &PyStore::Census, py::arg("run"));
+      .def("world_census", &PyStore::Census, py::arg("run"))
+      .def("evaluate", &PyStore::Evaluate, py::arg("organism"), py::arg("generation"));
 
   m.def("map", &MapOf, py::arg("genome"), py::arg("db"), py::arg("organism"), py::arg("resolution"),
         py::arg("timer"), py::arg("ablation"), py::arg("conditional"), py::arg("threads"),

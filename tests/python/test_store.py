@@ -98,3 +98,22 @@ def test_world_census_and_phylogeny_match_the_commands(forage_cli, small_store, 
     edges = store.phylogeny(1)
     assert set(edges.columns) >= {"id", "parent1", "parent2"}
     assert len(edges) == len(store.organisms(run=1))
+
+
+def test_a_stored_evaluation_replays_as_eval_organism(forage_cli, small_store):
+    store = forage.open(small_store)
+    organism = int(store.sql("SELECT organism_id FROM evaluations WHERE valid = 1 "
+                             "ORDER BY fitness DESC LIMIT 1")["organism_id"][0])
+    replayed = store.evaluate(organism)
+    printed = json.loads(run_cli(forage_cli, "eval", "--organism", organism, "--db", small_store,
+                                 "--json"))
+    assert {k: v for k, v in replayed.items()
+            if k not in ("stored_trajectory_hash", "matches_store", "generation", "run")} == printed
+    assert replayed["matches_store"]
+    first = int(store.sql(f"SELECT MIN(generation) AS g FROM evaluations "
+                          f"WHERE organism_id = {organism}")["g"][0])
+    assert store.evaluate(organism, generation=first)["generation"] == first
+    with pytest.raises(forage.Error, match="999"):
+        store.evaluate(organism, generation=999)
+    with pytest.raises(forage.Error):
+        store.evaluate(10**9)
