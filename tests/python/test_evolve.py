@@ -30,6 +30,25 @@ def content_hash(forage_cli, db):
     raise AssertionError("verify printed no content hash")
 
 
+# What the two stores must hold alike, row for row (the execution log, which records the
+# process and its timing, is the one part that differs).
+DUMPS = [
+    "SELECT * FROM experiments ORDER BY id",
+    "SELECT * FROM runs ORDER BY id",
+    "SELECT * FROM organisms ORDER BY id",
+    "SELECT * FROM mutations ORDER BY 1, 2, 3",
+    "SELECT * FROM evaluations ORDER BY run_id, generation, organism_id",
+    "SELECT * FROM selections ORDER BY 1, 2, 3",
+    "SELECT * FROM rejected_draws ORDER BY 1, 2, 3",
+]
+
+
+def dump(db):
+    store = forage.open(db)
+    return [store.sql(q).astype(object).where(lambda f: f.notna(), None).values.tolist()
+            for q in DUMPS]
+
+
 def test_evolve_writes_the_store_the_command_writes(forage_cli, tmp_path):
     (tmp_path / "stage.toml").write_text(CONFIG)
     run_cli(forage_cli, "evolve", "--config", tmp_path / "stage.toml", "--db", tmp_path / "cli.db")
@@ -44,6 +63,7 @@ def test_evolve_writes_the_store_the_command_writes(forage_cli, tmp_path):
         assert [p["generation"] for p in seen if p["repeat"] == r] == [0, 1, 2]
     assert content_hash(forage_cli, tmp_path / "py.db") == \
         content_hash(forage_cli, tmp_path / "cli.db")
+    assert dump(tmp_path / "py.db") == dump(tmp_path / "cli.db")
     text = forage.evolve(CONFIG, db=tmp_path / "text.db", threads=1)
     assert text == 1
     assert content_hash(forage_cli, tmp_path / "text.db") == \
