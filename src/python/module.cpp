@@ -380,6 +380,15 @@ T Measurement(Result<T> r, const char* what) {
   return Take(std::move(r));
 }
 
+// A measurement's reply: its table (or text) under `name`, and where it came from.
+py::dict Reply(const char* name, py::object value, const run::MeasurementReport& report) {
+  py::dict out;
+  out[name] = std::move(value);
+  out["found"] = report.found;
+  out["stored"] = report.stored;
+  return out;
+}
+
 py::dict MapOf(const PyGenome* genome, const std::string& db, int64_t organism, uint32_t resolution,
                double timer, const std::optional<std::string>& ablation,
                std::optional<std::pair<double, double>> conditional, unsigned threads,
@@ -405,11 +414,7 @@ py::dict MapOf(const PyGenome* genome, const std::string& db, int64_t organism, 
     t.rows.push_back({c.position[0], c.position[1], c.speed, int64_t{c.absorbed ? 1 : 0},
                       int64_t{c.missed_first ? 1 : 0}, c.seconds});
   }
-  py::dict out;
-  out["cells"] = TableTuple(t);
-  out["found"] = report.found;
-  out["stored"] = report.stored;
-  return out;
+  return Reply("cells", TableTuple(t), report);
 }
 
 py::dict ProfileOf(const PyGenome* genome, const std::string& db, int64_t organism, uint32_t foods,
@@ -436,11 +441,8 @@ py::dict ProfileOf(const PyGenome* genome, const std::string& db, int64_t organi
   store::Table t{{"k", "success", "ratio"}, {}};
   for (size_t k = 0; k < p.success.size(); ++k)
     t.rows.push_back({static_cast<int64_t>(k + 1), p.success[k], p.ratio[k]});
-  py::dict out;
-  out["rates"] = TableTuple(t);
+  py::dict out = Reply("rates", TableTuple(t), report);
   out["absorbed"] = p.absorbed;
-  out["found"] = report.found;
-  out["stored"] = report.stored;
   return out;
 }
 
@@ -466,11 +468,8 @@ py::dict KnockoutOf(const PyGenome* genome, const std::string& db, int64_t organ
         {e.food_sensors ? std::string("food sensors") : "neuron " + std::to_string(e.neuron),
          int64_t{e.block}, e.fitness, int64_t{e.foods_absorbed}, Hex64(e.trajectory_hash)});
   }
-  py::dict out;
+  py::dict out = Reply("knockouts", TableTuple(t), report);
   out["intact_fitness"] = r.fitness;
-  out["knockouts"] = TableTuple(t);
-  out["found"] = report.found;
-  out["stored"] = report.stored;
   return out;
 }
 
@@ -492,11 +491,7 @@ py::dict AssayOf(const PyGenome* genome, const std::string& db, int64_t organism
                                              LocalEvaluator(threads), {}, report);
                   }),
                   "assay");
-  py::dict out;
-  out["json"] = a.json;
-  out["found"] = report.found;
-  out["stored"] = report.stored;
-  return out;
+  return Reply("json", py::str(a.json), report);
 }
 
 }  // namespace
