@@ -4,7 +4,6 @@
 
 #include "engine/evolve/organism_id.h"
 #include "engine/util/hex.h"
-#include "engine/util/number_format.h"
 #include "run/plugin_loader.h"
 #include "run/stored_evaluation.h"
 #include "viewer/evaluation_recording.h"
@@ -38,16 +37,10 @@ class SimulationPlace {
 Reply OrganismWatchPage(const StoreReader& reader, const std::string& id_text, const Query& query) {
   Result<OrganismId> id = PageOrganism(id_text);
   if (!id.ok()) return FailedPage(id.status());
-  std::optional<int64_t> generation;
-  if (const auto g = query.find("generation"); g != query.end() && !g->second.empty()) {
-    const std::optional<int64_t> v = ParseInt64(g->second);
-    if (!v || *v < 0) {
-      return FailedPage(Status::InvalidInput(
-          "generation=" + (g->second.size() > 40 ? g->second.substr(0, 40) + "..." : g->second) +
-          ": expected a whole number, 0 or more"));
-    }
-    generation = *v;
-  }
+  Result<int64_t> chosen = Parameter(query, "generation", -1);  // -1: its latest
+  if (!chosen.ok()) return FailedPage(chosen.status());
+  const std::optional<int64_t> generation =
+      *chosen < 0 ? std::nullopt : std::optional<int64_t>(*chosen);
   Result<store::LineageStore*> opened = reader.Get();
   if (!opened.ok()) return ErrorPage(503, opened.status().message());
   store::LineageStore& s = **opened;

@@ -36,19 +36,6 @@ Result<int64_t> PageId(const std::string& what, const std::string& text) {
   return *v;
 }
 
-// A non-negative integer parameter, `fallback` when absent.
-Result<int64_t> Parameter(const Query& query, const std::string& name, int64_t fallback) {
-  const auto it = query.find(name);
-  if (it == query.end() || it->second.empty()) return fallback;
-  const std::optional<int64_t> v = ParseInt64(it->second);
-  if (!v || *v < 0) {
-    return Status::InvalidInput(
-        name + "=" + (it->second.size() > 40 ? it->second.substr(0, 40) + "..." : it->second) +
-        ": expected a whole number, 0 or more");
-  }
-  return *v;
-}
-
 std::string Figure(const figure::Figure& f) {
   std::string svg = figure::SvgDocument(f);
   // Inline in the page: without the XML declaration.
@@ -184,6 +171,18 @@ Reply FailedPage(const Status& s) {
                      : s.code() == Status::Code::kInvalidInput ? 400
                                                                : 500;
   return ErrorPage(status, s.message());
+}
+
+Result<int64_t> Parameter(const Query& query, const std::string& name, int64_t fallback) {
+  const auto it = query.find(name);
+  if (it == query.end() || it->second.empty()) return fallback;
+  const std::optional<int64_t> v = ParseInt64(it->second);
+  if (!v || *v < 0) {
+    return Status::InvalidInput(
+        name + "=" + (it->second.size() > 40 ? it->second.substr(0, 40) + "..." : it->second) +
+        ": expected a whole number, 0 or more");
+  }
+  return *v;
 }
 
 Result<OrganismId> PageOrganism(const std::string& text) {

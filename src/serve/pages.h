@@ -39,6 +39,9 @@ Reply SqlPage(const StoreReader& reader, const Query& query);
 // A failed status as a page: 404 for what is not in the store, 400 for a malformed request,
 // else 500, with its message.
 Reply FailedPage(const Status& status);
+// A non-negative integer parameter of the query, `fallback` when absent or empty; otherwise
+// InvalidInput naming it ("offset=-5: expected a whole number, 0 or more").
+Result<int64_t> Parameter(const Query& query, const std::string& name, int64_t fallback);
 // The organism id a page path names (a long text cut short in the message).
 Result<OrganismId> PageOrganism(const std::string& text);
 

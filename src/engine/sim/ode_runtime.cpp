@@ -133,10 +133,10 @@ std::string WhereDefined(void* address) {
 Status CheckLibmInterposition() {
   constexpr LibmImport kAll[] = {LibmImport::kAtan2, LibmImport::kSincos, LibmImport::kAcos,
                                  LibmImport::kAsin,  LibmImport::kAcosf,  LibmImport::kAsinf};
+  // Bound by rewriting libode's own slots (the Python module), the names are not the dynamic
+  // linker's business; the probes below still check that the calls arrive.
   for (LibmImport f : kAll) {
-    // Bound by rewriting libode's own slots (the Python module): the name is not the dynamic
-    // linker's business there; the probes below still check that the calls arrive.
-    if (LibmImportsBoundInOde()) break;
+    if (LibmImportsBoundInOde()) continue;
     void* resolved = dlsym(RTLD_DEFAULT, Name(f));
     if (resolved != InterposedAddress(f)) {
       return Status::Internal(std::string("libode's ") + Name(f) + " resolves to " +
