@@ -82,7 +82,8 @@ WorldCost MeasureWorld(const Genome& genome, uint32_t organisms, uint32_t steps)
   c.seed_organism = "";
   c.genome = "demo";
   WorldEvents events;
-  Result<WorldState> state = FoundWorld(setup, std::make_shared<const Genome>(genome), 1, events);
+  Result<WorldState> state =
+      FoundWorld(setup, {std::make_shared<const Genome>(genome)}, {}, 1, events);
   if (!state.ok()) {
     std::fprintf(stderr, "%s\n", state.status().message().c_str());
     std::exit(1);

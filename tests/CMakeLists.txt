@@ -30,6 +30,7 @@ add_executable(forage_tests
   engine/forage/steering_assay_test.cpp
   engine/sim/finished_jobs_test.cpp
   engine/world/world_test.cpp
+  engine/world/world_ecology_test.cpp
   engine/util/text_checks_test.cpp
   engine/util/status_test.cpp
   engine/util/named_enum_test.cpp
@@ -146,3 +147,4 @@ add_test(NAME cli_attack COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/attack_tes
 add_test(NAME cli_kept_work COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/kept_work_test.sh $<TARGET_FILE:forage>)
 add_test(NAME cli_bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_inputs_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_world COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/world_cli_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
+add_test(NAME cli_world_contest COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/world_contest_test.sh $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})

@@ -50,57 +50,60 @@ struct Seed {
   std::string description_text;
 };
 
-Result<Seed> ResolveSeed(store::LineageStore& store, const WorldConfig& c,
+// A founding group's seed: the organism `name` names, or the genome file `genome_file`.
+// `section` ("population", "rival") names the keys in messages.
+Result<Seed> ResolveSeed(store::LineageStore& store, const std::string& name,
+                         const std::string& genome_file, const std::string& section,
                          const std::string& source) {
   Seed seed;
-  if (!c.genome.empty()) {
+  const std::string seed_key = section + ".seed", genome_key = section + ".genome";
+  if (!genome_file.empty()) {
     // Relative to the config file, as every path a config names.
-    const std::string path = c.genome[0] == '/' || source.front() == '<'
-                                 ? c.genome
-                                 : store::FolderOf(source) + "/" + c.genome;
+    const std::string path = genome_file[0] == '/' || source.front() == '<'
+                                 ? genome_file
+                                 : store::FolderOf(source) + "/" + genome_file;
     Result<std::string> bytes = ReadInputFile(path, limits::kMaxGenomeFileBytes);
-    if (!bytes.ok()) return bytes.status().WithContext("population.genome");
+    if (!bytes.ok()) return bytes.status().WithContext(genome_key);
     Result<Genome> genome = DecodeAny(*bytes, path);
-    if (!genome.ok()) return genome.status().WithContext("population.genome");
+    if (!genome.ok()) return genome.status().WithContext(genome_key);
     seed.description = DefaultDescription();
     if (Status s = CheckGenomeAgainst(*genome, seed.description); !s.ok())
-      return s.WithContext("population.genome " + path);
+      return s.WithContext(genome_key + " " + path);
     seed.genome = std::make_shared<const Genome>(std::move(genome).value());
     seed.description_text = std::string(default_description_text());
     return seed;
   }
-  const std::string& name = c.seed_organism;
   int64_t id = 0;
   if (name == "best") {
     Result<std::optional<int64_t>> best = store::BestOrganism(store);
     if (!best.ok()) return best.status();
     if (!*best) {
       return Status::InvalidInput(
-          "population.seed = \"best\": " + store.path() +
+          seed_key + " = \"best\": " + store.path() +
           " holds no validly evaluated organism; evolve first (forage evolve --db " +
           ShellWord(store.path()) + "), or name an organism or a genome file");
     }
     id = **best;
   } else if (name.rfind("key of ", 0) == 0) {
     Result<int64_t> stage = store::FindStage(store, name.substr(7));
-    if (!stage.ok()) return stage.status().WithContext("population.seed");
+    if (!stage.ok()) return stage.status().WithContext(seed_key);
     Result<std::optional<int64_t>> key = store::RecordedKey(store, *stage);
     if (!key.ok()) return key.status();
     if (!*key) {
-      return Status::InvalidInput("population.seed: stage '" + name.substr(7) +
+      return Status::InvalidInput(seed_key + ": stage '" + name.substr(7) +
                                   "' has no key organism yet (forage key --stage ...)");
     }
     id = **key;
   } else {
-    Result<int64_t> parsed = PositiveId("population.seed", name);
+    Result<int64_t> parsed = PositiveId(seed_key, name);
     if (!parsed.ok()) {
-      return Status::InvalidInput("population.seed = \"" + name +
+      return Status::InvalidInput(seed_key + " = \"" + name +
                                   "\": expected \"best\", an organism id or \"key of STAGE\"");
     }
     id = *parsed;
   }
   Result<store::OrganismContext> organism = store.Organism(OrganismId::Stored(id));
-  if (!organism.ok()) return organism.status().WithContext("population.seed");
+  if (!organism.ok()) return organism.status().WithContext(seed_key);
   Result<std::string> text = store.ExperimentDescriptionText(organism->experiment_id);
   if (!text.ok()) return text.status();
   seed.genome = std::make_shared<const Genome>(organism->genome);
@@ -135,25 +138,47 @@ int RunWorld(const WorldOptions& o) {
     return Fail(s.WithContext("after the command-line overrides"));
   // A seed organism is looked up in the store: never make a new, empty store to look in.
   struct stat existing {};
-  if (config->genome.empty() && ::lstat(o.db.c_str(), &existing) != 0) {
+  const bool needs_store =
+      config->genome.empty() ||
+      (config->rival_founders > 0 && config->rival_genome.empty() && !config->rival_seed.empty());
+  if (needs_store && ::lstat(o.db.c_str(), &existing) != 0) {
+    const bool population = config->genome.empty();
     return Fail(Status::InvalidInput(
-        "population.seed = \"" + config->seed_organism + "\": there is no store at " + o.db +
-        " to find it in; evolve into it first (forage evolve --db " + ShellWord(o.db) +
+        std::string(population ? "population" : "rival") + ".seed = \"" +
+        (population ? config->seed_organism : config->rival_seed) + "\": there is no store at " +
+        o.db + " to find it in; evolve into it first (forage evolve --db " + ShellWord(o.db) +
         "), or seed the world from a genome file (population.genome)"));
   }
   Result<std::unique_ptr<store::LineageStore>> s =
       store::LineageStore::Open(o.db, store::LineageStore::Mode::kCreate);
   if (!s.ok()) return Fail(s.status());
-  Result<Seed> seed = ResolveSeed(**s, *config, source);
+  Result<Seed> seed = ResolveSeed(**s, config->seed_organism, config->genome, "population", source);
   if (!seed.ok()) return Fail(seed.status());
+  // The rival clones the population's seed unless it names its own, which must live under the
+  // same description (one world mutates every genome alike).
+  Result<Seed> rival = *seed;
+  if (config->rival_founders > 0 &&
+      (!config->rival_seed.empty() || !config->rival_genome.empty())) {
+    rival = ResolveSeed(**s, config->rival_seed, config->rival_genome, "rival", source);
+    if (!rival.ok()) return Fail(rival.status());
+    if (rival->description_text != seed->description_text) {
+      return Fail(Status::InvalidInput(
+          source +
+          ": rival: its seed evolved under another genome description than the "
+          "population's; a world mutates every genome under one description"));
+    }
+  }
   ResolveWorldPhysics(*config, seed->physics);
   if (Status st = ValidateWorldConfig(*config); !st.ok()) return Fail(st.WithContext(source));
   WorldSetup setup;
   setup.config = *config;
   setup.description = seed->description;
   setup.growth = GrowthOptions::FromDescription(setup.description);
+  const auto stored = [](const Seed& x) {
+    return WorldSeed{x.genome, x.organism ? static_cast<uint64_t>(*x.organism) : 0};
+  };
   Result<int64_t> run =
-      run::FoundStoredWorld(**s, setup, seed->description_text, seed->genome, seed->organism);
+      run::FoundStoredWorld(**s, setup, seed->description_text, stored(*seed), stored(*rival));
   if (!run.ok()) return Fail(run.status());
   Result<store::WorldRecord> world = store::FindWorld(**s, *run);
   if (!world.ok()) return Fail(world.status());
@@ -229,27 +254,53 @@ int RunWorldHistory(const std::string& db, const std::string& run,
   if (!world.ok()) return Fail(world.status());
   Result<std::vector<store::CensusRow>> rows = store::WorldCensusRows(**s, world->run_id);
   if (!rows.ok()) return Fail(rows.status());
+  Result<WorldConfig> config = ParseWorldConfig(world->config_text, "stored world");
+  if (!config.ok()) return Fail(config.status());
+  // With a rival, the two founding groups' lines: organisms alive in each, and the rival's
+  // share of the living, from the stored births and deaths.
+  const bool rival = config->rival_founders > 0;
+  std::vector<store::LineageCensusRow> lines;
+  if (rival) {
+    Result<std::vector<store::LineageCensusRow>> l = store::WorldLineageCensus(**s, *world);
+    if (!l.ok()) return Fail(l.status());
+    lines = std::move(l).value();
+  }
   store::Table t;
   t.columns = {"seconds", "population", "energy", "births", "deaths", "absorptions", "items"};
-  for (const store::CensusRow& r : *rows) {
+  if (rival) t.columns.insert(t.columns.end(), {"population_line", "rival_line", "rival_share"});
+  for (size_t i = 0; i < rows->size(); ++i) {
+    const store::CensusRow& r = (*rows)[i];
     t.rows.push_back({r.seconds, static_cast<int64_t>(r.population), r.energy,
                       static_cast<int64_t>(r.births), static_cast<int64_t>(r.deaths),
                       static_cast<int64_t>(r.absorptions), static_cast<int64_t>(r.items)});
+    if (rival) {
+      const auto& a = lines[i].alive;
+      const uint64_t total = a[0] + a[1];
+      t.rows.back().insert(
+          t.rows.back().end(),
+          {static_cast<int64_t>(a[0]), static_cast<int64_t>(a[1]),
+           total == 0 ? store::Value() : store::Value(double(a[1]) / double(total))});
+    }
   }
   PrintTable(t, json);
   if (!data.empty()) {
     if (Status st = WriteOutputFile(data, CsvText(t)); !st.ok()) return Fail(st);
   }
   if (plot) {
-    std::string title = "world " + std::to_string(world->run_id);
-    if (Result<WorldConfig> config = ParseWorldConfig(world->config_text, "stored world");
-        config.ok())
-      title += " ('" + config->name + "')";
-    title += ": census";
+    const std::string title =
+        "world " + std::to_string(world->run_id) + " ('" + config->name + "'): census";
     std::vector<figure::CensusPoint> census;
-    for (const store::CensusRow& r : *rows)
-      census.push_back({r.seconds, r.population, r.births, r.deaths});
-    if (Status st = WriteFigure(*plot, figure::CensusFigure(census, title, plot->size)); !st.ok())
+    for (size_t i = 0; i < rows->size(); ++i) {
+      const store::CensusRow& r = (*rows)[i];
+      census.push_back({r.seconds, r.population, r.births, r.deaths,
+                        rival ? lines[i].alive : std::array<uint64_t, 2>{}});
+    }
+    const std::array<std::string, 2> names = {
+        "population's line (" + std::string(EnumName(config->control)) + ")",
+        "rival's line (" + std::string(EnumName(config->rival_control)) + ")"};
+    if (Status st = WriteFigure(
+            *plot, figure::CensusFigure(census, title, plot->size, rival ? &names : nullptr));
+        !st.ok())
       return Fail(st);
     if (!json) std::printf("plot written to %s\n", EscapeControl(plot->path).c_str());
   }

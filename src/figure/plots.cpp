@@ -278,7 +278,7 @@ Figure StageHistoryFigure(const std::string& title, const std::vector<RepeatHist
 }
 
 Figure CensusFigure(const std::vector<CensusPoint>& rows, const std::string& title,
-                    const FigureSize& size) {
+                    const FigureSize& size, const std::array<std::string, 2>* line_names) {
   ChartSpec spec;
   spec.title = title;
   spec.subtitle = "organisms alive, and births and deaths per census";
@@ -293,6 +293,15 @@ Figure CensusFigure(const std::vector<CensusPoint>& rows, const std::string& tit
     deaths.points.push_back({r.seconds, static_cast<double>(r.deaths)});
   }
   spec.lines = {population, births, deaths};
+  if (line_names != nullptr) {
+    spec.subtitle = "organisms alive in all and in each founding group's line; births and deaths";
+    for (int line = 0; line < 2; ++line) {
+      ChartLine l{(*line_names)[line], PaletteColour(3 + line), {}, 1.8, false};
+      for (const CensusPoint& r : rows)
+        l.points.push_back({r.seconds, static_cast<double>(r.lines[line])});
+      spec.lines.push_back(std::move(l));
+    }
+  }
   return DrawChart(spec, size);
 }
 

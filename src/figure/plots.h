@@ -3,6 +3,8 @@
 // title names what is drawn (organism, run, stage, world).
 #pragma once
 
+#include <array>
+
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -47,12 +49,15 @@ Figure StageHistoryFigure(const std::string& title, const std::vector<RepeatHist
                           const FigureSize& size);
 
 // One census of a world: simulated seconds, organisms alive, births and deaths since the last.
+// In a world with a rival, `lines` holds the organisms alive of each founding group's line.
 struct CensusPoint {
   double seconds = 0;
   uint64_t population = 0, births = 0, deaths = 0;
+  std::array<uint64_t, 2> lines{};
 };
+// With `line_names` (the two founding groups), a line for each group's organisms alive too.
 Figure CensusFigure(const std::vector<CensusPoint>& census, const std::string& title,
-                    const FigureSize& size);
+                    const FigureSize& size, const std::array<std::string, 2>* line_names = nullptr);
 
 // The default size of a map: room for the square grid and its legend.
 inline constexpr FigureSize kMapSize{720, 860, 96};

@@ -55,7 +55,9 @@ std::string EventDifference(const WorldEvents& stored, const WorldEvents& replay
              std::to_string(a.step);
   }
   for (size_t i = 0; i < stored.appearances.size(); ++i) {
-    if (!(stored.appearances[i] == replayed.appearances[i]))
+    // The table holds no patch number: the epoch's state carries it.
+    const WorldItem &a = stored.appearances[i], &b = replayed.appearances[i];
+    if (a.id != b.id || !Same(a.x, b.x) || !Same(a.y, b.y) || a.appeared_step != b.appeared_step)
       return "food item " + std::to_string(stored.appearances[i].id);
   }
   return "";
@@ -64,21 +66,23 @@ std::string EventDifference(const WorldEvents& stored, const WorldEvents& replay
 }  // namespace
 
 Result<int64_t> FoundStoredWorld(store::LineageStore& store, const WorldSetup& setup,
-                                 const std::string& description_text,
-                                 std::shared_ptr<const Genome> seed,
-                                 std::optional<int64_t> seed_organism) {
+                                 const std::string& description_text, const WorldSeed& seed,
+                                 const WorldSeed& rival) {
   Result<OrganismId> first = store.NextOrganismId();
   if (!first.ok()) return first.status();
   Result<int64_t> run = store.NextRunId();
   if (!run.ok()) return run.status();
   WorldEvents founders;
-  Result<WorldState> state = FoundWorld(setup, std::move(seed), first->value(), founders);
+  Result<WorldState> state = FoundWorld(setup, seed, rival, first->value(), founders);
   if (!state.ok()) return state.status();
   const WorldConfig& c = setup.config;
   Result<int64_t> experiment =
       store.CreateExperiment(c.name, CanonicalWorldText(c), description_text);
   if (!experiment.ok()) return experiment.status();
   const auto epochs = static_cast<uint32_t>(c.steps() / c.epoch_steps());
+  const std::optional<int64_t> seed_organism =
+      seed.organism != 0 ? std::optional<int64_t>(static_cast<int64_t>(seed.organism))
+                         : std::nullopt;
   if (Status s = store::CreateWorldRun(store, *run, *experiment, c.seed, seed_organism,
                                        c.epoch_steps(), c.physics.dt, epochs, founders, *state);
       !s.ok())

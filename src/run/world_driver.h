@@ -22,12 +22,11 @@ struct WorldProgress {
 };
 using WorldProgressSink = std::function<void(const WorldProgress&)>;
 
-// Founds a world of `setup` (its physics resolved) from `seed` into the store: its
-// experiment, run and epoch 0. `config_text` is the canonical world config. Returns the run.
+// Founds a world of `setup` (its physics resolved) from `seed` (and `rival`, when the config
+// founds one) into the store: its experiment, run and epoch 0. Returns the run.
 Result<int64_t> FoundStoredWorld(store::LineageStore& store, const WorldSetup& setup,
-                                 const std::string& description_text,
-                                 std::shared_ptr<const Genome> seed,
-                                 std::optional<int64_t> seed_organism);
+                                 const std::string& description_text, const WorldSeed& seed,
+                                 const WorldSeed& rival = {});
 
 // Advances a stored world from its last epoch to `target_epochs` (or its extinction).
 // Stopped on request between steps: the epoch in flight is dropped (Status::Interrupted).

@@ -1,5 +1,8 @@
 #include "store/world_store.h"
 
+#include <algorithm>
+#include <map>
+
 #define XXH_INLINE_ALL
 #include <xxhash.h>
 
@@ -21,10 +24,9 @@ std::string StateHash(const std::string& bytes) {
   return out;
 }
 
-// The births as the lineage's: founders are seeded (from the seed organism, when there is
-// one), children clones of their parent with the mutations they drew.
-std::vector<Birth> LineageBirths(const std::vector<WorldBirth>& births,
-                                 std::optional<int64_t> seed_organism, uint64_t founders) {
+// The births as the lineage's: founders are seeded (from the stored organism their group
+// clones, when there is one), children clones of their parent with the mutations they drew.
+std::vector<Birth> LineageBirths(const std::vector<WorldBirth>& births, uint64_t founders) {
   std::vector<Birth> out;
   for (const WorldBirth& w : births) {
     Birth b;
@@ -33,7 +35,7 @@ std::vector<Birth> LineageBirths(const std::vector<WorldBirth>& births,
     b.key = w.key;
     if (w.parent == 0) {
       b.op = Operator::kSeeded;
-      b.parent1 = seed_organism ? static_cast<uint64_t>(*seed_organism) : 0;
+      b.parent1 = w.seeded_from;
       b.slot = static_cast<uint32_t>(w.key.id0);
     } else {
       b.op = Operator::kClone;
@@ -139,8 +141,8 @@ Status CreateWorldRun(LineageStore& store, int64_t run_id, int64_t experiment_id
   w->Bind(1, run_id).Bind(2, static_cast<int64_t>(epoch_steps)).Bind(3, dt);
   if (Status st = w->Run(); !st.ok()) return st;
   if (Status st = SealRecord(db, "runs", run_id); !st.ok()) return st;
-  if (Status st = store.AppendBirths(
-          run_id, 0, LineageBirths(founders.births, seed_organism, founders.births.size()));
+  if (Status st =
+          store.AppendBirths(run_id, 0, LineageBirths(founders.births, founders.births.size()));
       !st.ok())
     return st;
   if (Status st = InsertEvents(db, run_id, founders, dt); !st.ok()) return st;
@@ -157,18 +159,10 @@ Status AppendWorldEpoch(LineageStore& store, int64_t run_id, int64_t epoch,
   if (!dt.ok()) return dt.status();
   Result<uint64_t> founders = FounderCount(db, run_id);
   if (!founders.ok()) return founders.status();
-  Result<Statement> seed = db.Prepare("SELECT seed_organism FROM runs WHERE id = ?");
-  if (!seed.ok()) return seed.status();
-  seed->Bind(1, run_id);
-  Result<bool> row = seed->Step();
-  if (!row.ok()) return row.status();
-  const std::optional<int64_t> seed_organism =
-      *row && !seed->IsNull(0) ? std::optional<int64_t>(seed->Int(0)) : std::nullopt;
-
   Result<Transaction> txn = Transaction::Begin(db);
   if (!txn.ok()) return txn.status();
   if (Status st = store.AppendBirths(run_id, static_cast<uint32_t>(epoch),
-                                     LineageBirths(events.births, seed_organism, *founders));
+                                     LineageBirths(events.births, *founders));
       !st.ok())
     return st;
   if (Status st = InsertEvents(db, run_id, events, *dt); !st.ok()) return st;
@@ -298,6 +292,68 @@ Result<std::vector<CensusRow>> WorldCensusRows(LineageStore& store, int64_t run_
     c.absorptions = static_cast<uint64_t>(s->Int(6));
     c.items = static_cast<uint64_t>(s->Int(7));
     out.push_back(c);
+  }
+  return out;
+}
+
+Result<std::vector<LineageCensusRow>> WorldLineageCensus(LineageStore& store,
+                                                         const WorldRecord& world) {
+  Result<WorldConfig> config = ParseWorldConfig(world.config_text, "stored world config");
+  if (!config.ok()) return config.status();
+  Database& db = StoreAccess::Db(store);
+  // Births in id order: a parent is always born before its child.
+  Result<Statement> births = db.Prepare(
+      "SELECT b.organism_id, b.step, o.parent1, (SELECT d.step FROM world_deaths d WHERE "
+      "d.run_id = b.run_id AND d.organism_id = b.organism_id) FROM world_births b JOIN organisms "
+      "o ON o.id = b.organism_id WHERE b.run_id = ? ORDER BY b.organism_id");
+  if (!births.ok()) return births.status();
+  births->Bind(1, world.run_id);
+  struct Life {
+    uint64_t born = 0, died = UINT64_MAX;
+    uint8_t line = 0;
+  };
+  std::map<int64_t, Life> lives;
+  uint64_t founders_seen = 0;
+  std::vector<std::pair<uint64_t, int>> changes[2];  // (step, +1 born / -1 died) per line
+  for (;;) {
+    Result<bool> row = births->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) break;
+    Life life;
+    life.born = static_cast<uint64_t>(births->Int(1));
+    if (!births->IsNull(3)) life.died = static_cast<uint64_t>(births->Int(3));
+    if (life.born == 0) {
+      life.line = founders_seen++ < config->founders ? 0 : 1;
+    } else {
+      auto parent = lives.find(births->IsNull(2) ? 0 : births->Int(2));
+      if (parent == lives.end()) {
+        return Status::InvalidInput("world " + std::to_string(world.run_id) + ": organism " +
+                                    std::to_string(births->Int(0)) +
+                                    "'s parent was not born in the world");
+      }
+      life.line = parent->second.line;
+    }
+    lives[births->Int(0)] = life;
+    changes[life.line].push_back({life.born, +1});
+    if (life.died != UINT64_MAX) changes[life.line].push_back({life.died, -1});
+  }
+  Result<std::vector<CensusRow>> census = WorldCensusRows(store, world.run_id);
+  if (!census.ok()) return census.status();
+  std::vector<LineageCensusRow> out;
+  for (auto& c : changes) std::sort(c.begin(), c.end());
+  size_t next[2] = {0, 0};
+  int64_t alive[2] = {0, 0};
+  for (const CensusRow& row : *census) {
+    LineageCensusRow r;
+    r.step = row.step;
+    r.seconds = row.seconds;
+    // A census at step s counts the births and deaths of step s (it comes last in a step).
+    for (int line = 0; line < 2; ++line) {
+      while (next[line] < changes[line].size() && changes[line][next[line]].first <= row.step)
+        alive[line] += changes[line][next[line]++].second;
+      r.alive[line] = static_cast<uint64_t>(alive[line]);
+    }
+    out.push_back(r);
   }
   return out;
 }

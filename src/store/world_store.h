@@ -4,6 +4,7 @@
 // generation, so that a killed world loses at most the epoch it was in.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -60,6 +61,19 @@ struct CensusRow {
   uint64_t births = 0, deaths = 0, absorptions = 0, items = 0;
 };
 Result<std::vector<CensusRow>> WorldCensusRows(LineageStore& store, int64_t run_id);
+
+// Organisms alive at each census by founding group (0: the population's, 1: the rival's),
+// worked out from the stored births and deaths alone: each organism belongs to its founder's
+// line, followed through parent1 within the world, and founders are in id order, the
+// population's first (population.founders of them). The census itself counts the living;
+// this counts the event log, so the two agree only when the log is whole.
+struct LineageCensusRow {
+  uint64_t step = 0;
+  double seconds = 0;
+  std::array<uint64_t, 2> alive{};
+};
+Result<std::vector<LineageCensusRow>> WorldLineageCensus(LineageStore& store,
+                                                         const WorldRecord& world);
 
 // The stored events of steps [from, to] of a world, in step order: what a viewer shows.
 Result<WorldEvents> StoredWorldEvents(LineageStore& store, int64_t run_id, uint64_t from,

@@ -39,13 +39,13 @@ WorldSetup Setup() {
 }
 
 // A store holding one world of Setup(), run to its end; its run id in `run`.
-std::unique_ptr<LineageStore> WorldStore(const std::string& path, int64_t& run) {
+std::unique_ptr<LineageStore> WorldStore(const std::string& path, int64_t& run,
+                                         const WorldSetup& setup = Setup()) {
   Result<std::unique_ptr<LineageStore>> s = LineageStore::Open(path, LineageStore::Mode::kCreate);
   EXPECT_TRUE(s.ok()) << s.status().message();
-  const WorldSetup setup = Setup();
+  const WorldSeed forager{std::make_shared<const Genome>(test::DemoForager())};
   Result<int64_t> id =
-      run::FoundStoredWorld(**s, setup, std::string(default_description_text()),
-                            std::make_shared<const Genome>(test::DemoForager()), std::nullopt);
+      run::FoundStoredWorld(**s, setup, std::string(default_description_text()), forager, forager);
   EXPECT_TRUE(id.ok()) << id.status().message();
   run = *id;
   Result<WorldRecord> world = FindWorld(**s, run);
@@ -127,6 +127,43 @@ TEST(WorldStore, TheSameWorldTwiceIsTheSameStore) {
   const std::string dump = Dump(StoreAccess::Db(*a));
   EXPECT_NE(dump.find("world_epochs:"), std::string::npos);
   EXPECT_EQ(dump, Dump(StoreAccess::Db(*b)));
+}
+
+// The lines' counts worked out from the stored births and deaths agree, at every epoch, with
+// the lines of the organisms the epoch's state holds: the event log is whole, and lines follow
+// parents.
+TEST(WorldStore, LineCountsFromBirthsAndDeathsMatchEveryEpochsLiving) {
+  WorldSetup setup = store::Setup();  // not gtest's Test::Setup
+  setup.config.founders = 3;
+  setup.config.rival_founders = 3;
+  setup.config.rival_control = WorldControl::kFoodBlind;
+  setup.config.food_patches = 3;
+  setup.config.patch_items = 3;
+  setup.config.food_clearance = 2;
+  setup.config.basal_cost = 8;  // some starve, some give birth, within 6 s
+  int64_t run = 0;
+  auto store = WorldStore(test::ScratchPath("world_store", "e.db"), run, setup);
+  Result<WorldRecord> world = FindWorld(*store, run);
+  ASSERT_TRUE(world.ok());
+  Result<std::vector<LineageCensusRow>> lines = WorldLineageCensus(*store, *world);
+  ASSERT_TRUE(lines.ok()) << lines.status().message();
+  ASSERT_EQ(lines->size(), 6u);
+  Database& db = StoreAccess::Db(*store);
+  EXPECT_GT(*db.QueryInt("SELECT count(*) FROM world_births WHERE step > 0"), 0);
+  EXPECT_GT(*db.QueryInt("SELECT count(*) FROM world_deaths"), 0);
+  for (int64_t epoch = 1; epoch <= world->last_epoch; ++epoch) {
+    Result<WorldState> state = StoredWorldState(*store, run, epoch);
+    ASSERT_TRUE(state.ok()) << state.status().message();
+    std::array<uint64_t, 2> alive{};
+    for (const WorldOrganism& o : state->organisms) ++alive[o.lineage];
+    bool found = false;
+    for (const LineageCensusRow& r : *lines) {
+      if (r.step != state->step) continue;
+      found = true;
+      EXPECT_EQ(r.alive, alive) << "epoch " << epoch;
+    }
+    EXPECT_TRUE(found) << "no census at epoch " << epoch;
+  }
 }
 
 }  // namespace

@@ -29,6 +29,8 @@ enum class Purpose : uint64_t {
   kWorldBirth = 11,    // an open world's births: id0 = the birth's number (placement, mutation)
   kWorldFounder = 12,  // an open world's founders: id0 = the founder's number (placement)
   kDecoyFood = 13,     // a decoy food of ablated sensors: id0 = simulation, id1 = food
+  kWorldPatch = 14,    // an open world's food patches: id0 = the patch's number (its centre)
+  kWorldDecoy = 15,    // a food-blind world organism's decoys: id0 = organism, id1 = food item
 };
 
 // Where a stream sits in an experiment. Unused ids stay 0.

@@ -171,27 +171,45 @@ class WorldRuntime {
                             live->sensors);
   }
 
-  // The nearest item to `p` by squared ground distance (the lowest id among equals), or `p`
-  // itself when none lies about.
-  Vec2 NearestFood(const Vec2& p) const {
-    Vec2 best = p;
+  // The nearest item to `p` by squared ground distance (the lowest id among equals), or
+  // nullptr when none lies about.
+  const WorldItem* NearestItem(const Vec2& p) const {
+    const WorldItem* best = nullptr;
     double best_d = INFINITY;
     for (const WorldItem& item : items_) {
       const double dx = item.x - p[0], dy = item.y - p[1];
       const double d = dx * dx + dy * dy;
       if (d < best_d) {
         best_d = d;
-        best = {item.x, item.y};
+        best = &item;
       }
     }
     return best;
+  }
+
+  // Where the food sensors of `live` see food: the nearest item, or `root` itself when none
+  // lies about. A food-blind organism sees, for each item, a decoy as far from it as the item,
+  // in a direction its own stream draws once per item, so its sensors keep their range and
+  // lose only the direction.
+  Vec2 SensedFood(const Live& live, const Vec2& root) const {
+    const WorldItem* item = NearestItem(root);
+    if (item == nullptr) return root;
+    const Vec2 real{item->x, item->y};
+    if (config_.control_of(live.record.lineage) != WorldControl::kFoodBlind) return real;
+    RandomStream decoy(config_.seed, Purpose::kWorldDecoy, live.record.id, item->id);
+    const double angle = UniformReal(decoy, 0, kTwoPi);
+    const double d = GroundDistance(root, real);
+    double sine = 0, cosine = 1;
+    det::SinCos(angle, &sine, &cosine);
+    return {root[0] + d * cosine, root[1] + d * sine};
   }
 
   void Think(Live& live) {
     const ControllerModel& brain = *live.anatomy->brain;
     const uint64_t settle = settle_steps_;
     if (live.record.age_steps < settle) return;  // motors hold still (set to 0 at build)
-    const Vec2 food = NearestFood(live.creature->RootGroundPosition());
+    if (config_.control_of(live.record.lineage) == WorldControl::kSessile) return;  // for life
+    const Vec2 food = SensedFood(live, live.creature->RootGroundPosition());
     sensor_set_.Measure(*live.creature, food, brain, live.sensors);
     const uint32_t updates = std::max<uint32_t>(1, physics_.brain_updates_per_step);
     BrainClock clock;
@@ -233,6 +251,7 @@ class WorldRuntime {
     WorldBirth birth;
     birth.organism = counters_.next_organism++;
     birth.parent = parent.record.id;
+    birth.lineage = parent.record.lineage;
     birth.step = counters_.step;
     birth.place = {at[0], at[1], heading};
     birth.energy = parent.record.energy * config_.child_share;
@@ -245,6 +264,7 @@ class WorldRuntime {
     WorldOrganism record;
     record.id = birth.organism;
     record.parent = birth.parent;
+    record.lineage = birth.lineage;
     record.birth = birth.place;
     record.born_step = counters_.step;
     record.energy = birth.energy;
@@ -339,7 +359,9 @@ class WorldRuntime {
         if (Status s = GiveBirth(*lives_[i], events); !s.ok()) return s;
       }
     }
-    if (counters_.step % food_period_steps_ == 0 && items_.size() < config_.food_max) {
+    if (config_.food_patches > 0) {
+      LayPatches(events);
+    } else if (counters_.step % food_period_steps_ == 0 && items_.size() < config_.food_max) {
       WorldItem item;
       item.id = counters_.items_drawn++;
       RandomStream place(config_.seed, Purpose::kWorldFood, item.id);
@@ -361,6 +383,49 @@ class WorldRuntime {
       counters_.since_census = {};
     }
     return Status::Ok();
+  }
+
+  // Patchy food: while fewer than food.patches patches have items on the ground, a new one
+  // appears. Patch n's centre comes from the stream (seed, world patch, n), drawn again (up to
+  // 32 draws) while it lies within food.clearance of a living organism's root; its items lie
+  // uniformly in the disc of food.patch_radius about it, each from its own item stream.
+  void LayPatches(WorldEvents& events) {
+    std::vector<uint64_t> lying;
+    for (const WorldItem& item : items_) {
+      if (std::find(lying.begin(), lying.end(), item.patch) == lying.end())
+        lying.push_back(item.patch);
+    }
+    std::vector<Vec2> roots;
+    if (config_.food_clearance > 0) {
+      for (const auto& live : lives_) roots.push_back(live->creature->RootGroundPosition());
+    }
+    const double half = config_.size / 2 - config_.food_margin - config_.patch_radius;
+    for (size_t n = lying.size(); n < config_.food_patches; ++n) {
+      const uint64_t patch = counters_.patches_drawn++;
+      RandomStream place(config_.seed, Purpose::kWorldPatch, patch);
+      Vec2 centre{0, 0};
+      for (int attempt = 0; attempt < 32; ++attempt) {
+        centre = {UniformReal(place, -half, half), UniformReal(place, -half, half)};
+        bool clear = true;
+        for (const Vec2& r : roots) clear &= GroundDistance(centre, r) >= config_.food_clearance;
+        if (clear) break;
+      }
+      for (uint32_t k = 0; k < config_.patch_items; ++k) {
+        WorldItem item;
+        item.id = counters_.items_drawn++;
+        item.patch = patch;
+        RandomStream at(config_.seed, Purpose::kWorldFood, item.id);
+        const double radius = config_.patch_radius * std::sqrt(UniformReal(at, 0, 1));
+        const double angle = UniformReal(at, 0, kTwoPi);
+        double sine = 0, cosine = 1;
+        det::SinCos(angle, &sine, &cosine);
+        item.x = centre[0] + radius * cosine;
+        item.y = centre[1] + radius * sine;
+        item.appeared_step = counters_.step;
+        items_.push_back(item);
+        events.appearances.push_back(item);
+      }
+    }
   }
 
   WorldState Capture() const {
@@ -388,19 +453,26 @@ std::string WhyUnfit(const Genome& genome, const WorldSetup& setup) {
   return creature.FindInterpenetration(setup.config.physics.penetration_tolerance).value_or("");
 }
 
-Result<WorldState> FoundWorld(const WorldSetup& setup, std::shared_ptr<const Genome> seed,
-                              uint64_t first_id, WorldEvents& events) {
+Result<WorldState> FoundWorld(const WorldSetup& setup, const WorldSeed& seed,
+                              const WorldSeed& rival, uint64_t first_id, WorldEvents& events) {
   if (const Status& s = OdeSelfCheck(); !s.ok()) return s;
-  if (std::string why = WhyUnfit(*seed, setup); !why.empty())
-    return Status::InvalidInput("the founders' genome cannot live: " + why);
   const WorldConfig& c = setup.config;
+  if (std::string why = WhyUnfit(*seed.genome, setup); !why.empty())
+    return Status::InvalidInput("the founders' genome cannot live: " + why);
+  if (c.rival_founders > 0) {
+    if (rival.genome == nullptr) return Status::InvalidInput("rival.founders: no rival genome");
+    if (std::string why = WhyUnfit(*rival.genome, setup); !why.empty())
+      return Status::InvalidInput("the rival founders' genome cannot live: " + why);
+  }
   WorldState state;
   state.next_organism = first_id;
   state.shuffle_state = static_cast<uint32_t>(
       RandomStream(c.seed, Purpose::kWorldFounder, UINT64_MAX).NextU64() >> 32);
   const double half = c.size / 2 - c.food_margin;
   std::vector<Vec2> taken;
-  for (uint32_t i = 0; i < c.founders; ++i) {
+  for (uint32_t i = 0; i < c.all_founders(); ++i) {
+    const bool is_rival = i >= c.founders;
+    const WorldSeed& from = is_rival ? rival : seed;
     // Founders stand apart where the ground allows: a few draws for a free place, else the
     // last one drawn (bodies that overlap are pushed apart by their contacts).
     RandomStream place(c.seed, Purpose::kWorldFounder, i);
@@ -416,13 +488,16 @@ Result<WorldState> FoundWorld(const WorldSetup& setup, std::shared_ptr<const Gen
     o.id = state.next_organism++;
     o.birth = {at[0], at[1], UniformReal(place, 0, kTwoPi)};
     o.energy = c.initial_energy;
-    o.genome = seed;
+    o.lineage = is_rival ? 1 : 0;
+    o.genome = from.genome;
     WorldBirth b;
     b.organism = o.id;
+    b.seeded_from = from.organism;
+    b.lineage = o.lineage;
     b.place = o.birth;
     b.energy = o.energy;
     b.key = place.key();
-    b.genome = seed;
+    b.genome = from.genome;
     events.births.push_back(b);
     state.organisms.push_back(std::move(o));
   }
@@ -443,6 +518,7 @@ Result<std::unique_ptr<World>> World::Build(const WorldSetup& setup, const World
   runtime->counters_.items_drawn = state.items_drawn;
   runtime->counters_.births_drawn = state.births_drawn;
   runtime->counters_.next_organism = state.next_organism;
+  runtime->counters_.patches_drawn = state.patches_drawn;
   runtime->counters_.since_census = state.since_census;
   runtime->items_ = state.items;
   for (const WorldOrganism& o : state.organisms) {

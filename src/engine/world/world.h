@@ -32,6 +32,8 @@ struct WorldSetup {
 // Events, in the order they happened (by step, then organism id).
 struct WorldBirth {
   uint64_t organism = 0, parent = 0;  // parent 0: a founder
+  uint64_t seeded_from = 0;           // a founder's: the stored organism it clones, or 0
+  uint8_t lineage = 0;                // its founding group (WorldOrganism::lineage)
   uint64_t step = 0;
   Placement place;
   double energy = 0;
@@ -68,11 +70,17 @@ struct WorldEvents {
 // to an effector, blocks that interpenetrate at birth).
 std::string WhyUnfit(const Genome& genome, const WorldSetup& setup);
 
-// The world at step 0: `config.founders` clones of `seed`, numbered from `first_id`, placed
-// at random (the founder stream) facing random ways, with their initial energy. Fails when
-// the seed genome cannot live.
-Result<WorldState> FoundWorld(const WorldSetup& setup, std::shared_ptr<const Genome> seed,
-                              uint64_t first_id, WorldEvents& events);
+// Whom a founding group clones: the genome, and the stored organism it came from (0: none).
+struct WorldSeed {
+  std::shared_ptr<const Genome> genome;
+  uint64_t organism = 0;
+};
+
+// The world at step 0: `config.founders` clones of `seed` and `config.rival_founders` of
+// `rival` (lineage 1), numbered from `first_id`, placed at random (the founder stream) facing
+// random ways, with their initial energy. Fails when a founding genome cannot live.
+Result<WorldState> FoundWorld(const WorldSetup& setup, const WorldSeed& seed,
+                              const WorldSeed& rival, uint64_t first_id, WorldEvents& events);
 
 class WorldRuntime;  // world.cpp
 

@@ -27,9 +27,11 @@ uint64_t WholeSteps(double seconds, double dt) {
 
 using C = WorldConfig;
 using config_keys::Boolean;
+using config_keys::Enumerated;
 using config_keys::Integer;
 using config_keys::Number;
 using config_keys::Text;
+using config_keys::UnlessDefault;
 
 // Every key of a world config, in canonical order; the physics keys are a stage config's.
 const ConfigSchema<C>& Schema() {
@@ -47,6 +49,12 @@ const ConfigSchema<C>& Schema() {
         Number<C>("food.energy", 0, 1e9, &C::food_energy),
         Number<C>("food.absorption_radius", 0, 1000, &C::absorption_radius, true),
         Number<C>("food.margin", 0, 1000, &C::food_margin),
+        // Keys added after worlds were stored are written only away from their defaults, so
+        // that an earlier world's canonical config (and its hash) stays as it was.
+        UnlessDefault(Integer<C>("food.patches", 0, 10000, &C::food_patches)),
+        UnlessDefault(Integer<C>("food.patch_items", 1, 10000, &C::patch_items)),
+        UnlessDefault(Number<C>("food.patch_radius", 0, 1000, &C::patch_radius)),
+        UnlessDefault(Number<C>("food.clearance", 0, 10000, &C::food_clearance)),
         Number<C>("energy.initial", 0, 1e9, &C::initial_energy, true),
         Number<C>("energy.basal", 0, 1e9, &C::basal_cost),
         Number<C>("energy.motor", 0, 1e9, &C::motor_cost),
@@ -59,6 +67,11 @@ const ConfigSchema<C>& Schema() {
         Integer<C>("population.cap", 1, 100000, &C::cap),
         Number<C>("population.birth_distance", 0, 1000, &C::birth_distance),
         Number<C>("population.settle", 0, 1e4, &C::settle),
+        UnlessDefault(Enumerated<C>("population.control", "control", &C::control)),
+        UnlessDefault(Text<C>("rival.seed", &C::rival_seed)),
+        UnlessDefault(Text<C>("rival.genome", &C::rival_genome)),
+        UnlessDefault(Integer<C>("rival.founders", 0, 100000, &C::rival_founders)),
+        UnlessDefault(Enumerated<C>("rival.control", "control", &C::rival_control)),
     };
     for (ConfigKey<C>& physics : config_keys::Lift(PhysicsKeys(), &C::physics))
       k.push_back(std::move(physics));
@@ -113,9 +126,30 @@ Status ValidateWorldConfig(const WorldConfig& c) {
                                 " m leaves no ground inside walls " + FormatDouble(c.size) +
                                 " m apart (world.size)");
   }
-  if (c.founders > c.cap) {
-    return Status::InvalidInput("population.founders: " + std::to_string(c.founders) +
-                                " exceeds population.cap (" + std::to_string(c.cap) + ")");
+  if (c.all_founders() > c.cap) {
+    return Status::InvalidInput(
+        "population.founders: " + std::to_string(c.founders) +
+        (c.rival_founders > 0 ? " with rival.founders " + std::to_string(c.rival_founders) : "") +
+        " exceeds population.cap (" + std::to_string(c.cap) + ")");
+  }
+  if (c.rival_founders == 0 &&
+      (!c.rival_seed.empty() || !c.rival_genome.empty() || c.rival_control != WorldControl::kNone))
+    return Status::InvalidInput("rival: keys set, but rival.founders is 0 (no rival founded)");
+  if (!c.rival_seed.empty() && !c.rival_genome.empty()) {
+    return Status::InvalidInput("rival.genome: set together with rival.seed ('" + c.rival_seed +
+                                "'); give one, or neither for clones of the population's seed");
+  }
+  if (c.food_patches > 0) {
+    if (!(c.patch_radius < c.size / 2 - c.food_margin)) {
+      return Status::InvalidInput("food.patch_radius: " + FormatDouble(c.patch_radius) +
+                                  " m does not fit inside the walls, food.margin (" +
+                                  FormatDouble(c.food_margin) + " m) from them");
+    }
+    if (static_cast<uint64_t>(c.food_patches) * c.patch_items > 100000) {
+      return Status::InvalidInput("food.patches: " + std::to_string(c.food_patches) + " of " +
+                                  std::to_string(c.patch_items) +
+                                  " items each exceed 100000 items on the ground");
+    }
   }
   if (!c.genome.empty() && !c.seed_organism.empty()) {
     return Status::InvalidInput("population.genome: set together with population.seed ('" +

@@ -9,9 +9,17 @@
 #include <vector>
 
 #include "engine/sim/physics_config.h"
+#include "engine/util/named_enum.h"
 #include "engine/util/status.h"
 
 namespace forage {
+
+// What a founding group is, beside its genome (docs/world.md, "Controls"): itself; food-blind,
+// its food sensors on a decoy (as far away as the nearest item, in a direction of its own), so
+// that it moves as it would but learns nothing of where food lies; or sessile, its motors held
+// still for life. Children inherit their founder's control.
+#define FORAGE_WORLD_CONTROLS(X) X(kNone, "none") X(kFoodBlind, "food-blind") X(kSessile, "sessile")
+FORAGE_NAMED_ENUM(WorldControl, uint8_t, FORAGE_WORLD_CONTROLS)
 
 struct WorldConfig {
   // [world]
@@ -29,6 +37,14 @@ struct WorldConfig {
   double food_energy = 40;       // energy an item gives
   double absorption_radius = 2;  // m from the root, in the ground plane
   double food_margin = 1;        // m: items appear at least this far inside the walls
+  // Patchy food: with patches > 0, food lies in that many patches at once, each of
+  // patch_items items within patch_radius of its centre, and a patch eaten to its last item
+  // reappears elsewhere at once (rate and max_items then do not apply). A new patch's centre
+  // is drawn again while it lies within clearance of a living organism: food must be sought.
+  uint32_t food_patches = 0;
+  uint32_t patch_items = 5;
+  double patch_radius = 1;    // m
+  double food_clearance = 0;  // m
 
   // [energy]
   double initial_energy = 100;  // a founder's
@@ -48,6 +64,16 @@ struct WorldConfig {
   uint32_t cap = 100;         // births wait while this many organisms live
   double birth_distance = 2;  // m from the parent's root to the child's
   double settle = 1;          // s a newborn's motors hold still before its brain starts
+  WorldControl control = WorldControl::kNone;
+
+  // [rival]: a second founding group, whose lineage competes with the population's: clones of
+  // `rival_seed` (as population.seed) or of the file `rival_genome`, or with both empty of the
+  // population's own seed, under their own control. Founders 0 .. founders - 1 are the
+  // population's (lineage 0), the next rival_founders the rival's (lineage 1).
+  std::string rival_seed;
+  std::string rival_genome;
+  uint32_t rival_founders = 0;
+  WorldControl rival_control = WorldControl::kNone;
 
   // [physics]: the seed organism's experiment's, with any key given here overriding it.
   PhysicsConfig physics;
@@ -60,6 +86,8 @@ struct WorldConfig {
   uint64_t food_period_steps() const;  // steps between two appearances
   uint64_t settle_steps() const;
   uint64_t max_age_steps() const;
+  uint32_t all_founders() const { return founders + rival_founders; }
+  WorldControl control_of(uint8_t lineage) const { return lineage == 0 ? control : rival_control; }
 };
 
 // Parses TOML text; `source` names it in messages ("world.toml:12: key 'food.rate' ...").

@@ -8,7 +8,8 @@
 namespace forage {
 namespace {
 
-constexpr uint32_t kMagic = 0x31535746;  // "FWS1"
+constexpr uint32_t kMagic = 0x31535746;    // "FWS1"
+constexpr uint32_t kMagicV2 = 0x32535746;  // "FWS2": patches and lineages
 // Far more than any world holds; a count beyond it is damage, not a world.
 constexpr uint64_t kMaxCount = 1u << 24;
 
@@ -53,18 +54,21 @@ bool WorldOrganism::operator==(const WorldOrganism& o) const {
   return id == o.id && parent == o.parent && SameBits(birth.x, o.birth.x) &&
          SameBits(birth.y, o.birth.y) && SameBits(birth.heading, o.birth.heading) &&
          born_step == o.born_step && age_steps == o.age_steps && SameBits(energy, o.energy) &&
-         SameBits(bodies, o.bodies) && SameBits(brain, o.brain);
+         lineage == o.lineage && SameBits(bodies, o.bodies) && SameBits(brain, o.brain);
 }
 
 bool WorldState::operator==(const WorldState& o) const {
   return step == o.step && shuffle_state == o.shuffle_state && items_drawn == o.items_drawn &&
          births_drawn == o.births_drawn && next_organism == o.next_organism &&
-         since_census == o.since_census && organisms == o.organisms && items == o.items;
+         patches_drawn == o.patches_drawn && since_census == o.since_census &&
+         organisms == o.organisms && items == o.items;
 }
 
 std::string EncodeWorldState(const WorldState& s) {
+  bool v2 = s.patches_drawn > 0;
+  for (const WorldOrganism& o : s.organisms) v2 |= o.lineage != 0;
   ByteWriter w;
-  w.U32(kMagic);
+  w.U32(v2 ? kMagicV2 : kMagic);
   w.U64(s.step);
   w.U32(s.shuffle_state);
   w.U64(s.items_drawn);
@@ -73,6 +77,7 @@ std::string EncodeWorldState(const WorldState& s) {
   w.U64(s.since_census.births);
   w.U64(s.since_census.deaths);
   w.U64(s.since_census.absorptions);
+  if (v2) w.U64(s.patches_drawn);
   w.U32(static_cast<uint32_t>(s.organisms.size()));
   for (const WorldOrganism& o : s.organisms) {
     w.U64(o.id);
@@ -83,6 +88,7 @@ std::string EncodeWorldState(const WorldState& s) {
     w.U64(o.born_step);
     w.U64(o.age_steps);
     w.F64(o.energy);
+    if (v2) w.U8(o.lineage);
     Doubles(w, o.bodies);
     Doubles(w, o.brain);
   }
@@ -92,6 +98,7 @@ std::string EncodeWorldState(const WorldState& s) {
     w.F64(item.x);
     w.F64(item.y);
     w.U64(item.appeared_step);
+    if (v2) w.U64(item.patch);
   }
   return w.Take();
 }
@@ -102,7 +109,10 @@ Result<WorldState> DecodeWorldState(std::string_view bytes) {
     return Status::InvalidInput("world state (" + std::to_string(bytes.size()) +
                                 " bytes): " + what + " at byte " + std::to_string(r.offset()));
   };
-  if (r.U32() != kMagic || r.failed()) return damaged("not a world state (no FWS1 mark)");
+  const uint32_t magic = r.U32();
+  if ((magic != kMagic && magic != kMagicV2) || r.failed())
+    return damaged("not a world state (no FWS1 or FWS2 mark)");
+  const bool v2 = magic == kMagicV2;
   WorldState s;
   s.step = r.U64();
   s.shuffle_state = r.U32();
@@ -112,6 +122,7 @@ Result<WorldState> DecodeWorldState(std::string_view bytes) {
   s.since_census.births = r.U64();
   s.since_census.deaths = r.U64();
   s.since_census.absorptions = r.U64();
+  if (v2) s.patches_drawn = r.U64();
   const uint32_t organisms = r.U32();
   if (r.failed() || organisms > kMaxCount) return damaged("a cut header or an organism count");
   for (uint32_t i = 0; i < organisms; ++i) {
@@ -124,6 +135,8 @@ Result<WorldState> DecodeWorldState(std::string_view bytes) {
     o.born_step = r.U64();
     o.age_steps = r.U64();
     o.energy = r.F64();
+    if (v2) o.lineage = r.U8();
+    if (o.lineage > 1) return damaged("organism " + std::to_string(o.id) + " has lineage > 1");
     if (!ReadDoubles(r, o.bodies) || !ReadDoubles(r, o.brain))
       return damaged("organism " + std::to_string(i) + " is cut short");
     if (o.bodies.empty() || o.bodies.size() % Creature::kStatePerBody != 0)
@@ -140,6 +153,7 @@ Result<WorldState> DecodeWorldState(std::string_view bytes) {
     item.x = r.F64();
     item.y = r.F64();
     item.appeared_step = r.U64();
+    if (v2) item.patch = r.U64();
     if (r.failed()) return damaged("item " + std::to_string(i) + " is cut short");
     s.items.push_back(item);
   }
@@ -156,6 +170,7 @@ std::string FirstDifference(const WorldState& e, const WorldState& a) {
         number("items drawn", e.items_drawn, a.items_drawn),
         number("births drawn", e.births_drawn, a.births_drawn),
         number("next organism id", e.next_organism, a.next_organism),
+        number("patches drawn", e.patches_drawn, a.patches_drawn),
         number("organism count", e.organisms.size(), a.organisms.size()),
         number("item count", e.items.size(), a.items.size())}) {
     if (!d.empty()) return d;
@@ -168,6 +183,7 @@ std::string FirstDifference(const WorldState& e, const WorldState& a) {
       return "organism " + std::to_string(i) + "'s id " + std::to_string(x.id) + " vs " +
              std::to_string(y.id);
     if (!SameBits(x.energy, y.energy)) return who + ": energy " + Pair(x.energy, y.energy);
+    if (x.lineage != y.lineage) return who + ": " + number("lineage", x.lineage, y.lineage);
     if (x.age_steps != y.age_steps)
       return who + ": " + number("age in steps", x.age_steps, y.age_steps);
     if (x.bodies.size() != y.bodies.size())

@@ -24,6 +24,7 @@ struct WorldOrganism {
   uint64_t born_step = 0;  // the world step it was born after
   uint64_t age_steps = 0;  // steps lived
   double energy = 0;
+  uint8_t lineage = 0;                   // its founding group: 0 the population's, 1 the rival's
   std::vector<double> bodies;            // Creature::AppendState's layout
   std::vector<double> brain;             // ControllerModel::SaveState's layout
   std::shared_ptr<const Genome> genome;  // not encoded: the store's, by id
@@ -35,6 +36,7 @@ struct WorldItem {
   uint64_t id = 0;  // the food stream's number for it
   double x = 0, y = 0;
   uint64_t appeared_step = 0;
+  uint64_t patch = 0;  // the patch it belongs to (patchy food), else 0
   bool operator==(const WorldItem&) const = default;
 };
 
@@ -50,6 +52,7 @@ struct WorldState {
   uint64_t items_drawn = 0;    // food items drawn (the food stream's next number)
   uint64_t births_drawn = 0;   // births so far (the birth stream's next number)
   uint64_t next_organism = 0;  // the id the next birth gets
+  uint64_t patches_drawn = 0;  // food patches so far (the patch stream's next number)
   CensusCounters since_census;
   std::vector<WorldOrganism> organisms;  // by id
   std::vector<WorldItem> items;          // by id
@@ -57,7 +60,9 @@ struct WorldState {
   bool operator==(const WorldState&) const;
 };
 
-// The state as bytes (little-endian, versioned), every double bit for bit, and back.
+// The state as bytes (little-endian, versioned), every double bit for bit, and back. A state
+// with neither patches nor a rival's organisms is written as version 1 (FWS1), as worlds
+// stored before them were, so their bytes and hashes stay the same; others as version 2.
 // Decoding names the first thing that does not fit; genomes are left empty.
 std::string EncodeWorldState(const WorldState& state);
 Result<WorldState> DecodeWorldState(std::string_view bytes);

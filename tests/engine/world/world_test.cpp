@@ -51,7 +51,7 @@ struct Started {
 
 Started Found(const WorldSetup& setup, uint64_t first_id = 100) {
   Started s;
-  Result<WorldState> state = FoundWorld(setup, Forager(), first_id, s.events);
+  Result<WorldState> state = FoundWorld(setup, {Forager()}, {}, first_id, s.events);
   EXPECT_TRUE(state.ok()) << state.status().message();
   s.state = std::move(state).value();
   return s;
@@ -270,7 +270,7 @@ TEST(WorldState, DamagedBytesAreNamed) {
   Started s = Found(setup);
   const std::string bytes = EncodeWorldState(s.state);
   EXPECT_FALSE(DecodeWorldState("").ok());
-  EXPECT_FALSE(DecodeWorldState("FWS2" + bytes.substr(4)).ok());
+  EXPECT_FALSE(DecodeWorldState("FWS3" + bytes.substr(4)).ok());
   Result<WorldState> cut = DecodeWorldState(bytes.substr(0, bytes.size() - 3));
   ASSERT_FALSE(cut.ok());
   EXPECT_NE(cut.status().message().find("at byte"), std::string::npos);
