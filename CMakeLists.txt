@@ -122,6 +122,7 @@ add_library(forage_engine STATIC
   src/engine/world/world_config.cpp
   src/engine/world/world_state.cpp
   src/engine/world/world.cpp
+  src/engine/world/step_workers.cpp
   ${GENERATED}/default_description.cpp
   ${GENERATED}/default_config.cpp
   ${GENERATED}/default_world.cpp)
@@ -257,6 +258,7 @@ add_library(forage_serve STATIC
   src/serve/html.cpp
   src/serve/brain_graph.cpp
   src/serve/pages.cpp
+  src/serve/census_figure.cpp
   src/serve/organism_watch.cpp
   src/serve/measure_request.cpp
   src/serve/server.cpp)

@@ -1,10 +1,11 @@
-// The open world's cost as it grows: simulated seconds per wall second and the cost of one
-// organism-step in worlds of 10, 100 and 1000 clones of the demo forager (the ground grown
-// with them, so that each has the same room and food), against one step of the same
-// organism's evaluation, all measured in the same run. Run:
+// The open world's cost as it grows: organism-steps per second and simulated seconds per wall
+// second in worlds of 10, 100 and 1000 clones of the demo forager (the ground grown with them,
+// so that each has the same room and food), in one shared ODE world (organisms collide) and
+// on islands (world.islands: an ODE world each) stepped by 1 and 2 threads, against one step
+// of the same organism's evaluation, all measured in the same run. Run:
 //   build/bench/forage_bench_world [repeats]     (docs/performance.md, "Open worlds")
-// Prints a table; the ratios are what the figures report (target: the organism-step at 1000
-// within 1.5x of that at 10).
+// Prints a table; the ratios are what the figures report (targets: the organism-step at 1000
+// within 1.5x of that at 10; a world of 1000 at least 1.0x real time on 2 threads).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -62,12 +63,16 @@ struct WorldCost {
   double simulated_per_wall = 0;  // simulated seconds per wall second
 };
 
-WorldCost MeasureWorld(const Genome& genome, uint32_t organisms, uint32_t steps) {
+WorldCost MeasureWorld(const Genome& genome, uint32_t organisms, uint32_t steps, bool islands,
+                       unsigned threads) {
   WorldSetup setup;
   setup.description = DefaultDescription();
   setup.growth = GrowthOptions::FromDescription(setup.description);
   WorldConfig& c = setup.config;
   c.size = 6.0 * std::sqrt(static_cast<double>(organisms));  // 36 m^2 each
+  c.islands = islands;
+  c.collisions = !islands;
+  setup.threads = threads;
   c.founders = organisms;
   c.cap = organisms;
   c.food_max = std::max<uint32_t>(1, organisms);
@@ -109,27 +114,40 @@ int main(int argc, char** argv) {
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
   const Genome genome = DemoForager();
   const uint32_t sizes[] = {10, 100, 1000};
+  struct Mode {
+    const char* name;
+    bool islands;
+    unsigned threads;
+  };
+  const Mode modes[] = {
+      {"shared world", false, 1}, {"islands, 1 thread", true, 1}, {"islands, 2 threads", true, 2}};
   std::vector<double> evaluation;
-  std::vector<std::vector<double>> step(3), rate(3);
+  std::vector<double> step[3][3], rate[3][3];
   for (int r = 0; r < repeats; ++r) {
-    // Interleaved, so that a noisy moment of the machine spreads over every size.
+    // Interleaved, so that a noisy moment of the machine spreads over every case.
     evaluation.push_back(EvaluationStepSeconds(genome));
-    for (size_t i = 0; i < 3; ++i) {
-      const WorldCost c = MeasureWorld(genome, sizes[i], sizes[i] >= 1000 ? 100 : 400);
-      step[i].push_back(c.organism_step);
-      rate[i].push_back(c.simulated_per_wall);
+    for (size_t m = 0; m < 3; ++m) {
+      for (size_t i = 0; i < 3; ++i) {
+        const WorldCost c = MeasureWorld(genome, sizes[i], sizes[i] >= 1000 ? 100 : 400,
+                                         modes[m].islands, modes[m].threads);
+        step[m][i].push_back(c.organism_step);
+        rate[m][i].push_back(c.simulated_per_wall);
+      }
     }
   }
   const double base = Median(evaluation);
-  const double at10 = Median(step[0]);
-  std::printf("median of %d runs, demo forager\n", repeats);
-  std::printf("%-22s %14s %14s %14s %16s\n", "", "us/org-step", "vs evaluation", "vs 10 orgs",
-              "sim s / wall s");
-  std::printf("%-22s %14.2f %14.2f %14s %16s\n", "evaluation (1 org)", base * 1e6, 1.0, "-", "-");
-  for (size_t i = 0; i < 3; ++i) {
-    const double s = Median(step[i]);
-    std::printf("world of %-13u %14.2f %14.2f %14.2f %16.2f\n", sizes[i], s * 1e6, s / base,
-                s / at10, Median(rate[i]));
+  std::printf("median of %d runs, demo forager; ratios against the shared world of the same size\n",
+              repeats);
+  std::printf("%-20s %6s %12s %14s %12s %12s %14s\n", "", "orgs", "us/org-step", "org-steps/s",
+              "vs shared", "vs eval", "sim s/wall s");
+  std::printf("%-20s %6u %12.2f %14.0f %12s %12.2f %14s\n", "evaluation", 1u, base * 1e6, 1 / base,
+              "-", 1.0, "-");
+  for (size_t m = 0; m < 3; ++m) {
+    for (size_t i = 0; i < 3; ++i) {
+      const double s = Median(step[m][i]);
+      std::printf("%-20s %6u %12.2f %14.0f %12.2f %12.2f %14.2f\n", modes[m].name, sizes[i],
+                  s * 1e6, 1 / s, Median(step[0][i]) / s, s / base, Median(rate[m][i]));
+    }
   }
   return 0;
 }

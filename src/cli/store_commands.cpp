@@ -168,7 +168,7 @@ int RunResume(const StoreOptions& o) {
   Result<int> touched = run::Resume(**s, **evaluator, ShowProgress);
   if (!touched.ok())
     return FailOrStopped(touched.status(), "forage resume --db " + ShellWord(o.db), s->get());
-  Result<int> worlds = ResumeStoredWorlds(**s, o.world_seconds);
+  Result<int> worlds = ResumeStoredWorlds(**s, o.world_seconds, o.threads);
   if (!worlds.ok())
     return FailOrStopped(worlds.status(),
                          "forage resume --db " + ShellWord(o.db) +

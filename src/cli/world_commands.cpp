@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <thread>
 
 #include "cli/arguments.h"
 #include "cli/file_input.h"
@@ -17,6 +18,7 @@
 #include "engine/util/number_format.h"
 #include "engine/util/text_checks.h"
 #include "run/world_driver.h"
+#include "serve/census_figure.h"
 #include "store/file_identity.h"
 #include "store/key_store.h"
 #include "store/store_queries.h"
@@ -29,6 +31,7 @@ struct WorldOptions {
   std::string db = "lineage.db";
   std::string config_file;
   std::string seconds, seed, epoch, run;
+  std::string threads = "0";
 };
 
 void ShowWorldProgress(const run::WorldProgress& p) {
@@ -134,6 +137,8 @@ int RunWorld(const WorldOptions& o) {
   Result<std::optional<double>> seconds = WorldSeconds(o.seconds);
   if (!seconds.ok()) return Fail(seconds.status());
   if (*seconds) config->seconds = **seconds;
+  Result<unsigned> threads = WorldThreads(o.threads);
+  if (!threads.ok()) return Fail(threads.status());
   if (Status s = ValidateWorldConfig(*config); !s.ok())
     return Fail(s.WithContext("after the command-line overrides"));
   // A seed organism is looked up in the store: never make a new, empty store to look in.
@@ -189,7 +194,7 @@ int RunWorld(const WorldOptions& o) {
                FormatDouble(config->size).c_str(), FormatDouble(config->size).c_str(),
                FormatDouble(config->seconds).c_str());
   const auto epochs = static_cast<int64_t>(config->steps() / config->epoch_steps());
-  if (Status st = run::ContinueWorld(**s, *world, epochs, ShowWorldProgress); !st.ok())
+  if (Status st = run::ContinueWorld(**s, *world, epochs, ShowWorldProgress, *threads); !st.ok())
     return FailOrStopped(st, "forage resume --db " + ShellWord(o.db));
   Result<store::WorldRecord> done = store::FindWorld(**s, *run);
   if (!done.ok()) return Fail(done.status());
@@ -206,13 +211,15 @@ int RunWorld(const WorldOptions& o) {
 int RunReplayWorld(const WorldOptions& o) {
   Result<uint64_t> epoch = Integer("--epoch", o.epoch, 0, INT64_MAX);
   if (!epoch.ok()) return Fail(epoch.status());
+  Result<unsigned> threads = WorldThreads(o.threads);
+  if (!threads.ok()) return Fail(threads.status());
   Result<std::unique_ptr<store::LineageStore>> s =
       store::LineageStore::Open(o.db, store::LineageStore::Mode::kRead);
   if (!s.ok()) return Fail(s.status());
   Result<store::WorldRecord> world = ChosenWorld(**s, o.run);
   if (!world.ok()) return Fail(world.status());
   Result<run::WorldReplayReport> r =
-      run::ReplayWorldEpoch(**s, world->run_id, static_cast<int64_t>(*epoch));
+      run::ReplayWorldEpoch(**s, world->run_id, static_cast<int64_t>(*epoch), true, *threads);
   if (!r.ok()) return Fail(r.status());
   std::printf(
       "world %lld, epoch %llu: %llu steps re-simulated (%llu births, %llu deaths, %llu "
@@ -252,54 +259,19 @@ int RunWorldHistory(const std::string& db, const std::string& run,
   if (!s.ok()) return Fail(s.status());
   Result<store::WorldRecord> world = ChosenWorld(**s, run);
   if (!world.ok()) return Fail(world.status());
-  Result<std::vector<store::CensusRow>> rows = store::WorldCensusRows(**s, world->run_id);
-  if (!rows.ok()) return Fail(rows.status());
-  Result<WorldConfig> config = ParseWorldConfig(world->config_text, "stored world");
-  if (!config.ok()) return Fail(config.status());
-  // With a rival, the two founding groups' lines: organisms alive in each, and the rival's
-  // share of the living, from the stored births and deaths.
-  const bool rival = config->rival_founders > 0;
-  std::vector<store::LineageCensusRow> lines;
-  if (rival) {
-    Result<std::vector<store::LineageCensusRow>> l = store::WorldLineageCensus(**s, *world);
-    if (!l.ok()) return Fail(l.status());
-    lines = std::move(l).value();
-  }
-  store::Table t;
-  t.columns = {"seconds", "population", "energy", "births", "deaths", "absorptions", "items"};
-  if (rival) t.columns.insert(t.columns.end(), {"population_line", "rival_line", "rival_share"});
-  for (size_t i = 0; i < rows->size(); ++i) {
-    const store::CensusRow& r = (*rows)[i];
-    t.rows.push_back({r.seconds, static_cast<int64_t>(r.population), r.energy,
-                      static_cast<int64_t>(r.births), static_cast<int64_t>(r.deaths),
-                      static_cast<int64_t>(r.absorptions), static_cast<int64_t>(r.items)});
-    if (rival) {
-      const auto& a = lines[i].alive;
-      const uint64_t total = a[0] + a[1];
-      t.rows.back().insert(
-          t.rows.back().end(),
-          {static_cast<int64_t>(a[0]), static_cast<int64_t>(a[1]),
-           total == 0 ? store::Value() : store::Value(double(a[1]) / double(total))});
-    }
-  }
+  // With a rival, each founding group's line too: its living, and the rival's share of the
+  // living, from the stored births and deaths.
+  Result<store::WorldCensusView> census = store::ReadWorldCensus(**s, *world);
+  if (!census.ok()) return Fail(census.status());
+  const store::Table t = census->ToTable();
   PrintTable(t, json);
   if (!data.empty()) {
     if (Status st = WriteOutputFile(data, CsvText(t)); !st.ok()) return Fail(st);
   }
   if (plot) {
     const std::string title =
-        "world " + std::to_string(world->run_id) + " ('" + config->name + "'): census";
-    std::vector<figure::CensusPoint> census;
-    for (size_t i = 0; i < rows->size(); ++i) {
-      const store::CensusRow& r = (*rows)[i];
-      census.push_back({r.seconds, r.population, r.births, r.deaths,
-                        rival ? lines[i].alive : std::array<uint64_t, 2>{}});
-    }
-    const std::array<std::string, 2> names = {
-        "population's line (" + std::string(EnumName(config->control)) + ")",
-        "rival's line (" + std::string(EnumName(config->rival_control)) + ")"};
-    if (Status st = WriteFigure(
-            *plot, figure::CensusFigure(census, title, plot->size, rival ? &names : nullptr));
+        "world " + std::to_string(world->run_id) + " ('" + census->config.name + "'): census";
+    if (Status st = WriteFigure(*plot, serve::WorldCensusFigure(*census, title, plot->size));
         !st.ok())
       return Fail(st);
     if (!json) std::printf("plot written to %s\n", EscapeControl(plot->path).c_str());
@@ -319,10 +291,20 @@ Result<std::optional<double>> WorldSeconds(const std::string& text) {
   return std::optional<double>(*v);
 }
 
-Result<int> ResumeStoredWorlds(store::LineageStore& store, const std::string& seconds_text) {
+Result<unsigned> WorldThreads(const std::string& text) {
+  Result<uint64_t> threads = Integer("--threads", text, 0, 1024);
+  if (!threads.ok()) return threads.status();
+  if (*threads == 0) return std::max(1u, std::thread::hardware_concurrency());
+  return static_cast<unsigned>(*threads);
+}
+
+Result<int> ResumeStoredWorlds(store::LineageStore& store, const std::string& seconds_text,
+                               const std::string& threads_text) {
   Result<std::optional<double>> seconds = WorldSeconds(seconds_text);
   if (!seconds.ok()) return seconds.status();
-  return run::ResumeWorlds(store, *seconds, ShowWorldProgress);
+  Result<unsigned> threads = WorldThreads(threads_text);
+  if (!threads.ok()) return threads.status();
+  return run::ResumeWorlds(store, *seconds, ShowWorldProgress, *threads);
 }
 
 void AddWorldCommands(CLI::App& app, int* exit_code) {
@@ -337,6 +319,11 @@ void AddWorldCommands(CLI::App& app, int* exit_code) {
   world->add_option("--seconds", o->seconds, "Override world.seconds (simulated)")
       ->type_name("SECONDS");
   world->add_option("--seed", o->seed, "Override world.seed")->type_name("INT");
+  world
+      ->add_option("--threads", o->threads,
+                   "Threads that step an island world (world.islands; 0: every core); any "
+                   "number gives the same store")
+      ->capture_default_str();
   world->callback([o, exit_code] { *exit_code = RunWorld(*o); });
 
   if (CLI::App* replay = app.get_subcommand("replay")) {
@@ -347,6 +334,10 @@ void AddWorldCommands(CLI::App& app, int* exit_code) {
         ->type_name("INT");
     r_world->add_option("--run", o->run, "World run id (default: the newest world)")
         ->type_name("INT");
+    r_world
+        ->add_option("--threads", o->threads,
+                     "Threads that step an island world's islands (0: every core)")
+        ->capture_default_str();
     r_world->add_option("--db", o->db, "Lineage store file")
         ->check(NonEmptyPath())
         ->capture_default_str();

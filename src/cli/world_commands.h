@@ -31,6 +31,11 @@ Result<std::optional<double>> WorldSeconds(const std::string& text);
 
 // `forage resume`: every unfinished world, to its config's seconds or `seconds_text`.
 
-Result<int> ResumeStoredWorlds(store::LineageStore& store, const std::string& seconds_text);
+// `threads_text`: --threads, the threads that step island worlds (0: every core).
+Result<int> ResumeStoredWorlds(store::LineageStore& store, const std::string& seconds_text,
+                               const std::string& threads_text = "1");
+
+// --threads for a world: how many threads step its islands (0: every core).
+Result<unsigned> WorldThreads(const std::string& text);
 
 }  // namespace forage::cli

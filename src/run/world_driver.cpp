@@ -100,9 +100,10 @@ Result<int64_t> TargetEpochs(const WorldSetup& setup, std::optional<double> seco
 }
 
 Status ContinueWorld(store::LineageStore& store, const store::WorldRecord& world,
-                     int64_t target_epochs, const WorldProgressSink& progress) {
+                     int64_t target_epochs, const WorldProgressSink& progress, unsigned threads) {
   Result<WorldSetup> setup = store::StoredWorldSetup(world, store.path());
   if (!setup.ok()) return setup.status();
+  setup->threads = threads;
   Result<WorldState> state = store::StoredWorldState(store, world.run_id, world.last_epoch);
   if (!state.ok()) return state.status();
   // Births continue the store's organism ids: refuse when something else took them since.
@@ -147,7 +148,7 @@ Status ContinueWorld(store::LineageStore& store, const store::WorldRecord& world
 }
 
 Result<int> ResumeWorlds(store::LineageStore& store, std::optional<double> seconds,
-                         const WorldProgressSink& progress) {
+                         const WorldProgressSink& progress, unsigned threads) {
   Result<std::vector<store::WorldRecord>> worlds = store::Worlds(store);
   if (!worlds.ok()) return worlds.status();
   int touched = 0;
@@ -158,14 +159,14 @@ Result<int> ResumeWorlds(store::LineageStore& store, std::optional<double> secon
     Result<int64_t> target = TargetEpochs(*setup, seconds);
     if (!target.ok()) return target.status();
     if (w.last_epoch >= *target) continue;
-    if (Status s = ContinueWorld(store, w, *target, progress); !s.ok()) return s;
+    if (Status s = ContinueWorld(store, w, *target, progress, threads); !s.ok()) return s;
     ++touched;
   }
   return touched;
 }
 
 Result<WorldReplayReport> ReplayWorldEpoch(store::LineageStore& store, int64_t run_id,
-                                           int64_t epoch, bool check_store) {
+                                           int64_t epoch, bool check_store, unsigned threads) {
   Result<store::WorldRecord> world = store::FindWorld(store, run_id);
   if (!world.ok()) return world.status();
   if (epoch < 0 || epoch >= world->last_epoch) {
@@ -177,6 +178,7 @@ Result<WorldReplayReport> ReplayWorldEpoch(store::LineageStore& store, int64_t r
   }
   Result<WorldSetup> setup = store::StoredWorldSetup(*world, store.path());
   if (!setup.ok()) return setup.status();
+  setup->threads = threads;
   Result<WorldState> start = store::StoredWorldState(store, run_id, epoch);
   if (!start.ok()) return start.status();
   Result<WorldState> expected = store::StoredWorldState(store, run_id, epoch + 1);

@@ -30,8 +30,10 @@ Result<int64_t> FoundStoredWorld(store::LineageStore& store, const WorldSetup& s
 
 // Advances a stored world from its last epoch to `target_epochs` (or its extinction).
 // Stopped on request between steps: the epoch in flight is dropped (Status::Interrupted).
+// `threads` step an island world's islands (any number gives the same world).
 Status ContinueWorld(store::LineageStore& store, const store::WorldRecord& world,
-                     int64_t target_epochs, const WorldProgressSink& progress);
+                     int64_t target_epochs, const WorldProgressSink& progress,
+                     unsigned threads = 1);
 
 // The epochs a world runs to: its config's seconds, or `seconds` when given (which may
 // extend a finished world). Fails naming the value when it is not a whole number of epochs.
@@ -39,7 +41,7 @@ Result<int64_t> TargetEpochs(const WorldSetup& setup, std::optional<double> seco
 
 // Continues every world of the store that has not reached its target; the count touched.
 Result<int> ResumeWorlds(store::LineageStore& store, std::optional<double> seconds,
-                         const WorldProgressSink& progress);
+                         const WorldProgressSink& progress, unsigned threads = 1);
 
 // Re-simulates epoch `epoch` of a world from its stored state and compares what it reaches
 // with epoch + 1's stored state, and what happened with the stored events. With
@@ -53,6 +55,7 @@ struct WorldReplayReport {
   uint64_t births = 0, deaths = 0, absorptions = 0, appearances = 0;
 };
 Result<WorldReplayReport> ReplayWorldEpoch(store::LineageStore& store, int64_t run_id,
-                                           int64_t epoch, bool check_store = true);
+                                           int64_t epoch, bool check_store = true,
+                                           unsigned threads = 1);
 
 }  // namespace forage::run

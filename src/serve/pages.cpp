@@ -13,6 +13,7 @@
 #include "engine/util/number_format.h"
 #include "figure/plots.h"
 #include "serve/brain_graph.h"
+#include "serve/census_figure.h"
 #include "serve/html.h"
 #include "store/browse_queries.h"
 #include "store/store_queries.h"
@@ -406,20 +407,11 @@ Reply WorldPage(const StoreReader& reader, const std::string& id_text) {
   if (!s.has_worlds()) return ErrorPage(404, reader.path() + " holds no world");
   Result<store::WorldRecord> world = store::FindWorld(s, *id);
   if (!world.ok()) return FailedPage(world.status());
-  Result<std::vector<store::CensusRow>> rows = store::WorldCensusRows(s, *id);
-  if (!rows.ok()) return FailedPage(rows.status());
-  std::vector<figure::CensusPoint> census;
-  store::Table t{{"seconds", "population", "energy", "births", "deaths", "absorptions", "items"},
-                 {}};
-  for (const store::CensusRow& r : *rows) {
-    census.push_back({r.seconds, r.population, r.births, r.deaths});
-    t.rows.push_back({r.seconds, static_cast<int64_t>(r.population), r.energy,
-                      static_cast<int64_t>(r.births), static_cast<int64_t>(r.deaths),
-                      static_cast<int64_t>(r.absorptions), static_cast<int64_t>(r.items)});
-  }
+  Result<store::WorldCensusView> census = store::ReadWorldCensus(s, *world);
+  if (!census.ok()) return FailedPage(census.status());
   const std::string title = "world " + std::to_string(*id) + ": census";
-  std::string body = Figure(figure::CensusFigure(census, title, figure::FigureSize{900, 460, 96}));
-  body += Section("Census", TableHtml(t, ""));
+  std::string body = Figure(WorldCensusFigure(*census, title, figure::FigureSize{900, 460, 96}));
+  body += Section("Census", TableHtml(census->ToTable(), ""));
   body += Section("Config", Pre(world->config_text));
   return Html("World " + std::to_string(*id), body);
 }

@@ -358,6 +358,43 @@ Result<std::vector<LineageCensusRow>> WorldLineageCensus(LineageStore& store,
   return out;
 }
 
+Result<WorldCensusView> ReadWorldCensus(LineageStore& store, const WorldRecord& world) {
+  WorldCensusView view;
+  Result<WorldConfig> config = ParseWorldConfig(world.config_text, "stored world config");
+  if (!config.ok()) return config.status();
+  view.config = std::move(config).value();
+  Result<std::vector<CensusRow>> rows = WorldCensusRows(store, world.run_id);
+  if (!rows.ok()) return rows.status();
+  view.rows = std::move(rows).value();
+  if (view.has_rival()) {
+    Result<std::vector<LineageCensusRow>> lines = WorldLineageCensus(store, world);
+    if (!lines.ok()) return lines.status();
+    view.lines = std::move(lines).value();
+  }
+  return view;
+}
+
+Table WorldCensusView::ToTable() const {
+  Table t;
+  t.columns = {"seconds", "population", "energy", "births", "deaths", "absorptions", "items"};
+  if (has_rival())
+    t.columns.insert(t.columns.end(), {"population_line", "rival_line", "rival_share"});
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const CensusRow& r = rows[i];
+    t.rows.push_back({r.seconds, static_cast<int64_t>(r.population), r.energy,
+                      static_cast<int64_t>(r.births), static_cast<int64_t>(r.deaths),
+                      static_cast<int64_t>(r.absorptions), static_cast<int64_t>(r.items)});
+    if (has_rival() && i < lines.size()) {
+      const std::array<uint64_t, 2>& a = lines[i].alive;
+      const uint64_t total = a[0] + a[1];
+      t.rows.back().push_back(static_cast<int64_t>(a[0]));
+      t.rows.back().push_back(static_cast<int64_t>(a[1]));
+      t.rows.back().push_back(total == 0 ? Value() : Value(double(a[1]) / double(total)));
+    }
+  }
+  return t;
+}
+
 Result<WorldEvents> StoredWorldEvents(LineageStore& store, int64_t run_id, uint64_t from,
                                       uint64_t to) {
   Database& db = StoreAccess::Db(store);
@@ -384,7 +421,9 @@ Result<WorldEvents> StoredWorldEvents(LineageStore& store, int64_t run_id, uint6
     return st;
   if (Status st = query(
           "SELECT item, organism_id, step, energy_after FROM world_absorptions WHERE run_id = ? "
-          "AND step BETWEEN ? AND ? ORDER BY step, item",
+          // The order they happened in: organisms in id order, each eating items in number
+          // order (docs/world.md, "Order of a step").
+          "AND step BETWEEN ? AND ? ORDER BY step, organism_id, item",
           [&](Statement& s) {
             e.absorptions.push_back({static_cast<uint64_t>(s.Int(0)),
                                      static_cast<uint64_t>(s.Int(1)),

@@ -11,6 +11,7 @@
 
 #include "engine/world/world.h"
 #include "store/lineage_store.h"
+#include "store/table.h"
 
 namespace forage::store {
 
@@ -74,6 +75,19 @@ struct LineageCensusRow {
 };
 Result<std::vector<LineageCensusRow>> WorldLineageCensus(LineageStore& store,
                                                          const WorldRecord& world);
+
+// A world's census as history --world and the server's world page show it: every census row
+// and, in a world with a rival, each line's living (`lines`, row for row) and the rival's share.
+struct WorldCensusView {
+  WorldConfig config;
+  std::vector<CensusRow> rows;
+  std::vector<LineageCensusRow> lines;  // empty without a rival
+  bool has_rival() const { return config.rival_founders > 0; }
+  // seconds, population, energy, births, deaths, absorptions, items, and with a rival
+  // population_line, rival_line, rival_share (empty when nobody lives).
+  Table ToTable() const;
+};
+Result<WorldCensusView> ReadWorldCensus(LineageStore& store, const WorldRecord& world);
 
 // The stored events of steps [from, to] of a world, in step order: what a viewer shows.
 Result<WorldEvents> StoredWorldEvents(LineageStore& store, int64_t run_id, uint64_t from,

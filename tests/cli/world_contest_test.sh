@@ -112,6 +112,16 @@ echo "killed: $killed, at epoch $last of 6"
 "$forage" resume --db killed.db > resume.out 2>&1 && pass || fail "resume a killed contest: $(tail -3 resume.out)"
 [ "$(dump whole.db)" = "$(dump killed.db)" ] && pass || fail "a killed and resumed contest differs from the uninterrupted one"
 
+# ---- islands: the same store on 1 and 2 threads ----
+sed -e 's/^census = 2.0/census = 2.0\ncollisions = false\nislands = true/' -e 's/^founders = 4$/founders = 12/' \
+  -e 's/^cap = 30/cap = 60/' contest.toml > islands.toml
+"$forage" world --config islands.toml --db islands1.db --threads 1 > /dev/null 2> islands1.err && pass || fail "island world, 1 thread: $(tail -3 islands1.err)"
+"$forage" world --config islands.toml --db islands2.db --threads 2 > /dev/null 2> islands2.err && pass || fail "island world, 2 threads: $(tail -3 islands2.err)"
+[ "$(sqlite3 islands1.db 'SELECT MAX(population) FROM world_census')" -ge 16 ] && pass || fail "island world: too few organisms to share a step between threads"
+[ "$(dump islands1.db)" = "$(dump islands2.db)" ] && pass || fail "an island world on 2 threads differs from 1 thread"
+"$forage" replay world --db islands1.db --epoch 3 --threads 2 > ireplay.out 2>&1 && grep -q "^identical" ireplay.out && pass || fail "replay of an island epoch on 2 threads: $(cat ireplay.out)"
+"$forage" world --config islands.toml --db islands3.db --threads x > threads.out 2>&1 && fail "--threads x accepted" || { grep -q "\-\-threads: 'x'" threads.out && [ ! -e islands3.db ] && pass || fail "--threads x: $(cat threads.out)"; }
+
 # ---- bad settings: refused naming the key, no store made ----
 bad() {  # bad NAME EXPECTED  (config on stdin)
   cat > "$1.toml"
@@ -131,6 +141,7 @@ sed 's/^founders = 4$/founders = 40/' contest.toml | bad too_many "exceeds popul
 (cat contest.toml; echo 'seed = "99999"') | bad unknown_rival "rival.seed"
 sed 's/^patch_radius = 1.0/patch_radius = 9.0/' contest.toml | bad wide_patch "food.patch_radius"
 sed 's/^clearance = 0.5/clearance = nan/' contest.toml | bad nan_clearance "food.clearance"
+sed 's/^census = 2.0/census = 2.0\nislands = true/' contest.toml | bad colliding_islands "world.islands"
 
 echo "world_contest_test: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

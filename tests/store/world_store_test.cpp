@@ -166,5 +166,28 @@ TEST(WorldStore, LineCountsFromBirthsAndDeathsMatchEveryEpochsLiving) {
   }
 }
 
+// Several organisms eating from one patch in the same step: the stored events must come back
+// in the order they happened (by step, then organism id, then item), or replay calls the
+// re-simulated epoch different.
+TEST(WorldStore, EveryEpochOfAPatchyWorldReplaysIdentically) {
+  WorldSetup setup = store::Setup();
+  setup.config.founders = 8;
+  setup.config.food_patches = 2;
+  setup.config.patch_items = 8;
+  setup.config.patch_radius = 3;
+  setup.config.food_energy = 20;
+  int64_t run = 0;
+  auto store = WorldStore(test::ScratchPath("world_store", "f.db"), run, setup);
+  Database& db = StoreAccess::Db(*store);
+  EXPECT_GT(*db.QueryInt("SELECT count(*) FROM (SELECT step FROM world_absorptions GROUP BY step "
+                         "HAVING count(DISTINCT organism_id) > 1)"),
+            0);
+  for (int64_t epoch = 0; epoch < 3; ++epoch) {
+    Result<run::WorldReplayReport> r = run::ReplayWorldEpoch(*store, run, epoch);
+    ASSERT_TRUE(r.ok()) << r.status().message();
+    EXPECT_TRUE(r->identical) << "epoch " << epoch << ": " << r->difference;
+  }
+}
+
 }  // namespace
 }  // namespace forage::store

@@ -31,6 +31,7 @@ enum class Purpose : uint64_t {
   kDecoyFood = 13,     // a decoy food of ablated sensors: id0 = simulation, id1 = food
   kWorldPatch = 14,    // an open world's food patches: id0 = the patch's number (its centre)
   kWorldDecoy = 15,    // a food-blind world organism's decoys: id0 = organism, id1 = food item
+  kWorldIsland = 16,   // an island's constraint-shuffle seed: id0 = its organism
 };
 
 // Where a stream sits in an experiment. Unused ids stay 0.

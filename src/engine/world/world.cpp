@@ -12,6 +12,7 @@
 #include "engine/sim/sensor_set.h"
 #include "engine/util/number_format.h"
 #include "engine/util/stop_request.h"
+#include "engine/world/step_workers.h"
 
 namespace forage {
 namespace {
@@ -48,9 +49,47 @@ Result<std::shared_ptr<const Anatomy>> GrowAnatomy(const Genome& genome, const W
   return std::shared_ptr<const Anatomy>(std::move(a));
 }
 
+// The ground and four walls whose inner faces stand half the world's size from the centre,
+// in `world`, under the world's physics. The walls are boxes, not planes: a plane is tested
+// against every block at every step, a box only against the blocks beside it.
+std::vector<dGeomID> BuildGround(OdeWorld& world, const PhysicsConfig& physics, double size) {
+  dWorldSetGravity(world.world(), 0, 0, physics.gravity);
+  dWorldSetERP(world.world(), physics.erp);
+  dWorldSetCFM(world.world(), physics.cfm);
+  dWorldSetQuickStepNumIterations(world.world(), static_cast<int>(physics.solver_iterations));
+  dWorldSetContactMaxCorrectingVel(world.world(), physics.contact_max_correcting_vel);
+  std::vector<dGeomID> environment;
+  const double half = size / 2;
+  environment.push_back(dCreatePlane(world.space(), 0, 0, 1, 0));
+  const double thick = kWallThickness, tall = kWallHeight, span = size + 2 * thick;
+  for (int side = 0; side < 4; ++side) {
+    const double sign = side % 2 == 0 ? 1 : -1;
+    const bool across_x = side < 2;  // the walls at x = +-half
+    dGeomID wall =
+        dCreateBox(world.space(), across_x ? thick : span, across_x ? span : thick, tall);
+    const double offset = sign * (half + thick / 2);
+    dGeomSetPosition(wall, across_x ? offset : 0, across_x ? 0 : offset, tall / 2);
+    environment.push_back(wall);
+  }
+  for (dGeomID g : environment) dGeomSetData(g, reinterpret_cast<void*>(intptr_t{-1}));
+  return environment;
+}
+
+// One organism's own ODE world (world.islands): its ground and walls, its shuffle stream.
+struct Island {
+  Island(uint32_t shuffle, const PhysicsConfig& physics, double size)
+      : world(shuffle), environment(BuildGround(world, physics, size)) {}
+  ~Island() {
+    for (dGeomID g : environment) dGeomDestroy(g);
+  }
+  OdeWorld world;
+  std::vector<dGeomID> environment;
+};
+
 struct Live {
   WorldOrganism record;  // bodies and brain are captured from the runtime state below
   std::shared_ptr<const Anatomy> anatomy;
+  std::unique_ptr<Island> island;  // declared before the creature, so destroyed after it
   std::unique_ptr<Creature> creature;
   std::unique_ptr<ControllerState> brain;
   std::vector<double> sensors;
@@ -69,28 +108,10 @@ class WorldRuntime {
         max_age_steps_(setup.config.max_age_steps()),
         food_period_steps_(setup.config.food_period_steps()),
         census_steps_(setup.config.census_steps()),
-        world_(shuffle_state, OdeWorld::Space::kSweepAndPrune) {
-    dWorldSetGravity(world_.world(), 0, 0, physics_.gravity);
-    dWorldSetERP(world_.world(), physics_.erp);
-    dWorldSetCFM(world_.world(), physics_.cfm);
-    dWorldSetQuickStepNumIterations(world_.world(), static_cast<int>(physics_.solver_iterations));
-    dWorldSetContactMaxCorrectingVel(world_.world(), physics_.contact_max_correcting_vel);
-    // The ground, and four walls whose inner faces stand half the world's size from the
-    // centre. The walls are boxes, not planes: a plane is tested against every block at every
-    // step, a box only against the blocks beside it.
-    const double half = config_.size / 2;
-    environment_.push_back(dCreatePlane(world_.space(), 0, 0, 1, 0));
-    const double thick = kWallThickness, tall = kWallHeight, span = config_.size + 2 * thick;
-    for (int side = 0; side < 4; ++side) {
-      const double sign = side % 2 == 0 ? 1 : -1;
-      const bool across_x = side < 2;  // the walls at x = +-half
-      dGeomID wall =
-          dCreateBox(world_.space(), across_x ? thick : span, across_x ? span : thick, tall);
-      const double offset = sign * (half + thick / 2);
-      dGeomSetPosition(wall, across_x ? offset : 0, across_x ? 0 : offset, tall / 2);
-      environment_.push_back(wall);
-    }
-    for (dGeomID g : environment_) dGeomSetData(g, reinterpret_cast<void*>(intptr_t{-1}));
+        world_(shuffle_state, OdeWorld::Space::kSweepAndPrune),
+        environment_(BuildGround(world_, physics_, config_.size)) {
+    if (config_.islands && setup.threads > 1)
+      workers_ = std::make_unique<StepWorkers>(setup.threads);
   }
   ~WorldRuntime() {
     lives_.clear();  // creatures before the world
@@ -108,13 +129,22 @@ class WorldRuntime {
   std::vector<std::unique_ptr<Live>> lives_;  // by id
   std::vector<WorldItem> items_;              // by id
   WorldState counters_;                       // step, stream counters, census counters only
+  std::unique_ptr<StepWorkers> workers_;      // islands on several threads; else null
 
   // Builds an organism's body at its birth placement, with its state when it has one.
   Status Add(WorldOrganism record, std::shared_ptr<const Anatomy> anatomy, bool restore) {
     auto live = std::make_unique<Live>();
     live->anatomy = std::move(anatomy);
-    live->creature =
-        std::make_unique<Creature>(world_, live->anatomy->phenotype, physics_, &record.birth);
+    if (config_.islands) {
+      // A newborn's island shuffles from its own keyed stream; a rebuilt one continues its own.
+      if (!restore) {
+        record.shuffle = static_cast<uint32_t>(
+            RandomStream(config_.seed, Purpose::kWorldIsland, record.id).NextU64() >> 32);
+      }
+      live->island = std::make_unique<Island>(record.shuffle, physics_, config_.size);
+    }
+    live->creature = std::make_unique<Creature>(live->island ? live->island->world : world_,
+                                                live->anatomy->phenotype, physics_, &record.birth);
     if (restore) {
       if (record.bodies.size() != live->creature->block_count() * Creature::kStatePerBody) {
         return Status::InvalidInput("organism " + std::to_string(record.id) + ": " +
@@ -146,18 +176,24 @@ class WorldRuntime {
     return {std::clamp(p[0], -half, half), std::clamp(p[1], -half, half)};
   }
 
+  // What a collision callback needs: the runtime and the ODE world whose space it collides.
+  struct Colliding {
+    WorldRuntime* runtime;
+    OdeWorld* world;
+  };
   static void Near(void* data, dGeomID a, dGeomID b) {
-    static_cast<WorldRuntime*>(data)->Collide(a, b);
+    auto* c = static_cast<Colliding*>(data);
+    c->runtime->Collide(*c->world, a, b);
   }
 
-  void Collide(dGeomID a, dGeomID b) {
+  void Collide(OdeWorld& world, dGeomID a, dGeomID b) {
     dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
     if (ba == nullptr && bb == nullptr) return;  // a wall on the ground: nothing moves
     if (ba != nullptr && bb != nullptr) {
       if (dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
       if (!config_.collisions && dBodyGetData(ba) != dBodyGetData(bb)) return;
     }
-    if (AddContacts(world_.world(), world_.contacts(), physics_, a, b) > 0) {
+    if (AddContacts(world.world(), world.contacts(), physics_, a, b) > 0) {
       Mark(a, ba);
       Mark(b, bb);
     }
@@ -290,13 +326,43 @@ class WorldRuntime {
     return Status::Ok();
   }
 
-  Status Step(WorldEvents& events) {
+  // Collision, brains and one quickstep, each island on its own: nothing it reads is written
+  // by another island, and the food it senses is only read, so the thread that steps it does
+  // not matter. False when ODE could not step it.
+  bool StepIsland(Live& live) {
+    sensor_set_.ClearContacts(live.anatomy->brain->sensors(), live.sensors);
+    Colliding c{this, &live.island->world};
+    dSpaceCollide(live.island->world.space(), &c, &Near);
+    Think(live);
+    const bool stepped = live.island->world.Step(physics_.dt);
+    dJointGroupEmpty(live.island->world.contacts());
+    return stepped;
+  }
+
+  bool StepPhysics() {
+    if (config_.islands) {
+      std::vector<char> stepped(lives_.size(), 1);
+      const auto task = [&](size_t i) { stepped[i] = StepIsland(*lives_[i]) ? 1 : 0; };
+      // Below a few dozen islands a step is too short to share between threads.
+      if (workers_ != nullptr && lives_.size() >= 16) {
+        workers_->Run(lives_.size(), task);
+      } else {
+        for (size_t i = 0; i < lives_.size(); ++i) task(i);
+      }
+      return std::find(stepped.begin(), stepped.end(), 0) == stepped.end();
+    }
     for (auto& live : lives_)
       sensor_set_.ClearContacts(live->anatomy->brain->sensors(), live->sensors);
-    dSpaceCollide(world_.space(), this, &Near);
+    Colliding c{this, &world_};
+    dSpaceCollide(world_.space(), &c, &Near);
     for (auto& live : lives_) Think(*live);
     const bool stepped = world_.Step(physics_.dt);
     dJointGroupEmpty(world_.contacts());
+    return stepped;
+  }
+
+  Status Step(WorldEvents& events) {
+    const bool stepped = StepPhysics();
     if (!stepped) {
       return Status::Internal("ODE could not step the world at step " +
                               std::to_string(counters_.step + 1) + " (out of memory?)");
@@ -436,6 +502,7 @@ class WorldRuntime {
       WorldOrganism o = live->record;
       live->creature->AppendState(o.bodies);
       live->anatomy->brain->SaveState(*live->brain, o.brain);
+      o.shuffle = live->island ? live->island->world.shuffle_state() : 0;
       s.organisms.push_back(std::move(o));
     }
     return s;

@@ -27,6 +27,8 @@ struct WorldSetup {
   WorldConfig config;
   Description description;
   GrowthOptions growth;
+  // Threads that step the islands (world.islands): any number gives the same world.
+  unsigned threads = 1;
 };
 
 // Events, in the order they happened (by step, then organism id).

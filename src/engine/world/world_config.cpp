@@ -42,6 +42,7 @@ const ConfigSchema<C>& Schema() {
         Number<C>("world.seconds", 0, 1e7, &C::seconds, true),
         Number<C>("world.size", 0, 10000, &C::size, true),
         Boolean<C>("world.collisions", &C::collisions),
+        UnlessDefault(Boolean<C>("world.islands", &C::islands)),
         Number<C>("world.epoch", 0, 1e6, &C::epoch, true),
         Number<C>("world.census", 0, 1e6, &C::census, true),
         Number<C>("food.rate", 0, 1000, &C::food_rate, true),
@@ -125,6 +126,11 @@ Status ValidateWorldConfig(const WorldConfig& c) {
     return Status::InvalidInput("food.margin: " + FormatDouble(c.food_margin) +
                                 " m leaves no ground inside walls " + FormatDouble(c.size) +
                                 " m apart (world.size)");
+  }
+  if (c.islands && c.collisions) {
+    return Status::InvalidInput(
+        "world.islands: organisms on islands of their own never collide; set world.collisions "
+        "= false with it");
   }
   if (c.all_founders() > c.cap) {
     return Status::InvalidInput(

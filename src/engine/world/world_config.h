@@ -28,8 +28,11 @@ struct WorldConfig {
   double seconds = 300;    // simulated; a whole number of epochs
   double size = 30;        // m: the side of the square ground, walled on its four sides
   bool collisions = true;  // organisms collide with each other (always with ground and walls)
-  double epoch = 30;       // s between epochs (the world's state is stored, then rebuilt)
-  double census = 10;      // s between censuses; an epoch is a whole number of censuses
+  // Each organism in an ODE world of its own (its own ground, walls and shuffle stream), so
+  // that the organisms step in parallel; they then never collide (collisions must be false).
+  bool islands = false;
+  double epoch = 30;   // s between epochs (the world's state is stored, then rebuilt)
+  double census = 10;  // s between censuses; an epoch is a whole number of censuses
 
   // [food]
   double food_rate = 0.5;  // items appearing per second while fewer than food_max lie about

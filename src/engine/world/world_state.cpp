@@ -54,7 +54,8 @@ bool WorldOrganism::operator==(const WorldOrganism& o) const {
   return id == o.id && parent == o.parent && SameBits(birth.x, o.birth.x) &&
          SameBits(birth.y, o.birth.y) && SameBits(birth.heading, o.birth.heading) &&
          born_step == o.born_step && age_steps == o.age_steps && SameBits(energy, o.energy) &&
-         lineage == o.lineage && SameBits(bodies, o.bodies) && SameBits(brain, o.brain);
+         lineage == o.lineage && shuffle == o.shuffle && SameBits(bodies, o.bodies) &&
+         SameBits(brain, o.brain);
 }
 
 bool WorldState::operator==(const WorldState& o) const {
@@ -66,7 +67,7 @@ bool WorldState::operator==(const WorldState& o) const {
 
 std::string EncodeWorldState(const WorldState& s) {
   bool v2 = s.patches_drawn > 0;
-  for (const WorldOrganism& o : s.organisms) v2 |= o.lineage != 0;
+  for (const WorldOrganism& o : s.organisms) v2 |= o.lineage != 0 || o.shuffle != 0;
   ByteWriter w;
   w.U32(v2 ? kMagicV2 : kMagic);
   w.U64(s.step);
@@ -88,7 +89,10 @@ std::string EncodeWorldState(const WorldState& s) {
     w.U64(o.born_step);
     w.U64(o.age_steps);
     w.F64(o.energy);
-    if (v2) w.U8(o.lineage);
+    if (v2) {
+      w.U8(o.lineage);
+      w.U32(o.shuffle);
+    }
     Doubles(w, o.bodies);
     Doubles(w, o.brain);
   }
@@ -135,7 +139,10 @@ Result<WorldState> DecodeWorldState(std::string_view bytes) {
     o.born_step = r.U64();
     o.age_steps = r.U64();
     o.energy = r.F64();
-    if (v2) o.lineage = r.U8();
+    if (v2) {
+      o.lineage = r.U8();
+      o.shuffle = r.U32();
+    }
     if (o.lineage > 1) return damaged("organism " + std::to_string(o.id) + " has lineage > 1");
     if (!ReadDoubles(r, o.bodies) || !ReadDoubles(r, o.brain))
       return damaged("organism " + std::to_string(i) + " is cut short");
@@ -183,6 +190,8 @@ std::string FirstDifference(const WorldState& e, const WorldState& a) {
       return "organism " + std::to_string(i) + "'s id " + std::to_string(x.id) + " vs " +
              std::to_string(y.id);
     if (!SameBits(x.energy, y.energy)) return who + ": energy " + Pair(x.energy, y.energy);
+    if (x.shuffle != y.shuffle)
+      return who + ": " + number("island shuffle state", x.shuffle, y.shuffle);
     if (x.lineage != y.lineage) return who + ": " + number("lineage", x.lineage, y.lineage);
     if (x.age_steps != y.age_steps)
       return who + ": " + number("age in steps", x.age_steps, y.age_steps);

@@ -25,6 +25,7 @@ struct WorldOrganism {
   uint64_t age_steps = 0;  // steps lived
   double energy = 0;
   uint8_t lineage = 0;                   // its founding group: 0 the population's, 1 the rival's
+  uint32_t shuffle = 0;                  // its island's shuffle state (world.islands), else 0
   std::vector<double> bodies;            // Creature::AppendState's layout
   std::vector<double> brain;             // ControllerModel::SaveState's layout
   std::shared_ptr<const Genome> genome;  // not encoded: the store's, by id

@@ -282,6 +282,70 @@ TEST(WorldRivals, APatchyContestIsTheSameOnSeveralThreads) {
   for (const std::string& g : got) EXPECT_EQ(g, expected);
 }
 
+// Islands: every organism in an ODE world of its own, stepped by any number of threads. Enough
+// organisms (20) that the step is shared between threads; births add islands mid-epoch.
+TEST(WorldIslands, AnyNumberOfThreadsStepsTheSameWorld) {
+  WorldSetup setup = SmallWorld();
+  setup.config.islands = true;
+  setup.config.collisions = false;
+  setup.config.size = 30;
+  setup.config.founders = 20;
+  setup.config.cap = 40;
+  setup.config.food_patches = 4;
+  setup.config.food_energy = 30;
+  setup.config.basal_cost = 2;
+  setup.config.motor_cost = 0.001;
+  setup.config.reproduce_at = 100;  // the founders give birth at once: islands are added
+  const WorldState start = Found(setup);
+  std::vector<std::string> got;
+  for (unsigned threads : {1u, 2u, 3u}) {
+    setup.threads = threads;
+    WorldEvents events;
+    Result<WorldState> end = RunEpoch(setup, start, events);
+    ASSERT_TRUE(end.ok()) << end.status().message();
+    EXPECT_GT(events.births.size(), 0u);
+    got.push_back(EncodeWorldState(*end));
+    for (const WorldOrganism& o : end->organisms) EXPECT_NE(o.shuffle, 0u) << o.id;
+  }
+  EXPECT_EQ(got[1], got[0]);
+  EXPECT_EQ(got[2], got[0]);
+  // Each island shuffles with its own stream: the state stores it, and a resumed epoch
+  // continues it (two epochs straight against one, decoded, then the next).
+  setup.threads = 2;
+  WorldEvents events;
+  Result<WorldState> e1 = RunEpoch(setup, start, events);
+  ASSERT_TRUE(e1.ok());
+  Result<WorldState> e2 = RunEpoch(setup, *e1, events);
+  ASSERT_TRUE(e2.ok());
+  Result<WorldState> stored = DecodeWorldState(EncodeWorldState(*e1));
+  ASSERT_TRUE(stored.ok());
+  for (WorldOrganism& o : stored->organisms) {
+    for (const WorldOrganism& f : e1->organisms)
+      if (f.id == o.id) o.genome = f.genome;
+  }
+  setup.threads = 1;
+  Result<WorldState> again = RunEpoch(setup, *stored, events);
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(FirstDifference(*e2, *again), "");
+}
+
+TEST(WorldIslands, AnIslandIsItsOrganismsOwnWorld) {
+  // One organism alone: on an island it meets the same ground and walls, but its solver
+  // shuffles from its own stream, so its bits are its own; the same island twice is the same.
+  WorldSetup setup = SmallWorld();
+  setup.config.collisions = false;
+  WorldEvents events;
+  const WorldState shared = Steps(setup, Found(setup), 100, events);
+  setup.config.islands = true;
+  const WorldState island = Steps(setup, Found(setup), 100, events);
+  EXPECT_EQ(EncodeWorldState(island), EncodeWorldState(Steps(setup, Found(setup), 100, events)));
+  ASSERT_EQ(island.organisms.size(), 1u);
+  EXPECT_NE(island.organisms[0].shuffle, 0u);
+  EXPECT_EQ(shared.organisms[0].shuffle, 0u);
+  // The walker stands on the same ground: it ends near where the shared world's did.
+  EXPECT_LT(GroundDistance(Root(island.organisms[0]), Root(shared.organisms[0])), 0.5);
+}
+
 TEST(WorldConfigFile, EcologyKeysParseAndOldConfigsKeepTheirCanonicalText) {
   Result<WorldConfig> c = ParseWorldConfig(
       "[food]\npatches = 3\npatch_items = 4\npatch_radius = 1.5\nclearance = 6\n"
@@ -299,7 +363,7 @@ TEST(WorldConfigFile, EcologyKeysParseAndOldConfigsKeepTheirCanonicalText) {
   EXPECT_EQ(CanonicalWorldText(*again), CanonicalWorldText(*c));
   // A config without the new keys writes none of them: stored worlds keep their hashes.
   const std::string plain = CanonicalWorldText(WorldConfig{});
-  for (const char* key : {"patch", "clearance", "control", "[rival]"})
+  for (const char* key : {"patch", "clearance", "control", "[rival]", "islands"})
     EXPECT_EQ(plain.find(key), std::string::npos) << key;
 
   const std::vector<std::pair<std::string, std::string>> bad = {
@@ -310,6 +374,8 @@ TEST(WorldConfigFile, EcologyKeysParseAndOldConfigsKeepTheirCanonicalText) {
       {"[food]\npatches = 1\npatch_radius = 14\n", "food.patch_radius"},
       {"[food]\npatch_items = 0\n", "key 'food.patch_items'"},
       {"[food]\nclearance = -1\n", "key 'food.clearance'"},
+      {"[world]\nislands = true\n",
+       "world.islands: organisms on islands of their own never collide"},
   };
   for (const auto& [text, expected] : bad) {
     Result<WorldConfig> r = ParseWorldConfig(text, "w.toml");
