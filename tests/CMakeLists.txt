@@ -107,6 +107,9 @@ add_test(NAME cli_plugins COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_cl
          $<TARGET_FILE:misbehaving_plugin_2> $<TARGET_FILE:misbehaving_plugin_3>
          $<TARGET_FILE:forage_bearing>)
 
+add_test(NAME cli_world_plugin COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/world_plugin_test.sh
+         $<TARGET_FILE:forage> $<TARGET_FILE:forage_bearing> ${CMAKE_SOURCE_DIR})
+
 add_test(NAME cli_ctrnn COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/ctrnn_cli_test.sh
          $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
 

@@ -5,8 +5,10 @@
 # decoy: population.control = "food-blind"), its sessile twin (the same body, motors held
 # still for life: "sessile"), and a random walker (a valid random genome whose brain never
 # reads its food sensors). One store per world, to replay, watch or query.
-# Usage: experiments/world/controls.sh [FORAGE] [WORK_DIR] [SECONDS] [GENOME] [SEEDS]
-# (docs/results.md, "Open worlds"; GENOME defaults to the quickstart's steerer)
+# Usage: experiments/world/controls.sh [FORAGE] [WORK_DIR] [SECONDS] [GENOME] [SEEDS] [CONFIG]
+# (docs/results.md, "Open worlds"; GENOME defaults to the quickstart's steerer, CONFIG to the
+# built-in world, experiments/world/default.toml; any world config whose population is seeded
+# with `seed = "best"` works)
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 forage=${1:-build/forage}
@@ -14,6 +16,7 @@ work=${2:-world-controls}
 seconds=${3:-600}
 genome=${4:-$here/../../examples/foragers/stage1-forager-56545.genome}
 seeds=${5:-"1 2 3 4 5 6 7 8 9 10"}
+world=$(cd "$(dirname "${6:-$here/default.toml}")" && pwd)/$(basename "${6:-$here/default.toml}")
 forage=$(cd "$(dirname "$forage")" && pwd)/$(basename "$forage")
 mkdir -p "$work"
 cp "$genome" "$work/steerer.genome"
@@ -23,7 +26,7 @@ cd "$work"
 # The built-in world, seeded from a genome file, under each control.
 config() {  # config NAME GENOME CONTROL
   sed -e 's/^seed = "best"/seed = ""\ngenome = "'"$2"'"\ncontrol = "'"$3"'"/' \
-    "$here/default.toml" > "$1.toml"
+    "$world" > "$1.toml"
 }
 config steerer steerer.genome none
 config food-blind steerer.genome food-blind

@@ -17,6 +17,7 @@
 #include "engine/genome/limits.h"
 #include "engine/util/number_format.h"
 #include "engine/util/text_checks.h"
+#include "run/plugin_loader.h"
 #include "run/world_driver.h"
 #include "serve/census_figure.h"
 #include "store/file_identity.h"
@@ -51,7 +52,22 @@ struct Seed {
   PhysicsConfig physics;
   Description description;
   std::string description_text;
+  std::string sensors = "paper";      // the sensor set it evolved with
+  std::optional<int64_t> experiment;  // the stored experiment it came from
 };
+
+// The sensor set an experiment's organisms sensed with: a stage's evaluation.sensors, or a
+// world's world.sensors (a world's organism may seed another world).
+Result<std::string> ExperimentSensors(store::LineageStore& store, int64_t experiment) {
+  if (Result<ExperimentConfig> stage = store.StoredExperimentConfig(experiment); stage.ok())
+    return stage->evaluation.sensors;
+  Result<std::string> text = store.ExperimentConfigText(experiment);
+  if (!text.ok()) return text.status();
+  Result<WorldConfig> world =
+      ParseWorldConfig(*text, "stored config of experiment " + std::to_string(experiment));
+  if (!world.ok()) return world.status();
+  return world->sensors;
+}
 
 // A founding group's seed: the organism `name` names, or the genome file `genome_file`.
 // `section` ("population", "rival") names the keys in messages.
@@ -109,6 +125,10 @@ Result<Seed> ResolveSeed(store::LineageStore& store, const std::string& name,
   if (!organism.ok()) return organism.status().WithContext(seed_key);
   Result<std::string> text = store.ExperimentDescriptionText(organism->experiment_id);
   if (!text.ok()) return text.status();
+  Result<std::string> sensors = ExperimentSensors(store, organism->experiment_id);
+  if (!sensors.ok()) return sensors.status().WithContext(seed_key);
+  seed.sensors = *sensors;
+  seed.experiment = organism->experiment_id;
   seed.genome = std::make_shared<const Genome>(organism->genome);
   seed.organism = id;
   seed.physics = organism->physics;
@@ -172,6 +192,32 @@ int RunWorld(const WorldOptions& o) {
           ": rival: its seed evolved under another genome description than the "
           "population's; a world mutates every genome under one description"));
     }
+    if (rival->sensors != seed->sensors) {
+      return Fail(Status::InvalidInput(source + ": rival: its seed evolved with sensor set '" +
+                                       rival->sensors + "', the population's with '" +
+                                       seed->sensors + "'; a world senses with one set"));
+    }
+  }
+  // Organisms sense as their founders evolved to: the seed's sensor set, which a config may
+  // name but not change. A plugin's sensors or controller need that plugin loaded.
+  if (seed->experiment) {
+    if (config->sensors != "paper" && config->sensors != seed->sensors) {
+      return Fail(Status::InvalidInput(source + ": world.sensors: '" + config->sensors +
+                                       "', but the seed evolved with '" + seed->sensors + "'"));
+    }
+    config->sensors = seed->sensors;
+  }
+  std::vector<store::PluginUse> plugins;
+  for (const Seed* from : {&*seed, &*rival}) {
+    if (!from->experiment) continue;
+    if (Status st = run::RequirePlugins(**s, *from->experiment); !st.ok()) return Fail(st);
+    Result<std::vector<store::PluginUse>> used = (*s)->ExperimentPlugins(*from->experiment);
+    if (!used.ok()) return Fail(used.status());
+    for (const store::PluginUse& u : *used) {
+      bool known = false;
+      for (const store::PluginUse& p : plugins) known |= p.name == u.name;
+      if (!known) plugins.push_back(u);
+    }
   }
   ResolveWorldPhysics(*config, seed->physics);
   if (Status st = ValidateWorldConfig(*config); !st.ok()) return Fail(st.WithContext(source));
@@ -182,8 +228,8 @@ int RunWorld(const WorldOptions& o) {
   const auto stored = [](const Seed& x) {
     return WorldSeed{x.genome, x.organism ? static_cast<uint64_t>(*x.organism) : 0};
   };
-  Result<int64_t> run =
-      run::FoundStoredWorld(**s, setup, seed->description_text, stored(*seed), stored(*rival));
+  Result<int64_t> run = run::FoundStoredWorld(**s, setup, seed->description_text, stored(*seed),
+                                              stored(*rival), plugins);
   if (!run.ok()) return Fail(run.status());
   Result<store::WorldRecord> world = store::FindWorld(**s, *run);
   if (!world.ok()) return Fail(world.status());

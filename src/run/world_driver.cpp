@@ -8,6 +8,7 @@
 
 #include "engine/util/number_format.h"
 #include "engine/util/stop_request.h"
+#include "run/plugin_loader.h"
 
 namespace forage::run {
 namespace {
@@ -67,7 +68,8 @@ std::string EventDifference(const WorldEvents& stored, const WorldEvents& replay
 
 Result<int64_t> FoundStoredWorld(store::LineageStore& store, const WorldSetup& setup,
                                  const std::string& description_text, const WorldSeed& seed,
-                                 const WorldSeed& rival) {
+                                 const WorldSeed& rival,
+                                 const std::vector<store::PluginUse>& plugins) {
   Result<OrganismId> first = store.NextOrganismId();
   if (!first.ok()) return first.status();
   Result<int64_t> run = store.NextRunId();
@@ -77,7 +79,7 @@ Result<int64_t> FoundStoredWorld(store::LineageStore& store, const WorldSetup& s
   if (!state.ok()) return state.status();
   const WorldConfig& c = setup.config;
   Result<int64_t> experiment =
-      store.CreateExperiment(c.name, CanonicalWorldText(c), description_text);
+      store.CreateExperiment(c.name, CanonicalWorldText(c), description_text, plugins);
   if (!experiment.ok()) return experiment.status();
   const auto epochs = static_cast<uint32_t>(c.steps() / c.epoch_steps());
   const std::optional<int64_t> seed_organism =
@@ -101,6 +103,8 @@ Result<int64_t> TargetEpochs(const WorldSetup& setup, std::optional<double> seco
 
 Status ContinueWorld(store::LineageStore& store, const store::WorldRecord& world,
                      int64_t target_epochs, const WorldProgressSink& progress, unsigned threads) {
+  // A world of a plugin's sensors or controller simulates only with that same plugin.
+  if (Status s = RequirePlugins(store, world.experiment_id); !s.ok()) return s;
   Result<WorldSetup> setup = store::StoredWorldSetup(world, store.path());
   if (!setup.ok()) return setup.status();
   setup->threads = threads;
@@ -176,6 +180,7 @@ Result<WorldReplayReport> ReplayWorldEpoch(store::LineageStore& store, int64_t r
         " (each against the state of the epoch after it; " + std::to_string(world->last_epoch + 1) +
         " epoch states are stored)");
   }
+  if (Status s = RequirePlugins(store, world->experiment_id); !s.ok()) return s;
   Result<WorldSetup> setup = store::StoredWorldSetup(*world, store.path());
   if (!setup.ok()) return setup.status();
   setup->threads = threads;

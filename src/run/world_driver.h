@@ -26,7 +26,8 @@ using WorldProgressSink = std::function<void(const WorldProgress&)>;
 // founds one) into the store: its experiment, run and epoch 0. Returns the run.
 Result<int64_t> FoundStoredWorld(store::LineageStore& store, const WorldSetup& setup,
                                  const std::string& description_text, const WorldSeed& seed,
-                                 const WorldSeed& rival = {});
+                                 const WorldSeed& rival = {},
+                                 const std::vector<store::PluginUse>& plugins = {});
 
 // Advances a stored world from its last epoch to `target_epochs` (or its extinction).
 // Stopped on request between steps: the epoch in flight is dropped (Status::Interrupted).

@@ -18,7 +18,6 @@ namespace forage {
 namespace {
 
 constexpr double kTwoPi = 6.28318530717958647692;
-constexpr const char* kSensors = "paper";                  // the paper's sensors, unchanged brains
 constexpr double kWallThickness = 1.0, kWallHeight = 2.0;  // m
 
 // A grown body and its brain, built from a genome: what every organism of that genome shares.
@@ -26,6 +25,12 @@ struct Anatomy {
   Phenotype phenotype;
   std::unique_ptr<const ControllerModel> brain;
 };
+
+Status SensorSetKnown(const WorldConfig& config) {
+  if (FindSensorSet(config.sensors) != nullptr) return Status::Ok();
+  return Status::InvalidInput("world.sensors: no sensor set '" + config.sensors +
+                              "' is registered (a plugin's? load it with --plugin FILE.so)");
+}
 
 // The anatomy of `genome`, or why it cannot live (interpenetration is checked on the body).
 Result<std::shared_ptr<const Anatomy>> GrowAnatomy(const Genome& genome, const WorldSetup& setup,
@@ -36,7 +41,10 @@ Result<std::shared_ptr<const Anatomy>> GrowAnatomy(const Genome& genome, const W
     unfit = "one block: nothing can move";
     return std::shared_ptr<const Anatomy>();
   }
-  const SensorSet& sensors = *FindSensorSet(kSensors);
+  // The sensor set the founders evolved with (world.sensors), so brains meet the inputs they
+  // were wired to; a plugin's set is found once its plugin is loaded.
+  if (Status s = SensorSetKnown(setup.config); !s.ok()) return s;
+  const SensorSet& sensors = *FindSensorSet(setup.config.sensors);
   const SensorLayout layout = sensors.Layout(static_cast<uint32_t>(a->phenotype.blocks.size()));
   Result<std::unique_ptr<const ControllerModel>> built =
       BuildController(genome, a->phenotype, layout, Knockout{}, sensors.FoodSlots(layout));
@@ -103,7 +111,7 @@ class WorldRuntime {
       : setup_(setup),
         config_(setup.config),
         physics_(setup.config.physics),
-        sensor_set_(*FindSensorSet(kSensors)),
+        sensor_set_(*FindSensorSet(setup.config.sensors)),  // GrowAnatomy found it first
         settle_steps_(setup.config.settle_steps()),
         max_age_steps_(setup.config.max_age_steps()),
         food_period_steps_(setup.config.food_period_steps()),
@@ -523,6 +531,7 @@ std::string WhyUnfit(const Genome& genome, const WorldSetup& setup) {
 Result<WorldState> FoundWorld(const WorldSetup& setup, const WorldSeed& seed,
                               const WorldSeed& rival, uint64_t first_id, WorldEvents& events) {
   if (const Status& s = OdeSelfCheck(); !s.ok()) return s;
+  if (Status s = SensorSetKnown(setup.config); !s.ok()) return s;
   const WorldConfig& c = setup.config;
   if (std::string why = WhyUnfit(*seed.genome, setup); !why.empty())
     return Status::InvalidInput("the founders' genome cannot live: " + why);
@@ -579,6 +588,7 @@ World::~World() = default;
 
 Result<std::unique_ptr<World>> World::Build(const WorldSetup& setup, const WorldState& state) {
   if (const Status& s = OdeSelfCheck(); !s.ok()) return s;
+  if (Status s = SensorSetKnown(setup.config); !s.ok()) return s;
   OdeThread thread_data;
   auto runtime = std::make_unique<WorldRuntime>(setup, state.shuffle_state);
   runtime->counters_.step = state.step;

@@ -43,6 +43,7 @@ const ConfigSchema<C>& Schema() {
         Number<C>("world.size", 0, 10000, &C::size, true),
         Boolean<C>("world.collisions", &C::collisions),
         UnlessDefault(Boolean<C>("world.islands", &C::islands)),
+        UnlessDefault(Text<C>("world.sensors", &C::sensors, 40, 1)),
         Number<C>("world.epoch", 0, 1e6, &C::epoch, true),
         Number<C>("world.census", 0, 1e6, &C::census, true),
         Number<C>("food.rate", 0, 1000, &C::food_rate, true),

@@ -31,6 +31,9 @@ struct WorldConfig {
   // Each organism in an ODE world of its own (its own ground, walls and shuffle stream), so
   // that the organisms step in parallel; they then never collide (collisions must be false).
   bool islands = false;
+  // The sensor set every organism senses with: the one its founders evolved with (forage world
+  // takes the seed experiment's), a built-in or a plugin's.
+  std::string sensors = "paper";
   double epoch = 30;   // s between epochs (the world's state is stored, then rebuilt)
   double census = 10;  // s between censuses; an epoch is a whole number of censuses
 
