@@ -238,16 +238,11 @@ class PyStore {
                           stored.generation, stored.run);
   }
 
+  // The census as forage history --world prints it, each line's living with a rival.
   py::tuple Census(int64_t run) {
-    std::vector<store::CensusRow> rows = Take(store::WorldCensusRows(Fresh(), run));
-    store::Table t{{"seconds", "population", "energy", "births", "deaths", "absorptions", "items"},
-                   {}};
-    for (const store::CensusRow& r : rows) {
-      t.rows.push_back({r.seconds, static_cast<int64_t>(r.population), r.energy,
-                        static_cast<int64_t>(r.births), static_cast<int64_t>(r.deaths),
-                        static_cast<int64_t>(r.absorptions), static_cast<int64_t>(r.items)});
-    }
-    return TableTuple(t);
+    store::LineageStore& s = Fresh();
+    const store::WorldRecord world = Take(store::FindWorld(s, run));
+    return TableTuple(Take(store::ReadWorldCensus(s, world)).ToTable());
   }
 
  private:

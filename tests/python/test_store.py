@@ -100,6 +100,23 @@ def test_world_census_and_phylogeny_match_the_commands(forage_cli, small_store, 
     assert len(edges) == len(store.organisms(run=1))
 
 
+def test_a_rival_worlds_census_has_each_lines_living_as_the_command_prints(forage_cli, small_store,
+                                                                          tmp_path):
+    db = tmp_path / "r.db"
+    db.write_bytes(small_store.read_bytes())
+    config = tmp_path / "rival.toml"
+    config.write_text('[world]\nseconds = 30.0\n[population]\nfounders = 4\n'
+                      '[rival]\nfounders = 4\ncontrol = "food-blind"\n')
+    run_cli(forage_cli, "world", "--config", config, "--db", db)
+    store = forage.open(db)
+    world = int(store.sql("SELECT MAX(run_id) AS w FROM worlds")["w"][0])
+    census = store.world_census(world)
+    printed = json.loads(run_cli(forage_cli, "history", "--world", "--db", db, "--json"))
+    for column in ("population_line", "rival_line"):
+        assert list(census[column]) == [row[column] for row in printed]
+    assert list(census["population_line"] + census["rival_line"]) == list(census["population"])
+
+
 def test_a_stored_evaluation_replays_as_eval_organism(forage_cli, small_store):
     store = forage.open(small_store)
     organism = int(store.sql("SELECT organism_id FROM evaluations WHERE valid = 1 "

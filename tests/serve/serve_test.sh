@@ -20,6 +20,8 @@ cd "$work" || exit 1
 
 "$forage" evolve --db s.db --population 12 --generations 3 --repeats 2 --seed 3 >/dev/null 2>&1 || { echo "evolve failed"; exit 1; }
 "$forage" world --db s.db --seconds 30 >/dev/null 2>&1 || { echo "world failed"; exit 1; }
+printf '[world]\nseconds = 30.0\n[population]\nfounders = 5\n[rival]\nfounders = 5\ncontrol = "food-blind"\n' > rival.toml
+"$forage" world --config rival.toml --db s.db >/dev/null 2>&1 || { echo "rival world failed"; exit 1; }
 "$forage" evolve --db other.db --population 8 --generations 2 --seed 9 >/dev/null 2>&1 || { echo "evolve failed"; exit 1; }
 before=$(sha256sum s.db | cut -d' ' -f1)
 
@@ -90,6 +92,8 @@ page child "/organism/$child" 200 "href=\"/organism/$parent\"" "Phylogeny around
 page parent "/organism/$parent" 200 "Phylogeny around it" "<a href=\"/organism/$child\">organism $child</a>" \
   "$(sqlite3 s.db "SELECT COUNT(*) FROM organisms WHERE parent1 = $child") children"
 page world "/world/$world" 200 "World $world" ">simulated time (s)<" "Census" "[food]"
+rival_world=$(sqlite3 s.db "SELECT MAX(run_id) FROM worlds")
+page rival-world "/world/$rival_world" 200 "World $rival_world" "<th>population_line</th>" "<th>rival_share</th>" "line (food-blind)"
 page sql "/sql?q=SELECT%20COUNT(*)%20AS%20n%20FROM%20organisms" 200 "<th>n</th>" ">$(sqlite3 s.db "SELECT COUNT(*) FROM organisms")<"
 page sql-form /sql 200 "<textarea" "one read-only statement"
 page sql-cap "/sql?q=WITH%20RECURSIVE%20c(x)%20AS%20(SELECT%201%20UNION%20ALL%20SELECT%20x%2B1%20FROM%20c%20LIMIT%205000)%20SELECT%20x%20FROM%20c" 200 "the first 1000 rows; there are more"
