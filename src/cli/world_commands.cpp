@@ -69,9 +69,10 @@ Result<std::string> ExperimentSensors(store::LineageStore& store, int64_t experi
   return world->sensors;
 }
 
-// A founding group's seed: the organism `name` names, or the genome file `genome_file`.
+// A founding group's seed: the genome file `genome_file` (no store needed: `stored` may be
+// null), or else the organism `name` names in `stored`.
 // `section` ("population", "rival") names the keys in messages.
-Result<Seed> ResolveSeed(store::LineageStore& store, const std::string& name,
+Result<Seed> ResolveSeed(store::LineageStore* stored, const std::string& name,
                          const std::string& genome_file, const std::string& section,
                          const std::string& source) {
   Seed seed;
@@ -92,6 +93,8 @@ Result<Seed> ResolveSeed(store::LineageStore& store, const std::string& name,
     seed.description_text = std::string(default_description_text());
     return seed;
   }
+  if (stored == nullptr) return Status::Internal(seed_key + ": a stored seed needs the store");
+  store::LineageStore& store = *stored;
   int64_t id = 0;
   if (name == "best") {
     Result<std::optional<int64_t>> best = store::BestOrganism(store);
@@ -174,17 +177,36 @@ int RunWorld(const WorldOptions& o) {
         o.db + " to find it in; evolve into it first (forage evolve --db " + ShellWord(o.db) +
         "), or seed the world from a genome file (population.genome)"));
   }
+  // Genome files are read, and the sensor set looked up, before the store is opened: a refused
+  // world leaves no new, empty store behind.
+  std::optional<Seed> file_seed, file_rival;
+  if (!config->genome.empty()) {
+    Result<Seed> r = ResolveSeed(nullptr, "", config->genome, "population", source);
+    if (!r.ok()) return Fail(r.status());
+    file_seed = std::move(r).value();
+  }
+  if (config->rival_founders > 0 && !config->rival_genome.empty()) {
+    Result<Seed> r = ResolveSeed(nullptr, "", config->rival_genome, "rival", source);
+    if (!r.ok()) return Fail(r.status());
+    file_rival = std::move(r).value();
+  }
+  if (file_seed) {
+    if (Status st = SensorSetKnown(*config); !st.ok()) return Fail(st.WithContext(source));
+  }
   Result<std::unique_ptr<store::LineageStore>> s =
       store::LineageStore::Open(o.db, store::LineageStore::Mode::kCreate);
   if (!s.ok()) return Fail(s.status());
-  Result<Seed> seed = ResolveSeed(**s, config->seed_organism, config->genome, "population", source);
+  Result<Seed> seed = file_seed
+                          ? Result<Seed>(*file_seed)
+                          : ResolveSeed(s->get(), config->seed_organism, "", "population", source);
   if (!seed.ok()) return Fail(seed.status());
   // The rival clones the population's seed unless it names its own, which must live under the
   // same description (one world mutates every genome alike).
   Result<Seed> rival = *seed;
   if (config->rival_founders > 0 &&
       (!config->rival_seed.empty() || !config->rival_genome.empty())) {
-    rival = ResolveSeed(**s, config->rival_seed, config->rival_genome, "rival", source);
+    rival = file_rival ? Result<Seed>(*file_rival)
+                       : ResolveSeed(s->get(), config->rival_seed, "", "rival", source);
     if (!rival.ok()) return Fail(rival.status());
     if (rival->description_text != seed->description_text) {
       return Fail(Status::InvalidInput(
@@ -233,12 +255,26 @@ int RunWorld(const WorldOptions& o) {
   if (!run.ok()) return Fail(run.status());
   Result<store::WorldRecord> world = store::FindWorld(**s, *run);
   if (!world.ok()) return Fail(world.status());
-  std::fprintf(stderr, "world %lld: %u clones of %s on %s m x %s m, %s s\n",
-               static_cast<long long>(*run), config->founders,
-               seed->organism ? ("organism " + std::to_string(*seed->organism)).c_str()
-                              : config->genome.c_str(),
-               FormatDouble(config->size).c_str(), FormatDouble(config->size).c_str(),
-               FormatDouble(config->seconds).c_str());
+  // "10 clones of organism 56545 (food-blind)", and the rival's the same way.
+  const auto group = [](uint32_t n, const Seed& from, const std::string& file, WorldControl c) {
+    std::string text =
+        std::to_string(n) + " clones of " +
+        (from.organism ? "organism " + std::to_string(*from.organism) : EscapeControl(file));
+    if (c != WorldControl::kNone) text += " (" + std::string(EnumName(c)) + ")";
+    return text;
+  };
+  std::string founders = group(config->founders, *seed, config->genome, config->control);
+  if (config->rival_founders > 0) {
+    founders +=
+        " and a rival line of " + group(config->rival_founders, *rival,
+                                        config->rival_genome.empty() && config->rival_seed.empty()
+                                            ? config->genome
+                                            : config->rival_genome,
+                                        config->rival_control);
+  }
+  std::fprintf(stderr, "world %lld: %s on %s m x %s m, %s s\n", static_cast<long long>(*run),
+               founders.c_str(), FormatDouble(config->size).c_str(),
+               FormatDouble(config->size).c_str(), FormatDouble(config->seconds).c_str());
   const auto epochs = static_cast<int64_t>(config->steps() / config->epoch_steps());
   if (Status st = run::ContinueWorld(**s, *world, epochs, ShowWorldProgress, *threads); !st.ok())
     return FailOrStopped(st, "forage resume --db " + ShellWord(o.db));

@@ -3,8 +3,8 @@
 # food-blind twin). Each line's living, as history --world and the competition script report
 # them, must match what a recursive SQL query finds in the stored births and deaths, and add
 # up to the census's own count of the living; a world killed with -9 and resumed must equal an
-# uninterrupted one row for row; bad rival and patch settings are refused, naming the key,
-# with no store made.
+# uninterrupted one row for row; an island world gives the same store on 1 and 2 threads; bad
+# rival, patch, island and sensor settings are refused, naming the key, with no store made.
 # Usage: world_contest_test.sh FORAGE_BINARY SOURCE_DIR
 set -u
 forage=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
@@ -123,25 +123,30 @@ sed -e 's/^census = 2.0/census = 2.0\ncollisions = false\nislands = true/' -e 's
 "$forage" world --config islands.toml --db islands3.db --threads x > threads.out 2>&1 && fail "--threads x accepted" || { grep -q "\-\-threads: 'x'" threads.out && [ ! -e islands3.db ] && pass || fail "--threads x: $(cat threads.out)"; }
 
 # ---- bad settings: refused naming the key, no store made ----
-bad() {  # bad NAME EXPECTED  (config on stdin)
+bad() {  # bad NAME EXPECTED < CONFIG  (not in a pipeline: it counts in this shell)
   cat > "$1.toml"
   if "$forage" world --config "$1.toml" --db "$1.db" > "$1.out" 2>&1; then
     fail "$1: accepted"
   elif ! grep -q "$2" "$1.out"; then
     fail "$1: message lacks '$2': $(cat "$1.out")"
-  elif [ -e "$1.db" ] && [ "$(sqlite3 "$1.db" 'SELECT COUNT(*) FROM worlds' 2>/dev/null || echo 0)" != 0 ]; then
-    fail "$1: a world was stored"
+  elif [ -e "$1.db" ]; then
+    fail "$1: a refused world left a store file behind"
   else
     pass
   fi
 }
-sed 's/^control = "food-blind"/control = "blind"/' contest.toml | bad bad_control "rival.control"
-sed 's/^founders = 4$/founders = 40/' contest.toml | bad too_many "exceeds population.cap"
-(cat contest.toml; echo 'genome = "missing.genome"') | bad missing_rival "rival.genome"
-(cat contest.toml; echo 'seed = "99999"') | bad unknown_rival "rival.seed"
-sed 's/^patch_radius = 1.0/patch_radius = 9.0/' contest.toml | bad wide_patch "food.patch_radius"
-sed 's/^clearance = 0.5/clearance = nan/' contest.toml | bad nan_clearance "food.clearance"
-sed 's/^census = 2.0/census = 2.0\nislands = true/' contest.toml | bad colliding_islands "world.islands"
+bad bad_control "rival.control" < <(sed 's/^control = "food-blind"/control = "blind"/' contest.toml)
+bad too_many "exceeds population.cap" < <(sed 's/^founders = 4$/founders = 40/' contest.toml)
+bad missing_rival "rival.genome" < <((cat contest.toml; echo 'genome = "missing.genome"'))
+bad unknown_rival "rival.seed" < <((cat contest.toml; echo 'seed = "99999"'))
+bad wide_patch "food.patch_radius" < <(sed 's/^patch_radius = 1.0/patch_radius = 9.0/' contest.toml)
+bad nan_clearance "food.clearance" < <(sed 's/^clearance = 0.5/clearance = nan/' contest.toml)
+bad colliding_islands "world.islands" < <(sed 's/^census = 2.0/census = 2.0\nislands = true/' contest.toml)
+mkfifo fifo.genome
+bad fifo_rival "rival.genome: ./fifo.genome: a FIFO" < <((cat contest.toml; echo 'genome = "fifo.genome"'))
+head -c 300 /dev/urandom > binary.genome
+bad binary_rival "rival.genome" < <((cat contest.toml; echo 'genome = "binary.genome"'))
+bad unknown_sensors "world.sensors: no sensor set 'nope'" < <(sed 's/^census = 2.0/census = 2.0\nsensors = "nope"/' contest.toml)
 
 echo "world_contest_test: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -26,11 +26,15 @@ struct Anatomy {
   std::unique_ptr<const ControllerModel> brain;
 };
 
+}  // namespace
+
 Status SensorSetKnown(const WorldConfig& config) {
   if (FindSensorSet(config.sensors) != nullptr) return Status::Ok();
   return Status::InvalidInput("world.sensors: no sensor set '" + config.sensors +
                               "' is registered (a plugin's? load it with --plugin FILE.so)");
 }
+
+namespace {
 
 // The anatomy of `genome`, or why it cannot live (interpenetration is checked on the body).
 Result<std::shared_ptr<const Anatomy>> GrowAnatomy(const Genome& genome, const WorldSetup& setup,

@@ -68,6 +68,9 @@ struct WorldEvents {
   std::vector<WorldCensus> censuses;
 };
 
+// Ok when the config's sensor set (world.sensors) is registered; else a message naming it.
+Status SensorSetKnown(const WorldConfig& config);
+
 // Whether a genome can live in the world: "" or why not (one block, no path from a sensor
 // to an effector, blocks that interpenetrate at birth).
 std::string WhyUnfit(const Genome& genome, const WorldSetup& setup);
