@@ -11,35 +11,14 @@
 #include "engine/genome/test_genomes.h"
 #include "engine/rng/distributions.h"
 #include "engine/sim/evaluation.h"
+#include "engine/world/small_world.h"
 #include "engine/world/world.h"
 
 namespace forage {
 namespace {
 
-// One founder, no food yet, nothing that costs energy except what a test sets.
 WorldSetup SmallWorld() {
-  WorldSetup s;
-  s.description = DefaultDescription();
-  s.growth = GrowthOptions::FromDescription(s.description);
-  WorldConfig& c = s.config;
-  c.seed = 11;
-  c.seconds = 4;
-  c.epoch = 2;
-  c.census = 1;
-  c.size = 20;
-  c.founders = 1;
-  c.cap = 10;
-  c.food_max = 0;
-  c.food_rate = 1;
-  c.basal_cost = 0;
-  c.motor_cost = 0;
-  c.initial_energy = 100;
-  c.reproduce_at = 1e9;
-  c.max_age = 1000;
-  c.settle = 0.5;
-  c.seed_organism = "";
-  c.genome = "x.genome";
-  return s;
+  return test::SmallWorld(11);
 }
 
 WorldSeed Forager() {
@@ -55,14 +34,7 @@ WorldState Found(const WorldSetup& setup, const WorldSeed& rival = {}) {
 
 WorldState Steps(const WorldSetup& setup, const WorldState& state, uint64_t steps,
                  WorldEvents& events) {
-  Result<std::unique_ptr<World>> world = World::Build(setup, state);
-  EXPECT_TRUE(world.ok()) << world.status().message();
-  if (!world.ok()) return {};
-  for (uint64_t i = 0; i < steps; ++i) {
-    Status s = (*world)->Step(events);
-    EXPECT_TRUE(s.ok()) << s.message();
-  }
-  return (*world)->Capture();
+  return test::StepWorld(setup, state, steps, events);
 }
 
 Vec2 Root(const WorldOrganism& o) {

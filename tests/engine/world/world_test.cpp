@@ -10,34 +10,13 @@
 #include "engine/genome/test_genomes.h"
 #include "engine/rng/distributions.h"
 #include "engine/sim/evaluation.h"
+#include "engine/world/small_world.h"
 
 namespace forage {
 namespace {
 
-// One founder, no food, nothing that costs energy except what a test sets.
 WorldSetup SmallWorld() {
-  WorldSetup s;
-  s.description = DefaultDescription();
-  s.growth = GrowthOptions::FromDescription(s.description);
-  WorldConfig& c = s.config;
-  c.seed = 7;
-  c.seconds = 4;
-  c.epoch = 2;
-  c.census = 1;
-  c.size = 20;
-  c.founders = 1;
-  c.cap = 10;
-  c.food_max = 0;
-  c.food_rate = 1;
-  c.basal_cost = 0;
-  c.motor_cost = 0;
-  c.initial_energy = 100;
-  c.reproduce_at = 1e9;
-  c.max_age = 1000;
-  c.settle = 0.5;
-  c.seed_organism = "";
-  c.genome = "x.genome";
-  return s;
+  return test::SmallWorld(7);
 }
 
 std::shared_ptr<const Genome> Forager() {
@@ -57,16 +36,9 @@ Started Found(const WorldSetup& setup, uint64_t first_id = 100) {
   return s;
 }
 
-// Steps a world built from `state` `steps` times.
 WorldState Steps(const WorldSetup& setup, const WorldState& state, uint64_t steps,
                  WorldEvents& events) {
-  Result<std::unique_ptr<World>> world = World::Build(setup, state);
-  EXPECT_TRUE(world.ok()) << world.status().message();
-  for (uint64_t i = 0; i < steps; ++i) {
-    Status s = (*world)->Step(events);
-    EXPECT_TRUE(s.ok()) << s.message();
-  }
-  return (*world)->Capture();
+  return test::StepWorld(setup, state, steps, events);
 }
 
 // Genomes are the store's: a decoded state gets them back by id.
