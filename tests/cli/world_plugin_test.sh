@@ -37,6 +37,21 @@ before=$(sqlite3 p.db "SELECT COUNT(*) FROM runs")
 experiment=$(sqlite3 p.db "SELECT experiment_id FROM runs r JOIN worlds w ON w.run_id = r.id")
 sqlite3 p.db "SELECT config_text FROM experiments WHERE id = $experiment" | grep -qx 'sensors = "bearing"' && pass || fail "the world's stored config does not name its sensor set"
 sqlite3 p.db "SELECT name FROM experiment_plugins WHERE experiment_id = $experiment" | grep -qx bearing && pass || fail "the world's experiment does not record the plugin"
+# The world's lines join the evolution's: every founder hangs under the seed organism, in the
+# store and in the ALife phylogeny export, where world organisms carry their death time.
+best=$(sqlite3 p.db "SELECT organism_id FROM evaluations WHERE valid = 1 ORDER BY generation DESC, fitness DESC, organism_id LIMIT 1")
+[ "$(sqlite3 p.db "SELECT COUNT(*) FROM world_births b JOIN organisms o ON o.id = b.organism_id WHERE b.step = 0 AND o.parent1 = $best")" = 6 ] && pass || fail "the founders do not hang under the seed organism $best"
+"$forage" export phylogeny --db p.db --out phylogeny.csv > /dev/null 2>&1 && pass || fail "export phylogeny"
+founder=$(sqlite3 p.db "SELECT MIN(organism_id) FROM world_births")
+grep -q "^$founder,\"\?\[$best\]" phylogeny.csv && pass || fail "phylogeny: founder $founder does not name $best: $(grep "^$founder," phylogeny.csv)"
+dead=$(sqlite3 p.db "SELECT organism_id || ',' || step * 0.02 FROM world_deaths LIMIT 1")
+[ -z "$dead" ] || { python3 - phylogeny.csv "$dead" <<'PY' && pass || fail "phylogeny: a dead world organism's destruction_time is not its death"
+import csv, sys
+organism, died = sys.argv[2].split(",")
+row = next(r for r in csv.DictReader(open(sys.argv[1])) if r["id"] == organism)
+sys.exit(0 if abs(float(row["destruction_time"]) - float(died)) < 1e-9 and row["time_unit"] == "second" else 1)
+PY
+}
 "$forage" resume --db p.db --seconds 6 > rnop.out 2>&1 && fail "resume without the plugin ran" || { grep -q "bearing" rnop.out && pass || fail "resume without the plugin: $(cat rnop.out)"; }
 "$forage" --plugin "$bearing" resume --db p.db --seconds 6 > resume.out 2>&1 && grep -q "1 world(s) resumed" resume.out && pass || fail "resume with the plugin: $(cat resume.out)"
 "$forage" replay world --db p.db --epoch 1 > pnop.out 2>&1 && fail "replay without the plugin ran" || { grep -q "bearing" pnop.out && pass || fail "replay without the plugin: $(cat pnop.out)"; }
