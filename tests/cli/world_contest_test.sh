@@ -4,7 +4,8 @@
 # them, must match what a recursive SQL query finds in the stored births and deaths, and add
 # up to the census's own count of the living; a world killed with -9 and resumed must equal an
 # uninterrupted one row for row; an island world gives the same store on 1 and 2 threads; bad
-# rival, patch, island and sensor settings are refused, naming the key, with no store made.
+# rival, patch, island and sensor settings are refused, naming the key, with no store made;
+# the controls script sums up its four worlds as their stores say.
 # Usage: world_contest_test.sh FORAGE_BINARY SOURCE_DIR
 set -u
 forage=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
@@ -96,6 +97,16 @@ for seed in 1 2; do
   done
 done
 grep -q "^the steerer's line holds more than half of the living at the end in [0-2] of 2 seeds$" script.out && pass || fail "competition.sh: no verdict: $(tail -2 script.out)"
+
+# ---- the controls script: four kinds, each in its own world, summed up ----
+bash "$source_dir/experiments/world/controls.sh" "$forage" controls 30 "$work/forager.genome" "1" > controls.out 2> controls.err && pass || fail "controls.sh: $(tail -3 controls.err)"
+for kind in steerer food-blind sessile walker; do
+  alive=$(sqlite3 "controls/$kind-1.db" "SELECT population FROM world_epochs ORDER BY epoch DESC LIMIT 1")
+  n=$([ "$alive" -gt 0 ] && echo 1 || echo 0)
+  grep -q "^  $kind $n$" controls.out && pass || fail "controls.sh: '$kind' summary is not the store's ($n alive worlds): $(grep "^  $kind" controls.out)"
+  grep -q "^$kind  *1 .* [0-9a-f]\{32\}$" controls.out && pass || fail "controls.sh: no row with a content hash for $kind"
+done
+sqlite3 controls/sessile-1.db "SELECT config_text FROM experiments" | grep -qx 'control = "sessile"' && pass || fail "controls.sh: the sessile world is not sessile"
 
 # ---- kill -9 in the middle, resumed: the same store as the uninterrupted one ----
 "$forage" world --config contest.toml --db killed.db > /dev/null 2>&1 &
