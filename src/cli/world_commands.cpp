@@ -257,11 +257,11 @@ int RunWorld(const WorldOptions& o) {
   if (!world.ok()) return Fail(world.status());
   // "10 clones of organism 56545 (food-blind)", and the rival's the same way.
   const auto group = [](uint32_t n, const Seed& from, const std::string& file, WorldControl c) {
-    std::string text =
+    std::string clones =
         std::to_string(n) + " clones of " +
         (from.organism ? "organism " + std::to_string(*from.organism) : EscapeControl(file));
-    if (c != WorldControl::kNone) text += " (" + std::string(EnumName(c)) + ")";
-    return text;
+    if (c != WorldControl::kNone) clones += " (" + std::string(EnumName(c)) + ")";
+    return clones;
   };
   std::string founders = group(config->founders, *seed, config->genome, config->control);
   if (config->rival_founders > 0) {
