@@ -296,10 +296,13 @@ Result<std::vector<CensusRow>> WorldCensusRows(LineageStore& store, int64_t run_
   return out;
 }
 
-Result<std::vector<LineageCensusRow>> WorldLineageCensus(LineageStore& store,
-                                                         const WorldRecord& world) {
-  Result<WorldConfig> config = ParseWorldConfig(world.config_text, "stored world config");
-  if (!config.ok()) return config.status();
+namespace {
+
+// Each line's living at each of `census`'s steps, from the world's stored births and deaths;
+// the first `founders` founders (in id order) are the population's.
+Result<std::vector<LineageCensusRow>> LinesAtCensuses(LineageStore& store, int64_t run_id,
+                                                      uint32_t founders,
+                                                      const std::vector<CensusRow>& census) {
   Database& db = StoreAccess::Db(store);
   // Births in id order: a parent is always born before its child.
   Result<Statement> births = db.Prepare(
@@ -307,7 +310,7 @@ Result<std::vector<LineageCensusRow>> WorldLineageCensus(LineageStore& store,
       "d.run_id = b.run_id AND d.organism_id = b.organism_id) FROM world_births b JOIN organisms "
       "o ON o.id = b.organism_id WHERE b.run_id = ? ORDER BY b.organism_id");
   if (!births.ok()) return births.status();
-  births->Bind(1, world.run_id);
+  births->Bind(1, run_id);
   struct Life {
     uint64_t born = 0, died = UINT64_MAX;
     uint8_t line = 0;
@@ -323,11 +326,11 @@ Result<std::vector<LineageCensusRow>> WorldLineageCensus(LineageStore& store,
     life.born = static_cast<uint64_t>(births->Int(1));
     if (!births->IsNull(3)) life.died = static_cast<uint64_t>(births->Int(3));
     if (life.born == 0) {
-      life.line = founders_seen++ < config->founders ? 0 : 1;
+      life.line = founders_seen++ < founders ? 0 : 1;
     } else {
       auto parent = lives.find(births->IsNull(2) ? 0 : births->Int(2));
       if (parent == lives.end()) {
-        return Status::InvalidInput("world " + std::to_string(world.run_id) + ": organism " +
+        return Status::InvalidInput("world " + std::to_string(run_id) + ": organism " +
                                     std::to_string(births->Int(0)) +
                                     "'s parent was not born in the world");
       }
@@ -337,13 +340,11 @@ Result<std::vector<LineageCensusRow>> WorldLineageCensus(LineageStore& store,
     changes[life.line].push_back({life.born, +1});
     if (life.died != UINT64_MAX) changes[life.line].push_back({life.died, -1});
   }
-  Result<std::vector<CensusRow>> census = WorldCensusRows(store, world.run_id);
-  if (!census.ok()) return census.status();
   std::vector<LineageCensusRow> out;
   for (auto& c : changes) std::sort(c.begin(), c.end());
   size_t next[2] = {0, 0};
   int64_t alive[2] = {0, 0};
-  for (const CensusRow& row : *census) {
+  for (const CensusRow& row : census) {
     LineageCensusRow r;
     r.step = row.step;
     r.seconds = row.seconds;
@@ -358,6 +359,16 @@ Result<std::vector<LineageCensusRow>> WorldLineageCensus(LineageStore& store,
   return out;
 }
 
+}  // namespace
+
+Result<std::vector<LineageCensusRow>> WorldLineageCensus(LineageStore& store,
+                                                         const WorldRecord& world) {
+  Result<WorldCensusView> view = ReadWorldCensus(store, world);
+  if (!view.ok()) return view.status();
+  if (view->has_rival()) return std::move(view->lines);
+  return LinesAtCensuses(store, world.run_id, view->config.founders, view->rows);
+}
+
 Result<WorldCensusView> ReadWorldCensus(LineageStore& store, const WorldRecord& world) {
   WorldCensusView view;
   Result<WorldConfig> config = ParseWorldConfig(world.config_text, "stored world config");
@@ -367,7 +378,8 @@ Result<WorldCensusView> ReadWorldCensus(LineageStore& store, const WorldRecord& 
   if (!rows.ok()) return rows.status();
   view.rows = std::move(rows).value();
   if (view.has_rival()) {
-    Result<std::vector<LineageCensusRow>> lines = WorldLineageCensus(store, world);
+    Result<std::vector<LineageCensusRow>> lines =
+        LinesAtCensuses(store, world.run_id, view.config.founders, view.rows);
     if (!lines.ok()) return lines.status();
     view.lines = std::move(lines).value();
   }

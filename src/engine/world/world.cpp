@@ -473,6 +473,7 @@ class WorldRuntime {
       if (std::find(lying.begin(), lying.end(), item.patch) == lying.end())
         lying.push_back(item.patch);
     }
+    if (lying.size() >= config_.food_patches) return;  // most steps: nothing to lay
     std::vector<Vec2> roots;
     if (config_.food_clearance > 0) {
       for (const auto& live : lives_) roots.push_back(live->creature->RootGroundPosition());
