@@ -123,6 +123,7 @@ add_library(forage_engine STATIC
   src/engine/world/world_state.cpp
   src/engine/world/world.cpp
   src/engine/world/step_workers.cpp
+  src/engine/world/world_epoch_codec.cpp
   ${GENERATED}/default_description.cpp
   ${GENERATED}/default_config.cpp
   ${GENERATED}/default_world.cpp)
@@ -203,6 +204,7 @@ add_library(forage_run STATIC
   src/run/stored_evaluation.cpp
   src/run/divergence.cpp
   src/run/world_driver.cpp
+  src/run/world_epoch_runner.cpp
   src/run/verify.cpp
   src/run/kept_work.cpp
   src/run/measurements.cpp

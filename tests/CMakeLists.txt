@@ -31,6 +31,7 @@ add_executable(forage_tests
   engine/sim/finished_jobs_test.cpp
   engine/world/world_test.cpp
   engine/world/world_ecology_test.cpp
+  engine/world/world_epoch_codec_test.cpp
   engine/util/text_checks_test.cpp
   engine/util/status_test.cpp
   engine/util/named_enum_test.cpp
@@ -52,6 +53,7 @@ add_executable(forage_tests
   store/scratch_folder.cpp
   run/divergence_test.cpp
   run/measurements_test.cpp
+  run/world_batch_test.cpp
   engine/sim/build_fingerprint_test.cpp)
 target_include_directories(forage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(forage_tests PRIVATE forage_serve forage_viewer forage_run forage_store forage_figure forage_engine GTest::gtest GTest::gtest_main)

@@ -17,6 +17,7 @@
 #include "engine/genome/limits.h"
 #include "engine/util/number_format.h"
 #include "engine/util/text_checks.h"
+#include "run/mpi_evaluator.h"
 #include "run/plugin_loader.h"
 #include "run/world_driver.h"
 #include "serve/census_figure.h"
@@ -31,7 +32,7 @@ namespace {
 struct WorldOptions {
   std::string db = "lineage.db";
   std::string config_file;
-  std::string seconds, seed, epoch, run;
+  std::string seconds, seed, seeds, epoch, run;
   std::string threads = "0";
 };
 
@@ -140,6 +141,33 @@ Result<Seed> ResolveSeed(store::LineageStore* stored, const std::string& name,
   return seed;
 }
 
+// --seeds A-B (or one seed A): every seed from A to B, at most kMaxWorldBatch of them.
+Result<std::vector<uint64_t>> WorldSeeds(const std::string& text) {
+  const size_t dash = text.find('-');
+  const std::string first = text.substr(0, dash);
+  const std::string last = dash == std::string::npos ? first : text.substr(dash + 1);
+  Result<uint64_t> a = Integer("--seeds", first, 0, INT64_MAX);
+  Result<uint64_t> b = Integer("--seeds", last, 0, INT64_MAX);
+  if (first.empty() || last.empty() || !a.ok() || !b.ok() || *b < *a) {
+    return Status::InvalidInput("--seeds '" + EscapeControl(text) +
+                                "': expected A-B, seeds A <= B (for example 1-10), or one seed");
+  }
+  if (*b - *a >= run::kMaxWorldBatch) {
+    return Status::InvalidInput("--seeds " + text + ": " + std::to_string(*b - *a + 1) +
+                                " worlds; a batch holds at most " +
+                                std::to_string(run::kMaxWorldBatch) + " (split it in several)");
+  }
+  std::vector<uint64_t> seeds;
+  for (uint64_t v = *a; v <= *b; ++v) seeds.push_back(v);
+  return seeds;
+}
+
+// Where a command's world epochs run: every rank of an MPI job, else this process's threads.
+Result<std::unique_ptr<run::WorldEpochRunner>> WorldRunner(unsigned threads, size_t worlds) {
+  if (run::Mpi().active) return run::MakeMpiWorldRunner(threads);
+  return std::unique_ptr<run::WorldEpochRunner>(run::LocalRunnerFor(threads, worlds));
+}
+
 int RunWorld(const WorldOptions& o) {
   StopSafelyOnSignals();
   std::string text(DefaultWorldText());
@@ -152,6 +180,17 @@ int RunWorld(const WorldOptions& o) {
   }
   Result<WorldConfig> config = ParseWorldConfig(text, source);
   if (!config.ok()) return Fail(config.status());
+  if (!o.seed.empty() && !o.seeds.empty()) {
+    return Fail(Status::InvalidInput("--seed " + o.seed + " and --seeds " + o.seeds +
+                                     ": give one (--seeds A-B runs a world per seed)"));
+  }
+  std::vector<uint64_t> seeds;
+  if (!o.seeds.empty()) {
+    Result<std::vector<uint64_t>> parsed = WorldSeeds(o.seeds);
+    if (!parsed.ok()) return Fail(parsed.status());
+    seeds = std::move(parsed).value();
+    config->seed = seeds.front();
+  }
   if (!o.seed.empty()) {
     Result<uint64_t> v = Integer("--seed", o.seed, 0, INT64_MAX);
     if (!v.ok()) return Fail(v.status());
@@ -250,11 +289,13 @@ int RunWorld(const WorldOptions& o) {
   const auto stored = [](const Seed& x) {
     return WorldSeed{x.genome, x.organism ? static_cast<uint64_t>(*x.organism) : 0};
   };
-  Result<int64_t> run = run::FoundStoredWorld(**s, setup, seed->description_text, stored(*seed),
-                                              stored(*rival), plugins);
-  if (!run.ok()) return Fail(run.status());
-  Result<store::WorldRecord> world = store::FindWorld(**s, *run);
-  if (!world.ok()) return Fail(world.status());
+  if (seeds.empty()) seeds.push_back(config->seed);
+  // The runner first: under mpirun every rank must be answering before anything is stored.
+  Result<std::unique_ptr<run::WorldEpochRunner>> runner = WorldRunner(*threads, seeds.size());
+  if (!runner.ok()) return Fail(runner.status());
+  Result<std::vector<int64_t>> runs = run::FoundStoredWorlds(
+      **s, setup, seed->description_text, stored(*seed), stored(*rival), plugins, seeds);
+  if (!runs.ok()) return Fail(runs.status());
   // "10 clones of organism 56545 (food-blind)", and the rival's the same way.
   const auto group = [](uint32_t n, const Seed& from, const std::string& file, WorldControl c) {
     std::string clones =
@@ -272,21 +313,35 @@ int RunWorld(const WorldOptions& o) {
                                             : config->rival_genome,
                                         config->rival_control);
   }
-  std::fprintf(stderr, "world %lld: %s on %s m x %s m, %s s\n", static_cast<long long>(*run),
-               founders.c_str(), FormatDouble(config->size).c_str(),
-               FormatDouble(config->size).c_str(), FormatDouble(config->seconds).c_str());
+  const std::string where = runs->size() == 1 ? "world " + std::to_string(runs->front())
+                                              : "worlds " + std::to_string(runs->front()) + "-" +
+                                                    std::to_string(runs->back()) + " (seeds " +
+                                                    o.seeds + ", on " + (*runner)->Describe() + ")";
+  std::fprintf(stderr, "%s: %s on %s m x %s m, %s s\n", where.c_str(), founders.c_str(),
+               FormatDouble(config->size).c_str(), FormatDouble(config->size).c_str(),
+               FormatDouble(config->seconds).c_str());
   const auto epochs = static_cast<int64_t>(config->steps() / config->epoch_steps());
-  if (Status st = run::ContinueWorld(**s, *world, epochs, ShowWorldProgress, *threads); !st.ok())
+  std::vector<run::WorldGoal> goals;
+  for (int64_t run : *runs) {
+    Result<store::WorldRecord> world = store::FindWorld(**s, run);
+    if (!world.ok()) return Fail(world.status());
+    goals.push_back({*world, epochs});
+  }
+  if (Status st = run::ContinueWorlds(**s, goals, ShowWorldProgress, **runner); !st.ok())
     return FailOrStopped(st, "forage resume --db " + ShellWord(o.db));
-  Result<store::WorldRecord> done = store::FindWorld(**s, *run);
-  if (!done.ok()) return Fail(done.status());
-  std::printf("world %lld %s after %s s: %llu organisms alive in %s\n",
-              static_cast<long long>(*run),
-              done->outcome.empty() ? "stopped" : done->outcome.c_str(),
-              FormatDouble(static_cast<double>(done->last_step) * config->physics.dt).c_str(),
-              static_cast<unsigned long long>(done->last_population), EscapeControl(o.db).c_str());
+  for (int64_t run : *runs) {
+    Result<store::WorldRecord> done = store::FindWorld(**s, run);
+    if (!done.ok()) return Fail(done.status());
+    const std::string seed_of =
+        runs->size() == 1 ? "" : " (seed " + std::to_string(done->seed) + ")";
+    std::printf(
+        "world %lld%s %s after %s s: %llu organisms alive in %s\n", static_cast<long long>(run),
+        seed_of.c_str(), done->outcome.empty() ? "stopped" : done->outcome.c_str(),
+        FormatDouble(static_cast<double>(done->last_step) * config->physics.dt).c_str(),
+        static_cast<unsigned long long>(done->last_population), EscapeControl(o.db).c_str());
+  }
   std::printf("forage history --world --run %lld --db %s shows its census\n",
-              static_cast<long long>(*run), ShellWord(o.db).c_str());
+              static_cast<long long>(runs->front()), ShellWord(o.db).c_str());
   return 0;
 }
 
@@ -386,7 +441,14 @@ Result<int> ResumeStoredWorlds(store::LineageStore& store, const std::string& se
   if (!seconds.ok()) return seconds.status();
   Result<unsigned> threads = WorldThreads(threads_text);
   if (!threads.ok()) return threads.status();
-  return run::ResumeWorlds(store, *seconds, ShowWorldProgress, *threads);
+  Result<std::vector<run::WorldGoal>> goals = run::UnfinishedWorlds(store, *seconds);
+  if (!goals.ok()) return goals.status();
+  if (goals->empty()) return 0;
+  Result<std::unique_ptr<run::WorldEpochRunner>> runner = WorldRunner(*threads, goals->size());
+  if (!runner.ok()) return runner.status();
+  if (Status st = run::ContinueWorlds(store, *goals, ShowWorldProgress, **runner); !st.ok())
+    return st;
+  return static_cast<int>(goals->size());
 }
 
 void AddWorldCommands(CLI::App& app, int* exit_code) {
@@ -402,9 +464,13 @@ void AddWorldCommands(CLI::App& app, int* exit_code) {
       ->type_name("SECONDS");
   world->add_option("--seed", o->seed, "Override world.seed")->type_name("INT");
   world
+      ->add_option("--seeds", o->seeds,
+                   "Run one world per seed, A to B, at once (on every MPI rank under mpirun)")
+      ->type_name("A-B");
+  world
       ->add_option("--threads", o->threads,
-                   "Threads that step an island world (world.islands; 0: every core); any "
-                   "number gives the same store")
+                   "Threads (per rank under mpirun): worlds at once, or an island world's "
+                   "islands (world.islands; 0: every core); any number gives the same store")
       ->capture_default_str();
   world->callback([o, exit_code] { *exit_code = RunWorld(*o); });
 

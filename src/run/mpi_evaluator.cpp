@@ -15,12 +15,14 @@
 #include <optional>
 #include <thread>
 
+#include <xxhash.h>
 #include "engine/sim/evaluation_codec.h"
 #include "engine/sim/ode_runtime.h"
 #include "engine/sim/thread_queue.h"
 #include "engine/util/bytes.h"
 #include "engine/util/stop_request.h"
 #include "run/plugin_loader.h"
+#include "run/world_epoch_runner.h"
 #endif
 
 namespace forage::run {
@@ -39,6 +41,9 @@ const MpiWorld& Mpi() {
 MpiWorld StartMpi(int*, char***) {
   return world;
 }
+Result<std::unique_ptr<WorldEpochRunner>> MakeMpiWorldRunner(unsigned) {
+  return Status::InvalidInput("this forage was built without MPI");
+}
 int RunMpiWorker() {
   return 0;
 }
@@ -49,14 +54,20 @@ void StopMpi() {}
 namespace {
 
 enum Tag : int {
-  kSetup = 1,    // rank 0 -> worker: threads, plugins
-  kHello = 2,    // worker -> rank 0: threads, host
-  kJobs = 3,     // rank 0 -> worker: jobs
-  kResult = 4,   // worker -> rank 0: one job's result or failure
-  kPlugins = 5,  // rank 0 -> worker: plugins loaded since the setup
-  kStop = 6,     // rank 0 -> worker
-  kBye = 7,      // worker -> rank 0
+  kSetup = 1,        // rank 0 -> worker: threads, plugins
+  kHello = 2,        // worker -> rank 0: threads, host
+  kJobs = 3,         // rank 0 -> worker: jobs
+  kResult = 4,       // worker -> rank 0: one job's result or failure
+  kPlugins = 5,      // rank 0 -> worker: plugins loaded since the setup
+  kStop = 6,         // rank 0 -> worker
+  kBye = 7,          // worker -> rank 0
+  kWorldJob = 8,     // rank 0 -> worker: one epoch of a world
+  kWorldResult = 9,  // worker -> rank 0: what the epoch did, or why it failed
 };
+
+uint64_t JobHash(std::string_view bytes) {
+  return XXH3_64bits(bytes.data(), bytes.size());
+}
 
 void Send(int to, Tag tag, const std::string& bytes) {
   MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD);
@@ -194,7 +205,7 @@ class MpiQueue : public EvaluationQueue {
       if (StopRequested() != 0)
         return Status::Interrupted("stopped on request before evaluating everything");
       bool progressed = Pump();
-      while (std::optional<Result<Done> > local = local_.TryNext()) {
+      while (std::optional<Result<Done>> local = local_.TryNext()) {
         progressed = true;
         if (!local->ok()) return local->status();
         Item item = local_items_.at((*local)->tag);
@@ -329,15 +340,15 @@ class MpiQueue : public EvaluationQueue {
   std::deque<Item> pending_;
   std::map<uint64_t, Item> local_items_;
   std::map<uint64_t, Remote> remote_;
-  std::deque<std::shared_ptr<Entry> > entries_, done_;
+  std::deque<std::shared_ptr<Entry>> entries_, done_;
 };
 
 class MpiEvaluator : public Evaluator {
  public:
   // Every rank's threads are settled by SetUp before this is made; rank 0's are workers[0]'s.
-  Result<std::vector<EvaluationResult> > EvaluateAll(const std::vector<EvaluationJob>& jobs,
-                                                     const PhysicsConfig& physics,
-                                                     const GrowthOptions& growth) const override {
+  Result<std::vector<EvaluationResult>> EvaluateAll(const std::vector<EvaluationJob>& jobs,
+                                                    const PhysicsConfig& physics,
+                                                    const GrowthOptions& growth) const override {
     if (const Status& s = OdeSelfCheck(); !s.ok()) return s;
     std::unique_ptr<EvaluationQueue> queue = OpenQueue();
     if (Status s = queue->Submit(0, jobs, physics, growth); !s.ok()) return s;
@@ -366,11 +377,110 @@ class MpiEvaluator : public Evaluator {
 
 class MpiEvaluatorFactory : public EvaluatorFactory {
  public:
-  Result<std::unique_ptr<Evaluator> > Make(const EvaluatorOptions& options) const override {
+  Result<std::unique_ptr<Evaluator>> Make(const EvaluatorOptions& options) const override {
     if (!world.active) return Status::InvalidInput("the mpi evaluator runs only under mpirun");
     if (Status s = SetUp(options.threads); !s.ok()) return s;
     return std::unique_ptr<Evaluator>(std::make_unique<MpiEvaluator>());
   }
+};
+
+// World epochs on every rank: rank 0's own threads take the first jobs, then each rank up to
+// its threads, so that no rank holds an epoch it cannot start at once.
+class MpiWorldRunner : public WorldEpochRunner {
+ public:
+  MpiWorldRunner() : local_(workers[0].threads, 1), outstanding_(workers.size(), 0) {}
+
+  unsigned Capacity() const override {
+    unsigned total = 0;
+    for (const Worker& w : workers) total += w.threads;
+    return total;
+  }
+
+  Status Submit(uint64_t tag, WorldEpochJob job) override {
+    SendNewPlugins();
+    for (size_t r = 0; r < workers.size(); ++r) {
+      if (outstanding_[r] >= workers[r].threads) continue;
+      ++outstanding_[r];
+      if (r == 0) return local_.Submit(tag, std::move(job));
+      const uint64_t id = next_item++;
+      const std::string bytes = EncodeWorldEpochJob(job);
+      ByteWriter w;
+      w.U64(id);
+      w.Text(bytes);
+      Send(static_cast<int>(r), kWorldJob, w.Take());
+      remote_.emplace(id, Remote{tag, static_cast<int>(r), JobHash(bytes)});
+      return Status::Ok();
+    }
+    return Status::Internal("more world epochs submitted than the ranks run at once");
+  }
+
+  Result<WorldEpochDone> Next() override {
+    for (;;) {
+      if (std::optional<WorldEpochDone> d = local_.TryNext()) {
+        --outstanding_[0];
+        return std::move(*d);
+      }
+      if (std::optional<MPI_Status> probed = Poll(MPI_ANY_SOURCE)) {
+        const std::string bytes = Receive(*probed);
+        if (probed->MPI_TAG != kWorldResult) continue;  // a late hello or bye
+        Result<std::optional<WorldEpochDone>> d = OnResult(probed->MPI_SOURCE, bytes);
+        if (!d.ok()) return d.status();
+        if (*d) return std::move(**d);
+        continue;
+      }
+      if (StopRequested() != 0) return Status::Interrupted("stopped between epochs");
+      Nap();
+    }
+  }
+
+  std::string Describe() const override {
+    return std::to_string(world.size) + " ranks x " + std::to_string(workers[0].threads) +
+           (workers[0].threads == 1 ? " world at once" : " worlds at once");
+  }
+
+ private:
+  struct Remote {
+    uint64_t tag = 0;
+    int rank = 0;
+    uint64_t job_hash = 0;
+  };
+
+  Result<std::optional<WorldEpochDone>> OnResult(int rank, const std::string& bytes) {
+    ByteReader r(bytes);
+    const uint64_t id = r.U64();
+    const uint8_t ok = r.U8();
+    const uint64_t job_hash = r.U64();
+    const std::string payload = r.Text();
+    auto found = remote_.find(id);
+    if (found == remote_.end()) return std::optional<WorldEpochDone>();  // abandoned
+    const Remote job = found->second;
+    remote_.erase(found);
+    --outstanding_[static_cast<size_t>(rank)];
+    if (r.failed()) {
+      return Status::Internal("rank " + std::to_string(rank) + " sent a malformed world epoch");
+    }
+    if (rank != job.rank || job_hash != job.job_hash) {
+      return Status::Internal("rank " + std::to_string(rank) +
+                              " returned a world epoch for job hash " + std::to_string(job_hash) +
+                              " where job " + std::to_string(id) + " (sent to rank " +
+                              std::to_string(job.rank) + ") has " + std::to_string(job.job_hash) +
+                              ": refused, nothing of it is stored");
+    }
+    WorldEpochDone d;
+    d.tag = job.tag;
+    if (ok == 0) {
+      d.status = Status::InvalidInput("rank " + std::to_string(rank) + ": " + payload);
+      return std::optional<WorldEpochDone>(std::move(d));
+    }
+    Result<WorldEpochOutcome> outcome = DecodeWorldEpochOutcome(payload);
+    if (!outcome.ok()) return outcome.status().WithContext("rank " + std::to_string(rank));
+    d.outcome = std::move(outcome).value();
+    return std::optional<WorldEpochDone>(std::move(d));
+  }
+
+  LocalWorldRunner local_;
+  std::vector<size_t> outstanding_;  // by rank
+  std::map<uint64_t, Remote> remote_;
 };
 
 bool LaunchedByMpirun() {
@@ -385,6 +495,15 @@ struct WorkerJob {
   OwnedJob job;
   uint64_t genome_hash = 0, spec_hash = 0;
 };
+
+void SendWorldResult(uint64_t id, bool ok, uint64_t job_hash, const std::string& payload) {
+  ByteWriter w;
+  w.U64(id);
+  w.U8(ok ? 1 : 0);
+  w.U64(job_hash);
+  w.Text(payload);
+  Send(0, kWorldResult, w.Take());
+}
 
 void SendResult(uint64_t id, bool ok, uint64_t genome_hash, uint64_t spec_hash,
                 const std::string& payload) {
@@ -417,6 +536,13 @@ MpiWorld StartMpi(int* argc, char*** argv) {
   return world;
 }
 
+Result<std::unique_ptr<WorldEpochRunner>> MakeMpiWorldRunner(unsigned threads) {
+  if (!world.active) return Status::InvalidInput("the mpi world runner runs only under mpirun");
+  if (const Status& s = OdeSelfCheck(); !s.ok()) return s;
+  if (Status s = SetUp(threads); !s.ok()) return s;
+  return std::unique_ptr<WorldEpochRunner>(std::make_unique<MpiWorldRunner>());
+}
+
 int RunMpiWorker() {
   // A signal to the job (mpirun forwards it to every rank) is rank 0's to act on: it stops at
   // the next safe point, says what was kept and how to go on, and then stops each worker. A
@@ -447,8 +573,13 @@ int RunMpiWorker() {
   const char* fault = std::getenv("FORAGE_FAULT_WRONG_GENOME");
   const bool wrong_genome = fault != nullptr && std::atoi(fault) == world.rank;
   {
-    ThreadQueue queue(threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : threads);
+    const unsigned resolved =
+        threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : threads;
+    ThreadQueue queue(resolved);
     std::map<uint64_t, WorkerJob> jobs;
+    // World epochs, on threads of their own made at the first: most jobs evaluate organisms.
+    std::unique_ptr<LocalWorldRunner> world_epochs;
+    std::map<uint64_t, uint64_t> world_jobs;  // wire id -> the job's hash
     for (bool stopping = false; !stopping;) {
       bool progressed = false;
       while (std::optional<MPI_Status> probed = Poll(0)) {
@@ -461,6 +592,23 @@ int RunMpiWorker() {
         ByteReader r(bytes);
         if (probed->MPI_TAG == kPlugins) {
           if (Status s = LoadPluginList(r); !s.ok()) loaded = s;
+          continue;
+        }
+        if (probed->MPI_TAG == kWorldJob) {
+          const uint64_t id = r.U64();
+          const std::string job_bytes = r.Text();
+          const uint64_t hash = JobHash(job_bytes) ^ (wrong_genome ? 1 : 0);
+          Result<WorldEpochJob> job = DecodeWorldEpochJob(job_bytes);
+          if (r.failed() || !job.ok() || !loaded.ok()) {
+            SendWorldResult(id, false, hash,
+                            r.failed()  ? std::string("a malformed world epoch job")
+                            : !job.ok() ? job.status().message()
+                                        : loaded.message());
+            continue;
+          }
+          if (!world_epochs) world_epochs = std::make_unique<LocalWorldRunner>(resolved, 1);
+          world_jobs[id] = hash;
+          (void)world_epochs->Submit(id, std::move(job).value());
           continue;
         }
         if (probed->MPI_TAG != kJobs) continue;
@@ -490,7 +638,17 @@ int RunMpiWorker() {
           }
         }
       }
-      while (std::optional<Result<EvaluationQueue::Done> > done = queue.TryNext()) {
+      while (world_epochs) {
+        std::optional<WorldEpochDone> done = world_epochs->TryNext();
+        if (!done) break;
+        progressed = true;
+        const uint64_t hash = world_jobs[done->tag];
+        world_jobs.erase(done->tag);
+        SendWorldResult(
+            done->tag, done->status.ok(), hash,
+            done->status.ok() ? EncodeWorldEpochOutcome(done->outcome) : done->status.message());
+      }
+      while (std::optional<Result<EvaluationQueue::Done>> done = queue.TryNext()) {
         progressed = true;
         if (!done->ok()) continue;  // only a stop request fails a whole batch here
         auto found = jobs.find((*done)->tag);

@@ -5,9 +5,14 @@
 // runs and forage is a single process (docs/scale-out.md).
 #pragma once
 
+#include <memory>
 #include <string>
 
+#include "engine/util/status.h"
+
 namespace forage::run {
+
+class WorldEpochRunner;  // world_epoch_runner.h
 
 struct MpiWorld {
   bool active = false;  // started by mpirun with more than one rank
@@ -20,6 +25,11 @@ struct MpiWorld {
 // returns an inactive world and touches nothing.
 MpiWorld StartMpi(int* argc, char*** argv);
 const MpiWorld& Mpi();
+
+// Under mpirun, on rank 0: world epochs run on every rank, `threads` worlds at once on each
+// (0: every core), rank 0's share on its own threads (docs/world.md, "Many worlds"). Each
+// epoch comes back with the hash of the job it answers, checked before it is used.
+Result<std::unique_ptr<WorldEpochRunner>> MakeMpiWorldRunner(unsigned threads);
 
 // On a rank other than 0: evaluates what rank 0 sends until it says stop. The exit code.
 int RunMpiWorker();

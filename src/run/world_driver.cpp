@@ -66,30 +66,51 @@ std::string EventDifference(const WorldEvents& stored, const WorldEvents& replay
 
 }  // namespace
 
-Result<int64_t> FoundStoredWorld(store::LineageStore& store, const WorldSetup& setup,
-                                 const std::string& description_text, const WorldSeed& seed,
-                                 const WorldSeed& rival,
-                                 const std::vector<store::PluginUse>& plugins) {
+Result<std::vector<int64_t>> FoundStoredWorlds(store::LineageStore& store, const WorldSetup& setup,
+                                               const std::string& description_text,
+                                               const WorldSeed& seed, const WorldSeed& rival,
+                                               const std::vector<store::PluginUse>& plugins,
+                                               const std::vector<uint64_t>& seeds) {
+  if (seeds.empty() || seeds.size() > kMaxWorldBatch) {
+    return Status::InvalidInput("a batch holds 1 to " + std::to_string(kMaxWorldBatch) +
+                                " worlds, not " + std::to_string(seeds.size()));
+  }
   Result<OrganismId> first = store.NextOrganismId();
   if (!first.ok()) return first.status();
   Result<int64_t> run = store.NextRunId();
   if (!run.ok()) return run.status();
-  WorldEvents founders;
-  Result<WorldState> state = FoundWorld(setup, seed, rival, first->value(), founders);
-  if (!state.ok()) return state.status();
-  const WorldConfig& c = setup.config;
-  Result<int64_t> experiment =
-      store.CreateExperiment(c.name, CanonicalWorldText(c), description_text, plugins);
-  if (!experiment.ok()) return experiment.status();
-  const auto epochs = static_cast<uint32_t>(c.steps() / c.epoch_steps());
-  const std::optional<int64_t> seed_organism =
-      seed.organism != 0 ? std::optional<int64_t>(static_cast<int64_t>(seed.organism))
-                         : std::nullopt;
-  if (Status s = store::CreateWorldRun(store, *run, *experiment, c.seed, seed_organism,
-                                       c.epoch_steps(), c.physics.dt, epochs, founders, *state);
-      !s.ok())
-    return s;
-  return *run;
+  std::vector<store::WorldFounding> worlds;
+  for (size_t i = 0; i < seeds.size(); ++i) {
+    WorldSetup one = setup;
+    one.config.seed = seeds[i];
+    store::WorldFounding w;
+    Result<WorldState> state =
+        FoundWorld(one, seed, rival, first->value() + i * kWorldIdBlock, w.founders);
+    if (!state.ok()) return state.status().WithContext("world seed " + std::to_string(seeds[i]));
+    const WorldConfig& c = one.config;
+    w.name = c.name;
+    w.config_text = CanonicalWorldText(c);
+    w.description_text = description_text;
+    w.plugins = plugins;
+    w.seed = c.seed;
+    if (seed.organism != 0) w.seed_organism = static_cast<int64_t>(seed.organism);
+    w.epoch_steps = c.epoch_steps();
+    w.dt = c.physics.dt;
+    w.planned_epochs = static_cast<uint32_t>(c.steps() / c.epoch_steps());
+    w.state = std::move(state).value();
+    worlds.push_back(std::move(w));
+  }
+  return store::CreateWorlds(store, *run, worlds);
+}
+
+Result<int64_t> FoundStoredWorld(store::LineageStore& store, const WorldSetup& setup,
+                                 const std::string& description_text, const WorldSeed& seed,
+                                 const WorldSeed& rival,
+                                 const std::vector<store::PluginUse>& plugins) {
+  Result<std::vector<int64_t>> runs =
+      FoundStoredWorlds(store, setup, description_text, seed, rival, plugins, {setup.config.seed});
+  if (!runs.ok()) return runs.status();
+  return runs->front();
 }
 
 Result<int64_t> TargetEpochs(const WorldSetup& setup, std::optional<double> seconds) {
@@ -101,61 +122,137 @@ Result<int64_t> TargetEpochs(const WorldSetup& setup, std::optional<double> seco
   return static_cast<int64_t>(c.steps() / c.epoch_steps());
 }
 
-Status ContinueWorld(store::LineageStore& store, const store::WorldRecord& world,
-                     int64_t target_epochs, const WorldProgressSink& progress, unsigned threads) {
+namespace {
+
+// A world on its way to its goal.
+struct Going {
+  const WorldGoal* goal = nullptr;
+  double dt = 0;
+  WorldState state;  // the last stored epoch's
+  int64_t epoch = 0;
+  std::optional<uint64_t> id_limit;  // the first id another run holds above its next
+  bool in_flight = false, done = false;
+  std::chrono::steady_clock::time_point submitted;
+};
+
+Result<Going> Prepare(store::LineageStore& store, const WorldGoal& goal) {
+  const store::WorldRecord& world = goal.world;
   // A world of a plugin's sensors or controller simulates only with that same plugin.
   if (Status s = RequirePlugins(store, world.experiment_id); !s.ok()) return s;
   Result<WorldSetup> setup = store::StoredWorldSetup(world, store.path());
   if (!setup.ok()) return setup.status();
-  setup->threads = threads;
+  Going g;
+  g.goal = &goal;
+  g.dt = setup->config.physics.dt;
+  g.epoch = world.last_epoch;
+  g.done = world.last_epoch >= goal.target_epochs;
   Result<WorldState> state = store::StoredWorldState(store, world.run_id, world.last_epoch);
   if (!state.ok()) return state.status();
-  // Births continue the store's organism ids: refuse when something else took them since.
-  Result<OrganismId> next_id = store.NextOrganismId();
-  if (!next_id.ok()) return next_id.status();
-  if (next_id->value() > state->next_organism) {
+  g.state = std::move(state).value();
+  // Births continue the world's own block of ids: refuse when something else took its next.
+  Result<std::optional<uint64_t>> limit =
+      store::FirstIdTakenFrom(store, world.run_id, g.state.next_organism);
+  if (!limit.ok()) return limit.status();
+  g.id_limit = *limit;
+  if (g.id_limit && *g.id_limit == g.state.next_organism && !g.done) {
+    return Status::InvalidInput(store.path() + ": world " + std::to_string(world.run_id) +
+                                " cannot continue: its next organism id " +
+                                std::to_string(g.state.next_organism) +
+                                " was taken by another run written since");
+  }
+  return g;
+}
+
+// Stores the epoch a runner brought back; whether the world goes on.
+Status Store(store::LineageStore& store, Going& g, const WorldEpochDone& d,
+             const WorldProgressSink& progress) {
+  const store::WorldRecord& world = g.goal->world;
+  const int64_t epoch = g.epoch + 1;
+  if (!d.status.ok())
+    return d.status.WithContext("world " + std::to_string(world.run_id) + ", epoch " +
+                                std::to_string(epoch));
+  const WorldState& next = d.outcome.reached;
+  if (g.id_limit && next.next_organism > *g.id_limit) {
     return Status::InvalidInput(
-        store.path() + ": world " + std::to_string(world.run_id) +
-        " cannot continue: its next organism id " + std::to_string(state->next_organism) +
-        " was taken by another run written since (the store's next is " + next_id->text() + ")");
+        store.path() + ": world " + std::to_string(world.run_id) + "'s births in epoch " +
+        std::to_string(epoch) + " reach organism id " + std::to_string(*g.id_limit) +
+        ", which another run holds: its block of ids ends there; nothing of the epoch was "
+        "stored");
   }
-  for (int64_t epoch = world.last_epoch; epoch < target_epochs; ++epoch) {
-    if (StopRequested()) return Status::Interrupted("stopped between epochs");
-    const auto start = std::chrono::steady_clock::now();
-    WorldEvents events;
-    Result<WorldState> next = RunEpoch(*setup, *state, events);
-    if (!next.ok()) return next.status();
-    const bool extinct = next->organisms.empty();
-    const std::string end = extinct ? "extinct" : (epoch + 1 == target_epochs ? "completed" : "");
-    if (Status s = store::AppendWorldEpoch(store, world.run_id, epoch + 1, events, *next, end);
-        !s.ok())
-      return s;
-    if (progress) {
-      WorldProgress p;
-      p.run_id = world.run_id;
-      p.epoch = epoch + 1;
-      p.epochs = target_epochs;
-      p.seconds = static_cast<double>(next->step) * setup->config.physics.dt;
-      p.population = next->organisms.size();
-      p.items = next->items.size();
-      p.wall_seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      progress(p);
-    }
-    if (extinct) break;
-    // The next epoch starts from the state read back from the store, exactly as a resume
-    // does, so an uninterrupted world and a resumed one are the same by construction.
-    state = store::StoredWorldState(store, world.run_id, epoch + 1);
-    if (!state.ok()) return state.status();
+  const bool extinct = next.organisms.empty();
+  const bool last = epoch == g.goal->target_epochs;
+  const std::string end = extinct ? "extinct" : (last ? "completed" : "");
+  if (Status s = store::AppendWorldEpoch(store, world.run_id, epoch, d.outcome.events, next, end);
+      !s.ok())
+    return s;
+  if (progress) {
+    WorldProgress p;
+    p.run_id = world.run_id;
+    p.epoch = epoch;
+    p.epochs = g.goal->target_epochs;
+    p.seconds = static_cast<double>(next.step) * g.dt;
+    p.population = next.organisms.size();
+    p.items = next.items.size();
+    p.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - g.submitted).count();
+    progress(p);
   }
+  g.epoch = epoch;
+  g.in_flight = false;
+  g.done = extinct || last;
+  if (g.done) return Status::Ok();
+  // The next epoch starts from the state read back from the store, exactly as a resume
+  // does, so an uninterrupted world and a resumed one are the same by construction.
+  Result<WorldState> state = store::StoredWorldState(store, world.run_id, epoch);
+  if (!state.ok()) return state.status();
+  g.state = std::move(state).value();
   return Status::Ok();
 }
 
-Result<int> ResumeWorlds(store::LineageStore& store, std::optional<double> seconds,
-                         const WorldProgressSink& progress, unsigned threads) {
+}  // namespace
+
+Status ContinueWorlds(store::LineageStore& store, const std::vector<WorldGoal>& goals,
+                      const WorldProgressSink& progress, WorldEpochRunner& runner) {
+  std::vector<Going> worlds;
+  for (const WorldGoal& goal : goals) {
+    Result<Going> g = Prepare(store, goal);
+    if (!g.ok()) return g.status();
+    worlds.push_back(std::move(g).value());
+  }
+  for (;;) {
+    if (StopRequested()) return Status::Interrupted("stopped between epochs");
+    size_t in_flight = 0;
+    for (const Going& g : worlds) in_flight += g.in_flight ? 1 : 0;
+    // Worlds in order, one epoch each in flight, as many as the runner runs at once.
+    for (size_t i = 0; i < worlds.size() && in_flight < runner.Capacity(); ++i) {
+      Going& g = worlds[i];
+      if (g.done || g.in_flight) continue;
+      WorldEpochJob job{g.goal->world.config_text, g.goal->world.description_text, g.state};
+      g.submitted = std::chrono::steady_clock::now();
+      if (Status s = runner.Submit(i, std::move(job)); !s.ok()) return s;
+      g.in_flight = true;
+      ++in_flight;
+    }
+    if (in_flight == 0) return Status::Ok();
+    Result<WorldEpochDone> done = runner.Next();
+    if (!done.ok()) return done.status();
+    if (done->tag >= worlds.size() || !worlds[done->tag].in_flight)
+      return Status::Internal("an epoch came back for no world in flight");
+    if (Status s = Store(store, worlds[done->tag], *done, progress); !s.ok()) return s;
+  }
+}
+
+Status ContinueWorld(store::LineageStore& store, const store::WorldRecord& world,
+                     int64_t target_epochs, const WorldProgressSink& progress, unsigned threads) {
+  LocalWorldRunner runner(1, threads);
+  return ContinueWorlds(store, {WorldGoal{world, target_epochs}}, progress, runner);
+}
+
+Result<std::vector<WorldGoal>> UnfinishedWorlds(store::LineageStore& store,
+                                                std::optional<double> seconds) {
   Result<std::vector<store::WorldRecord>> worlds = store::Worlds(store);
   if (!worlds.ok()) return worlds.status();
-  int touched = 0;
+  std::vector<WorldGoal> goals;
   for (const store::WorldRecord& w : *worlds) {
     if (w.outcome == "extinct" && w.ended_epoch == w.last_epoch) continue;
     Result<WorldSetup> setup = store::StoredWorldSetup(w, store.path());
@@ -163,10 +260,19 @@ Result<int> ResumeWorlds(store::LineageStore& store, std::optional<double> secon
     Result<int64_t> target = TargetEpochs(*setup, seconds);
     if (!target.ok()) return target.status();
     if (w.last_epoch >= *target) continue;
-    if (Status s = ContinueWorld(store, w, *target, progress, threads); !s.ok()) return s;
-    ++touched;
+    goals.push_back({w, *target});
   }
-  return touched;
+  return goals;
+}
+
+Result<int> ResumeWorlds(store::LineageStore& store, std::optional<double> seconds,
+                         const WorldProgressSink& progress, unsigned threads) {
+  Result<std::vector<WorldGoal>> goals = UnfinishedWorlds(store, seconds);
+  if (!goals.ok()) return goals.status();
+  if (goals->empty()) return 0;
+  std::unique_ptr<LocalWorldRunner> runner = LocalRunnerFor(threads, goals->size());
+  if (Status s = ContinueWorlds(store, *goals, progress, *runner); !s.ok()) return s;
+  return static_cast<int>(goals->size());
 }
 
 Result<WorldReplayReport> ReplayWorldEpoch(store::LineageStore& store, int64_t run_id,

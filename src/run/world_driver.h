@@ -9,6 +9,7 @@
 #include <string>
 
 #include "engine/world/world.h"
+#include "run/world_epoch_runner.h"
 #include "store/world_store.h"
 
 namespace forage::run {
@@ -22,6 +23,13 @@ struct WorldProgress {
 };
 using WorldProgressSink = std::function<void(const WorldProgress&)>;
 
+// The organism ids each world of a batch numbers its births from: world i of a batch founds
+// at the store's next id + i x kWorldIdBlock, so that worlds run at once, in any order, on
+// any rank, number exactly as one after another would. Births that would reach the next
+// block (4.3 billion of them) stop the world with an error instead.
+inline constexpr uint64_t kWorldIdBlock = uint64_t{1} << 32;
+inline constexpr size_t kMaxWorldBatch = 1000;  // keeps every id far below 2^53 (JSON, Python)
+
 // Founds a world of `setup` (its physics resolved) from `seed` (and `rival`, when the config
 // founds one) into the store: its experiment, run and epoch 0. Returns the run.
 Result<int64_t> FoundStoredWorld(store::LineageStore& store, const WorldSetup& setup,
@@ -29,9 +37,30 @@ Result<int64_t> FoundStoredWorld(store::LineageStore& store, const WorldSetup& s
                                  const WorldSeed& rival = {},
                                  const std::vector<store::PluginUse>& plugins = {});
 
-// Advances a stored world from its last epoch to `target_epochs` (or its extinction).
-// Stopped on request between steps: the epoch in flight is dropped (Status::Interrupted).
-// `threads` step an island world's islands (any number gives the same world).
+// Founds one world of `setup` per seed of `seeds` (world.seed replaced) as one batch, in one
+// transaction: world i's experiment and run follow world i-1's, its ids its block above. A
+// batch of one is numbered as FoundStoredWorld numbers a world. Returns the runs in order.
+Result<std::vector<int64_t>> FoundStoredWorlds(store::LineageStore& store, const WorldSetup& setup,
+                                               const std::string& description_text,
+                                               const WorldSeed& seed, const WorldSeed& rival,
+                                               const std::vector<store::PluginUse>& plugins,
+                                               const std::vector<uint64_t>& seeds);
+
+// A stored world and the epoch it is to reach.
+struct WorldGoal {
+  store::WorldRecord world;
+  int64_t target_epochs = 0;
+};
+
+// Advances every world of `goals` from its last epoch to its target (or its extinction),
+// epochs of different worlds at once on `runner`, each world's in order and each from the
+// state read back from the store. Stopped on request between steps: the epochs in flight are
+// dropped (Status::Interrupted). Which world's epoch is stored first changes no stored row.
+Status ContinueWorlds(store::LineageStore& store, const std::vector<WorldGoal>& goals,
+                      const WorldProgressSink& progress, WorldEpochRunner& runner);
+
+// One world, its islands (world.islands) stepped on `threads` threads (any number gives the
+// same world).
 Status ContinueWorld(store::LineageStore& store, const store::WorldRecord& world,
                      int64_t target_epochs, const WorldProgressSink& progress,
                      unsigned threads = 1);
@@ -40,7 +69,13 @@ Status ContinueWorld(store::LineageStore& store, const store::WorldRecord& world
 // extend a finished world). Fails naming the value when it is not a whole number of epochs.
 Result<int64_t> TargetEpochs(const WorldSetup& setup, std::optional<double> seconds);
 
-// Continues every world of the store that has not reached its target; the count touched.
+// Every world of the store that has not reached its target: its config's seconds, or
+// `seconds` when given. Extinct worlds are finished.
+Result<std::vector<WorldGoal>> UnfinishedWorlds(store::LineageStore& store,
+                                                std::optional<double> seconds);
+
+// Continues every unfinished world of the store on this process's threads (LocalRunnerFor);
+// the count touched.
 Result<int> ResumeWorlds(store::LineageStore& store, std::optional<double> seconds,
                          const WorldProgressSink& progress, unsigned threads = 1);
 

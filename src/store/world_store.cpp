@@ -7,6 +7,7 @@
 #include <xxhash.h>
 
 #include "engine/genome/description.h"
+#include "engine/world/world_epoch_codec.h"
 #include "store/seals.h"
 #include "store/store_access.h"
 #include "store/store_rows.h"
@@ -81,19 +82,24 @@ Status InsertEvents(Database& db, int64_t run, const WorldEvents& e, double dt) 
   return Status::Ok();
 }
 
+constexpr int64_t kEpochIdsPerRun = int64_t{1} << 32;
+
 Status InsertEpoch(Database& db, int64_t run, int64_t epoch, const WorldState& state) {
   const std::string bytes = EncodeWorldState(state);
   const std::string hash = StateHash(bytes);
+  // The row's id is the run's and epoch's, not the next free one: worlds committed at once, in
+  // any order, store the same rows (stores before numbered them 1, 2, ... as they came).
   Result<Statement> s = db.Prepare(
-      "INSERT INTO world_epochs (run_id, epoch, step, population, state, state_hash) VALUES "
-      "(?, ?, ?, ?, ?, ?)");
+      "INSERT INTO world_epochs (id, run_id, epoch, step, population, state, state_hash) VALUES "
+      "(?, ?, ?, ?, ?, ?, ?)");
   if (!s.ok()) return s.status();
-  s->Bind(1, run)
-      .Bind(2, epoch)
-      .Bind(3, static_cast<int64_t>(state.step))
-      .Bind(4, static_cast<int64_t>(state.organisms.size()))
-      .BindBlob(5, bytes.data(), bytes.size())
-      .BindBlob(6, hash.data(), hash.size());
+  s->Bind(1, run * kEpochIdsPerRun + epoch)
+      .Bind(2, run)
+      .Bind(3, epoch)
+      .Bind(4, static_cast<int64_t>(state.step))
+      .Bind(5, static_cast<int64_t>(state.organisms.size()))
+      .BindBlob(6, bytes.data(), bytes.size())
+      .BindBlob(7, hash.data(), hash.size());
   return s->Run();
 }
 
@@ -149,6 +155,38 @@ Status CreateWorldRun(LineageStore& store, int64_t run_id, int64_t experiment_id
   if (Status st = InsertEpoch(db, run_id, 0, state); !st.ok()) return st;
   if (Status st = WriteSeal(db, run_id, 0); !st.ok()) return st;
   return txn->Commit();
+}
+
+Result<std::vector<int64_t>> CreateWorlds(LineageStore& store, int64_t first_run,
+                                          const std::vector<WorldFounding>& worlds) {
+  Result<Transaction> txn = Transaction::Begin(StoreAccess::Db(store));
+  if (!txn.ok()) return txn.status();
+  std::vector<int64_t> runs;
+  for (const WorldFounding& w : worlds) {
+    Result<int64_t> experiment =
+        store.CreateExperiment(w.name, w.config_text, w.description_text, w.plugins);
+    if (!experiment.ok()) return experiment.status();
+    const int64_t run = first_run + static_cast<int64_t>(runs.size());
+    if (Status s = CreateWorldRun(store, run, *experiment, w.seed, w.seed_organism, w.epoch_steps,
+                                  w.dt, w.planned_epochs, w.founders, w.state);
+        !s.ok())
+      return s;
+    runs.push_back(run);
+  }
+  if (Status s = txn->Commit(); !s.ok()) return s;
+  return runs;
+}
+
+Result<std::optional<uint64_t>> FirstIdTakenFrom(LineageStore& store, int64_t run_id,
+                                                 uint64_t from) {
+  Result<Statement> s =
+      StoreAccess::Db(store).Prepare("SELECT MIN(id) FROM organisms WHERE id >= ? AND run_id <> ?");
+  if (!s.ok()) return s.status();
+  s->Bind(1, static_cast<int64_t>(from)).Bind(2, run_id);
+  Result<bool> row = s->Step();
+  if (!row.ok()) return row.status();
+  if (!*row || s->IsNull(0)) return std::optional<uint64_t>();
+  return std::optional<uint64_t>(static_cast<uint64_t>(s->Int(0)));
 }
 
 Status AppendWorldEpoch(LineageStore& store, int64_t run_id, int64_t epoch,
@@ -255,19 +293,8 @@ Result<WorldState> StoredWorldState(LineageStore& store, int64_t run_id, int64_t
 }
 
 Result<WorldSetup> StoredWorldSetup(const WorldRecord& world, const std::string& store_path) {
-  const std::string where = store_path + ": stored config of world " + std::to_string(world.run_id);
-  Result<WorldConfig> config = ParseWorldConfig(world.config_text, where);
-  if (!config.ok()) return config.status();
-  WorldSetup setup;
-  setup.config = std::move(config).value();
-  UnknownControllersAllowed reading;  // a plugin's controller: found when the world is built
-  Result<Description> description =
-      ParseDescription(world.description_text, store_path + ": stored description of world " +
-                                                   std::to_string(world.run_id));
-  if (!description.ok()) return description.status();
-  setup.description = std::move(description).value();
-  setup.growth = GrowthOptions::FromDescription(setup.description);
-  return setup;
+  return WorldSetupFromTexts(world.config_text, world.description_text,
+                             store_path + ": world " + std::to_string(world.run_id));
 }
 
 Result<std::vector<CensusRow>> WorldCensusRows(LineageStore& store, int64_t run_id) {

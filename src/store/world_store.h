@@ -37,6 +37,30 @@ Status CreateWorldRun(LineageStore& store, int64_t run_id, int64_t experiment_id
                       uint32_t planned_epochs, const WorldEvents& founders,
                       const WorldState& state);
 
+// A world to found: its experiment (name, canonical config, description, plugins) and its
+// run's commit 0 (as CreateWorldRun takes it).
+struct WorldFounding {
+  std::string name, config_text, description_text;
+  std::vector<PluginUse> plugins;
+  uint64_t seed = 0;
+  std::optional<int64_t> seed_organism;
+  uint64_t epoch_steps = 0;
+  double dt = 0;
+  uint32_t planned_epochs = 0;
+  WorldEvents founders;
+  WorldState state;
+};
+
+// Founds every world, in order, in one transaction, so that a batch is in the store whole or
+// not at all: world i's experiment is made after world i-1's, and its run is `first_run + i`.
+Result<std::vector<int64_t>> CreateWorlds(LineageStore& store, int64_t first_run,
+                                          const std::vector<WorldFounding>& worlds);
+
+// The smallest organism id at or above `from` that a run other than `run_id` holds: where a
+// world's births must stop (its id block ends there).
+Result<std::optional<uint64_t>> FirstIdTakenFrom(LineageStore& store, int64_t run_id,
+                                                 uint64_t from);
+
 // Commit `epoch`: the events that led from epoch - 1's state to `state`, the state, and with
 // a non-empty `end_outcome` (completed, extinct) the world's end at this epoch.
 Status AppendWorldEpoch(LineageStore& store, int64_t run_id, int64_t epoch,
