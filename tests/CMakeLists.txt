@@ -120,6 +120,12 @@ if(MPIRUN AND MPI_CXX_FOUND)
   add_test(NAME scale_out COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scale/scale_out_test.sh
            $<TARGET_FILE:forage>)
   set_tests_properties(scale_out PROPERTIES RUN_SERIAL TRUE)
+  add_test(NAME cli_world_batch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/world_batch_test.sh
+           $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR} mpi)
+  set_tests_properties(cli_world_batch PROPERTIES RUN_SERIAL TRUE)
+else()
+  add_test(NAME cli_world_batch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/world_batch_test.sh
+           $<TARGET_FILE:forage> ${CMAKE_SOURCE_DIR})
 endif()
 
 add_test(NAME config_keys_doc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/config_keys_doc_test.sh

@@ -1,0 +1,164 @@
+#!/usr/bin/env bash
+# Many worlds at once (forage world --seeds A-B): one batch run one world at a time, on two
+# threads, and (with "mpi") on 2 and 3 MPI ranks gives the same store row for row and the same
+# content hash; a batch killed with -9 (also under mpirun) or stopped with SIGINT resumes to
+# it; a rank that answers for another epoch is refused with nothing of it stored; each world of
+# a batch lives as the single world of its seed does (only its organism ids differ); bad
+# --seeds are refused, naming the value, with no store made.
+# Usage: world_batch_test.sh FORAGE_BINARY SOURCE_DIR [mpi]
+set -u
+forage=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+source_dir=$(cd "$2" && pwd)
+with_mpi=${3:-}
+work=$(mktemp -d)
+trap 'kill $(jobs -p) 2>/dev/null; rm -rf "$work"' EXIT
+source "$source_dir/tests/harness.sh"
+rows="$source_dir/tests/scale/store_rows.sh"
+cd "$work" || exit 1
+cp "$source_dir/tests/data/demo-forager.genome" forager.genome
+
+cat > batch.toml <<'TOML'
+[world]
+name = "batch"
+seed = 1
+seconds = 16.0
+size = 14.0
+epoch = 2.0
+census = 2.0
+[food]
+patches = 4
+patch_items = 4
+patch_radius = 1.0
+clearance = 0.5
+energy = 40.0
+[energy]
+basal = 1.0
+motor = 0.0001
+reproduce_at = 110.0
+max_age = 16.0
+[population]
+seed = ""
+genome = "forager.genome"
+founders = 4
+cap = 30
+TOML
+
+same() {  # same NAME A.db B.db
+  bash "$rows" "$forage" "$2" >"$2.rows" 2>&1
+  bash "$rows" "$forage" "$3" >"$3.rows" 2>&1
+  if [ "$(wc -l <"$2.rows")" -gt 100 ] && cmp -s "$2.rows" "$3.rows"; then
+    pass
+  else
+    fail "$1: $2 and $3 differ: $(diff "$2.rows" "$3.rows" | head -4)"
+  fi
+}
+content() { "$forage" verify --db "$1" | sed -n 's/^content hash of the evolution .*: \([0-9a-f]\{32\}\)$/\1/p'; }
+# waits until NAME.db holds at least N epochs beyond the founders', or the job ends
+wait_epochs() {
+  for _ in $(seq 1 600); do
+    [ -s "$1" ] && [ "$(sqlite3 "$1" 'SELECT COUNT(*) FROM world_epochs WHERE epoch > 0' 2>/dev/null || echo 0)" -ge "$2" ] && return 0
+    kill -0 "$3" 2>/dev/null || return 1
+    sleep 0.05
+  done
+  return 1
+}
+
+expect batch-1 0 "world 3 (seed 3) completed after 16 s" \
+  "$forage" world --config batch.toml --seeds 1-3 --db one.db --threads 1
+grep -q "worlds 1-3 (seeds 1-3, on 1 world at once x 1 thread)" out && pass || fail "the batch line does not say how it runs: $(grep -m1 seeds out)"
+[ "$(sqlite3 one.db 'SELECT COUNT(DISTINCT run_id) FROM world_births WHERE step > 0')" = 3 ] && pass ||
+  fail "not every world of the batch gave birth: the checks below would test little"
+[ "$(sqlite3 one.db 'SELECT group_concat(seed) FROM (SELECT r.seed FROM runs r JOIN worlds w ON w.run_id = r.id ORDER BY r.id)')" = "1,2,3" ] &&
+  pass || fail "the batch's runs do not hold seeds 1, 2, 3 in order"
+# World i's organisms from the store's next id + i x 2^32.
+[ "$(sqlite3 one.db 'SELECT group_concat(m) FROM (SELECT MIN(organism_id) AS m FROM world_births GROUP BY run_id ORDER BY run_id)')" = "1,4294967297,8589934593" ] &&
+  pass || fail "the worlds' founders are not numbered from their blocks: $(sqlite3 one.db 'SELECT run_id, MIN(organism_id) FROM world_births GROUP BY run_id')"
+expect batch-2 0 "on 2 worlds at once x 1 thread" \
+  "$forage" world --config batch.toml --seeds 1-3 --db two.db --threads 2
+same threads-2 one.db two.db
+h=$(content one.db)
+[ -n "$h" ] && [ "$(content two.db)" = "$h" ] && pass || fail "content hashes differ: $h $(content two.db)"
+expect verify 0 "verified: no problem found" "$forage" verify --db one.db
+expect replay 0 "identical" "$forage" replay world --run 2 --epoch 3 --db one.db
+expect history 0 "population" "$forage" history --world --run 3 --db one.db
+
+# A world of a batch lives as the single world of its seed: the same census, step for step.
+"$forage" world --config batch.toml --seed 2 --db single.db >/dev/null 2>&1 || fail "single world of seed 2"
+census="SELECT step, seconds, population, energy, births, deaths, absorptions, items FROM world_census"
+[ "$(sqlite3 one.db "$census WHERE run_id = 2 ORDER BY step")" = "$(sqlite3 single.db "$census ORDER BY step")" ] &&
+  pass || fail "world 2 of the batch lives otherwise than the single world of seed 2"
+[ "$(sqlite3 single.db 'SELECT MIN(organism_id) FROM world_births')" = 1 ] && pass || fail "a single world no longer numbers from the store's next id"
+
+# ---- kill -9 in the middle, resumed on more threads: the uninterrupted store ----
+"$forage" world --config batch.toml --seeds 1-3 --db killed.db --threads 2 >/dev/null 2>&1 &
+pid=$!
+wait_epochs killed.db 4 $pid
+kill -9 $pid 2>/dev/null && pass || fail "the batch ended before it could be killed"
+wait $pid 2>/dev/null
+left=$(sqlite3 killed.db "SELECT COUNT(*) FROM world_epochs WHERE epoch > 0")
+[ "$left" -lt 24 ] && pass || fail "the batch had finished ($left epochs) before the kill"
+expect resume-killed 0 "" "$forage" resume --db killed.db --threads 3
+same killed one.db killed.db
+
+# ---- SIGINT: stopped between epochs, says how to go on, resumes to the same store ----
+"$forage" world --config batch.toml --seeds 1-3 --db stopped.db --threads 1 >stop.out 2>&1 &
+pid=$!
+wait_epochs stopped.db 2 $pid
+kill -INT $pid
+wait $pid
+rc=$?
+[ $rc -ne 0 ] && grep -q "forage resume --db stopped.db" stop.out && pass || fail "SIGINT: exit $rc, $(tail -2 stop.out)"
+expect resume-stopped 0 "" "$forage" resume --db stopped.db
+same stopped one.db stopped.db
+
+# ---- bad --seeds: refused before any store is made ----
+bad() {  # bad NAME FRAGMENT ARGS...
+  local name=$1 fragment=$2
+  shift 2
+  expect "$name" 1 "$fragment" "$forage" world --config batch.toml --db bad.db "$@"
+  [ ! -e bad.db ] && pass || { fail "$name left bad.db behind"; rm -f bad.db; }
+}
+bad seeds-reversed "--seeds '5-3': expected A-B, seeds A <= B" --seeds 5-3
+bad seeds-word "--seeds 'x': expected A-B" --seeds x
+bad seeds-empty "--seeds: an empty value" --seeds ''
+bad seeds-negative "--seeds '-3': expected A-B" --seeds=-3
+bad seeds-three "--seeds '1-2-3': expected A-B" --seeds 1-2-3
+bad seeds-open "--seeds '4-': expected A-B" --seeds 4-
+bad seeds-huge "--seeds '1-18446744073709551616': expected A-B" --seeds 1-18446744073709551616
+bad seeds-many "2000 worlds; a batch holds at most 1000" --seeds 1-2000
+bad seeds-and-seed "--seed 4 and --seeds 1-2: give one" --seed 4 --seeds 1-2
+bad seeds-control "--seeds '1-2\x1b[31m': expected A-B" --seeds $'1-2\e[31m'
+
+if [ "$with_mpi" = mpi ]; then
+  # OpenMPI refuses root unless told twice; CI runs as root. Oversubscribe: 3 ranks on 2 cores.
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+  export OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_MCA_mpi_yield_when_idle=1
+  mpirun=(mpirun --oversubscribe)
+  expect ranks-2 0 "on 2 ranks x 1 world at once" \
+    "${mpirun[@]}" -np 2 "$forage" world --config batch.toml --seeds 1-3 --db ranks2.db --threads 1
+  same ranks-2 one.db ranks2.db
+  expect ranks-3 0 "world 3 (seed 3) completed" \
+    "${mpirun[@]}" -np 3 "$forage" world --config batch.toml --seeds 1-3 --db ranks3.db --threads 1
+  same ranks-3 one.db ranks3.db
+  [ "$(content ranks3.db)" = "$h" ] && pass || fail "3 ranks: content hash $(content ranks3.db), not $h"
+
+  # kill -9 of mpirun mid-batch, resumed on 2 ranks.
+  "${mpirun[@]}" -np 2 "$forage" world --config batch.toml --seeds 1-3 --db mkilled.db --threads 1 >/dev/null 2>&1 &
+  pid=$!
+  wait_epochs mkilled.db 4 $pid
+  kill -9 $pid 2>/dev/null && pass || fail "the MPI batch ended before it could be killed"
+  wait $pid 2>/dev/null
+  sleep 1  # the orphaned ranks notice their launcher is gone
+  expect ranks-resume 0 "" "${mpirun[@]}" -np 2 "$forage" resume --db mkilled.db --threads 1
+  same ranks-killed one.db mkilled.db
+
+  # A rank that answers for another epoch's job: refused, nothing of it stored.
+  expect wrong-epoch 1 "returned a world epoch for job hash" \
+    env FORAGE_FAULT_WRONG_GENOME=1 "${mpirun[@]}" -np 2 "$forage" world --config batch.toml --seeds 1-3 --db wrong.db --threads 1
+  grep -q "refused, nothing of it is stored" out && pass || fail "wrong epoch: $(tail -2 out)"
+  expect wrong-verify 0 "verified: no problem found" "$forage" verify --db wrong.db
+  expect wrong-resume 0 "" "$forage" resume --db wrong.db
+  same wrong one.db wrong.db
+fi
+
+finish
