@@ -72,6 +72,19 @@ Result<uint64_t> Integer(const std::string& flag, const std::string& text, uint6
   return *v;
 }
 
+Result<std::pair<uint64_t, uint64_t>> SeedRange(const std::string& text) {
+  const size_t dash = text.find('-');
+  const std::string first = dash == std::string::npos ? text : text.substr(0, dash);
+  const std::string last = dash == std::string::npos ? text : text.substr(dash + 1);
+  Result<uint64_t> a = Integer("--seeds", first, 0, static_cast<uint64_t>(INT64_MAX));
+  Result<uint64_t> b = Integer("--seeds", last, 0, static_cast<uint64_t>(INT64_MAX));
+  if (!a.ok() || !b.ok() || *b < *a || *b - *a >= 1000) {
+    return Status::InvalidInput("--seeds: '" + EscapeControl(text) +
+                                "' is not A-B with A <= B, at most 1000 seeds (e.g. 1-5)");
+  }
+  return std::make_pair(*a, *b);
+}
+
 Result<int64_t> PositiveId(const std::string& what, const std::string& text) {
   std::optional<int64_t> v = ParseInt64(text);
   if (!v || *v < 1)

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "engine/sim/evaluator.h"
 #include "engine/util/status.h"
@@ -24,6 +25,9 @@ Result<std::unique_ptr<Evaluator>> EvaluatorFor(const std::string& threads_text)
 
 Result<uint64_t> Integer(const std::string& flag, const std::string& text, uint64_t lo,
                          uint64_t hi);
+// --seeds "A-B" or "A" (the assay's food seeds, a world batch's world seeds): A <= B, at most
+// 1000 seeds, each at most INT64_MAX.
+Result<std::pair<uint64_t, uint64_t>> SeedRange(const std::string& text);
 // Refuses an empty file name at parse time (`--out ''` must not mean "no output").
 const CLI::Validator& NonEmptyPath();
 

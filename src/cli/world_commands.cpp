@@ -141,27 +141,6 @@ Result<Seed> ResolveSeed(store::LineageStore* stored, const std::string& name,
   return seed;
 }
 
-// --seeds A-B (or one seed A): every seed from A to B, at most kMaxWorldBatch of them.
-Result<std::vector<uint64_t>> WorldSeeds(const std::string& text) {
-  const size_t dash = text.find('-');
-  const std::string first = text.substr(0, dash);
-  const std::string last = dash == std::string::npos ? first : text.substr(dash + 1);
-  Result<uint64_t> a = Integer("--seeds", first, 0, INT64_MAX);
-  Result<uint64_t> b = Integer("--seeds", last, 0, INT64_MAX);
-  if (first.empty() || last.empty() || !a.ok() || !b.ok() || *b < *a) {
-    return Status::InvalidInput("--seeds '" + EscapeControl(text) +
-                                "': expected A-B, seeds A <= B (for example 1-10), or one seed");
-  }
-  if (*b - *a >= run::kMaxWorldBatch) {
-    return Status::InvalidInput("--seeds " + text + ": " + std::to_string(*b - *a + 1) +
-                                " worlds; a batch holds at most " +
-                                std::to_string(run::kMaxWorldBatch) + " (split it in several)");
-  }
-  std::vector<uint64_t> seeds;
-  for (uint64_t v = *a; v <= *b; ++v) seeds.push_back(v);
-  return seeds;
-}
-
 // Where a command's world epochs run: every rank of an MPI job, else this process's threads.
 Result<std::unique_ptr<run::WorldEpochRunner>> WorldRunner(unsigned threads, size_t worlds) {
   if (run::Mpi().active) return run::MakeMpiWorldRunner(threads);
@@ -186,9 +165,9 @@ int RunWorld(const WorldOptions& o) {
   }
   std::vector<uint64_t> seeds;
   if (!o.seeds.empty()) {
-    Result<std::vector<uint64_t>> parsed = WorldSeeds(o.seeds);
-    if (!parsed.ok()) return Fail(parsed.status());
-    seeds = std::move(parsed).value();
+    Result<std::pair<uint64_t, uint64_t>> range = SeedRange(o.seeds);
+    if (!range.ok()) return Fail(range.status());
+    for (uint64_t v = range->first; v <= range->second; ++v) seeds.push_back(v);
     config->seed = seeds.front();
   }
   if (!o.seed.empty()) {

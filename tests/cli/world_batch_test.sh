@@ -118,16 +118,17 @@ bad() {  # bad NAME FRAGMENT ARGS...
   expect "$name" 1 "$fragment" "$forage" world --config batch.toml --db bad.db "$@"
   [ ! -e bad.db ] && pass || { fail "$name left bad.db behind"; rm -f bad.db; }
 }
-bad seeds-reversed "--seeds '5-3': expected A-B, seeds A <= B" --seeds 5-3
-bad seeds-word "--seeds 'x': expected A-B" --seeds x
+not_range="' is not A-B with A <= B, at most 1000 seeds (e.g. 1-5)"
+bad seeds-reversed "--seeds: '5-3$not_range" --seeds 5-3
+bad seeds-word "--seeds: 'x$not_range" --seeds x
 bad seeds-empty "--seeds: an empty value" --seeds ''
-bad seeds-negative "--seeds '-3': expected A-B" --seeds=-3
-bad seeds-three "--seeds '1-2-3': expected A-B" --seeds 1-2-3
-bad seeds-open "--seeds '4-': expected A-B" --seeds 4-
-bad seeds-huge "--seeds '1-18446744073709551616': expected A-B" --seeds 1-18446744073709551616
-bad seeds-many "2000 worlds; a batch holds at most 1000" --seeds 1-2000
+bad seeds-negative "--seeds: '-3$not_range" --seeds=-3
+bad seeds-three "--seeds: '1-2-3$not_range" --seeds 1-2-3
+bad seeds-open "--seeds: '4-$not_range" --seeds 4-
+bad seeds-huge "--seeds: '1-18446744073709551616$not_range" --seeds 1-18446744073709551616
+bad seeds-many "--seeds: '1-1001$not_range" --seeds 1-1001
 bad seeds-and-seed "--seed 4 and --seeds 1-2: give one" --seed 4 --seeds 1-2
-bad seeds-control "--seeds '1-2\x1b[31m': expected A-B" --seeds $'1-2\e[31m'
+bad seeds-control "--seeds: '1-2\x1b[31m$not_range" --seeds $'1-2\e[31m'
 
 if [ "$with_mpi" = mpi ]; then
   # OpenMPI refuses root unless told twice; CI runs as root. Oversubscribe: 3 ranks on 2 cores.
