@@ -187,9 +187,10 @@ int RunMerge(const StoreOptions& o) {
     return FailOrStopped(merged.status(), "the same forage merge command (" + ShellWord(o.db) +
                                               (existed ? " is as it was)" : " was not made)"));
   }
-  std::printf("merged %u shard(s) of experiment %lld into %s: %u run(s), %llu organism(s)\n",
-              merged->shards, static_cast<long long>(merged->experiment_id),
-              EscapeControl(o.db).c_str(), merged->runs,
+  std::printf("merged %u shard(s) of %s %lld into %s: %u %s, %llu organism(s)\n", merged->shards,
+              merged->worlds ? "the world batch from experiment" : "experiment",
+              static_cast<long long>(merged->experiment_id), EscapeControl(o.db).c_str(),
+              merged->runs, merged->worlds ? "world(s)" : "run(s)",
               static_cast<unsigned long long>(merged->organisms));
   return 0;
 }
@@ -242,7 +243,9 @@ void AddCheckCommands(CLI::App& app, int* exit_code) {
   verify->callback([o, exit_code] { *exit_code = RunVerify(*o); });
 
   CLI::App* merge = app.add_subcommand(
-      "merge", "Append the finished shards of a job array (evolve --shard) into one store");
+      "merge",
+      "Append the finished shards of a job array (evolve --shard, world --seeds --shard) into "
+      "one store");
   AddDb(merge, *o);
   merge->add_option("shards", o->shards, "Shard stores, in any order")
       ->required()

@@ -10,6 +10,7 @@
 #include "cli/file_input.h"
 #include "cli/interrupts.h"
 #include "cli/output_file.h"
+#include "cli/store_options.h"
 #include "cli/table_output.h"
 #include "engine/genome/description.h"
 #include "engine/genome/genome_check.h"
@@ -32,7 +33,7 @@ namespace {
 struct WorldOptions {
   std::string db = "lineage.db";
   std::string config_file;
-  std::string seconds, seed, seeds, epoch, run;
+  std::string seconds, seed, seeds, shard, epoch, run;
   std::string threads = "0";
 };
 
@@ -170,6 +171,21 @@ int RunWorld(const WorldOptions& o) {
     for (uint64_t v = range->first; v <= range->second; ++v) seeds.push_back(v);
     config->seed = seeds.front();
   }
+  std::optional<store::ShardOf> shard;
+  if (!o.shard.empty()) {
+    if (seeds.empty()) {
+      return Fail(Status::InvalidInput("--shard " + EscapeControl(o.shard) +
+                                       ": a shard runs some worlds of a batch; give --seeds A-B"));
+    }
+    Result<run::Shard> parsed = store_command::ParseShard(o.shard);
+    if (!parsed.ok()) return Fail(parsed.status());
+    if (parsed->count > seeds.size()) {
+      return Fail(Status::InvalidInput(
+          "--shard " + o.shard + ": a batch of " + std::to_string(seeds.size()) +
+          " world(s) has at most that many shards (each shard runs a world)"));
+    }
+    shard = store::ShardOf{parsed->index, parsed->count};
+  }
   if (!o.seed.empty()) {
     Result<uint64_t> v = Integer("--seed", o.seed, 0, INT64_MAX);
     if (!v.ok()) return Fail(v.status());
@@ -270,10 +286,12 @@ int RunWorld(const WorldOptions& o) {
   };
   if (seeds.empty()) seeds.push_back(config->seed);
   // The runner first: under mpirun every rank must be answering before anything is stored.
-  Result<std::unique_ptr<run::WorldEpochRunner>> runner = WorldRunner(*threads, seeds.size());
+  const size_t in_shard =
+      shard ? (seeds.size() - shard->index + shard->count - 1) / shard->count : seeds.size();
+  Result<std::unique_ptr<run::WorldEpochRunner>> runner = WorldRunner(*threads, in_shard);
   if (!runner.ok()) return Fail(runner.status());
   Result<std::vector<int64_t>> runs = run::FoundStoredWorlds(
-      **s, setup, seed->description_text, stored(*seed), stored(*rival), plugins, seeds);
+      **s, setup, seed->description_text, stored(*seed), stored(*rival), plugins, seeds, shard);
   if (!runs.ok()) return Fail(runs.status());
   // "10 clones of organism 56545 (food-blind)", and the rival's the same way.
   const auto group = [](uint32_t n, const Seed& from, const std::string& file, WorldControl c) {
@@ -292,10 +310,19 @@ int RunWorld(const WorldOptions& o) {
                                             : config->rival_genome,
                                         config->rival_control);
   }
-  const std::string where = runs->size() == 1 ? "world " + std::to_string(runs->front())
-                                              : "worlds " + std::to_string(runs->front()) + "-" +
-                                                    std::to_string(runs->back()) + " (seeds " +
-                                                    o.seeds + ", on " + (*runner)->Describe() + ")";
+  // "world 4", "worlds 1-10 (seeds 1-10, on ...)", "worlds 2, 5, 8 (seeds 1-9, shard 1/3, ...)"
+  std::string where = runs->size() == 1 ? "world " : "worlds ";
+  if (shard && runs->size() > 1) {
+    for (size_t i = 0; i < runs->size(); ++i)
+      where += (i == 0 ? "" : ", ") + std::to_string((*runs)[i]);
+  } else {
+    where += std::to_string(runs->front());
+    if (runs->size() > 1) where += "-" + std::to_string(runs->back());
+  }
+  if (!o.seeds.empty()) {
+    where += " (seeds " + o.seeds + (shard ? ", shard " + o.shard : std::string()) + ", on " +
+             (*runner)->Describe() + ")";
+  }
   std::fprintf(stderr, "%s: %s on %s m x %s m, %s s\n", where.c_str(), founders.c_str(),
                FormatDouble(config->size).c_str(), FormatDouble(config->size).c_str(),
                FormatDouble(config->seconds).c_str());
@@ -311,8 +338,7 @@ int RunWorld(const WorldOptions& o) {
   for (int64_t run : *runs) {
     Result<store::WorldRecord> done = store::FindWorld(**s, run);
     if (!done.ok()) return Fail(done.status());
-    const std::string seed_of =
-        runs->size() == 1 ? "" : " (seed " + std::to_string(done->seed) + ")";
+    const std::string seed_of = o.seeds.empty() ? "" : " (seed " + std::to_string(done->seed) + ")";
     std::printf(
         "world %lld%s %s after %s s: %llu organisms alive in %s\n", static_cast<long long>(run),
         seed_of.c_str(), done->outcome.empty() ? "stopped" : done->outcome.c_str(),
@@ -446,6 +472,11 @@ void AddWorldCommands(CLI::App& app, int* exit_code) {
       ->add_option("--seeds", o->seeds,
                    "Run one world per seed, A to B, at once (on every MPI rank under mpirun)")
       ->type_name("A-B");
+  world
+      ->add_option("--shard", o->shard,
+                   "Run only the batch's worlds i with i mod N = I, into a store of its own, "
+                   "numbered as in the whole batch; forage merge joins the N shards")
+      ->type_name("I/N");
   world
       ->add_option("--threads", o->threads,
                    "Threads (per rank under mpirun): worlds at once, or an island world's "

@@ -70,17 +70,27 @@ Result<std::vector<int64_t>> FoundStoredWorlds(store::LineageStore& store, const
                                                const std::string& description_text,
                                                const WorldSeed& seed, const WorldSeed& rival,
                                                const std::vector<store::PluginUse>& plugins,
-                                               const std::vector<uint64_t>& seeds) {
+                                               const std::vector<uint64_t>& seeds,
+                                               std::optional<store::ShardOf> shard) {
   if (seeds.empty() || seeds.size() > kMaxWorldBatch) {
     return Status::InvalidInput("a batch holds 1 to " + std::to_string(kMaxWorldBatch) +
                                 " worlds, not " + std::to_string(seeds.size()));
+  }
+  if (shard && (shard->count == 0 || shard->index >= shard->count || shard->count > seeds.size())) {
+    return Status::InvalidInput("--shard " + std::to_string(shard->index) + "/" +
+                                std::to_string(shard->count) + ": a batch of " +
+                                std::to_string(seeds.size()) +
+                                " world(s) has at most that many shards (each shard runs a world)");
   }
   Result<OrganismId> first = store.NextOrganismId();
   if (!first.ok()) return first.status();
   Result<int64_t> run = store.NextRunId();
   if (!run.ok()) return run.status();
+  Result<int64_t> first_experiment = store.NextExperimentId();
+  if (!first_experiment.ok()) return first_experiment.status();
   std::vector<store::WorldFounding> worlds;
   for (size_t i = 0; i < seeds.size(); ++i) {
+    if (shard && i % shard->count != shard->index) continue;
     WorldSetup one = setup;
     one.config.seed = seeds[i];
     store::WorldFounding w;
@@ -88,6 +98,8 @@ Result<std::vector<int64_t>> FoundStoredWorlds(store::LineageStore& store, const
         FoundWorld(one, seed, rival, first->value() + i * kWorldIdBlock, w.founders);
     if (!state.ok()) return state.status().WithContext("world seed " + std::to_string(seeds[i]));
     const WorldConfig& c = one.config;
+    w.experiment_id = *first_experiment + static_cast<int64_t>(i);
+    w.run_id = *run + static_cast<int64_t>(i);
     w.name = c.name;
     w.config_text = CanonicalWorldText(c);
     w.description_text = description_text;
@@ -100,7 +112,16 @@ Result<std::vector<int64_t>> FoundStoredWorlds(store::LineageStore& store, const
     w.state = std::move(state).value();
     worlds.push_back(std::move(w));
   }
-  return store::CreateWorlds(store, *run, worlds);
+  store::ExecutionStart marker;
+  marker.command = "world";
+  if (shard) {
+    marker.shard_index = shard->index;
+    marker.shard_count = shard->count;
+  }
+  if (Status s = store::CreateWorlds(store, worlds, shard ? &marker : nullptr); !s.ok()) return s;
+  std::vector<int64_t> runs;
+  for (const store::WorldFounding& w : worlds) runs.push_back(w.run_id);
+  return runs;
 }
 
 Result<int64_t> FoundStoredWorld(store::LineageStore& store, const WorldSetup& setup,

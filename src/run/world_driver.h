@@ -38,13 +38,16 @@ Result<int64_t> FoundStoredWorld(store::LineageStore& store, const WorldSetup& s
                                  const std::vector<store::PluginUse>& plugins = {});
 
 // Founds one world of `setup` per seed of `seeds` (world.seed replaced) as one batch, in one
-// transaction: world i's experiment and run follow world i-1's, its ids its block above. A
-// batch of one is numbered as FoundStoredWorld numbers a world. Returns the runs in order.
+// transaction: world i's experiment and run are the store's next + i, its ids its block above.
+// A batch of one is numbered as FoundStoredWorld numbers a world. With `shard` I/N, only the
+// worlds i with i mod N = I, numbered as in the whole batch, so that `forage merge` of the N
+// shards is the whole batch's store (the store is marked a shard). Returns the runs in order.
 Result<std::vector<int64_t>> FoundStoredWorlds(store::LineageStore& store, const WorldSetup& setup,
                                                const std::string& description_text,
                                                const WorldSeed& seed, const WorldSeed& rival,
                                                const std::vector<store::PluginUse>& plugins,
-                                               const std::vector<uint64_t>& seeds);
+                                               const std::vector<uint64_t>& seeds,
+                                               std::optional<store::ShardOf> shard = std::nullopt);
 
 // A stored world and the epoch it is to reach.
 struct WorldGoal {

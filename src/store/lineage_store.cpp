@@ -315,14 +315,15 @@ Result<int64_t> LineageStore::CreateExperiment(const std::string& name,
                                                const std::string& config_text,
                                                const std::string& description_text,
                                                const std::vector<PluginUse>& plugins,
-                                               const ExecutionStart* start, int64_t* execution) {
+                                               const ExecutionStart* start, int64_t* execution,
+                                               std::optional<int64_t> wanted_id) {
   Result<Transaction> txn = Transaction::Begin(db_);
   if (!txn.ok()) return txn.status();
   Result<Statement> s = db_.Prepare(
       "INSERT INTO experiments (name, config_text, config_hash, description_text, "
-      "description_hash, "
-      "engine_version, build) VALUES (?, ?, ?, ?, ?, ?, ?)");
+      "description_hash, engine_version, build, id) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
   if (!s.ok()) return s.status();
+  s->BindOptional(8, wanted_id);
   s->Bind(1, name)
       .Bind(2, config_text)
       .Bind(3, Xxh128Hex(config_text))
@@ -671,6 +672,10 @@ Result<std::vector<int64_t>> Ints(Database& db, const std::string& sql,
 }
 
 }  // namespace
+
+Result<int64_t> LineageStore::NextExperimentId() {
+  return db_.QueryInt("SELECT COALESCE(MAX(id), 0) + 1 FROM experiments");
+}
 
 Result<std::vector<int64_t>> LineageStore::ExperimentIds() {
   // By its text, so that a world's experiment killed before its run was stored is not one.

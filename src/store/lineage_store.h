@@ -72,12 +72,15 @@ class LineageStore {
   const std::string& path() const { return path_; }
 
   // The experiment and the plugins it uses, sealed together; with `start`, the execution that
-  // creates it too (executions.h), in the same transaction, its id in `execution`.
+  // creates it too (executions.h), in the same transaction, its id in `execution`. Numbered
+  // `id` when given (it must be free: a world batch's shard numbers as the whole batch), else
+  // the next.
   Result<int64_t> CreateExperiment(const std::string& name, const std::string& config_text,
                                    const std::string& description_text,
                                    const std::vector<PluginUse>& plugins = {},
                                    const ExecutionStart* start = nullptr,
-                                   int64_t* execution = nullptr);
+                                   int64_t* execution = nullptr,
+                                   std::optional<int64_t> id = std::nullopt);
   // The run row (numbered `run_id`, which must be free), generation 0 (its food seed and
   // offsets) and its population, in one transaction.
   Result<int64_t> CreateRun(int64_t run_id, int64_t experiment_id, uint32_t repeat, uint64_t seed,
@@ -109,6 +112,8 @@ class LineageStore {
   // What replay, verify and resume read: the experiments of evolution (a world's experiment,
   // whose config is a world config, is not one; world_store.h reads those).
   Result<std::vector<int64_t>> ExperimentIds();
+  // The id the next experiment gets, worlds' included.
+  Result<int64_t> NextExperimentId();
   // The build fingerprint an experiment was written by.
   Result<std::string> ExperimentBuild(int64_t experiment_id);
   // Every distinct build fingerprint in the store.

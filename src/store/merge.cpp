@@ -8,6 +8,7 @@
 #include "engine/evolve/experiment_config.h"
 #include "engine/sim/build_fingerprint.h"
 #include "engine/util/stop_request.h"
+#include "engine/world/world_config.h"
 #include "store/file_identity.h"
 #include "store/genome_rows.h"
 #include "store/integrity.h"
@@ -119,14 +120,19 @@ Status Describe(Shard& s) {
 
 // A merged store must verify: a shard whose rows were altered after they were sealed is
 // refused before anything of it is copied.
-Status CheckWhole(Shard& s) {
+Status CheckWhole(const std::string& path, LineageStore& store) {
   size_t count = 0;
   std::string first;
-  std::vector<StoreCheck> checks = CheckStore(*s.store);
-  Result<std::vector<RunInfo>> runs = s.store->Runs();
+  std::vector<StoreCheck> checks = CheckStore(store);
+  Result<std::vector<RunInfo>> runs = store.Runs();
   if (!runs.ok()) return runs.status();
   for (const RunInfo& run : *runs) {
-    for (StoreCheck& c : CheckRun(*s.store, run)) checks.push_back(std::move(c));
+    for (StoreCheck& c : CheckRun(store, run)) checks.push_back(std::move(c));
+  }
+  Result<std::vector<WorldRecord>> worlds = Worlds(store);
+  if (!worlds.ok()) return worlds.status();
+  for (const WorldRecord& world : *worlds) {
+    for (StoreCheck& c : CheckWorld(store, world)) checks.push_back(std::move(c));
   }
   for (const StoreCheck& check : checks) {
     for (const std::string& problem : check.problems) {
@@ -134,9 +140,9 @@ Status CheckWhole(Shard& s) {
     }
   }
   if (count == 0) return Status::Ok();
-  return Status::InvalidInput(s.path + ": verify finds " + std::to_string(count) +
+  return Status::InvalidInput(path + ": verify finds " + std::to_string(count) +
                               " problem(s) in this shard (first: " + first +
-                              "); nothing was merged. 'forage verify --db " + s.path +
+                              "); nothing was merged. 'forage verify --db " + path +
                               "' lists them");
 }
 
@@ -237,20 +243,29 @@ Status CopyMerged(Database& from, Database& to, Merge how, int64_t key) {
 
 // Opens every shard to read, refusing the output itself, a file given twice and a shard that
 // is not whole; sorted by shard index.
-Result<std::vector<Shard>> OpenShards(const LineageStore& out,
-                                      const std::vector<std::string>& paths) {
+// Refuses the output itself among the shards, and a file given twice (by any two paths).
+Status CheckPaths(const LineageStore& out, const std::vector<std::string>& paths) {
   const std::optional<FileIdentity> out_file = IdentityOf(out.path());
-  std::vector<Shard> shards;
-  for (const std::string& path : paths) {
-    const std::optional<FileIdentity> id = IdentityOf(path);
+  for (size_t i = 0; i < paths.size(); ++i) {
+    const std::optional<FileIdentity> id = IdentityOf(paths[i]);
     if (id && out_file && *id == *out_file) {
-      return Status::InvalidInput(path + ": is the output store itself; merge into another file");
+      return Status::InvalidInput(paths[i] +
+                                  ": is the output store itself; merge into another file");
     }
-    for (const Shard& seen : shards) {
-      if (id && IdentityOf(seen.path) == id) {
-        return Status::InvalidInput(path + ": is given twice (also as " + seen.path + ")");
+    for (size_t j = 0; j < i; ++j) {
+      if (id && IdentityOf(paths[j]) == id) {
+        return Status::InvalidInput(paths[i] + ": is given twice (also as " + paths[j] + ")");
       }
     }
+  }
+  return Status::Ok();
+}
+
+Result<std::vector<Shard>> OpenShards(const LineageStore& out,
+                                      const std::vector<std::string>& paths) {
+  if (Status st = CheckPaths(out, paths); !st.ok()) return st;
+  std::vector<Shard> shards;
+  for (const std::string& path : paths) {
     Result<std::unique_ptr<LineageStore>> store =
         LineageStore::Open(path, LineageStore::Mode::kRead);
     if (!store.ok()) return store.status();
@@ -258,7 +273,7 @@ Result<std::vector<Shard>> OpenShards(const LineageStore& out,
     s.path = path;
     s.store = std::move(store).value();
     if (Status st = Describe(s); !st.ok()) return st;
-    if (Status st = CheckWhole(s); !st.ok()) return st;
+    if (Status st = CheckWhole(s.path, *s.store); !st.ok()) return st;
     shards.push_back(std::move(s));
   }
   std::sort(shards.begin(), shards.end(),
@@ -405,11 +420,304 @@ Result<MergeReport> CopyShards(LineageStore& out, const std::vector<Shard>& shar
   return report;
 }
 
+// ---- Shards of a world batch (forage world --seeds A-B --shard I/N) ----
+
+constexpr uint64_t kWorldIdBlock = uint64_t{1} << 32;  // run/world_driver.h's block of ids
+
+// One shard of a world batch: its mark (the executions row its founding wrote) and the batch's
+// worlds it holds, by run.
+struct WorldShard {
+  std::string path;
+  std::unique_ptr<LineageStore> store;
+  ShardOf of;
+  int64_t first_experiment = 0;  // the mark's: its first world's experiment
+  std::vector<WorldRecord> worlds;
+  std::vector<uint64_t> first_ids;  // each world's first founder
+  std::string setting;              // the batch's config with the seed set aside, description,
+                                    // engine, build and plugins: the same in every world
+};
+
+// The world batch shard a store was made as, if it is one.
+Result<std::optional<std::pair<int64_t, ShardOf>>> WorldShardMark(LineageStore& store) {
+  Result<Statement> s = StoreAccess::Db(store).Prepare(
+      "SELECT experiment_id, shard_index, shard_count FROM executions WHERE event = 'start' AND "
+      "command = 'world' AND shard_count IS NOT NULL ORDER BY id");
+  if (!s.ok()) return s.status();
+  std::optional<std::pair<int64_t, ShardOf>> mark;
+  for (;;) {
+    Result<bool> row = s->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) return mark;
+    if (mark) {
+      return Status::InvalidInput(store.path() +
+                                  ": holds two world batch shards; a shard store holds one");
+    }
+    mark = std::make_pair(
+        s->Int(0), ShardOf{static_cast<uint32_t>(s->Int(1)), static_cast<uint32_t>(s->Int(2))});
+  }
+}
+
+// What must be the same in every world of the batch, whatever its seed.
+Result<std::string> WorldSetting(Database& db, const WorldRecord& w, const std::string& where) {
+  Result<WorldConfig> config = ParseWorldConfig(w.config_text, where + ": stored config");
+  if (!config.ok()) return config.status();
+  config->seed = 0;
+  std::string setting = CanonicalWorldText(*config) + "\n" + w.description_text;
+  for (const char* query :
+       {"SELECT CAST(engine_version AS TEXT) FROM experiments WHERE id = ?",
+        "SELECT build FROM experiments WHERE id = ?",
+        "SELECT COALESCE(group_concat(name || ' ' || version || ' ' || file_hash, ', '), '') FROM "
+        "(SELECT * FROM experiment_plugins WHERE experiment_id = ? ORDER BY name)"}) {
+    Result<std::string> v = One(db, query, w.experiment_id);
+    if (!v.ok()) return v.status();
+    setting += "\n" + (std::string(query).find("build") != std::string::npos ? BuildOnly(*v) : *v);
+  }
+  return setting;
+}
+
+Result<WorldShard> OpenWorldShard(const std::string& path) {
+  Result<std::unique_ptr<LineageStore>> store = LineageStore::Open(path, LineageStore::Mode::kRead);
+  if (!store.ok()) return store.status();
+  WorldShard s;
+  s.path = path;
+  s.store = std::move(store).value();
+  Result<std::optional<std::pair<int64_t, ShardOf>>> mark = WorldShardMark(*s.store);
+  if (!mark.ok()) return mark.status();
+  if (!*mark) {
+    return Status::InvalidInput(path +
+                                ": is not a shard of a world batch (forage world --seeds A-B "
+                                "--shard I/N makes one)");
+  }
+  s.first_experiment = (*mark)->first;
+  s.of = (*mark)->second;
+  if (Status st = CheckWhole(path, *s.store); !st.ok()) return st;
+  Result<std::vector<WorldRecord>> worlds = Worlds(*s.store);
+  if (!worlds.ok()) return worlds.status();
+  Database& db = StoreAccess::Db(*s.store);
+  for (const WorldRecord& w : *worlds) {
+    if (w.experiment_id < s.first_experiment) continue;  // copied with the store it came from
+    if (w.outcome.empty() || w.ended_epoch != w.last_epoch) {
+      return Status::InvalidInput(
+          path + ": shard " + std::to_string(s.of.index) + "/" + std::to_string(s.of.count) +
+          " is unfinished (world " + std::to_string(w.run_id) + " has reached epoch " +
+          std::to_string(w.last_epoch) + "); run forage resume --db " + path + " first");
+    }
+    Result<int64_t> first =
+        db.QueryInt("SELECT MIN(organism_id) FROM world_births WHERE step = 0 AND run_id = " +
+                    std::to_string(w.run_id));
+    if (!first.ok()) return first.status();
+    Result<std::string> setting = WorldSetting(db, w, path);
+    if (!setting.ok()) return setting.status();
+    if (!s.setting.empty() && *setting != s.setting) {
+      return Status::InvalidInput(path + ": world " + std::to_string(w.run_id) +
+                                  " is set up otherwise than world " +
+                                  std::to_string(s.worlds.front().run_id) +
+                                  " (config, description, engine, build or plugins); the worlds "
+                                  "of a batch differ in their seed alone");
+    }
+    s.setting = *setting;
+    s.worlds.push_back(w);
+    s.first_ids.push_back(static_cast<uint64_t>(*first));
+  }
+  if (s.worlds.empty())
+    return Status::InvalidInput(path + ": its world batch shard holds no world");
+  return s;
+}
+
+// Where the whole batch is numbered from, as shard `s` says: world i's run, experiment, seed
+// and first organism id are these + i (+ i x the id block).
+struct BatchBases {
+  int64_t run = 0, experiment = 0;
+  uint64_t seed = 0, organism = 0;
+  bool operator==(const BatchBases&) const = default;
+};
+
+// Each world of shard s is world i = index + j x count of the batch: numbered from the bases.
+Result<BatchBases> ShardBases(const WorldShard& s) {
+  BatchBases b;
+  const WorldRecord& w0 = s.worlds.front();
+  const int64_t i0 = s.of.index;
+  b.run = w0.run_id - i0;
+  b.experiment = w0.experiment_id - i0;
+  b.seed = w0.seed - static_cast<uint64_t>(i0);
+  b.organism = s.first_ids.front() - static_cast<uint64_t>(i0) * kWorldIdBlock;
+  for (size_t j = 0; j < s.worlds.size(); ++j) {
+    const int64_t i = i0 + static_cast<int64_t>(j * s.of.count);
+    const WorldRecord& w = s.worlds[j];
+    const auto u = static_cast<uint64_t>(i);
+    if (w.run_id != b.run + i || w.experiment_id != b.experiment + i || w.seed != b.seed + u ||
+        s.first_ids[j] != b.organism + u * kWorldIdBlock) {
+      return Status::InvalidInput(s.path + ": world " + std::to_string(w.run_id) +
+                                  " is not numbered as world " + std::to_string(i) +
+                                  " of its batch (run, experiment, seed or first organism id)");
+    }
+  }
+  return b;
+}
+
+// All N shards, once each, of one batch, each with the worlds its index gives it.
+Result<BatchBases> CheckWorldShardsAgree(const std::vector<WorldShard>& shards) {
+  const WorldShard& first = shards.front();
+  Result<BatchBases> bases = ShardBases(first);
+  if (!bases.ok()) return bases.status();
+  size_t total = 0;
+  for (size_t k = 0; k < shards.size(); ++k) {
+    const WorldShard& s = shards[k];
+    total += s.worlds.size();
+    if (s.of.count != first.of.count) {
+      return Status::InvalidInput(s.path + ": is shard " + std::to_string(s.of.index) + "/" +
+                                  std::to_string(s.of.count) + ", " + first.path + " shard " +
+                                  std::to_string(first.of.index) + "/" +
+                                  std::to_string(first.of.count));
+    }
+    if (k > 0 && s.of.index == shards[k - 1].of.index) {
+      return Status::InvalidInput(s.path + ": shard " + std::to_string(s.of.index) + "/" +
+                                  std::to_string(s.of.count) + " is given twice (also " +
+                                  shards[k - 1].path + ")");
+    }
+    if (s.setting != first.setting) {
+      return Status::InvalidInput(s.path + ": its worlds are set up otherwise than " + first.path +
+                                  "'s (config, description, engine, build or "
+                                  "plugins); shards of one batch share them");
+    }
+    Result<BatchBases> b = ShardBases(s);
+    if (!b.ok()) return b.status();
+    if (!(*b == *bases)) {
+      return Status::InvalidInput(s.path + ": its worlds are numbered as another batch than " +
+                                  first.path +
+                                  "'s (its first run, experiment, seed or organism "
+                                  "id differs)");
+    }
+  }
+  for (uint32_t index = 0; index < first.of.count; ++index) {
+    bool present = false;
+    for (const WorldShard& s : shards) present = present || s.of.index == index;
+    if (!present) {
+      return Status::InvalidInput("merge: shard " + std::to_string(index) + "/" +
+                                  std::to_string(first.of.count) + " is missing");
+    }
+  }
+  for (const WorldShard& s : shards) {
+    const size_t expected = (total - s.of.index + s.of.count - 1) / s.of.count;
+    if (s.worlds.size() != expected) {
+      return Status::InvalidInput(
+          s.path + ": shard " + std::to_string(s.of.index) + "/" + std::to_string(s.of.count) +
+          " holds " + std::to_string(s.worlds.size()) + " world(s) of a batch of " +
+          std::to_string(total) + ", which gives it " + std::to_string(expected));
+    }
+  }
+  return bases;
+}
+
+// The output must hold what every shard held before the batch: its next experiment, run and
+// organism id are the batch's first.
+Status CheckWorldOutputMatches(LineageStore& out, const std::vector<WorldShard>& shards,
+                               const BatchBases& bases) {
+  Result<int64_t> experiment = out.NextExperimentId();
+  Result<int64_t> run = out.NextRunId();
+  Result<OrganismId> organism = out.NextOrganismId();
+  if (!experiment.ok()) return experiment.status();
+  if (!run.ok()) return run.status();
+  if (!organism.ok()) return organism.status();
+  if (*experiment != bases.experiment || *run != bases.run || organism->value() != bases.organism) {
+    return Status::InvalidInput(
+        out.path() + ": its next experiment, run and organism would be " +
+        std::to_string(*experiment) + ", " + std::to_string(*run) + " and " + organism->text() +
+        ", but the batch's first world is numbered " + std::to_string(bases.experiment) + ", " +
+        std::to_string(bases.run) + " and " + std::to_string(bases.organism) +
+        " (merge into the store the shards were made from, or into a new file)");
+  }
+  Database& to = StoreAccess::Db(out);
+  for (const WorldShard& s : shards) {
+    Database& from = StoreAccess::Db(*s.store);
+    for (int64_t e = 1; e < bases.experiment; ++e) {
+      Result<std::string> theirs = One(from, "SELECT config_hash FROM experiments WHERE id = ?", e);
+      Result<std::string> ours = One(to, "SELECT config_hash FROM experiments WHERE id = ?", e);
+      if (!theirs.ok()) return theirs.status();
+      if (!ours.ok()) return ours.status();
+      if (*theirs != *ours) {
+        return Status::InvalidInput(s.path + ": experiment " + std::to_string(e) +
+                                    " before the batch differs from " + out.path() + "'s");
+      }
+    }
+  }
+  return Status::Ok();
+}
+
+Result<MergeReport> CopyWorldShards(LineageStore& out, const std::vector<WorldShard>& shards,
+                                    const BatchBases& bases, const ExecutionStart& execution) {
+  Database& to = StoreAccess::Db(out);
+  Result<Transaction> txn = Transaction::Begin(to);
+  if (!txn.ok()) return txn.status();
+  MergeReport report;
+  report.experiment_id = bases.experiment;
+  report.shards = static_cast<uint32_t>(shards.size());
+  report.worlds = true;
+  for (const WorldShard& s : shards) {
+    Database& from = StoreAccess::Db(*s.store);
+    for (const WorldRecord& w : s.worlds) {
+      if (StopRequested() != 0) return Interrupted();
+      if (Status st = CopyMerged(from, to, Merge::kWithExperiment, w.experiment_id); !st.ok())
+        return st;
+      if (Status st = CopyGenomes(from, s.store->compact(), to, w.run_id); !st.ok()) return st;
+      if (Status st = CopyMerged(from, to, Merge::kWithRun, w.run_id); !st.ok()) return st;
+      ++report.runs;
+      Result<int64_t> n = from.QueryInt("SELECT COUNT(*) FROM organisms WHERE run_id = " +
+                                        std::to_string(w.run_id));
+      if (!n.ok()) return n.status();
+      report.organisms += static_cast<uint64_t>(*n);
+    }
+    Result<int64_t> offset = to.QueryInt("SELECT COALESCE(MAX(id), 0) FROM executions");
+    if (!offset.ok()) return offset.status();
+    if (Status st = CopyRows(from, to, "executions", "id >= ? ORDER BY id", 0, false, 2, *offset);
+        !st.ok())
+      return st;
+  }
+  if (StopRequested() != 0) return Interrupted();
+  ExecutionStart merge = execution;
+  merge.experiment_id = bases.experiment;
+  Result<int64_t> e = InsertExecutionStart(to, merge);
+  if (!e.ok()) return e.status();
+  if (Status st = txn->Commit(); !st.ok()) return st;
+  if (Status st = EndExecution(out, *e, 0, 0.0, "completed"); !st.ok()) return st;
+  return report;
+}
+
+Result<MergeReport> MergeWorldShards(LineageStore& out, const std::vector<std::string>& paths,
+                                     const ExecutionStart& execution) {
+  std::vector<WorldShard> shards;
+  for (const std::string& path : paths) {
+    Result<WorldShard> s = OpenWorldShard(path);
+    if (!s.ok()) return s.status();
+    shards.push_back(std::move(s).value());
+  }
+  std::sort(shards.begin(), shards.end(),
+            [](const WorldShard& a, const WorldShard& b) { return a.of.index < b.of.index; });
+  Result<BatchBases> bases = CheckWorldShardsAgree(shards);
+  if (!bases.ok()) return bases.status();
+  if (StopRequested() != 0) return Interrupted();
+  if (Status st = CheckWorldOutputMatches(out, shards, *bases); !st.ok()) return st;
+  return CopyWorldShards(out, shards, *bases, execution);
+}
+
+// Whether the first shard is one of a world batch: the kind of merge.
+Result<bool> IsWorldBatchShard(const std::string& path) {
+  Result<std::unique_ptr<LineageStore>> store = LineageStore::Open(path, LineageStore::Mode::kRead);
+  if (!store.ok()) return store.status();
+  Result<std::optional<std::pair<int64_t, ShardOf>>> mark = WorldShardMark(**store);
+  if (!mark.ok()) return mark.status();
+  return mark->has_value();
+}
+
 }  // namespace
 
 Result<MergeReport> MergeShards(LineageStore& out, const std::vector<std::string>& paths,
                                 const ExecutionStart& execution) {
   if (paths.empty()) return Status::InvalidInput("merge: no shard given");
+  if (Status st = CheckPaths(out, paths); !st.ok()) return st;
+  Result<bool> worlds = IsWorldBatchShard(paths.front());
+  if (!worlds.ok()) return worlds.status();
+  if (*worlds) return MergeWorldShards(out, paths, execution);
   Result<std::vector<Shard>> shards = OpenShards(out, paths);
   if (!shards.ok()) return shards.status();
   if (Status s = CheckShardsAgree(*shards); !s.ok()) return s;

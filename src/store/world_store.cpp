@@ -157,24 +157,26 @@ Status CreateWorldRun(LineageStore& store, int64_t run_id, int64_t experiment_id
   return txn->Commit();
 }
 
-Result<std::vector<int64_t>> CreateWorlds(LineageStore& store, int64_t first_run,
-                                          const std::vector<WorldFounding>& worlds) {
+Status CreateWorlds(LineageStore& store, const std::vector<WorldFounding>& worlds,
+                    const ExecutionStart* shard) {
   Result<Transaction> txn = Transaction::Begin(StoreAccess::Db(store));
   if (!txn.ok()) return txn.status();
-  std::vector<int64_t> runs;
   for (const WorldFounding& w : worlds) {
-    Result<int64_t> experiment =
-        store.CreateExperiment(w.name, w.config_text, w.description_text, w.plugins);
+    Result<int64_t> experiment = store.CreateExperiment(
+        w.name, w.config_text, w.description_text, w.plugins, nullptr, nullptr, w.experiment_id);
     if (!experiment.ok()) return experiment.status();
-    const int64_t run = first_run + static_cast<int64_t>(runs.size());
-    if (Status s = CreateWorldRun(store, run, *experiment, w.seed, w.seed_organism, w.epoch_steps,
-                                  w.dt, w.planned_epochs, w.founders, w.state);
+    if (Status s = CreateWorldRun(store, w.run_id, *experiment, w.seed, w.seed_organism,
+                                  w.epoch_steps, w.dt, w.planned_epochs, w.founders, w.state);
         !s.ok())
       return s;
-    runs.push_back(run);
   }
-  if (Status s = txn->Commit(); !s.ok()) return s;
-  return runs;
+  if (shard != nullptr && !worlds.empty()) {
+    ExecutionStart start = *shard;
+    start.experiment_id = worlds.front().experiment_id;
+    Result<int64_t> e = InsertExecutionStart(StoreAccess::Db(store), start);
+    if (!e.ok()) return e.status();
+  }
+  return txn->Commit();
 }
 
 Result<std::optional<uint64_t>> FirstIdTakenFrom(LineageStore& store, int64_t run_id,

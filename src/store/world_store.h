@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/world/world.h"
+#include "store/executions.h"
 #include "store/lineage_store.h"
 #include "store/table.h"
 
@@ -37,9 +38,10 @@ Status CreateWorldRun(LineageStore& store, int64_t run_id, int64_t experiment_id
                       uint32_t planned_epochs, const WorldEvents& founders,
                       const WorldState& state);
 
-// A world to found: its experiment (name, canonical config, description, plugins) and its
-// run's commit 0 (as CreateWorldRun takes it).
+// A world to found: its experiment (numbered `experiment_id`: name, canonical config,
+// description, plugins) and its run's commit 0 (as CreateWorldRun takes it).
 struct WorldFounding {
+  int64_t experiment_id = 0, run_id = 0;
   std::string name, config_text, description_text;
   std::vector<PluginUse> plugins;
   uint64_t seed = 0;
@@ -52,9 +54,10 @@ struct WorldFounding {
 };
 
 // Founds every world, in order, in one transaction, so that a batch is in the store whole or
-// not at all: world i's experiment is made after world i-1's, and its run is `first_run + i`.
-Result<std::vector<int64_t>> CreateWorlds(LineageStore& store, int64_t first_run,
-                                          const std::vector<WorldFounding>& worlds);
+// not at all; with `shard`, its execution's start row too (the mark of a world batch's shard,
+// which merge reads), naming the first world's experiment.
+Status CreateWorlds(LineageStore& store, const std::vector<WorldFounding>& worlds,
+                    const ExecutionStart* shard = nullptr);
 
 // The smallest organism id at or above `from` that a run other than `run_id` holds: where a
 // world's births must stop (its id block ends there).

@@ -3,8 +3,10 @@
 # threads, and (with "mpi") on 2 and 3 MPI ranks gives the same store row for row and the same
 # content hash; a batch killed with -9 (also under mpirun) or stopped with SIGINT resumes to
 # it; a rank that answers for another epoch is refused with nothing of it stored; each world of
-# a batch lives as the single world of its seed does (only its organism ids differ); bad
-# --seeds are refused, naming the value, with no store made.
+# a batch lives as the single world of its seed does (only its organism ids differ); the
+# batch's job-array shards merge, in any order, to the same store, and merge refuses a missing,
+# doubled, unfinished or foreign shard; bad --seeds and --shard are refused, naming the value,
+# with no store made.
 # Usage: world_batch_test.sh FORAGE_BINARY SOURCE_DIR [mpi]
 set -u
 forage=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
@@ -111,6 +113,43 @@ rc=$?
 expect resume-stopped 0 "" "$forage" resume --db stopped.db
 same stopped one.db stopped.db
 
+# ---- job-array shards of the batch, merged in any order: the same store ----
+for k in 0 1; do
+  "$forage" world --config batch.toml --seeds 1-3 --shard "$k/2" --db "shard-$k.db" --threads 1 >"shard-$k.out" 2>&1 ||
+    fail "shard $k/2: $(tail -2 "shard-$k.out")"
+done
+grep -q "worlds 1, 3 (seeds 1-3, shard 0/2" shard-0.out && pass || fail "shard 0/2 does not run worlds 1 and 3: $(grep -m1 seeds shard-0.out)"
+[ "$(sqlite3 shard-1.db 'SELECT group_concat(id) FROM runs')" = 2 ] && pass || fail "shard 1/2 holds runs $(sqlite3 shard-1.db 'SELECT group_concat(id) FROM runs')"
+expect merge 0 "merged 2 shard(s) of the world batch from experiment 1 into merged.db: 3 world(s)" \
+  "$forage" merge --db merged.db shard-1.db shard-0.db
+same merged one.db merged.db
+[ "$(content merged.db)" = "$h" ] && pass || fail "merged: content hash $(content merged.db), not $h"
+merge_bad() {  # merge_bad NAME FRAGMENT SHARD...
+  local name=$1 fragment=$2
+  shift 2
+  expect "$name" 1 "$fragment" "$forage" merge --db m2.db "$@"
+  [ ! -e m2.db ] && pass || { fail "$name left m2.db behind"; rm -f m2.db; }
+}
+merge_bad merge-missing "merge: shard 0/2 is missing" shard-1.db
+merge_bad merge-twice "shard-1.db: is given twice (also as shard-1.db)" shard-0.db shard-1.db "$work/shard-1.db"
+merge_bad merge-not-shard "one.db: is not a shard of a world batch" shard-0.db one.db
+merge_bad merge-evolution "one.db: is not a shard" one.db shard-0.db
+"$forage" world --config batch.toml --seeds 1-3 --shard 1/2 --seconds 8 --db other-1.db --threads 1 >/dev/null 2>&1 || fail "shard of another length"
+merge_bad merge-other-setup "other-1.db: its worlds are set up otherwise than shard-0.db's" shard-0.db other-1.db
+expect merge-into-full 1 "but the batch's first world is numbered 1, 1 and 1 (merge into the store the shards were made from" \
+  "$forage" merge --db one.db shard-0.db shard-1.db
+# A shard stopped part way: refused until resumed, which runs its own worlds only.
+"$forage" world --config batch.toml --seeds 1-3 --shard 0/2 --db part-0.db --threads 1 >/dev/null 2>&1 &
+pid=$!
+wait_epochs part-0.db 2 $pid
+kill -INT $pid
+wait $pid
+merge_bad merge-unfinished "part-0.db: shard 0/2 is unfinished (world 1 has reached epoch" part-0.db shard-1.db
+expect resume-shard 0 "" "$forage" resume --db part-0.db
+[ "$(sqlite3 part-0.db 'SELECT group_concat(run_id) FROM worlds')" = "1,3" ] && pass || fail "the resumed shard holds worlds $(sqlite3 part-0.db 'SELECT group_concat(run_id) FROM worlds')"
+expect merge-resumed 0 "merged 2 shard(s)" "$forage" merge --db m3.db shard-1.db part-0.db
+same merged-resumed one.db m3.db
+
 # ---- bad --seeds: refused before any store is made ----
 bad() {  # bad NAME FRAGMENT ARGS...
   local name=$1 fragment=$2
@@ -128,6 +167,9 @@ bad seeds-open "--seeds: '4-$not_range" --seeds 4-
 bad seeds-huge "--seeds: '1-18446744073709551616$not_range" --seeds 1-18446744073709551616
 bad seeds-many "--seeds: '1-1001$not_range" --seeds 1-1001
 bad seeds-and-seed "--seed 4 and --seeds 1-2: give one" --seed 4 --seeds 1-2
+bad shard-no-seeds "--shard 0/2: a shard runs some worlds of a batch; give --seeds A-B" --shard 0/2
+bad shard-too-many "--shard 0/4: a batch of 3 world(s) has at most that many shards" --seeds 1-3 --shard 0/4
+bad shard-index "--shard: '2/2' is not I/N with 0 <= I < N" --seeds 1-3 --shard 2/2
 bad seeds-control "--seeds: '1-2\x1b[31m$not_range" --seeds $'1-2\e[31m'
 
 if [ "$with_mpi" = mpi ]; then
