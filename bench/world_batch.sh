@@ -16,16 +16,16 @@ trap 'rm -rf "$work"' EXIT
 cp "$here/../examples/foragers/stage1-forager-56545.genome" "$work/steerer.genome"
 sed -e 's/^seed = "best"/seed = ""\ngenome = "steerer.genome"/' \
   "$here/../experiments/world/default.toml" > "$work/steerer.toml"
-args=(world --config "$work/steerer.toml" --seeds 1-4 --seconds 120)
-world_seconds=$((4 * 120))
-hashes=""
+args=(world --config "$work/steerer.toml" --seeds 1-4 --seconds "${SECONDS_PER_WORLD:-120}")
+world_seconds=$((4 * ${SECONDS_PER_WORLD:-120}))
 run() {  # run COMMAND...: prints seconds
   rm -f "$work/s.db"*
   local start end
   start=$(date +%s.%N)
   "$@" --db "$work/s.db" >/dev/null 2>&1
   end=$(date +%s.%N)
-  hashes+="$("$forage" verify --db "$work/s.db" | sed -n 's/^content hash.*: //p') "
+  # run is called in $(...): its hash goes to a file, not a variable of the caller
+  "$forage" verify --db "$work/s.db" | sed -n 's/^content hash.*: //p' >>"$work/hashes"
   echo "$end - $start" | bc
 }
 declare -A times
@@ -45,6 +45,6 @@ for row in "1 process x 1 thread:$one" "1 process x 2 threads:$threads" "2 ranks
   printf '%-26s %10.2f %18.2f %8.2f\n' "$name" "$t" "$(echo "$world_seconds / $t" | bc -l)" \
     "$(echo "$one / $t" | bc -l)"
 done
-distinct=$(tr ' ' '\n' <<<"$hashes" | grep . | sort -u)
+distinct=$(sort -u "$work/hashes")
 echo "content hash of every store: $distinct"
 [ "$(wc -l <<<"$distinct")" = 1 ]
