@@ -39,6 +39,14 @@ Result<std::string> One(Database& db, const std::string& sql, int64_t key) {
   return *row ? s->Text(0) : std::string();
 }
 
+// An experiment's plugins as one line: name, version and file hash of each, by name.
+Result<std::string> PluginsOf(Database& db, int64_t experiment) {
+  return One(db,
+             "SELECT COALESCE(group_concat(name || ' ' || version || ' ' || file_hash, ', '), '') "
+             "FROM (SELECT * FROM experiment_plugins WHERE experiment_id = ? ORDER BY name)",
+             experiment);
+}
+
 // The build without the machine it ran on: shards of one build may run on other CPUs.
 std::string BuildOnly(const std::string& fingerprint) {
   std::string out;
@@ -98,11 +106,7 @@ Status Describe(Shard& s) {
   Result<std::string> engine = text("CAST(engine_version AS TEXT)");
   if (!engine.ok()) return engine.status();
   s.engine_version = std::stoll(*engine);
-  Result<std::string> plugins = One(
-      db,
-      "SELECT COALESCE(group_concat(name || ' ' || version || ' ' || file_hash, ', '), '') FROM "
-      "(SELECT * FROM experiment_plugins WHERE experiment_id = ? ORDER BY name)",
-      s.experiment);
+  Result<std::string> plugins = PluginsOf(db, s.experiment);
   if (!plugins.ok()) return plugins.status();
   s.plugins = *plugins;
   Result<std::string> config = s.store->ExperimentConfigText(s.experiment);
@@ -241,8 +245,6 @@ Status CopyMerged(Database& from, Database& to, Merge how, int64_t key) {
   return Status::Ok();
 }
 
-// Opens every shard to read, refusing the output itself, a file given twice and a shard that
-// is not whole; sorted by shard index.
 // Refuses the output itself among the shards, and a file given twice (by any two paths).
 Status CheckPaths(const LineageStore& out, const std::vector<std::string>& paths) {
   const std::optional<FileIdentity> out_file = IdentityOf(out.path());
@@ -261,9 +263,9 @@ Status CheckPaths(const LineageStore& out, const std::vector<std::string>& paths
   return Status::Ok();
 }
 
-Result<std::vector<Shard>> OpenShards(const LineageStore& out,
-                                      const std::vector<std::string>& paths) {
-  if (Status st = CheckPaths(out, paths); !st.ok()) return st;
+// Opens every shard to read (CheckPaths has refused the output and doubles), refusing one that
+// is not whole; sorted by shard index.
+Result<std::vector<Shard>> OpenShards(const std::vector<std::string>& paths) {
   std::vector<Shard> shards;
   for (const std::string& path : paths) {
     Result<std::unique_ptr<LineageStore>> store =
@@ -462,17 +464,16 @@ Result<std::string> WorldSetting(Database& db, const WorldRecord& w, const std::
   Result<WorldConfig> config = ParseWorldConfig(w.config_text, where + ": stored config");
   if (!config.ok()) return config.status();
   config->seed = 0;
-  std::string setting = CanonicalWorldText(*config) + "\n" + w.description_text;
-  for (const char* query :
-       {"SELECT CAST(engine_version AS TEXT) FROM experiments WHERE id = ?",
-        "SELECT build FROM experiments WHERE id = ?",
-        "SELECT COALESCE(group_concat(name || ' ' || version || ' ' || file_hash, ', '), '') FROM "
-        "(SELECT * FROM experiment_plugins WHERE experiment_id = ? ORDER BY name)"}) {
-    Result<std::string> v = One(db, query, w.experiment_id);
-    if (!v.ok()) return v.status();
-    setting += "\n" + (std::string(query).find("build") != std::string::npos ? BuildOnly(*v) : *v);
-  }
-  return setting;
+  Result<std::string> engine =
+      One(db, "SELECT CAST(engine_version AS TEXT) FROM experiments WHERE id = ?", w.experiment_id);
+  if (!engine.ok()) return engine.status();
+  Result<std::string> build =
+      One(db, "SELECT build FROM experiments WHERE id = ?", w.experiment_id);
+  if (!build.ok()) return build.status();
+  Result<std::string> plugins = PluginsOf(db, w.experiment_id);
+  if (!plugins.ok()) return plugins.status();
+  return CanonicalWorldText(*config) + "\n" + w.description_text + "\n" + *engine + "\n" +
+         BuildOnly(*build) + "\n" + *plugins;
 }
 
 Result<WorldShard> OpenWorldShard(const std::string& path) {
@@ -718,7 +719,7 @@ Result<MergeReport> MergeShards(LineageStore& out, const std::vector<std::string
   Result<bool> worlds = IsWorldBatchShard(paths.front());
   if (!worlds.ok()) return worlds.status();
   if (*worlds) return MergeWorldShards(out, paths, execution);
-  Result<std::vector<Shard>> shards = OpenShards(out, paths);
+  Result<std::vector<Shard>> shards = OpenShards(paths);
   if (!shards.ok()) return shards.status();
   if (Status s = CheckShardsAgree(*shards); !s.ok()) return s;
   if (StopRequested() != 0) return Interrupted();
