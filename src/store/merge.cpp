@@ -376,6 +376,40 @@ Status CheckOutputMatches(LineageStore& out, const std::vector<Shard>& shards) {
   return Status::Ok();
 }
 
+// One run's genomes and rows (parents first), counted in `report`.
+Status CopyRun(Database& from, bool from_compact, Database& to, int64_t run, MergeReport& report) {
+  if (StopRequested() != 0) return Interrupted();
+  if (Status st = CopyGenomes(from, from_compact, to, run); !st.ok()) return st;
+  if (Status st = CopyMerged(from, to, Merge::kWithRun, run); !st.ok()) return st;
+  ++report.runs;
+  Result<int64_t> n =
+      from.QueryInt("SELECT COUNT(*) FROM organisms WHERE run_id = " + std::to_string(run));
+  if (!n.ok()) return n.status();
+  report.organisms += static_cast<uint64_t>(*n);
+  return Status::Ok();
+}
+
+// How a shard was made stays on record, renumbered after the output's own rows.
+Status CopyExecutions(Database& from, Database& to) {
+  Result<int64_t> offset = to.QueryInt("SELECT COALESCE(MAX(id), 0) FROM executions");
+  if (!offset.ok()) return offset.status();
+  // id and execution, the start row's id, both move past the output's own rows.
+  return CopyRows(from, to, "executions", "id >= ? ORDER BY id", 0, false, 2, *offset);
+}
+
+// The merge's own execution, then the commit of everything.
+Result<MergeReport> Commit(LineageStore& out, Transaction& txn, const ExecutionStart& execution,
+                           const MergeReport& report) {
+  if (StopRequested() != 0) return Interrupted();
+  ExecutionStart merge = execution;
+  merge.experiment_id = report.experiment_id;
+  Result<int64_t> e = InsertExecutionStart(StoreAccess::Db(out), merge);
+  if (!e.ok()) return e.status();
+  if (Status s = txn.Commit(); !s.ok()) return s;
+  if (Status s = EndExecution(out, *e, 0, 0.0, "completed"); !s.ok()) return s;
+  return report;
+}
+
 // Every shard's runs, rows and executions into the output, in one transaction.
 Result<MergeReport> CopyShards(LineageStore& out, const std::vector<Shard>& shards,
                                const ExecutionStart& execution) {
@@ -394,32 +428,11 @@ Result<MergeReport> CopyShards(LineageStore& out, const std::vector<Shard>& shar
   for (const Shard& s : shards) {
     Database& from = StoreAccess::Db(*s.store);
     for (const RunInfo& run : s.runs) {
-      const int64_t r = run.id;
-      if (StopRequested() != 0) return Interrupted();
-      if (Status st = CopyGenomes(from, s.store->compact(), to, r); !st.ok()) return st;
-      if (Status st = CopyMerged(from, to, Merge::kWithRun, r); !st.ok()) return st;
-      ++report.runs;
-      Result<int64_t> n =
-          from.QueryInt("SELECT COUNT(*) FROM organisms WHERE run_id = " + std::to_string(r));
-      if (!n.ok()) return n.status();
-      report.organisms += static_cast<uint64_t>(*n);
+      if (Status st = CopyRun(from, s.store->compact(), to, run.id, report); !st.ok()) return st;
     }
-    // How each shard was made stays on record, renumbered after the output's own rows.
-    Result<int64_t> offset = to.QueryInt("SELECT COALESCE(MAX(id), 0) FROM executions");
-    if (!offset.ok()) return offset.status();
-    // id and execution, the start row's id, both move past the output's own rows.
-    if (Status st = CopyRows(from, to, "executions", "id >= ? ORDER BY id", 0, false, 2, *offset);
-        !st.ok())
-      return st;
+    if (Status st = CopyExecutions(from, to); !st.ok()) return st;
   }
-  if (StopRequested() != 0) return Interrupted();
-  ExecutionStart merge = execution;
-  merge.experiment_id = first.experiment;
-  Result<int64_t> e = InsertExecutionStart(to, merge);
-  if (!e.ok()) return e.status();
-  if (Status s = txn->Commit(); !s.ok()) return s;
-  if (Status s = EndExecution(out, *e, 0, 0.0, "completed"); !s.ok()) return s;
-  return report;
+  return Commit(out, *txn, execution, report);
 }
 
 // ---- Shards of a world batch (forage world --seeds A-B --shard I/N) ----
@@ -657,31 +670,14 @@ Result<MergeReport> CopyWorldShards(LineageStore& out, const std::vector<WorldSh
   for (const WorldShard& s : shards) {
     Database& from = StoreAccess::Db(*s.store);
     for (const WorldRecord& w : s.worlds) {
-      if (StopRequested() != 0) return Interrupted();
+      // Each world is an experiment of its own: its row, then its run's.
       if (Status st = CopyMerged(from, to, Merge::kWithExperiment, w.experiment_id); !st.ok())
         return st;
-      if (Status st = CopyGenomes(from, s.store->compact(), to, w.run_id); !st.ok()) return st;
-      if (Status st = CopyMerged(from, to, Merge::kWithRun, w.run_id); !st.ok()) return st;
-      ++report.runs;
-      Result<int64_t> n = from.QueryInt("SELECT COUNT(*) FROM organisms WHERE run_id = " +
-                                        std::to_string(w.run_id));
-      if (!n.ok()) return n.status();
-      report.organisms += static_cast<uint64_t>(*n);
+      if (Status st = CopyRun(from, s.store->compact(), to, w.run_id, report); !st.ok()) return st;
     }
-    Result<int64_t> offset = to.QueryInt("SELECT COALESCE(MAX(id), 0) FROM executions");
-    if (!offset.ok()) return offset.status();
-    if (Status st = CopyRows(from, to, "executions", "id >= ? ORDER BY id", 0, false, 2, *offset);
-        !st.ok())
-      return st;
+    if (Status st = CopyExecutions(from, to); !st.ok()) return st;
   }
-  if (StopRequested() != 0) return Interrupted();
-  ExecutionStart merge = execution;
-  merge.experiment_id = bases.experiment;
-  Result<int64_t> e = InsertExecutionStart(to, merge);
-  if (!e.ok()) return e.status();
-  if (Status st = txn->Commit(); !st.ok()) return st;
-  if (Status st = EndExecution(out, *e, 0, 0.0, "completed"); !st.ok()) return st;
-  return report;
+  return Commit(out, *txn, execution, report);
 }
 
 Result<MergeReport> MergeWorldShards(LineageStore& out, const std::vector<std::string>& paths,
