@@ -283,28 +283,47 @@ Result<std::vector<Shard>> OpenShards(const std::vector<std::string>& paths) {
   return shards;
 }
 
+// N shards of one count, each index once, none missing; `shards` (path, shard) sorted by index.
+Status CheckShardIndices(const std::vector<std::pair<std::string, ShardOf>>& shards) {
+  const auto& [first_path, first] = shards.front();
+  const auto name = [](const ShardOf& of) {
+    return std::to_string(of.index) + "/" + std::to_string(of.count);
+  };
+  for (size_t i = 0; i < shards.size(); ++i) {
+    const auto& [path, of] = shards[i];
+    if (of.count != first.count) {
+      return Status::InvalidInput(path + ": is shard " + name(of) + ", " + first_path + " shard " +
+                                  name(first));
+    }
+    if (i > 0 && of.index == shards[i - 1].second.index) {
+      return Status::InvalidInput(path + ": shard " + name(of) + " is given twice (also " +
+                                  shards[i - 1].first + ")");
+    }
+  }
+  for (uint32_t index = 0; index < first.count; ++index) {
+    bool present = false;
+    for (const auto& shard : shards) present = present || shard.second.index == index;
+    if (!present) {
+      return Status::InvalidInput("merge: shard " + std::to_string(index) + "/" +
+                                  std::to_string(first.count) + " is missing");
+    }
+  }
+  return Status::Ok();
+}
+
 // The shards are all of one experiment (config, description, engine, build, plugins), each
 // given once, each finished, none missing.
 Status CheckShardsAgree(const std::vector<Shard>& shards) {
   const Shard& first = shards.front();
+  std::vector<std::pair<std::string, ShardOf>> indices;
+  for (const Shard& s : shards) indices.emplace_back(s.path, s.of);
+  if (Status st = CheckShardIndices(indices); !st.ok()) return st;
   const std::string first_build = BuildOnly(first.build);
-  for (size_t i = 0; i < shards.size(); ++i) {
-    const Shard& s = shards[i];
+  for (const Shard& s : shards) {
     const auto differ = [&](const std::string& what, const std::string& a, const std::string& b) {
       return Status::InvalidInput(s.path + ": " + what + " " + b + " differs from " + first.path +
                                   "'s " + a + "; shards of one experiment share it");
     };
-    if (s.of.count != first.of.count) {
-      return Status::InvalidInput(s.path + ": is shard " + std::to_string(s.of.index) + "/" +
-                                  std::to_string(s.of.count) + ", " + first.path + " shard " +
-                                  std::to_string(first.of.index) + "/" +
-                                  std::to_string(first.of.count));
-    }
-    if (i > 0 && s.of.index == shards[i - 1].of.index) {
-      return Status::InvalidInput(s.path + ": shard " + std::to_string(s.of.index) + "/" +
-                                  std::to_string(s.of.count) + " is given twice (also " +
-                                  shards[i - 1].path + ")");
-    }
     if (s.experiment != first.experiment)
       return differ("experiment id", std::to_string(first.experiment),
                     std::to_string(s.experiment));
@@ -319,14 +338,6 @@ Status CheckShardsAgree(const std::vector<Shard>& shards) {
     if (BuildOnly(s.build) != first_build) return differ("build", first.build, s.build);
     if (s.plugins != first.plugins) return differ("plugins", first.plugins, s.plugins);
     if (Status st = CheckFinished(s); !st.ok()) return st;
-  }
-  for (uint32_t index = 0; index < first.of.count; ++index) {
-    bool present = false;
-    for (const Shard& s : shards) present = present || s.of.index == index;
-    if (!present) {
-      return Status::InvalidInput("merge: shard " + std::to_string(index) + "/" +
-                                  std::to_string(first.of.count) + " is missing");
-    }
   }
   return Status::Ok();
 }
@@ -572,23 +583,14 @@ Result<BatchBases> ShardBases(const WorldShard& s) {
 // All N shards, once each, of one batch, each with the worlds its index gives it.
 Result<BatchBases> CheckWorldShardsAgree(const std::vector<WorldShard>& shards) {
   const WorldShard& first = shards.front();
+  std::vector<std::pair<std::string, ShardOf>> indices;
+  for (const WorldShard& s : shards) indices.emplace_back(s.path, s.of);
+  if (Status st = CheckShardIndices(indices); !st.ok()) return st;
   Result<BatchBases> bases = ShardBases(first);
   if (!bases.ok()) return bases.status();
   size_t total = 0;
-  for (size_t k = 0; k < shards.size(); ++k) {
-    const WorldShard& s = shards[k];
+  for (const WorldShard& s : shards) {
     total += s.worlds.size();
-    if (s.of.count != first.of.count) {
-      return Status::InvalidInput(s.path + ": is shard " + std::to_string(s.of.index) + "/" +
-                                  std::to_string(s.of.count) + ", " + first.path + " shard " +
-                                  std::to_string(first.of.index) + "/" +
-                                  std::to_string(first.of.count));
-    }
-    if (k > 0 && s.of.index == shards[k - 1].of.index) {
-      return Status::InvalidInput(s.path + ": shard " + std::to_string(s.of.index) + "/" +
-                                  std::to_string(s.of.count) + " is given twice (also " +
-                                  shards[k - 1].path + ")");
-    }
     if (s.setting != first.setting) {
       return Status::InvalidInput(s.path + ": its worlds are set up otherwise than " + first.path +
                                   "'s (config, description, engine, build or "
@@ -601,14 +603,6 @@ Result<BatchBases> CheckWorldShardsAgree(const std::vector<WorldShard>& shards) 
                                   first.path +
                                   "'s (its first run, experiment, seed or organism "
                                   "id differs)");
-    }
-  }
-  for (uint32_t index = 0; index < first.of.count; ++index) {
-    bool present = false;
-    for (const WorldShard& s : shards) present = present || s.of.index == index;
-    if (!present) {
-      return Status::InvalidInput("merge: shard " + std::to_string(index) + "/" +
-                                  std::to_string(first.of.count) + " is missing");
     }
   }
   for (const WorldShard& s : shards) {
