@@ -156,7 +156,8 @@ struct Going {
   std::chrono::steady_clock::time_point submitted;
 };
 
-Result<Going> Prepare(store::LineageStore& store, const WorldGoal& goal) {
+// A world about to go on: its last stored state, and where its ids must stop.
+Result<Going> SetOut(store::LineageStore& store, const WorldGoal& goal) {
   const store::WorldRecord& world = goal.world;
   // A world of a plugin's sensors or controller simulates only with that same plugin.
   if (Status s = RequirePlugins(store, world.experiment_id); !s.ok()) return s;
@@ -236,7 +237,7 @@ Status ContinueWorlds(store::LineageStore& store, const std::vector<WorldGoal>& 
                       const WorldProgressSink& progress, WorldEpochRunner& runner) {
   std::vector<Going> worlds;
   for (const WorldGoal& goal : goals) {
-    Result<Going> g = Prepare(store, goal);
+    Result<Going> g = SetOut(store, goal);
     if (!g.ok()) return g.status();
     worlds.push_back(std::move(g).value());
   }
