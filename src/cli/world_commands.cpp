@@ -144,7 +144,7 @@ Result<Seed> ResolveSeed(store::LineageStore* stored, const std::string& name,
 
 // Where a command's world epochs run: every rank of an MPI job, else this process's threads.
 Result<std::unique_ptr<run::WorldEpochRunner>> WorldRunner(unsigned threads, size_t worlds) {
-  if (run::Mpi().active) return run::MakeMpiWorldRunner(threads);
+  if (run::Mpi().active) return run::MakeMpiWorldRunner(threads, worlds);
   return std::unique_ptr<run::WorldEpochRunner>(run::LocalRunnerFor(threads, worlds));
 }
 

@@ -41,7 +41,7 @@ const MpiWorld& Mpi() {
 MpiWorld StartMpi(int*, char***) {
   return world;
 }
-Result<std::unique_ptr<WorldEpochRunner>> MakeMpiWorldRunner(unsigned) {
+Result<std::unique_ptr<WorldEpochRunner>> MakeMpiWorldRunner(unsigned, size_t) {
   return Status::InvalidInput("this forage was built without MPI");
 }
 int RunMpiWorker() {
@@ -388,20 +388,21 @@ class MpiEvaluatorFactory : public EvaluatorFactory {
 // its threads, so that no rank holds an epoch it cannot start at once.
 class MpiWorldRunner : public WorldEpochRunner {
  public:
-  MpiWorldRunner() : local_(workers[0].threads, 1), outstanding_(workers.size(), 0) {}
+  explicit MpiWorldRunner(size_t worlds)
+      : local_(LocalRunnerFor(workers[0].threads, worlds)), outstanding_(workers.size(), 0) {}
 
   unsigned Capacity() const override {
-    unsigned total = 0;
-    for (const Worker& w : workers) total += w.threads;
+    unsigned total = local_->Capacity();
+    for (size_t r = 1; r < workers.size(); ++r) total += workers[r].threads;
     return total;
   }
 
   Status Submit(uint64_t tag, WorldEpochJob job) override {
     SendNewPlugins();
     for (size_t r = 0; r < workers.size(); ++r) {
-      if (outstanding_[r] >= workers[r].threads) continue;
+      if (outstanding_[r] >= (r == 0 ? local_->Capacity() : workers[r].threads)) continue;
       ++outstanding_[r];
-      if (r == 0) return local_.Submit(tag, std::move(job));
+      if (r == 0) return local_->Submit(tag, std::move(job));
       const uint64_t id = next_item++;
       const std::string bytes = EncodeWorldEpochJob(job);
       ByteWriter w;
@@ -416,7 +417,7 @@ class MpiWorldRunner : public WorldEpochRunner {
 
   Result<WorldEpochDone> Next() override {
     for (;;) {
-      if (std::optional<WorldEpochDone> d = local_.TryNext()) {
+      if (std::optional<WorldEpochDone> d = local_->TryNext()) {
         --outstanding_[0];
         return std::move(*d);
       }
@@ -434,8 +435,7 @@ class MpiWorldRunner : public WorldEpochRunner {
   }
 
   std::string Describe() const override {
-    return std::to_string(world.size) + " ranks x " + std::to_string(workers[0].threads) +
-           (workers[0].threads == 1 ? " world at once" : " worlds at once");
+    return std::to_string(world.size) + " ranks x " + local_->Describe();
   }
 
  private:
@@ -478,7 +478,7 @@ class MpiWorldRunner : public WorldEpochRunner {
     return std::optional<WorldEpochDone>(std::move(d));
   }
 
-  LocalWorldRunner local_;
+  std::unique_ptr<LocalWorldRunner> local_;
   std::vector<size_t> outstanding_;  // by rank
   std::map<uint64_t, Remote> remote_;
 };
@@ -536,11 +536,11 @@ MpiWorld StartMpi(int* argc, char*** argv) {
   return world;
 }
 
-Result<std::unique_ptr<WorldEpochRunner>> MakeMpiWorldRunner(unsigned threads) {
+Result<std::unique_ptr<WorldEpochRunner>> MakeMpiWorldRunner(unsigned threads, size_t worlds) {
   if (!world.active) return Status::InvalidInput("the mpi world runner runs only under mpirun");
   if (const Status& s = OdeSelfCheck(); !s.ok()) return s;
   if (Status s = SetUp(threads); !s.ok()) return s;
-  return std::unique_ptr<WorldEpochRunner>(std::make_unique<MpiWorldRunner>());
+  return std::unique_ptr<WorldEpochRunner>(std::make_unique<MpiWorldRunner>(worlds));
 }
 
 int RunMpiWorker() {

@@ -26,10 +26,12 @@ struct MpiWorld {
 MpiWorld StartMpi(int* argc, char*** argv);
 const MpiWorld& Mpi();
 
-// Under mpirun, on rank 0: world epochs run on every rank, `threads` worlds at once on each
-// (0: every core), rank 0's share on its own threads (docs/world.md, "Many worlds"). Each
-// epoch comes back with the hash of the job it answers, checked before it is used.
-Result<std::unique_ptr<WorldEpochRunner>> MakeMpiWorldRunner(unsigned threads);
+// Under mpirun, on rank 0: the epochs of `worlds` worlds run on every rank, `threads` worlds
+// at once on each (0: every core), rank 0's share on its own threads, which step the islands
+// of an island world when there are fewer worlds than threads, as LocalRunnerFor does
+// (docs/world.md, "Many worlds"). Each epoch comes back with the hash of the job it answers,
+// checked before it is used.
+Result<std::unique_ptr<WorldEpochRunner>> MakeMpiWorldRunner(unsigned threads, size_t worlds);
 
 // On a rank other than 0: evaluates what rank 0 sends until it says stop. The exit code.
 int RunMpiWorker();

@@ -185,6 +185,11 @@ if [ "$with_mpi" = mpi ]; then
   same ranks-3 one.db ranks3.db
   [ "$(content ranks3.db)" = "$h" ] && pass || fail "3 ranks: content hash $(content ranks3.db), not $h"
 
+  # One world (no batch) on 2 ranks: the single-process store of that world.
+  expect ranks-single 0 "world 1 completed after 16 s" \
+    "${mpirun[@]}" -np 2 "$forage" world --config batch.toml --seed 2 --db ranks-single.db --threads 2
+  same ranks-single single.db ranks-single.db
+
   # kill -9 of mpirun mid-batch, resumed on 2 ranks.
   "${mpirun[@]}" -np 2 "$forage" world --config batch.toml --seeds 1-3 --db mkilled.db --threads 1 >/dev/null 2>&1 &
   pid=$!
