@@ -148,6 +148,141 @@ Result<std::unique_ptr<run::WorldEpochRunner>> WorldRunner(unsigned threads, siz
   return std::unique_ptr<run::WorldEpochRunner>(run::LocalRunnerFor(threads, worlds));
 }
 
+// The worlds a command runs: --seeds A-B (every seed, or with --shard I/N the shard's), or
+// none given (the config's one world).
+struct Batch {
+  std::vector<uint64_t> seeds;
+  std::optional<store::ShardOf> shard;
+};
+
+Result<Batch> ParseBatch(const WorldOptions& o) {
+  if (!o.seed.empty() && !o.seeds.empty()) {
+    return Status::InvalidInput("--seed " + EscapeControl(o.seed) + " and --seeds " +
+                                EscapeControl(o.seeds) +
+                                ": give one (--seeds A-B runs a world per seed)");
+  }
+  Batch b;
+  if (!o.seeds.empty()) {
+    Result<std::pair<uint64_t, uint64_t>> range = SeedRange(o.seeds);
+    if (!range.ok()) return range.status();
+    for (uint64_t v = range->first; v <= range->second; ++v) b.seeds.push_back(v);
+  }
+  if (o.shard.empty()) return b;
+  if (b.seeds.empty()) {
+    return Status::InvalidInput("--shard " + EscapeControl(o.shard) +
+                                ": a shard runs some worlds of a batch; give --seeds A-B");
+  }
+  Result<run::Shard> parsed = store_command::ParseShard(o.shard);
+  if (!parsed.ok()) return parsed.status();
+  if (parsed->count > b.seeds.size()) {
+    return Status::InvalidInput("--shard " + o.shard + ": a batch of " +
+                                std::to_string(b.seeds.size()) +
+                                " world(s) has at most that many shards (each shard runs a world)");
+  }
+  b.shard = store::ShardOf{parsed->index, parsed->count};
+  return b;
+}
+
+// The rival's seed: the population's, unless the config names its own, which must live under
+// the same description (one world mutates every genome alike) and sense with the same set.
+Result<Seed> ResolveRival(store::LineageStore& store, const WorldConfig& config, const Seed& seed,
+                          const std::optional<Seed>& file_rival, const std::string& source) {
+  if (config.rival_founders == 0 || (config.rival_seed.empty() && config.rival_genome.empty()))
+    return seed;
+  Result<Seed> rival = file_rival ? Result<Seed>(*file_rival)
+                                  : ResolveSeed(&store, config.rival_seed, "", "rival", source);
+  if (!rival.ok()) return rival.status();
+  if (rival->description_text != seed.description_text) {
+    return Status::InvalidInput(source +
+                                ": rival: its seed evolved under another genome description than "
+                                "the population's; a world mutates every genome under one "
+                                "description");
+  }
+  if (rival->sensors != seed.sensors) {
+    return Status::InvalidInput(source + ": rival: its seed evolved with sensor set '" +
+                                rival->sensors + "', the population's with '" + seed.sensors +
+                                "'; a world senses with one set");
+  }
+  return rival;
+}
+
+// The plugins the founders' experiments were evolved with, each once: a world records them.
+Result<std::vector<store::PluginUse>> FoundersPlugins(store::LineageStore& store, const Seed& seed,
+                                                      const Seed& rival) {
+  std::vector<store::PluginUse> plugins;
+  for (const Seed* from : {&seed, &rival}) {
+    if (!from->experiment) continue;
+    if (Status st = run::RequirePlugins(store, *from->experiment); !st.ok()) return st;
+    Result<std::vector<store::PluginUse>> used = store.ExperimentPlugins(*from->experiment);
+    if (!used.ok()) return used.status();
+    for (const store::PluginUse& u : *used) {
+      bool known = false;
+      for (const store::PluginUse& p : plugins) known |= p.name == u.name;
+      if (!known) plugins.push_back(u);
+    }
+  }
+  return plugins;
+}
+
+// "10 clones of organism 56545 and a rival line of 10 clones of organism 56545 (food-blind)".
+std::string FoundersText(const WorldConfig& c, const Seed& seed, const Seed& rival) {
+  const auto group = [](uint32_t n, const Seed& from, const std::string& file, WorldControl w) {
+    std::string clones =
+        std::to_string(n) + " clones of " +
+        (from.organism ? "organism " + std::to_string(*from.organism) : EscapeControl(file));
+    if (w != WorldControl::kNone) clones += " (" + std::string(EnumName(w)) + ")";
+    return clones;
+  };
+  std::string founders = group(c.founders, seed, c.genome, c.control);
+  if (c.rival_founders == 0) return founders;
+  const bool own = !c.rival_genome.empty() || !c.rival_seed.empty();
+  return founders + " and a rival line of " +
+         group(c.rival_founders, rival, own ? c.rival_genome : c.genome, c.rival_control);
+}
+
+// "world 4", "worlds 1-10 (seeds 1-10, on ...)", "worlds 2, 5, 8 (seeds 1-9, shard 1/3, ...)".
+std::string WorldsText(const std::vector<int64_t>& runs, const WorldOptions& o, bool sharded,
+                       const std::string& runner) {
+  std::string where = runs.size() == 1 ? "world " : "worlds ";
+  if (sharded && runs.size() > 1) {
+    for (size_t i = 0; i < runs.size(); ++i)
+      where += (i == 0 ? "" : ", ") + std::to_string(runs[i]);
+  } else {
+    where += std::to_string(runs.front());
+    if (runs.size() > 1) where += "-" + std::to_string(runs.back());
+  }
+  if (o.seeds.empty()) return where;
+  return where + " (seeds " + o.seeds + (sharded ? ", shard " + o.shard : std::string()) + ", on " +
+         runner + ")";
+}
+
+// Runs the founded worlds to their end, then a line for each.
+int RunFounded(store::LineageStore& store, const std::vector<int64_t>& runs,
+               const WorldConfig& config, const WorldOptions& o, run::WorldEpochRunner& runner) {
+  const auto epochs = static_cast<int64_t>(config.steps() / config.epoch_steps());
+  std::vector<run::WorldGoal> goals;
+  for (int64_t run : runs) {
+    Result<store::WorldRecord> world = store::FindWorld(store, run);
+    if (!world.ok()) return Fail(world.status());
+    goals.push_back({*world, epochs});
+  }
+  if (Status st = run::ContinueWorlds(store, goals, ShowWorldProgress, runner); !st.ok())
+    return FailOrStopped(st, "forage resume --db " + ShellWord(o.db));
+  for (int64_t run : runs) {
+    Result<store::WorldRecord> done = store::FindWorld(store, run);
+    if (!done.ok()) return Fail(done.status());
+    const std::string seed_of = o.seeds.empty() ? "" : " (seed " + std::to_string(done->seed) + ")";
+    std::printf(
+        "world %lld%s %s after %s s: %llu organisms alive in %s\n", static_cast<long long>(run),
+        seed_of.c_str(), done->outcome.empty() ? "stopped" : done->outcome.c_str(),
+        FormatDouble(static_cast<double>(done->last_step) * config.physics.dt).c_str(),
+        static_cast<unsigned long long>(done->last_population), EscapeControl(o.db).c_str());
+  }
+  std::printf("forage history --world --run %lld --db %s shows its census\n",
+              static_cast<long long>(runs.front()), ShellWord(o.db).c_str());
+  return 0;
+}
+
 int RunWorld(const WorldOptions& o) {
   StopSafelyOnSignals();
   std::string text(DefaultWorldText());
@@ -160,32 +295,11 @@ int RunWorld(const WorldOptions& o) {
   }
   Result<WorldConfig> config = ParseWorldConfig(text, source);
   if (!config.ok()) return Fail(config.status());
-  if (!o.seed.empty() && !o.seeds.empty()) {
-    return Fail(Status::InvalidInput("--seed " + o.seed + " and --seeds " + o.seeds +
-                                     ": give one (--seeds A-B runs a world per seed)"));
-  }
-  std::vector<uint64_t> seeds;
-  if (!o.seeds.empty()) {
-    Result<std::pair<uint64_t, uint64_t>> range = SeedRange(o.seeds);
-    if (!range.ok()) return Fail(range.status());
-    for (uint64_t v = range->first; v <= range->second; ++v) seeds.push_back(v);
-    config->seed = seeds.front();
-  }
-  std::optional<store::ShardOf> shard;
-  if (!o.shard.empty()) {
-    if (seeds.empty()) {
-      return Fail(Status::InvalidInput("--shard " + EscapeControl(o.shard) +
-                                       ": a shard runs some worlds of a batch; give --seeds A-B"));
-    }
-    Result<run::Shard> parsed = store_command::ParseShard(o.shard);
-    if (!parsed.ok()) return Fail(parsed.status());
-    if (parsed->count > seeds.size()) {
-      return Fail(Status::InvalidInput(
-          "--shard " + o.shard + ": a batch of " + std::to_string(seeds.size()) +
-          " world(s) has at most that many shards (each shard runs a world)"));
-    }
-    shard = store::ShardOf{parsed->index, parsed->count};
-  }
+  Result<Batch> batch = ParseBatch(o);
+  if (!batch.ok()) return Fail(batch.status());
+  std::vector<uint64_t>& seeds = batch->seeds;
+  const std::optional<store::ShardOf>& shard = batch->shard;
+  if (!seeds.empty()) config->seed = seeds.front();
   if (!o.seed.empty()) {
     Result<uint64_t> v = Integer("--seed", o.seed, 0, INT64_MAX);
     if (!v.ok()) return Fail(v.status());
@@ -234,26 +348,8 @@ int RunWorld(const WorldOptions& o) {
                           ? Result<Seed>(*file_seed)
                           : ResolveSeed(s->get(), config->seed_organism, "", "population", source);
   if (!seed.ok()) return Fail(seed.status());
-  // The rival clones the population's seed unless it names its own, which must live under the
-  // same description (one world mutates every genome alike).
-  Result<Seed> rival = *seed;
-  if (config->rival_founders > 0 &&
-      (!config->rival_seed.empty() || !config->rival_genome.empty())) {
-    rival = file_rival ? Result<Seed>(*file_rival)
-                       : ResolveSeed(s->get(), config->rival_seed, "", "rival", source);
-    if (!rival.ok()) return Fail(rival.status());
-    if (rival->description_text != seed->description_text) {
-      return Fail(Status::InvalidInput(
-          source +
-          ": rival: its seed evolved under another genome description than the "
-          "population's; a world mutates every genome under one description"));
-    }
-    if (rival->sensors != seed->sensors) {
-      return Fail(Status::InvalidInput(source + ": rival: its seed evolved with sensor set '" +
-                                       rival->sensors + "', the population's with '" +
-                                       seed->sensors + "'; a world senses with one set"));
-    }
-  }
+  Result<Seed> rival = ResolveRival(**s, *config, *seed, file_rival, source);
+  if (!rival.ok()) return Fail(rival.status());
   // Organisms sense as their founders evolved to: the seed's sensor set, which a config may
   // name but not change. A plugin's sensors or controller need that plugin loaded.
   if (seed->experiment) {
@@ -263,18 +359,8 @@ int RunWorld(const WorldOptions& o) {
     }
     config->sensors = seed->sensors;
   }
-  std::vector<store::PluginUse> plugins;
-  for (const Seed* from : {&*seed, &*rival}) {
-    if (!from->experiment) continue;
-    if (Status st = run::RequirePlugins(**s, *from->experiment); !st.ok()) return Fail(st);
-    Result<std::vector<store::PluginUse>> used = (*s)->ExperimentPlugins(*from->experiment);
-    if (!used.ok()) return Fail(used.status());
-    for (const store::PluginUse& u : *used) {
-      bool known = false;
-      for (const store::PluginUse& p : plugins) known |= p.name == u.name;
-      if (!known) plugins.push_back(u);
-    }
-  }
+  Result<std::vector<store::PluginUse>> plugins = FoundersPlugins(**s, *seed, *rival);
+  if (!plugins.ok()) return Fail(plugins.status());
   ResolveWorldPhysics(*config, seed->physics);
   if (Status st = ValidateWorldConfig(*config); !st.ok()) return Fail(st.WithContext(source));
   WorldSetup setup;
@@ -291,63 +377,13 @@ int RunWorld(const WorldOptions& o) {
   Result<std::unique_ptr<run::WorldEpochRunner>> runner = WorldRunner(*threads, in_shard);
   if (!runner.ok()) return Fail(runner.status());
   Result<std::vector<int64_t>> runs = run::FoundStoredWorlds(
-      **s, setup, seed->description_text, stored(*seed), stored(*rival), plugins, seeds, shard);
+      **s, setup, seed->description_text, stored(*seed), stored(*rival), *plugins, seeds, shard);
   if (!runs.ok()) return Fail(runs.status());
-  // "10 clones of organism 56545 (food-blind)", and the rival's the same way.
-  const auto group = [](uint32_t n, const Seed& from, const std::string& file, WorldControl c) {
-    std::string clones =
-        std::to_string(n) + " clones of " +
-        (from.organism ? "organism " + std::to_string(*from.organism) : EscapeControl(file));
-    if (c != WorldControl::kNone) clones += " (" + std::string(EnumName(c)) + ")";
-    return clones;
-  };
-  std::string founders = group(config->founders, *seed, config->genome, config->control);
-  if (config->rival_founders > 0) {
-    founders +=
-        " and a rival line of " + group(config->rival_founders, *rival,
-                                        config->rival_genome.empty() && config->rival_seed.empty()
-                                            ? config->genome
-                                            : config->rival_genome,
-                                        config->rival_control);
-  }
-  // "world 4", "worlds 1-10 (seeds 1-10, on ...)", "worlds 2, 5, 8 (seeds 1-9, shard 1/3, ...)"
-  std::string where = runs->size() == 1 ? "world " : "worlds ";
-  if (shard && runs->size() > 1) {
-    for (size_t i = 0; i < runs->size(); ++i)
-      where += (i == 0 ? "" : ", ") + std::to_string((*runs)[i]);
-  } else {
-    where += std::to_string(runs->front());
-    if (runs->size() > 1) where += "-" + std::to_string(runs->back());
-  }
-  if (!o.seeds.empty()) {
-    where += " (seeds " + o.seeds + (shard ? ", shard " + o.shard : std::string()) + ", on " +
-             (*runner)->Describe() + ")";
-  }
-  std::fprintf(stderr, "%s: %s on %s m x %s m, %s s\n", where.c_str(), founders.c_str(),
-               FormatDouble(config->size).c_str(), FormatDouble(config->size).c_str(),
-               FormatDouble(config->seconds).c_str());
-  const auto epochs = static_cast<int64_t>(config->steps() / config->epoch_steps());
-  std::vector<run::WorldGoal> goals;
-  for (int64_t run : *runs) {
-    Result<store::WorldRecord> world = store::FindWorld(**s, run);
-    if (!world.ok()) return Fail(world.status());
-    goals.push_back({*world, epochs});
-  }
-  if (Status st = run::ContinueWorlds(**s, goals, ShowWorldProgress, **runner); !st.ok())
-    return FailOrStopped(st, "forage resume --db " + ShellWord(o.db));
-  for (int64_t run : *runs) {
-    Result<store::WorldRecord> done = store::FindWorld(**s, run);
-    if (!done.ok()) return Fail(done.status());
-    const std::string seed_of = o.seeds.empty() ? "" : " (seed " + std::to_string(done->seed) + ")";
-    std::printf(
-        "world %lld%s %s after %s s: %llu organisms alive in %s\n", static_cast<long long>(run),
-        seed_of.c_str(), done->outcome.empty() ? "stopped" : done->outcome.c_str(),
-        FormatDouble(static_cast<double>(done->last_step) * config->physics.dt).c_str(),
-        static_cast<unsigned long long>(done->last_population), EscapeControl(o.db).c_str());
-  }
-  std::printf("forage history --world --run %lld --db %s shows its census\n",
-              static_cast<long long>(runs->front()), ShellWord(o.db).c_str());
-  return 0;
+  std::fprintf(stderr, "%s: %s on %s m x %s m, %s s\n",
+               WorldsText(*runs, o, shard.has_value(), (*runner)->Describe()).c_str(),
+               FoundersText(*config, *seed, *rival).c_str(), FormatDouble(config->size).c_str(),
+               FormatDouble(config->size).c_str(), FormatDouble(config->seconds).c_str());
+  return RunFounded(**s, *runs, *config, o, **runner);
 }
 
 int RunReplayWorld(const WorldOptions& o) {
