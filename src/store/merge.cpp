@@ -342,6 +342,23 @@ Status CheckShardsAgree(const std::vector<Shard>& shards) {
   return Status::Ok();
 }
 
+// The shard at `path` holds the output's experiments before `first` (`what` names it), by
+// config hash: it was made from the output, or from a copy of it.
+Status SameExperimentsBefore(Database& from, const std::string& path, Database& to,
+                             const std::string& out_path, int64_t first, const char* what) {
+  for (int64_t e = 1; e < first; ++e) {
+    Result<std::string> theirs = One(from, "SELECT config_hash FROM experiments WHERE id = ?", e);
+    Result<std::string> ours = One(to, "SELECT config_hash FROM experiments WHERE id = ?", e);
+    if (!theirs.ok()) return theirs.status();
+    if (!ours.ok()) return ours.status();
+    if (*theirs != *ours) {
+      return Status::InvalidInput(path + ": experiment " + std::to_string(e) + " before " + what +
+                                  " differs from " + out_path + "'s");
+    }
+  }
+  return Status::Ok();
+}
+
 // The output must hold exactly what every shard held before its experiment, so that the
 // merged experiment numbers as one process would have numbered it.
 Status CheckOutputMatches(LineageStore& out, const std::vector<Shard>& shards) {
@@ -357,16 +374,10 @@ Status CheckOutputMatches(LineageStore& out, const std::vector<Shard>& shards) {
   }
   for (const Shard& s : shards) {
     Database& from = StoreAccess::Db(*s.store);
-    for (int64_t e = 1; e < first.experiment; ++e) {
-      Result<std::string> theirs = One(from, "SELECT config_hash FROM experiments WHERE id = ?", e);
-      Result<std::string> ours = One(to, "SELECT config_hash FROM experiments WHERE id = ?", e);
-      if (!theirs.ok()) return theirs.status();
-      if (!ours.ok()) return ours.status();
-      if (*theirs != *ours) {
-        return Status::InvalidInput(s.path + ": experiment " + std::to_string(e) +
-                                    " before the sharded one differs from " + out.path() + "'s");
-      }
-    }
+    if (Status st = SameExperimentsBefore(from, s.path, to, out.path(), first.experiment,
+                                          "the sharded one");
+        !st.ok())
+      return st;
     for (const char* table : {"runs", "organisms"}) {
       Result<int64_t> theirs =
           from.QueryInt(std::string("SELECT COUNT(*) FROM ") + table +
@@ -637,17 +648,10 @@ Status CheckWorldOutputMatches(LineageStore& out, const std::vector<WorldShard>&
   }
   Database& to = StoreAccess::Db(out);
   for (const WorldShard& s : shards) {
-    Database& from = StoreAccess::Db(*s.store);
-    for (int64_t e = 1; e < bases.experiment; ++e) {
-      Result<std::string> theirs = One(from, "SELECT config_hash FROM experiments WHERE id = ?", e);
-      Result<std::string> ours = One(to, "SELECT config_hash FROM experiments WHERE id = ?", e);
-      if (!theirs.ok()) return theirs.status();
-      if (!ours.ok()) return ours.status();
-      if (*theirs != *ours) {
-        return Status::InvalidInput(s.path + ": experiment " + std::to_string(e) +
-                                    " before the batch differs from " + out.path() + "'s");
-      }
-    }
+    if (Status st = SameExperimentsBefore(StoreAccess::Db(*s.store), s.path, to, out.path(),
+                                          bases.experiment, "the batch");
+        !st.ok())
+      return st;
   }
   return Status::Ok();
 }

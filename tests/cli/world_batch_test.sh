@@ -138,6 +138,22 @@ merge_bad merge-evolution "one.db: is not a shard" one.db shard-0.db
 merge_bad merge-other-setup "other-1.db: its worlds are set up otherwise than shard-0.db's" shard-0.db other-1.db
 expect merge-into-full 1 "but the batch's first world is numbered 1, 1 and 1 (merge into the store the shards were made from" \
   "$forage" merge --db one.db shard-0.db shard-1.db
+# Shards of a store that held an evolution: merged into a copy of that store, not another's.
+"$forage" evolve --population 8 --generations 2 --repeats 1 --seed 1 --db origin.db --threads 1 >/dev/null 2>&1 || fail "origin evolution"
+"$forage" evolve --population 8 --generations 2 --repeats 1 --seed 2 --db stranger.db --threads 1 >/dev/null 2>&1 || fail "stranger evolution"
+for k in 0 1; do
+  cp origin.db "after-$k.db"
+  "$forage" world --config batch.toml --seeds 1-3 --shard "$k/2" --db "after-$k.db" --threads 1 >/dev/null 2>&1 || fail "shard $k/2 after an evolution"
+done
+cp origin.db joined.db
+expect merge-after-evolution 0 "merged 2 shard(s) of the world batch from experiment 2 into joined.db: 3 world(s)" \
+  "$forage" merge --db joined.db after-0.db after-1.db
+expect merge-after-verify 0 "verified: no problem found" "$forage" verify --db joined.db
+cp stranger.db stranger-copy.db
+expect merge-foreign-origin 1 "after-0.db: experiment 1 before the batch differs from stranger-copy.db's" \
+  "$forage" merge --db stranger-copy.db after-0.db after-1.db
+cmp -s stranger.db stranger-copy.db && pass || fail "a refused merge changed the store it was to go into"
+
 # A shard stopped part way: refused until resumed, which runs its own worlds only.
 "$forage" world --config batch.toml --seeds 1-3 --shard 0/2 --db part-0.db --threads 1 >/dev/null 2>&1 &
 pid=$!
