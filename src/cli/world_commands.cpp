@@ -372,8 +372,7 @@ int RunWorld(const WorldOptions& o) {
   };
   if (seeds.empty()) seeds.push_back(config->seed);
   // The runner first: under mpirun every rank must be answering before anything is stored.
-  const size_t in_shard =
-      shard ? (seeds.size() - shard->index + shard->count - 1) / shard->count : seeds.size();
+  const size_t in_shard = shard ? shard->Of(seeds.size()) : seeds.size();
   Result<std::unique_ptr<run::WorldEpochRunner>> runner = WorldRunner(*threads, in_shard);
   if (!runner.ok()) return Fail(runner.status());
   Result<std::vector<int64_t>> runs = run::FoundStoredWorlds(

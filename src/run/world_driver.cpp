@@ -168,6 +168,7 @@ Result<Going> SetOut(store::LineageStore& store, const WorldGoal& goal) {
   g.dt = setup->config.physics.dt;
   g.epoch = world.last_epoch;
   g.done = world.last_epoch >= goal.target_epochs;
+  if (g.done) return g;  // nothing to run: its state is not needed
   Result<WorldState> state = store::StoredWorldState(store, world.run_id, world.last_epoch);
   if (!state.ok()) return state.status();
   g.state = std::move(state).value();
@@ -176,7 +177,7 @@ Result<Going> SetOut(store::LineageStore& store, const WorldGoal& goal) {
       store::FirstIdTakenFrom(store, world.run_id, g.state.next_organism);
   if (!limit.ok()) return limit.status();
   g.id_limit = *limit;
-  if (g.id_limit && *g.id_limit == g.state.next_organism && !g.done) {
+  if (g.id_limit && *g.id_limit == g.state.next_organism) {
     return Status::InvalidInput(store.path() + ": world " + std::to_string(world.run_id) +
                                 " cannot continue: its next organism id " +
                                 std::to_string(g.state.next_organism) +

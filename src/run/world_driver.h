@@ -26,8 +26,9 @@ using WorldProgressSink = std::function<void(const WorldProgress&)>;
 // The organism ids each world of a batch numbers its births from: world i of a batch founds
 // at the store's next id + i x kWorldIdBlock, so that worlds run at once, in any order, on
 // any rank, number exactly as one after another would. Births that would reach the next
-// block (4.3 billion of them) stop the world with an error instead.
-inline constexpr uint64_t kWorldIdBlock = uint64_t{1} << 32;
+// block (4.3 billion of them) stop the world with an error instead. The store's constant:
+// merge checks shards against it.
+inline constexpr uint64_t kWorldIdBlock = store::kWorldIdBlock;
 inline constexpr size_t kMaxWorldBatch = 1000;  // keeps every id far below 2^53 (JSON, Python)
 
 // Founds a world of `setup` (its physics resolved) from `seed` (and `rival`, when the config

@@ -3,6 +3,7 @@
 // one home of such facts: every other table is the same whatever ran it.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -30,6 +31,9 @@ Status EndExecution(LineageStore& store, int64_t execution, uint64_t evaluations
 
 struct ShardOf {
   uint32_t index = 0, count = 1;
+  // How many of `total` items (i = 0 .. total-1) fall to this shard: those with i mod count =
+  // index.
+  size_t Of(size_t total) const { return total <= index ? 0 : (total - index + count - 1) / count; }
 };
 // The shard an experiment was evolved as (evolve --shard), if any.
 Result<std::optional<ShardOf>> ExperimentShard(LineageStore& store, int64_t experiment_id);

@@ -459,8 +459,6 @@ Result<MergeReport> CopyShards(LineageStore& out, const std::vector<Shard>& shar
 
 // ---- Shards of a world batch (forage world --seeds A-B --shard I/N) ----
 
-constexpr uint64_t kWorldIdBlock = uint64_t{1} << 32;  // run/world_driver.h's block of ids
-
 // One shard of a world batch: its mark (the executions row its founding wrote) and the batch's
 // worlds it holds, by run.
 struct WorldShard {
@@ -617,7 +615,7 @@ Result<BatchBases> CheckWorldShardsAgree(const std::vector<WorldShard>& shards) 
     }
   }
   for (const WorldShard& s : shards) {
-    const size_t expected = (total - s.of.index + s.of.count - 1) / s.of.count;
+    const size_t expected = s.of.Of(total);
     if (s.worlds.size() != expected) {
       return Status::InvalidInput(
           s.path + ": shard " + std::to_string(s.of.index) + "/" + std::to_string(s.of.count) +

@@ -38,6 +38,9 @@ Status CreateWorldRun(LineageStore& store, int64_t run_id, int64_t experiment_id
                       uint32_t planned_epochs, const WorldEvents& founders,
                       const WorldState& state);
 
+// How many organism ids each world of a batch has to itself (run/world_driver.h).
+inline constexpr uint64_t kWorldIdBlock = uint64_t{1} << 32;
+
 // A world to found: its experiment (numbered `experiment_id`: name, canonical config,
 // description, plugins) and its run's commit 0 (as CreateWorldRun takes it).
 struct WorldFounding {
